@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Sets up everything and runs the main job: build the FMU, simulate the paper's scenarios with fmpy,
+# write plots and a results table into out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cargo run --release -p fmu-build
+.venv/bin/python examples/paper_scenarios.py --out out

@@ -1,0 +1,15 @@
+//! # FreeFloatingServicer
+//!
+//! A free-floating satellite base carrying a 7-dof torque-controlled arm with flexible joints,
+//! after De Stefano et al., *On-ground experimental verification of a torque controlled
+//! free-floating robot* (DLR). The contract is `DESIGN.md` of the project's shared folder.
+//!
+//! Conventions used everywhere in the crate:
+//! - SI units (m, kg, s, rad, N, N·m); inertial frame I, base frame b at the base centre of mass.
+//! - Twists and Jacobian rows ordered **[v; ω]** (linear first), as in Pinocchio.
+//! - Quaternions are scalar-first (w, x, y, z).
+//! - Generalized velocity ν ∈ ℝ¹³: base COM velocity and base angular velocity, both in
+//!   inertial coordinates, then the 7 joint rates.
+#![deny(unsafe_code)]
+
+pub mod multibody;
