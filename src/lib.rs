@@ -13,3 +13,16 @@
 #![deny(unsafe_code)]
 
 pub mod multibody;
+pub mod aba;
+pub mod centroidal;
+pub mod crba;
+pub mod error;
+pub mod flexible_joint;
+pub mod jacobian;
+pub mod kinematics;
+pub mod plant;
+pub mod reduced;
+pub mod rnea;
+pub mod spatial;
+
+pub use error::{Error, Result};

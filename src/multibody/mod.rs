@@ -1,1 +1,26 @@
-//! Robot model and workspace.
+//! Robot model (fixed description, read from URDF) and its workspace.
+//!
+//! As in Pinocchio, [`Model`] is the fixed description and [`Data`] the preallocated workspace
+//! that the algorithms fill.
+
+mod data;
+mod model;
+mod urdf;
+
+pub use data::Data;
+pub use model::{Body, Joint, Model, NJ, NV};
+
+use nalgebra::{SMatrix, SVector};
+
+/// Joint-space vector (7).
+pub type Vector7 = SVector<f64, NJ>;
+/// Generalized velocity / force vector (13 = 6 base + 7 joints).
+pub type Vector13 = SVector<f64, NV>;
+/// Joint-space matrix (7×7).
+pub type Matrix7 = SMatrix<f64, NJ, NJ>;
+/// Full mass matrix (13×13).
+pub type Matrix13 = SMatrix<f64, NV, NV>;
+/// Flange Jacobian w.r.t. the joints (6×7).
+pub type Matrix6x7 = SMatrix<f64, 6, NJ>;
+/// Flange Jacobian w.r.t. all generalized velocities (6×13).
+pub type Matrix6x13 = SMatrix<f64, 6, NV>;

@@ -1,0 +1,76 @@
+//! Articulated-body algorithm (Featherstone §7.3) with a floating base, in inertial coordinates.
+
+use nalgebra::{Matrix6, Vector3, Vector6};
+
+use crate::error::{Error, Result};
+use crate::kinematics::forward_velocities;
+use crate::multibody::{Data, Vector13, NJ};
+use crate::rnea::base_bias;
+use crate::spatial::{cross_force, cross_motion, force_from_point};
+
+/// Forward dynamics: ν̇ (13) from `H ν̇ + b(ν, g) = Q + Jᵀ F_e`, where `generalized_force`
+/// Q = [F_b; τ] (base wrench [force; torque about the base COM], joint torques) and
+/// `flange_wrench` = [f; n about the flange origin]. O(n); requires forward kinematics.
+pub fn aba(
+    data: &mut Data,
+    nu: &Vector13,
+    generalized_force: &Vector13,
+    gravity: &Vector3<f64>,
+    flange_wrench: &Vector6<f64>,
+) -> Result<Vector13> {
+    forward_velocities(data, nu);
+    // Pass 1: velocity-product accelerations c_k and bias forces p_k.
+    let mut c = [Vector6::zeros(); NJ + 1];
+    let mut ia = [Matrix6::zeros(); NJ + 1];
+    let mut pa = [Vector6::zeros(); NJ + 1];
+    c[0] = base_bias(nu, gravity);
+    for k in 0..=NJ {
+        let inertia = &data.inertia[k];
+        if k > 0 {
+            c[k] = cross_motion(&data.velocity[k], &data.joint_subspace[k - 1]) * nu[6 + k - 1];
+        }
+        ia[k] = inertia.matrix();
+        pa[k] = cross_force(&data.velocity[k], &inertia.apply(&data.velocity[k]));
+    }
+    pa[NJ] -= force_from_point(flange_wrench, &data.flange_position);
+    // Pass 2: articulated inertias from the tip.
+    let mut u_vec = [Vector6::zeros(); NJ];
+    let mut d_inv = [0.0; NJ];
+    let mut u_force = [0.0; NJ];
+    for k in (1..=NJ).rev() {
+        let s = data.joint_subspace[k - 1];
+        let u = ia[k] * s;
+        let d = s.dot(&u);
+        if !(d > 0.0) {
+            return Err(Error::Numerical { context: "aba".into(), reason: format!("articulated inertia of joint {k} is {d}, not positive") });
+        }
+        let uf = generalized_force[6 + k - 1] - s.dot(&pa[k]);
+        let ia_child = ia[k] - u * u.transpose() / d;
+        let pa_child = pa[k] + ia_child * c[k] + u * (uf / d);
+        ia[k - 1] += ia_child;
+        pa[k - 1] += pa_child;
+        u_vec[k - 1] = u;
+        d_inv[k - 1] = 1.0 / d;
+        u_force[k - 1] = uf;
+    }
+    // Pass 3: the base, then the joints outwards.
+    let sb = data.base_subspace;
+    let fb: Vector6<f64> = generalized_force.fixed_rows::<6>(0).into_owned();
+    let hb = sb.transpose() * ia[0] * sb;
+    let rhs = fb - sb.transpose() * (ia[0] * c[0] + pa[0]);
+    let chol = hb.cholesky().ok_or_else(|| Error::Numerical {
+        context: "aba".into(),
+        reason: "articulated inertia of the base is not positive definite".into(),
+    })?;
+    let nu_dot_b = chol.solve(&rhs);
+    let mut out = Vector13::zeros();
+    out.fixed_rows_mut::<6>(0).copy_from(&nu_dot_b);
+    let mut a = sb * nu_dot_b + c[0];
+    for k in 1..=NJ {
+        let ap = a + c[k];
+        let qdd = (u_force[k - 1] - u_vec[k - 1].dot(&ap)) * d_inv[k - 1];
+        out[6 + k - 1] = qdd;
+        a = ap + data.joint_subspace[k - 1] * qdd;
+    }
+    Ok(out)
+}

@@ -1,0 +1,32 @@
+//! Composite-rigid-body algorithm (Featherstone §6.2) for the floating chain.
+
+use crate::multibody::{Data, Matrix13, NJ};
+
+/// Joint-space mass matrix H (13×13) of eq. 1, `[[H_b, H_bm], [H_bmᵀ, H_m]]`, for
+/// ν = [v_com; ω_b; q̇] (requires forward kinematics). Uses `H_ij = S_iᵀ I^c_{max(i,j)} S_j`
+/// with the composite inertias I^c of the subtrees, all about the inertial origin.
+pub fn crba(data: &mut Data) -> Matrix13 {
+    data.composite[NJ] = data.inertia[NJ];
+    for k in (0..NJ).rev() {
+        data.composite[k] = data.inertia[k] + data.composite[k + 1];
+    }
+    let mut h = Matrix13::zeros();
+    let sb = data.base_subspace;
+    let sb_t = sb.transpose();
+    let hb = sb_t * data.composite[0].matrix() * sb;
+    h.fixed_view_mut::<6, 6>(0, 0).copy_from(&hb);
+    for j in 0..NJ {
+        // Force needed to move the subtree of joint j at unit rate.
+        let f = data.composite[j + 1].apply(&data.joint_subspace[j]);
+        h[(6 + j, 6 + j)] = data.joint_subspace[j].dot(&f);
+        for i in 0..j {
+            let hij = data.joint_subspace[i].dot(&f);
+            h[(6 + i, 6 + j)] = hij;
+            h[(6 + j, 6 + i)] = hij;
+        }
+        let hbj = sb_t * f;
+        h.fixed_view_mut::<6, 1>(0, 6 + j).copy_from(&hbj);
+        h.fixed_view_mut::<1, 6>(6 + j, 0).copy_from(&hbj.transpose());
+    }
+    h
+}

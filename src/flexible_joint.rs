@@ -1,0 +1,70 @@
+//! Flexible joints (paper eq. 17–18, corrected after Albu-Schäffer, Ott, Hirzinger 2007):
+//! `B θ̈ + τ_J = τ_m`, the link side receives `τ_J = K(θ − q) + D(θ̇ − q̇)`.
+
+use crate::error::{Error, Result};
+use crate::multibody::Vector7;
+
+/// Motor inertia B, joint stiffness K and joint damping D (diagonal, per joint).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointElasticity {
+    /// K (N·m/rad).
+    pub stiffness: Vector7,
+    /// D (N·m·s/rad).
+    pub damping: Vector7,
+    /// B (kg·m²).
+    pub motor_inertia: Vector7,
+}
+
+impl Default for JointElasticity {
+    /// DESIGN §1 defaults (assumed; the paper gives none).
+    fn default() -> Self {
+        Self {
+            stiffness: Vector7::from([15000.0, 15000.0, 10000.0, 10000.0, 5000.0, 5000.0, 5000.0]),
+            damping: Vector7::from([15.0, 15.0, 10.0, 10.0, 5.0, 5.0, 5.0]),
+            motor_inertia: Vector7::from([0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.1]),
+        }
+    }
+}
+
+impl JointElasticity {
+    /// Checks K > 0, D ≥ 0, B > 0, all finite.
+    pub fn validate(&self) -> Result<()> {
+        for i in 0..7 {
+            let (k, d, b) = (self.stiffness[i], self.damping[i], self.motor_inertia[i]);
+            if !(k.is_finite() && k > 0.0) {
+                return Err(Error::invalid(format!("joint.stiffness[{}]", i + 1), k, "must be finite and > 0"));
+            }
+            if !(d.is_finite() && d >= 0.0) {
+                return Err(Error::invalid(format!("joint.damping[{}]", i + 1), d, "must be finite and >= 0"));
+            }
+            if !(b.is_finite() && b > 0.0) {
+                return Err(Error::invalid(format!("motor.inertia[{}]", i + 1), b, "must be finite and > 0"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Transmitted joint torque `τ_J = K(θ − q) + D(θ̇ − q̇)`.
+    #[inline]
+    pub fn joint_torque(&self, theta: &Vector7, q: &Vector7, theta_dot: &Vector7, q_dot: &Vector7) -> Vector7 {
+        self.stiffness.component_mul(&(theta - q)) + self.damping.component_mul(&(theta_dot - q_dot))
+    }
+
+    /// Measured joint torque: the spring torque `K(θ − q)`.
+    #[inline]
+    pub fn spring_torque(&self, theta: &Vector7, q: &Vector7) -> Vector7 {
+        self.stiffness.component_mul(&(theta - q))
+    }
+
+    /// Motor acceleration `θ̈ = B⁻¹ (τ_m − τ_J)`.
+    #[inline]
+    pub fn motor_acceleration(&self, tau_motor: &Vector7, tau_joint: &Vector7) -> Vector7 {
+        (tau_motor - tau_joint).component_div(&self.motor_inertia)
+    }
+
+    /// Motor kinetic plus spring potential energy `½ θ̇ᵀBθ̇ + ½ (θ−q)ᵀK(θ−q)` (J).
+    pub fn energy(&self, theta: &Vector7, q: &Vector7, theta_dot: &Vector7) -> f64 {
+        let e = theta - q;
+        0.5 * (theta_dot.component_mul(theta_dot).dot(&self.motor_inertia) + e.component_mul(&e).dot(&self.stiffness))
+    }
+}

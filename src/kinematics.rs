@@ -1,0 +1,66 @@
+//! Forward kinematics of the floating chain: poses, inertias and motion subspaces in the
+//! inertial frame, then body twists.
+
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3, Vector6};
+
+use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
+use crate::spatial::{skew, spatial, SpatialInertia};
+
+/// Poses of all link frames and of the flange, body inertias about the origin and the motion
+/// subspaces, for base COM `base_position`, base attitude `base_orientation` and joints `q`.
+pub fn forward_kinematics(
+    model: &Model,
+    data: &mut Data,
+    base_position: &Vector3<f64>,
+    base_orientation: &UnitQuaternion<f64>,
+    q: &Vector7,
+) {
+    let r0 = base_orientation.to_rotation_matrix().into_inner();
+    data.base_com = *base_position;
+    data.rotation[0] = r0;
+    data.position[0] = base_position - r0 * model.base.com;
+    data.inertia[0] = SpatialInertia::from_com(model.base.mass, base_position, &(r0 * model.base.inertia * r0.transpose()));
+    let mut s = nalgebra::Matrix6::identity();
+    s.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(base_position));
+    data.base_subspace = s;
+
+    for i in 0..NJ {
+        let joint = &model.joints[i];
+        let (rp, pp) = (data.rotation[i], data.position[i]);
+        let r_origin = joint.origin.rotation.to_rotation_matrix().into_inner();
+        let axis_parent = rp * r_origin * joint.axis.into_inner();
+        let position = pp + rp * joint.origin.translation.vector;
+        let rot_q = nalgebra::Rotation3::from_axis_angle(&joint.axis, q[i]).into_inner();
+        let rotation = rp * r_origin * rot_q;
+        data.rotation[i + 1] = rotation;
+        data.position[i + 1] = position;
+        data.joint_subspace[i] = spatial(position.cross(&axis_parent), axis_parent);
+        let link = &model.links[i];
+        let com = position + rotation * link.com;
+        data.inertia[i + 1] = SpatialInertia::from_com(link.mass, &com, &(rotation * link.inertia * rotation.transpose()));
+    }
+    let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
+    data.flange_position = pl + rl * model.flange.translation.vector;
+    data.flange_rotation = rl * model.flange.rotation.to_rotation_matrix().into_inner();
+}
+
+/// Body twists at the origin for generalized velocity ν (requires [`forward_kinematics`]):
+/// `V_0 = S_b ν_b`, `V_i = V_{i−1} + S_i q̇_i`.
+pub fn forward_velocities(data: &mut Data, nu: &Vector13) {
+    let nu_b: Vector6<f64> = nu.fixed_rows::<6>(0).into_owned();
+    data.velocity[0] = data.base_subspace * nu_b;
+    for i in 0..NJ {
+        data.velocity[i + 1] = data.velocity[i] + data.joint_subspace[i] * nu[6 + i];
+    }
+}
+
+/// Flange pose in the inertial frame (requires [`forward_kinematics`]).
+pub fn flange_pose(data: &Data) -> Isometry3<f64> {
+    let rot = nalgebra::Rotation3::from_matrix_unchecked(data.flange_rotation);
+    Isometry3::from_parts(Translation3::from(data.flange_position), UnitQuaternion::from_rotation_matrix(&rot))
+}
+
+/// Flange twist `[v_e; ω_e]` in the inertial frame (requires [`forward_velocities`]).
+pub fn flange_twist(data: &Data) -> Vector6<f64> {
+    crate::spatial::motion_at_point(&data.velocity[NJ], &data.flange_position)
+}

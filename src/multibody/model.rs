@@ -1,0 +1,93 @@
+use nalgebra::{Isometry3, Matrix3, Unit, Vector3};
+
+use crate::error::Result;
+
+/// Number of arm joints. The state, the controllers and the FMI interface are sized for a 7-dof
+/// arm; a URDF with another number of movable joints is rejected by the loader.
+pub const NJ: usize = 7;
+/// Number of generalized velocities: 6 of the floating base, then the joints.
+pub const NV: usize = 6 + NJ;
+
+/// Rigid-body inertial parameters in the body's own frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    pub name: String,
+    /// Mass (kg).
+    pub mass: f64,
+    /// Centre of mass in the body frame (m).
+    pub com: Vector3<f64>,
+    /// Rotational inertia about the centre of mass, body axes (kg·m²).
+    pub inertia: Matrix3<f64>,
+}
+
+/// A revolute joint of the serial chain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    pub name: String,
+    /// Pose of the joint frame (= child link frame at q = 0) in the parent link frame.
+    pub origin: Isometry3<f64>,
+    /// Rotation axis in the joint frame.
+    pub axis: Unit<Vector3<f64>>,
+    /// Position limits (rad); reported, never enforced by the dynamics.
+    pub lower: f64,
+    pub upper: f64,
+    /// Effort limit (N·m) and velocity limit (rad/s) as written in the URDF (0 = not given).
+    pub effort: f64,
+    pub velocity: f64,
+}
+
+/// A free-floating base carrying a serial chain of [`NJ`] revolute joints, ending in a flange.
+///
+/// The base frame b is the root link's frame moved to its centre of mass: the base position of
+/// the state is the base COM, the base attitude is that of the root link.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    pub name: String,
+    /// Root link, with every link fixed to it lumped in. `com` is its COM in the root link frame.
+    pub base: Body,
+    /// Arm joints from the base outwards.
+    pub joints: [Joint; NJ],
+    /// Arm links (child of joint i), with fixed children lumped in.
+    pub links: [Body; NJ],
+    /// Flange frame in the frame of the last link.
+    pub flange: Isometry3<f64>,
+    /// Name of the flange frame (link) in the URDF.
+    pub flange_name: String,
+    /// Non-fatal findings of the loader (e.g. an inertia violating the triangle inequality).
+    pub warnings: Vec<String>,
+}
+
+impl Model {
+    /// Loads a model from a URDF file. See [`Model::from_urdf_str`] for what is accepted.
+    pub fn from_urdf_file(path: &std::path::Path) -> Result<Self> {
+        let label = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| crate::Error::urdf(&label, "file", format!("cannot be read: {e}")))?;
+        Self::from_urdf_str(&text, &label)
+    }
+
+    /// Loads a model from URDF text; `file` names the source in error messages.
+    ///
+    /// Accepted: a tree whose movable joints form one serial chain of [`NJ`] revolute (or
+    /// continuous) joints from a floating root link; fixed joints anywhere (their child links
+    /// are lumped into the parent body); every movable body with positive mass and a symmetric
+    /// positive-definite inertia. The flange is the link named `flange` if there is one in the
+    /// last body, else the single leaf link fixed to the last link, else the last link frame.
+    pub fn from_urdf_str(text: &str, file: &str) -> Result<Self> {
+        super::urdf::build(text, file)
+    }
+
+    /// The default model of DESIGN §1, embedded at compile time from `resources/servicer.urdf`.
+    pub fn servicer() -> Self {
+        // The file is part of the crate and covered by tests: it always loads.
+        Self::from_urdf_str(DEFAULT_URDF, "resources/servicer.urdf").expect("the shipped servicer.urdf loads")
+    }
+
+    /// Total mass of the system (kg).
+    pub fn total_mass(&self) -> f64 {
+        self.base.mass + self.links.iter().map(|l| l.mass).sum::<f64>()
+    }
+}
+
+/// The shipped default URDF text.
+pub const DEFAULT_URDF: &str = include_str!("../../resources/servicer.urdf");

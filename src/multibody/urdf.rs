@@ -1,0 +1,239 @@
+//! URDF → [`Model`]: one serial chain of revolute joints on a floating root, fixed links lumped.
+
+use std::collections::HashMap;
+
+use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
+
+use super::model::{Body, Joint, Model, NJ};
+use crate::error::{Error, Result};
+
+fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
+    let rot = UnitQuaternion::from_euler_angles(p.rpy[0], p.rpy[1], p.rpy[2]);
+    Isometry3::from_parts(Translation3::new(p.xyz[0], p.xyz[1], p.xyz[2]), rot)
+}
+
+/// Inertial parameters of a link, expressed in a frame `frame_from_link` away from the link frame.
+struct Lump {
+    mass: f64,
+    first_moment: Vector3<f64>,
+    /// Rotational inertia about the frame origin.
+    rotational: Matrix3<f64>,
+}
+
+impl Lump {
+    fn zero() -> Self {
+        Lump { mass: 0.0, first_moment: Vector3::zeros(), rotational: Matrix3::zeros() }
+    }
+
+    fn add(&mut self, mass: f64, com: Vector3<f64>, inertia_com: Matrix3<f64>) {
+        let c = crate::spatial::skew(&com);
+        self.mass += mass;
+        self.first_moment += com * mass;
+        self.rotational += inertia_com - c * c * mass;
+    }
+
+    fn into_body(self, name: String) -> Body {
+        let (com, inertia) = if self.mass > 0.0 {
+            let com = self.first_moment / self.mass;
+            let c = crate::spatial::skew(&com);
+            (com, self.rotational + c * c * self.mass)
+        } else {
+            (Vector3::zeros(), Matrix3::zeros())
+        };
+        Body { name, mass: self.mass, com, inertia }
+    }
+}
+
+fn check_finite(file: &str, element: &str, values: &[f64]) -> Result<()> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::urdf(file, element, format!("non-finite number in {values:?}")))
+    }
+}
+
+/// Checks positive mass and a symmetric positive-definite inertia; returns a warning when the
+/// principal moments violate the triangle inequality (positive definite but not realizable).
+fn check_body(file: &str, body: &Body) -> Result<Option<String>> {
+    let element = format!("link '{}'", body.name);
+    if !(body.mass > 0.0) {
+        return Err(Error::urdf(file, element, format!("mass must be positive for a moving body, got {}", body.mass)));
+    }
+    let eig = body.inertia.symmetric_eigenvalues();
+    let min = eig.min();
+    if !(min > 0.0) {
+        return Err(Error::urdf(
+            file,
+            element,
+            format!("inertia is not positive definite (principal moments {:.6e}, {:.6e}, {:.6e} kg·m²)", eig[0], eig[1], eig[2]),
+        ));
+    }
+    let (a, b, c) = (eig[0], eig[1], eig[2]);
+    let tol = 1e-12 * (a + b + c);
+    if a > b + c + tol || b > a + c + tol || c > a + b + tol {
+        return Ok(Some(format!(
+            "link '{}': inertia violates the triangle inequality (principal moments {a}, {b}, {c} kg·m²): \
+             positive definite but not physically realizable; kept as given",
+            body.name
+        )));
+    }
+    Ok(None)
+}
+
+pub(super) fn build(text: &str, file: &str) -> Result<Model> {
+    let robot = urdf_rs::read_from_string(text).map_err(|e| Error::urdf(file, "XML", format!("malformed URDF: {e}")))?;
+    if robot.links.is_empty() {
+        return Err(Error::urdf(file, "robot", "no <link> element"));
+    }
+    let links: HashMap<&str, &urdf_rs::Link> = robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+    if links.len() != robot.links.len() {
+        return Err(Error::urdf(file, "robot", "two links share a name"));
+    }
+
+    // Tree structure: every joint names existing links, every link has at most one parent.
+    let mut parent_of: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
+    let mut children: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
+    for j in &robot.joints {
+        let element = format!("joint '{}'", j.name);
+        for (role, link) in [("parent", &j.parent.link), ("child", &j.child.link)] {
+            if !links.contains_key(link.as_str()) {
+                return Err(Error::urdf(file, element.clone(), format!("{role} link '{link}' is not defined")));
+            }
+        }
+        if parent_of.insert(j.child.link.as_str(), j).is_some() {
+            return Err(Error::urdf(file, element, format!("link '{}' has two parent joints", j.child.link)));
+        }
+        children.entry(j.parent.link.as_str()).or_default().push(j);
+    }
+    let roots: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).filter(|n| !parent_of.contains_key(n)).collect();
+    let root = match roots.as_slice() {
+        [r] => *r,
+        [] => return Err(Error::urdf(file, "robot", "no root link (the joints form a cycle)")),
+        many => return Err(Error::urdf(file, "robot", format!("several root links {many:?}: not one tree"))),
+    };
+
+    // Walk the chain body by body. A body is a link plus everything fixed to it.
+    let mut bodies: Vec<Body> = Vec::new();
+    let mut joints: Vec<Joint> = Vec::new();
+    let mut warnings = Vec::new();
+    let mut body_link = root;
+    let mut incoming: Option<(&urdf_rs::Joint, Isometry3<f64>)> = None;
+    let flange: (Isometry3<f64>, String);
+    let mut visited = 0usize;
+    loop {
+        // Collect the fixed subtree of `body_link`: (link name, pose in body frame).
+        let mut lump = Lump::zero();
+        let mut stack = vec![(body_link, Isometry3::<f64>::identity())];
+        let mut movable: Vec<(&urdf_rs::Joint, Isometry3<f64>)> = Vec::new();
+        let mut leaves: Vec<(String, Isometry3<f64>)> = Vec::new();
+        while let Some((name, pose_in_body)) = stack.pop() {
+            visited += 1;
+            if visited > robot.links.len() {
+                return Err(Error::urdf(file, format!("link '{name}'"), "the joints form a cycle"));
+            }
+            let link = links[name];
+            let inertial = &link.inertial;
+            let i = &inertial.inertia;
+            check_finite(file, &format!("link '{name}' <inertial>"), &[inertial.mass.value, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz])?;
+            if inertial.mass.value < 0.0 {
+                return Err(Error::urdf(file, format!("link '{name}'"), format!("negative mass {}", inertial.mass.value)));
+            }
+            if inertial.mass.value > 0.0 {
+                let origin = pose(&inertial.origin);
+                let inertia_frame = Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
+                let to_body = pose_in_body * origin;
+                let r = to_body.rotation.to_rotation_matrix();
+                lump.add(inertial.mass.value, to_body.translation.vector, r * inertia_frame * r.transpose());
+            }
+            let kids = children.get(name).map(Vec::as_slice).unwrap_or(&[]);
+            if name != body_link && kids.is_empty() {
+                leaves.push((name.to_string(), pose_in_body));
+            }
+            for j in kids {
+                let element = format!("joint '{}'", j.name);
+                check_finite(file, &element, &[j.origin.xyz[0], j.origin.xyz[1], j.origin.xyz[2], j.origin.rpy[0], j.origin.rpy[1], j.origin.rpy[2]])?;
+                match j.joint_type {
+                    urdf_rs::JointType::Fixed => stack.push((j.child.link.as_str(), pose_in_body * pose(&j.origin))),
+                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => movable.push((j, pose_in_body * pose(&j.origin))),
+                    ref other => {
+                        return Err(Error::urdf(
+                            file,
+                            element,
+                            format!("joint type {other:?} is not supported (only revolute, continuous and fixed)"),
+                        ))
+                    }
+                }
+            }
+        }
+        let body_name = body_link.to_string();
+        let body = lump.into_body(body_name.clone());
+        if let Some(w) = check_body(file, &body)? {
+            warnings.push(w);
+        }
+        bodies.push(body);
+        if let Some((j, origin)) = incoming {
+            let element = format!("joint '{}'", j.name);
+            let axis = Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
+            check_finite(file, &element, axis.as_slice())?;
+            let axis = Unit::try_new(axis, 1e-9).ok_or_else(|| Error::urdf(file, element.clone(), "joint axis is zero"))?;
+            let (lower, upper) = if j.joint_type == urdf_rs::JointType::Continuous {
+                (f64::NEG_INFINITY, f64::INFINITY)
+            } else {
+                (j.limit.lower, j.limit.upper)
+            };
+            joints.push(Joint { name: j.name.clone(), origin, axis, lower, upper, effort: j.limit.effort, velocity: j.limit.velocity });
+        }
+        match movable.as_slice() {
+            [] => {
+                flange = if let Some((_, p)) = leaves.iter().find(|(n, _)| n == "flange") {
+                    (*p, "flange".to_string())
+                } else {
+                    match leaves.as_slice() {
+                        [] => (Isometry3::identity(), body_name),
+                        [(n, p)] => (*p, n.clone()),
+                        many => {
+                            return Err(Error::urdf(
+                                file,
+                                format!("link '{body_name}'"),
+                                format!(
+                                    "ambiguous flange: several leaf links {:?} are fixed to the last link; name one 'flange'",
+                                    many.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>()
+                                ),
+                            ))
+                        }
+                    }
+                };
+                break;
+            }
+            [(j, origin_in_body)] => {
+                // `origin_in_body`: the joint frame's pose in this body's link frame.
+                incoming = Some((*j, *origin_in_body));
+                body_link = j.child.link.as_str();
+            }
+            many => {
+                return Err(Error::urdf(
+                    file,
+                    format!("link '{body_name}'"),
+                    format!(
+                        "branching tree: the serial chain splits into movable joints {:?}",
+                        many.iter().map(|(j, _)| j.name.as_str()).collect::<Vec<_>>()
+                    ),
+                ))
+            }
+        }
+    }
+    if visited < robot.links.len() {
+        return Err(Error::urdf(
+            file,
+            "robot",
+            format!("{} of {} links are not connected to the root '{root}' (a cycle or a detached part)", robot.links.len() - visited, robot.links.len()),
+        ));
+    }
+    if joints.len() != NJ {
+        return Err(Error::urdf(file, "robot", format!("expected a chain of {NJ} revolute joints, found {}", joints.len())));
+    }
+    let base = bodies.remove(0);
+    let links: [Body; NJ] = bodies.try_into().map_err(|_| Error::urdf(file, "robot", "internal: body count"))?;
+    let joints: [Joint; NJ] = joints.try_into().map_err(|_| Error::urdf(file, "robot", "internal: joint count"))?;
+    Ok(Model { name: robot.name.clone(), base, joints, links, flange: flange.0, flange_name: flange.1, warnings })
+}

@@ -1,0 +1,204 @@
+//! The plant: free-floating base, rigid-body arm and (optionally) flexible joints, integrated
+//! over the whole 13-dof system (eq. 1) — never the reduced one — so that the conservation of
+//! momentum is a test, not an assumption.
+
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+
+use crate::aba::aba;
+use crate::error::{Error, Result};
+use crate::flexible_joint::JointElasticity;
+use crate::kinematics::{forward_kinematics, forward_velocities};
+use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
+
+/// Length of the flat state vector.
+pub const NX: usize = 3 + 4 + NJ + NJ + 13 + NJ;
+/// Flat state: `[c (3), quaternion w,x,y,z (4), q (7), θ (7), ν (13), θ̇ (7)]`, with c the
+/// base COM, the quaternion the base attitude (body → inertial), ν = [v_com; ω_b; q̇] in
+/// inertial coordinates, θ the motor angles. In rigid mode θ ≡ q and θ̇ ≡ q̇.
+pub type StateVector = SVector<f64, NX>;
+
+const C: usize = 0;
+const QUAT: usize = 3;
+const Q: usize = 7;
+const THETA: usize = 14;
+const NU: usize = 21;
+const THETA_DOT: usize = 34;
+
+/// The plant state with named access to the flat vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantState(pub StateVector);
+
+impl PlantState {
+    /// Base at `base_position` with attitude `base_orientation`, joints at `q`, motors at θ = q,
+    /// everything at rest.
+    pub fn at_rest(base_position: Vector3<f64>, base_orientation: UnitQuaternion<f64>, q: Vector7) -> Self {
+        let mut s = PlantState(StateVector::zeros());
+        s.0.fixed_rows_mut::<3>(C).copy_from(&base_position);
+        s.set_base_orientation(&base_orientation);
+        s.0.fixed_rows_mut::<NJ>(Q).copy_from(&q);
+        s.0.fixed_rows_mut::<NJ>(THETA).copy_from(&q);
+        s
+    }
+
+    pub fn base_position(&self) -> Vector3<f64> {
+        self.0.fixed_rows::<3>(C).into_owned()
+    }
+    /// Base attitude, normalized.
+    pub fn base_orientation(&self) -> UnitQuaternion<f64> {
+        let v = self.0.fixed_rows::<4>(QUAT);
+        UnitQuaternion::from_quaternion(Quaternion::new(v[0], v[1], v[2], v[3]))
+    }
+    pub fn set_base_orientation(&mut self, r: &UnitQuaternion<f64>) {
+        let (w, i, j, k) = (r.w, r.i, r.j, r.k);
+        self.0.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[w, i, j, k]);
+    }
+    pub fn q(&self) -> Vector7 {
+        self.0.fixed_rows::<NJ>(Q).into_owned()
+    }
+    pub fn theta(&self) -> Vector7 {
+        self.0.fixed_rows::<NJ>(THETA).into_owned()
+    }
+    /// Generalized velocity ν = [v_com; ω_b; q̇].
+    pub fn nu(&self) -> Vector13 {
+        self.0.fixed_rows::<13>(NU).into_owned()
+    }
+    pub fn set_nu(&mut self, nu: &Vector13) {
+        self.0.fixed_rows_mut::<13>(NU).copy_from(nu);
+    }
+    pub fn q_dot(&self) -> Vector7 {
+        self.0.fixed_rows::<NJ>(NU + 6).into_owned()
+    }
+    pub fn theta_dot(&self) -> Vector7 {
+        self.0.fixed_rows::<NJ>(THETA_DOT).into_owned()
+    }
+    pub fn set_theta(&mut self, theta: &Vector7, theta_dot: &Vector7) {
+        self.0.fixed_rows_mut::<NJ>(THETA).copy_from(theta);
+        self.0.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(theta_dot);
+    }
+    /// Base COM velocity and angular velocity (inertial).
+    pub fn base_twist(&self) -> Vector6<f64> {
+        self.0.fixed_rows::<6>(NU).into_owned()
+    }
+}
+
+/// Fixed plant parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantConfig {
+    /// Flexible joints (true) or rigid joints τ_J = τ_m (false).
+    pub flexible: bool,
+    pub elasticity: JointElasticity,
+    /// Uniform gravity field (m/s², inertial); zero in orbit.
+    pub gravity: Vector3<f64>,
+}
+
+impl Default for PlantConfig {
+    fn default() -> Self {
+        Self { flexible: true, elasticity: JointElasticity::default(), gravity: Vector3::zeros() }
+    }
+}
+
+/// Inputs held constant over an integration step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlantInput {
+    /// Motor torque τ_m (N·m); applied to the links directly when joints are rigid.
+    pub motor_torque: Vector7,
+    /// Base wrench F_b = [force; torque about the base COM] (inertial).
+    pub base_wrench: Vector6<f64>,
+    /// Flange wrench F_e = [force; torque about the flange origin] (inertial).
+    pub flange_wrench: Vector6<f64>,
+}
+
+/// The plant with its model and workspace.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    pub model: Model,
+    pub data: Data,
+    pub config: PlantConfig,
+}
+
+impl Plant {
+    pub fn new(model: Model, config: PlantConfig) -> Result<Self> {
+        config.elasticity.validate()?;
+        if !config.gravity.iter().all(|g| g.is_finite()) {
+            return Err(Error::invalid("gravity", format!("{:?}", config.gravity.as_slice()), "must be finite"));
+        }
+        Ok(Self { model, data: Data::default(), config })
+    }
+
+    /// Forward kinematics and twists of `state` into `self.data`.
+    pub fn update_kinematics(&mut self, state: &PlantState) {
+        forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
+        forward_velocities(&mut self.data, &state.nu());
+    }
+
+    /// Link-side joint torque τ_J (flexible: spring and damper; rigid: τ_m).
+    pub fn joint_torque(&self, state: &PlantState, motor_torque: &Vector7) -> Vector7 {
+        if self.config.flexible {
+            self.config.elasticity.joint_torque(&state.theta(), &state.q(), &state.theta_dot(), &state.q_dot())
+        } else {
+            *motor_torque
+        }
+    }
+
+    /// Time derivative of the state.
+    pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
+        let nu = state.nu();
+        let rot = state.base_orientation();
+        forward_kinematics(&self.model, &mut self.data, &state.base_position(), &rot, &state.q());
+        let tau_joint = self.joint_torque(state, &input.motor_torque);
+        let mut force = Vector13::zeros();
+        force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
+        force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
+        let nu_dot = aba(&mut self.data, &nu, &force, &self.config.gravity, &input.flange_wrench)?;
+
+        let mut dx = StateVector::zeros();
+        dx.fixed_rows_mut::<3>(C).copy_from(&nu.fixed_rows::<3>(0));
+        // q̇_b = ½ [0; ω] ⊗ q_b with ω in inertial coordinates. Uses the stored (not re-normalized)
+        // quaternion so that the flow is smooth in the state.
+        let qv = state.0.fixed_rows::<4>(QUAT);
+        let qb = Quaternion::new(qv[0], qv[1], qv[2], qv[3]);
+        let dq = Quaternion::new(0.0, nu[3], nu[4], nu[5]) * qb * 0.5;
+        dx.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[dq.w, dq.i, dq.j, dq.k]);
+        dx.fixed_rows_mut::<NJ>(Q).copy_from(&nu.fixed_rows::<NJ>(6));
+        dx.fixed_rows_mut::<13>(NU).copy_from(&nu_dot);
+        if self.config.flexible {
+            dx.fixed_rows_mut::<NJ>(THETA).copy_from(&state.theta_dot());
+            let theta_ddot = self.config.elasticity.motor_acceleration(&input.motor_torque, &tau_joint);
+            dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
+        } else {
+            // Rigid: the motor is the link.
+            dx.fixed_rows_mut::<NJ>(THETA).copy_from(&nu.fixed_rows::<NJ>(6));
+            dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&nu_dot.fixed_rows::<NJ>(6));
+        }
+        Ok(dx)
+    }
+
+    /// One classical Runge–Kutta step of size `h` with inputs held constant; the base quaternion
+    /// is re-normalized at the end of the step. No heap allocation.
+    pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
+        let x = state.0;
+        let k1 = self.derivative(state, input)?;
+        let k2 = self.derivative(&PlantState(x + k1 * (0.5 * h)), input)?;
+        let k3 = self.derivative(&PlantState(x + k2 * (0.5 * h)), input)?;
+        let k4 = self.derivative(&PlantState(x + k3 * h), input)?;
+        let mut next = PlantState(x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0));
+        let r = next.base_orientation();
+        next.set_base_orientation(&r);
+        if !next.0.iter().all(|v| v.is_finite()) {
+            return Err(Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() });
+        }
+        *state = next;
+        Ok(())
+    }
+
+    /// Total energy: kinetic energy of the rigid bodies, plus motor kinetic and spring energy when
+    /// joints are flexible, plus the potential of uniform gravity (−m g·c_sys) (J).
+    pub fn energy(&mut self, state: &PlantState) -> f64 {
+        self.update_kinematics(state);
+        let mut e = crate::centroidal::kinetic_energy(&self.data);
+        if self.config.flexible {
+            e += self.config.elasticity.energy(&state.theta(), &state.q(), &state.theta_dot());
+        }
+        e - self.model.total_mass() * self.config.gravity.dot(&crate::centroidal::center_of_mass(&self.data))
+    }
+}
