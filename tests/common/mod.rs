@@ -1,0 +1,58 @@
+//! Shared helpers of the integration tests: seeded random states of the default model.
+#![allow(dead_code)]
+
+use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::kinematics::forward_kinematics;
+use nalgebra::{UnitQuaternion, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+pub fn rng(seed: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed)
+}
+
+pub fn uniform<const N: usize>(rng: &mut ChaCha8Rng, half_width: f64) -> nalgebra::SVector<f64, N> {
+    nalgebra::SVector::<f64, N>::from_fn(|_, _| rng.gen_range(-half_width..half_width))
+}
+
+pub fn random_rotation(rng: &mut ChaCha8Rng) -> UnitQuaternion<f64> {
+    let axis = uniform::<3>(rng, 1.0);
+    UnitQuaternion::from_scaled_axis(axis * 2.5)
+}
+
+/// A random configuration and velocity: q ∈ ±2 rad, c ∈ ±1 m, ν_b ∈ ±0.5, q̇ ∈ ±1.5 rad/s.
+pub struct RandomState {
+    pub base_position: Vector3<f64>,
+    pub base_orientation: UnitQuaternion<f64>,
+    pub q: Vector7,
+    pub nu: Vector13,
+}
+
+pub fn random_state(rng: &mut ChaCha8Rng) -> RandomState {
+    let base_position = uniform::<3>(rng, 1.0);
+    let base_orientation = random_rotation(rng);
+    let q = uniform::<7>(rng, 2.0);
+    let mut nu = Vector13::zeros();
+    nu.fixed_rows_mut::<6>(0).copy_from(&uniform::<6>(rng, 0.5));
+    nu.fixed_rows_mut::<7>(6).copy_from(&uniform::<7>(rng, 1.5));
+    RandomState { base_position, base_orientation, q, nu }
+}
+
+pub fn kinematics_at(model: &Model, s: &RandomState) -> Data {
+    let mut data = Data::default();
+    forward_kinematics(model, &mut data, &s.base_position, &s.base_orientation, &s.q);
+    data
+}
+
+/// Largest absolute entry of a difference, relative to max(1, largest entry of the reference).
+pub fn rel_err<R: nalgebra::Dim, C: nalgebra::Dim, S1, S2>(
+    ours: &nalgebra::Matrix<f64, R, C, S1>,
+    reference: &nalgebra::Matrix<f64, R, C, S2>,
+) -> f64
+where
+    S1: nalgebra::RawStorage<f64, R, C>,
+    S2: nalgebra::RawStorage<f64, R, C>,
+{
+    let scale = reference.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    ours.iter().zip(reference.iter()).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / scale
+}
