@@ -1,0 +1,281 @@
+//! Conservation laws and integrator accuracy of the plant (tests 2, 3, 8, 9 of the dynamics core).
+//!
+//! The plant integrates the full 13-dof system, so nothing forces momentum to be conserved but
+//! the physics: internal joint torques cancel in pairs, and only a wrong model or integrator
+//! changes [P; L].
+
+mod common;
+
+use common::{rng, uniform};
+use free_floating_servicer::centroidal::momentum;
+use free_floating_servicer::crba::crba;
+use free_floating_servicer::flexible_joint::JointElasticity;
+use free_floating_servicer::kinematics::forward_kinematics;
+use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::plant::{Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::rnea::nonlinear_effects;
+use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
+
+fn q0() -> Vector7 {
+    Vector7::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0])
+}
+
+fn rigid() -> PlantConfig {
+    PlantConfig { flexible: false, ..PlantConfig::default() }
+}
+
+/// A moving state: joint rates ~1 rad/s and a tumbling, drifting base.
+fn moving_state() -> PlantState {
+    let mut s = PlantState::at_rest(Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q0());
+    let nu = Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
+    s.set_nu(&nu);
+    let qd: Vector7 = nu.fixed_rows::<7>(6).into_owned();
+    s.set_theta(&s.q(), &qd);
+    s
+}
+
+fn momentum_of(plant: &mut Plant, s: &PlantState) -> Vector6<f64> {
+    plant.update_kinematics(s);
+    momentum(&plant.data)
+}
+
+fn rel(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
+    (a - b).norm() / b.norm()
+}
+
+/// Smooth internal torques τ(t) = Σ a sin(ω t + φ), seeded; amplitudes scaled per joint to the
+/// inertia each joint moves (the wrist is ~100× lighter than the shoulder), so that joint rates
+/// stay of order 1 rad/s.
+struct SmoothTorque {
+    amp: [Vector7; 3],
+    freq: [f64; 3],
+    phase: [Vector7; 3],
+}
+
+impl SmoothTorque {
+    fn new(seed: u64, amplitude: f64) -> Self {
+        let mut r = rng(seed);
+        let scale = Vector7::from([1.0, 1.0, 0.5, 0.5, 0.02, 0.02, 0.005]) * amplitude;
+        let mut a = || uniform::<7>(&mut r, 1.0).component_mul(&scale);
+        let amp = [a(), a(), a()];
+        Self {
+            amp,
+            freq: [1.3, 2.9, 4.1],
+            phase: [uniform::<7>(&mut r, 3.0), uniform::<7>(&mut r, 3.0), uniform::<7>(&mut r, 3.0)],
+        }
+    }
+    fn at(&self, t: f64) -> Vector7 {
+        (0..3).map(|k| self.amp[k].component_mul(&self.phase[k].map(|p| (self.freq[k] * t + p).sin()))).sum()
+    }
+}
+
+/// Test 2: torque-free motion, 100 s at 1 ms. Momentum: < 1e-9 relative. Energy: RK4 has no
+/// exact energy invariant, its global error is O(h⁴): the largest energy error over the run must
+/// shrink ~16× when the step halves (asserted between 8× and 32×), and stay below 1e-9 relative.
+#[test]
+fn torque_free_motion_conserves_momentum_and_energy() {
+    let mut results = Vec::new();
+    for &h in &[1e-3f64, 5e-4] {
+        let mut plant = Plant::new(Model::servicer(), rigid()).unwrap();
+        let mut s = moving_state();
+        let m0 = momentum_of(&mut plant, &s);
+        let e0 = plant.energy(&s);
+        let steps = (100.0 / h).round() as usize;
+        let (mut worst_m, mut de) = (0.0f64, 0.0f64);
+        for k in 0..steps {
+            plant.step_rk4(&mut s, &PlantInput::default(), h).unwrap();
+            if k % 100 == 0 || k + 1 == steps {
+                worst_m = worst_m.max(rel(&momentum_of(&mut plant, &s), &m0));
+                de = de.max(((plant.energy(&s) - e0) / e0).abs());
+            }
+        }
+        eprintln!("h = {h}: momentum drift {worst_m:.3e} (relative), kinetic energy drift {de:.3e} (relative) over 100 s");
+        results.push((worst_m, de));
+    }
+    let (m_1ms, e_1ms) = results[0];
+    assert!(m_1ms < 1e-9, "momentum drift {m_1ms:e} over 100 s");
+    assert!(e_1ms < 1e-9, "energy drift {e_1ms:e} over 100 s");
+    let ratio = results[0].1 / results[1].1;
+    assert!((8.0..32.0).contains(&ratio), "energy drift ratio for h → h/2 is {ratio}, fourth order expects ~16");
+}
+
+/// Test 2, flexible joints (default K, D, B; 0.25 ms): internal spring torques conserve momentum too.
+#[test]
+fn flexible_joints_conserve_momentum() {
+    let mut plant = Plant::new(Model::servicer(), PlantConfig::default()).unwrap();
+    // θ = q, θ̇ = q̇ at start; the link's Coriolis and centrifugal torques load the springs.
+    let mut s = moving_state();
+    let m0 = momentum_of(&mut plant, &s);
+    let mut worst = 0.0f64;
+    for k in 0..(20.0 / 2.5e-4) as usize {
+        plant.step_rk4(&mut s, &PlantInput::default(), 2.5e-4).unwrap();
+        if k % 400 == 0 {
+            worst = worst.max(rel(&momentum_of(&mut plant, &s), &m0));
+        }
+    }
+    eprintln!("flexible, 20 s at 0.25 ms: momentum drift {worst:.3e}");
+    assert!(worst < 1e-9, "momentum drift {worst:e}");
+}
+
+/// Test 3: arbitrary smooth internal torques leave momentum unchanged, and the work they do
+/// is the change in energy. With the torque held over each step, the work of step k is exactly
+/// τ_k · Δq_k (rigid) or τ_k · Δθ_k (flexible), so the balance is limited by the integrator only.
+#[test]
+fn internal_torques_conserve_momentum_and_balance_energy() {
+    for flexible in [false, true] {
+        let elasticity = JointElasticity { damping: Vector7::zeros(), ..JointElasticity::default() };
+        let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
+        let mut plant = Plant::new(Model::servicer(), config).unwrap();
+        let torque = SmoothTorque::new(7, 0.3);
+        let h = if flexible { 2.5e-4 } else { 1e-3 };
+        let mut s = moving_state();
+        let m0 = momentum_of(&mut plant, &s);
+        let e0 = plant.energy(&s);
+        let mut work = 0.0;
+        let mut worst = 0.0f64;
+        let steps = (10.0 / h) as usize;
+        for k in 0..steps {
+            let tau = torque.at(k as f64 * h);
+            let before = if flexible { s.theta() } else { s.q() };
+            plant.step_rk4(&mut s, &PlantInput { motor_torque: tau, ..Default::default() }, h).unwrap();
+            let after = if flexible { s.theta() } else { s.q() };
+            work += tau.dot(&(after - before));
+            if k % 100 == 0 {
+                worst = worst.max(rel(&momentum_of(&mut plant, &s), &m0));
+            }
+        }
+        eprintln!("largest joint rate at the end: {:.2} rad/s (joint {})", s.q_dot().amax(), s.q_dot().iamax() + 1);
+        let de = plant.energy(&s) - e0;
+        eprintln!("flexible = {flexible}: momentum drift {worst:.3e}, ΔE = {de:.6e} J, work = {work:.6e} J, |ΔE − W| = {:.3e} J", (de - work).abs());
+        assert!(worst < 1e-9, "momentum drift {worst:e} with internal torques");
+        assert!(work.abs() > 0.01, "the torques should do real work, did {work} J");
+        // Rigid: smooth motion, RK4 at 1 ms is accurate to ~1e-10 relative (test 2). Flexible: the
+        // joint modes see ωh ≈ 0.3 at 0.25 ms and RK4 damps them slightly (test 8b measures
+        // ~1e-5 relative when the modes are preloaded), so the bound is 1e-6 of the energy.
+        let bound = if flexible { 1e-6 } else { 1e-8 } * e0.max(work.abs());
+        assert!((de - work).abs() < bound, "energy balance off by {:e} J (bound {bound:e} J)", (de - work).abs());
+    }
+}
+
+/// Reference for test 8: the rigid limit of the flexible model, `θ = q`, in which the motor
+/// inertia adds to the joint axes: (H + diag(0, B)) ν̇ + b = [0; τ_m]. Own RK4, only crba/rnea.
+fn rigid_limit_step(model: &Model, b_motor: &Vector7, c: &mut Vector3<f64>, rot: &mut Quaternion<f64>, q: &mut Vector7, nu: &mut Vector13, tau: &Vector7, h: f64) {
+    let f = |c: &Vector3<f64>, rot: &Quaternion<f64>, q: &Vector7, nu: &Vector13| {
+        let mut d = Data::default();
+        forward_kinematics(model, &mut d, c, &UnitQuaternion::from_quaternion(*rot), q);
+        let mut hm = crba(&mut d);
+        for i in 0..7 {
+            hm[(6 + i, 6 + i)] += b_motor[i];
+        }
+        let bias = nonlinear_effects(&mut d, nu, &Vector3::zeros());
+        let mut force = Vector13::zeros();
+        force.fixed_rows_mut::<7>(6).copy_from(tau);
+        let a = hm.cholesky().unwrap().solve(&(force - bias));
+        let v = Vector3::new(nu[0], nu[1], nu[2]);
+        let dq = Quaternion::new(0.0, nu[3], nu[4], nu[5]) * rot * 0.5;
+        (v, dq, nu.fixed_rows::<7>(6).into_owned(), a)
+    };
+    let k1 = f(c, rot, q, nu);
+    let k2 = f(&(*c + k1.0 * (h / 2.0)), &(*rot + k1.1 * (h / 2.0)), &(*q + k1.2 * (h / 2.0)), &(*nu + k1.3 * (h / 2.0)));
+    let k3 = f(&(*c + k2.0 * (h / 2.0)), &(*rot + k2.1 * (h / 2.0)), &(*q + k2.2 * (h / 2.0)), &(*nu + k2.3 * (h / 2.0)));
+    let k4 = f(&(*c + k3.0 * h), &(*rot + k3.1 * h), &(*q + k3.2 * h), &(*nu + k3.3 * h));
+    *c += (k1.0 + (k2.0 + k3.0) * 2.0 + k4.0) * (h / 6.0);
+    *rot += (k1.1 + (k2.1 + k3.1) * 2.0 + k4.1) * (h / 6.0);
+    *rot = rot.normalize();
+    *q += (k1.2 + (k2.2 + k3.2) * 2.0 + k4.2) * (h / 6.0);
+    *nu += (k1.3 + (k2.3 + k3.3) * 2.0 + k4.3) * (h / 6.0);
+}
+
+/// Test 8a: as K grows, the flexible link trajectory converges to the rigid limit (error ∝ 1/K).
+#[test]
+fn stiff_flexible_joints_converge_to_the_rigid_limit() {
+    let model = Model::servicer();
+    let torque = SmoothTorque::new(11, 2.0);
+    let duration: f64 = 0.5;
+    // Reference.
+    let s0 = moving_state();
+    let (mut c, mut rot, mut q, mut nu) = (s0.base_position(), *s0.base_orientation().quaternion(), s0.q(), s0.nu());
+    let b_motor = JointElasticity::default().motor_inertia;
+    let h_ref = 1e-4;
+    for k in 0..(duration / h_ref).round() as usize {
+        rigid_limit_step(&model, &b_motor, &mut c, &mut rot, &mut q, &mut nu, &torque.at(k as f64 * h_ref), h_ref);
+    }
+    let mut errors = Vec::new();
+    for &stiffness in &[1e6, 1e8] {
+        // Critically damped springs: D = 2 sqrt(K B) damps the fast mode without biasing the slow one.
+        let elasticity = JointElasticity {
+            stiffness: Vector7::repeat(stiffness),
+            damping: b_motor.map(|b| 0.2 * (stiffness * b).sqrt()),
+            motor_inertia: b_motor,
+        };
+        let mut plant = Plant::new(model.clone(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() }).unwrap();
+        let mut s = moving_state();
+        let h = 1e-5;
+        let n = (duration / h).round() as usize;
+        let per_ref = (h_ref / h).round() as usize;
+        for k in 0..n {
+            // Same zero-order hold as the reference: torque sampled every h_ref.
+            let tau = torque.at((k / per_ref) as f64 * h_ref);
+            plant.step_rk4(&mut s, &PlantInput { motor_torque: tau, ..Default::default() }, h).unwrap();
+        }
+        let e = (s.q() - q).amax().max((s.base_position() - c).amax());
+        eprintln!("K = {stiffness:e}: max |q − q_rigid| after {duration} s = {e:.3e}");
+        errors.push(e);
+    }
+    assert!(errors[1] < 1e-5, "K = 1e8 still {:e} from the rigid limit", errors[1]);
+    assert!(errors[1] < errors[0] / 20.0, "no convergence: {errors:?}");
+}
+
+/// Test 8b: with D = 0, link kinetic + motor kinetic + spring energy is conserved up to the
+/// integrator's error. The joint modes (≈ 100–200 Hz) see ωh ≈ 0.3 at 0.25 ms, where RK4 damps
+/// an oscillator by ≈ (ωh)⁶/144 per step, so the bound is the integrator's: the drift must fall
+/// at least 16× (fourth order or better) when the step halves, and be < 1e-5 at 0.125 ms.
+#[test]
+fn undamped_flexible_joints_conserve_energy() {
+    let elasticity = JointElasticity { damping: Vector7::zeros(), ..JointElasticity::default() };
+    let mut drifts = Vec::new();
+    for &h in &[2.5e-4f64, 1.25e-4] {
+        let mut plant = Plant::new(Model::servicer(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() }).unwrap();
+        // A small preload (1 mrad) puts energy into the joint modes.
+        let mut s = moving_state();
+        let theta = s.q() + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-3;
+        s.set_theta(&theta, &s.q_dot());
+        let e0 = plant.energy(&s);
+        let mut worst = 0.0f64;
+        for k in 0..(5.0 / h).round() as usize {
+            plant.step_rk4(&mut s, &PlantInput::default(), h).unwrap();
+            if k % 20 == 0 {
+                worst = worst.max(((plant.energy(&s) - e0) / e0).abs());
+            }
+        }
+        eprintln!("flexible, D = 0, 5 s at {h:e} s: energy drift {worst:.3e} (relative)");
+        drifts.push(worst);
+    }
+    assert!(drifts[0] / drifts[1] > 16.0, "energy drift does not converge: {drifts:?}");
+    assert!(drifts[1] < 1e-5, "energy drift {:e} at 0.125 ms", drifts[1]);
+}
+
+/// Test 9: the state after 10 s converges at fourth order: halving the step divides the change
+/// by ~16 (asserted within 12..20). The motion is gentle (rates ~0.1 rad/s): a 7-link chain
+/// spinning at 1 rad/s is chaotic over 10 s, and no integrator converges on a chaotic orbit.
+#[test]
+fn rk4_converges_at_fourth_order() {
+    let torque = SmoothTorque::new(3, 0.1);
+    let run = |h: f64| {
+        let mut plant = Plant::new(Model::servicer(), rigid()).unwrap();
+        let mut s = moving_state();
+        s.set_nu(&(s.nu() * 0.1));
+        // Torque held over 4 ms intervals, identical for all step sizes (a divisor of 4 ms).
+        let per = (4e-3 / h).round() as usize;
+        for k in 0..(10.0 / h).round() as usize {
+            let tau = torque.at((k / per) as f64 * 4e-3);
+            plant.step_rk4(&mut s, &PlantInput { motor_torque: tau, ..Default::default() }, h).unwrap();
+        }
+        s.0
+    };
+    let (x4, x2, x1) = (run(4e-3), run(2e-3), run(1e-3));
+    let (d1, d2) = ((x4 - x2).amax(), (x2 - x1).amax());
+    let ratio = d1 / d2;
+    eprintln!("step 4→2 ms changes the state by {d1:.3e}, 2→1 ms by {d2:.3e}: ratio {ratio:.2}");
+    assert!((12.0..20.0).contains(&ratio), "convergence ratio {ratio}, fourth order expects 16");
+}
