@@ -1,7 +1,7 @@
 //! Forward kinematics of the floating chain: poses, inertias and motion subspaces in the
 //! inertial frame, then body twists.
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3, Vector6};
 
 use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
 use crate::spatial::{skew, spatial, SpatialInertia};
@@ -27,11 +27,14 @@ pub fn forward_kinematics(
     for i in 0..NJ {
         let joint = &model.joints[i];
         let (rp, pp) = (data.rotation[i], data.position[i]);
-        let r_origin = joint.origin.rotation.to_rotation_matrix().into_inner();
-        let axis_parent = rp * r_origin * joint.axis.into_inner();
-        let position = pp + rp * joint.origin.translation.vector;
-        let rot_q = nalgebra::Rotation3::from_axis_angle(&joint.axis, q[i]).into_inner();
-        let rotation = rp * r_origin * rot_q;
+        let r_joint = rp * joint.origin_rotation;
+        let axis = joint.axis.into_inner();
+        let axis_parent = r_joint * axis;
+        let position = pp + rp * joint.origin_translation;
+        // Rodrigues: R(a, q) = cos q·1 + sin q·[a]× + (1 − cos q)·a aᵀ.
+        let (sin, cos) = q[i].sin_cos();
+        let rot_q = Matrix3::identity() * cos + skew(&axis) * sin + axis * axis.transpose() * (1.0 - cos);
+        let rotation = r_joint * rot_q;
         data.rotation[i + 1] = rotation;
         data.position[i + 1] = position;
         data.joint_subspace[i] = spatial(position.cross(&axis_parent), axis_parent);
@@ -40,8 +43,8 @@ pub fn forward_kinematics(
         data.inertia[i + 1] = SpatialInertia::from_com(link.mass, &com, &(rotation * link.inertia * rotation.transpose()));
     }
     let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
-    data.flange_position = pl + rl * model.flange.translation.vector;
-    data.flange_rotation = rl * model.flange.rotation.to_rotation_matrix().into_inner();
+    data.flange_position = pl + rl * model.flange_translation;
+    data.flange_rotation = rl * model.flange_rotation;
 }
 
 /// Body twists at the origin for generalized velocity ν (requires [`forward_kinematics`]):

@@ -1,4 +1,4 @@
-use nalgebra::{Isometry3, Matrix3, Unit, Vector3};
+use nalgebra::{Matrix3, Unit, Vector3};
 
 use crate::error::Result;
 
@@ -24,8 +24,10 @@ pub struct Body {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
     pub name: String,
-    /// Pose of the joint frame (= child link frame at q = 0) in the parent link frame.
-    pub origin: Isometry3<f64>,
+    /// Orientation of the joint frame (= child link frame at q = 0) in the parent link frame.
+    pub origin_rotation: Matrix3<f64>,
+    /// Origin of the joint frame in the parent link frame (m).
+    pub origin_translation: Vector3<f64>,
     /// Rotation axis in the joint frame.
     pub axis: Unit<Vector3<f64>>,
     /// Position limits (rad); reported, never enforced by the dynamics.
@@ -49,8 +51,9 @@ pub struct Model {
     pub joints: [Joint; NJ],
     /// Arm links (child of joint i), with fixed children lumped in.
     pub links: [Body; NJ],
-    /// Flange frame in the frame of the last link.
-    pub flange: Isometry3<f64>,
+    /// Flange frame orientation and origin in the frame of the last link.
+    pub flange_rotation: Matrix3<f64>,
+    pub flange_translation: Vector3<f64>,
     /// Name of the flange frame (link) in the URDF.
     pub flange_name: String,
     /// Non-fatal findings of the loader (e.g. an inertia violating the triangle inequality).

@@ -181,7 +181,10 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             } else {
                 (j.limit.lower, j.limit.upper)
             };
-            joints.push(Joint { name: j.name.clone(), origin, axis, lower, upper, effort: j.limit.effort, velocity: j.limit.velocity });
+            joints.push(Joint {
+                name: j.name.clone(),
+                origin_rotation: origin.rotation.to_rotation_matrix().into_inner(),
+                origin_translation: origin.translation.vector, axis, lower, upper, effort: j.limit.effort, velocity: j.limit.velocity });
         }
         match movable.as_slice() {
             [] => {
@@ -235,5 +238,14 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
     let base = bodies.remove(0);
     let links: [Body; NJ] = bodies.try_into().map_err(|_| Error::urdf(file, "robot", "internal: body count"))?;
     let joints: [Joint; NJ] = joints.try_into().map_err(|_| Error::urdf(file, "robot", "internal: joint count"))?;
-    Ok(Model { name: robot.name.clone(), base, joints, links, flange: flange.0, flange_name: flange.1, warnings })
+    Ok(Model {
+        name: robot.name.clone(),
+        base,
+        joints,
+        links,
+        flange_rotation: flange.0.rotation.to_rotation_matrix().into_inner(),
+        flange_translation: flange.0.translation.vector,
+        flange_name: flange.1,
+        warnings,
+    })
 }
