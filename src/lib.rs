@@ -12,4 +12,9 @@
 //!   inertial coordinates, then the 7 joint rates.
 #![deny(unsafe_code)]
 
+pub mod control;
+pub mod error;
 pub mod multibody;
+pub mod trajectory;
+
+pub use error::{Error, Result};

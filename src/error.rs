@@ -1,0 +1,85 @@
+//! The crate-wide error type.
+//!
+//! Every variant carries the numbers that explain the failure, so a message printed through an
+//! FMI logger says what was expected and what was received.
+
+/// Errors of the crate. New variants may be added without a breaking change.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A quaternion that cannot be normalized: a non-finite component, or a norm below
+    /// [`MIN_QUATERNION_NORM`](crate::control::MIN_QUATERNION_NORM).
+    #[error(
+        "quaternion (w, x, y, z) = ({w}, {x}, {y}, {z}) cannot be normalized: expected finite \
+         components with norm >= {min_norm}, got norm {norm}"
+    )]
+    InvalidQuaternion {
+        /// Scalar part as received.
+        w: f64,
+        /// First vector component as received.
+        x: f64,
+        /// Second vector component as received.
+        y: f64,
+        /// Third vector component as received.
+        z: f64,
+        /// Euclidean norm of (w, x, y, z) (NaN or infinite for non-finite input).
+        norm: f64,
+        /// The smallest accepted norm.
+        min_norm: f64,
+    },
+
+    /// A non-finite (NaN or infinite) value of a named input; `index` is 1-based, as in the FMI
+    /// variable name `name[index]` (1 for a scalar).
+    #[error("input {name}[{index}] = {value} is not finite: expected a finite number")]
+    NonFiniteInput {
+        /// Variable name, e.g. `target.velocity`.
+        name: &'static str,
+        /// 1-based component index.
+        index: usize,
+        /// The value received.
+        value: f64,
+    },
+
+    /// A parameter outside its admissible range.
+    #[error("parameter {name} = {value} is invalid: expected {expected}")]
+    InvalidParameter {
+        /// Parameter name, e.g. `maneuver.duration`.
+        name: &'static str,
+        /// The value received.
+        value: f64,
+        /// The admissible range, in words, e.g. `a finite number > 0`.
+        expected: &'static str,
+    },
+}
+
+/// Result with the crate's [`Error`].
+pub type Result<T> = core::result::Result<T, Error>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_expected_and_received_values() {
+        let e = Error::InvalidParameter {
+            name: "maneuver.duration",
+            value: -2.0,
+            expected: "a finite number > 0",
+        };
+        let m = e.to_string();
+        assert!(
+            m.contains("maneuver.duration") && m.contains("-2") && m.contains("> 0"),
+            "{m}"
+        );
+
+        let e = Error::NonFiniteInput {
+            name: "target.velocity",
+            index: 2,
+            value: f64::NAN,
+        };
+        assert_eq!(
+            e.to_string(),
+            "input target.velocity[2] = NaN is not finite: expected a finite number"
+        );
+    }
+}
