@@ -82,13 +82,13 @@ impl ManeuverParameters {
 }
 
 /// Peak of |d²s/dτ²| of the quintic, 10√3/3 ≈ 5.7735, reached at τ = (3 ∓ √3)/6.
-pub const QUINTIC_PEAK_ACCELERATION: f64 = 5.773_502_691_896_257_6;
+pub const QUINTIC_PEAK_ACCELERATION: f64 = 5.773_502_691_896_257;
 
 /// Rest-to-rest quintic s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ and its τ-derivatives `[s, s′, s″]`;
 /// τ is clamped to [0, 1], so the result is exactly `[0, 0, 0]` before and `[1, 0, 0]` after.
 pub fn quintic(tau: f64) -> [f64; 3] {
-    if !(tau > 0.0) {
-        // Also NaN: callers check finiteness first.
+    if tau.is_nan() || tau <= 0.0 {
+        // NaN too (callers check finiteness first): never propagate it.
         return [0.0, 0.0, 0.0];
     }
     if tau >= 1.0 {
@@ -449,6 +449,22 @@ mod tests {
         .validate()
         .unwrap_err();
         assert!(e.to_string().contains("maneuver.duration = -2"), "{e}");
+        let e = ManeuverParameters {
+            duration: 0.0,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::InvalidParameter {
+                    expected: "a finite number > 0",
+                    ..
+                }
+            ),
+            "{e}"
+        );
         // Non-finite initial pose.
         let mut p = p0();
         p.z = f64::NAN;
