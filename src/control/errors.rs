@@ -20,7 +20,7 @@ pub fn error_quaternion(
 
 /// Orientation error Δφ = −2ηê (eq. 5 with the design's sign; rad for small errors).
 ///
-/// The paper's 2Eᵀê with E = ηI − [ê]× equals 2ηê exactly; it points from the current towards
+/// The paper's 2Eᵀê with E = ηI − \[ê\]× equals 2ηê exactly; it points from the current towards
 /// the target orientation, so it is negated here to match Δp = p_c − p_t. For an error rotation
 /// of angle α about n, Δφ = −sin α · n, the rotation vector of R_c R_tᵀ to O(α³).
 /// Hemisphere-safe: η ê is unchanged when q_c or q_t changes sign.
