@@ -12,17 +12,19 @@
 //!   inertial coordinates, then the 7 joint rates.
 #![deny(unsafe_code)]
 
-pub mod multibody;
 pub mod aba;
 pub mod centroidal;
+pub mod control;
 pub mod crba;
 pub mod error;
 pub mod flexible_joint;
 pub mod jacobian;
 pub mod kinematics;
+pub mod multibody;
 pub mod plant;
 pub mod reduced;
 pub mod rnea;
 pub mod spatial;
+pub mod trajectory;
 
 pub use error::{Error, Result};
