@@ -67,3 +67,25 @@ pub fn flange_pose(data: &Data) -> Isometry3<f64> {
 pub fn flange_twist(data: &Data) -> Vector6<f64> {
     crate::spatial::motion_at_point(&data.velocity[NJ], &data.flange_position)
 }
+
+/// Classical acceleration of the flange `[a_e; α_e]` (linear acceleration of the flange origin,
+/// angular acceleration; inertial) for generalized acceleration `nu_dot`, i.e. `J ν̇ + J̇ ν`
+/// (requires [`forward_kinematics`]; fills the twists). Gravity plays no part: this is kinematics.
+pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) -> Vector6<f64> {
+    use crate::spatial::{angular, cross_motion, linear};
+    forward_velocities(data, nu);
+    let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
+    let v = Vector3::new(nu[0], nu[1], nu[2]);
+    let w = Vector3::new(nu[3], nu[4], nu[5]);
+    let mut a = data.base_subspace * nu_dot_b + spatial(v.cross(&w), Vector3::zeros());
+    for i in 0..NJ {
+        let s = data.joint_subspace[i];
+        a += s * nu_dot[6 + i] + cross_motion(&data.velocity[i + 1], &s) * nu[6 + i];
+    }
+    // Spatial → classical: a_p = v̇_O + ω̇ × p + ω × v_p.
+    let p = data.flange_position;
+    let twist = flange_twist(data);
+    let (omega, v_p) = (angular(&twist), linear(&twist));
+    let alpha = angular(&a);
+    spatial(linear(&a) + alpha.cross(&p) + omega.cross(&v_p), alpha)
+}

@@ -24,6 +24,7 @@ pub mod multibody;
 pub mod plant;
 pub mod reduced;
 pub mod rnea;
+pub mod servicer;
 pub mod spatial;
 pub mod trajectory;
 

@@ -1,11 +1,20 @@
-//! Cartesian impedance control (paper §3): pose and twist errors (eq. 5–7) and the quaternion
-//! and Euler-angle helpers they rest on.
+//! Cartesian impedance control (paper §3): pose and twist errors (eq. 5–7), the quaternion and
+//! Euler-angle helpers they rest on, the operational-space quantities and the two control laws.
 //!
 //! Conventions: inertial frame I, 6-vectors [linear; angular], quaternions scalar-first
 //! (w, x, y, z), errors "current minus target" so that restoring wrenches carry a minus sign.
 
 mod errors;
+mod inverse_dynamics;
+mod jacobian_transpose;
+mod operational_space;
 mod quaternion;
+
+pub use inverse_dynamics::{inverse_dynamics_torque, InverseDynamicsGains};
+pub use jacobian_transpose::{jacobian_transpose_torque, JacobianTransposeGains};
+pub use operational_space::{
+    base_inverse_inertia, restoring_wrench, sigma_min, OperationalSpace, MAX_REGULARIZATION, SINGULARITY_PIVOT_RATIO,
+};
 
 pub use errors::{error_quaternion, orientation_error, pose_error, position_error, twist_error};
 pub use quaternion::{

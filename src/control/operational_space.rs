@@ -1,0 +1,95 @@
+//! Operational-space quantities of the free-floating arm shared by the controllers:
+//! Λ (eq. 10, regularized near singularities), the dynamically consistent null-space
+//! projection of eq. 8–9, and σ_min(J*).
+
+use nalgebra::{Matrix6, SMatrix, Vector6};
+
+use crate::error::{Error, Result};
+use crate::multibody::{Matrix6x7, Matrix7, Vector7};
+use crate::reduced::ReducedDynamics;
+
+/// Below this ratio of the smallest to the largest squared Cholesky pivot of Λ⁻¹ the inverse
+/// is regularized (the arm is near a dynamic singularity). For the default arm the ratio is
+/// ~1e-2 away from singularities (it mixes 1/kg and 1/(kg·m²) blocks).
+pub const SINGULARITY_PIVOT_RATIO: f64 = 1e-8;
+/// Largest Tikhonov term added to Λ⁻¹, relative to its trace, reached at an exact singularity.
+pub const MAX_REGULARIZATION: f64 = 1e-6;
+
+/// Λ, Λ⁻¹, J*, H*⁻¹ J*ᵀ for one state.
+#[derive(Clone, Copy, Debug)]
+pub struct OperationalSpace {
+    pub j_star: Matrix6x7,
+    /// `H*⁻¹ J*ᵀ` (7×6).
+    pub h_inv_jt: SMatrix<f64, 7, 6>,
+    /// `Λ⁻¹ = J* H*⁻¹ J*ᵀ`.
+    pub lambda_inv: Matrix6<f64>,
+    /// `Λ`, regularized when near a singularity.
+    pub lambda: Matrix6<f64>,
+    /// The Tikhonov term used (0 away from singularities).
+    pub regularization: f64,
+}
+
+impl OperationalSpace {
+    pub fn new(reduced: &ReducedDynamics) -> Result<Self> {
+        let chol_h = reduced.h_star.cholesky().ok_or_else(|| Error::Numerical {
+            context: "operational space".into(),
+            reason: "H* is not positive definite".into(),
+        })?;
+        let h_inv_jt = chol_h.solve(&reduced.j_star.transpose());
+        let mut lambda_inv = reduced.j_star * h_inv_jt;
+        lambda_inv = (lambda_inv + lambda_inv.transpose()) * 0.5;
+        let ratio = match lambda_inv.cholesky() {
+            Some(c) => {
+                let d = c.l_dirty().diagonal();
+                let (lo, hi) = d.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v * v), hi.max(v * v)));
+                if hi > 0.0 { lo / hi } else { 0.0 }
+            }
+            None => 0.0,
+        };
+        // Smooth ramp: no regularization above the threshold, MAX_REGULARIZATION·tr(Λ⁻¹) at 0.
+        let regularization = if ratio >= SINGULARITY_PIVOT_RATIO {
+            0.0
+        } else {
+            let x = 1.0 - ratio / SINGULARITY_PIVOT_RATIO;
+            MAX_REGULARIZATION * lambda_inv.trace() * x * x
+        };
+        let lambda = (lambda_inv + Matrix6::identity() * regularization)
+            .cholesky()
+            .ok_or_else(|| Error::Numerical { context: "operational space".into(), reason: "Λ⁻¹ is not positive semi-definite".into() })?
+            .inverse();
+        Ok(Self { j_star: reduced.j_star, h_inv_jt, lambda_inv, lambda, regularization })
+    }
+
+    /// `(I − J*ᵀ J̄*ᵀ) Γ` with `J̄* = H*⁻¹ J*ᵀ Λ` (eq. 8–9): torque that produces no flange
+    /// acceleration.
+    pub fn null_space_torque(&self, gamma: &Vector7) -> Vector7 {
+        gamma - self.j_star.transpose() * (self.lambda * (self.h_inv_jt.transpose() * gamma))
+    }
+
+    /// The null-space projector `I − J*ᵀ J̄*ᵀ` (7×7), for tests and analysis.
+    pub fn null_space_projector(&self) -> Matrix7 {
+        Matrix7::identity() - self.j_star.transpose() * self.lambda * self.h_inv_jt.transpose()
+    }
+
+    /// Whether Λ was regularized.
+    pub fn is_regularized(&self) -> bool {
+        self.regularization > 0.0
+    }
+}
+
+/// Smallest singular value of J* (6×7): the distance to a dynamic singularity.
+pub fn sigma_min(j_star: &Matrix6x7) -> f64 {
+    let jjt: Matrix6<f64> = j_star * j_star.transpose();
+    jjt.symmetric_eigenvalues().min().max(0.0).sqrt()
+}
+
+/// `Λ_b⁻¹ = J_b H_b⁻¹ J_bᵀ`; `Λ⁻¹ + Λ_b⁻¹ = J H⁻¹ Jᵀ` maps a flange wrench to flange acceleration (eq. 12).
+pub fn base_inverse_inertia(h_b: &Matrix6<f64>, j_b: &Matrix6<f64>) -> Result<Matrix6<f64>> {
+    let c = h_b.cholesky().ok_or_else(|| Error::Numerical { context: "Λ_b".into(), reason: "H_b is not positive definite".into() })?;
+    Ok(j_b * c.solve(&j_b.transpose()))
+}
+
+/// Force applied by a PD wrench law `−K_p Δx − K_d Δẋ` (diagonal gains).
+pub fn restoring_wrench(kp: &Vector6<f64>, kd: &Vector6<f64>, dx: &Vector6<f64>, dxd: &Vector6<f64>) -> Vector6<f64> {
+    -(kp.component_mul(dx) + kd.component_mul(dxd))
+}
