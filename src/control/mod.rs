@@ -13,7 +13,8 @@ mod quaternion;
 pub use inverse_dynamics::{inverse_dynamics_torque, InverseDynamicsGains};
 pub use jacobian_transpose::{jacobian_transpose_torque, JacobianTransposeGains};
 pub use operational_space::{
-    base_inverse_inertia, restoring_wrench, sigma_min, OperationalSpace, MAX_REGULARIZATION, SINGULARITY_PIVOT_RATIO,
+    base_inverse_inertia, restoring_wrench, sigma_min, singularity_measure, OperationalSpace, MAX_REGULARIZATION,
+    SINGULARITY_THRESHOLD,
 };
 
 pub use errors::{error_quaternion, orientation_error, pose_error, position_error, twist_error};

@@ -8,12 +8,23 @@ use crate::error::{Error, Result};
 use crate::multibody::{Matrix6x7, Matrix7, Vector7};
 use crate::reduced::ReducedDynamics;
 
-/// Below this ratio of the smallest to the largest squared Cholesky pivot of Λ⁻¹ the inverse
-/// is regularized (the arm is near a dynamic singularity). For the default arm the ratio is
-/// ~1e-2 away from singularities (it mixes 1/kg and 1/(kg·m²) blocks).
-pub const SINGULARITY_PIVOT_RATIO: f64 = 1e-8;
-/// Largest Tikhonov term added to Λ⁻¹, relative to its trace, reached at an exact singularity.
-pub const MAX_REGULARIZATION: f64 = 1e-6;
+/// Singularity measure below which Λ⁻¹ is regularized: the square root of the smallest
+/// Cholesky pivot of J*J*ᵀ (≈ σ_min(J*), a continuous function of the state that costs one 6×6
+/// Cholesky). The default manoeuvre stays near 0.16; a stretched arm gives 0.
+pub const SINGULARITY_THRESHOLD: f64 = 0.02;
+/// Tikhonov term added to Λ⁻¹ at an exact singularity, relative to tr(Λ⁻¹): it caps the
+/// operational-space inertia in a singular direction at ~1/(1e-3·tr Λ⁻¹) (≈ 30 kg for the
+/// default arm, the order of its translational inertia), so torques stay bounded.
+pub const MAX_REGULARIZATION: f64 = 1e-3;
+
+/// Smooth singularity measure of J* (see [`SINGULARITY_THRESHOLD`]).
+pub fn singularity_measure(j_star: &Matrix6x7) -> f64 {
+    let jjt: Matrix6<f64> = j_star * j_star.transpose();
+    match jjt.cholesky() {
+        Some(c) => c.l_dirty().diagonal().min().max(0.0),
+        None => 0.0,
+    }
+}
 
 /// Λ, Λ⁻¹, J*, H*⁻¹ J*ᵀ for one state.
 #[derive(Clone, Copy, Debug)]
@@ -38,19 +49,12 @@ impl OperationalSpace {
         let h_inv_jt = chol_h.solve(&reduced.j_star.transpose());
         let mut lambda_inv = reduced.j_star * h_inv_jt;
         lambda_inv = (lambda_inv + lambda_inv.transpose()) * 0.5;
-        let ratio = match lambda_inv.cholesky() {
-            Some(c) => {
-                let d = c.l_dirty().diagonal();
-                let (lo, hi) = d.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), v| (lo.min(v * v), hi.max(v * v)));
-                if hi > 0.0 { lo / hi } else { 0.0 }
-            }
-            None => 0.0,
-        };
-        // Smooth ramp: no regularization above the threshold, MAX_REGULARIZATION·tr(Λ⁻¹) at 0.
-        let regularization = if ratio >= SINGULARITY_PIVOT_RATIO {
+        // Smooth ramp: none above the threshold, MAX_REGULARIZATION·tr(Λ⁻¹) at a singularity.
+        let measure = singularity_measure(&reduced.j_star);
+        let regularization = if measure >= SINGULARITY_THRESHOLD {
             0.0
         } else {
-            let x = 1.0 - ratio / SINGULARITY_PIVOT_RATIO;
+            let x = 1.0 - (measure / SINGULARITY_THRESHOLD).powi(2);
             MAX_REGULARIZATION * lambda_inv.trace() * x * x
         };
         let lambda = (lambda_inv + Matrix6::identity() * regularization)

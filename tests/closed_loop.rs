@@ -1,0 +1,423 @@
+//! Tests of the closed-loop servicer (controllers, trajectory, sampled-data loop, snapshots).
+
+mod common;
+
+use free_floating_servicer::aba::aba;
+use free_floating_servicer::control::OperationalSpace;
+use free_floating_servicer::crba::crba;
+use free_floating_servicer::jacobian::flange_jacobian;
+use free_floating_servicer::kinematics::flange_acceleration;
+use free_floating_servicer::multibody::{Model, Vector13, Vector7};
+use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
+use free_floating_servicer::rnea::nonlinear_effects;
+use free_floating_servicer::servicer::{initial_flange_pose, ControllerKind, Outputs, Servicer, ServicerParameters, TrajectoryMode};
+use free_floating_servicer::trajectory::{TargetInputs, TargetSample};
+use free_floating_servicer::Error;
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+
+fn params(controller: ControllerKind, flexible: bool) -> ServicerParameters {
+    ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::default() }
+}
+
+/// Flattens every output into one vector, for comparisons.
+fn flat(o: &Outputs) -> Vec<f64> {
+    let q = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
+    let mut v = Vec::new();
+    for x in [&o.tau, &o.tau_joint, &o.q, &o.qd] {
+        v.extend_from_slice(x.as_slice());
+    }
+    for x in [&o.base_position, &o.base_velocity, &o.base_angular_velocity, &o.ee_position, &o.error_position, &o.error_orientation, &o.momentum_linear, &o.momentum_angular, &o.reference_position] {
+        v.extend_from_slice(x.as_slice());
+    }
+    v.extend_from_slice(&q(&o.base_orientation));
+    v.extend_from_slice(&q(&o.ee_orientation));
+    v.extend_from_slice(&q(&o.reference_orientation));
+    v.push(o.sigma_min);
+    v
+}
+
+/// Runs the default 12 s manoeuvre at 1 ms output steps; returns the largest position and
+/// orientation errors during tracking, the largest after the manoeuvre (t ≥ 9.5 s) and the
+/// largest momentum norm.
+struct RunSummary {
+    max_position: f64,
+    max_orientation: f64,
+    steady_position: f64,
+    steady_orientation: f64,
+    max_momentum: f64,
+}
+
+fn run_default(p: ServicerParameters) -> RunSummary {
+    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut r = RunSummary { max_position: 0.0, max_orientation: 0.0, steady_position: 0.0, steady_orientation: 0.0, max_momentum: 0.0 };
+    for k in 1..=12000 {
+        s.advance(1e-3).unwrap();
+        let o = s.outputs().unwrap();
+        let (ep, eo) = (o.error_position.norm(), o.error_orientation.norm());
+        r.max_position = r.max_position.max(ep);
+        r.max_orientation = r.max_orientation.max(eo);
+        if k >= 9500 {
+            r.steady_position = r.steady_position.max(ep);
+            r.steady_orientation = r.steady_orientation.max(eo);
+        }
+        r.max_momentum = r.max_momentum.max(o.momentum_linear.norm()).max(o.momentum_angular.norm());
+    }
+    r
+}
+
+/// Tests 1 and 9: the paper's §4.2 steady state for ID (≤ 1e-6 m, ≤ 0.001°), and the ranking
+/// ID rigid < JT rigid, ID flexible worse than ID rigid. Momentum stays at zero throughout.
+#[test]
+fn paper_ranking_and_inverse_dynamics_steady_state() {
+    let jt_rigid = run_default(params(ControllerKind::JacobianTranspose, false));
+    let id_rigid = run_default(params(ControllerKind::InverseDynamics, false));
+    let id_flex = run_default(params(ControllerKind::InverseDynamics, true));
+    let jt_flex = run_default(params(ControllerKind::JacobianTranspose, true));
+    for (name, r) in [("JT rigid", &jt_rigid), ("ID rigid", &id_rigid), ("ID flexible", &id_flex), ("JT flexible", &jt_flex)] {
+        eprintln!(
+            "{name}: max {:.3e} m / {:.3e}°, steady {:.3e} m / {:.3e}°, |h| ≤ {:.1e}",
+            r.max_position,
+            r.max_orientation.to_degrees(),
+            r.steady_position,
+            r.steady_orientation.to_degrees(),
+            r.max_momentum
+        );
+        // Zero initial momentum; RK4 conserves it to ~1e-12 of the momentum scale (~1 kg·m/s).
+        assert!(r.max_momentum < 1e-10, "{name}: momentum reached {:e}", r.max_momentum);
+    }
+    assert!(id_rigid.steady_position <= 1e-6, "ID steady-state position error {:e} m", id_rigid.steady_position);
+    assert!(id_rigid.steady_orientation.to_degrees() <= 1e-3, "ID steady-state orientation error {:e}°", id_rigid.steady_orientation.to_degrees());
+    assert!(id_rigid.max_position < jt_rigid.max_position, "ranking: ID rigid {:e} m should beat JT rigid {:e} m", id_rigid.max_position, jt_rigid.max_position);
+    assert!(id_flex.max_position > id_rigid.max_position, "flexible joints should degrade ID: {:e} vs {:e}", id_flex.max_position, id_rigid.max_position);
+    assert!(id_flex.max_orientation > id_rigid.max_orientation);
+}
+
+fn regulation(controller: ControllerKind, offset: Vector3<f64>, rotation: UnitQuaternion<f64>) -> (Servicer, TargetSample) {
+    let p = ServicerParameters { controller, flexible_joints: false, trajectory: TrajectoryMode::Inputs, ..ServicerParameters::default() };
+    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let (p0, r0) = initial_flange_pose(s.model(), &p.q0);
+    let target = TargetSample::at_rest(p0 + offset, rotation * r0);
+    let mut inputs = *s.inputs();
+    inputs.target = TargetInputs::from_sample(&target);
+    s.set_inputs(inputs);
+    (s, target)
+}
+
+/// Test 2: with M = I and a target step, the linearized loop obeys eq. 16,
+/// Δẍ + K_d Δẋ + K_p Δx = 0 (poles −5 and −8 for K_p = 40, K_d = 13), whose solution from rest
+/// is Δx = x0 (8/3 e^{−5t} − 5/3 e^{−8t}). The controller holds its torque over T = 1 ms, which
+/// delays the loop by ~T/2: a relative error of order |s|·T/2 ≤ 0.4 %. Bound: 1 % of the step.
+#[test]
+fn inverse_dynamics_error_follows_equation_16() {
+    let x0 = -0.01; // Δp_x = p_c − p_t = −1 cm: the target is 1 cm ahead in +x
+    let (mut s, _) = regulation(ControllerKind::InverseDynamics, Vector3::new(-x0, 0.0, 0.0), UnitQuaternion::identity());
+    let t = 1e-3;
+    let mut worst_continuous = 0.0f64;
+    for k in 1..=2000 {
+        s.advance(t).unwrap();
+        let o = s.outputs().unwrap();
+        let time = k as f64 * t;
+        let continuous = x0 * (8.0 / 3.0 * (-5.0 * time).exp() - 5.0 / 3.0 * (-8.0 * time).exp());
+        worst_continuous = worst_continuous.max((o.error_position.x - continuous).abs());
+        // The other axes stay decoupled.
+        assert!(o.error_position.y.abs().max(o.error_position.z.abs()) < 1e-3 * x0.abs());
+        assert!(o.error_orientation.norm() < 1e-3 * x0.abs());
+    }
+    eprintln!("eq. 16: |Δx − analytic solution| ≤ {worst_continuous:.3e} m (step {} m)", x0.abs());
+    assert!(worst_continuous < 1e-2 * x0.abs(), "mismatch with eq. 16: {worst_continuous:e} m");
+}
+
+/// Test 3: the null-space torque (I − J*ᵀJ̄*ᵀ)Γ changes no flange acceleration.
+#[test]
+fn null_space_torque_produces_no_flange_acceleration() {
+    let model = Model::servicer();
+    let mut r = common::rng(31);
+    let mut checked = 0;
+    for _ in 0..40 {
+        let st = common::random_state(&mut r);
+        let mut data = common::kinematics_at(&model, &st);
+        let h = crba(&mut data);
+        let jac = flange_jacobian(&data);
+        let b = nonlinear_effects(&mut data, &st.nu, &Vector3::zeros());
+        free_floating_servicer::kinematics::forward_velocities(&mut data, &st.nu);
+        let red = reduced_dynamics(&h, &b, &jac, &base_momentum(&data)).unwrap();
+        let os = OperationalSpace::new(&red).unwrap();
+        if os.is_regularized() {
+            // Near a singularity Λ is damped and the projection is only approximate.
+            continue;
+        }
+        checked += 1;
+        let gamma = common::uniform::<7>(&mut r, 10.0);
+        let tau0 = common::uniform::<7>(&mut r, 5.0);
+        let accel = |tau: &Vector7, data: &mut free_floating_servicer::multibody::Data| {
+            let mut f = Vector13::zeros();
+            f.fixed_rows_mut::<7>(6).copy_from(tau);
+            let a = aba(data, &st.nu, &f, &Vector3::zeros(), &Vector6::zeros()).unwrap();
+            (flange_acceleration(data, &st.nu, &a), a)
+        };
+        let (a0, _) = accel(&tau0, &mut data);
+        let null = os.null_space_torque(&gamma);
+        let (a1, full) = accel(&(tau0 + null), &mut data);
+        let scale = a0.norm().max(1.0);
+        assert!((a1 - a0).norm() < 1e-9 * scale, "null-space torque moved the flange by {:e}", (a1 - a0).norm());
+        // It is not trivially zero: the joints do accelerate.
+        let (_, base) = accel(&tau0, &mut data);
+        assert!((full - base).norm() > 1e-3, "null-space torque should move the joints");
+        // And the projector agrees with the matrix form.
+        assert!((os.null_space_projector() * gamma - null).norm() < 1e-10 * gamma.norm());
+    }
+    assert!(checked >= 25, "only {checked} of 40 random states were away from singularities");
+}
+
+/// Test 4: the Jacobian-transpose controller regulates to a fixed target from a 2.4 cm / 5°
+/// offset (error below 1e-3 of the start after 10 s and still falling), and the closed loop
+/// keeps the zero momentum it started with, to 1e-9 of the momentum scale of the motion
+/// (total mass × largest flange speed: there is no initial momentum to be relative to).
+#[test]
+fn jacobian_transpose_regulates_and_conserves_momentum() {
+    let rot = UnitQuaternion::from_euler_angles(0.05, -0.06, 0.04);
+    let (mut s, _) = regulation(ControllerKind::JacobianTranspose, Vector3::new(0.02, -0.01, 0.01), rot);
+    let first = {
+        s.advance(1e-3).unwrap();
+        s.outputs().unwrap()
+    };
+    let (mut worst_h, mut top_speed, mut at_5s) = (0.0f64, 0.0f64, 0.0f64);
+    let mut last = first.ee_position;
+    for k in 0..10000 {
+        s.advance(1e-3).unwrap();
+        let o = s.outputs().unwrap();
+        worst_h = worst_h.max(o.momentum_linear.norm()).max(o.momentum_angular.norm());
+        top_speed = top_speed.max((o.ee_position - last).norm() / 1e-3);
+        last = o.ee_position;
+        if k == 5000 {
+            at_5s = o.error_position.norm();
+        }
+    }
+    let o = s.outputs().unwrap();
+    let scale = s.model().total_mass() * top_speed;
+    eprintln!("JT regulation: error {:.3e} m / {:.3e}° after 10 s (from {:.3e} m), |h| ≤ {worst_h:.1e}", o.error_position.norm(), o.error_orientation.norm().to_degrees(), first.error_position.norm());
+    assert!(first.error_position.norm() > 0.02);
+    assert!(o.error_position.norm() < 1e-3 * first.error_position.norm(), "JT did not converge: {:e} m", o.error_position.norm());
+    assert!(o.error_position.norm() < 0.5 * at_5s, "JT stopped converging: {:e} m at 5 s, {:e} m at 10 s", at_5s, o.error_position.norm());
+    assert!(o.error_orientation.norm() < 1e-3 * 0.1, "JT did not converge in orientation: {:e} rad", o.error_orientation.norm());
+    assert!(worst_h < 1e-9 * scale, "momentum {worst_h:e}, scale {scale:e} kg·m/s");
+    // The base moved (the reaction is real) while the momentum stayed zero.
+    assert!(o.base_position.norm() > 1e-4);
+}
+
+/// Test 5: the trajectory does not depend on the communication steps: 1 ms, 10 ms, 0.37 ms
+/// and a random sequence of steps agree to 1e-12 at common time points.
+#[test]
+fn communication_step_does_not_change_the_trajectory() {
+    let p = ServicerParameters { maneuver: free_floating_servicer::trajectory::ManeuverParameters { start: 0.1, duration: 1.5, ..Default::default() }, ..ServicerParameters::default() };
+    let horizon = 1.85;
+    let run = |steps: &mut dyn Iterator<Item = f64>| {
+        let mut s = Servicer::new(Model::servicer(), p).unwrap();
+        let mut out = Vec::new();
+        for h in steps {
+            if s.time() + h > horizon + 1e-9 {
+                break;
+            }
+            s.advance(h).unwrap();
+            out.push((s.time(), flat(&s.outputs().unwrap())));
+        }
+        out
+    };
+    let reference = run(&mut std::iter::repeat(1e-3));
+    let at = |t: f64| reference.iter().find(|(tr, _)| (tr - t).abs() < 1e-12).map(|(_, v)| v.clone());
+    let mut r = common::rng(5);
+    use rand::Rng;
+    let random: Vec<f64> = (0..4000).map(|_| r.gen_range(1..=40) as f64 * 5e-5).collect();
+    let schemes: [(&str, Box<dyn Iterator<Item = f64>>); 3] =
+        [("10 ms", Box::new(std::iter::repeat(1e-2))), ("0.37 ms", Box::new(std::iter::repeat(3.7e-4))), ("random", Box::new(random.into_iter()))];
+    for (name, mut steps) in schemes {
+        let out = run(&mut steps);
+        let mut compared = 0;
+        let mut worst = 0.0f64;
+        for (t, v) in &out {
+            // Common time points: multiples of 1 ms (to within accumulated round-off of the time).
+            let k = (t / 1e-3).round();
+            if (t - k * 1e-3).abs() < 1e-12 && k > 0.0 {
+                let rv = at(k * 1e-3).expect("reference point");
+                let d = v.iter().zip(&rv).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                worst = worst.max(d);
+                compared += 1;
+            }
+        }
+        eprintln!("{name}: {compared} common points, largest difference {worst:.3e}");
+        assert!(compared >= 5, "{name}: too few common points ({compared})");
+        assert!(worst < 1e-12, "{name}: outputs differ by {worst:e}");
+    }
+}
+
+/// Test 6: a restored state continues bit for bit — as a value and through bytes.
+#[test]
+fn restored_state_continues_bit_for_bit() {
+    let mut a = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    for _ in 0..1234 {
+        a.advance(1e-3).unwrap();
+    }
+    a.advance(3.3e-4).unwrap(); // between grid points
+    let value = a.clone();
+    let bytes = a.to_bytes();
+    let mut from_bytes = Servicer::new(Model::servicer(), params(ControllerKind::InverseDynamics, false)).unwrap();
+    from_bytes.restore_bytes(&bytes).unwrap();
+    let mut from_value = value;
+    for (i, s) in [&mut a, &mut from_value, &mut from_bytes].into_iter().enumerate() {
+        for _ in 0..700 {
+            s.advance(1.1e-3).unwrap();
+        }
+        let _ = i;
+    }
+    let (oa, ov, ob) = (flat(&a.outputs().unwrap()), flat(&from_value.outputs().unwrap()), flat(&from_bytes.outputs().unwrap()));
+    let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&oa), bits(&ov), "restored value diverged");
+    assert_eq!(bits(&oa), bits(&ob), "restored bytes diverged");
+    assert_eq!(from_bytes.parameters(), a.parameters(), "parameters travel with the state");
+}
+
+/// Test 6: corrupt, truncated or foreign bytes are rejected and change nothing.
+#[test]
+fn corrupted_snapshots_are_rejected() {
+    let mut a = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    a.advance(0.05).unwrap();
+    let bytes = a.to_bytes();
+    let before = flat(&a.outputs().unwrap());
+    let mut flipped = bytes.clone();
+    flipped[200] ^= 0x10;
+    for (name, b) in [("truncated", &bytes[..bytes.len() - 9]), ("corrupted", &flipped[..]), ("empty", &[][..]), ("garbage", &[7u8; 64][..])] {
+        let err = a.restore_bytes(b).unwrap_err();
+        assert!(matches!(err, Error::InvalidValue { .. }), "{name}: {err}");
+        eprintln!("{name}: {err}");
+    }
+    assert_eq!(flat(&a.outputs().unwrap()), before);
+    // Another robot model is refused.
+    let other = Model::from_urdf_str(&include_str!("../resources/servicer.urdf").replace("<mass value=\"4.1\"/>", "<mass value=\"4.2\"/>"), "other.urdf").unwrap();
+    let mut b = Servicer::new(other, ServicerParameters::default()).unwrap();
+    assert!(b.restore_bytes(&bytes).unwrap_err().to_string().contains("different robot model"));
+}
+
+/// Test 7: target q and −q give identical torques; a non-normalized target is normalized; a
+/// zero quaternion is rejected with an error and nothing changes.
+#[test]
+fn target_quaternion_handling() {
+    let rot = UnitQuaternion::from_euler_angles(0.1, -0.2, 0.15);
+    let torque_for = |w: [f64; 4]| {
+        let (mut s, _) = regulation(ControllerKind::JacobianTranspose, Vector3::new(0.01, 0.0, 0.0), rot);
+        let mut i = *s.inputs();
+        i.target.orientation = w;
+        s.set_inputs(i);
+        s.advance(2e-3).unwrap();
+        s.outputs().unwrap().tau
+    };
+    let (p0, r0) = initial_flange_pose(&Model::servicer(), &ServicerParameters::default().q0);
+    let _ = p0;
+    let q = rot * r0;
+    let w = [q.w, q.i, q.j, q.k];
+    let t_pos = torque_for(w);
+    let t_neg = torque_for(w.map(|x| -x));
+    let t_big = torque_for(w.map(|x| 3.0 * x));
+    assert_eq!(t_pos, t_neg, "q and −q must give identical torques");
+    assert!((t_pos - t_big).norm() < 1e-12 * t_pos.norm(), "non-normalized target: {:e}", (t_pos - t_big).norm());
+    assert!(t_pos.norm() > 1.0, "the target should produce a real torque");
+
+    let (mut s, _) = regulation(ControllerKind::JacobianTranspose, Vector3::zeros(), UnitQuaternion::identity());
+    s.advance(1e-3).unwrap();
+    let before = (s.time(), flat(&s.outputs().unwrap()));
+    let mut i = *s.inputs();
+    i.target.orientation = [0.0; 4];
+    s.set_inputs(i);
+    let err = s.advance(1e-3).unwrap_err();
+    assert!(matches!(err, Error::InvalidQuaternion { .. }), "{err}");
+    assert_eq!((s.time(), flat(&s.outputs().unwrap())), before, "a rejected step changes nothing");
+    i.target.orientation = [f64::NAN, 0.0, 0.0, 1.0];
+    s.set_inputs(i);
+    assert!(s.advance(1e-3).is_err());
+}
+
+/// Test 8: at a kinematic singularity (arm stretched, q = 0) both controllers give finite
+/// torques, warn once, and the loop stays finite.
+#[test]
+fn singular_configuration_gives_finite_torques() {
+    for controller in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
+        let p = ServicerParameters { controller, flexible_joints: false, trajectory: TrajectoryMode::Inputs, q0: Vector7::zeros(), ..ServicerParameters::default() };
+        let mut s = Servicer::new(Model::servicer(), p).unwrap();
+        let mut i = *s.inputs();
+        i.target.position[2] += 0.05; // beyond reach along the stretched arm
+        i.target.position[0] += 0.02;
+        s.set_inputs(i);
+        let mut messages = s.take_messages();
+        let o0 = s.outputs().unwrap();
+        assert!(o0.sigma_min < 1e-6, "q = 0 should be singular, σ_min = {}", o0.sigma_min);
+        for _ in 0..300 {
+            s.advance(1e-3).unwrap();
+            let o = s.outputs().unwrap();
+            assert!(flat(&o).iter().all(|v| v.is_finite()), "{controller:?}: non-finite output");
+            messages.extend(s.take_messages());
+        }
+        eprintln!("{controller:?}: {messages:?}");
+        assert_eq!(messages.len(), 1, "{controller:?}: the singularity is reported once, got {messages:?}");
+        assert!(messages[0].contains("singularity"));
+    }
+}
+
+/// DESIGN §3: halving the internal step changes every output by < 1e-8 of its scale (1 m,
+/// 1 rad, 1 N·m) over the default 12 s run, for the automatic steps (0.5 ms rigid, 0.25 ms
+/// flexible), every controller.
+#[test]
+fn automatic_integration_step_is_converged() {
+    for (controller, flexible) in [(ControllerKind::JacobianTranspose, true), (ControllerKind::JacobianTranspose, false), (ControllerKind::InverseDynamics, false), (ControllerKind::InverseDynamics, true)] {
+        let base = params(controller, flexible);
+        let fine = ServicerParameters { integration_step: base.effective_integration_step() / 2.0, ..base };
+        let mut a = Servicer::new(Model::servicer(), base).unwrap();
+        let mut b = Servicer::new(Model::servicer(), fine).unwrap();
+        let mut worst = 0.0f64;
+        for _ in 0..1200 {
+            a.advance(1e-2).unwrap();
+            b.advance(1e-2).unwrap();
+            let (oa, ob) = (flat(&a.outputs().unwrap()), flat(&b.outputs().unwrap()));
+            worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
+        }
+        eprintln!("{controller:?}, flexible {flexible}: halving the step changes outputs by {worst:.3e}");
+        assert!(worst < 1e-8, "{controller:?} flexible={flexible}: {worst:e}");
+    }
+}
+
+/// Parameter validation names the parameter.
+#[test]
+fn bad_parameters_are_named() {
+    let bad = [
+        (ServicerParameters { control_period: 0.0, ..Default::default() }, "controlPeriod"),
+        (ServicerParameters { integration_step: 3e-4, ..Default::default() }, "integrationStep"),
+        (ServicerParameters { null_space_damping: f64::NAN, ..Default::default() }, "nullSpaceDamping"),
+        (ServicerParameters { q0: Vector7::repeat(f64::INFINITY), ..Default::default() }, "q0[1]"),
+    ];
+    for (p, name) in bad {
+        let e = Servicer::new(Model::servicer(), p).unwrap_err().to_string();
+        assert!(e.contains(name), "{e} should name {name}");
+    }
+    let mut p = ServicerParameters::default();
+    p.maneuver.duration = -1.0;
+    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("maneuver.duration"));
+    p = ServicerParameters::default();
+    p.elasticity.stiffness[4] = 0.0;
+    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("joint.stiffness[5]"));
+}
+
+/// Controller 0 passes tauCommand through (sampled and held) and a NaN command is rejected.
+#[test]
+fn external_torque_is_sampled_and_held() {
+    let p = ServicerParameters { controller: ControllerKind::External, flexible_joints: false, ..Default::default() };
+    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut i = *s.inputs();
+    i.tau_command = Vector7::from([0.5, -0.2, 0.1, 0.3, 0.0, 0.01, -0.01]);
+    s.set_inputs(i);
+    s.advance(1.5e-3).unwrap();
+    // The instant at 0 was sampled before the command was set; the one at 1 ms sees it.
+    assert_eq!(s.outputs().unwrap().tau, i.tau_command);
+    assert!(s.outputs().unwrap().qd.norm() > 0.0);
+    i.tau_command[3] = f64::NAN;
+    s.set_inputs(i);
+    let e = s.advance(1e-3).unwrap_err().to_string();
+    assert!(e.contains("tauCommand[4]"), "{e}");
+}
