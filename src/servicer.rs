@@ -87,8 +87,10 @@ pub struct ServicerParameters {
     pub q0: Vector7,
     /// Uniform gravity (m/s², inertial).
     pub gravity: Vector3<f64>,
-    /// RK4 step (s), a divisor of the control period; 0 = automatic: 0.5 ms rigid, 0.25 ms
-    /// flexible (each meets the design's 1e-8 step-halving accuracy on the default run).
+    /// RK4 step (s), a divisor of the control period; 0 = automatic: 1 ms rigid, 0.5 ms
+    /// flexible. Halving them changes every output of the default 12 s run by ≤ 1e-12 (rigid)
+    /// and ≤ 1.5e-9 (flexible, ID), inside the design's 1e-8 (test
+    /// `automatic_integration_step_is_converged`).
     pub integration_step: f64,
     pub maneuver: ManeuverParameters,
 }
@@ -113,8 +115,8 @@ impl Default for ServicerParameters {
 }
 
 /// Automatic integration steps (see [`ServicerParameters::integration_step`]).
-pub const AUTO_STEP_RIGID: f64 = 5e-4;
-pub const AUTO_STEP_FLEXIBLE: f64 = 2.5e-4;
+pub const AUTO_STEP_RIGID: f64 = 1e-3;
+pub const AUTO_STEP_FLEXIBLE: f64 = 5e-4;
 
 impl ServicerParameters {
     /// The RK4 step actually used.

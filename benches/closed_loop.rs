@@ -1,0 +1,29 @@
+//! Criterion benchmarks of one control period (controller + plant) of the closed loop:
+//! `cargo bench --bench closed_loop`. Each iteration advances the loop by 1 ms from a state in
+//! the middle of the default manoeuvre (automatic integration step: 1 ms rigid, 0.5 ms
+//! flexible).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use free_floating_servicer::multibody::Model;
+use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
+
+fn control_period(c: &mut Criterion) {
+    for controller in [ControllerKind::External, ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
+        for flexible in [false, true] {
+            let p = ServicerParameters { controller, flexible_joints: flexible, ..Default::default() };
+            let mut s = Servicer::new(Model::servicer(), p).unwrap();
+            s.advance(4.0).unwrap();
+            let start = s.clone();
+            let name = format!("control_period {:?} {}", controller, if flexible { "flexible" } else { "rigid" });
+            c.bench_function(&name, |b| {
+                b.iter_batched_ref(|| start.clone(), |s| s.advance(1e-3).unwrap(), criterion::BatchSize::SmallInput)
+            });
+        }
+    }
+    let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    s.advance(4.0).unwrap();
+    c.bench_function("outputs (all of DESIGN §5)", |b| b.iter(|| s.outputs().unwrap()));
+}
+
+criterion_group!(benches, control_period);
+criterion_main!(benches);
