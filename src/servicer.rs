@@ -387,7 +387,6 @@ impl Servicer {
         let h = crba(&mut plant.data);
         let jac = flange_jacobian(&plant.data);
         let bias = nonlinear_effects(&mut plant.data, &nu, &g);
-        plant.update_kinematics(&s);
         let pb = base_momentum(&plant.data);
         let reduced: ReducedDynamics = reduced_dynamics(&h, &bias, &jac, &pb)?;
         let os = OperationalSpace::new(&reduced)?;
