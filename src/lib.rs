@@ -10,6 +10,14 @@
 //! - Quaternions are scalar-first (w, x, y, z).
 //! - Generalized velocity ν ∈ ℝ¹³: base COM velocity and base angular velocity, both in
 //!   inertial coordinates, then the 7 joint rates.
+//!
+//! FMU export: [`fmu`] is the generic, safe layer (model trait, variable table,
+//! modelDescription.xml, state format); `fmi2` is the C ABI (the only `unsafe` code);
+//! [`models`] lists the exported models.
 #![deny(unsafe_code)]
 
+pub mod fmi2;
+pub mod fmu;
+pub mod models;
 pub mod multibody;
+pub mod tumbling_target;

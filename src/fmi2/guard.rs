@@ -1,0 +1,641 @@
+//! The one wrapper between the C ABI and the safe [`Instance`]: panics are caught, pointers
+//! are checked before they become slices or references, and the `Result` becomes an
+//! `fmi2Status` here and nowhere else.
+
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use fmi_sys::fmi2 as sys;
+use sys::{fmi2Boolean, fmi2Byte, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String};
+
+use super::callback::{to_cstring, CallbackSink};
+use crate::fmu::instance::{FmiError, FmiResult, Instance};
+use crate::fmu::log::{LogCategory, LogLevel, LogSink, NullSink};
+use crate::fmu::registry::find_by_guid;
+use crate::models::MODELS;
+
+const MAGIC: u64 = 0x4646_5346_4d55_3249; // "FFSFMU2I"
+
+/// What `fmi2Component` points at.
+pub(crate) struct Component {
+    magic: u64,
+    instance: Instance,
+    /// Strings returned by the last `fmi2GetString` (valid until the next call, as FMI says).
+    strings: Vec<CString>,
+    string_values: Vec<String>,
+}
+
+fn status(r: &FmiResult) -> fmi2Status {
+    match r {
+        Ok(()) => sys::fmi2Status_fmi2OK,
+        Err(FmiError::Discard(_)) => sys::fmi2Status_fmi2Discard,
+        Err(FmiError::Error(_)) => sys::fmi2Status_fmi2Error,
+        Err(FmiError::Fatal(_)) => sys::fmi2Status_fmi2Fatal,
+    }
+}
+
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "non-string panic payload".to_string()
+    }
+}
+
+/// Run `f` on the component behind `c`: NULL and magic checks, panic containment, status.
+///
+/// # Safety
+/// `c` is NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
+unsafe fn run(c: fmi2Component, function: &str, f: impl FnOnce(&mut Component) -> FmiResult) -> fmi2Status {
+    if c.is_null() {
+        return sys::fmi2Status_fmi2Error;
+    }
+    // SAFETY: per the contract above, `c` points at a live Component owned by the importer,
+    // which calls one function of one instance at a time.
+    let comp = unsafe { &mut *(c as *mut Component) };
+    if comp.magic != MAGIC {
+        return sys::fmi2Status_fmi2Error;
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *comp))) {
+        Ok(r) => status(&r),
+        Err(payload) => {
+            let msg = format!("internal error (panic): {}", panic_message(&*payload));
+            // Even the report is guarded: a second panic must not cross the boundary either.
+            let r = catch_unwind(AssertUnwindSafe(|| {
+                let e = comp.instance.fail(function, FmiError::Error(msg));
+                status(&Err(e))
+            }));
+            r.unwrap_or(sys::fmi2Status_fmi2Fatal)
+        }
+    }
+}
+
+/// A slice from a C array, or an error (logged) if it is NULL while `n > 0`.
+///
+/// # Safety
+/// If non-NULL, `p` points at `n` valid elements that live for `'a` and are not mutated.
+unsafe fn slice<'a, T>(inst: &mut Instance, function: &str, p: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(inst.fail(function, FmiError::Error(format!("{what} is NULL, but {n} elements were announced"))));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(inst.fail(function, FmiError::Error(format!("{what}: {n} elements is more than memory can hold"))));
+    }
+    // SAFETY: non-NULL, length checked; the caller guarantees validity.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// A mutable slice from a C array (see [`slice`]).
+///
+/// # Safety
+/// If non-NULL, `p` points at `n` writable elements exclusively ours for `'a`.
+unsafe fn slice_mut<'a, T>(inst: &mut Instance, function: &str, p: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(inst.fail(function, FmiError::Error(format!("{what} is NULL, but {n} elements were announced"))));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(inst.fail(function, FmiError::Error(format!("{what}: {n} elements is more than memory can hold"))));
+    }
+    // SAFETY: as above, and the importer gave us exclusive use of the output array.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A `&str` from a C string argument.
+///
+/// # Safety
+/// `p` is NULL or a valid NUL-terminated string living for `'a`.
+unsafe fn c_str<'a>(p: *const c_char) -> Result<&'a str, &'static str> {
+    if p.is_null() {
+        return Err("NULL");
+    }
+    // SAFETY: non-NULL and NUL-terminated per the contract.
+    unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| "not UTF-8")
+}
+
+/// Check an out-pointer, logging an error if it is NULL.
+fn non_null<T>(inst: &mut Instance, function: &str, p: *mut T, what: &str) -> FmiResult {
+    if p.is_null() {
+        return Err(inst.fail(function, FmiError::Error(format!("{what} is NULL"))));
+    }
+    Ok(())
+}
+
+// ----- common functions -----------------------------------------------------------------------
+
+pub(crate) fn get_types_platform() -> *const c_char {
+    sys::fmi2TypesPlatform.as_ptr() as *const c_char
+}
+
+pub(crate) fn get_version() -> *const c_char {
+    sys::fmi2Version.as_ptr() as *const c_char
+}
+
+/// # Safety
+/// Arguments as in FMI 2.0 `fmi2Instantiate`.
+pub(crate) unsafe fn instantiate(
+    instance_name: fmi2String,
+    fmu_type: sys::fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const sys::fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NULL or a valid struct per FMI 2.0; copied, not kept.
+        let callbacks: Option<sys::fmi2CallbackFunctions> = unsafe { functions.as_ref() }.copied();
+        // SAFETY: NULL or valid C strings per FMI 2.0.
+        let name = unsafe { c_str(instance_name) };
+        let label = name.unwrap_or("?");
+        let sink: Box<dyn LogSink> = match &callbacks {
+            Some(f) => Box::new(CallbackSink::new(f, label)),
+            None => Box::new(NullSink),
+        };
+        let fail = |msg: String| -> fmi2Component {
+            sink.emit(LogLevel::Error, LogCategory::Errors, &format!("fmi2Instantiate: {msg}"));
+            std::ptr::null_mut()
+        };
+        if callbacks.is_none() {
+            return std::ptr::null_mut();
+        }
+        let name = match name {
+            Ok("") => return fail("instanceName must not be empty".into()),
+            Ok(n) => n,
+            Err(why) => return fail(format!("instanceName must be a UTF-8 C string, received {why}")),
+        };
+        if fmu_type != sys::fmi2Type_fmi2CoSimulation {
+            return fail(format!(
+                "fmuType must be fmi2CoSimulation ({}): this FMU implements Co-Simulation only, received {fmu_type}",
+                sys::fmi2Type_fmi2CoSimulation
+            ));
+        }
+        // SAFETY: as above.
+        let guid = match unsafe { c_str(guid) } {
+            Ok(g) => g,
+            Err(why) => return fail(format!("fmuGUID must be a UTF-8 C string, received {why}")),
+        };
+        let entry = match find_by_guid(MODELS, guid) {
+            Ok(e) => e,
+            Err(msg) => return fail(msg),
+        };
+        // SAFETY: as above.
+        let location = match unsafe { c_str(resource_location) } {
+            Ok(l) => Some(l),
+            Err("NULL") => None,
+            Err(why) => {
+                sink.emit(LogLevel::Warning, LogCategory::Warnings, &format!("fmuResourceLocation ignored: {why}"));
+                None
+            }
+        };
+        let sink = Box::new(CallbackSink::new(callbacks.as_ref().expect("checked"), name));
+        match Instance::new(entry, name, location, sink, logging_on != 0) {
+            Ok(instance) => {
+                let comp = Box::new(Component { magic: MAGIC, instance, strings: Vec::new(), string_values: Vec::new() });
+                Box::into_raw(comp) as fmi2Component
+            }
+            Err(msg) => fail(format!("{} could not be instantiated: {msg}", entry.name())),
+        }
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// # Safety
+/// `c` is NULL or a live component; it is invalid afterwards.
+pub(crate) unsafe fn free_instance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a live component per the contract.
+        let comp = unsafe { &mut *(c as *mut Component) };
+        if comp.magic != MAGIC {
+            return;
+        }
+        comp.magic = 0;
+        let live = comp.instance.live_states();
+        if live > 0 {
+            comp.instance.log().event(&format!("fmi2FreeInstance: freeing {live} FMU state(s) not freed by the importer"));
+        }
+        // SAFETY: created by Box::into_raw in `instantiate`, freed once (magic cleared above).
+        drop(unsafe { Box::from_raw(c as *mut Component) });
+    }));
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2SetDebugLogging` arguments.
+pub(crate) unsafe fn set_debug_logging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    unsafe {
+        run(c, F, |comp| {
+            let cats = slice(&mut comp.instance, F, categories, n, "categories")?;
+            let mut names = Vec::with_capacity(n);
+            for (i, p) in cats.iter().enumerate() {
+                match c_str(*p) {
+                    Ok(s) => names.push(s),
+                    Err(why) => {
+                        return Err(comp.instance.fail(F, FmiError::Error(format!("categories[{i}] is {why}"))));
+                    }
+                }
+            }
+            comp.instance.set_debug_logging(on != 0, &names)
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub(crate) unsafe fn setup_experiment(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        run(c, "fmi2SetupExperiment", |comp| {
+            comp.instance.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start,
+                (stop_defined != 0).then_some(stop),
+            )
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub(crate) unsafe fn enter_initialization_mode(c: fmi2Component) -> fmi2Status {
+    unsafe { run(c, "fmi2EnterInitializationMode", |comp| comp.instance.enter_initialization_mode()) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub(crate) unsafe fn exit_initialization_mode(c: fmi2Component) -> fmi2Status {
+    unsafe { run(c, "fmi2ExitInitializationMode", |comp| comp.instance.exit_initialization_mode()) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub(crate) unsafe fn terminate(c: fmi2Component) -> fmi2Status {
+    unsafe { run(c, "fmi2Terminate", |comp| comp.instance.terminate()) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub(crate) unsafe fn reset(c: fmi2Component) -> fmi2Status {
+    unsafe { run(c, "fmi2Reset", |comp| comp.instance.reset()) }
+}
+
+// ----- getters and setters --------------------------------------------------------------------
+
+/// # Safety
+/// FMI 2.0 `fmi2GetReal` arguments.
+pub(crate) unsafe fn get_real(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Real) -> fmi2Status {
+    const F: &str = "fmi2GetReal";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let out = slice_mut(&mut comp.instance, F, value, n, "value")?;
+            comp.instance.get_real(vrs, out)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetInteger` arguments.
+pub(crate) unsafe fn get_integer(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Integer) -> fmi2Status {
+    const F: &str = "fmi2GetInteger";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let out = slice_mut(&mut comp.instance, F, value, n, "value")?;
+            comp.instance.get_integer(vrs, out)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetBoolean` arguments.
+pub(crate) unsafe fn get_boolean(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    const F: &str = "fmi2GetBoolean";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let out = slice_mut(&mut comp.instance, F, value, n, "value")?;
+            // Small fixed buffer so that the common case does not allocate.
+            let mut buf = [false; 32];
+            let mut big;
+            let tmp: &mut [bool] = if n <= buf.len() {
+                &mut buf[..n]
+            } else {
+                big = vec![false; n];
+                &mut big
+            };
+            comp.instance.get_boolean(vrs, tmp)?;
+            for (o, b) in out.iter_mut().zip(tmp.iter()) {
+                *o = fmi2Boolean::from(*b);
+            }
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetString` arguments.
+pub(crate) unsafe fn get_string(c: fmi2Component, vr: *const u32, n: usize, value: *mut fmi2String) -> fmi2Status {
+    const F: &str = "fmi2GetString";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let out = slice_mut(&mut comp.instance, F, value, n, "value")?;
+            let mut values = std::mem::take(&mut comp.string_values);
+            let r = comp.instance.get_string(vrs, &mut values);
+            if r.is_ok() {
+                comp.strings = values.iter().map(|s| to_cstring(s)).collect();
+                for (o, s) in out.iter_mut().zip(&comp.strings) {
+                    *o = s.as_ptr();
+                }
+            }
+            comp.string_values = values;
+            r
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2SetReal` arguments.
+pub(crate) unsafe fn set_real(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Real) -> fmi2Status {
+    const F: &str = "fmi2SetReal";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let vals = slice(&mut comp.instance, F, value, n, "value")?;
+            comp.instance.set_real(vrs, vals)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2SetInteger` arguments.
+pub(crate) unsafe fn set_integer(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Integer) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let vals = slice(&mut comp.instance, F, value, n, "value")?;
+            comp.instance.set_integer(vrs, vals)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2SetBoolean` arguments.
+pub(crate) unsafe fn set_boolean(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2Boolean) -> fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let vals = slice(&mut comp.instance, F, value, n, "value")?;
+            let mut buf = [false; 32];
+            let mut big;
+            let tmp: &mut [bool] = if n <= buf.len() {
+                &mut buf[..n]
+            } else {
+                big = vec![false; n];
+                &mut big
+            };
+            for (t, v) in tmp.iter_mut().zip(vals) {
+                *t = *v != 0;
+            }
+            comp.instance.set_boolean(vrs, tmp)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2SetString` arguments.
+pub(crate) unsafe fn set_string(c: fmi2Component, vr: *const u32, n: usize, value: *const fmi2String) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    unsafe {
+        run(c, F, |comp| {
+            let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
+            let vals = slice(&mut comp.instance, F, value, n, "value")?;
+            let mut strs = Vec::with_capacity(n);
+            for (i, p) in vals.iter().enumerate() {
+                match c_str(*p) {
+                    Ok(s) => strs.push(s),
+                    Err(why) => return Err(comp.instance.fail(F, FmiError::Error(format!("value[{i}] is {why}")))),
+                }
+            }
+            comp.instance.set_string(vrs, &strs)
+        })
+    }
+}
+
+// ----- FMU state ------------------------------------------------------------------------------
+
+fn handle(state: fmi2FMUstate) -> Option<usize> {
+    (!state.is_null()).then_some(state as usize)
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetFMUstate` arguments.
+pub(crate) unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, state, "FMUstate")?;
+            let h = comp.instance.get_fmu_state(handle(*state))?;
+            *state = h as fmi2FMUstate;
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `state` is opaque (never dereferenced).
+pub(crate) unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    unsafe {
+        run(c, F, |comp| match handle(state) {
+            None => Err(comp.instance.fail(F, FmiError::Error("FMUstate is NULL".into()))),
+            Some(h) => comp.instance.set_fmu_state(h),
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2FreeFMUstate` arguments.
+pub(crate) unsafe fn free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, state, "FMUstate")?;
+            // FMI 2.0: a NULL *FMUstate is ignored.
+            if let Some(h) = handle(*state) {
+                comp.instance.free_fmu_state(h)?;
+                *state = std::ptr::null_mut();
+            }
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2SerializedFMUstateSize` arguments.
+pub(crate) unsafe fn serialized_size(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, size, "size")?;
+            let h = handle(state).ok_or_else(|| comp.instance.fail(F, FmiError::Error("FMUstate is NULL".into())))?;
+            *size = comp.instance.serialized_size(h)?;
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2SerializeFMUstate` arguments.
+pub(crate) unsafe fn serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    unsafe {
+        run(c, F, |comp| {
+            let h = handle(state).ok_or_else(|| comp.instance.fail(F, FmiError::Error("FMUstate is NULL".into())))?;
+            let buf = slice_mut(&mut comp.instance, F, out as *mut u8, size, "serializedState")?;
+            comp.instance.serialize_fmu_state(h, buf)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2DeSerializeFMUstate` arguments.
+pub(crate) unsafe fn deserialize_fmu_state(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, state, "FMUstate")?;
+            let b = slice(&mut comp.instance, F, bytes as *const u8, size, "serializedState")?;
+            let h = comp.instance.deserialize_fmu_state(b, handle(*state))?;
+            *state = h as fmi2FMUstate;
+            Ok(())
+        })
+    }
+}
+
+// ----- capabilities not provided --------------------------------------------------------------
+
+/// # Safety
+/// `c` is NULL or a live component (no other argument is read).
+pub(crate) unsafe fn unsupported(c: fmi2Component, function: &'static str, flag: &'static str) -> fmi2Status {
+    unsafe { run(c, function, |comp| comp.instance.unsupported(function, flag)) }
+}
+
+// ----- Co-Simulation --------------------------------------------------------------------------
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub(crate) unsafe fn do_step(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status {
+    unsafe { run(c, "fmi2DoStep", |comp| comp.instance.do_step(t, h, no_prior != 0)) }
+}
+
+/// # Safety
+/// `c` is NULL or a live component.
+pub(crate) unsafe fn cancel_step(c: fmi2Component) -> fmi2Status {
+    unsafe { run(c, "fmi2CancelStep", |comp| comp.instance.cancel_step()) }
+}
+
+fn kind_name(kind: sys::fmi2StatusKind) -> String {
+    match kind {
+        sys::fmi2StatusKind_fmi2DoStepStatus => "fmi2DoStepStatus".into(),
+        sys::fmi2StatusKind_fmi2PendingStatus => "fmi2PendingStatus".into(),
+        sys::fmi2StatusKind_fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime".into(),
+        sys::fmi2StatusKind_fmi2Terminated => "fmi2Terminated".into(),
+        k => format!("{k} (not an fmi2StatusKind)"),
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetStatus` arguments.
+pub(crate) unsafe fn get_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    const F: &str = "fmi2GetStatus";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, value, "value")?;
+            comp.instance.status_unavailable(F, &kind_name(kind))
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetRealStatus` arguments.
+pub(crate) unsafe fn get_real_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    const F: &str = "fmi2GetRealStatus";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, value, "value")?;
+            if kind == sys::fmi2StatusKind_fmi2LastSuccessfulTime {
+                *value = comp.instance.last_successful_time()?;
+                Ok(())
+            } else {
+                comp.instance.status_unavailable(F, &kind_name(kind))
+            }
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetIntegerStatus` arguments.
+pub(crate) unsafe fn get_integer_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    const F: &str = "fmi2GetIntegerStatus";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, value, "value")?;
+            comp.instance.status_unavailable(F, &kind_name(kind))
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetBooleanStatus` arguments.
+pub(crate) unsafe fn get_boolean_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, value, "value")?;
+            if kind == sys::fmi2StatusKind_fmi2Terminated {
+                *value = fmi2Boolean::from(comp.instance.terminated_status()?);
+                Ok(())
+            } else {
+                comp.instance.status_unavailable(F, &kind_name(kind))
+            }
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 `fmi2GetStringStatus` arguments.
+pub(crate) unsafe fn get_string_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    const F: &str = "fmi2GetStringStatus";
+    unsafe {
+        run(c, F, |comp| {
+            non_null(&mut comp.instance, F, value, "value")?;
+            comp.instance.status_unavailable(F, &kind_name(kind))
+        })
+    }
+}
+

@@ -1,0 +1,771 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation call-sequence state machine, value-reference,
+//! type, causality/variability, range and finiteness checks, time bookkeeping and FMU states,
+//! all in safe Rust. The C layer (`crate::fmi2`) only turns pointers into slices and statuses.
+//!
+//! The allowed calls per state follow the state table of the FMI 2.0.4 standard for
+//! Co-Simulation (§4.2.4, as the Modelica Reference-FMUs encode it). A function returning
+//! `fmi2Error` leaves the instance in state `Error` (standard §2.1.3): from there only getters,
+//! `fmi2SetFMUstate`, `fmi2Reset` and `fmi2FreeInstance` help.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::PathBuf;
+
+use super::log::{LogCategory, LogLevel, LogSink, Logger, ModelLog};
+use super::model::{InstantiateContext, ModelError};
+use super::registry::{DynModel, ModelEntry};
+use super::resource::resource_dir_from_uri;
+use super::state::{self, StateReader, StateWriter};
+use super::variables::{Causality, Initial, ScalarVariable, TableMeta, VarType, Variability};
+
+/// States of the FMI 2.0 Co-Simulation state machine. `StepInProgress` and `StepCanceled` are
+/// never entered (steps are synchronous) but named so that messages can list them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiState {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepInProgress,
+    StepFailed,
+    StepCanceled,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl FmiState {
+    fn to_byte(self) -> u8 {
+        self as u8
+    }
+    fn from_byte(b: u8) -> Option<Self> {
+        use FmiState::*;
+        [Instantiated, InitializationMode, StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated, Error, Fatal]
+            .get(b as usize)
+            .copied()
+    }
+}
+
+impl fmt::Display for FmiState {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = match self {
+            FmiState::Instantiated => "instantiated",
+            FmiState::InitializationMode => "initializationMode",
+            FmiState::StepComplete => "stepComplete",
+            FmiState::StepInProgress => "stepInProgress",
+            FmiState::StepFailed => "stepFailed",
+            FmiState::StepCanceled => "stepCanceled",
+            FmiState::Terminated => "terminated",
+            FmiState::Error => "error",
+            FmiState::Fatal => "fatal",
+        };
+        f.write_str(s)
+    }
+}
+
+use FmiState as S;
+
+// Allowed states per function (FMI 2.0 CS state table).
+const ANY_BUT_FATAL: &[S] = &[
+    S::Instantiated,
+    S::InitializationMode,
+    S::StepComplete,
+    S::StepInProgress,
+    S::StepFailed,
+    S::StepCanceled,
+    S::Terminated,
+    S::Error,
+];
+const FREE_LIKE: &[S] =
+    &[S::Instantiated, S::InitializationMode, S::StepComplete, S::StepFailed, S::StepCanceled, S::Terminated, S::Error];
+const GET: &[S] = &[S::InitializationMode, S::StepComplete, S::StepFailed, S::StepCanceled, S::Terminated, S::Error];
+const SET: &[S] = &[S::Instantiated, S::InitializationMode, S::StepComplete];
+const TERMINATE: &[S] = &[S::StepComplete, S::StepFailed];
+const STATUS: &[S] = &[S::StepComplete, S::StepInProgress, S::StepFailed, S::Terminated];
+const SET_INPUT_DER: &[S] = &[S::Instantiated, S::InitializationMode, S::StepComplete];
+const GET_OUTPUT_DER: &[S] = &[S::StepComplete, S::StepFailed, S::StepCanceled, S::Terminated, S::Error];
+
+/// Why an FMI call failed; the C layer maps it to `fmi2Discard` / `fmi2Error` / `fmi2Fatal`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FmiError {
+    Discard(String),
+    Error(String),
+    Fatal(String),
+}
+
+impl FmiError {
+    pub fn message(&self) -> &str {
+        match self {
+            FmiError::Discard(m) | FmiError::Error(m) | FmiError::Fatal(m) => m,
+        }
+    }
+}
+
+impl From<ModelError> for FmiError {
+    fn from(e: ModelError) -> Self {
+        match e {
+            ModelError::Discard(m) => FmiError::Discard(m),
+            ModelError::Error(m) => FmiError::Error(m),
+            ModelError::Fatal(m) => FmiError::Fatal(m),
+        }
+    }
+}
+
+pub type FmiResult<T = ()> = Result<T, FmiError>;
+
+fn err<T>(message: String) -> FmiResult<T> {
+    Err(FmiError::Error(message))
+}
+
+/// A saved FMU state (`fmi2FMUstate` points at one of these; only the instance dereferences it).
+#[derive(Debug)]
+pub struct Snapshot {
+    bytes: Vec<u8>,
+}
+
+/// An opaque handle of a [`Snapshot`] owned by an instance (its address).
+pub type StateHandle = usize;
+
+/// Relative tolerance when comparing the master's `currentCommunicationPoint` with ours.
+const TIME_EPS: f64 = 1e-9;
+
+/// One instance of one model.
+pub struct Instance {
+    entry: &'static ModelEntry,
+    meta: &'static TableMeta,
+    name: String,
+    resource_dir: Option<PathBuf>,
+    logger: Logger,
+    model: Box<dyn DynModel>,
+    state: FmiState,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    dirty: bool,
+    snapshots: BTreeMap<StateHandle, Box<Snapshot>>,
+}
+
+impl fmt::Debug for Instance {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Instance")
+            .field("model", &self.meta.info.name)
+            .field("name", &self.name)
+            .field("state", &self.state)
+            .field("time", &self.time)
+            .finish()
+    }
+}
+
+impl Instance {
+    /// `fmi2Instantiate` for a Co-Simulation instance of `entry`. `resource_location` is the raw
+    /// `fmuResourceLocation`. Errors are messages for the logger (the C layer returns NULL).
+    pub fn new(
+        entry: &'static ModelEntry,
+        name: &str,
+        resource_location: Option<&str>,
+        sink: Box<dyn LogSink>,
+        logging_on: bool,
+    ) -> Result<Self, String> {
+        let logger = Logger::new(sink, logging_on);
+        let log: &dyn ModelLog = &logger;
+        let resource_dir = match resource_location {
+            None | Some("") => None,
+            Some(uri) => match resource_dir_from_uri(uri) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    log.warning(&format!("fmuResourceLocation ignored: {e}"));
+                    None
+                }
+            },
+        };
+        let meta = (entry.meta)();
+        let model = Self::create_model(entry, name, resource_dir.as_deref(), log).map_err(|e| e.message().to_string())?;
+        let inst = Instance {
+            entry,
+            meta,
+            name: name.to_string(),
+            resource_dir,
+            logger,
+            model,
+            state: S::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            dirty: true,
+            snapshots: BTreeMap::new(),
+        };
+        inst.event(&format!(
+            "instantiated {} \"{}\" (GUID {}), resources {:?}",
+            meta.info.name, inst.name, meta.guid, inst.resource_dir
+        ));
+        Ok(inst)
+    }
+
+    /// Instantiate the model and apply the table's start values through its setters.
+    fn create_model(
+        entry: &'static ModelEntry,
+        name: &str,
+        resource_dir: Option<&std::path::Path>,
+        log: &dyn ModelLog,
+    ) -> FmiResult<Box<dyn DynModel>> {
+        let ctx = InstantiateContext { instance_name: name, resource_dir, log };
+        let mut model = (entry.instantiate)(&ctx)?;
+        let meta = (entry.meta)();
+        for (i, v) in meta.variables.iter().enumerate() {
+            let Some(start) = &v.start else { continue };
+            if !v.settable {
+                continue;
+            }
+            use super::variables::Value;
+            let done = match start {
+                Value::Real(x) => model.set_real(i, *x),
+                Value::Integer(x) => model.set_integer(i, *x),
+                Value::Boolean(x) => model.set_boolean(i, *x),
+                Value::String(x) => model.set_string(i, x),
+            };
+            if done.is_none() {
+                return Err(FmiError::Fatal(format!("start value of `{}` could not be applied (table bug)", v.name)));
+            }
+        }
+        Ok(model)
+    }
+
+    pub fn state(&self) -> FmiState {
+        self.state
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn model_name(&self) -> &'static str {
+        self.meta.info.name
+    }
+    pub fn instance_name(&self) -> &str {
+        &self.name
+    }
+    pub fn log(&self) -> &dyn ModelLog {
+        &self.logger
+    }
+
+    fn event(&self, message: &str) {
+        self.logger.log(LogLevel::Ok, LogCategory::Events, message);
+    }
+
+    /// Log `e` and move to the state FMI 2.0 prescribes after it. Every error path goes here.
+    pub fn fail(&mut self, function: &str, e: FmiError) -> FmiError {
+        let (level, next) = match &e {
+            FmiError::Discard(_) => (LogLevel::Warning, None),
+            FmiError::Error(_) => (LogLevel::Error, Some(S::Error)),
+            FmiError::Fatal(_) => (LogLevel::Fatal, Some(S::Fatal)),
+        };
+        let category = if level == LogLevel::Warning { LogCategory::Warnings } else { LogCategory::Errors };
+        self.logger.log(level, category, &format!("{function}: {}", e.message()));
+        if let Some(s) = next {
+            if self.state != S::Fatal {
+                self.state = s;
+            }
+        }
+        e
+    }
+
+    fn allowed(&self, states: &[FmiState]) -> FmiResult {
+        if states.contains(&self.state) {
+            return Ok(());
+        }
+        let list: Vec<String> = states.iter().map(|s| s.to_string()).collect();
+        err(format!("not allowed in state {}; allowed in: {}", self.state, list.join(", ")))
+    }
+
+    /// Run `f` after the state check, routing every error through [`Instance::fail`].
+    fn call<T>(&mut self, function: &str, states: &[FmiState], f: impl FnOnce(&mut Self) -> FmiResult<T>) -> FmiResult<T> {
+        let r = self.allowed(states).and_then(|()| f(self));
+        r.map_err(|e| self.fail(function, e))
+    }
+
+    // ----- common functions -------------------------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> FmiResult {
+        self.call("fmi2SetDebugLogging", ANY_BUT_FATAL, |s| {
+            if categories.is_empty() {
+                s.logger.set_all(on);
+                Ok(())
+            } else {
+                s.logger.set_categories(on, categories).map_err(FmiError::Error)
+            }
+        })
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> FmiResult {
+        self.call("fmi2SetupExperiment", &[S::Instantiated], |s| {
+            if !start.is_finite() {
+                return err(format!("startTime must be finite, received {start}"));
+            }
+            if let Some(t) = tolerance {
+                if !(t.is_finite() && t > 0.0) {
+                    return err(format!("tolerance must be finite and > 0, received {t}"));
+                }
+            }
+            if let Some(e) = stop {
+                if !(e.is_finite() && e >= start) {
+                    return err(format!("stopTime must be finite and >= startTime = {start}, received {e}"));
+                }
+            }
+            s.start_time = start;
+            s.time = start;
+            s.last_successful_time = start;
+            s.stop_time = stop;
+            s.event(&format!("setup experiment: start {start}, stop {stop:?}, tolerance {tolerance:?} (fixed-step model)"));
+            Ok(())
+        })
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> FmiResult {
+        self.call("fmi2EnterInitializationMode", &[S::Instantiated], |s| {
+            let t = s.time;
+            s.model.enter_initialization(t, &s.logger)?;
+            s.state = S::InitializationMode;
+            s.dirty = true;
+            s.event("entered initialization mode");
+            Ok(())
+        })
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> FmiResult {
+        self.call("fmi2ExitInitializationMode", &[S::InitializationMode], |s| {
+            let t = s.time;
+            s.model.exit_initialization(t, &s.logger)?;
+            s.state = S::StepComplete;
+            s.dirty = false;
+            s.event(&format!("exited initialization mode at t = {t}"));
+            Ok(())
+        })
+    }
+
+    pub fn terminate(&mut self) -> FmiResult {
+        self.call("fmi2Terminate", TERMINATE, |s| {
+            s.state = S::Terminated;
+            s.event(&format!("terminated at t = {}", s.time));
+            Ok(())
+        })
+    }
+
+    pub fn reset(&mut self) -> FmiResult {
+        self.call("fmi2Reset", FREE_LIKE, |s| {
+            let model = Self::create_model(s.entry, &s.name, s.resource_dir.as_deref(), &s.logger)?;
+            s.model = model;
+            s.state = S::Instantiated;
+            s.time = 0.0;
+            s.start_time = 0.0;
+            s.stop_time = None;
+            s.last_successful_time = 0.0;
+            s.dirty = true;
+            s.event("reset to the state after instantiation");
+            Ok(())
+        })
+    }
+
+    // ----- getters and setters ----------------------------------------------------------------
+
+    /// The scalar behind `vr`, checked against the expected type.
+    fn scalar(&self, vr: u32, ty: VarType) -> FmiResult<(usize, &'static ScalarVariable)> {
+        let meta = self.meta;
+        match meta.by_vr(vr) {
+            None => err(format!(
+                "unknown value reference {vr}: {} has value references 0..{}",
+                meta.info.name,
+                meta.variables.len().saturating_sub(1)
+            )),
+            Some(v) if v.var_type != ty => err(format!(
+                "value reference {vr} is `{}`, a {}, not a {}",
+                v.name,
+                v.var_type.as_str(),
+                ty.as_str()
+            )),
+            Some(v) => Ok((vr as usize, v)),
+        }
+    }
+
+    fn ensure_outputs(&mut self) -> FmiResult {
+        if self.dirty && self.state != S::Error {
+            let t = self.time;
+            self.model.update_outputs(t, &self.logger)?;
+            self.dirty = false;
+        }
+        Ok(())
+    }
+
+    fn check_lengths(nvr: usize, nvalues: usize) -> FmiResult {
+        if nvr != nvalues {
+            return err(format!("{nvr} value references but {nvalues} values"));
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
+        self.call("fmi2GetReal", GET, |s| {
+            Self::check_lengths(vrs.len(), out.len())?;
+            s.ensure_outputs()?;
+            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                let (i, _) = s.scalar(*vr, VarType::Real)?;
+                *o = s.model.get_real(i).ok_or_else(|| FmiError::Fatal(format!("no Real getter for {vr}")))?;
+            }
+            Ok(())
+        })
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
+        self.call("fmi2GetInteger", GET, |s| {
+            Self::check_lengths(vrs.len(), out.len())?;
+            s.ensure_outputs()?;
+            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                let (i, _) = s.scalar(*vr, VarType::Integer)?;
+                *o = s.model.get_integer(i).ok_or_else(|| FmiError::Fatal(format!("no Integer getter for {vr}")))?;
+            }
+            Ok(())
+        })
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> FmiResult {
+        self.call("fmi2GetBoolean", GET, |s| {
+            Self::check_lengths(vrs.len(), out.len())?;
+            s.ensure_outputs()?;
+            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+                let (i, _) = s.scalar(*vr, VarType::Boolean)?;
+                *o = s.model.get_boolean(i).ok_or_else(|| FmiError::Fatal(format!("no Boolean getter for {vr}")))?;
+            }
+            Ok(())
+        })
+    }
+
+    /// Strings are appended to `out` (one per value reference).
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut Vec<String>) -> FmiResult {
+        self.call("fmi2GetString", GET, |s| {
+            s.ensure_outputs()?;
+            out.clear();
+            for vr in vrs {
+                let (i, _) = s.scalar(*vr, VarType::String)?;
+                out.push(s.model.get_string(i).ok_or_else(|| FmiError::Fatal(format!("no String getter for {vr}")))?);
+            }
+            Ok(())
+        })
+    }
+
+    /// May `v` be set in the current state? (FMI 2.0 §4.2.4, fmi2SetXXX rows.)
+    fn check_settable(&self, v: &ScalarVariable) -> FmiResult {
+        let kind = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            c => {
+                return err(format!("`{}` is a {}; only parameters and inputs can be set", v.name, c.as_str()));
+            }
+        };
+        let ok = match (self.state, v.causality) {
+            (S::Instantiated, _) => true,
+            (S::InitializationMode, Causality::Input) => true,
+            (S::InitializationMode, _) => v.initial == Some(Initial::Exact),
+            (S::StepComplete, Causality::Input) => true,
+            (S::StepComplete, _) => v.variability == Variability::Tunable,
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            err(format!(
+                "{kind} `{}` is {}: it can be set before fmi2ExitInitializationMode only, the instance is in state {}",
+                v.name,
+                v.variability.as_str(),
+                self.state
+            ))
+        }
+    }
+
+    fn check_range(v: &ScalarVariable, x: f64) -> FmiResult {
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            if !(lo..=hi).contains(&x) {
+                return err(format!("`{}` must be in [{lo}, {hi}], received {x}", v.name));
+            }
+        }
+        Ok(())
+    }
+
+    /// All checks before any value is written, so that a rejected call changes nothing.
+    fn prepare_set(&self, vrs: &[u32], ty: VarType, nvalues: usize) -> FmiResult {
+        Self::check_lengths(vrs.len(), nvalues)?;
+        for vr in vrs {
+            let (_, v) = self.scalar(*vr, ty)?;
+            self.check_settable(v)?;
+        }
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
+        self.call("fmi2SetReal", SET, |s| {
+            s.prepare_set(vrs, VarType::Real, values.len())?;
+            for (vr, x) in vrs.iter().zip(values) {
+                let v = &s.meta.variables[*vr as usize];
+                if !x.is_finite() {
+                    return err(format!("`{}` (value reference {vr}) must be finite, received {x}", v.name));
+                }
+                Self::check_range(v, *x)?;
+            }
+            for (vr, x) in vrs.iter().zip(values) {
+                s.model.set_real(*vr as usize, *x).ok_or_else(|| FmiError::Fatal(format!("no Real setter for {vr}")))?;
+            }
+            s.dirty = true;
+            Ok(())
+        })
+    }
+
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
+        self.call("fmi2SetInteger", SET, |s| {
+            s.prepare_set(vrs, VarType::Integer, values.len())?;
+            for (vr, x) in vrs.iter().zip(values) {
+                Self::check_range(&s.meta.variables[*vr as usize], f64::from(*x))?;
+            }
+            for (vr, x) in vrs.iter().zip(values) {
+                s.model
+                    .set_integer(*vr as usize, *x)
+                    .ok_or_else(|| FmiError::Fatal(format!("no Integer setter for {vr}")))?;
+            }
+            s.dirty = true;
+            Ok(())
+        })
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
+        self.call("fmi2SetBoolean", SET, |s| {
+            s.prepare_set(vrs, VarType::Boolean, values.len())?;
+            for (vr, x) in vrs.iter().zip(values) {
+                s.model
+                    .set_boolean(*vr as usize, *x)
+                    .ok_or_else(|| FmiError::Fatal(format!("no Boolean setter for {vr}")))?;
+            }
+            s.dirty = true;
+            Ok(())
+        })
+    }
+
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> FmiResult {
+        self.call("fmi2SetString", SET, |s| {
+            s.prepare_set(vrs, VarType::String, values.len())?;
+            for (vr, x) in vrs.iter().zip(values) {
+                s.model
+                    .set_string(*vr as usize, x)
+                    .ok_or_else(|| FmiError::Fatal(format!("no String setter for {vr}")))?;
+            }
+            s.dirty = true;
+            Ok(())
+        })
+    }
+
+    // ----- stepping ---------------------------------------------------------------------------
+
+    pub fn do_step(&mut self, t: f64, h: f64, _no_set_state_prior: bool) -> FmiResult {
+        self.call("fmi2DoStep", &[S::StepComplete], |s| {
+            if !t.is_finite() || !h.is_finite() {
+                return err(format!(
+                    "currentCommunicationPoint and communicationStepSize must be finite, received {t} and {h}"
+                ));
+            }
+            if h < 0.0 {
+                return err(format!("communicationStepSize must be >= 0, received {h}"));
+            }
+            let tol = TIME_EPS * s.time.abs().max(1.0);
+            if (t - s.time).abs() > tol {
+                return err(format!(
+                    "currentCommunicationPoint must be the time reached by the last step, expected {}, received {t}",
+                    s.time
+                ));
+            }
+            if let Some(stop) = s.stop_time {
+                if t + h > stop + TIME_EPS * stop.abs().max(1.0) {
+                    return err(format!(
+                        "step to {} goes past stopTime = {stop} given in fmi2SetupExperiment",
+                        t + h
+                    ));
+                }
+            }
+            if s.logger.is_enabled(LogCategory::All) {
+                s.logger.log(LogLevel::Ok, LogCategory::All, &format!("fmi2DoStep t = {t}, h = {h}"));
+            }
+            match s.model.do_step(t, h, &s.logger) {
+                Ok(()) => {
+                    s.time = t + h;
+                    s.last_successful_time = s.time;
+                    s.dirty = false;
+                    Ok(())
+                }
+                Err(ModelError::Discard(m)) => {
+                    s.state = S::StepFailed;
+                    Err(FmiError::Discard(m))
+                }
+                Err(e) => Err(e.into()),
+            }
+        })
+    }
+
+    pub fn cancel_step(&mut self) -> FmiResult {
+        self.call("fmi2CancelStep", &[S::StepInProgress], |_| {
+            err("no asynchronous step to cancel (canRunAsynchronuously=\"false\")".into())
+        })
+    }
+
+    /// `fmi2GetStatus` / `fmi2GetIntegerStatus` / `fmi2GetStringStatus`: nothing to report,
+    /// since fmi2DoStep never returns fmi2Pending. Answers fmi2Discard, as the standard says.
+    pub fn status_unavailable(&mut self, function: &str, kind: &str) -> FmiResult {
+        self.call(function, STATUS, |_| {
+            Err(FmiError::Discard(format!(
+                "status {kind} is not available: fmi2DoStep is synchronous and never returns fmi2Pending"
+            )))
+        })
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_successful_time(&mut self) -> FmiResult<f64> {
+        self.call("fmi2GetRealStatus", STATUS, |s| Ok(s.last_successful_time))
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: whether the slave wants the simulation to end
+    /// (after a step it had to discard).
+    pub fn terminated_status(&mut self) -> FmiResult<bool> {
+        self.call("fmi2GetBooleanStatus", STATUS, |s| Ok(s.state == S::StepFailed))
+    }
+
+    /// The three functions of unimplemented capabilities; each says which flag tells so.
+    pub fn unsupported(&mut self, function: &str, flag: &str) -> FmiResult {
+        let states = match function {
+            "fmi2SetRealInputDerivatives" => SET_INPUT_DER,
+            "fmi2GetRealOutputDerivatives" => GET_OUTPUT_DER,
+            _ => GET,
+        };
+        self.call(function, states, |_| err(format!("not supported: modelDescription.xml declares {flag}")))
+    }
+
+    // ----- FMU state --------------------------------------------------------------------------
+
+    fn serialize_now(&self) -> Vec<u8> {
+        let mut w = StateWriter::new();
+        w.u8(self.state.to_byte());
+        w.f64(self.time);
+        w.f64(self.start_time);
+        w.bool(self.stop_time.is_some());
+        w.f64(self.stop_time.unwrap_or(0.0));
+        w.f64(self.last_successful_time);
+        w.bool(self.dirty);
+        self.model.save_state(&mut w);
+        state::seal(&self.meta.guid, &w.into_bytes())
+    }
+
+    fn restore(&mut self, bytes: &[u8]) -> FmiResult {
+        let payload = state::open(&self.meta.guid, bytes).map_err(FmiError::Error)?;
+        let mut r = StateReader::new(payload);
+        let e = FmiError::Error;
+        let st = r.u8().map_err(e)?;
+        let st = FmiState::from_byte(st).ok_or_else(|| FmiError::Error(format!("saved FMI state {st} unknown")))?;
+        let time = r.f64().map_err(e)?;
+        let start_time = r.f64().map_err(e)?;
+        let has_stop = r.bool().map_err(e)?;
+        let stop = r.f64().map_err(e)?;
+        let last = r.f64().map_err(e)?;
+        let dirty = r.bool().map_err(e)?;
+        // From here on the model is overwritten: a failure leaves the instance in Error.
+        self.model.load_state(&mut r)?;
+        r.finish().map_err(e)?;
+        self.state = st;
+        self.time = time;
+        self.start_time = start_time;
+        self.stop_time = has_stop.then_some(stop);
+        self.last_successful_time = last;
+        self.dirty = dirty;
+        Ok(())
+    }
+
+    fn snapshot(&self, handle: StateHandle) -> FmiResult<&Snapshot> {
+        self.snapshots
+            .get(&handle)
+            .map(|b| &**b)
+            .ok_or_else(|| FmiError::Error(format!("FMU state {handle:#x} was not created by this instance or was freed")))
+    }
+
+    /// `fmi2GetFMUstate`: overwrite `existing` (one of ours) or create a new state.
+    pub fn get_fmu_state(&mut self, existing: Option<StateHandle>) -> FmiResult<StateHandle> {
+        self.call("fmi2GetFMUstate", FREE_LIKE, |s| {
+            let bytes = s.serialize_now();
+            match existing {
+                Some(h) => {
+                    let snap = s.snapshots.get_mut(&h).ok_or_else(|| {
+                        FmiError::Error(format!("FMU state {h:#x} was not created by this instance or was freed"))
+                    })?;
+                    snap.bytes = bytes;
+                    Ok(h)
+                }
+                None => Ok(s.insert_snapshot(bytes)),
+            }
+        })
+    }
+
+    fn insert_snapshot(&mut self, bytes: Vec<u8>) -> StateHandle {
+        let b = Box::new(Snapshot { bytes });
+        let h = &*b as *const Snapshot as usize;
+        self.snapshots.insert(h, b);
+        h
+    }
+
+    pub fn set_fmu_state(&mut self, handle: StateHandle) -> FmiResult {
+        self.call("fmi2SetFMUstate", FREE_LIKE, |s| {
+            let bytes = s.snapshot(handle)?.bytes.clone();
+            s.restore(&bytes)?;
+            s.event(&format!("FMU state restored at t = {}", s.time));
+            Ok(())
+        })
+    }
+
+    pub fn free_fmu_state(&mut self, handle: StateHandle) -> FmiResult {
+        self.call("fmi2FreeFMUstate", FREE_LIKE, |s| {
+            s.snapshots.remove(&handle).map(|_| ()).ok_or_else(|| {
+                FmiError::Error(format!("FMU state {handle:#x} was not created by this instance or was already freed"))
+            })
+        })
+    }
+
+    pub fn serialized_size(&mut self, handle: StateHandle) -> FmiResult<usize> {
+        self.call("fmi2SerializedFMUstateSize", FREE_LIKE, |s| Ok(s.snapshot(handle)?.bytes.len()))
+    }
+
+    pub fn serialize_fmu_state(&mut self, handle: StateHandle, out: &mut [u8]) -> FmiResult {
+        self.call("fmi2SerializeFMUstate", FREE_LIKE, |s| {
+            let b = &s.snapshot(handle)?.bytes;
+            if out.len() != b.len() {
+                return err(format!(
+                    "buffer size must be fmi2SerializedFMUstateSize = {} bytes, received {}",
+                    b.len(),
+                    out.len()
+                ));
+            }
+            out.copy_from_slice(b);
+            Ok(())
+        })
+    }
+
+    /// `fmi2DeSerializeFMUstate`: check the envelope and keep the bytes as a new state.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: Option<StateHandle>) -> FmiResult<StateHandle> {
+        self.call("fmi2DeSerializeFMUstate", FREE_LIKE, |s| {
+            state::open(&s.meta.guid, bytes).map_err(FmiError::Error)?;
+            match existing {
+                Some(h) => {
+                    let snap = s.snapshots.get_mut(&h).ok_or_else(|| {
+                        FmiError::Error(format!("FMU state {h:#x} was not created by this instance or was freed"))
+                    })?;
+                    snap.bytes = bytes.to_vec();
+                    Ok(h)
+                }
+                None => Ok(s.insert_snapshot(bytes.to_vec())),
+            }
+        })
+    }
+
+    /// Number of live FMU states (freed with the instance).
+    pub fn live_states(&self) -> usize {
+        self.snapshots.len()
+    }
+}

@@ -1,0 +1,24 @@
+//! The generic, safe part of the FMU export: what a model implements ([`FmuModel`]), its one
+//! table of variables ([`variables`]), the modelDescription.xml writer, the serialized-state
+//! format, resource-URI parsing, logging, and the FMI 2.0 Co-Simulation instance with its
+//! call-sequence state machine ([`instance::Instance`]). No `unsafe` here: the C ABI lives in
+//! `crate::fmi2` and only converts pointers.
+//!
+//! Adding a model: implement [`FmuModel`] (its table via [`variables::Var`]) in a file of its
+//! own and add one [`registry::ModelEntry::of`] line to `crate::models::MODELS`.
+
+pub mod instance;
+pub mod log;
+pub mod model;
+pub mod model_description;
+pub mod registry;
+pub mod resource;
+pub mod state;
+pub mod units;
+pub mod variables;
+
+pub use log::{LogCategory, LogLevel, ModelLog};
+pub use model::{DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo};
+pub use registry::ModelEntry;
+pub use state::{StateReader, StateWriter};
+pub use variables::{Var, VariableTable};

@@ -1,0 +1,15 @@
+//! The models this shared library exports. `fmi2Instantiate` picks one by the GUID of its
+//! modelDescription.xml; `fmu-build` writes one .fmu per entry (same binary, renamed to the
+//! model's identifier), and a test checks each checked-in modelDescription.xml.
+//!
+//! Adding a model is one line here (plus the model's own file implementing `FmuModel`).
+
+use crate::fmu::ModelEntry;
+
+mod tumbling_target_fmu;
+
+pub use tumbling_target_fmu::TumblingTarget;
+
+/// Every exported model.
+pub static MODELS: &[ModelEntry] =
+    &[ModelEntry::of::<TumblingTarget>(&[], "modelDescription/TumblingTarget/modelDescription.xml")];

@@ -1,0 +1,205 @@
+//! A target satellite tumbling slowly: the pose, twist and acceleration of its grasp point in
+//! closed form (no integration, so every communication step gives the same outputs).
+//!
+//! Motion: the composition of two constant-rate rotations, a tumble of rate `w_t` about the
+//! inertial unit axis `a_t` and an optional spin of rate `w_s` about the body unit axis `a_s`
+//! (the torque-free motion of an axisymmetric body is of this form):
+//!
+//! R(t) = Rot(a_t, w_t t) · Rot(a_s, w_s t)
+//! ω(t) = w_t a_t + w_s R_t(t) a_s                      (inertial frame)
+//! α(t) = w_t w_s a_t × (R_t(t) a_s)
+//! p(t) = c + R(t) r,  v = ω × (R r),  a = α × (R r) + ω × (ω × (R r))
+//!
+//! with c the centre of mass (fixed: the target is not translating) and r the grasp offset in
+//! the body frame. The grasp frame is parallel to the body frame. Quaternions are scalar first
+//! (w, x, y, z) and continuous in time (they are not folded onto one hemisphere). Units SI.
+
+use nalgebra::{Unit, UnitQuaternion, Vector3};
+
+/// Parameters of the tumbling target.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TumbleParams {
+    /// Tumble axis in the inertial frame (normalized before use; must be non-zero).
+    pub tumble_axis: [f64; 3],
+    /// Tumble rate (rad/s).
+    pub tumble_rate: f64,
+    /// Spin axis in the body frame (normalized before use; may be zero if `spin_rate` is 0).
+    pub spin_axis: [f64; 3],
+    /// Spin rate (rad/s).
+    pub spin_rate: f64,
+    /// Centre of the target in the inertial frame (m).
+    pub center: [f64; 3],
+    /// Grasp point in the target body frame, from the centre (m).
+    pub grasp_offset: [f64; 3],
+}
+
+/// Pose, twist and acceleration of the grasp point, all in the inertial frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GraspState {
+    pub position: [f64; 3],
+    /// Scalar first (w, x, y, z).
+    pub orientation: [f64; 4],
+    pub velocity: [f64; 3],
+    pub angular_velocity: [f64; 3],
+    pub acceleration: [f64; 3],
+    pub angular_acceleration: [f64; 3],
+}
+
+/// Why the parameters do not define a motion.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TumbleError {
+    #[error("tumble.axis must be a non-zero vector, received {0:?}")]
+    ZeroTumbleAxis([f64; 3]),
+    #[error("spin.axis must be a non-zero vector when spin.rate = {rate} != 0, received {axis:?}")]
+    ZeroSpinAxis { axis: [f64; 3], rate: f64 },
+}
+
+fn unit_axis(a: [f64; 3]) -> Option<Unit<Vector3<f64>>> {
+    Unit::try_new(Vector3::from(a), 1e-12)
+}
+
+impl TumbleParams {
+    /// Check that the axes define a motion.
+    pub fn validate(&self) -> Result<(), TumbleError> {
+        if unit_axis(self.tumble_axis).is_none() {
+            return Err(TumbleError::ZeroTumbleAxis(self.tumble_axis));
+        }
+        if self.spin_rate != 0.0 && unit_axis(self.spin_axis).is_none() {
+            return Err(TumbleError::ZeroSpinAxis { axis: self.spin_axis, rate: self.spin_rate });
+        }
+        Ok(())
+    }
+
+    /// The grasp point's state at time `t` (s).
+    pub fn grasp_state(&self, t: f64) -> Result<GraspState, TumbleError> {
+        self.validate()?;
+        let a_t = unit_axis(self.tumble_axis).ok_or(TumbleError::ZeroTumbleAxis(self.tumble_axis))?;
+        let q_t = UnitQuaternion::from_axis_angle(&a_t, self.tumble_rate * t);
+        let (q_s, a_s) = match unit_axis(self.spin_axis) {
+            Some(a_s) if self.spin_rate != 0.0 => (UnitQuaternion::from_axis_angle(&a_s, self.spin_rate * t), *a_s),
+            _ => (UnitQuaternion::identity(), Vector3::zeros()),
+        };
+        let q = q_t * q_s;
+        let spin_inertial = q_t * a_s; // R_t a_s
+        let w = a_t.into_inner() * self.tumble_rate + spin_inertial * self.spin_rate;
+        let alpha = a_t.cross(&spin_inertial) * (self.tumble_rate * self.spin_rate);
+        let r = q * Vector3::from(self.grasp_offset);
+        let p = Vector3::from(self.center) + r;
+        let v = w.cross(&r);
+        let acc = alpha.cross(&r) + w.cross(&v);
+        let c = q.quaternion().coords; // [x, y, z, w]
+        Ok(GraspState {
+            position: p.into(),
+            orientation: [c[3], c[0], c[1], c[2]],
+            velocity: v.into(),
+            angular_velocity: w.into(),
+            acceleration: acc.into(),
+            angular_acceleration: alpha.into(),
+        })
+    }
+}
+
+impl Default for TumbleParams {
+    /// 2 °/s about (0, 0.6, 0.8), no spin, centre (0.6, 0, 1.4) m, grasp offset
+    /// (−0.5, 0, 0.2) m: the grasp point starts at (0.1, 0, 1.6) m, about 10 cm from the
+    /// servicer's initial flange position.
+    fn default() -> Self {
+        TumbleParams {
+            tumble_axis: [0.0, 0.6, 0.8],
+            tumble_rate: 2.0_f64.to_radians(),
+            spin_axis: [0.0, 0.0, 1.0],
+            spin_rate: 0.0,
+            center: [0.6, 0.0, 1.4],
+            grasp_offset: [-0.5, 0.0, 0.2],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spinning() -> TumbleParams {
+        TumbleParams {
+            tumble_axis: [0.3, -0.4, 0.8],
+            tumble_rate: 0.2,
+            spin_axis: [0.0, 1.0, 1.0],
+            spin_rate: -0.7,
+            center: [0.6, 0.1, 1.4],
+            grasp_offset: [-0.5, 0.2, 0.3],
+        }
+    }
+
+    /// Angular velocity from quaternion derivative: ω = 2 q̇ q* (vector part).
+    fn omega_from_quaternions(q0: [f64; 4], q1: [f64; 4], h: f64) -> [f64; 3] {
+        let qd: Vec<f64> = (0..4).map(|i| (q1[i] - q0[i]) / (2.0 * h)).collect();
+        let m = [(q0[0] + q1[0]) / 2.0, (q0[1] + q1[1]) / 2.0, (q0[2] + q1[2]) / 2.0, (q0[3] + q1[3]) / 2.0];
+        // q̇ ⊗ conj(q), vector part
+        let (a0, a) = (qd[0], [qd[1], qd[2], qd[3]]);
+        let (b0, b) = (m[0], [-m[1], -m[2], -m[3]]);
+        let cross = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+        [0, 1, 2].map(|i| 2.0 * (a0 * b[i] + b0 * a[i] + cross[i]))
+    }
+
+    #[test]
+    fn closed_form_matches_central_differences() {
+        let p = spinning();
+        let h = 1e-5;
+        for t in [0.0, 0.37, 5.0, 123.4] {
+            let s = p.grasp_state(t).unwrap();
+            let m = p.grasp_state(t - h).unwrap();
+            let pl = p.grasp_state(t + h).unwrap();
+            for i in 0..3 {
+                let fd_v = (pl.position[i] - m.position[i]) / (2.0 * h);
+                let fd_a = (pl.velocity[i] - m.velocity[i]) / (2.0 * h);
+                let fd_al = (pl.angular_velocity[i] - m.angular_velocity[i]) / (2.0 * h);
+                assert!((fd_v - s.velocity[i]).abs() < 1e-8, "v[{i}] at {t}: fd {fd_v} vs {}", s.velocity[i]);
+                assert!((fd_a - s.acceleration[i]).abs() < 1e-8, "a[{i}] at {t}: fd {fd_a} vs {}", s.acceleration[i]);
+                assert!(
+                    (fd_al - s.angular_acceleration[i]).abs() < 1e-8,
+                    "alpha[{i}] at {t}: fd {fd_al} vs {}",
+                    s.angular_acceleration[i]
+                );
+            }
+            let w = omega_from_quaternions(m.orientation, pl.orientation, h);
+            for i in 0..3 {
+                assert!((w[i] - s.angular_velocity[i]).abs() < 1e-8, "w[{i}] at {t}: fd {} vs {}", w[i], s.angular_velocity[i]);
+            }
+            let n: f64 = s.orientation.iter().map(|x| x * x).sum();
+            assert!((n - 1.0).abs() < 1e-14);
+        }
+        // the spin makes the angular acceleration non-zero, so the test above is not vacuous
+        let s = p.grasp_state(1.0).unwrap();
+        assert!(s.angular_acceleration.iter().map(|x| x.abs()).sum::<f64>() > 1e-3);
+    }
+
+    #[test]
+    fn default_tumbles_at_two_degrees_per_second_about_its_axis() {
+        let p = TumbleParams::default();
+        let s0 = p.grasp_state(0.0).unwrap();
+        assert_eq!(s0.orientation, [1.0, 0.0, 0.0, 0.0]);
+        for i in 0..3 {
+            assert!((s0.position[i] - [0.1, 0.0, 1.6][i]).abs() < 1e-15);
+        }
+        let s = p.grasp_state(90.0).unwrap(); // 180°
+        assert!(s.orientation[0].abs() < 1e-15, "w after 180°: {}", s.orientation[0]);
+        assert!((s.orientation[2] - 0.6).abs() < 1e-15 && (s.orientation[3] - 0.8).abs() < 1e-15);
+        let w = (s.angular_velocity.iter().map(|x| x * x).sum::<f64>()).sqrt();
+        assert!((w - 2.0_f64.to_radians()).abs() < 1e-16);
+        assert_eq!(s.angular_acceleration, [0.0; 3]);
+        // distance from the centre is preserved
+        let d = |g: &GraspState| ((0..3).map(|i| (g.position[i] - p.center[i]).powi(2)).sum::<f64>()).sqrt();
+        assert!((d(&s) - d(&s0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn zero_axes_are_rejected() {
+        let mut p = TumbleParams { tumble_axis: [0.0; 3], ..TumbleParams::default() };
+        assert_eq!(p.grasp_state(0.0), Err(TumbleError::ZeroTumbleAxis([0.0; 3])));
+        p.tumble_axis = [1.0, 0.0, 0.0];
+        p.spin_axis = [0.0; 3];
+        assert!(p.grasp_state(0.0).is_ok(), "a zero spin axis is fine without spin");
+        p.spin_rate = 0.1;
+        assert!(matches!(p.grasp_state(0.0), Err(TumbleError::ZeroSpinAxis { .. })));
+    }
+}
