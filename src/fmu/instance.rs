@@ -112,6 +112,14 @@ impl From<ModelError> for FmiError {
 
 pub type FmiResult<T = ()> = Result<T, FmiError>;
 
+fn article(word: &str) -> &'static str {
+    if word.starts_with(['a', 'e', 'i', 'o', 'u', 'A', 'E', 'I', 'O', 'U']) {
+        "an"
+    } else {
+        "a"
+    }
+}
+
 fn err<T>(message: String) -> FmiResult<T> {
     Err(FmiError::Error(message))
 }
@@ -251,15 +259,17 @@ impl Instance {
         self.logger.log(LogLevel::Ok, LogCategory::Events, message);
     }
 
-    /// Log `e` and move to the state FMI 2.0 prescribes after it. Every error path goes here.
+    /// Log `e` (prefixed with the function's name) and move to the state FMI 2.0 prescribes
+    /// after it. Every error path goes here; the returned error carries the logged text.
     pub fn fail(&mut self, function: &str, e: FmiError) -> FmiError {
-        let (level, next) = match &e {
-            FmiError::Discard(_) => (LogLevel::Warning, None),
-            FmiError::Error(_) => (LogLevel::Error, Some(S::Error)),
-            FmiError::Fatal(_) => (LogLevel::Fatal, Some(S::Fatal)),
+        let text = format!("{function}: {}", e.message());
+        let (level, next, e) = match e {
+            FmiError::Discard(_) => (LogLevel::Warning, None, FmiError::Discard(text)),
+            FmiError::Error(_) => (LogLevel::Error, Some(S::Error), FmiError::Error(text)),
+            FmiError::Fatal(_) => (LogLevel::Fatal, Some(S::Fatal), FmiError::Fatal(text)),
         };
         let category = if level == LogLevel::Warning { LogCategory::Warnings } else { LogCategory::Errors };
-        self.logger.log(level, category, &format!("{function}: {}", e.message()));
+        self.logger.log(level, category, e.message());
         if let Some(s) = next {
             if self.state != S::Fatal {
                 self.state = s;
@@ -376,9 +386,11 @@ impl Instance {
                 meta.variables.len().saturating_sub(1)
             )),
             Some(v) if v.var_type != ty => err(format!(
-                "value reference {vr} is `{}`, a {}, not a {}",
+                "value reference {vr} is `{}`, {} {}, not {} {}",
                 v.name,
+                article(v.var_type.as_str()),
                 v.var_type.as_str(),
+                article(ty.as_str()),
                 ty.as_str()
             )),
             Some(v) => Ok((vr as usize, v)),
@@ -456,7 +468,12 @@ impl Instance {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             c => {
-                return err(format!("`{}` is a {}; only parameters and inputs can be set", v.name, c.as_str()));
+                return err(format!(
+                    "`{}` is {} {}; only parameters and inputs can be set",
+                    v.name,
+                    article(c.as_str()),
+                    c.as_str()
+                ));
             }
         };
         let ok = match (self.state, v.causality) {
