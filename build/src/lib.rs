@@ -144,7 +144,7 @@ mod tests {
         changed[0].bytes.push(b'!');
         assert_ne!(zip_bytes(&changed).unwrap(), a, "different content must give different bytes");
         let mut z = zip::ZipArchive::new(Cursor::new(a)).unwrap();
-        let names: Vec<String> = (0..z.len()).map(|i| z.by_index(i).unwrap().name().to_string()).collect();
+        let names: Vec<String> = (0..z.len()).map(|i| z.by_index(i).unwrap().name().unwrap().to_string()).collect();
         assert_eq!(
             names,
             ["binaries/", "binaries/linux64/", "resources/", "binaries/linux64/M.so", "modelDescription.xml", "resources/b.txt"]

@@ -10,6 +10,7 @@
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use super::log::{LogCategory, LogLevel, LogSink, Logger, ModelLog};
 use super::model::{InstantiateContext, ModelError};
@@ -139,7 +140,7 @@ const TIME_EPS: f64 = 1e-9;
 /// One instance of one model.
 pub struct Instance {
     entry: &'static ModelEntry,
-    meta: &'static TableMeta,
+    meta: Arc<TableMeta>,
     name: String,
     resource_dir: Option<PathBuf>,
     logger: Logger,
@@ -186,8 +187,11 @@ impl Instance {
                 }
             },
         };
-        let meta = (entry.meta)();
         let model = Self::create_model(entry, name, resource_dir.as_deref(), log).map_err(|e| e.message().to_string())?;
+        let meta = Arc::clone(model.meta());
+        if meta.info.name != entry.name {
+            return Err(format!("model entry {} has a table named {}", entry.name, meta.info.name));
+        }
         let inst = Instance {
             entry,
             meta,
@@ -205,7 +209,7 @@ impl Instance {
         };
         inst.event(&format!(
             "instantiated {} \"{}\" (GUID {}), resources {:?}",
-            meta.info.name, inst.name, meta.guid, inst.resource_dir
+            inst.meta.info.name, inst.name, inst.meta.guid, inst.resource_dir
         ));
         Ok(inst)
     }
@@ -219,7 +223,7 @@ impl Instance {
     ) -> FmiResult<Box<dyn DynModel>> {
         let ctx = InstantiateContext { instance_name: name, resource_dir, log };
         let mut model = (entry.instantiate)(&ctx)?;
-        let meta = (entry.meta)();
+        let meta = Arc::clone(model.meta());
         for (i, v) in meta.variables.iter().enumerate() {
             let Some(start) = &v.start else { continue };
             if !v.settable {
@@ -377,8 +381,8 @@ impl Instance {
     // ----- getters and setters ----------------------------------------------------------------
 
     /// The scalar behind `vr`, checked against the expected type.
-    fn scalar(&self, vr: u32, ty: VarType) -> FmiResult<(usize, &'static ScalarVariable)> {
-        let meta = self.meta;
+    fn scalar(&self, vr: u32, ty: VarType) -> FmiResult<(usize, &ScalarVariable)> {
+        let meta = &*self.meta;
         match meta.by_vr(vr) {
             None => err(format!(
                 "unknown value reference {vr}: {} has value references 0..{}",

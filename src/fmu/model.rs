@@ -65,9 +65,10 @@ pub struct InstantiateContext<'a> {
 /// `fmi2Reset` instantiates it anew. Before any get that follows a set, the layer calls
 /// `update_outputs`; `exit_initialization` and `do_step` must leave the outputs current.
 pub trait FmuModel: Sized + Send + 'static {
-    /// The one table of variables: the only place the model declares its interface. Build it
-    /// once (e.g. in a `OnceLock`), computing start values by code where needed.
-    fn variables() -> &'static VariableTable<Self>;
+    /// The one table of variables: the only place the model declares its interface, with
+    /// start values computed by code where needed. Built at each instantiation and reset (and
+    /// by tools), so keep it cheap (milliseconds) and deterministic.
+    fn variables() -> VariableTable<Self>;
 
     /// Create the model. Values it sets are overwritten by the table's start values.
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError>;

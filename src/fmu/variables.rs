@@ -9,9 +9,11 @@
 //! `fmi2Get*`/`fmi2Set*` through the same table, so the XML and the code cannot disagree.
 //!
 //! Start values may be computed by code when the table is built (for example from a URDF),
-//! because the table is built by a function, once, not typed into a file.
+//! because the table is built by a function, not typed into a file. Tables are built per
+//! instance (no statics: nothing is left behind when an importer unloads the library).
 
 use std::fmt;
+use std::sync::Arc;
 
 use super::model::ModelInfo;
 use super::model_description;
@@ -419,7 +421,7 @@ impl TableMeta {
 
 /// The table of a model `M`: metadata plus one accessor per scalar.
 pub struct VariableTable<M> {
-    pub meta: TableMeta,
+    pub meta: Arc<TableMeta>,
     pub(crate) access: Vec<Access<M>>,
 }
 
@@ -530,7 +532,7 @@ impl<M> VariableTable<M> {
             }
         }
         let (model_description, guid) = model_description::generate(&info, &variables);
-        Ok(VariableTable { meta: TableMeta { info, variables, guid, model_description }, access })
+        Ok(VariableTable { meta: Arc::new(TableMeta { info, variables, guid, model_description }), access })
     }
 }
 

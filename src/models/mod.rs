@@ -12,4 +12,4 @@ pub use tumbling_target_fmu::TumblingTarget;
 
 /// Every exported model.
 pub static MODELS: &[ModelEntry] =
-    &[ModelEntry::of::<TumblingTarget>(&[], "modelDescription/TumblingTarget/modelDescription.xml")];
+    &[ModelEntry::of::<TumblingTarget>("TumblingTarget", &[], "modelDescription/TumblingTarget/modelDescription.xml")];

@@ -1,8 +1,6 @@
 //! `TumblingTarget` as an FMU: its variable table and the `FmuModel` glue around
 //! [`crate::tumbling_target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
 
-use std::sync::OnceLock;
-
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, StateReader, StateWriter, Var,
     VariableTable,
@@ -112,9 +110,8 @@ impl TumblingTarget {
 }
 
 impl FmuModel for TumblingTarget {
-    fn variables() -> &'static VariableTable<Self> {
-        static TABLE: OnceLock<VariableTable<TumblingTarget>> = OnceLock::new();
-        TABLE.get_or_init(table)
+    fn variables() -> VariableTable<Self> {
+        table()
     }
 
     fn instantiate(_ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
