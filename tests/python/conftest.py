@@ -1,0 +1,81 @@
+"""Fixtures for the tests of the packaged FMUs (built by `cargo run --release -p fmu-build`)."""
+
+import os
+import pathlib
+import shutil
+import tempfile
+from ctypes import byref
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.fmi1 import calloc, free
+from fmpy.logging import addLoggerProxy
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+FMU_DIR = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target")) / "fmu"
+if not FMU_DIR.is_absolute():
+    FMU_DIR = REPO / FMU_DIR
+
+
+def fmu_path(name: str) -> pathlib.Path:
+    p = FMU_DIR / f"{name}.fmu"
+    if not p.is_file():
+        pytest.fail(f"{p} does not exist: run `cargo run --release -p fmu-build` first")
+    return p
+
+
+@pytest.fixture(scope="session")
+def tumbling_fmu() -> pathlib.Path:
+    return fmu_path("TumblingTarget")
+
+
+class Unpacked:
+    """An extracted FMU with helpers to make FMU2Slave instances that record log messages."""
+
+    def __init__(self, fmu: pathlib.Path, directory: str):
+        self.fmu = fmu
+        self.dir = directory
+        self.md = read_model_description(str(fmu))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+
+        def log(env, name, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self._logger = fmi2CallbackLoggerTYPE(log)
+        cb = fmi2CallbackFunctions()
+        cb.logger = self._logger
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))  # formats "%s" + argument in C, as a real importer does
+        self.callbacks = cb
+
+    def slave(self, name="instance", guid=None, logging_on=False) -> FMU2Slave:
+        s = FMU2Slave(
+            guid=guid or self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate(callbacks=self.callbacks, loggingOn=logging_on)
+        return s
+
+    def last_error(self) -> str:
+        errs = [m for (st, _, m) in self.messages if st >= 3]
+        return errs[-1] if errs else ""
+
+
+@pytest.fixture()
+def tumbling(tumbling_fmu):
+    d = tempfile.mkdtemp(prefix="tumbling target ")  # a space: percent-encoded resource URI
+    extract(str(tumbling_fmu), d)
+    u = Unpacked(tumbling_fmu, d)
+    yield u
+    shutil.rmtree(d, ignore_errors=True)
