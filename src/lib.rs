@@ -10,6 +10,10 @@
 //! - Quaternions are scalar-first (w, x, y, z).
 //! - Generalized velocity ν ∈ ℝ¹³: base COM velocity and base angular velocity, both in
 //!   inertial coordinates, then the 7 joint rates.
+//!
+//! FMU export: [`fmu`] is the generic, safe layer (model trait, variable table,
+//! modelDescription.xml, state format); `fmi2` is the C ABI (the only `unsafe` code);
+//! [`models`] lists the exported models.
 #![deny(unsafe_code)]
 
 pub mod aba;
@@ -17,9 +21,12 @@ pub mod centroidal;
 pub mod control;
 pub mod crba;
 pub mod error;
+pub mod fmi2;
+pub mod fmu;
 pub mod flexible_joint;
 pub mod jacobian;
 pub mod kinematics;
+pub mod models;
 pub mod multibody;
 pub mod plant;
 pub mod reduced;
@@ -27,5 +34,6 @@ pub mod rnea;
 pub mod servicer;
 pub mod spatial;
 pub mod trajectory;
+pub mod tumbling_target;
 
 pub use error::{Error, Result};
