@@ -639,3 +639,69 @@ pub(crate) unsafe fn get_string_status(c: fmi2Component, kind: sys::fmi2StatusKi
     }
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn instantiate_tumbling() -> fmi2Component {
+        let meta = (MODELS.iter().find(|m| m.name == "TumblingTarget").unwrap().meta)();
+        let guid = CString::new(meta.guid.clone()).unwrap();
+        let cb = sys::fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        // SAFETY: valid C strings and callbacks that live for the call.
+        let c = unsafe {
+            instantiate(c"t".as_ptr(), sys::fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0)
+        };
+        assert!(!c.is_null());
+        c
+    }
+
+    #[test]
+    fn a_panic_never_crosses_the_boundary() {
+        let c = instantiate_tumbling();
+        // SAFETY: `c` is live until freed below.
+        unsafe {
+            let st = run(c, "fmi2Test", |_| panic!("boom in model code"));
+            assert_eq!(st, sys::fmi2Status_fmi2Error);
+            let comp = &*(c as *mut Component);
+            assert_eq!(comp.instance.state(), crate::fmu::instance::FmiState::Error);
+            // the instance is usable again after a reset
+            assert_eq!(reset(c), sys::fmi2Status_fmi2OK);
+            assert_eq!(enter_initialization_mode(c), sys::fmi2Status_fmi2OK);
+            free_instance(c);
+        }
+    }
+
+    #[test]
+    fn null_and_foreign_pointers_are_errors() {
+        // SAFETY: NULL is allowed by the contract of every function.
+        unsafe {
+            assert_eq!(do_step(std::ptr::null_mut(), 0.0, 1.0, 0), sys::fmi2Status_fmi2Error);
+            free_instance(std::ptr::null_mut());
+        }
+        let c = instantiate_tumbling();
+        // SAFETY: `c` is live; NULL arrays with n > 0 must be refused, with n = 0 accepted.
+        unsafe {
+            assert_eq!(enter_initialization_mode(c), sys::fmi2Status_fmi2OK);
+            assert_eq!(get_real(c, std::ptr::null(), 0, std::ptr::null_mut()), sys::fmi2Status_fmi2OK);
+            let vr = [0u32];
+            assert_eq!(get_real(c, vr.as_ptr(), 1, std::ptr::null_mut()), sys::fmi2Status_fmi2Error);
+            assert_eq!(reset(c), sys::fmi2Status_fmi2OK);
+            let mut state: fmi2FMUstate = std::ptr::null_mut();
+            assert_eq!(get_fmu_state(c, &mut state), sys::fmi2Status_fmi2OK);
+            assert!(!state.is_null());
+            // a pointer this instance never handed out is refused without being dereferenced
+            assert_eq!(set_fmu_state(c, 0x1234 as fmi2FMUstate), sys::fmi2Status_fmi2Error);
+            assert_eq!(set_fmu_state(c, state), sys::fmi2Status_fmi2OK, "a valid state recovers the instance");
+            assert_eq!(free_fmu_state(c, &mut state), sys::fmi2Status_fmi2OK);
+            assert!(state.is_null());
+            free_instance(c);
+        }
+    }
+}
