@@ -213,6 +213,33 @@ pub struct Outputs {
     pub sigma_min: f64,
 }
 
+impl Outputs {
+    /// All zero (identity quaternions): the value before the first evaluation.
+    pub fn zeroed() -> Self {
+        let z3 = Vector3::zeros();
+        let id = UnitQuaternion::identity();
+        Self {
+            tau: Vector7::zeros(),
+            tau_joint: Vector7::zeros(),
+            q: Vector7::zeros(),
+            qd: Vector7::zeros(),
+            base_position: z3,
+            base_orientation: id,
+            base_velocity: z3,
+            base_angular_velocity: z3,
+            ee_position: z3,
+            ee_orientation: id,
+            error_position: z3,
+            error_orientation: z3,
+            momentum_linear: z3,
+            momentum_angular: z3,
+            reference_position: z3,
+            reference_orientation: id,
+            sigma_min: 0.0,
+        }
+    }
+}
+
 /// Everything that changes while the loop runs (a plain value: cheap to save and restore).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct LoopState {
@@ -300,6 +327,14 @@ impl Servicer {
     /// quaternion one component at a time.
     pub fn set_inputs(&mut self, inputs: ServicerInputs) {
         self.inputs = inputs;
+    }
+
+    /// Changes the gains between steps (the tunable parameters of the FMU); validated first.
+    pub fn set_gains(&mut self, jt: JacobianTransposeGains, id: InverseDynamicsGains, null_space_damping: f64) -> Result<()> {
+        let p = ServicerParameters { jt, id, null_space_damping, ..self.params };
+        p.validate()?;
+        self.params = p;
+        Ok(())
     }
 
     /// Checks the inputs that the next control sample and the plant will use.

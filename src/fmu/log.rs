@@ -173,3 +173,9 @@ mod tests {
         assert!(e.contains("logNothing") && e.contains("logEvents"), "{e}");
     }
 }
+
+/// A [`ModelLog`] that drops everything (for internal calls that must not log).
+pub struct NullLog;
+impl ModelLog for NullLog {
+    fn log(&self, _: LogLevel, _: LogCategory, _: &str) {}
+}

@@ -17,7 +17,7 @@ pub mod state;
 pub mod units;
 pub mod variables;
 
-pub use log::{LogCategory, LogLevel, ModelLog};
+pub use log::{LogCategory, LogLevel, ModelLog, NullLog};
 pub use model::{DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo};
 pub use registry::ModelEntry;
 pub use state::{StateReader, StateWriter};

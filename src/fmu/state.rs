@@ -59,6 +59,11 @@ impl StateWriter {
         self.u64(s.len() as u64);
         self.buf.extend_from_slice(s.as_bytes());
     }
+    /// A length-prefixed byte string (e.g. a model's own snapshot).
+    pub fn bytes(&mut self, b: &[u8]) {
+        self.u64(b.len() as u64);
+        self.buf.extend_from_slice(b);
+    }
     pub fn len(&self) -> usize {
         self.buf.len()
     }
@@ -132,6 +137,12 @@ impl<'a> StateReader<'a> {
         let n = usize::try_from(n).map_err(|_| format!("state string length {n} too large"))?;
         let b = self.take(n, "a String")?;
         String::from_utf8(b.to_vec()).map_err(|e| format!("state String is not UTF-8: {e}"))
+    }
+    /// Reads what [`StateWriter::bytes`] wrote.
+    pub fn bytes(&mut self) -> Result<&'a [u8], String> {
+        let n = self.u64()?;
+        let n = usize::try_from(n).map_err(|_| format!("state byte string length {n} too large"))?;
+        self.take(n, "a byte string")
     }
     /// Fails unless everything was read.
     pub fn finish(&self) -> Result<(), String> {

@@ -6,10 +6,14 @@
 
 use crate::fmu::ModelEntry;
 
+mod servicer_fmu;
 mod tumbling_target_fmu;
 
+pub use servicer_fmu::ServicerFmu;
 pub use tumbling_target_fmu::TumblingTarget;
 
 /// Every exported model.
-pub static MODELS: &[ModelEntry] =
-    &[ModelEntry::of::<TumblingTarget>("TumblingTarget", &[], "modelDescription/TumblingTarget/modelDescription.xml")];
+pub static MODELS: &[ModelEntry] = &[
+    ModelEntry::of::<ServicerFmu>("FreeFloatingServicer", &["servicer.urdf"], "modelDescription/modelDescription.xml"),
+    ModelEntry::of::<TumblingTarget>("TumblingTarget", &[], "modelDescription/TumblingTarget/modelDescription.xml"),
+];
