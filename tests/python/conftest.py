@@ -36,6 +36,12 @@ def tumbling_fmu() -> pathlib.Path:
     return fmu_path("TumblingTarget")
 
 
+# fmpy's native logger proxy keeps ONE process-wide pointer to the last Python logger given to
+# addLoggerProxy, and every FMU instance (simulate_fmu's too) logs through it. A logger that
+# was garbage-collected would then be called from C: keep every one alive for the session.
+_LOGGERS_KEEP_ALIVE = []
+
+
 class Unpacked:
     """An extracted FMU with helpers to make FMU2Slave instances that record log messages."""
 
@@ -56,6 +62,7 @@ class Unpacked:
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(cb))  # formats "%s" + argument in C, as a real importer does
         self.callbacks = cb
+        _LOGGERS_KEEP_ALIVE.append((self._logger, cb))
 
     def slave(self, name="instance", guid=None, logging_on=False) -> FMU2Slave:
         s = FMU2Slave(
@@ -77,5 +84,19 @@ def tumbling(tumbling_fmu):
     d = tempfile.mkdtemp(prefix="tumbling target ")  # a space: percent-encoded resource URI
     extract(str(tumbling_fmu), d)
     u = Unpacked(tumbling_fmu, d)
+    yield u
+    shutil.rmtree(d, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def servicer_fmu() -> pathlib.Path:
+    return fmu_path("FreeFloatingServicer")
+
+
+@pytest.fixture()
+def servicer(servicer_fmu):
+    d = tempfile.mkdtemp(prefix="free floating servicer ")  # a space: percent-encoded resource URI
+    extract(str(servicer_fmu), d)
+    u = Unpacked(servicer_fmu, d)
     yield u
     shutil.rmtree(d, ignore_errors=True)
