@@ -157,9 +157,9 @@ def metrics(r, duration: float, stop_time=STOP_TIME) -> dict:
         P_drift=float(np.linalg.norm(P - P[0], axis=1).max()),
         L_drift=float(np.linalg.norm(L - L[0], axis=1).max()),
         sigma_min=float(np.min(r["singularity.sigmaMin"])),
-        # consistency of our Euler reconstruction with the FMU's own Δφ (≈ rotation vector)
+        # consistency of our reconstruction with the FMU's own Δφ = −2ηê, whose norm is sin(angle) (rad)
         dphi_vs_angle=float(
-            np.max(np.abs(np.degrees(np.linalg.norm(fc.columns(r, "error.orientation", 3), axis=1)) - e_ang))
+            np.max(np.abs(np.linalg.norm(fc.columns(r, "error.orientation", 3), axis=1) - np.sin(np.radians(e_ang))))
         ),
     )
 
@@ -316,7 +316,7 @@ def plot_sweep(rows, rigid, path):
     fig, axes = plt.subplots(1, len(durations), figsize=(6 * len(durations), 4.8), squeeze=False)
     style = {1: ("C0", "o", "JT (controller 1)"), 2: ("C3", "s", "ID (controller 2)")}
     for ax, d in zip(axes[0], durations):
-        for (ctrl, b), lab in [((1, 1.0), ""), ((2, 1.0), ""), ((2, 0.01), " , motor inertia B/100")]:
+        for (ctrl, b), lab in [((1, 1.0), ""), ((2, 1.0), ""), ((2, 0.01), ", motor inertia B/100")]:
             sel = sorted([r for r in rows if r["controller"] == ctrl and r["duration"] == d and r["b_scale"] == b], key=lambda r: r["K"])
             if not sel:
                 continue
@@ -326,7 +326,7 @@ def plot_sweep(rows, rigid, path):
             ax.loglog([r["K"] for r in ok], [r["pos_track_max"] for r in ok], ls, color=col, marker=mk, label=name + lab)
             bad = [r for r in sel if not math.isfinite(r["pos_track_max"])]
             if bad:
-                ax.scatter([r["K"] for r in bad], [1.0] * len(bad), marker="x", color=col, s=60, zorder=5, label=f"{name}{lab}: diverged (FMU stopped)")
+                ax.scatter([r["K"] for r in bad], [1.0] * len(bad), marker="x", color=col, s=60, zorder=5, label=f"{name}{lab}: diverged (FMU stopped; drawn at 1 m)")
         for ctrl in (1, 2):
             v = rigid.get((ctrl, d))
             if v:
@@ -416,7 +416,9 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
         "  stiffness, and rings slowly after the manoeuvre (large steady error). The stiffness sweep below",
         "  shows why: with our parameters the degradation is set by the *motor inertia* B that the",
         "  controller ignores (error ∝ B, nearly independent of K above ~10³ N·m/rad); outright loss of",
-        "  tracking (divergence) needs a much softer joint.",
+        "  tracking (divergence) needs a much softer joint. At the paper-speed T = 2 s, ID with flexible",
+        "  joints gives ≈ 0.004 m — the paper's §4.2 figure; an unmodelled actuator inertia in the paper's",
+        "  plant would explain its ID number, but the paper does not say, so we leave it as a remark.",
         "- JT, flexible (the configuration of the paper's experiment, §5): simulated without the joint",
         "  friction, sensor noise and the KUKA-simulated base of the hardware facility, so our errors are",
         "  far below the measured 0.008 m / 0.8° and the steady 0.004 m / 0.4° (which the paper attributes",
@@ -452,7 +454,8 @@ def sweep_verdict(rows, rigid) -> list[str]:
             lost = [r["K"] for r in sel if not (r["pos_run_max"] < 0.1)]
             kept = [r["K"] for r in sel if r["pos_run_max"] < 0.1]
             ref = rigid.get((ctrl, d))
-            degraded = [r["K"] for r in sel if ref and r["pos_track_max"] > 10 * ref]
+            degraded = [r["K"] for r in sel if ref and r["pos_run_max"] < 0.1 and r["pos_track_max"] > 10 * ref]
+            kept_all = [r for r in sel if r["pos_run_max"] < 0.1]
             txt = f"- T = {d:g} s, {name}: "
             if lost:
                 txt += f"loses tracking at K ≤ {max(lost):g} N·m/rad"
@@ -461,11 +464,15 @@ def sweep_verdict(rows, rigid) -> list[str]:
             else:
                 txt += "tracks at every swept stiffness"
             if ref:
-                ratios = [r["pos_track_max"] / ref for r in sel if math.isfinite(r["pos_track_max"])]
+                ratios = [r["pos_track_max"] / ref for r in sel if r["pos_run_max"] < 0.1]
                 if ratios:
-                    txt += f"; error / rigid error = {min(ratios):.3g} … {max(ratios):.3g}"
-                txt += "; degraded (>10× rigid) at every tracking K" if degraded and len(degraded) == len(sel) else (
-                    f"; degraded at K ≤ {max(degraded):g}" if degraded else "; never degraded")
+                    txt += f"; where it tracks, error / rigid-joint error = {min(ratios):.3g} … {max(ratios):.3g}"
+                if degraded and len(degraded) == len(kept_all):
+                    txt += " (degraded, > 10×, at every stiffness where it tracks)"
+                elif degraded:
+                    txt += f" (degraded, > 10×, at K ≤ {max(degraded):g})"
+                else:
+                    txt += " (never degraded > 10× where it tracks)"
             out.append(txt + ".")
         bsmall = sorted([r for r in rows if r["controller"] == 2 and r["duration"] == d and r["b_scale"] != 1.0], key=lambda r: r["K"])
         if bsmall:
@@ -544,7 +551,7 @@ def main(argv=None):
                     )
             else:
                 sweep_rows.append(res)
-        step_check = check.result()
+        step_check = check.result()[0]
     n_sweep = len(sweep_rows)
     n_lost = sum(1 for r in sweep_rows if not math.isfinite(r["pos_track_max"]))
     print(f"[sweep]    {n_sweep} stiffness points done ({n_lost} diverged)", flush=True)
@@ -584,10 +591,11 @@ def _step_check(K, n, interval):
         r, _, err = run(sv, outputs=fc.names("error.position", 3), interval=interval)
         rows2.append(float("nan") if r is None else float(np.linalg.norm(fc.columns(r, "error.position", 3), axis=1).max()))
     d = [abs(a["pos_run_max"] - b) for a, b in zip(rows, rows2)]
-    return (
+    text = (
         f"Step check at K = {K:g} N·m/rad, T = 2 s: halving the step (n = {n} → {2 * n}) changes the max position "
         f"error by {d[0]:.1e} m (JT) and {d[1]:.1e} m (ID)."
     )
+    return text, d
 
 
 if __name__ == "__main__":
