@@ -226,7 +226,7 @@ def final_bound(out, step):
     slow tumble (settled error of the JT law to the centripetal acceleration ~ Λ a / K_p ≪ |v_g| h).
     Bound: 2·|v_g|·h (+ 1e-5 m for the flexible-joint and sampled-data residue).
     """
-    vg = np.linalg.norm(col(out, "target", "grasp.velocity", 3), axis=1).max()
+    vg = np.nanmax(np.linalg.norm(col(out, "target", "grasp.velocity", 3), axis=1))
     return 2.0 * vg * step + 1e-5
 
 
