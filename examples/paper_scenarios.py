@@ -476,10 +476,14 @@ def sweep_verdict(rows, rigid) -> list[str]:
             out.append(txt + ".")
         bsmall = sorted([r for r in rows if r["controller"] == 2 and r["duration"] == d and r["b_scale"] != 1.0], key=lambda r: r["K"])
         if bsmall:
+            same = [r for r in rows if r["controller"] == 2 and r["duration"] == d and r["b_scale"] == 1.0 and r["K"] == bsmall[0]["K"]]
+            ref_b = same[0]["pos_track_max"] if same else float("nan")
             out.append(
                 f"- T = {d:g} s, ID with motor inertia B/100: "
                 + ", ".join(f"{fc.fmt(r['pos_track_max'])} m at K = {r['K']:g}" for r in bsmall)
-                + " — the error falls ∝ B: the unmodelled motor inertia, not the finite stiffness, is what degrades ID."
+                + f" (default B: {fc.fmt(ref_b)} m at K = {bsmall[0]['K']:g}, i.e. {ref_b / bsmall[0]['pos_track_max']:.0f}× larger)"
+                + " — the error falls with B, not with K: the unmodelled motor inertia, not the finite stiffness,"
+                + " is what degrades ID."
             )
     return out
 
