@@ -177,15 +177,22 @@ impl Plant {
     /// is re-normalized at the end of the step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
         let x = state.0;
-        let k1 = self.derivative(state, input)?;
-        let k2 = self.derivative(&PlantState(x + k1 * (0.5 * h)), input)?;
-        let k3 = self.derivative(&PlantState(x + k2 * (0.5 * h)), input)?;
-        let k4 = self.derivative(&PlantState(x + k3 * h), input)?;
+        let diverged = |e: Error| Error::Numerical {
+            context: "plant step".into(),
+            reason: format!(
+                "the integration diverged ({e}): RK4 with step {h:e} s is unstable for these joint stiffness/damping \
+                 values or torques; reduce integrationStep"
+            ),
+        };
+        let k1 = self.derivative(state, input).map_err(diverged)?;
+        let k2 = self.derivative(&PlantState(x + k1 * (0.5 * h)), input).map_err(diverged)?;
+        let k3 = self.derivative(&PlantState(x + k2 * (0.5 * h)), input).map_err(diverged)?;
+        let k4 = self.derivative(&PlantState(x + k3 * h), input).map_err(diverged)?;
         let mut next = PlantState(x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0));
         let r = next.base_orientation();
         next.set_base_orientation(&r);
         if !next.0.iter().all(|v| v.is_finite()) {
-            return Err(Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() });
+            return Err(diverged(Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() }));
         }
         *state = next;
         Ok(())

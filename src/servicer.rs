@@ -213,33 +213,6 @@ pub struct Outputs {
     pub sigma_min: f64,
 }
 
-impl Outputs {
-    /// All zero (identity quaternions): the value before the first evaluation.
-    pub fn zeroed() -> Self {
-        let z3 = Vector3::zeros();
-        let id = UnitQuaternion::identity();
-        Self {
-            tau: Vector7::zeros(),
-            tau_joint: Vector7::zeros(),
-            q: Vector7::zeros(),
-            qd: Vector7::zeros(),
-            base_position: z3,
-            base_orientation: id,
-            base_velocity: z3,
-            base_angular_velocity: z3,
-            ee_position: z3,
-            ee_orientation: id,
-            error_position: z3,
-            error_orientation: z3,
-            momentum_linear: z3,
-            momentum_angular: z3,
-            reference_position: z3,
-            reference_orientation: id,
-            sigma_min: 0.0,
-        }
-    }
-}
-
 /// Everything that changes while the loop runs (a plain value: cheap to save and restore).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct LoopState {
@@ -348,7 +321,7 @@ impl Servicer {
         if self.params.controller == ControllerKind::External {
             finite("tauCommand", self.inputs.tau_command.as_slice())?;
         }
-        if self.params.trajectory == TrajectoryMode::Inputs || self.params.controller == ControllerKind::External {
+        if self.params.trajectory == TrajectoryMode::Inputs {
             self.inputs.target.to_sample()?;
         }
         Ok(())

@@ -416,8 +416,26 @@ fn external_torque_is_sampled_and_held() {
     // The instant at 0 was sampled before the command was set; the one at 1 ms sees it.
     assert_eq!(s.outputs().unwrap().tau, i.tau_command);
     assert!(s.outputs().unwrap().qd.norm() > 0.0);
+    // Target inputs are unused with the built-in trajectory: a zero quaternion there is no error.
+    i.target.orientation = [0.0; 4];
+    s.set_inputs(i);
+    s.advance(1e-3).unwrap();
     i.tau_command[3] = f64::NAN;
     s.set_inputs(i);
     let e = s.advance(1e-3).unwrap_err().to_string();
     assert!(e.contains("tauCommand[4]"), "{e}");
+}
+
+/// A step too large for the joint stiffness diverges: the error says so and nothing changes.
+#[test]
+fn unstable_integration_step_is_reported() {
+    let mut p = ServicerParameters::default();
+    p.elasticity.stiffness = Vector7::repeat(1e8);
+    p.maneuver.start = 0.0;
+    p.maneuver.duration = 0.5;
+    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let before = s.time();
+    let e = s.advance(2.0).unwrap_err().to_string();
+    assert!(e.contains("reduce integrationStep"), "{e}");
+    assert_eq!(s.time(), before, "a failed step changes nothing");
 }

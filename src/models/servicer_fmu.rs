@@ -207,8 +207,9 @@ impl FmuModel for ServicerFmu {
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
         let model = Model::servicer();
         let params = ServicerParameters::default();
-        let servicer = Servicer::new(model, params).map_err(err)?;
+        let mut servicer = Servicer::new(model, params).map_err(err)?;
         let inputs = *servicer.inputs();
+        let out = servicer.outputs().map_err(err)?;
         let mut s = ServicerFmu {
             params,
             controller: 1,
@@ -217,7 +218,7 @@ impl FmuModel for ServicerFmu {
             resource_dir: ctx.resource_dir.map(PathBuf::from),
             inputs,
             servicer: None,
-            out: Outputs::zeroed(),
+            out,
             dirty: true,
             initialized: false,
             loaded: None,
