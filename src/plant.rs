@@ -180,8 +180,8 @@ impl Plant {
         let diverged = |e: Error| Error::Numerical {
             context: "plant step".into(),
             reason: format!(
-                "the integration diverged ({e}): RK4 with step {h:e} s is unstable for these joint stiffness/damping \
-                 values or torques; reduce integrationStep"
+                "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
+                 and torques, or RK4 with step {h:e} s is too coarse for the joint stiffness/damping (reduce integrationStep)"
             ),
         };
         let k1 = self.derivative(state, input).map_err(diverged)?;

@@ -269,7 +269,8 @@ def test_illegal_sequences_and_bad_values(servicer):
     s.doStep(0.0, 1e-2)
     assert s.getReal([u.vr["jt.Kp[1]"]]) == [900.0]
     expect_error(u, lambda: s.getReal([999999]), "unknown value reference 999999")
-    s.reset()
+    s.reset()  # back to the start values: parameters, time, state
+    assert s.getReal([u.vr["jt.Kp[1]"]]) == [1000.0]
     init(s, vr=u.vr)
     expect_error(u, lambda: s.doStep(0.0, -1e-3), "communicationStepSize must be >= 0")
     s.reset()
