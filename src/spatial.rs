@@ -13,58 +13,43 @@ pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
 }
 
-#[inline]
-fn lin(m: &Vector6<f64>) -> Vector3<f64> {
-    m.fixed_rows::<3>(0).into_owned()
-}
-
-#[inline]
-fn ang(m: &Vector6<f64>) -> Vector3<f64> {
-    m.fixed_rows::<3>(3).into_owned()
-}
-
-#[inline]
-fn stack(a: Vector3<f64>, b: Vector3<f64>) -> Vector6<f64> {
-    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
-}
-
 /// Linear part of a spatial vector (rows 0..3).
 #[inline]
 pub fn linear(m: &Vector6<f64>) -> Vector3<f64> {
-    lin(m)
+    m.fixed_rows::<3>(0).into_owned()
 }
 
 /// Angular part of a spatial vector (rows 3..6).
 #[inline]
 pub fn angular(m: &Vector6<f64>) -> Vector3<f64> {
-    ang(m)
+    m.fixed_rows::<3>(3).into_owned()
 }
 
 /// Builds `[a; b]`.
 #[inline]
 pub fn spatial(a: Vector3<f64>, b: Vector3<f64>) -> Vector6<f64> {
-    stack(a, b)
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
 }
 
 /// Motion cross product `m1 ×ₘ m2` (Featherstone eq. 2.31, [v; ω] order).
 #[inline]
 pub fn cross_motion(m1: &Vector6<f64>, m2: &Vector6<f64>) -> Vector6<f64> {
-    let (v1, w1, v2, w2) = (lin(m1), ang(m1), lin(m2), ang(m2));
-    stack(w1.cross(&v2) + v1.cross(&w2), w1.cross(&w2))
+    let (v1, w1, v2, w2) = (linear(m1), angular(m1), linear(m2), angular(m2));
+    spatial(w1.cross(&v2) + v1.cross(&w2), w1.cross(&w2))
 }
 
 /// Force cross product `m ×* f` (Featherstone eq. 2.32, [f; n] order).
 #[inline]
 pub fn cross_force(m: &Vector6<f64>, f: &Vector6<f64>) -> Vector6<f64> {
-    let (v, w, fl, n) = (lin(m), ang(m), lin(f), ang(f));
-    stack(w.cross(&fl), w.cross(&n) + v.cross(&fl))
+    let (v, w, fl, n) = (linear(m), angular(m), linear(f), angular(f));
+    spatial(w.cross(&fl), w.cross(&n) + v.cross(&fl))
 }
 
 /// Moves the reference point of a motion vector from the origin to point `p`:
 /// `[v_O; ω] → [v_O + ω × p; ω]` (velocity of the body point at `p`).
 #[inline]
 pub fn motion_at_point(m: &Vector6<f64>, p: &Vector3<f64>) -> Vector6<f64> {
-    stack(lin(m) + ang(m).cross(p), ang(m))
+    spatial(linear(m) + angular(m).cross(p), angular(m))
 }
 
 /// Matrix of [`motion_at_point`]: `[[I, −[p]×], [0, I]]`.
@@ -78,7 +63,7 @@ pub fn motion_at_point_matrix(p: &Vector3<f64>) -> Matrix6<f64> {
 /// A wrench `[f; n_p]` with moment about point `p`, re-expressed about the origin: `[f; n_p + p × f]`.
 #[inline]
 pub fn force_from_point(f: &Vector6<f64>, p: &Vector3<f64>) -> Vector6<f64> {
-    stack(lin(f), ang(f) + p.cross(&lin(f)))
+    spatial(linear(f), angular(f) + p.cross(&linear(f)))
 }
 
 /// Rigid-body spatial inertia about the inertial origin, in inertial coordinates:
@@ -112,8 +97,8 @@ impl SpatialInertia {
     /// `I · m` — momentum of a body moving with twist `m`.
     #[inline]
     pub fn apply(&self, m: &Vector6<f64>) -> Vector6<f64> {
-        let (v, w) = (lin(m), ang(m));
-        stack(v * self.mass + w.cross(&self.first_moment), self.rotational * w + self.first_moment.cross(&v))
+        let (v, w) = (linear(m), angular(m));
+        spatial(v * self.mass + w.cross(&self.first_moment), self.rotational * w + self.first_moment.cross(&v))
     }
 
     /// The 6×6 matrix.

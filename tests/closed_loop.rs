@@ -263,11 +263,10 @@ fn restored_state_continues_bit_for_bit() {
     let mut from_bytes = Servicer::new(Model::servicer(), params(ControllerKind::InverseDynamics, false)).unwrap();
     from_bytes.restore_bytes(&bytes).unwrap();
     let mut from_value = value;
-    for (i, s) in [&mut a, &mut from_value, &mut from_bytes].into_iter().enumerate() {
+    for s in [&mut a, &mut from_value, &mut from_bytes] {
         for _ in 0..700 {
             s.advance(1.1e-3).unwrap();
         }
-        let _ = i;
     }
     let (oa, ov, ob) = (flat(&a.outputs().unwrap()), flat(&from_value.outputs().unwrap()), flat(&from_bytes.outputs().unwrap()));
     let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -310,8 +309,7 @@ fn target_quaternion_handling() {
         s.advance(2e-3).unwrap();
         s.outputs().unwrap().tau
     };
-    let (p0, r0) = initial_flange_pose(&Model::servicer(), &ServicerParameters::default().q0);
-    let _ = p0;
+    let (_, r0) = initial_flange_pose(&Model::servicer(), &ServicerParameters::default().q0);
     let q = rot * r0;
     let w = [q.w, q.i, q.j, q.k];
     let t_pos = torque_for(w);

@@ -270,7 +270,10 @@ def test_illegal_sequences_and_bad_values(servicer):
     assert s.getReal([u.vr["jt.Kp[1]"]]) == [900.0]
     expect_error(u, lambda: s.getReal([999999]), "unknown value reference 999999")
     s.reset()  # back to the start values: parameters, time, state
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()  # (getReal is not allowed in the instantiated state)
     assert s.getReal([u.vr["jt.Kp[1]"]]) == [1000.0]
+    s.reset()
     init(s, vr=u.vr)
     expect_error(u, lambda: s.doStep(0.0, -1e-3), "communicationStepSize must be >= 0")
     s.reset()
