@@ -1,6 +1,6 @@
 //! Criterion benchmarks of one control period (controller + plant) of the closed loop:
-//! `cargo bench --bench closed_loop`. Each iteration advances the loop by 1 ms from a state in
-//! the middle of the default manoeuvre (automatic integration step: 1 ms rigid, 0.5 ms
+//! `cargo bench --bench closed_loop`. Each iteration advances the loop by 1 ms, starting at the
+//! beginning of the default manoeuvre (automatic integration step: 1 ms rigid, 0.5 ms
 //! flexible).
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -12,12 +12,11 @@ fn control_period(c: &mut Criterion) {
         for flexible in [false, true] {
             let p = ServicerParameters { controller, flexible_joints: flexible, ..Default::default() };
             let mut s = Servicer::new(Model::servicer(), p).unwrap();
-            s.advance(4.0).unwrap();
-            let start = s.clone();
+            s.advance(1.0).unwrap();
             let name = format!("control_period {:?} {}", controller, if flexible { "flexible" } else { "rigid" });
-            c.bench_function(&name, |b| {
-                b.iter_batched_ref(|| start.clone(), |s| s.advance(1e-3).unwrap(), criterion::BatchSize::SmallInput)
-            });
+            // The loop runs on (through the manoeuvre and the hold after it): the cost of a
+            // period does not depend on where the arm is.
+            c.bench_function(&name, |b| b.iter(|| s.advance(1e-3).unwrap()));
         }
     }
     let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();

@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::kinematics::forward_velocities;
 use crate::multibody::{Data, Vector13, NJ};
 use crate::rnea::base_bias;
-use crate::spatial::{cross_force, cross_motion, force_from_point};
+use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 
 /// Forward dynamics: ν̇ (13) from `H ν̇ + b(ν, g) = Q + Jᵀ F_e`, where `generalized_force`
 /// Q = [F_b; τ] (base wrench [force; torque about the base COM], joint torques) and
@@ -53,19 +53,21 @@ pub fn aba(
         d_inv[k - 1] = 1.0 / d;
         u_force[k - 1] = uf;
     }
-    // Pass 3: the base, then the joints outwards.
-    let sb = data.base_subspace;
+    // Pass 3: the base, then the joints outwards. The base rows S_bᵀ(I^A_0 A_0 + p^A_0) = F_b
+    // with S_b invertible give I^A_0 A_0 = S_b⁻ᵀ F_b − p^A_0, where S_b⁻ᵀ F_b is the base wrench
+    // moved to the origin; then ν̇_b = S_b⁻¹ (A_0 − c_0).
     let fb: Vector6<f64> = generalized_force.fixed_rows::<6>(0).into_owned();
-    let hb = sb.transpose() * ia[0] * sb;
-    let rhs = fb - sb.transpose() * (ia[0] * c[0] + pa[0]);
-    let chol = hb.cholesky().ok_or_else(|| Error::Numerical {
+    let chol = ia[0].cholesky().ok_or_else(|| Error::Numerical {
         context: "aba".into(),
         reason: "articulated inertia of the base is not positive definite".into(),
     })?;
-    let nu_dot_b = chol.solve(&rhs);
+    let a0 = chol.solve(&(force_from_point(&fb, &data.base_com) - pa[0]));
+    let d0 = a0 - c[0];
+    let (dv, dw) = (linear(&d0), angular(&d0));
+    let nu_dot_b = spatial(dv - data.base_com.cross(&dw), dw);
     let mut out = Vector13::zeros();
     out.fixed_rows_mut::<6>(0).copy_from(&nu_dot_b);
-    let mut a = sb * nu_dot_b + c[0];
+    let mut a = a0;
     for k in 1..=NJ {
         let ap = a + c[k];
         let qdd = (u_force[k - 1] - u_vec[k - 1].dot(&ap)) * d_inv[k - 1];

@@ -27,14 +27,11 @@ pub fn forward_kinematics(
     for i in 0..NJ {
         let joint = &model.joints[i];
         let (rp, pp) = (data.rotation[i], data.position[i]);
-        let r_joint = rp * joint.origin_rotation;
+        let r_joint = if joint.origin_rotation == Matrix3::identity() { rp } else { rp * joint.origin_rotation };
         let axis = joint.axis.into_inner();
         let axis_parent = r_joint * axis;
         let position = pp + rp * joint.origin_translation;
-        // Rodrigues: R(a, q) = cos q·1 + sin q·[a]× + (1 − cos q)·a aᵀ.
-        let (sin, cos) = q[i].sin_cos();
-        let rot_q = Matrix3::identity() * cos + skew(&axis) * sin + axis * axis.transpose() * (1.0 - cos);
-        let rotation = r_joint * rot_q;
+        let rotation = rotate_about(&r_joint, &axis, q[i]);
         data.rotation[i + 1] = rotation;
         data.position[i + 1] = position;
         data.joint_subspace[i] = spatial(position.cross(&axis_parent), axis_parent);
@@ -45,6 +42,24 @@ pub fn forward_kinematics(
     let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
     data.flange_position = pl + rl * model.flange_translation;
     data.flange_rotation = rl * model.flange_rotation;
+}
+
+/// `r · R(axis, angle)`: Rodrigues, R = cos·1 + sin·[a]× + (1 − cos)·a aᵀ, with the common case of
+/// an axis along x, y or z of the joint frame done on two columns only.
+#[inline]
+fn rotate_about(r: &Matrix3<f64>, axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
+    let (sin, cos) = angle.sin_cos();
+    let along = |k: usize| axis[k] == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0;
+    if let Some(k) = (0..3).find(|&k| along(k)) {
+        // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());
+        let mut out = *r;
+        out.set_column(i, &(ci * cos + cj * sin));
+        out.set_column(j, &(cj * cos - ci * sin));
+        return out;
+    }
+    r * (Matrix3::identity() * cos + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos))
 }
 
 /// Body twists at the origin for generalized velocity ν (requires [`forward_kinematics`]):
@@ -88,4 +103,22 @@ pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) ->
     let (omega, v_p) = (angular(&twist), linear(&twist));
     let alpha = angular(&a);
     spatial(linear(&a) + alpha.cross(&p) + omega.cross(&v_p), alpha)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rotate_about;
+    use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
+
+    #[test]
+    fn fast_axis_rotation_equals_the_general_formula() {
+        let r = Rotation3::from_euler_angles(0.3, -0.7, 1.1).into_inner();
+        for axis in [Vector3::x(), Vector3::y(), Vector3::z(), Vector3::new(0.6, 0.0, 0.8), -Vector3::z()] {
+            for angle in [-2.0, 0.0, 0.4, 3.0] {
+                let expected = r * Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle).into_inner();
+                let got: Matrix3<f64> = rotate_about(&r, &axis, angle);
+                assert!((got - expected).amax() < 1e-15, "axis {axis:?}, angle {angle}");
+            }
+        }
+    }
 }

@@ -85,8 +85,9 @@ impl SpatialInertia {
     /// From mass, centre of mass `com` and rotational inertia `inertia_com` about the COM,
     /// all in inertial coordinates (parallel-axis theorem).
     pub fn from_com(mass: f64, com: &Vector3<f64>, inertia_com: &Matrix3<f64>) -> Self {
-        let c = skew(com);
-        Self { mass, first_moment: com * mass, rotational: inertia_com - c * c * mass }
+        // −m [c]×² = m (|c|² 1 − c cᵀ)
+        let parallel_axis = (Matrix3::identity() * com.norm_squared() - com * com.transpose()) * mass;
+        Self { mass, first_moment: com * mass, rotational: inertia_com + parallel_axis }
     }
 
     /// Centre of mass `h / m`.
