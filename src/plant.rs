@@ -111,9 +111,13 @@ pub struct PlantInput {
 /// The plant with its model and workspace.
 #[derive(Clone, Debug)]
 pub struct Plant {
-    pub model: Model,
-    pub data: Data,
+    /// The robot; `pub(crate)` like the workspace, whose poses depend on it.
+    pub(crate) model: Model,
+    /// Workspace; `pub(crate)` so that poses are only computed through the plant.
+    pub(crate) data: Data,
     pub config: PlantConfig,
+    /// Configuration (c, quaternion, q) whose forward kinematics `data` holds.
+    kinematics_of: Option<[f64; 14]>,
 }
 
 impl Plant {
@@ -122,13 +126,24 @@ impl Plant {
         if !config.gravity.iter().all(|g| g.is_finite()) {
             return Err(Error::invalid("gravity", format!("{:?}", config.gravity.as_slice()), "must be finite"));
         }
-        Ok(Self { model, data: Data::default(), config })
+        Ok(Self { model, data: Data::default(), config, kinematics_of: None })
     }
 
-    /// Forward kinematics and twists of `state` into `self.data`.
+    /// Forward kinematics and twists of `state` into the workspace ([`Plant::data`]).
     pub fn update_kinematics(&mut self, state: &PlantState) {
-        forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
+        self.ensure_kinematics(state);
         forward_velocities(&mut self.data, &state.nu());
+    }
+
+    /// The robot model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The workspace filled by the last call (read-only: poses are only computed by the plant,
+    /// which tracks the configuration they belong to).
+    pub fn data(&self) -> &Data {
+        &self.data
     }
 
     /// Link-side joint torque τ_J (flexible: spring and damper; rigid: τ_m).
@@ -140,11 +155,21 @@ impl Plant {
         }
     }
 
+    /// Forward kinematics of the configuration of `state` into the workspace, unless it already
+    /// holds them (e.g. a controller sampled this state just before the integrator's first stage).
+    fn ensure_kinematics(&mut self, state: &PlantState) {
+        let mut key = [0.0; 14];
+        key.copy_from_slice(&state.0.as_slice()[..14]);
+        if self.kinematics_of != Some(key) {
+            forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
+            self.kinematics_of = Some(key);
+        }
+    }
+
     /// Time derivative of the state.
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         let nu = state.nu();
-        let rot = state.base_orientation();
-        forward_kinematics(&self.model, &mut self.data, &state.base_position(), &rot, &state.q());
+        self.ensure_kinematics(state);
         let tau_joint = self.joint_torque(state, &input.motor_torque);
         let mut force = Vector13::zeros();
         force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);

@@ -52,14 +52,6 @@ pub fn motion_at_point(m: &Vector6<f64>, p: &Vector3<f64>) -> Vector6<f64> {
     spatial(linear(m) + angular(m).cross(p), angular(m))
 }
 
-/// Matrix of [`motion_at_point`]: `[[I, −[p]×], [0, I]]`.
-#[inline]
-pub fn motion_at_point_matrix(p: &Vector3<f64>) -> Matrix6<f64> {
-    let mut x = Matrix6::identity();
-    x.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(p)));
-    x
-}
-
 /// A wrench `[f; n_p]` with moment about point `p`, re-expressed about the origin: `[f; n_p + p × f]`.
 #[inline]
 pub fn force_from_point(f: &Vector6<f64>, p: &Vector3<f64>) -> Vector6<f64> {

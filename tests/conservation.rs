@@ -37,7 +37,7 @@ fn moving_state() -> PlantState {
 
 fn momentum_of(plant: &mut Plant, s: &PlantState) -> Vector6<f64> {
     plant.update_kinematics(s);
-    momentum(&plant.data)
+    momentum(plant.data())
 }
 
 fn rel(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {

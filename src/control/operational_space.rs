@@ -2,7 +2,7 @@
 //! Λ (eq. 10, regularized near singularities), the dynamically consistent null-space
 //! projection of eq. 8–9, and σ_min(J*).
 
-use nalgebra::{Matrix6, SMatrix, Vector6};
+use nalgebra::{Cholesky, Matrix6, SMatrix, Vector6, U6};
 
 use crate::error::{Error, Result};
 use crate::multibody::{Matrix6x7, Matrix7, Vector7};
@@ -34,8 +34,8 @@ pub struct OperationalSpace {
     pub h_inv_jt: SMatrix<f64, 7, 6>,
     /// `Λ⁻¹ = J* H*⁻¹ J*ᵀ`.
     pub lambda_inv: Matrix6<f64>,
-    /// `Λ`, regularized when near a singularity.
-    pub lambda: Matrix6<f64>,
+    /// Cholesky factor of `Λ⁻¹` (+ the regularization): `Λ x` is a solve, never an inverse.
+    lambda_inv_factor: Cholesky<f64, U6>,
     /// The Tikhonov term used (0 away from singularities).
     pub regularization: f64,
 }
@@ -57,22 +57,32 @@ impl OperationalSpace {
             let x = 1.0 - (measure / SINGULARITY_THRESHOLD).powi(2);
             MAX_REGULARIZATION * lambda_inv.trace() * x * x
         };
-        let lambda = (lambda_inv + Matrix6::identity() * regularization)
+        let lambda_inv_factor = (lambda_inv + Matrix6::identity() * regularization)
             .cholesky()
-            .ok_or_else(|| Error::Numerical { context: "operational space".into(), reason: "Λ⁻¹ is not positive semi-definite".into() })?
-            .inverse();
-        Ok(Self { j_star: reduced.j_star, h_inv_jt, lambda_inv, lambda, regularization })
+            .ok_or_else(|| Error::Numerical { context: "operational space".into(), reason: "Λ⁻¹ is not positive semi-definite".into() })?;
+        Ok(Self { j_star: reduced.j_star, h_inv_jt, lambda_inv, lambda_inv_factor, regularization })
+    }
+
+    /// `Λ x` (regularized near singularities).
+    #[inline]
+    pub fn lambda_apply(&self, x: &Vector6<f64>) -> Vector6<f64> {
+        self.lambda_inv_factor.solve(x)
+    }
+
+    /// `Λ` itself (6×6), for tests and analysis.
+    pub fn lambda(&self) -> Matrix6<f64> {
+        self.lambda_inv_factor.inverse()
     }
 
     /// `(I − J*ᵀ J̄*ᵀ) Γ` with `J̄* = H*⁻¹ J*ᵀ Λ` (eq. 8–9): torque that produces no flange
     /// acceleration.
     pub fn null_space_torque(&self, gamma: &Vector7) -> Vector7 {
-        gamma - self.j_star.transpose() * (self.lambda * (self.h_inv_jt.transpose() * gamma))
+        gamma - self.j_star.transpose() * self.lambda_apply(&(self.h_inv_jt.transpose() * gamma))
     }
 
     /// The null-space projector `I − J*ᵀ J̄*ᵀ` (7×7), for tests and analysis.
     pub fn null_space_projector(&self) -> Matrix7 {
-        Matrix7::identity() - self.j_star.transpose() * self.lambda * self.h_inv_jt.transpose()
+        Matrix7::identity() - self.j_star.transpose() * self.lambda() * self.h_inv_jt.transpose()
     }
 
     /// Whether Λ was regularized.
