@@ -14,7 +14,8 @@ use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 fn state() -> (Vector3<f64>, UnitQuaternion<f64>, Vector7, Vector13) {
     let q = Vector7::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
-    let nu = Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
+    let nu =
+        Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
     (Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q, nu)
 }
 
@@ -26,7 +27,9 @@ fn kernels(c: &mut Criterion) {
     let mut force = Vector13::zeros();
     force.fixed_rows_mut::<7>(6).copy_from(&Vector7::repeat(1.0));
 
-    c.bench_function("forward_kinematics", |b| b.iter(|| forward_kinematics(&model, &mut data, black_box(&pos), &rot, black_box(&q))));
+    c.bench_function("forward_kinematics", |b| {
+        b.iter(|| forward_kinematics(&model, &mut data, black_box(&pos), &rot, black_box(&q)))
+    });
     forward_kinematics(&model, &mut data, &pos, &rot, &q);
     c.bench_function("forward_dynamics_aba (FK + ABA)", |b| {
         b.iter(|| {

@@ -42,7 +42,10 @@ pub fn aba(
         let u = ia[k] * s;
         let d = s.dot(&u);
         if !(d > 0.0) {
-            return Err(Error::Numerical { context: "aba".into(), reason: format!("articulated inertia of joint {k} is {d}, not positive") });
+            return Err(Error::Numerical {
+                context: "aba".into(),
+                reason: format!("articulated inertia of joint {k} is {d}, not positive"),
+            });
         }
         let uf = generalized_force[6 + k - 1] - s.dot(&pa[k]);
         let ia_child = ia[k] - u * u.transpose() / d;

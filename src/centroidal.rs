@@ -17,6 +17,7 @@ pub fn kinetic_energy(data: &Data) -> f64 {
 
 /// Centre of mass of the system (m) (requires forward kinematics).
 pub fn center_of_mass(data: &Data) -> Vector3<f64> {
-    let (m, h) = (0..=NJ).fold((0.0, Vector3::zeros()), |(m, h), k| (m + data.inertia[k].mass, h + data.inertia[k].first_moment));
+    let (m, h) = (0..=NJ)
+        .fold((0.0, Vector3::zeros()), |(m, h), k| (m + data.inertia[k].mass, h + data.inertia[k].first_moment));
     h / m
 }

@@ -84,25 +84,11 @@ mod tests {
 
     #[test]
     fn messages_name_expected_and_received_values() {
-        let e = Error::InvalidParameter {
-            name: "maneuver.duration",
-            value: -2.0,
-            expected: "a finite number > 0",
-        };
+        let e = Error::InvalidParameter { name: "maneuver.duration", value: -2.0, expected: "a finite number > 0" };
         let m = e.to_string();
-        assert!(
-            m.contains("maneuver.duration") && m.contains("-2") && m.contains("> 0"),
-            "{m}"
-        );
+        assert!(m.contains("maneuver.duration") && m.contains("-2") && m.contains("> 0"), "{m}");
 
-        let e = Error::NonFiniteInput {
-            name: "target.velocity",
-            index: 2,
-            value: f64::NAN,
-        };
-        assert_eq!(
-            e.to_string(),
-            "input target.velocity[2] = NaN is not finite: expected a finite number"
-        );
+        let e = Error::NonFiniteInput { name: "target.velocity", index: 2, value: f64::NAN };
+        assert_eq!(e.to_string(), "input target.velocity[2] = NaN is not finite: expected a finite number");
     }
 }

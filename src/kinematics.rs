@@ -19,7 +19,8 @@ pub fn forward_kinematics(
     data.base_com = *base_position;
     data.rotation[0] = r0;
     data.position[0] = base_position - r0 * model.base.com;
-    data.inertia[0] = SpatialInertia::from_com(model.base.mass, base_position, &(r0 * model.base.inertia * r0.transpose()));
+    data.inertia[0] =
+        SpatialInertia::from_com(model.base.mass, base_position, &(r0 * model.base.inertia * r0.transpose()));
     let mut s = nalgebra::Matrix6::identity();
     s.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(base_position));
     data.base_subspace = s;
@@ -37,7 +38,8 @@ pub fn forward_kinematics(
         data.joint_subspace[i] = spatial(position.cross(&axis_parent), axis_parent);
         let link = &model.links[i];
         let com = position + rotation * link.com;
-        data.inertia[i + 1] = SpatialInertia::from_com(link.mass, &com, &(rotation * link.inertia * rotation.transpose()));
+        data.inertia[i + 1] =
+            SpatialInertia::from_com(link.mass, &com, &(rotation * link.inertia * rotation.transpose()));
     }
     let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
     data.flange_position = pl + rl * model.flange_translation;

@@ -161,7 +161,13 @@ impl Plant {
         let mut key = [0.0; 14];
         key.copy_from_slice(&state.0.as_slice()[..14]);
         if self.kinematics_of != Some(key) {
-            forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
+            forward_kinematics(
+                &self.model,
+                &mut self.data,
+                &state.base_position(),
+                &state.base_orientation(),
+                &state.q(),
+            );
             self.kinematics_of = Some(key);
         }
     }
@@ -202,12 +208,14 @@ impl Plant {
     /// is re-normalized at the end of the step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
         let x = state.0;
-        let diverged = |e: Error| Error::Numerical {
+        let diverged = |e: Error| {
+            Error::Numerical {
             context: "plant step".into(),
             reason: format!(
                 "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
                  and torques, or RK4 with step {h:e} s is too coarse for the joint stiffness/damping (reduce integrationStep)"
             ),
+        }
         };
         let k1 = self.derivative(state, input).map_err(diverged)?;
         let k2 = self.derivative(&PlantState(x + k1 * (0.5 * h)), input).map_err(diverged)?;
@@ -217,7 +225,10 @@ impl Plant {
         let r = next.base_orientation();
         next.set_base_orientation(&r);
         if !next.0.iter().all(|v| v.is_finite()) {
-            return Err(diverged(Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() }));
+            return Err(diverged(Error::Numerical {
+                context: "plant step".into(),
+                reason: "state became non-finite".into(),
+            }));
         }
         *state = next;
         Ok(())

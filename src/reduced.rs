@@ -31,7 +31,12 @@ pub fn base_momentum(data: &Data) -> Vector6<f64> {
 
 /// Eliminates the base from eq. 1 given the mass matrix `h`, the bias `bias` (velocity and
 /// gravity terms), the flange Jacobian `jacobian` and the base momentum `base_momentum`.
-pub fn reduced_dynamics(h: &Matrix13, bias: &Vector13, jacobian: &Matrix6x13, base_momentum: &Vector6<f64>) -> Result<ReducedDynamics> {
+pub fn reduced_dynamics(
+    h: &Matrix13,
+    bias: &Vector13,
+    jacobian: &Matrix6x13,
+    base_momentum: &Vector6<f64>,
+) -> Result<ReducedDynamics> {
     let hb = h.fixed_view::<6, 6>(0, 0).into_owned();
     let hbm = h.fixed_view::<6, 7>(0, 6).into_owned();
     let hm = h.fixed_view::<7, 7>(6, 6).into_owned();

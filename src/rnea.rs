@@ -17,7 +17,13 @@ pub(crate) fn base_bias(nu: &Vector13, gravity: &Vector3<f64>) -> Vector6<f64> {
 /// acceleration `nu_dot` at velocity `nu` under uniform gravity `gravity` and flange wrench
 /// `flange_wrench` = [f; n about the flange origin] (inertial frame). Requires forward
 /// kinematics; fills the body twists. The base part is [force; torque about the base COM].
-pub fn rnea(data: &mut Data, nu: &Vector13, nu_dot: &Vector13, gravity: &Vector3<f64>, flange_wrench: &Vector6<f64>) -> Vector13 {
+pub fn rnea(
+    data: &mut Data,
+    nu: &Vector13,
+    nu_dot: &Vector13,
+    gravity: &Vector3<f64>,
+    flange_wrench: &Vector6<f64>,
+) -> Vector13 {
     forward_velocities(data, nu);
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
     data.acceleration[0] = data.base_subspace * nu_dot_b + base_bias(nu, gravity);
@@ -28,7 +34,8 @@ pub fn rnea(data: &mut Data, nu: &Vector13, nu_dot: &Vector13, gravity: &Vector3
     }
     for k in 0..=NJ {
         let inertia = &data.inertia[k];
-        data.force[k] = inertia.apply(&data.acceleration[k]) + cross_force(&data.velocity[k], &inertia.apply(&data.velocity[k]));
+        data.force[k] =
+            inertia.apply(&data.acceleration[k]) + cross_force(&data.velocity[k], &inertia.apply(&data.velocity[k]));
     }
     data.force[NJ] -= force_from_point(flange_wrench, &data.flange_position);
     let mut tau = Vector13::zeros();

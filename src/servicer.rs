@@ -46,7 +46,11 @@ impl ControllerKind {
             0 => Ok(Self::External),
             1 => Ok(Self::JacobianTranspose),
             2 => Ok(Self::InverseDynamics),
-            other => Err(Error::invalid("controller", other, "expected 0 (external), 1 (Jacobian transpose) or 2 (inverse dynamics)")),
+            other => Err(Error::invalid(
+                "controller",
+                other,
+                "expected 0 (external), 1 (Jacobian transpose) or 2 (inverse dynamics)",
+            )),
         }
     }
 }
@@ -146,8 +150,20 @@ impl ServicerParameters {
 
     /// Checks every value; the error names the parameter as in the FMI interface.
     pub fn validate(&self) -> Result<()> {
-        let positive = |name: &str, v: f64| if v.is_finite() && v > 0.0 { Ok(()) } else { Err(Error::invalid(name, v, "must be finite and > 0")) };
-        let non_negative = |name: &str, v: f64| if v.is_finite() && v >= 0.0 { Ok(()) } else { Err(Error::invalid(name, v, "must be finite and >= 0")) };
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(Error::invalid(name, v, "must be finite and > 0"))
+            }
+        };
+        let non_negative = |name: &str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(Error::invalid(name, v, "must be finite and >= 0"))
+            }
+        };
         positive("controlPeriod", self.control_period)?;
         non_negative("integrationStep", self.integration_step)?;
         non_negative("nullSpaceDamping", self.null_space_damping)?;
@@ -260,10 +276,15 @@ impl Servicer {
         params.validate()?;
         let (p0, r0) = initial_flange_pose(&model, &params.q0);
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
-        let config = PlantConfig { flexible: params.flexible_joints, elasticity: params.elasticity, gravity: params.gravity };
+        let config =
+            PlantConfig { flexible: params.flexible_joints, elasticity: params.elasticity, gravity: params.gravity };
         let plant = Plant::new(model, config)?;
         let target = TargetSample::at_rest(p0, r0);
-        let inputs = ServicerInputs { target: TargetInputs::from_sample(&target), tau_command: Vector7::zeros(), fe: Vector6::zeros() };
+        let inputs = ServicerInputs {
+            target: TargetInputs::from_sample(&target),
+            tau_command: Vector7::zeros(),
+            fe: Vector6::zeros(),
+        };
         let state = LoopState {
             grid: PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0),
             grid_index: 0,
@@ -273,7 +294,16 @@ impl Servicer {
             controlled_index: u64::MAX,
             warned_singular: false,
         };
-        let mut s = Self { h: params.effective_integration_step(), substeps: params.substeps()?, params, plant, trajectory, inputs, state, messages: Vec::new() };
+        let mut s = Self {
+            h: params.effective_integration_step(),
+            substeps: params.substeps()?,
+            params,
+            plant,
+            trajectory,
+            inputs,
+            state,
+            messages: Vec::new(),
+        };
         s.control_update()?;
         Ok(s)
     }
@@ -303,7 +333,12 @@ impl Servicer {
     }
 
     /// Changes the gains between steps (the tunable parameters of the FMU); validated first.
-    pub fn set_gains(&mut self, jt: JacobianTransposeGains, id: InverseDynamicsGains, null_space_damping: f64) -> Result<()> {
+    pub fn set_gains(
+        &mut self,
+        jt: JacobianTransposeGains,
+        id: InverseDynamicsGains,
+        null_space_damping: f64,
+    ) -> Result<()> {
         let p = ServicerParameters { jt, id, null_space_damping, ..self.params };
         p.validate()?;
         self.params = p;
@@ -314,7 +349,11 @@ impl Servicer {
     fn check_inputs(&self) -> Result<()> {
         let finite = |name: &'static str, v: &[f64]| {
             v.iter().enumerate().try_for_each(|(i, &value)| {
-                if value.is_finite() { Ok(()) } else { Err(Error::NonFiniteInput { name, index: i + 1, value }) }
+                if value.is_finite() {
+                    Ok(())
+                } else {
+                    Err(Error::NonFiniteInput { name, index: i + 1, value })
+                }
             })
         };
         finite("Fe", self.inputs.fe.as_slice())?;
@@ -344,7 +383,8 @@ impl Servicer {
     fn advance_unchecked(&mut self, step: f64) -> Result<()> {
         let t_end = self.state.time + step;
         let tol = 1e-6 * self.h;
-        let input = PlantInput { motor_torque: Vector7::zeros(), base_wrench: Vector6::zeros(), flange_wrench: self.inputs.fe };
+        let input =
+            PlantInput { motor_torque: Vector7::zeros(), base_wrench: Vector6::zeros(), flange_wrench: self.inputs.fe };
         while (self.state.grid_index + 1) as f64 * self.h <= t_end + tol {
             if self.state.grid_index % self.substeps == 0 && self.state.controlled_index != self.state.grid_index {
                 self.control_update()?;
@@ -378,7 +418,10 @@ impl Servicer {
             kind => self.impedance_torque(kind, &target)?,
         };
         if !torque.iter().all(|v| v.is_finite()) {
-            return Err(Error::Numerical { context: "controller".into(), reason: format!("torque is not finite at t = {t_k} s") });
+            return Err(Error::Numerical {
+                context: "controller".into(),
+                reason: format!("torque is not finite at t = {t_k} s"),
+            });
         }
         self.state.held_torque = torque;
         self.state.held_target = target;
@@ -413,8 +456,17 @@ impl Servicer {
         let q_dot = s.q_dot();
         Ok(match kind {
             ControllerKind::JacobianTranspose => {
-                let gravity_torque = if g == Vector3::zeros() { Vector7::zeros() } else { reduced_gravity_torque(plant, &s, &h, &g)? };
-                jacobian_transpose_torque(&self.params.jt, self.params.null_space_damping, &os, &dx, &dxd, &q_dot, &gravity_torque)
+                let gravity_torque =
+                    if g == Vector3::zeros() { Vector7::zeros() } else { reduced_gravity_torque(plant, &s, &h, &g)? };
+                jacobian_transpose_torque(
+                    &self.params.jt,
+                    self.params.null_space_damping,
+                    &os,
+                    &dx,
+                    &dxd,
+                    &q_dot,
+                    &gravity_torque,
+                )
             }
             _ => {
                 // μ: flange acceleration of the current state with τ = 0 (and F_e = 0).
@@ -428,7 +480,17 @@ impl Servicer {
                     let jb = jac.fixed_view::<6, 6>(0, 0).into_owned();
                     (os.lambda_inv + base_inverse_inertia(&hb, &jb)?) * fe
                 };
-                inverse_dynamics_torque(&self.params.id, self.params.null_space_damping, &os, &dx, &dxd, &target.twist_rate(), &mu, &wrench_acc, &q_dot)
+                inverse_dynamics_torque(
+                    &self.params.id,
+                    self.params.null_space_damping,
+                    &os,
+                    &dx,
+                    &dxd,
+                    &target.twist_rate(),
+                    &mu,
+                    &wrench_acc,
+                    &q_dot,
+                )
             }
         })
     }
@@ -438,7 +500,11 @@ impl Servicer {
         let dt = self.state.time - self.state.grid_index as f64 * self.h;
         let mut s = self.state.grid;
         if dt > 1e-6 * self.h {
-            let input = PlantInput { motor_torque: self.state.held_torque, base_wrench: Vector6::zeros(), flange_wrench: self.inputs.fe };
+            let input = PlantInput {
+                motor_torque: self.state.held_torque,
+                base_wrench: Vector6::zeros(),
+                flange_wrench: self.inputs.fe,
+            };
             self.plant.step_rk4(&mut s, &input, dt)?;
         }
         Ok(s)
@@ -463,7 +529,8 @@ impl Servicer {
         let pb = base_momentum(&plant.data);
         let reduced = reduced_dynamics(&mass, &Vector13::zeros(), &jac, &pb)?;
         let tau = self.state.held_torque;
-        let tau_joint = if self.params.flexible_joints { self.params.elasticity.spring_torque(&s.theta(), &s.q()) } else { tau };
+        let tau_joint =
+            if self.params.flexible_joints { self.params.elasticity.spring_torque(&s.theta(), &s.q()) } else { tau };
         let e = pose_error(&p, &r, &reference.position, &reference.orientation);
         let out = Outputs {
             tau,
@@ -614,7 +681,15 @@ impl Servicer {
             return Err(bad("state values are not finite".into()));
         }
         restored.inputs = inputs;
-        restored.state = LoopState { grid, grid_index, time, held_torque, held_target: held.to_sample()?, controlled_index, warned_singular };
+        restored.state = LoopState {
+            grid,
+            grid_index,
+            time,
+            held_torque,
+            held_target: held.to_sample()?,
+            controlled_index,
+            warned_singular,
+        };
         restored.messages = std::mem::take(&mut self.messages);
         *self = restored;
         Ok(())
@@ -624,14 +699,21 @@ impl Servicer {
 /// The reduced gravity torque `g* = G_m − H_bmᵀ H_b⁻¹ G_b` with `G = rnea(q, 0, 0; g)`: what the
 /// controllers add when gravity is non-zero (paper §5). For a free-floating robot in a uniform
 /// field it vanishes (the whole system falls together); it is computed, not assumed.
-fn reduced_gravity_torque(plant: &mut Plant, s: &PlantState, h: &crate::multibody::Matrix13, g: &Vector3<f64>) -> Result<Vector7> {
+fn reduced_gravity_torque(
+    plant: &mut Plant,
+    s: &PlantState,
+    h: &crate::multibody::Matrix13,
+    g: &Vector3<f64>,
+) -> Result<Vector7> {
     plant.update_kinematics(s);
     let gen = rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), g, &Vector6::zeros());
     let hb = h.fixed_view::<6, 6>(0, 0).into_owned();
     let hbm = h.fixed_view::<6, 7>(0, 6).into_owned();
     let gb: Vector6<f64> = gen.fixed_rows::<6>(0).into_owned();
     let gm: Vector7 = gen.fixed_rows::<7>(6).into_owned();
-    let c = hb.cholesky().ok_or_else(|| Error::Numerical { context: "gravity".into(), reason: "H_b not positive definite".into() })?;
+    let c = hb
+        .cholesky()
+        .ok_or_else(|| Error::Numerical { context: "gravity".into(), reason: "H_b not positive definite".into() })?;
     Ok(gm - hbm.transpose() * c.solve(&gb))
 }
 
@@ -718,7 +800,8 @@ mod bytes {
             Ok(Reader { data: payload, pos: 0 })
         }
         pub fn raw(&mut self, n: usize) -> Result<&'a [u8], String> {
-            let end = self.pos.checked_add(n).filter(|e| *e <= self.data.len()).ok_or_else(|| "ends early".to_string())?;
+            let end =
+                self.pos.checked_add(n).filter(|e| *e <= self.data.len()).ok_or_else(|| "ends early".to_string())?;
             let out = &self.data[self.pos..end];
             self.pos = end;
             Ok(out)
@@ -737,7 +820,11 @@ mod bytes {
             })
         }
         pub fn end(&self) -> Result<(), String> {
-            if self.pos == self.data.len() { Ok(()) } else { Err(format!("{} unexpected trailing bytes", self.data.len() - self.pos)) }
+            if self.pos == self.data.len() {
+                Ok(())
+            } else {
+                Err(format!("{} unexpected trailing bytes", self.data.len() - self.pos))
+            }
         }
     }
 }

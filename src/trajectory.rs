@@ -24,12 +24,7 @@ pub struct ManeuverParameters {
 impl Default for ManeuverParameters {
     /// start 1 s, duration 8 s, d = (0.15, 0.10, −0.10) m, θ = 0.349 rad (20°).
     fn default() -> Self {
-        ManeuverParameters {
-            start: 1.0,
-            duration: 8.0,
-            displacement: Vector3::new(0.15, 0.10, -0.10),
-            rotation: 0.349,
-        }
+        ManeuverParameters { start: 1.0, duration: 8.0, displacement: Vector3::new(0.15, 0.10, -0.10), rotation: 0.349 }
     }
 }
 
@@ -41,11 +36,7 @@ impl ManeuverParameters {
             if value.is_finite() {
                 Ok(())
             } else {
-                Err(Error::InvalidParameter {
-                    name,
-                    value,
-                    expected: "a finite number",
-                })
+                Err(Error::InvalidParameter { name, value, expected: "a finite number" })
             }
         };
         finite("maneuver.start", self.start)?;
@@ -105,11 +96,7 @@ pub fn quintic(tau: f64) -> [f64; 3] {
 /// The quintic on τ ∈ [0, ½], where Horner's scheme has no cancellation.
 fn quintic_half(tau: f64) -> [f64; 3] {
     let u = 1.0 - tau;
-    [
-        tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau)),
-        30.0 * tau * tau * u * u,
-        60.0 * tau * u * (1.0 - 2.0 * tau),
-    ]
+    [tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau)), 30.0 * tau * tau * u * u, 60.0 * tau * u * (1.0 - 2.0 * tau)]
 }
 
 /// A target sample: pose, twist and its derivative, all in I.
@@ -177,21 +164,13 @@ impl ReferenceTrajectory {
         parameters.validate()?;
         for (i, &value) in initial_position.iter().enumerate() {
             if !value.is_finite() {
-                return Err(Error::NonFiniteInput {
-                    name: "initial flange position",
-                    index: i + 1,
-                    value,
-                });
+                return Err(Error::NonFiniteInput { name: "initial flange position", index: i + 1, value });
             }
         }
         // Re-normalize through the checked path: rejects NaN and guards against drift.
         let q = initial_orientation;
         let initial_orientation = unit_quaternion_from_wxyz([q.w, q.i, q.j, q.k])?;
-        Ok(ReferenceTrajectory {
-            parameters,
-            initial_position,
-            initial_orientation,
-        })
+        Ok(ReferenceTrajectory { parameters, initial_position, initial_orientation })
     }
 
     /// The parameters it was built with.
@@ -207,11 +186,7 @@ impl ReferenceTrajectory {
     /// The target at time t (s). Errors with [`Error::NonFiniteInput`] for a non-finite t.
     pub fn sample(&self, t: f64) -> Result<TargetSample> {
         if !t.is_finite() {
-            return Err(Error::NonFiniteInput {
-                name: "time",
-                index: 1,
-                value: t,
-            });
+            return Err(Error::NonFiniteInput { name: "time", index: 1, value: t });
         }
         let p = &self.parameters;
         let inv_t = 1.0 / p.duration;
@@ -228,8 +203,7 @@ impl ReferenceTrajectory {
         let y = Vector3::y();
         Ok(TargetSample {
             position: self.initial_position + s * p.displacement,
-            orientation: UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s * p.rotation)
-                * self.initial_orientation,
+            orientation: UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s * p.rotation) * self.initial_orientation,
             velocity: s_dot * p.displacement,
             angular_velocity: (s_dot * p.rotation) * y,
             acceleration: s_ddot * p.displacement,
@@ -291,11 +265,7 @@ impl TargetInputs {
         let v = |name: &'static str, c: &[f64; 3]| -> Result<Vector3<f64>> {
             for (i, &value) in c.iter().enumerate() {
                 if !value.is_finite() {
-                    return Err(Error::NonFiniteInput {
-                        name,
-                        index: i + 1,
-                        value,
-                    });
+                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
                 }
             }
             Ok(Vector3::new(c[0], c[1], c[2]))
@@ -320,9 +290,7 @@ pub struct ExternalTarget {
 impl ExternalTarget {
     /// Starts holding `inputs` (validated and normalized).
     pub fn new(inputs: &TargetInputs) -> Result<Self> {
-        Ok(ExternalTarget {
-            held: inputs.to_sample()?,
-        })
+        Ok(ExternalTarget { held: inputs.to_sample()? })
     }
 
     /// Samples the inputs (at a control instant). On error the held target is unchanged.
@@ -354,12 +322,7 @@ mod tests {
         Vector3::new(0.0056, 0.0, 1.64)
     }
     fn short() -> ManeuverParameters {
-        ManeuverParameters {
-            start: 0.3,
-            duration: 2.0,
-            displacement: Vector3::new(-0.2, 0.05, 0.3),
-            rotation: -1.1,
-        }
+        ManeuverParameters { start: 0.3, duration: 2.0, displacement: Vector3::new(-0.2, 0.05, 0.3), rotation: -1.1 }
     }
 
     /// Rotation vector of q, accurate for small angles (nalgebra's uses acos).
@@ -400,16 +363,10 @@ mod tests {
             let dpoly = 30.0 * tau.powi(2) - 60.0 * tau.powi(3) + 30.0 * tau.powi(4);
             let ddpoly = 60.0 * tau - 180.0 * tau.powi(2) + 120.0 * tau.powi(3);
             assert!(
-                (s - poly).abs() < 1e-14
-                    && (ds - dpoly).abs() < 1e-13
-                    && (dds - ddpoly).abs() < 4e-13,
+                (s - poly).abs() < 1e-14 && (ds - dpoly).abs() < 1e-13 && (dds - ddpoly).abs() < 4e-13,
                 "τ = {tau}"
             );
-            assert!(
-                (s + s2 - 1.0).abs() < 4.0 * EPS,
-                "s({tau}) + s(1−τ) − 1 = {}",
-                s + s2 - 1.0
-            );
+            assert!((s + s2 - 1.0).abs() < 4.0 * EPS, "s({tau}) + s(1−τ) − 1 = {}", s + s2 - 1.0);
             assert!((ds - ds2).abs() < 1e-14 && (dds + dds2).abs() < 1e-13);
             assert!(ds > 0.0, "monotone inside (0, 1)");
         }
@@ -442,29 +399,10 @@ mod tests {
         bad(|p| p.start = f64::NEG_INFINITY, "maneuver.start");
         bad(|p| p.displacement.y = f64::NAN, "maneuver.displacement[2]");
         bad(|p| p.rotation = f64::INFINITY, "maneuver.rotation");
-        let e = ManeuverParameters {
-            duration: -2.0,
-            ..Default::default()
-        }
-        .validate()
-        .unwrap_err();
+        let e = ManeuverParameters { duration: -2.0, ..Default::default() }.validate().unwrap_err();
         assert!(e.to_string().contains("maneuver.duration = -2"), "{e}");
-        let e = ManeuverParameters {
-            duration: 0.0,
-            ..Default::default()
-        }
-        .validate()
-        .unwrap_err();
-        assert!(
-            matches!(
-                e,
-                Error::InvalidParameter {
-                    expected: "a finite number > 0",
-                    ..
-                }
-            ),
-            "{e}"
-        );
+        let e = ManeuverParameters { duration: 0.0, ..Default::default() }.validate().unwrap_err();
+        assert!(matches!(e, Error::InvalidParameter { expected: "a finite number > 0", .. }), "{e}");
         // Non-finite initial pose.
         let mut p = p0();
         p.z = f64::NAN;
@@ -478,10 +416,7 @@ mod tests {
     fn sample_rejects_non_finite_time() {
         let tr = ReferenceTrajectory::new(ManeuverParameters::default(), p0(), r0()).unwrap();
         for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-            assert!(matches!(
-                tr.sample(t),
-                Err(Error::NonFiniteInput { name: "time", .. })
-            ));
+            assert!(matches!(tr.sample(t), Err(Error::NonFiniteInput { name: "time", .. })));
         }
     }
 
@@ -490,11 +425,7 @@ mod tests {
         let tr = ReferenceTrajectory::new(ManeuverParameters::default(), p0(), r0()).unwrap();
         for t in [-5.0, 0.0, 0.5, 1.0] {
             let s = tr.sample(t).unwrap();
-            assert_eq!(
-                s,
-                TargetSample::at_rest(p0(), tr.initial_orientation),
-                "t = {t}"
-            );
+            assert_eq!(s, TargetSample::at_rest(p0(), tr.initial_orientation), "t = {t}");
             assert!((s.orientation.coords - r0().coords).norm() < 1e-15);
         }
     }
@@ -505,15 +436,12 @@ mod tests {
             let tr = ReferenceTrajectory::new(params, p0(), r0()).unwrap();
             let end = tr.end_time();
             // Built independently: rotation about the inertial y axis, applied after R0.
-            let r_final = Rotation3::from_axis_angle(&Vector3::y_axis(), params.rotation)
-                * r0().to_rotation_matrix();
+            let r_final = Rotation3::from_axis_angle(&Vector3::y_axis(), params.rotation) * r0().to_rotation_matrix();
             let first = tr.sample(end).unwrap();
             for t in [end, end + 1e-9, end + 3.0, 1e9] {
                 let s = tr.sample(t).unwrap();
                 assert_eq!(s.position, p0() + params.displacement, "t = {t}");
-                assert!(
-                    (s.orientation.to_rotation_matrix().matrix() - r_final.matrix()).norm() < 1e-15
-                );
+                assert!((s.orientation.to_rotation_matrix().matrix() - r_final.matrix()).norm() < 1e-15);
                 assert_eq!(s.twist(), Vector6::zeros());
                 assert_eq!(s.twist_rate(), Vector6::zeros());
                 assert_eq!(s, first);
@@ -530,10 +458,7 @@ mod tests {
             // R(t) R0ᵀ is Rot_y(s θ): its rotation vector is along ŷ.
             let rel = log(&(s.orientation * r0().inverse()));
             let [sv, _, _] = quintic(i as f64 / 50.0);
-            assert!(
-                (rel - sv * short().rotation * Vector3::y()).norm() < 1e-14,
-                "{rel}"
-            );
+            assert!((rel - sv * short().rotation * Vector3::y()).norm() < 1e-14, "{rel}");
             assert_eq!((s.angular_velocity.x, s.angular_velocity.z), (0.0, 0.0));
         }
         // The body-axis version differs: R0 Rot_y(θ) ≠ Rot_y(θ) R0 for this R0.
@@ -566,11 +491,7 @@ mod tests {
             for i in 0..=n {
                 // Includes points straddling start and end.
                 let t = params.start - 0.05 + (big_t + 0.1) * i as f64 / n as f64;
-                let (a, m, b) = (
-                    tr.sample(t - h).unwrap(),
-                    tr.sample(t).unwrap(),
-                    tr.sample(t + h).unwrap(),
-                );
+                let (a, m, b) = (tr.sample(t - h).unwrap(), tr.sample(t).unwrap(), tr.sample(t + h).unwrap());
                 let fd_v = (b.position - a.position) / (2.0 * h);
                 let fd_w = log(&(b.orientation * a.orientation.inverse())) / (2.0 * h);
                 let fd_a = (b.velocity - a.velocity) / (2.0 * h);
@@ -585,10 +506,7 @@ mod tests {
                     worst[k] = worst[k].max(e[k]);
                 }
             }
-            assert!(
-                worst.iter().all(|&w| w <= 1.0),
-                "{params:?}: error / tolerance = {worst:?}"
-            );
+            assert!(worst.iter().all(|&w| w <= 1.0), "{params:?}: error / tolerance = {worst:?}");
         }
     }
 
@@ -608,9 +526,7 @@ mod tests {
             let (mut a_max, mut al_max) = (0.0_f64, 0.0_f64);
             let n = 20_000;
             for i in 0..=n {
-                let s = tr
-                    .sample(params.start + big_t * i as f64 / n as f64)
-                    .unwrap();
+                let s = tr.sample(params.start + big_t * i as f64 / n as f64).unwrap();
                 a_max = a_max.max(s.acceleration.norm());
                 al_max = al_max.max(s.angular_acceleration.norm());
             }
@@ -631,17 +547,11 @@ mod tests {
         let tr = ReferenceTrajectory::new(params, p0(), r0()).unwrap();
         let big_t = params.duration;
         let d = params.displacement.norm();
-        let (v_max, a_max, j_max) = (
-            1.875 * d / big_t,
-            QUINTIC_PEAK_ACCELERATION * d / big_t.powi(2),
-            60.0 * d / big_t.powi(3),
-        );
+        let (v_max, a_max, j_max) =
+            (1.875 * d / big_t, QUINTIC_PEAK_ACCELERATION * d / big_t.powi(2), 60.0 * d / big_t.powi(3));
         for &t0 in &[params.start, tr.end_time()] {
             for &delta in &[1e-3, 1e-6, 1e-9] {
-                let (a, b) = (
-                    tr.sample(t0 - delta).unwrap(),
-                    tr.sample(t0 + delta).unwrap(),
-                );
+                let (a, b) = (tr.sample(t0 - delta).unwrap(), tr.sample(t0 + delta).unwrap());
                 let span = 2.0 * delta;
                 assert!((b.position - a.position).norm() <= v_max * span + 1e-15);
                 assert!((b.velocity - a.velocity).norm() <= a_max * span + 1e-15);
@@ -676,23 +586,15 @@ mod tests {
         };
         let mut ext = ExternalTarget::new(&inputs).unwrap();
         let s = *ext.target();
-        assert_eq!(
-            s.orientation.coords,
-            nalgebra::Vector4::new(0.0, 1.0, 0.0, 0.0)
-        ); // [i j k w]
+        assert_eq!(s.orientation.coords, nalgebra::Vector4::new(0.0, 1.0, 0.0, 0.0)); // [i j k w]
         assert_eq!(s.position, Vector3::new(0.1, 0.2, 0.3));
         assert_eq!(s.twist(), Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0));
-        assert_eq!(
-            s.twist_rate(),
-            Vector6::new(7.0, 8.0, 9.0, 10.0, 11.0, 12.0)
-        );
+        assert_eq!(s.twist_rate(), Vector6::new(7.0, 8.0, 9.0, 10.0, 11.0, 12.0));
 
         // A zero quaternion is rejected and the held target is kept.
         inputs.orientation = [0.0; 4];
         inputs.position = [9.0; 3];
-        assert!(
-            matches!(ext.sample_inputs(&inputs), Err(Error::InvalidQuaternion { norm, .. }) if norm == 0.0)
-        );
+        assert!(matches!(ext.sample_inputs(&inputs), Err(Error::InvalidQuaternion { norm, .. }) if norm == 0.0));
         assert_eq!(*ext.target(), s);
         // A non-finite component is rejected by name and 1-based index.
         inputs.orientation = [1.0, 0.0, 0.0, 0.0];
@@ -724,9 +626,6 @@ mod tests {
         assert_eq!(back.twist(), s.twist());
         assert_eq!(back.twist_rate(), s.twist_rate());
         let def = TargetInputs::default().to_sample().unwrap();
-        assert_eq!(
-            def,
-            TargetSample::at_rest(Vector3::zeros(), UnitQuaternion::identity())
-        );
+        assert_eq!(def, TargetSample::at_rest(Vector3::zeros(), UnitQuaternion::identity()));
     }
 }

@@ -163,7 +163,12 @@ mod tests {
             }
             let w = omega_from_quaternions(m.orientation, pl.orientation, h);
             for i in 0..3 {
-                assert!((w[i] - s.angular_velocity[i]).abs() < 1e-8, "w[{i}] at {t}: fd {} vs {}", w[i], s.angular_velocity[i]);
+                assert!(
+                    (w[i] - s.angular_velocity[i]).abs() < 1e-8,
+                    "w[{i}] at {t}: fd {} vs {}",
+                    w[i],
+                    s.angular_velocity[i]
+                );
             }
             let n: f64 = s.orientation.iter().map(|x| x * x).sum();
             assert!((n - 1.0).abs() < 1e-14);

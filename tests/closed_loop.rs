@@ -10,7 +10,9 @@ use free_floating_servicer::kinematics::flange_acceleration;
 use free_floating_servicer::multibody::{Model, Vector13, Vector7};
 use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
 use free_floating_servicer::rnea::nonlinear_effects;
-use free_floating_servicer::servicer::{initial_flange_pose, ControllerKind, Outputs, Servicer, ServicerParameters, TrajectoryMode};
+use free_floating_servicer::servicer::{
+    initial_flange_pose, ControllerKind, Outputs, Servicer, ServicerParameters, TrajectoryMode,
+};
 use free_floating_servicer::trajectory::{TargetInputs, TargetSample};
 use free_floating_servicer::Error;
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -26,7 +28,17 @@ fn flat(o: &Outputs) -> Vec<f64> {
     for x in [&o.tau, &o.tau_joint, &o.q, &o.qd] {
         v.extend_from_slice(x.as_slice());
     }
-    for x in [&o.base_position, &o.base_velocity, &o.base_angular_velocity, &o.ee_position, &o.error_position, &o.error_orientation, &o.momentum_linear, &o.momentum_angular, &o.reference_position] {
+    for x in [
+        &o.base_position,
+        &o.base_velocity,
+        &o.base_angular_velocity,
+        &o.ee_position,
+        &o.error_position,
+        &o.error_orientation,
+        &o.momentum_linear,
+        &o.momentum_angular,
+        &o.reference_position,
+    ] {
         v.extend_from_slice(x.as_slice());
     }
     v.extend_from_slice(&q(&o.base_orientation));
@@ -49,7 +61,13 @@ struct RunSummary {
 
 fn run_default(p: ServicerParameters) -> RunSummary {
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
-    let mut r = RunSummary { max_position: 0.0, max_orientation: 0.0, steady_position: 0.0, steady_orientation: 0.0, max_momentum: 0.0 };
+    let mut r = RunSummary {
+        max_position: 0.0,
+        max_orientation: 0.0,
+        steady_position: 0.0,
+        steady_orientation: 0.0,
+        max_momentum: 0.0,
+    };
     for k in 1..=12000 {
         s.advance(1e-3).unwrap();
         let o = s.outputs().unwrap();
@@ -73,7 +91,9 @@ fn paper_ranking_and_inverse_dynamics_steady_state() {
     let id_rigid = run_default(params(ControllerKind::InverseDynamics, false));
     let id_flex = run_default(params(ControllerKind::InverseDynamics, true));
     let jt_flex = run_default(params(ControllerKind::JacobianTranspose, true));
-    for (name, r) in [("JT rigid", &jt_rigid), ("ID rigid", &id_rigid), ("ID flexible", &id_flex), ("JT flexible", &jt_flex)] {
+    for (name, r) in
+        [("JT rigid", &jt_rigid), ("ID rigid", &id_rigid), ("ID flexible", &id_flex), ("JT flexible", &jt_flex)]
+    {
         eprintln!(
             "{name}: max {:.3e} m / {:.3e}°, steady {:.3e} m / {:.3e}°, |h| ≤ {:.1e}",
             r.max_position,
@@ -86,14 +106,37 @@ fn paper_ranking_and_inverse_dynamics_steady_state() {
         assert!(r.max_momentum < 1e-10, "{name}: momentum reached {:e}", r.max_momentum);
     }
     assert!(id_rigid.steady_position <= 1e-6, "ID steady-state position error {:e} m", id_rigid.steady_position);
-    assert!(id_rigid.steady_orientation.to_degrees() <= 1e-3, "ID steady-state orientation error {:e}°", id_rigid.steady_orientation.to_degrees());
-    assert!(id_rigid.max_position < jt_rigid.max_position, "ranking: ID rigid {:e} m should beat JT rigid {:e} m", id_rigid.max_position, jt_rigid.max_position);
-    assert!(id_flex.max_position > id_rigid.max_position, "flexible joints should degrade ID: {:e} vs {:e}", id_flex.max_position, id_rigid.max_position);
+    assert!(
+        id_rigid.steady_orientation.to_degrees() <= 1e-3,
+        "ID steady-state orientation error {:e}°",
+        id_rigid.steady_orientation.to_degrees()
+    );
+    assert!(
+        id_rigid.max_position < jt_rigid.max_position,
+        "ranking: ID rigid {:e} m should beat JT rigid {:e} m",
+        id_rigid.max_position,
+        jt_rigid.max_position
+    );
+    assert!(
+        id_flex.max_position > id_rigid.max_position,
+        "flexible joints should degrade ID: {:e} vs {:e}",
+        id_flex.max_position,
+        id_rigid.max_position
+    );
     assert!(id_flex.max_orientation > id_rigid.max_orientation);
 }
 
-fn regulation(controller: ControllerKind, offset: Vector3<f64>, rotation: UnitQuaternion<f64>) -> (Servicer, TargetSample) {
-    let p = ServicerParameters { controller, flexible_joints: false, trajectory: TrajectoryMode::Inputs, ..ServicerParameters::default() };
+fn regulation(
+    controller: ControllerKind,
+    offset: Vector3<f64>,
+    rotation: UnitQuaternion<f64>,
+) -> (Servicer, TargetSample) {
+    let p = ServicerParameters {
+        controller,
+        flexible_joints: false,
+        trajectory: TrajectoryMode::Inputs,
+        ..ServicerParameters::default()
+    };
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
     let (p0, r0) = initial_flange_pose(s.model(), &p.q0);
     let target = TargetSample::at_rest(p0 + offset, rotation * r0);
@@ -110,7 +153,8 @@ fn regulation(controller: ControllerKind, offset: Vector3<f64>, rotation: UnitQu
 #[test]
 fn inverse_dynamics_error_follows_equation_16() {
     let x0 = -0.01; // Δp_x = p_c − p_t = −1 cm: the target is 1 cm ahead in +x
-    let (mut s, _) = regulation(ControllerKind::InverseDynamics, Vector3::new(-x0, 0.0, 0.0), UnitQuaternion::identity());
+    let (mut s, _) =
+        regulation(ControllerKind::InverseDynamics, Vector3::new(-x0, 0.0, 0.0), UnitQuaternion::identity());
     let t = 1e-3;
     let mut worst_continuous = 0.0f64;
     for k in 1..=2000 {
@@ -195,11 +239,29 @@ fn jacobian_transpose_regulates_and_conserves_momentum() {
     }
     let o = s.outputs().unwrap();
     let scale = s.model().total_mass() * top_speed;
-    eprintln!("JT regulation: error {:.3e} m / {:.3e}° after 10 s (from {:.3e} m), |h| ≤ {worst_h:.1e}", o.error_position.norm(), o.error_orientation.norm().to_degrees(), first.error_position.norm());
+    eprintln!(
+        "JT regulation: error {:.3e} m / {:.3e}° after 10 s (from {:.3e} m), |h| ≤ {worst_h:.1e}",
+        o.error_position.norm(),
+        o.error_orientation.norm().to_degrees(),
+        first.error_position.norm()
+    );
     assert!(first.error_position.norm() > 0.02);
-    assert!(o.error_position.norm() < 1e-3 * first.error_position.norm(), "JT did not converge: {:e} m", o.error_position.norm());
-    assert!(o.error_position.norm() < 0.5 * at_5s, "JT stopped converging: {:e} m at 5 s, {:e} m at 10 s", at_5s, o.error_position.norm());
-    assert!(o.error_orientation.norm() < 1e-3 * 0.1, "JT did not converge in orientation: {:e} rad", o.error_orientation.norm());
+    assert!(
+        o.error_position.norm() < 1e-3 * first.error_position.norm(),
+        "JT did not converge: {:e} m",
+        o.error_position.norm()
+    );
+    assert!(
+        o.error_position.norm() < 0.5 * at_5s,
+        "JT stopped converging: {:e} m at 5 s, {:e} m at 10 s",
+        at_5s,
+        o.error_position.norm()
+    );
+    assert!(
+        o.error_orientation.norm() < 1e-3 * 0.1,
+        "JT did not converge in orientation: {:e} rad",
+        o.error_orientation.norm()
+    );
     assert!(worst_h < 1e-9 * scale, "momentum {worst_h:e}, scale {scale:e} kg·m/s");
     // The base moved (the reaction is real) while the momentum stayed zero.
     assert!(o.base_position.norm() > 1e-4);
@@ -209,7 +271,14 @@ fn jacobian_transpose_regulates_and_conserves_momentum() {
 /// and a random sequence of steps agree to 1e-12 at common time points.
 #[test]
 fn communication_step_does_not_change_the_trajectory() {
-    let p = ServicerParameters { maneuver: free_floating_servicer::trajectory::ManeuverParameters { start: 0.1, duration: 1.5, ..Default::default() }, ..ServicerParameters::default() };
+    let p = ServicerParameters {
+        maneuver: free_floating_servicer::trajectory::ManeuverParameters {
+            start: 0.1,
+            duration: 1.5,
+            ..Default::default()
+        },
+        ..ServicerParameters::default()
+    };
     let horizon = 1.85;
     let run = |steps: &mut dyn Iterator<Item = f64>| {
         let mut s = Servicer::new(Model::servicer(), p).unwrap();
@@ -228,8 +297,11 @@ fn communication_step_does_not_change_the_trajectory() {
     let mut r = common::rng(5);
     use rand::Rng;
     let random: Vec<f64> = (0..4000).map(|_| r.gen_range(1..=40) as f64 * 5e-5).collect();
-    let schemes: [(&str, Box<dyn Iterator<Item = f64>>); 3] =
-        [("10 ms", Box::new(std::iter::repeat(1e-2))), ("0.37 ms", Box::new(std::iter::repeat(3.7e-4))), ("random", Box::new(random.into_iter()))];
+    let schemes: [(&str, Box<dyn Iterator<Item = f64>>); 3] = [
+        ("10 ms", Box::new(std::iter::repeat(1e-2))),
+        ("0.37 ms", Box::new(std::iter::repeat(3.7e-4))),
+        ("random", Box::new(random.into_iter())),
+    ];
     for (name, mut steps) in schemes {
         let out = run(&mut steps);
         let mut compared = 0;
@@ -268,7 +340,8 @@ fn restored_state_continues_bit_for_bit() {
             s.advance(1.1e-3).unwrap();
         }
     }
-    let (oa, ov, ob) = (flat(&a.outputs().unwrap()), flat(&from_value.outputs().unwrap()), flat(&from_bytes.outputs().unwrap()));
+    let (oa, ov, ob) =
+        (flat(&a.outputs().unwrap()), flat(&from_value.outputs().unwrap()), flat(&from_bytes.outputs().unwrap()));
     let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&oa), bits(&ov), "restored value diverged");
     assert_eq!(bits(&oa), bits(&ob), "restored bytes diverged");
@@ -284,14 +357,23 @@ fn corrupted_snapshots_are_rejected() {
     let before = flat(&a.outputs().unwrap());
     let mut flipped = bytes.clone();
     flipped[200] ^= 0x10;
-    for (name, b) in [("truncated", &bytes[..bytes.len() - 9]), ("corrupted", &flipped[..]), ("empty", &[][..]), ("garbage", &[7u8; 64][..])] {
+    for (name, b) in [
+        ("truncated", &bytes[..bytes.len() - 9]),
+        ("corrupted", &flipped[..]),
+        ("empty", &[][..]),
+        ("garbage", &[7u8; 64][..]),
+    ] {
         let err = a.restore_bytes(b).unwrap_err();
         assert!(matches!(err, Error::InvalidValue { .. }), "{name}: {err}");
         eprintln!("{name}: {err}");
     }
     assert_eq!(flat(&a.outputs().unwrap()), before);
     // Another robot model is refused.
-    let other = Model::from_urdf_str(&include_str!("../resources/servicer.urdf").replace("<mass value=\"4.1\"/>", "<mass value=\"4.2\"/>"), "other.urdf").unwrap();
+    let other = Model::from_urdf_str(
+        &include_str!("../resources/servicer.urdf").replace("<mass value=\"4.1\"/>", "<mass value=\"4.2\"/>"),
+        "other.urdf",
+    )
+    .unwrap();
     let mut b = Servicer::new(other, ServicerParameters::default()).unwrap();
     assert!(b.restore_bytes(&bytes).unwrap_err().to_string().contains("different robot model"));
 }
@@ -338,7 +420,13 @@ fn target_quaternion_handling() {
 #[test]
 fn singular_configuration_gives_finite_torques() {
     for controller in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
-        let p = ServicerParameters { controller, flexible_joints: false, trajectory: TrajectoryMode::Inputs, q0: Vector7::zeros(), ..ServicerParameters::default() };
+        let p = ServicerParameters {
+            controller,
+            flexible_joints: false,
+            trajectory: TrajectoryMode::Inputs,
+            q0: Vector7::zeros(),
+            ..ServicerParameters::default()
+        };
         let mut s = Servicer::new(Model::servicer(), p).unwrap();
         let mut i = *s.inputs();
         i.target.position[2] += 0.05; // beyond reach along the stretched arm
@@ -364,7 +452,12 @@ fn singular_configuration_gives_finite_torques() {
 /// flexible), both impedance controllers.
 #[test]
 fn automatic_integration_step_is_converged() {
-    for (controller, flexible) in [(ControllerKind::JacobianTranspose, true), (ControllerKind::JacobianTranspose, false), (ControllerKind::InverseDynamics, false), (ControllerKind::InverseDynamics, true)] {
+    for (controller, flexible) in [
+        (ControllerKind::JacobianTranspose, true),
+        (ControllerKind::JacobianTranspose, false),
+        (ControllerKind::InverseDynamics, false),
+        (ControllerKind::InverseDynamics, true),
+    ] {
         let base = params(controller, flexible);
         let fine = ServicerParameters { integration_step: base.effective_integration_step() / 2.0, ..base };
         let mut a = Servicer::new(Model::servicer(), base).unwrap();

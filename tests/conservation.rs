@@ -27,8 +27,10 @@ fn rigid() -> PlantConfig {
 /// A moving state: joint rates 0.5–0.9 rad/s and a tumbling, drifting base. At these rates the
 /// torque-free chain is already chaotic over 100 s, so drifts vary by ~2× with round-off.
 fn moving_state() -> PlantState {
-    let mut s = PlantState::at_rest(Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q0());
-    let nu = Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
+    let mut s =
+        PlantState::at_rest(Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q0());
+    let nu =
+        Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
     s.set_nu(&nu);
     let qd: Vector7 = nu.fixed_rows::<7>(6).into_owned();
     s.set_theta(&s.q(), &qd);
@@ -91,7 +93,9 @@ fn torque_free_motion_conserves_momentum_and_energy() {
                 de = de.max(((plant.energy(&s) - e0) / e0).abs());
             }
         }
-        eprintln!("h = {h}: momentum drift {worst_m:.3e} (relative), kinetic energy drift {de:.3e} (relative) over 100 s");
+        eprintln!(
+            "h = {h}: momentum drift {worst_m:.3e} (relative), kinetic energy drift {de:.3e} (relative) over 100 s"
+        );
         results.push((worst_m, de));
     }
     let (m_1ms, e_1ms) = results[0];
@@ -161,7 +165,16 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
 
 /// Reference for test 8: the rigid limit of the flexible model, `θ = q`, in which the motor
 /// inertia adds to the joint axes: (H + diag(0, B)) ν̇ + b = [0; τ_m]. Own RK4, only crba/rnea.
-fn rigid_limit_step(model: &Model, b_motor: &Vector7, c: &mut Vector3<f64>, rot: &mut Quaternion<f64>, q: &mut Vector7, nu: &mut Vector13, tau: &Vector7, h: f64) {
+fn rigid_limit_step(
+    model: &Model,
+    b_motor: &Vector7,
+    c: &mut Vector3<f64>,
+    rot: &mut Quaternion<f64>,
+    q: &mut Vector7,
+    nu: &mut Vector13,
+    tau: &Vector7,
+    h: f64,
+) {
     let f = |c: &Vector3<f64>, rot: &Quaternion<f64>, q: &Vector7, nu: &Vector13| {
         let mut d = Data::default();
         forward_kinematics(model, &mut d, c, &UnitQuaternion::from_quaternion(*rot), q);
@@ -178,8 +191,10 @@ fn rigid_limit_step(model: &Model, b_motor: &Vector7, c: &mut Vector3<f64>, rot:
         (v, dq, nu.fixed_rows::<7>(6).into_owned(), a)
     };
     let k1 = f(c, rot, q, nu);
-    let k2 = f(&(*c + k1.0 * (h / 2.0)), &(*rot + k1.1 * (h / 2.0)), &(*q + k1.2 * (h / 2.0)), &(*nu + k1.3 * (h / 2.0)));
-    let k3 = f(&(*c + k2.0 * (h / 2.0)), &(*rot + k2.1 * (h / 2.0)), &(*q + k2.2 * (h / 2.0)), &(*nu + k2.3 * (h / 2.0)));
+    let k2 =
+        f(&(*c + k1.0 * (h / 2.0)), &(*rot + k1.1 * (h / 2.0)), &(*q + k1.2 * (h / 2.0)), &(*nu + k1.3 * (h / 2.0)));
+    let k3 =
+        f(&(*c + k2.0 * (h / 2.0)), &(*rot + k2.1 * (h / 2.0)), &(*q + k2.2 * (h / 2.0)), &(*nu + k2.3 * (h / 2.0)));
     let k4 = f(&(*c + k3.0 * h), &(*rot + k3.1 * h), &(*q + k3.2 * h), &(*nu + k3.3 * h));
     *c += (k1.0 + (k2.0 + k3.0) * 2.0 + k4.0) * (h / 6.0);
     *rot += (k1.1 + (k2.1 + k3.1) * 2.0 + k4.1) * (h / 6.0);
@@ -210,7 +225,8 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
             damping: b_motor.map(|b| 0.2 * (stiffness * b).sqrt()),
             motor_inertia: b_motor,
         };
-        let mut plant = Plant::new(model.clone(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() }).unwrap();
+        let mut plant =
+            Plant::new(model.clone(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() }).unwrap();
         let mut s = moving_state();
         let h = 1e-5;
         let n = (duration / h).round() as usize;
@@ -237,7 +253,9 @@ fn undamped_flexible_joints_conserve_energy() {
     let elasticity = JointElasticity { damping: Vector7::zeros(), ..JointElasticity::default() };
     let mut drifts = Vec::new();
     for &h in &[2.5e-4f64, 1.25e-4] {
-        let mut plant = Plant::new(Model::servicer(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() }).unwrap();
+        let mut plant =
+            Plant::new(Model::servicer(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() })
+                .unwrap();
         // A small preload (1 mrad) puts energy into the joint modes.
         let mut s = moving_state();
         let theta = s.q() + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-3;

@@ -73,7 +73,8 @@ fn crba_rnea_aba_and_energy_agree() {
         assert!(rel_err(&back, &force) < 1e-11, "rnea(aba(Q)) vs Q: {:e}", rel_err(&back, &force));
         // With F_e, the generalized force is Q + Jᵀ F_e.
         let jac = flange_jacobian(&data);
-        let a_crba = h.cholesky().unwrap().solve(&(force + jac.transpose() * fe - nonlinear_effects(&mut data, &s.nu, &g)));
+        let a_crba =
+            h.cholesky().unwrap().solve(&(force + jac.transpose() * fe - nonlinear_effects(&mut data, &s.nu, &g)));
         assert!(rel_err(&a, &a_crba) < 1e-11, "ABA vs CRBA solve: {:e}", rel_err(&a, &a_crba));
     }
 }
@@ -188,13 +189,17 @@ fn flange_jacobian_matches_finite_differences() {
             qp[i] += eps;
             let mut qm = s.q;
             qm[i] -= eps;
-            let col = fd(pose(&s.base_position, &s.base_orientation, &qp), pose(&s.base_position, &s.base_orientation, &qm));
+            let col =
+                fd(pose(&s.base_position, &s.base_orientation, &qp), pose(&s.base_position, &s.base_orientation, &qm));
             let e = (col - jac.column(6 + i)).amax();
             assert!(e < 1e-8, "J_m column {i}: finite difference differs by {e:e}");
         }
         for k in 0..3 {
             let dv = Vector3::ith(k, eps);
-            let col = fd(pose(&(s.base_position + dv), &s.base_orientation, &s.q), pose(&(s.base_position - dv), &s.base_orientation, &s.q));
+            let col = fd(
+                pose(&(s.base_position + dv), &s.base_orientation, &s.q),
+                pose(&(s.base_position - dv), &s.base_orientation, &s.q),
+            );
             assert!((col - jac.column(k)).amax() < 1e-8, "J_b linear column {k}");
             // Rotation of the base about the inertial axis k, through the base COM.
             let rp = UnitQuaternion::from_scaled_axis(dv) * s.base_orientation;
@@ -218,6 +223,11 @@ fn initial_flange_pose_is_the_design_value() {
     // flange (0.078 m) is upright again: x = 0.4 sin 0.6 − 0.39 sin 0.6, z = 0.91 + 0.79 cos 0.6 + 0.078.
     let (s6, c6) = 0.6f64.sin_cos();
     let expected = Vector3::new(0.4 * s6 - 0.39 * s6, 0.0, 0.6 + 0.31 + 0.4 * c6 + 0.39 * c6 + 0.078);
-    assert!((d.flange_position - expected).norm() < 1e-12, "flange at {:?}, expected {:?}", d.flange_position, expected);
+    assert!(
+        (d.flange_position - expected).norm() < 1e-12,
+        "flange at {:?}, expected {:?}",
+        d.flange_position,
+        expected
+    );
     assert!(UnitQuaternion::from_matrix(&d.flange_rotation).angle() < 1e-12);
 }

@@ -74,7 +74,10 @@ fn checked_in_model_descriptions_match_the_tables() {
             std::fs::write(&path, generated).unwrap();
         }
         let on_disk = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-            panic!("{}: {e}; regenerate with UPDATE_MODEL_DESCRIPTIONS=1 cargo test --test fmu_instance", path.display())
+            panic!(
+                "{}: {e}; regenerate with UPDATE_MODEL_DESCRIPTIONS=1 cargo test --test fmu_instance",
+                path.display()
+            )
         });
         assert!(
             on_disk == *generated,
@@ -92,7 +95,16 @@ fn model_description_content() {
     let meta = (entry().meta)();
     let x = &meta.model_description;
     // element order required by the XSD sequence
-    let order = ["<CoSimulation", "<UnitDefinitions>", "<LogCategories>", "<DefaultExperiment", "<ModelVariables>", "<ModelStructure>", "<Outputs>", "<InitialUnknowns>"];
+    let order = [
+        "<CoSimulation",
+        "<UnitDefinitions>",
+        "<LogCategories>",
+        "<DefaultExperiment",
+        "<ModelVariables>",
+        "<ModelStructure>",
+        "<Outputs>",
+        "<InitialUnknowns>",
+    ];
     let pos: Vec<usize> = order.iter().map(|t| x.find(t).unwrap_or_else(|| panic!("{t} missing"))).collect();
     assert!(pos.windows(2).all(|w| w[0] < w[1]), "element order {pos:?}");
     for flag in [
@@ -108,7 +120,14 @@ fn model_description_content() {
         assert!(x.contains(&format!("<Category name=\"{cat}\"")), "{cat} missing");
     }
     // the names wire 1:1 to the servicer's target inputs
-    for (n, len) in [("position", 3), ("orientation", 4), ("velocity", 3), ("angularVelocity", 3), ("acceleration", 3), ("angularAcceleration", 3)] {
+    for (n, len) in [
+        ("position", 3),
+        ("orientation", 4),
+        ("velocity", 3),
+        ("angularVelocity", 3),
+        ("acceleration", 3),
+        ("angularAcceleration", 3),
+    ] {
         for i in 1..=len {
             let v = meta.by_name(&format!("grasp.{n}[{i}]")).unwrap_or_else(|| panic!("grasp.{n}[{i}] missing"));
             assert_eq!(v.causality.as_str(), "output");
@@ -145,7 +164,16 @@ fn outputs_follow_the_closed_form() {
     }
     let s = TumbleParams::default().grasp_state(5.0).unwrap();
     let mut got = [0.0; 4];
-    i.get_real(&[vr("grasp.orientation[1]"), vr("grasp.orientation[2]"), vr("grasp.orientation[3]"), vr("grasp.orientation[4]")], &mut got).unwrap();
+    i.get_real(
+        &[
+            vr("grasp.orientation[1]"),
+            vr("grasp.orientation[2]"),
+            vr("grasp.orientation[3]"),
+            vr("grasp.orientation[4]"),
+        ],
+        &mut got,
+    )
+    .unwrap();
     assert_eq!(got, s.orientation);
     let mut p = [0.0; 3];
     i.get_real(&[vr("grasp.position[1]"), vr("grasp.position[2]"), vr("grasp.position[3]")], &mut p).unwrap();

@@ -32,11 +32,15 @@ fn rows<const R: usize, const C: usize>(v: &Value) -> nalgebra::SMatrix<f64, R, 
 
 #[test]
 fn dynamics_match_pinocchio_on_the_same_urdf() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/pinocchio_reference.json")).unwrap();
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/pinocchio_reference.json"))
+            .unwrap();
     let json: Value = serde_json::from_str(&text).unwrap();
     let samples = json["samples"].as_array().unwrap();
     assert!(samples.len() >= 20, "need at least 20 reference states, file has {}", samples.len());
-    let model = Model::from_urdf_file(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/servicer.urdf")).unwrap();
+    let model =
+        Model::from_urdf_file(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/servicer.urdf"))
+            .unwrap();
     let mut worst = [0.0f64; 8];
     for s in samples {
         let idx = s["index"].as_i64().unwrap();
@@ -79,11 +83,22 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
             rel_err(&nu_dot, &a_ref),
             rel_err(&nu_dot_crba, &a_ref),
             rel_err(&jac, &j_ref),
-            rel_err(&data.flange_position, &p_ref).max(r_ours.angle_to(&r_ref)).max(rel_err(&center_of_mass(&data), &com_ref)),
+            rel_err(&data.flange_position, &p_ref)
+                .max(r_ours.angle_to(&r_ref))
+                .max(rel_err(&center_of_mass(&data), &com_ref)),
             rel_err(&momentum(&data), &m_ref),
             (kinetic_energy(&data) - ke_ref).abs() / ke_ref.abs().max(1.0),
         ];
-        let names = ["mass matrix", "bias", "ABA ν̇", "CRBA ν̇", "flange Jacobian", "flange pose/COM", "momentum", "kinetic energy"];
+        let names = [
+            "mass matrix",
+            "bias",
+            "ABA ν̇",
+            "CRBA ν̇",
+            "flange Jacobian",
+            "flange pose/COM",
+            "momentum",
+            "kinetic energy",
+        ];
         for (k, e) in errs.iter().enumerate() {
             assert!(*e < TOL, "sample {idx}: {} differs from Pinocchio by {e:.3e} (relative), bound {TOL:e}", names[k]);
             worst[k] = worst[k].max(*e);

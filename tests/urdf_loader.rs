@@ -49,18 +49,31 @@ fn malformed_xml_is_an_error() {
 
 #[test]
 fn a_missing_link_is_named() {
-    expect_error(&GOOD.replace("<parent link=\"link3\"/>", "<parent link=\"link_three\"/>"), "joint 'joint4'", "'link_three' is not defined");
+    expect_error(
+        &GOOD.replace("<parent link=\"link3\"/>", "<parent link=\"link_three\"/>"),
+        "joint 'joint4'",
+        "'link_three' is not defined",
+    );
 }
 
 #[test]
 fn unsupported_joint_types_are_named() {
-    expect_error(&GOOD.replace("name=\"joint5\" type=\"revolute\"", "name=\"joint5\" type=\"prismatic\""), "joint 'joint5'", "Prismatic is not supported");
-    expect_error(&GOOD.replace("name=\"joint2\" type=\"revolute\"", "name=\"joint2\" type=\"floating\""), "joint 'joint2'", "not supported");
+    expect_error(
+        &GOOD.replace("name=\"joint5\" type=\"revolute\"", "name=\"joint5\" type=\"prismatic\""),
+        "joint 'joint5'",
+        "Prismatic is not supported",
+    );
+    expect_error(
+        &GOOD.replace("name=\"joint2\" type=\"revolute\"", "name=\"joint2\" type=\"floating\""),
+        "joint 'joint2'",
+        "not supported",
+    );
 }
 
 #[test]
 fn continuous_joints_are_revolute_without_limits() {
-    let model = load(&GOOD.replace("name=\"joint7\" type=\"revolute\"", "name=\"joint7\" type=\"continuous\"")).unwrap();
+    let model =
+        load(&GOOD.replace("name=\"joint7\" type=\"revolute\"", "name=\"joint7\" type=\"continuous\"")).unwrap();
     assert_eq!(model.joints[6].upper, f64::INFINITY);
 }
 
@@ -91,10 +104,17 @@ fn a_fixed_side_branch_is_lumped_not_rejected() {
 #[test]
 fn bad_inertias_are_named() {
     // Zero mass of a moving link.
-    expect_error(&GOOD.replace("<mass value=\"1.3\"/>", "<mass value=\"0\"/>"), "link 'link5'", "mass must be positive");
+    expect_error(
+        &GOOD.replace("<mass value=\"1.3\"/>", "<mass value=\"0\"/>"),
+        "link 'link5'",
+        "mass must be positive",
+    );
     // Not positive definite.
     expect_error(
-        &GOOD.replace("ixx=\"0.003\" ixy=\"0\" ixz=\"0\" iyy=\"0.003\"", "ixx=\"0.003\" ixy=\"0.01\" ixz=\"0\" iyy=\"0.003\""),
+        &GOOD.replace(
+            "ixx=\"0.003\" ixy=\"0\" ixz=\"0\" iyy=\"0.003\"",
+            "ixx=\"0.003\" ixy=\"0.01\" ixz=\"0\" iyy=\"0.003\"",
+        ),
         "link 'link6'",
         "not positive definite",
     );
@@ -105,7 +125,11 @@ fn bad_inertias_are_named() {
 #[test]
 fn wrong_number_of_joints_and_zero_axis() {
     // Make joint 7 fixed: 6 revolute joints remain.
-    expect_error(&GOOD.replace("name=\"joint7\" type=\"revolute\"", "name=\"joint7\" type=\"fixed\""), "robot", "expected a chain of 7 revolute joints, found 6");
+    expect_error(
+        &GOOD.replace("name=\"joint7\" type=\"revolute\"", "name=\"joint7\" type=\"fixed\""),
+        "robot",
+        "expected a chain of 7 revolute joints, found 6",
+    );
     expect_error(&GOOD.replacen("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>", 1), "joint 'joint2'", "axis is zero");
 }
 

@@ -147,7 +147,14 @@ mod tests {
         let names: Vec<String> = (0..z.len()).map(|i| z.by_index(i).unwrap().name().unwrap().to_string()).collect();
         assert_eq!(
             names,
-            ["binaries/", "binaries/linux64/", "resources/", "binaries/linux64/M.so", "modelDescription.xml", "resources/b.txt"]
+            [
+                "binaries/",
+                "binaries/linux64/",
+                "resources/",
+                "binaries/linux64/M.so",
+                "modelDescription.xml",
+                "resources/b.txt"
+            ]
         );
         let f = z.by_name("binaries/linux64/M.so").unwrap();
         assert_eq!(f.unix_mode().map(|m| m & 0o777), Some(0o755));

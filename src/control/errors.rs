@@ -11,10 +11,7 @@ pub fn position_error(current: &Vector3<f64>, target: &Vector3<f64>) -> Vector3<
 }
 
 /// Error rotation R_φ = R_t R_cᵀ of eq. 5 as a unit quaternion (η, ê) = q_t ⊗ q_c⁻¹.
-pub fn error_quaternion(
-    current: &UnitQuaternion<f64>,
-    target: &UnitQuaternion<f64>,
-) -> UnitQuaternion<f64> {
+pub fn error_quaternion(current: &UnitQuaternion<f64>, target: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
     target * current.inverse()
 }
 
@@ -24,10 +21,7 @@ pub fn error_quaternion(
 /// the target orientation, so it is negated here to match Δp = p_c − p_t. For an error rotation
 /// of angle α about n, Δφ = −sin α · n, the rotation vector of R_c R_tᵀ to O(α³).
 /// Hemisphere-safe: η ê is unchanged when q_c or q_t changes sign.
-pub fn orientation_error(
-    current: &UnitQuaternion<f64>,
-    target: &UnitQuaternion<f64>,
-) -> Vector3<f64> {
+pub fn orientation_error(current: &UnitQuaternion<f64>, target: &UnitQuaternion<f64>) -> Vector3<f64> {
     let q = error_quaternion(current, target);
     -2.0 * q.w * q.imag()
 }
@@ -75,11 +69,7 @@ mod tests {
 
     fn random_axis(rng: &mut ChaCha8Rng) -> Unit<Vector3<f64>> {
         loop {
-            let v = Vector3::new(
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-            );
+            let v = Vector3::new(rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0));
             if v.norm() > 0.1 && v.norm() <= 1.0 {
                 return Unit::new_normalize(v);
             }
@@ -97,10 +87,7 @@ mod tests {
         assert_eq!(position_error(&pc, &pt), Vector3::new(0.5, -0.5, 4.0));
         let xc = Vector6::new(1.0, 0.0, 0.0, 0.0, 0.0, 2.0);
         let xt = Vector6::new(0.0, 1.0, 0.0, 0.0, 3.0, 0.0);
-        assert_eq!(
-            twist_error(&xc, &xt),
-            Vector6::new(1.0, -1.0, 0.0, 0.0, -3.0, 2.0)
-        );
+        assert_eq!(twist_error(&xc, &xt), Vector6::new(1.0, -1.0, 0.0, 0.0, -3.0, 2.0));
     }
 
     #[test]
@@ -110,15 +97,9 @@ mod tests {
         let pc = Vector3::new(0.1, 0.2, 0.3);
         let dx = pose_error(&pc, &qc, &Vector3::zeros(), &qt);
         assert_eq!(dx.fixed_rows::<3>(0).into_owned(), pc);
-        assert_eq!(
-            dx.fixed_rows::<3>(3).into_owned(),
-            orientation_error(&qc, &qt)
-        );
+        assert_eq!(dx.fixed_rows::<3>(3).into_owned(), orientation_error(&qc, &qt));
         // Current rotated +0.1 about z from the target: Δφ ≈ +0.1 ẑ (current minus target).
-        assert!(
-            (dx[5] - 0.1_f64.sin()).abs() < 1e-15 && dx[3] == 0.0 && dx[4] == 0.0,
-            "{dx}"
-        );
+        assert!((dx[5] - 0.1_f64.sin()).abs() < 1e-15 && dx[3] == 0.0 && dx[4] == 0.0, "{dx}");
     }
 
     #[test]
@@ -140,10 +121,7 @@ mod tests {
     fn paper_two_e_transpose_e_equals_two_eta_e() {
         let mut rng = ChaCha8Rng::seed_from_u64(5);
         for _ in 0..1000 {
-            let q = error_quaternion(
-                &random_unit_quaternion(&mut rng),
-                &random_unit_quaternion(&mut rng),
-            );
+            let q = error_quaternion(&random_unit_quaternion(&mut rng), &random_unit_quaternion(&mut rng));
             let (eta, e) = (q.w, q.imag());
             let skew = e.cross_matrix();
             // Bitwise: the skew contribution vanishes.
@@ -155,10 +133,7 @@ mod tests {
             // Full product: equal up to rounding of the cancelling pair.
             let big_e = Matrix3::identity() * eta - skew;
             let literal = 2.0 * big_e.transpose() * e;
-            assert!(
-                (literal - 2.0 * eta * e).norm() <= 4.0 * f64::EPSILON,
-                "{literal}"
-            );
+            assert!((literal - 2.0 * eta * e).norm() <= 4.0 * f64::EPSILON, "{literal}");
             // And the design's Δφ is its negation.
             let dphi = -2.0 * eta * e;
             assert!((literal + dphi).norm() <= 4.0 * f64::EPSILON);
@@ -175,10 +150,7 @@ mod tests {
             // Current = Rot(n, α) · target, i.e. R_c R_tᵀ = Rot(n, α).
             let qc = UnitQuaternion::from_axis_angle(&n, alpha) * qt;
             let dphi = orientation_error(&qc, &qt);
-            assert!(
-                (dphi - alpha.sin() * n.into_inner()).norm() < 1e-14,
-                "α = {alpha}: {dphi}"
-            );
+            assert!((dphi - alpha.sin() * n.into_inner()).norm() < 1e-14, "α = {alpha}: {dphi}");
         }
     }
 
@@ -186,12 +158,7 @@ mod tests {
     /// angles (nalgebra's uses acos of the trace, which loses everything below ~1e-8 rad).
     fn log_matrix(r: &Rotation3<f64>) -> Vector3<f64> {
         let m = r.matrix();
-        let v = 0.5
-            * Vector3::new(
-                m[(2, 1)] - m[(1, 2)],
-                m[(0, 2)] - m[(2, 0)],
-                m[(1, 0)] - m[(0, 1)],
-            );
+        let v = 0.5 * Vector3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]);
         let (s, c) = (v.norm(), 0.5 * (m.trace() - 1.0));
         if s == 0.0 {
             return Vector3::zeros();
@@ -208,14 +175,10 @@ mod tests {
                 let qt = random_unit_quaternion(&mut rng);
                 let n = random_axis(&mut rng);
                 let qc = UnitQuaternion::from_axis_angle(&n, alpha) * qt;
-                let rotvec =
-                    log_matrix(&(qc.to_rotation_matrix() * qt.to_rotation_matrix().transpose()));
+                let rotvec = log_matrix(&(qc.to_rotation_matrix() * qt.to_rotation_matrix().transpose()));
                 let dphi = orientation_error(&qc, &qt);
                 let gap = (dphi - rotvec).norm();
-                assert!(
-                    gap <= alpha.powi(3) / 6.0 * 1.01 + 4e-15,
-                    "α = {alpha}: gap {gap}"
-                );
+                assert!(gap <= alpha.powi(3) / 6.0 * 1.01 + 4e-15, "α = {alpha}: gap {gap}");
                 // Direction: same as the rotation vector, never opposite.
                 assert!(dphi.dot(&rotvec) > 0.0);
             }
@@ -273,11 +236,7 @@ mod tests {
     /// Pure rotation of the flange under the restoring law: Ṙ_c = [ω]× R_c, ω = −k Δφ,
     /// integrated with the exact exponential of each step. Returns the final error angle and
     /// whether the angle never increased.
-    fn integrate_rotation(
-        qc0: UnitQuaternion<f64>,
-        qt: UnitQuaternion<f64>,
-        sign: f64,
-    ) -> (f64, bool) {
+    fn integrate_rotation(qc0: UnitQuaternion<f64>, qt: UnitQuaternion<f64>, sign: f64) -> (f64, bool) {
         let (k, h, steps) = (1.0, 0.01, 4000);
         let mut qc = qc0;
         let mut last = rotation_angle(&error_quaternion(&qc, &qt));
@@ -311,11 +270,7 @@ mod tests {
         let qt = UnitQuaternion::from_euler_angles(0.2, -0.4, 1.0);
         let qc0 = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 10f64.to_radians()) * qt;
         let (final_angle, _) = integrate_rotation(qc0, qt, -1.0);
-        assert!(
-            final_angle > PI - 1e-6,
-            "final error {} deg",
-            final_angle.to_degrees()
-        );
+        assert!(final_angle > PI - 1e-6, "final error {} deg", final_angle.to_degrees());
         let (corrected, _) = integrate_rotation(qc0, qt, 1.0);
         assert!(corrected < 1e-9);
     }
@@ -330,15 +285,11 @@ mod tests {
                 random_unit_quaternion(&mut rng)
             } else {
                 let n = random_axis(&mut rng);
-                UnitQuaternion::from_axis_angle(&n, rng.gen_range(150.0..179.0f64).to_radians())
-                    * qt
+                UnitQuaternion::from_axis_angle(&n, rng.gen_range(150.0..179.0f64).to_radians()) * qt
             };
             let start = rotation_angle(&error_quaternion(&qc0, &qt));
             let (final_angle, monotone) = integrate_rotation(qc0, qt, 1.0);
-            assert!(
-                final_angle < 1e-9,
-                "from {start} rad: final {final_angle} rad"
-            );
+            assert!(final_angle < 1e-9, "from {start} rad: final {final_angle} rad");
             assert!(monotone, "from {start} rad: error angle increased");
             // A target given as −q_t gives the same run.
             let (flipped, _) = integrate_rotation(qc0, negated(&qt), 1.0);
@@ -350,10 +301,8 @@ mod tests {
     fn rotation_matrix_inputs_agree_with_quaternion_inputs() {
         let rc = Rotation3::from_euler_angles(0.1, 0.2, 0.3);
         let rt = Rotation3::from_euler_angles(-0.3, 0.1, 0.0);
-        let a = orientation_error(
-            &UnitQuaternion::from_rotation_matrix(&rc),
-            &UnitQuaternion::from_rotation_matrix(&rt),
-        );
+        let a =
+            orientation_error(&UnitQuaternion::from_rotation_matrix(&rc), &UnitQuaternion::from_rotation_matrix(&rt));
         let alpha_n = (rc * rt.transpose()).scaled_axis();
         let alpha = alpha_n.norm();
         assert!((a - alpha.sin() * alpha_n / alpha).norm() < 1e-14);

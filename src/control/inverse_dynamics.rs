@@ -37,7 +37,9 @@ pub fn inverse_dynamics_torque(
     wrench_acceleration: &Vector6<f64>,
     q_dot: &Vector7,
 ) -> Vector7 {
-    let u = gains.m.component_mul(target_acceleration) - gains.kp.component_mul(pose_error) - gains.kd.component_mul(twist_error);
+    let u = gains.m.component_mul(target_acceleration)
+        - gains.kp.component_mul(pose_error)
+        - gains.kd.component_mul(twist_error);
     os.j_star.transpose() * os.lambda_apply(&(u - drift_acceleration - wrench_acceleration))
         + os.null_space_torque(&(-q_dot * null_space_damping))
 }

@@ -14,7 +14,10 @@ pub struct JacobianTransposeGains {
 
 impl Default for JacobianTransposeGains {
     fn default() -> Self {
-        Self { kp: Vector6::new(1000.0, 1000.0, 1000.0, 200.0, 200.0, 200.0), kd: Vector6::new(25.0, 25.0, 25.0, 4.0, 4.0, 4.0) }
+        Self {
+            kp: Vector6::new(1000.0, 1000.0, 1000.0, 200.0, 200.0, 200.0),
+            kd: Vector6::new(25.0, 25.0, 25.0, 4.0, 4.0, 4.0),
+        }
     }
 }
 

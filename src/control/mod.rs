@@ -19,6 +19,6 @@ pub use operational_space::{
 
 pub use errors::{error_quaternion, orientation_error, pose_error, position_error, twist_error};
 pub use quaternion::{
-    positive_hemisphere, quaternion_from_rotation, rotation_angle, rotation_from_quaternion,
-    unit_quaternion_from_wxyz, wxyz, Euler321, MIN_QUATERNION_NORM,
+    positive_hemisphere, quaternion_from_rotation, rotation_angle, rotation_from_quaternion, unit_quaternion_from_wxyz,
+    wxyz, Euler321, MIN_QUATERNION_NORM,
 };

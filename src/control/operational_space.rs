@@ -57,9 +57,11 @@ impl OperationalSpace {
             let x = 1.0 - (measure / SINGULARITY_THRESHOLD).powi(2);
             MAX_REGULARIZATION * lambda_inv.trace() * x * x
         };
-        let lambda_inv_factor = (lambda_inv + Matrix6::identity() * regularization)
-            .cholesky()
-            .ok_or_else(|| Error::Numerical { context: "operational space".into(), reason: "Λ⁻¹ is not positive semi-definite".into() })?;
+        let lambda_inv_factor = (lambda_inv + Matrix6::identity() * regularization).cholesky().ok_or_else(|| {
+            Error::Numerical {
+                context: "operational space".into(), reason: "Λ⁻¹ is not positive semi-definite".into()
+            }
+        })?;
         Ok(Self { j_star: reduced.j_star, h_inv_jt, lambda_inv, lambda_inv_factor, regularization })
     }
 
@@ -99,7 +101,9 @@ pub fn sigma_min(j_star: &Matrix6x7) -> f64 {
 
 /// `Λ_b⁻¹ = J_b H_b⁻¹ J_bᵀ`; `Λ⁻¹ + Λ_b⁻¹ = J H⁻¹ Jᵀ` maps a flange wrench to flange acceleration (eq. 12).
 pub fn base_inverse_inertia(h_b: &Matrix6<f64>, j_b: &Matrix6<f64>) -> Result<Matrix6<f64>> {
-    let c = h_b.cholesky().ok_or_else(|| Error::Numerical { context: "Λ_b".into(), reason: "H_b is not positive definite".into() })?;
+    let c = h_b
+        .cholesky()
+        .ok_or_else(|| Error::Numerical { context: "Λ_b".into(), reason: "H_b is not positive definite".into() })?;
     Ok(j_b * c.solve(&j_b.transpose()))
 }
 

@@ -19,14 +19,7 @@ pub const MIN_QUATERNION_NORM: f64 = 1e-9;
 /// large finite inputs do not overflow. The sign (hemisphere) is kept as given.
 pub fn unit_quaternion_from_wxyz(wxyz: [f64; 4]) -> Result<UnitQuaternion<f64>> {
     let [w, x, y, z] = wxyz;
-    let invalid = |norm: f64| Error::InvalidQuaternion {
-        w,
-        x,
-        y,
-        z,
-        norm,
-        min_norm: MIN_QUATERNION_NORM,
-    };
+    let invalid = |norm: f64| Error::InvalidQuaternion { w, x, y, z, norm, min_norm: MIN_QUATERNION_NORM };
     if !wxyz.iter().all(|c| c.is_finite()) {
         // (w² + x² + y² + z²)^½ propagates NaN / inf, which is what the message should show.
         return Err(invalid((w * w + x * x + y * y + z * z).sqrt()));
@@ -95,11 +88,7 @@ impl Euler321 {
         // cos θ from the first column: better conditioned near ±π/2 than sqrt(1 − sin²θ).
         let cos_pitch = m[(0, 0)].hypot(m[(1, 0)]);
         let pitch = (-m[(2, 0)]).atan2(cos_pitch);
-        let yaw = if cos_pitch > 0.0 {
-            m[(1, 0)].atan2(m[(0, 0)])
-        } else {
-            0.0
-        };
+        let yaw = if cos_pitch > 0.0 { m[(1, 0)].atan2(m[(0, 0)]) } else { 0.0 };
         let (s, c) = yaw.sin_cos();
         // Row 1 of Rot_z(ψ)ᵀ R = Rot_y(θ) Rot_x(φ) is (0, cos φ, −sin φ).
         let roll = (s * m[(0, 2)] - c * m[(1, 2)]).atan2(c * m[(1, 1)] - s * m[(0, 1)]);
@@ -185,10 +174,7 @@ mod tests {
             }
         }
         let msg = unit_quaternion_from_wxyz([0.0; 4]).unwrap_err().to_string();
-        assert!(
-            msg.contains("(0, 0, 0, 0)") && msg.contains("norm 0"),
-            "{msg}"
-        );
+        assert!(msg.contains("(0, 0, 0, 0)") && msg.contains("norm 0"), "{msg}");
     }
 
     #[test]
@@ -223,10 +209,7 @@ mod tests {
         for &a in &[0.0, 1e-12, 1e-8, 1e-3, 1.0, 3.0, PI - 1e-9] {
             let q = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), a);
             let got = rotation_angle(&q);
-            assert!(
-                (got - a).abs() <= 4.0 * f64::EPSILON * a.max(1e-300),
-                "{a}: {got}"
-            );
+            assert!((got - a).abs() <= 4.0 * f64::EPSILON * a.max(1e-300), "{a}: {got}");
         }
         // Beyond π the same rotation is the one of angle 2π − a about the opposite axis.
         let q = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), 4.0);
@@ -266,18 +249,10 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(322);
         for _ in 0..2000 {
             let off: f64 = 10f64.powf(rng.gen_range(-15.0..-1.0));
-            let pitch = if rng.gen_bool(0.5) {
-                FRAC_PI_2 - off
-            } else {
-                off - FRAC_PI_2
-            };
-            let r =
-                Rotation3::from_euler_angles(rng.gen_range(-PI..PI), pitch, rng.gen_range(-PI..PI));
+            let pitch = if rng.gen_bool(0.5) { FRAC_PI_2 - off } else { off - FRAC_PI_2 };
+            let r = Rotation3::from_euler_angles(rng.gen_range(-PI..PI), pitch, rng.gen_range(-PI..PI));
             let e = Euler321::from_rotation(&r);
-            assert!(
-                (e.to_rotation().matrix() - r.matrix()).norm() < 1e-14,
-                "{e:?}"
-            );
+            assert!((e.to_rotation().matrix() - r.matrix()).norm() < 1e-14, "{e:?}");
         }
     }
 
@@ -299,10 +274,7 @@ mod tests {
                 let r = Rotation3::from_euler_angles(roll, pitch, yaw);
                 let e = Euler321::from_rotation(&r);
                 assert!((e.pitch - pitch).abs() < 1e-7, "{e:?}");
-                assert!(
-                    (e.to_rotation().matrix() - r.matrix()).norm() < 1e-14,
-                    "{e:?}"
-                );
+                assert!((e.to_rotation().matrix() - r.matrix()).norm() < 1e-14, "{e:?}");
             }
         }
         // Exactly at the lock (cos θ = 0 in the matrix): yaw 0, roll carries ψ − φ.

@@ -94,7 +94,13 @@ unsafe fn slice<'a, T>(inst: &mut Instance, function: &str, p: *const T, n: usiz
 ///
 /// # Safety
 /// If non-NULL, `p` points at `n` writable elements exclusively ours for `'a`.
-unsafe fn slice_mut<'a, T>(inst: &mut Instance, function: &str, p: *mut T, n: usize, what: &str) -> FmiResult<&'a mut [T]> {
+unsafe fn slice_mut<'a, T>(
+    inst: &mut Instance,
+    function: &str,
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> FmiResult<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -198,7 +204,8 @@ pub(crate) unsafe fn instantiate(
         let sink = Box::new(CallbackSink::new(callbacks.as_ref().expect("checked"), name));
         match Instance::new(entry, name, location, sink, logging_on != 0) {
             Ok(instance) => {
-                let comp = Box::new(Component { magic: MAGIC, instance, strings: Vec::new(), string_values: Vec::new() });
+                let comp =
+                    Box::new(Component { magic: MAGIC, instance, strings: Vec::new(), string_values: Vec::new() });
                 Box::into_raw(comp) as fmi2Component
             }
             Err(msg) => fail(format!("{} could not be instantiated: {msg}", entry.name())),
@@ -222,7 +229,9 @@ pub(crate) unsafe fn free_instance(c: fmi2Component) {
         comp.magic = 0;
         let live = comp.instance.live_states();
         if live > 0 {
-            comp.instance.log().event(&format!("fmi2FreeInstance: freeing {live} FMU state(s) not freed by the importer"));
+            comp.instance
+                .log()
+                .event(&format!("fmi2FreeInstance: freeing {live} FMU state(s) not freed by the importer"));
         }
         // SAFETY: created by Box::into_raw in `instantiate`, freed once (magic cleared above).
         drop(unsafe { Box::from_raw(c as *mut Component) });
@@ -231,7 +240,12 @@ pub(crate) unsafe fn free_instance(c: fmi2Component) {
 
 /// # Safety
 /// FMI 2.0 `fmi2SetDebugLogging` arguments.
-pub(crate) unsafe fn set_debug_logging(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+pub(crate) unsafe fn set_debug_logging(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     const F: &str = "fmi2SetDebugLogging";
     unsafe {
         run(c, F, |comp| {
@@ -506,7 +520,12 @@ pub(crate) unsafe fn serialized_size(c: fmi2Component, state: fmi2FMUstate, size
 
 /// # Safety
 /// FMI 2.0 `fmi2SerializeFMUstate` arguments.
-pub(crate) unsafe fn serialize_fmu_state(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub(crate) unsafe fn serialize_fmu_state(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     unsafe {
         run(c, F, |comp| {
@@ -600,7 +619,11 @@ pub(crate) unsafe fn get_real_status(c: fmi2Component, kind: sys::fmi2StatusKind
 
 /// # Safety
 /// FMI 2.0 `fmi2GetIntegerStatus` arguments.
-pub(crate) unsafe fn get_integer_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub(crate) unsafe fn get_integer_status(
+    c: fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     const F: &str = "fmi2GetIntegerStatus";
     unsafe {
         run(c, F, |comp| {
@@ -612,7 +635,11 @@ pub(crate) unsafe fn get_integer_status(c: fmi2Component, kind: sys::fmi2StatusK
 
 /// # Safety
 /// FMI 2.0 `fmi2GetBooleanStatus` arguments.
-pub(crate) unsafe fn get_boolean_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub(crate) unsafe fn get_boolean_status(
+    c: fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     const F: &str = "fmi2GetBooleanStatus";
     unsafe {
         run(c, F, |comp| {
@@ -629,7 +656,11 @@ pub(crate) unsafe fn get_boolean_status(c: fmi2Component, kind: sys::fmi2StatusK
 
 /// # Safety
 /// FMI 2.0 `fmi2GetStringStatus` arguments.
-pub(crate) unsafe fn get_string_status(c: fmi2Component, kind: sys::fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub(crate) unsafe fn get_string_status(
+    c: fmi2Component,
+    kind: sys::fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     const F: &str = "fmi2GetStringStatus";
     unsafe {
         run(c, F, |comp| {
@@ -638,7 +669,6 @@ pub(crate) unsafe fn get_string_status(c: fmi2Component, kind: sys::fmi2StatusKi
         })
     }
 }
-
 
 #[cfg(test)]
 mod tests {

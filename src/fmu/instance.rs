@@ -40,9 +40,19 @@ impl FmiState {
     }
     fn from_byte(b: u8) -> Option<Self> {
         use FmiState::*;
-        [Instantiated, InitializationMode, StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated, Error, Fatal]
-            .get(b as usize)
-            .copied()
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepInProgress,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .get(b as usize)
+        .copied()
     }
 }
 
@@ -187,7 +197,8 @@ impl Instance {
                 }
             },
         };
-        let model = Self::create_model(entry, name, resource_dir.as_deref(), log).map_err(|e| e.message().to_string())?;
+        let model =
+            Self::create_model(entry, name, resource_dir.as_deref(), log).map_err(|e| e.message().to_string())?;
         let meta = Arc::clone(model.meta());
         if meta.info.name != entry.name {
             return Err(format!("model entry {} has a table named {}", entry.name, meta.info.name));
@@ -291,7 +302,12 @@ impl Instance {
     }
 
     /// Run `f` after the state check, routing every error through [`Instance::fail`].
-    fn call<T>(&mut self, function: &str, states: &[FmiState], f: impl FnOnce(&mut Self) -> FmiResult<T>) -> FmiResult<T> {
+    fn call<T>(
+        &mut self,
+        function: &str,
+        states: &[FmiState],
+        f: impl FnOnce(&mut Self) -> FmiResult<T>,
+    ) -> FmiResult<T> {
         let r = self.allowed(states).and_then(|()| f(self));
         r.map_err(|e| self.fail(function, e))
     }
@@ -328,7 +344,9 @@ impl Instance {
             s.time = start;
             s.last_successful_time = start;
             s.stop_time = stop;
-            s.event(&format!("setup experiment: start {start}, stop {stop:?}, tolerance {tolerance:?} (fixed-step model)"));
+            s.event(&format!(
+                "setup experiment: start {start}, stop {stop:?}, tolerance {tolerance:?} (fixed-step model)"
+            ));
             Ok(())
         })
     }
@@ -530,7 +548,9 @@ impl Instance {
                 Self::check_range(v, *x)?;
             }
             for (vr, x) in vrs.iter().zip(values) {
-                s.model.set_real(*vr as usize, *x).ok_or_else(|| FmiError::Fatal(format!("no Real setter for {vr}")))?;
+                s.model
+                    .set_real(*vr as usize, *x)
+                    .ok_or_else(|| FmiError::Fatal(format!("no Real setter for {vr}")))?;
             }
             s.dirty = true;
             Ok(())
@@ -600,10 +620,7 @@ impl Instance {
             }
             if let Some(stop) = s.stop_time {
                 if t + h > stop + TIME_EPS * stop.abs().max(1.0) {
-                    return err(format!(
-                        "step to {} goes past stopTime = {stop} given in fmi2SetupExperiment",
-                        t + h
-                    ));
+                    return err(format!("step to {} goes past stopTime = {stop} given in fmi2SetupExperiment", t + h));
                 }
             }
             if s.logger.is_enabled(LogCategory::All) {
@@ -702,10 +719,9 @@ impl Instance {
     }
 
     fn snapshot(&self, handle: StateHandle) -> FmiResult<&Snapshot> {
-        self.snapshots
-            .get(&handle)
-            .map(|b| &**b)
-            .ok_or_else(|| FmiError::Error(format!("FMU state {handle:#x} was not created by this instance or was freed")))
+        self.snapshots.get(&handle).map(|b| &**b).ok_or_else(|| {
+            FmiError::Error(format!("FMU state {handle:#x} was not created by this instance or was freed"))
+        })
     }
 
     /// `fmi2GetFMUstate`: overwrite `existing` (one of ours) or create a new state.

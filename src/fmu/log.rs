@@ -10,7 +10,8 @@ pub enum LogCategory {
 }
 
 impl LogCategory {
-    pub const ALL: [LogCategory; 4] = [LogCategory::Events, LogCategory::Warnings, LogCategory::Errors, LogCategory::All];
+    pub const ALL: [LogCategory; 4] =
+        [LogCategory::Events, LogCategory::Warnings, LogCategory::Errors, LogCategory::All];
 
     pub fn name(self) -> &'static str {
         match self {

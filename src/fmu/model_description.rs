@@ -127,7 +127,13 @@ fn write(info: &ModelInfo, vars: &[ScalarVariable], guid: &str) -> String {
 
     x.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
-        let _ = write!(x, "    <!-- index {} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"", i + 1, escape(&v.name), v.vr);
+        let _ = write!(
+            x,
+            "    <!-- index {} -->\n    <ScalarVariable name=\"{}\" valueReference=\"{}\"",
+            i + 1,
+            escape(&v.name),
+            v.vr
+        );
         if !v.description.is_empty() {
             let _ = write!(x, " description=\"{}\"", escape(v.description));
         }
@@ -172,9 +178,10 @@ fn write(info: &ModelInfo, vars: &[ScalarVariable], guid: &str) -> String {
         x.push_str("    <Outputs>\n");
         for v in &outputs {
             // Outputs depend on inputs (and states); parameters are not listed (FMI 2.0 §2.2.8).
-            let deps = v.depends_on.as_ref().map(|d| {
-                d.iter().copied().filter(|&j| vars[j].causality == Causality::Input).collect::<Vec<_>>()
-            });
+            let deps = v
+                .depends_on
+                .as_ref()
+                .map(|d| d.iter().copied().filter(|&j| vars[j].causality == Causality::Input).collect::<Vec<_>>());
             write_unknown(&mut x, v, deps.as_deref());
         }
         x.push_str("    </Outputs>\n");
@@ -235,7 +242,8 @@ mod tests {
 
     #[test]
     fn real_formatting_round_trips() {
-        for x in [0.0, 1.0, -2.5, 0.1, 1.0 / 3.0, 2.0f64.to_radians(), 1e-7, -3.2e-12, 1e20, 1.6400000000000001, 5e-324] {
+        for x in [0.0, 1.0, -2.5, 0.1, 1.0 / 3.0, 2.0f64.to_radians(), 1e-7, -3.2e-12, 1e20, 1.6400000000000001, 5e-324]
+        {
             let s = fmt_real(x);
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{x} -> {s}");
         }

@@ -16,7 +16,9 @@ pub fn resource_dir_from_uri(uri: &str) -> Result<PathBuf, String> {
             None => (after, ""),
         };
         if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(format!("expected a local file: URI (no host or localhost), received host \"{host}\" in \"{uri}\""));
+            return Err(format!(
+                "expected a local file: URI (no host or localhost), received host \"{host}\" in \"{uri}\""
+            ));
         }
         path
     } else {

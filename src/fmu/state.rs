@@ -89,7 +89,10 @@ impl<'a> StateReader<'a> {
     fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
         let rest = self.buf.len() - self.pos;
         if rest < n {
-            return Err(format!("state too short: expected {n} more bytes for {what} at offset {}, found {rest}", self.pos));
+            return Err(format!(
+                "state too short: expected {n} more bytes for {what} at offset {}, found {rest}",
+                self.pos
+            ));
         }
         let s = &self.buf[self.pos..self.pos + n];
         self.pos += n;
@@ -184,7 +187,11 @@ pub fn seal(guid: &str, payload: &[u8]) -> Vec<u8> {
 /// Check the envelope of `bytes` for the model with `guid` and return the payload.
 pub fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> {
     if bytes.len() < HEADER + 8 {
-        return Err(format!("serialized state too short: expected at least {} bytes, received {}", HEADER + 8, bytes.len()));
+        return Err(format!(
+            "serialized state too short: expected at least {} bytes, received {}",
+            HEADER + 8,
+            bytes.len()
+        ));
     }
     if &bytes[..8] != MAGIC {
         return Err(format!("not a serialized state of this FMU: expected magic {:?}, found {:?}", MAGIC, &bytes[..8]));
@@ -195,10 +202,7 @@ pub fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> {
     }
     let g = &bytes[12..12 + GUID_LEN];
     if g != guid.as_bytes() {
-        return Err(format!(
-            "serialized state of model {}, expected model {guid}",
-            String::from_utf8_lossy(g)
-        ));
+        return Err(format!("serialized state of model {}, expected model {guid}", String::from_utf8_lossy(g)));
     }
     let n = u64::from_le_bytes(bytes[HEADER - 8..HEADER].try_into().expect("8 bytes"));
     let expected = (HEADER as u64).saturating_add(n).saturating_add(8);

@@ -10,7 +10,9 @@ use crate::fmu::{
     VariableTable,
 };
 use crate::multibody::Model;
-use crate::servicer::{initial_flange_pose, ControllerKind, Outputs, Servicer, ServicerInputs, ServicerParameters, TrajectoryMode};
+use crate::servicer::{
+    initial_flange_pose, ControllerKind, Outputs, Servicer, ServicerInputs, ServicerParameters, TrajectoryMode,
+};
 use crate::trajectory::{TargetInputs, TargetSample};
 
 /// The default URDF's file name in `resources/`.
@@ -44,9 +46,27 @@ fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
 
 /// Every parameter, for the dependencies of the initial outputs.
 const PARAMETERS: &[&str] = &[
-    "controller", "flexibleJoints", "trajectory", "controlPeriod", "jt.Kp", "jt.Kd", "id.Kp", "id.Kd", "id.M",
-    "nullSpaceDamping", "joint.stiffness", "joint.damping", "motor.inertia", "q0", "gravity", "integrationStep",
-    "maneuver.start", "maneuver.duration", "maneuver.displacement", "maneuver.rotation", "urdf",
+    "controller",
+    "flexibleJoints",
+    "trajectory",
+    "controlPeriod",
+    "jt.Kp",
+    "jt.Kd",
+    "id.Kp",
+    "id.Kd",
+    "id.M",
+    "nullSpaceDamping",
+    "joint.stiffness",
+    "joint.damping",
+    "motor.inertia",
+    "q0",
+    "gravity",
+    "integrationStep",
+    "maneuver.start",
+    "maneuver.duration",
+    "maneuver.displacement",
+    "maneuver.rotation",
+    "urdf",
 ];
 
 fn table() -> VariableTable<ServicerFmu> {
@@ -161,7 +181,12 @@ impl ServicerFmu {
                 log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
                 return Ok(Model::servicer());
             }
-            None => return Err(err(format!("urdf = \"{}\" cannot be found: the importer gave no fmuResourceLocation", self.urdf))),
+            None => {
+                return Err(err(format!(
+                    "urdf = \"{}\" cannot be found: the importer gave no fmuResourceLocation",
+                    self.urdf
+                )))
+            }
         };
         let key = path.display().to_string();
         if let Some((k, m)) = &self.loaded {

@@ -141,7 +141,14 @@ impl FmuModel for TumblingTarget {
         // outputs are a function of the parameters and the layer's time, but saving them keeps
         // a restored instance bit-identical even before its next step
         let o = &self.out;
-        for a in [&o.position[..], &o.orientation, &o.velocity, &o.angular_velocity, &o.acceleration, &o.angular_acceleration] {
+        for a in [
+            &o.position[..],
+            &o.orientation,
+            &o.velocity,
+            &o.angular_velocity,
+            &o.acceleration,
+            &o.angular_acceleration,
+        ] {
             out.f64s(a);
         }
     }

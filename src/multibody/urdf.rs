@@ -65,7 +65,10 @@ fn check_body(file: &str, body: &Body) -> Result<Option<String>> {
         return Err(Error::urdf(
             file,
             element,
-            format!("inertia is not positive definite (principal moments {:.6e}, {:.6e}, {:.6e} kg·m²)", eig[0], eig[1], eig[2]),
+            format!(
+                "inertia is not positive definite (principal moments {:.6e}, {:.6e}, {:.6e} kg·m²)",
+                eig[0], eig[1], eig[2]
+            ),
         ));
     }
     let (a, b, c) = (eig[0], eig[1], eig[2]);
@@ -81,7 +84,8 @@ fn check_body(file: &str, body: &Body) -> Result<Option<String>> {
 }
 
 pub(super) fn build(text: &str, file: &str) -> Result<Model> {
-    let robot = urdf_rs::read_from_string(text).map_err(|e| Error::urdf(file, "XML", format!("malformed URDF: {e}")))?;
+    let robot =
+        urdf_rs::read_from_string(text).map_err(|e| Error::urdf(file, "XML", format!("malformed URDF: {e}")))?;
     if robot.links.is_empty() {
         return Err(Error::urdf(file, "robot", "no <link> element"));
     }
@@ -134,9 +138,17 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             let link = links[name];
             let inertial = &link.inertial;
             let i = &inertial.inertia;
-            check_finite(file, &format!("link '{name}' <inertial>"), &[inertial.mass.value, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz])?;
+            check_finite(
+                file,
+                &format!("link '{name}' <inertial>"),
+                &[inertial.mass.value, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz],
+            )?;
             if inertial.mass.value < 0.0 {
-                return Err(Error::urdf(file, format!("link '{name}'"), format!("negative mass {}", inertial.mass.value)));
+                return Err(Error::urdf(
+                    file,
+                    format!("link '{name}'"),
+                    format!("negative mass {}", inertial.mass.value),
+                ));
             }
             if inertial.mass.value > 0.0 {
                 let origin = pose(&inertial.origin);
@@ -151,10 +163,23 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             }
             for j in kids {
                 let element = format!("joint '{}'", j.name);
-                check_finite(file, &element, &[j.origin.xyz[0], j.origin.xyz[1], j.origin.xyz[2], j.origin.rpy[0], j.origin.rpy[1], j.origin.rpy[2]])?;
+                check_finite(
+                    file,
+                    &element,
+                    &[
+                        j.origin.xyz[0],
+                        j.origin.xyz[1],
+                        j.origin.xyz[2],
+                        j.origin.rpy[0],
+                        j.origin.rpy[1],
+                        j.origin.rpy[2],
+                    ],
+                )?;
                 match j.joint_type {
                     urdf_rs::JointType::Fixed => stack.push((j.child.link.as_str(), pose_in_body * pose(&j.origin))),
-                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => movable.push((j, pose_in_body * pose(&j.origin))),
+                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                        movable.push((j, pose_in_body * pose(&j.origin)))
+                    }
                     ref other => {
                         return Err(Error::urdf(
                             file,
@@ -175,7 +200,8 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             let element = format!("joint '{}'", j.name);
             let axis = Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
             check_finite(file, &element, axis.as_slice())?;
-            let axis = Unit::try_new(axis, 1e-9).ok_or_else(|| Error::urdf(file, element.clone(), "joint axis is zero"))?;
+            let axis =
+                Unit::try_new(axis, 1e-9).ok_or_else(|| Error::urdf(file, element.clone(), "joint axis is zero"))?;
             let (lower, upper) = if j.joint_type == urdf_rs::JointType::Continuous {
                 (f64::NEG_INFINITY, f64::INFINITY)
             } else {
@@ -184,7 +210,13 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             joints.push(Joint {
                 name: j.name.clone(),
                 origin_rotation: origin.rotation.to_rotation_matrix().into_inner(),
-                origin_translation: origin.translation.vector, axis, lower, upper, effort: j.limit.effort, velocity: j.limit.velocity });
+                origin_translation: origin.translation.vector,
+                axis,
+                lower,
+                upper,
+                effort: j.limit.effort,
+                velocity: j.limit.velocity,
+            });
         }
         match movable.as_slice() {
             [] => {
@@ -229,11 +261,19 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
         return Err(Error::urdf(
             file,
             "robot",
-            format!("{} of {} links are not connected to the root '{root}' (a cycle or a detached part)", robot.links.len() - visited, robot.links.len()),
+            format!(
+                "{} of {} links are not connected to the root '{root}' (a cycle or a detached part)",
+                robot.links.len() - visited,
+                robot.links.len()
+            ),
         ));
     }
     if joints.len() != NJ {
-        return Err(Error::urdf(file, "robot", format!("expected a chain of {NJ} revolute joints, found {}", joints.len())));
+        return Err(Error::urdf(
+            file,
+            "robot",
+            format!("expected a chain of {NJ} revolute joints, found {}", joints.len()),
+        ));
     }
     let base = bodies.remove(0);
     let links: [Body; NJ] = bodies.try_into().map_err(|_| Error::urdf(file, "robot", "internal: body count"))?;

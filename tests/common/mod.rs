@@ -1,8 +1,8 @@
 //! Shared helpers of the integration tests: seeded random states of the default model.
 #![allow(dead_code)]
 
-use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::kinematics::forward_kinematics;
+use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
