@@ -386,18 +386,23 @@ impl Servicer {
         let input =
             PlantInput { motor_torque: Vector7::zeros(), base_wrench: Vector6::zeros(), flange_wrench: self.inputs.fe };
         while (self.state.grid_index + 1) as f64 * self.h <= t_end + tol {
-            if self.state.grid_index % self.substeps == 0 && self.state.controlled_index != self.state.grid_index {
+            if self.control_due() {
                 self.control_update()?;
             }
             let input = PlantInput { motor_torque: self.state.held_torque, ..input };
             self.plant.step_rk4(&mut self.state.grid, &input, self.h)?;
             self.state.grid_index += 1;
         }
-        if self.state.grid_index % self.substeps == 0 && self.state.controlled_index != self.state.grid_index {
+        if self.control_due() {
             self.control_update()?;
         }
         self.state.time = t_end;
         Ok(())
+    }
+
+    /// The current grid point is a control instant whose sample has not been taken yet.
+    fn control_due(&self) -> bool {
+        self.state.grid_index.is_multiple_of(self.substeps) && self.state.controlled_index != self.state.grid_index
     }
 
     /// The target at time t: the built-in manoeuvre, or the inputs.

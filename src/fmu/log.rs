@@ -135,6 +135,12 @@ impl ModelLog for Logger {
     }
 }
 
+/// A [`ModelLog`] that drops everything (for internal calls that must not log).
+pub struct NullLog;
+impl ModelLog for NullLog {
+    fn log(&self, _: LogLevel, _: LogCategory, _: &str) {}
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -173,10 +179,4 @@ mod tests {
         let e = l.set_categories(true, &["logNothing"]).unwrap_err();
         assert!(e.contains("logNothing") && e.contains("logEvents"), "{e}");
     }
-}
-
-/// A [`ModelLog`] that drops everything (for internal calls that must not log).
-pub struct NullLog;
-impl ModelLog for NullLog {
-    fn log(&self, _: LogLevel, _: LogCategory, _: &str) {}
 }
