@@ -435,40 +435,36 @@ impl Instance {
         Ok(())
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
-        self.call("fmi2GetReal", GET, |s| {
+    /// The typed getters: length, state and value-reference checks, then `get` per scalar.
+    fn get_scalars<T>(
+        &mut self,
+        function: &str,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        get: impl Fn(&dyn DynModel, usize) -> Option<T>,
+    ) -> FmiResult {
+        self.call(function, GET, |s| {
             Self::check_lengths(vrs.len(), out.len())?;
             s.ensure_outputs()?;
             for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-                let (i, _) = s.scalar(*vr, VarType::Real)?;
-                *o = s.model.get_real(i).ok_or_else(|| FmiError::Fatal(format!("no Real getter for {vr}")))?;
+                let (i, _) = s.scalar(*vr, ty)?;
+                *o = get(&*s.model, i).ok_or_else(|| FmiError::Fatal(format!("no {} getter for {vr}", ty.as_str())))?;
             }
             Ok(())
         })
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
+        self.get_scalars("fmi2GetReal", VarType::Real, vrs, out, |m, i| m.get_real(i))
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
-        self.call("fmi2GetInteger", GET, |s| {
-            Self::check_lengths(vrs.len(), out.len())?;
-            s.ensure_outputs()?;
-            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-                let (i, _) = s.scalar(*vr, VarType::Integer)?;
-                *o = s.model.get_integer(i).ok_or_else(|| FmiError::Fatal(format!("no Integer getter for {vr}")))?;
-            }
-            Ok(())
-        })
+        self.get_scalars("fmi2GetInteger", VarType::Integer, vrs, out, |m, i| m.get_integer(i))
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> FmiResult {
-        self.call("fmi2GetBoolean", GET, |s| {
-            Self::check_lengths(vrs.len(), out.len())?;
-            s.ensure_outputs()?;
-            for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-                let (i, _) = s.scalar(*vr, VarType::Boolean)?;
-                *o = s.model.get_boolean(i).ok_or_else(|| FmiError::Fatal(format!("no Boolean getter for {vr}")))?;
-            }
-            Ok(())
-        })
+        self.get_scalars("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, i| m.get_boolean(i))
     }
 
     /// Strings are appended to `out` (one per value reference).
@@ -537,66 +533,54 @@ impl Instance {
         Ok(())
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
-        self.call("fmi2SetReal", SET, |s| {
-            s.prepare_set(vrs, VarType::Real, values.len())?;
+    /// The typed setters: every check (`check` per value included) before any value is
+    /// written, so that a rejected call changes nothing; then `set` per scalar.
+    fn set_scalars<T>(
+        &mut self,
+        function: &str,
+        ty: VarType,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(u32, &ScalarVariable, &T) -> FmiResult,
+        set: impl Fn(&mut dyn DynModel, usize, &T) -> Option<()>,
+    ) -> FmiResult {
+        self.call(function, SET, |s| {
+            s.prepare_set(vrs, ty, values.len())?;
             for (vr, x) in vrs.iter().zip(values) {
-                let v = &s.meta.variables[*vr as usize];
-                if !x.is_finite() {
-                    return err(format!("`{}` (value reference {vr}) must be finite, received {x}", v.name));
-                }
-                Self::check_range(v, *x)?;
+                check(*vr, &s.meta.variables[*vr as usize], x)?;
             }
             for (vr, x) in vrs.iter().zip(values) {
-                s.model
-                    .set_real(*vr as usize, *x)
-                    .ok_or_else(|| FmiError::Fatal(format!("no Real setter for {vr}")))?;
+                set(&mut *s.model, *vr as usize, x)
+                    .ok_or_else(|| FmiError::Fatal(format!("no {} setter for {vr}", ty.as_str())))?;
             }
             s.dirty = true;
             Ok(())
         })
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
+        let finite_in_range = |vr: u32, v: &ScalarVariable, x: &f64| {
+            if !x.is_finite() {
+                return err(format!("`{}` (value reference {vr}) must be finite, received {x}", v.name));
+            }
+            Self::check_range(v, *x)
+        };
+        self.set_scalars("fmi2SetReal", VarType::Real, vrs, values, finite_in_range, |m, i, x| m.set_real(i, *x))
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
-        self.call("fmi2SetInteger", SET, |s| {
-            s.prepare_set(vrs, VarType::Integer, values.len())?;
-            for (vr, x) in vrs.iter().zip(values) {
-                Self::check_range(&s.meta.variables[*vr as usize], f64::from(*x))?;
-            }
-            for (vr, x) in vrs.iter().zip(values) {
-                s.model
-                    .set_integer(*vr as usize, *x)
-                    .ok_or_else(|| FmiError::Fatal(format!("no Integer setter for {vr}")))?;
-            }
-            s.dirty = true;
-            Ok(())
-        })
+        let in_range = |_: u32, v: &ScalarVariable, x: &i32| Self::check_range(v, f64::from(*x));
+        self.set_scalars("fmi2SetInteger", VarType::Integer, vrs, values, in_range, |m, i, x| m.set_integer(i, *x))
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
-        self.call("fmi2SetBoolean", SET, |s| {
-            s.prepare_set(vrs, VarType::Boolean, values.len())?;
-            for (vr, x) in vrs.iter().zip(values) {
-                s.model
-                    .set_boolean(*vr as usize, *x)
-                    .ok_or_else(|| FmiError::Fatal(format!("no Boolean setter for {vr}")))?;
-            }
-            s.dirty = true;
-            Ok(())
-        })
+        let any = |_: u32, _: &ScalarVariable, _: &bool| Ok(());
+        self.set_scalars("fmi2SetBoolean", VarType::Boolean, vrs, values, any, |m, i, x| m.set_boolean(i, *x))
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> FmiResult {
-        self.call("fmi2SetString", SET, |s| {
-            s.prepare_set(vrs, VarType::String, values.len())?;
-            for (vr, x) in vrs.iter().zip(values) {
-                s.model
-                    .set_string(*vr as usize, x)
-                    .ok_or_else(|| FmiError::Fatal(format!("no String setter for {vr}")))?;
-            }
-            s.dirty = true;
-            Ok(())
-        })
+        let any = |_: u32, _: &ScalarVariable, _: &&str| Ok(());
+        self.set_scalars("fmi2SetString", VarType::String, vrs, values, any, |m, i, x| m.set_string(i, x))
     }
 
     // ----- stepping ---------------------------------------------------------------------------
