@@ -154,3 +154,27 @@ def callbacks():
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     addLoggerProxy(byref(cb))
     return cb
+
+
+def plot_base_motion(plt, times, base_position, base_orientation, title, path, figsize=(7, 6), shade=None):
+    """Relative motion of the satellite base: COM displacement from its start (m) and attitude as
+    Euler 321 (deg), one panel each; `shade(ax)` marks the manoeuvre where given."""
+    eul = deg(euler321(quat_to_matrix(base_orientation)))
+    fig, ax = plt.subplots(2, 1, figsize=figsize, sharex=True)
+    if shade:
+        shade(ax[0])
+    for i, c in enumerate("xyz"):
+        ax[0].plot(times, base_position[:, i] - base_position[0, i], label=c)
+    ax[0].set_ylabel("base COM displacement (m)")
+    ax[0].legend(loc="best")
+    if shade:
+        shade(ax[1])
+    for i, c in enumerate(["ψ (yaw)", "θ (pitch)", "φ (roll)"]):
+        ax[1].plot(times, eul[:, i], label=c)
+    ax[1].set_ylabel("base attitude, Euler 321 (deg)")
+    ax[1].set_xlabel("time (s)")
+    ax[1].legend(loc="best")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

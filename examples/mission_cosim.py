@@ -256,22 +256,15 @@ def plots(times, out, path_dir: pathlib.Path, label):
     fig.savefig(path_dir / "approach.png", dpi=110)
     plt.close(fig)
 
-    pb = col(out, "servicer", "base.position", 3)
-    eb = np.degrees(fc.euler321(fc.quat_to_matrix(col(out, "servicer", "base.orientation", 4))))
-    fig, ax = plt.subplots(2, 1, figsize=(7.5, 6), sharex=True)
-    for i, c in enumerate("xyz"):
-        ax[0].plot(times, pb[:, i] - pb[0, i], label=c)
-    ax[0].set_ylabel("base COM displacement (m)")
-    ax[0].legend(loc="best")
-    for i, c in enumerate(["ψ (yaw)", "θ (pitch)", "φ (roll)"]):
-        ax[1].plot(times, eb[:, i], label=c)
-    ax[1].set_ylabel("base attitude, Euler 321 (deg)")
-    ax[1].set_xlabel("time (s)")
-    ax[1].legend(loc="best")
-    fig.suptitle(f"Base reaction of the free-floating servicer ({label})", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path_dir / "base.png", dpi=110)
-    plt.close(fig)
+    fc.plot_base_motion(
+        plt,
+        times,
+        col(out, "servicer", "base.position", 3),
+        col(out, "servicer", "base.orientation", 4),
+        f"Base reaction of the free-floating servicer ({label})",
+        path_dir / "base.png",
+        figsize=(7.5, 6),
+    )
 
 
 def compare(a, b):

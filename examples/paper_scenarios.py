@@ -288,26 +288,15 @@ def plot_error(r, duration, sc, path):
 
 
 def plot_base(r, duration, sc, path):
-    plt = _plt()
-    t = r["time"]
-    pb = fc.columns(r, "base.position", 3)
-    eul = fc.deg(fc.euler321(fc.quat_to_matrix(fc.columns(r, "base.orientation", 4))))
-    fig, ax = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    _shade(ax[0], duration)
-    for i, c in enumerate("xyz"):
-        ax[0].plot(t, pb[:, i] - pb[0, i], label=c)
-    ax[0].set_ylabel("base COM displacement (m)")
-    ax[0].legend(loc="best")
-    _shade(ax[1], duration)
-    for i, c in enumerate(["ψ (yaw)", "θ (pitch)", "φ (roll)"]):
-        ax[1].plot(t, eul[:, i], label=c)
-    ax[1].set_ylabel("base attitude, Euler 321 (deg)")
-    ax[1].set_xlabel("time (s)")
-    ax[1].legend(loc="best")
-    fig.suptitle(f"Relative motion of the satellite base\n{sc['title']}, T = {duration:g} s", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    fc.plot_base_motion(
+        _plt(),
+        r["time"],
+        fc.columns(r, "base.position", 3),
+        fc.columns(r, "base.orientation", 4),
+        f"Relative motion of the satellite base\n{sc['title']}, T = {duration:g} s",
+        path,
+        shade=lambda ax: _shade(ax, duration),
+    )
 
 
 def plot_sweep(rows, rigid, path):
