@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FreeFloatingServicer"
-  guid="{c2f1ef47-cdd3-6ede-5df7-65bfda96d45b}"
+  guid="{ab497bfc-25f3-4249-7036-e6dfece92177}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"
@@ -23,6 +23,12 @@
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -74,7 +80,7 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="controller" valueReference="0" description="0: external torques tauCommand; 1: generalized Jacobian transpose (eq. 8-11); 2: inverse-dynamics linearization (eq. 12-16)" causality="parameter" variability="fixed">
-      <Integer start="1"/>
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="flexibleJoints" valueReference="1" description="Flexible joints (motor inertia, joint stiffness and damping) or rigid joints" causality="parameter" variability="fixed">
@@ -82,290 +88,290 @@
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="trajectory" valueReference="2" description="0: the target comes from the target.* inputs; 1: built-in quintic manoeuvre from the initial flange pose" causality="parameter" variability="fixed">
-      <Integer start="1"/>
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="controlPeriod" valueReference="3" description="Sampling period of the controller (zero-order hold between samples)" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="0.00001" max="1" start="0.001"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="jt.Kp[1]" valueReference="4" description="Jacobian-transpose stiffness [N/m x3; N.m/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="1000"/>
+      <Real min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="jt.Kp[2]" valueReference="5" description="Jacobian-transpose stiffness [N/m x3; N.m/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="1000"/>
+      <Real min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="jt.Kp[3]" valueReference="6" description="Jacobian-transpose stiffness [N/m x3; N.m/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="1000"/>
+      <Real min="0" start="1000"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="jt.Kp[4]" valueReference="7" description="Jacobian-transpose stiffness [N/m x3; N.m/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="200"/>
+      <Real min="0" start="200"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="jt.Kp[5]" valueReference="8" description="Jacobian-transpose stiffness [N/m x3; N.m/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="200"/>
+      <Real min="0" start="200"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="jt.Kp[6]" valueReference="9" description="Jacobian-transpose stiffness [N/m x3; N.m/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="200"/>
+      <Real min="0" start="200"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="jt.Kd[1]" valueReference="10" description="Jacobian-transpose damping [N.s/m x3; N.m.s/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="25"/>
+      <Real min="0" start="25"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="jt.Kd[2]" valueReference="11" description="Jacobian-transpose damping [N.s/m x3; N.m.s/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="25"/>
+      <Real min="0" start="25"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="jt.Kd[3]" valueReference="12" description="Jacobian-transpose damping [N.s/m x3; N.m.s/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="25"/>
+      <Real min="0" start="25"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="jt.Kd[4]" valueReference="13" description="Jacobian-transpose damping [N.s/m x3; N.m.s/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="4"/>
+      <Real min="0" start="4"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="jt.Kd[5]" valueReference="14" description="Jacobian-transpose damping [N.s/m x3; N.m.s/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="4"/>
+      <Real min="0" start="4"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="jt.Kd[6]" valueReference="15" description="Jacobian-transpose damping [N.s/m x3; N.m.s/rad x3] (eq. 11)" causality="parameter" variability="tunable">
-      <Real start="4"/>
+      <Real min="0" start="4"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="id.Kp[1]" valueReference="16" description="Inverse-dynamics stiffness per unit mass [1/s2] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="40"/>
+    <ScalarVariable name="id.Kp[1]" valueReference="16" description="Inverse-dynamics stiffness per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s2" min="0" start="40"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="id.Kp[2]" valueReference="17" description="Inverse-dynamics stiffness per unit mass [1/s2] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="40"/>
+    <ScalarVariable name="id.Kp[2]" valueReference="17" description="Inverse-dynamics stiffness per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s2" min="0" start="40"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="id.Kp[3]" valueReference="18" description="Inverse-dynamics stiffness per unit mass [1/s2] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="40"/>
+    <ScalarVariable name="id.Kp[3]" valueReference="18" description="Inverse-dynamics stiffness per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s2" min="0" start="40"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="id.Kp[4]" valueReference="19" description="Inverse-dynamics stiffness per unit mass [1/s2] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="40"/>
+    <ScalarVariable name="id.Kp[4]" valueReference="19" description="Inverse-dynamics stiffness per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s2" min="0" start="40"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="id.Kp[5]" valueReference="20" description="Inverse-dynamics stiffness per unit mass [1/s2] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="40"/>
+    <ScalarVariable name="id.Kp[5]" valueReference="20" description="Inverse-dynamics stiffness per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s2" min="0" start="40"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="id.Kp[6]" valueReference="21" description="Inverse-dynamics stiffness per unit mass [1/s2] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="40"/>
+    <ScalarVariable name="id.Kp[6]" valueReference="21" description="Inverse-dynamics stiffness per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s2" min="0" start="40"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="id.Kd[1]" valueReference="22" description="Inverse-dynamics damping per unit mass [1/s] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="13"/>
+    <ScalarVariable name="id.Kd[1]" valueReference="22" description="Inverse-dynamics damping per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" start="13"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="id.Kd[2]" valueReference="23" description="Inverse-dynamics damping per unit mass [1/s] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="13"/>
+    <ScalarVariable name="id.Kd[2]" valueReference="23" description="Inverse-dynamics damping per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" start="13"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="id.Kd[3]" valueReference="24" description="Inverse-dynamics damping per unit mass [1/s] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="13"/>
+    <ScalarVariable name="id.Kd[3]" valueReference="24" description="Inverse-dynamics damping per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" start="13"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="id.Kd[4]" valueReference="25" description="Inverse-dynamics damping per unit mass [1/s] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="13"/>
+    <ScalarVariable name="id.Kd[4]" valueReference="25" description="Inverse-dynamics damping per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" start="13"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="id.Kd[5]" valueReference="26" description="Inverse-dynamics damping per unit mass [1/s] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="13"/>
+    <ScalarVariable name="id.Kd[5]" valueReference="26" description="Inverse-dynamics damping per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" start="13"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="id.Kd[6]" valueReference="27" description="Inverse-dynamics damping per unit mass [1/s] (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="13"/>
+    <ScalarVariable name="id.Kd[6]" valueReference="27" description="Inverse-dynamics damping per unit mass (eq. 15; the paper&apos;s table value)" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" start="13"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="id.M[1]" valueReference="28" description="Inverse-dynamics target-acceleration weight M (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="id.M[2]" valueReference="29" description="Inverse-dynamics target-acceleration weight M (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="id.M[3]" valueReference="30" description="Inverse-dynamics target-acceleration weight M (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="id.M[4]" valueReference="31" description="Inverse-dynamics target-acceleration weight M (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="id.M[5]" valueReference="32" description="Inverse-dynamics target-acceleration weight M (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="id.M[6]" valueReference="33" description="Inverse-dynamics target-acceleration weight M (eq. 15)" causality="parameter" variability="tunable">
-      <Real start="1"/>
+      <Real min="0" start="1"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="nullSpaceDamping" valueReference="34" description="D_n of the null-space damping torque Gamma = -D_n qd (eq. 8)" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="1"/>
+      <Real unit="N.m.s/rad" min="0" start="1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="joint.stiffness[1]" valueReference="35" description="Joint stiffness K of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="15000"/>
+    <ScalarVariable name="joint.stiffness[1]" valueReference="35" description="Joint stiffness K of the flexible joints (assumed values: the paper gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="10000000000" start="15000"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="joint.stiffness[2]" valueReference="36" description="Joint stiffness K of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="15000"/>
+    <ScalarVariable name="joint.stiffness[2]" valueReference="36" description="Joint stiffness K of the flexible joints (assumed values: the paper gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="10000000000" start="15000"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="joint.stiffness[3]" valueReference="37" description="Joint stiffness K of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="10000"/>
+    <ScalarVariable name="joint.stiffness[3]" valueReference="37" description="Joint stiffness K of the flexible joints (assumed values: the paper gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="10000000000" start="10000"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="joint.stiffness[4]" valueReference="38" description="Joint stiffness K of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="10000"/>
+    <ScalarVariable name="joint.stiffness[4]" valueReference="38" description="Joint stiffness K of the flexible joints (assumed values: the paper gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="10000000000" start="10000"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="joint.stiffness[5]" valueReference="39" description="Joint stiffness K of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="5000"/>
+    <ScalarVariable name="joint.stiffness[5]" valueReference="39" description="Joint stiffness K of the flexible joints (assumed values: the paper gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="10000000000" start="5000"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="joint.stiffness[6]" valueReference="40" description="Joint stiffness K of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="5000"/>
+    <ScalarVariable name="joint.stiffness[6]" valueReference="40" description="Joint stiffness K of the flexible joints (assumed values: the paper gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="10000000000" start="5000"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="joint.stiffness[7]" valueReference="41" description="Joint stiffness K of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" start="5000"/>
+    <ScalarVariable name="joint.stiffness[7]" valueReference="41" description="Joint stiffness K of the flexible joints (assumed values: the paper gives none)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="1" max="10000000000" start="5000"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="joint.damping[1]" valueReference="42" description="Joint damping D of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="15"/>
+    <ScalarVariable name="joint.damping[1]" valueReference="42" description="Joint damping D of the flexible joints (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="15"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="joint.damping[2]" valueReference="43" description="Joint damping D of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="15"/>
+    <ScalarVariable name="joint.damping[2]" valueReference="43" description="Joint damping D of the flexible joints (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="15"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="joint.damping[3]" valueReference="44" description="Joint damping D of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="10"/>
+    <ScalarVariable name="joint.damping[3]" valueReference="44" description="Joint damping D of the flexible joints (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="10"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="joint.damping[4]" valueReference="45" description="Joint damping D of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="10"/>
+    <ScalarVariable name="joint.damping[4]" valueReference="45" description="Joint damping D of the flexible joints (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="10"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="joint.damping[5]" valueReference="46" description="Joint damping D of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="5"/>
+    <ScalarVariable name="joint.damping[5]" valueReference="46" description="Joint damping D of the flexible joints (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="5"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="joint.damping[6]" valueReference="47" description="Joint damping D of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="5"/>
+    <ScalarVariable name="joint.damping[6]" valueReference="47" description="Joint damping D of the flexible joints (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="5"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="joint.damping[7]" valueReference="48" description="Joint damping D of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="5"/>
+    <ScalarVariable name="joint.damping[7]" valueReference="48" description="Joint damping D of the flexible joints (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" max="1000000" start="5"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="motor.inertia[1]" valueReference="49" description="Motor inertia B of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.4"/>
+    <ScalarVariable name="motor.inertia[1]" valueReference="49" description="Motor inertia B of the flexible joints, link side (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-6" max="1000" start="0.4"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="motor.inertia[2]" valueReference="50" description="Motor inertia B of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.4"/>
+    <ScalarVariable name="motor.inertia[2]" valueReference="50" description="Motor inertia B of the flexible joints, link side (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-6" max="1000" start="0.4"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="motor.inertia[3]" valueReference="51" description="Motor inertia B of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.3"/>
+    <ScalarVariable name="motor.inertia[3]" valueReference="51" description="Motor inertia B of the flexible joints, link side (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-6" max="1000" start="0.3"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="motor.inertia[4]" valueReference="52" description="Motor inertia B of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.3"/>
+    <ScalarVariable name="motor.inertia[4]" valueReference="52" description="Motor inertia B of the flexible joints, link side (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-6" max="1000" start="0.3"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="motor.inertia[5]" valueReference="53" description="Motor inertia B of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.1"/>
+    <ScalarVariable name="motor.inertia[5]" valueReference="53" description="Motor inertia B of the flexible joints, link side (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-6" max="1000" start="0.1"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="motor.inertia[6]" valueReference="54" description="Motor inertia B of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.1"/>
+    <ScalarVariable name="motor.inertia[6]" valueReference="54" description="Motor inertia B of the flexible joints, link side (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-6" max="1000" start="0.1"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="motor.inertia[7]" valueReference="55" description="Motor inertia B of the flexible joints" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.1"/>
+    <ScalarVariable name="motor.inertia[7]" valueReference="55" description="Motor inertia B of the flexible joints, link side (assumed values)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-6" max="1000" start="0.1"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="q0[1]" valueReference="56" description="Initial joint angles (motors start at the same angles, everything at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="q0[2]" valueReference="57" description="Initial joint angles (motors start at the same angles, everything at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.6"/>
+      <Real unit="rad" min="-100" max="100" start="0.6"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="q0[3]" valueReference="58" description="Initial joint angles (motors start at the same angles, everything at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="q0[4]" valueReference="59" description="Initial joint angles (motors start at the same angles, everything at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="-1.2"/>
+      <Real unit="rad" min="-100" max="100" start="-1.2"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="q0[5]" valueReference="60" description="Initial joint angles (motors start at the same angles, everything at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="q0[6]" valueReference="61" description="Initial joint angles (motors start at the same angles, everything at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.6"/>
+      <Real unit="rad" min="-100" max="100" start="0.6"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="q0[7]" valueReference="62" description="Initial joint angles (motors start at the same angles, everything at rest)" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="gravity[1]" valueReference="63" description="Uniform gravity in the inertial frame (0 in orbit)" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0"/>
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="gravity[2]" valueReference="64" description="Uniform gravity in the inertial frame (0 in orbit)" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0"/>
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="gravity[3]" valueReference="65" description="Uniform gravity in the inertial frame (0 in orbit)" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0"/>
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="integrationStep" valueReference="66" description="RK4 step, a divisor of controlPeriod; 0 = automatic (1 ms rigid, 0.5 ms flexible)" causality="parameter" variability="fixed">
-      <Real unit="s" start="0"/>
+    <ScalarVariable name="integrationStep" valueReference="66" description="RK4 step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms rigid, 0.5 ms flexible)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="maneuver.start" valueReference="67" description="Start time of the built-in manoeuvre" causality="parameter" variability="fixed">
-      <Real unit="s" start="1"/>
+      <Real unit="s" min="0" max="1000000000" start="1"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="maneuver.duration" valueReference="68" description="Duration of the built-in rest-to-rest quintic manoeuvre" causality="parameter" variability="fixed">
-      <Real unit="s" start="8"/>
+      <Real unit="s" min="0.001" max="1000000000" start="8"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="maneuver.displacement[1]" valueReference="69" description="Flange displacement of the built-in manoeuvre, inertial frame" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.15"/>
+      <Real unit="m" min="-10" max="10" start="0.15"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="maneuver.displacement[2]" valueReference="70" description="Flange displacement of the built-in manoeuvre, inertial frame" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.1"/>
+      <Real unit="m" min="-10" max="10" start="0.1"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="maneuver.displacement[3]" valueReference="71" description="Flange displacement of the built-in manoeuvre, inertial frame" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.1"/>
+      <Real unit="m" min="-10" max="10" start="-0.1"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="maneuver.rotation" valueReference="72" description="Flange rotation of the built-in manoeuvre about the inertial y axis" causality="parameter" variability="fixed">
-      <Real unit="rad" start="0.349"/>
+      <Real unit="rad" min="-6.283185307179586" max="6.283185307179586" start="0.349"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="urdf" valueReference="73" description="Robot description, relative to the FMU&apos;s resources/ folder" causality="parameter" variability="fixed">
+    <ScalarVariable name="urdf" valueReference="73" description="Robot description, relative to the FMU&apos;s resources/ folder. The shipped servicer.urdf keeps the paper&apos;s link-4 inertia, which violates the triangle inequality (positive definite, not physically realizable): accepted as documented, a user URDF doing the same gets a warning" causality="parameter" variability="fixed">
       <String start="servicer.urdf"/>
     </ScalarVariable>
     <!-- index 75 -->
@@ -473,27 +479,27 @@
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="Fe[1]" valueReference="100" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="Fe[1]" valueReference="100" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame, sampled on the integration grid" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="Fe[2]" valueReference="101" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="Fe[2]" valueReference="101" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame, sampled on the integration grid" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="Fe[3]" valueReference="102" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="Fe[3]" valueReference="102" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame, sampled on the integration grid" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="Fe[4]" valueReference="103" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="Fe[4]" valueReference="103" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame, sampled on the integration grid" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="Fe[5]" valueReference="104" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="Fe[5]" valueReference="104" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame, sampled on the integration grid" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="Fe[6]" valueReference="105" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame" causality="input" variability="continuous">
+    <ScalarVariable name="Fe[6]" valueReference="105" description="External flange wrench [N x3; N.m x3 about the flange origin], inertial frame, sampled on the integration grid" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 107 -->
@@ -771,20 +777,20 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
+      <Unknown index="107" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
@@ -819,42 +825,42 @@
       <Unknown index="152" dependencies=""/>
       <Unknown index="153" dependencies=""/>
       <Unknown index="154" dependencies=""/>
-      <Unknown index="155" dependencies=""/>
-      <Unknown index="156" dependencies=""/>
-      <Unknown index="157" dependencies=""/>
-      <Unknown index="158" dependencies=""/>
-      <Unknown index="159" dependencies=""/>
-      <Unknown index="160" dependencies=""/>
+      <Unknown index="155" dependencies="75 76 77" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="156" dependencies="75 76 77" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="157" dependencies="75 76 77" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="158" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="160" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="161" dependencies=""/>
       <Unknown index="162" dependencies=""/>
       <Unknown index="163" dependencies=""/>
       <Unknown index="164" dependencies=""/>
       <Unknown index="165" dependencies=""/>
       <Unknown index="166" dependencies=""/>
-      <Unknown index="167" dependencies=""/>
-      <Unknown index="168" dependencies=""/>
-      <Unknown index="169" dependencies=""/>
-      <Unknown index="170" dependencies=""/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies=""/>
+      <Unknown index="167" dependencies="75 76 77" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="168" dependencies="75 76 77" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="169" dependencies="75 76 77" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="170" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="78 79 80 81" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="174" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -889,25 +895,25 @@
       <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 78 79 80 81" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>

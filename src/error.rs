@@ -15,6 +15,15 @@ pub enum Error {
     #[error("invalid value for {name}: {reason} (got {value})")]
     InvalidValue { name: String, value: String, reason: String },
 
+    /// A value that breaks its declaration (a range, finiteness): the message names the
+    /// variable, its bounds and the value received.
+    #[error("invalid parameter: {0}")]
+    Declaration(String),
+
+    /// A step that asks for more work than one call may do (bounded work per call).
+    #[error("{0}")]
+    TooMuchWork(String),
+
     /// A numerical failure (e.g. a mass matrix that is not positive definite, a state that
     /// became non-finite).
     #[error("numerical failure in {context}: {reason}")]

@@ -4,7 +4,8 @@
 use crate::error::{Error, Result};
 use crate::multibody::Vector7;
 
-/// Motor inertia B, joint stiffness K and joint damping D (diagonal, per joint).
+/// Motor inertia B, joint stiffness K and joint damping D (diagonal, per joint). The defaults
+/// (assumed: the paper gives none) are the start values of the variable table, `docs/model.md` §1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointElasticity {
     /// K (N·m/rad).
@@ -13,17 +14,6 @@ pub struct JointElasticity {
     pub damping: Vector7,
     /// B (kg·m²).
     pub motor_inertia: Vector7,
-}
-
-impl Default for JointElasticity {
-    /// DESIGN §1 defaults (assumed; the paper gives none).
-    fn default() -> Self {
-        Self {
-            stiffness: Vector7::from([15000.0, 15000.0, 10000.0, 10000.0, 5000.0, 5000.0, 5000.0]),
-            damping: Vector7::from([15.0, 15.0, 10.0, 10.0, 5.0, 5.0, 5.0]),
-            motor_inertia: Vector7::from([0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.1]),
-        }
-    }
 }
 
 impl JointElasticity {

@@ -91,12 +91,6 @@ pub struct PlantConfig {
     pub gravity: Vector3<f64>,
 }
 
-impl Default for PlantConfig {
-    fn default() -> Self {
-        Self { flexible: true, elasticity: JointElasticity::default(), gravity: Vector3::zeros() }
-    }
-}
-
 /// Inputs held constant over an integration step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantInput {

@@ -1,7 +1,7 @@
 //! Reduced (fixed-momentum) quantities of eq. 2–4, after Umetani–Yoshida: the base is
 //! eliminated from eq. 1 using the conservation of momentum.
 
-use nalgebra::{SMatrix, Vector6};
+use nalgebra::{Cholesky, Matrix6, SMatrix, Vector6, U6};
 
 use crate::centroidal::momentum;
 use crate::error::{Error, Result};
@@ -21,6 +21,30 @@ pub struct ReducedDynamics {
     pub drift: Vector6<f64>,
     /// `H_b⁻¹ H_bm` (6×7): base velocity produced per joint rate at zero momentum (negated).
     pub base_coupling: SMatrix<f64, 6, 7>,
+    /// `H_bm` (6×7) and the Cholesky factor of `H_b`, kept for the quantities below.
+    h_bm: SMatrix<f64, 6, 7>,
+    h_b_factor: Cholesky<f64, U6>,
+    /// Base columns of the flange Jacobian, `J_b` (6×6).
+    j_b: Matrix6<f64>,
+}
+
+impl ReducedDynamics {
+    /// Reduced generalized force of a generalized force `g` (13) acting on the whole system:
+    /// `g_m − H_bmᵀ H_b⁻¹ g_b`. With `g = rnea(q, 0, 0; gravity)` this is the reduced gravity
+    /// torque g* that the controllers compensate on ground (paper §5); for a free-floating robot
+    /// in a uniform field it vanishes (the whole system falls together), which this computes
+    /// rather than assumes.
+    pub fn reduced_force(&self, g: &Vector13) -> Vector7 {
+        let gb: Vector6<f64> = g.fixed_rows::<6>(0).into_owned();
+        let gm: Vector7 = g.fixed_rows::<7>(6).into_owned();
+        gm - self.h_bm.transpose() * self.h_b_factor.solve(&gb)
+    }
+
+    /// `Λ_b⁻¹ = J_b H_b⁻¹ J_bᵀ` (eq. 12): with Λ⁻¹ it maps a flange wrench to the flange
+    /// acceleration it causes, `(Λ⁻¹ + Λ_b⁻¹) F_e = J H⁻¹ Jᵀ F_e`.
+    pub fn base_inverse_inertia(&self) -> Matrix6<f64> {
+        self.j_b * self.h_b_factor.solve(&self.j_b.transpose())
+    }
 }
 
 /// Momentum conjugate to the base coordinates, `S_bᵀ [P; L_O] = [P; L about the base COM]`
@@ -58,5 +82,8 @@ pub fn reduced_dynamics(
         j_star: jm - jb * coupling,
         drift: jb * chol.solve(base_momentum),
         base_coupling: coupling,
+        h_bm: hbm,
+        h_b_factor: chol,
+        j_b: jb,
     })
 }

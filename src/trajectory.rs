@@ -21,13 +21,6 @@ pub struct ManeuverParameters {
     pub rotation: f64,
 }
 
-impl Default for ManeuverParameters {
-    /// start 1 s, duration 8 s, d = (0.15, 0.10, −0.10) m, θ = 0.349 rad (20°).
-    fn default() -> Self {
-        ManeuverParameters { start: 1.0, duration: 8.0, displacement: Vector3::new(0.15, 0.10, -0.10), rotation: 0.349 }
-    }
-}
-
 impl ManeuverParameters {
     /// Checks that every value is finite, duration > 0, start + duration is finite and the
     /// peak accelerations (∝ 1/T²) are finite.
@@ -308,6 +301,11 @@ impl ExternalTarget {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The table's default manoeuvre (`docs/model.md` §4).
+    fn paper() -> ManeuverParameters {
+        crate::servicer::ServicerParameters::default().maneuver
+    }
     use crate::control::rotation_angle;
     use nalgebra::Rotation3;
 
@@ -338,7 +336,7 @@ mod tests {
 
     #[test]
     fn defaults_are_the_design_values() {
-        let p = ManeuverParameters::default();
+        let p = paper();
         assert_eq!((p.start, p.duration, p.rotation), (1.0, 8.0, 0.349));
         assert_eq!(p.displacement, Vector3::new(0.15, 0.10, -0.10));
         assert!((p.rotation.to_degrees() - 20.0).abs() < 0.01);
@@ -375,7 +373,7 @@ mod tests {
     #[test]
     fn validation_rejects_bad_parameters_by_name() {
         let bad = |f: fn(&mut ManeuverParameters), name: &str| {
-            let mut p = ManeuverParameters::default();
+            let mut p = paper();
             f(&mut p);
             match p.validate() {
                 Err(Error::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
@@ -399,22 +397,19 @@ mod tests {
         bad(|p| p.start = f64::NEG_INFINITY, "maneuver.start");
         bad(|p| p.displacement.y = f64::NAN, "maneuver.displacement[2]");
         bad(|p| p.rotation = f64::INFINITY, "maneuver.rotation");
-        let e = ManeuverParameters { duration: -2.0, ..Default::default() }.validate().unwrap_err();
+        let e = ManeuverParameters { duration: -2.0, ..paper() }.validate().unwrap_err();
         assert!(e.to_string().contains("maneuver.duration = -2"), "{e}");
-        let e = ManeuverParameters { duration: 0.0, ..Default::default() }.validate().unwrap_err();
+        let e = ManeuverParameters { duration: 0.0, ..paper() }.validate().unwrap_err();
         assert!(matches!(e, Error::InvalidParameter { expected: "a finite number > 0", .. }), "{e}");
         // Non-finite initial pose.
         let mut p = p0();
         p.z = f64::NAN;
-        assert!(matches!(
-            ReferenceTrajectory::new(ManeuverParameters::default(), p, r0()),
-            Err(Error::NonFiniteInput { index: 3, .. })
-        ));
+        assert!(matches!(ReferenceTrajectory::new(paper(), p, r0()), Err(Error::NonFiniteInput { index: 3, .. })));
     }
 
     #[test]
     fn sample_rejects_non_finite_time() {
-        let tr = ReferenceTrajectory::new(ManeuverParameters::default(), p0(), r0()).unwrap();
+        let tr = ReferenceTrajectory::new(paper(), p0(), r0()).unwrap();
         for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             assert!(matches!(tr.sample(t), Err(Error::NonFiniteInput { name: "time", .. })));
         }
@@ -422,7 +417,7 @@ mod tests {
 
     #[test]
     fn holds_the_initial_pose_before_start_exactly() {
-        let tr = ReferenceTrajectory::new(ManeuverParameters::default(), p0(), r0()).unwrap();
+        let tr = ReferenceTrajectory::new(paper(), p0(), r0()).unwrap();
         for t in [-5.0, 0.0, 0.5, 1.0] {
             let s = tr.sample(t).unwrap();
             assert_eq!(s, TargetSample::at_rest(p0(), tr.initial_orientation), "t = {t}");
@@ -432,7 +427,7 @@ mod tests {
 
     #[test]
     fn reaches_the_exact_final_pose_and_rests_after_the_end() {
-        for params in [ManeuverParameters::default(), short()] {
+        for params in [paper(), short()] {
             let tr = ReferenceTrajectory::new(params, p0(), r0()).unwrap();
             let end = tr.end_time();
             // Built independently: rotation about the inertial y axis, applied after R0.
@@ -473,7 +468,7 @@ mod tests {
     /// peak, so a wrong coefficient, a missing 1/T or a body-frame ω fails.
     #[test]
     fn derivatives_match_central_differences() {
-        for (params, h) in [(ManeuverParameters::default(), 1e-4), (short(), 1e-5)] {
+        for (params, h) in [(paper(), 1e-4), (short(), 1e-5)] {
             let tr = ReferenceTrajectory::new(params, p0(), r0()).unwrap();
             let big_t = params.duration;
             let (d, th) = (params.displacement.norm(), params.rotation.abs());
@@ -520,7 +515,7 @@ mod tests {
         assert!((quintic(tau)[2] - c).abs() < 1e-13);
         assert!((quintic(1.0 - tau)[2] + c).abs() < 1e-13);
 
-        for params in [ManeuverParameters::default(), short()] {
+        for params in [paper(), short()] {
             let tr = ReferenceTrajectory::new(params, p0(), r0()).unwrap();
             let big_t = params.duration;
             let (mut a_max, mut al_max) = (0.0_f64, 0.0_f64);

@@ -275,7 +275,7 @@ fn communication_step_does_not_change_the_trajectory() {
         maneuver: free_floating_servicer::trajectory::ManeuverParameters {
             start: 0.1,
             duration: 1.5,
-            ..Default::default()
+            ..ServicerParameters::default().maneuver
         },
         ..ServicerParameters::default()
     };
@@ -404,11 +404,15 @@ fn target_quaternion_handling() {
     let (mut s, _) = regulation(ControllerKind::JacobianTranspose, Vector3::zeros(), UnitQuaternion::identity());
     s.advance(1e-3).unwrap();
     let before = (s.time(), flat(&s.outputs().unwrap()));
-    let mut i = *s.inputs();
+    let good = *s.inputs();
+    let mut i = good;
     i.target.orientation = [0.0; 4];
     s.set_inputs(i);
     let err = s.advance(1e-3).unwrap_err();
     assert!(matches!(err, Error::InvalidQuaternion { .. }), "{err}");
+    // The pending sample reads the inputs now set (direct feedthrough): the outputs refuse them too.
+    assert!(matches!(s.outputs().unwrap_err(), Error::InvalidQuaternion { .. }));
+    s.set_inputs(good);
     assert_eq!((s.time(), flat(&s.outputs().unwrap())), before, "a rejected step changes nothing");
     i.target.orientation = [f64::NAN, 0.0, 0.0, 1.0];
     s.set_inputs(i);

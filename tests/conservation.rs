@@ -20,8 +20,17 @@ fn q0() -> Vector7 {
     Vector7::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0])
 }
 
+/// The default plant: the parameter table's joint values, zero gravity.
+fn flexible() -> PlantConfig {
+    PlantConfig { flexible: true, elasticity: default_elasticity(), gravity: Vector3::zeros() }
+}
+
+fn default_elasticity() -> JointElasticity {
+    free_floating_servicer::servicer::ServicerParameters::default().elasticity
+}
+
 fn rigid() -> PlantConfig {
-    PlantConfig { flexible: false, ..PlantConfig::default() }
+    PlantConfig { flexible: false, ..flexible() }
 }
 
 /// A moving state: joint rates 0.5–0.9 rad/s and a tumbling, drifting base. At these rates the
@@ -108,7 +117,7 @@ fn torque_free_motion_conserves_momentum_and_energy() {
 /// Test 2, flexible joints (default K, D, B; 0.25 ms): internal spring torques conserve momentum too.
 #[test]
 fn flexible_joints_conserve_momentum() {
-    let mut plant = Plant::new(Model::servicer(), PlantConfig::default()).unwrap();
+    let mut plant = Plant::new(Model::servicer(), flexible()).unwrap();
     // θ = q, θ̇ = q̇ at start; the link's Coriolis and centrifugal torques load the springs.
     let mut s = moving_state();
     let m0 = momentum_of(&mut plant, &s);
@@ -129,7 +138,7 @@ fn flexible_joints_conserve_momentum() {
 #[test]
 fn internal_torques_conserve_momentum_and_balance_energy() {
     for flexible in [false, true] {
-        let elasticity = JointElasticity { damping: Vector7::zeros(), ..JointElasticity::default() };
+        let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
         let mut plant = Plant::new(Model::servicer(), config).unwrap();
         let torque = SmoothTorque::new(7, 0.3);
@@ -212,7 +221,7 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
     // Reference.
     let s0 = moving_state();
     let (mut c, mut rot, mut q, mut nu) = (s0.base_position(), *s0.base_orientation().quaternion(), s0.q(), s0.nu());
-    let b_motor = JointElasticity::default().motor_inertia;
+    let b_motor = default_elasticity().motor_inertia;
     let h_ref = 1e-4;
     for k in 0..(duration / h_ref).round() as usize {
         rigid_limit_step(&model, &b_motor, &mut c, &mut rot, &mut q, &mut nu, &torque.at(k as f64 * h_ref), h_ref);
@@ -250,7 +259,7 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
 /// at least 16× (fourth order or better) when the step halves, and be < 1e-5 at 0.125 ms.
 #[test]
 fn undamped_flexible_joints_conserve_energy() {
-    let elasticity = JointElasticity { damping: Vector7::zeros(), ..JointElasticity::default() };
+    let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
     let mut drifts = Vec::new();
     for &h in &[2.5e-4f64, 1.25e-4] {
         let mut plant =

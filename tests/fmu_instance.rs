@@ -5,9 +5,10 @@
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
-use free_floating_servicer::fmu::instance::{FmiError, FmiState, Instance};
+use free_floating_servicer::fmu::instance::{FmiState, Instance};
 use free_floating_servicer::fmu::log::{LogCategory, LogLevel, LogSink};
 use free_floating_servicer::fmu::ModelEntry;
+use free_floating_servicer::fmu::ModelError;
 use free_floating_servicer::models::MODELS;
 use free_floating_servicer::tumbling_target::TumbleParams;
 
@@ -52,9 +53,9 @@ fn outputs(i: &mut Instance) -> Vec<f64> {
     out
 }
 
-fn assert_error(r: Result<(), FmiError>, log: &Collect, needle: &str) {
+fn assert_error(r: Result<(), ModelError>, log: &Collect, needle: &str) {
     match r {
-        Err(FmiError::Error(m)) => {
+        Err(ModelError::Error(m)) => {
             assert!(m.contains(needle), "expected {needle:?} in the error {m:?}");
             assert!(log.last().contains(needle), "expected {needle:?} in the last log line {:?}", log.last());
         }
@@ -223,7 +224,7 @@ fn illegal_call_sequences_are_errors_with_messages() {
 #[test]
 fn bad_arguments_are_errors_with_messages() {
     let log = Collect::default();
-    let cases: Vec<(Box<dyn Fn(&mut Instance) -> Result<(), FmiError>>, &str)> = vec![
+    let cases: Vec<(Box<dyn Fn(&mut Instance) -> Result<(), ModelError>>, &str)> = vec![
         (Box::new(|i| i.get_real(&[9999], &mut [0.0])), "unknown value reference 9999"),
         (Box::new(|i| i.get_integer(&[0], &mut [0])), "a Real, not an Integer"),
         (Box::new(|i| i.get_real(&[0, 1], &mut [0.0])), "2 value references but 1 values"),
@@ -232,7 +233,6 @@ fn bad_arguments_are_errors_with_messages() {
         (Box::new(|i| i.do_step(0.0, -0.1, true)), "communicationStepSize must be >= 0, received -0.1"),
         (Box::new(|i| i.do_step(0.0, f64::NAN, true)), "must be finite"),
         (Box::new(|i| i.do_step(0.5, 0.1, true)), "expected 0, received 0.5"),
-        (Box::new(|i| i.set_debug_logging(true, &["logFoo"])), "unknown log category \"logFoo\""),
         (Box::new(|i| i.set_fmu_state(12345)), "was not created by this instance"),
         (Box::new(|i| i.deserialize_fmu_state(b"garbage", None).map(|_| ())), "serialized state too short"),
     ];
@@ -398,6 +398,18 @@ fn reset_restores_start_values() {
     let mut c = [0.0];
     i.get_real(&[vr("center[1]")], &mut c).unwrap();
     assert_eq!(c[0], TumbleParams::default().center[0]);
+}
+
+#[test]
+fn unknown_log_categories_are_ignored_with_a_warning() {
+    let log = Collect::default();
+    let mut i = initialized(&log);
+    i.set_debug_logging(true, &["logFoo", "logEvents"]).unwrap();
+    assert!(log.last().contains("unknown log category \"logFoo\" ignored"), "{}", log.last());
+    assert_eq!(i.state(), FmiState::StepComplete, "an unknown category does not break the instance");
+    i.do_step(0.0, 0.1, true).unwrap();
+    let warned = log.0.lock().unwrap().iter().filter(|m| m.contains("logFoo")).count();
+    assert_eq!(warned, 1, "warned once, at the call that named it");
 }
 
 #[test]

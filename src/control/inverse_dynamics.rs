@@ -1,13 +1,17 @@
 //! Inverse-dynamics (feedback-linearizing) impedance controller (paper §3.2, eq. 12–16;
-//! Abiko et al.).
+//! Abiko et al.), with the two feed-forward terms it needs: μ and the wrench acceleration.
 
-use nalgebra::Vector6;
+use nalgebra::{Vector3, Vector6};
 
-use super::operational_space::OperationalSpace;
-use crate::multibody::Vector7;
+use super::law::ControlContext;
+use crate::aba::aba;
+use crate::error::Result;
+use crate::kinematics::flange_acceleration;
+use crate::multibody::{Data, Vector13, Vector7};
+use crate::reduced::ReducedDynamics;
 
-/// K_p, K_d and M of eq. 15 (diagonal). Defaults: the paper's table values K_p = 40, K_d = 13,
-/// M = 1 (its "ξ = 0.7, f = 10 Hz" remark does not produce them; the table is kept).
+/// K_p, K_d and M of eq. 15 (diagonal). Start values (variable table): the paper's table
+/// values K_p = 40, K_d = 13, M = 1 (its "ξ = 0.7, f = 10 Hz" remark does not produce them).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InverseDynamicsGains {
     pub kp: Vector6<f64>,
@@ -15,31 +19,33 @@ pub struct InverseDynamicsGains {
     pub m: Vector6<f64>,
 }
 
-impl Default for InverseDynamicsGains {
-    fn default() -> Self {
-        Self { kp: Vector6::repeat(40.0), kd: Vector6::repeat(13.0), m: Vector6::repeat(1.0) }
-    }
+/// `τ = J*ᵀ Λ (u − μ − (Λ⁻¹ + Λ_b⁻¹) F_e) + (I − J*ᵀ J̄*ᵀ) Γ` (eq. 13, using H* J̄* = J*ᵀ Λ),
+/// `u = M ẍ_t − K_p Δx − K_d Δẋ` (eq. 15).
+pub fn inverse_dynamics_torque(gains: &InverseDynamicsGains, k: &ControlContext<'_>) -> Vector7 {
+    let u = gains.m.component_mul(&k.target_acceleration)
+        - gains.kp.component_mul(&k.pose_error)
+        - gains.kd.component_mul(&k.twist_error);
+    k.os.j_star.transpose() * k.os.lambda_apply(&(u - k.drift_acceleration - k.wrench_acceleration))
+        + k.null_space_damping_torque()
 }
 
-/// `τ = J*ᵀ Λ (u − μ − (Λ⁻¹ + Λ_b⁻¹) F_e) + (I − J*ᵀ J̄*ᵀ) Γ` (eq. 13, using H* J̄* = J*ᵀ Λ),
-/// `u = M ẍ_t − K_p Δx − K_d Δẋ` (eq. 15). `drift_acceleration` is μ, the flange acceleration
-/// of the current state at τ = 0 (gravity included); `wrench_acceleration` is
-/// (Λ⁻¹ + Λ_b⁻¹) F_e, the flange acceleration the external wrench causes.
-#[allow(clippy::too_many_arguments)]
-pub fn inverse_dynamics_torque(
-    gains: &InverseDynamicsGains,
-    null_space_damping: f64,
-    os: &OperationalSpace,
-    pose_error: &Vector6<f64>,
-    twist_error: &Vector6<f64>,
-    target_acceleration: &Vector6<f64>,
-    drift_acceleration: &Vector6<f64>,
-    wrench_acceleration: &Vector6<f64>,
-    q_dot: &Vector7,
-) -> Vector7 {
-    let u = gains.m.component_mul(target_acceleration)
-        - gains.kp.component_mul(pose_error)
-        - gains.kd.component_mul(twist_error);
-    os.j_star.transpose() * os.lambda_apply(&(u - drift_acceleration - wrench_acceleration))
-        + os.null_space_torque(&(-q_dot * null_space_damping))
+/// μ of eq. 12: the flange acceleration of the current state with zero joint torque and zero
+/// external wrench (gravity included), from the floating-base ABA. `data` holds the forward
+/// kinematics of the state; `nu` is its generalized velocity.
+pub fn drift_acceleration(data: &mut Data, nu: &Vector13, gravity: &Vector3<f64>) -> Result<Vector6<f64>> {
+    let free = aba(data, nu, &Vector13::zeros(), gravity, &Vector6::zeros())?;
+    Ok(flange_acceleration(data, nu, &free))
+}
+
+/// `(Λ⁻¹ + Λ_b⁻¹) F_e` of eq. 12–13: the flange acceleration the external wrench causes, with
+/// `Λ_b⁻¹ = J_b H_b⁻¹ J_bᵀ` from the base factorization held in `reduced`.
+pub fn wrench_acceleration(
+    lambda_inv: &nalgebra::Matrix6<f64>,
+    reduced: &ReducedDynamics,
+    fe: &Vector6<f64>,
+) -> Vector6<f64> {
+    if *fe == Vector6::zeros() {
+        return Vector6::zeros();
+    }
+    (lambda_inv + reduced.base_inverse_inertia()) * fe
 }

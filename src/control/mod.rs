@@ -7,14 +7,15 @@
 mod errors;
 mod inverse_dynamics;
 mod jacobian_transpose;
+mod law;
 mod operational_space;
 mod quaternion;
 
-pub use inverse_dynamics::{inverse_dynamics_torque, InverseDynamicsGains};
+pub use inverse_dynamics::{drift_acceleration, inverse_dynamics_torque, wrench_acceleration, InverseDynamicsGains};
 pub use jacobian_transpose::{jacobian_transpose_torque, JacobianTransposeGains};
+pub use law::{ControlContext, ControlLaw};
 pub use operational_space::{
-    base_inverse_inertia, restoring_wrench, sigma_min, singularity_measure, OperationalSpace, MAX_REGULARIZATION,
-    SINGULARITY_THRESHOLD,
+    restoring_wrench, sigma_min, singularity_measure, OperationalSpace, MAX_REGULARIZATION, SINGULARITY_THRESHOLD,
 };
 
 pub use errors::{error_quaternion, orientation_error, pose_error, position_error, twist_error};

@@ -99,14 +99,6 @@ pub fn sigma_min(j_star: &Matrix6x7) -> f64 {
     jjt.symmetric_eigenvalues().min().max(0.0).sqrt()
 }
 
-/// `Λ_b⁻¹ = J_b H_b⁻¹ J_bᵀ`; `Λ⁻¹ + Λ_b⁻¹ = J H⁻¹ Jᵀ` maps a flange wrench to flange acceleration (eq. 12).
-pub fn base_inverse_inertia(h_b: &Matrix6<f64>, j_b: &Matrix6<f64>) -> Result<Matrix6<f64>> {
-    let c = h_b
-        .cholesky()
-        .ok_or_else(|| Error::Numerical { context: "Λ_b".into(), reason: "H_b is not positive definite".into() })?;
-    Ok(j_b * c.solve(&j_b.transpose()))
-}
-
 /// Force applied by a PD wrench law `−K_p Δx − K_d Δẋ` (diagonal gains).
 pub fn restoring_wrench(kp: &Vector6<f64>, kd: &Vector6<f64>, dx: &Vector6<f64>, dxd: &Vector6<f64>) -> Vector6<f64> {
     -(kp.component_mul(dx) + kd.component_mul(dxd))

@@ -9,9 +9,10 @@ use fmi_sys::fmi2 as sys;
 use sys::{fmi2Boolean, fmi2Byte, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2String};
 
 use super::callback::{to_cstring, CallbackSink};
-use crate::fmu::instance::{FmiError, FmiResult, Instance};
+use crate::fmu::instance::{FmiResult, Instance};
 use crate::fmu::log::{LogCategory, LogLevel, LogSink, NullSink};
 use crate::fmu::registry::find_by_guid;
+use crate::fmu::ModelError;
 use crate::models::MODELS;
 
 const MAGIC: u64 = 0x4646_5346_4d55_3249; // "FFSFMU2I"
@@ -28,9 +29,9 @@ pub(crate) struct Component {
 fn status(r: &FmiResult) -> fmi2Status {
     match r {
         Ok(()) => sys::fmi2Status_fmi2OK,
-        Err(FmiError::Discard(_)) => sys::fmi2Status_fmi2Discard,
-        Err(FmiError::Error(_)) => sys::fmi2Status_fmi2Error,
-        Err(FmiError::Fatal(_)) => sys::fmi2Status_fmi2Fatal,
+        Err(ModelError::Discard(_)) => sys::fmi2Status_fmi2Discard,
+        Err(ModelError::Error(_)) => sys::fmi2Status_fmi2Error,
+        Err(ModelError::Fatal(_)) => sys::fmi2Status_fmi2Fatal,
     }
 }
 
@@ -64,7 +65,7 @@ unsafe fn run(c: fmi2Component, function: &str, f: impl FnOnce(&mut Component) -
             let msg = format!("internal error (panic): {}", panic_message(&*payload));
             // Even the report is guarded: a second panic must not cross the boundary either.
             let r = catch_unwind(AssertUnwindSafe(|| {
-                let e = comp.instance.fail(function, FmiError::Error(msg));
+                let e = comp.instance.fail(function, ModelError::Error(msg));
                 status(&Err(e))
             }));
             r.unwrap_or(sys::fmi2Status_fmi2Fatal)
@@ -81,10 +82,12 @@ unsafe fn slice<'a, T>(inst: &mut Instance, function: &str, p: *const T, n: usiz
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(inst.fail(function, FmiError::Error(format!("{what} is NULL, but {n} elements were announced"))));
+        return Err(inst.fail(function, ModelError::Error(format!("{what} is NULL, but {n} elements were announced"))));
     }
     if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(inst.fail(function, FmiError::Error(format!("{what}: {n} elements is more than memory can hold"))));
+        return Err(
+            inst.fail(function, ModelError::Error(format!("{what}: {n} elements is more than memory can hold")))
+        );
     }
     // SAFETY: non-NULL, length checked; the caller guarantees validity.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -105,10 +108,12 @@ unsafe fn slice_mut<'a, T>(
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(inst.fail(function, FmiError::Error(format!("{what} is NULL, but {n} elements were announced"))));
+        return Err(inst.fail(function, ModelError::Error(format!("{what} is NULL, but {n} elements were announced"))));
     }
     if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(inst.fail(function, FmiError::Error(format!("{what}: {n} elements is more than memory can hold"))));
+        return Err(
+            inst.fail(function, ModelError::Error(format!("{what}: {n} elements is more than memory can hold")))
+        );
     }
     // SAFETY: as above, and the importer gave us exclusive use of the output array.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -129,7 +134,7 @@ unsafe fn c_str<'a>(p: *const c_char) -> Result<&'a str, &'static str> {
 /// Check an out-pointer, logging an error if it is NULL.
 fn non_null<T>(inst: &mut Instance, function: &str, p: *mut T, what: &str) -> FmiResult {
     if p.is_null() {
-        return Err(inst.fail(function, FmiError::Error(format!("{what} is NULL"))));
+        return Err(inst.fail(function, ModelError::Error(format!("{what} is NULL"))));
     }
     Ok(())
 }
@@ -255,7 +260,7 @@ pub(crate) unsafe fn set_debug_logging(
                 match c_str(*p) {
                     Ok(s) => names.push(s),
                     Err(why) => {
-                        return Err(comp.instance.fail(F, FmiError::Error(format!("categories[{i}] is {why}"))));
+                        return Err(comp.instance.fail(F, ModelError::Error(format!("categories[{i}] is {why}"))));
                     }
                 }
             }
@@ -447,7 +452,7 @@ pub(crate) unsafe fn set_string(c: fmi2Component, vr: *const u32, n: usize, valu
             for (i, p) in vals.iter().enumerate() {
                 match c_str(*p) {
                     Ok(s) => strs.push(s),
-                    Err(why) => return Err(comp.instance.fail(F, FmiError::Error(format!("value[{i}] is {why}")))),
+                    Err(why) => return Err(comp.instance.fail(F, ModelError::Error(format!("value[{i}] is {why}")))),
                 }
             }
             comp.instance.set_string(vrs, &strs)
@@ -481,7 +486,7 @@ pub(crate) unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi
     const F: &str = "fmi2SetFMUstate";
     unsafe {
         run(c, F, |comp| match handle(state) {
-            None => Err(comp.instance.fail(F, FmiError::Error("FMUstate is NULL".into()))),
+            None => Err(comp.instance.fail(F, ModelError::Error("FMUstate is NULL".into()))),
             Some(h) => comp.instance.set_fmu_state(h),
         })
     }
@@ -511,7 +516,7 @@ pub(crate) unsafe fn serialized_size(c: fmi2Component, state: fmi2FMUstate, size
     unsafe {
         run(c, F, |comp| {
             non_null(&mut comp.instance, F, size, "size")?;
-            let h = handle(state).ok_or_else(|| comp.instance.fail(F, FmiError::Error("FMUstate is NULL".into())))?;
+            let h = handle(state).ok_or_else(|| comp.instance.fail(F, ModelError::Error("FMUstate is NULL".into())))?;
             *size = comp.instance.serialized_size(h)?;
             Ok(())
         })
@@ -529,7 +534,7 @@ pub(crate) unsafe fn serialize_fmu_state(
     const F: &str = "fmi2SerializeFMUstate";
     unsafe {
         run(c, F, |comp| {
-            let h = handle(state).ok_or_else(|| comp.instance.fail(F, FmiError::Error("FMUstate is NULL".into())))?;
+            let h = handle(state).ok_or_else(|| comp.instance.fail(F, ModelError::Error("FMUstate is NULL".into())))?;
             let buf = slice_mut(&mut comp.instance, F, out as *mut u8, size, "serializedState")?;
             comp.instance.serialize_fmu_state(h, buf)
         })

@@ -12,12 +12,12 @@ use std::fmt;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use super::log::{LogCategory, LogLevel, LogSink, Logger, ModelLog};
-use super::model::{InstantiateContext, ModelError};
+use super::log::{LogCategory, LogLevel, LogSink, Logger, ModelLog, NullLog};
+use super::model::{InstantiateContext, ModelError, RestoreContext};
 use super::registry::{DynModel, ModelEntry};
 use super::resource::resource_dir_from_uri;
 use super::state::{self, StateReader, StateWriter};
-use super::variables::{Causality, Initial, ScalarVariable, TableMeta, VarType, Variability};
+use super::variables::{Causality, Initial, ScalarVariable, TableMeta, Value, VarType, Variability};
 
 /// States of the FMI 2.0 Co-Simulation state machine. `StepInProgress` and `StepCanceled` are
 /// never entered (steps are synchronous) but named so that messages can list them.
@@ -95,33 +95,8 @@ const STATUS: &[S] = &[S::StepComplete, S::StepInProgress, S::StepFailed, S::Ter
 const SET_INPUT_DER: &[S] = &[S::Instantiated, S::InitializationMode, S::StepComplete];
 const GET_OUTPUT_DER: &[S] = &[S::StepComplete, S::StepFailed, S::StepCanceled, S::Terminated, S::Error];
 
-/// Why an FMI call failed; the C layer maps it to `fmi2Discard` / `fmi2Error` / `fmi2Fatal`.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum FmiError {
-    Discard(String),
-    Error(String),
-    Fatal(String),
-}
-
-impl FmiError {
-    pub fn message(&self) -> &str {
-        match self {
-            FmiError::Discard(m) | FmiError::Error(m) | FmiError::Fatal(m) => m,
-        }
-    }
-}
-
-impl From<ModelError> for FmiError {
-    fn from(e: ModelError) -> Self {
-        match e {
-            ModelError::Discard(m) => FmiError::Discard(m),
-            ModelError::Error(m) => FmiError::Error(m),
-            ModelError::Fatal(m) => FmiError::Fatal(m),
-        }
-    }
-}
-
-pub type FmiResult<T = ()> = Result<T, FmiError>;
+/// The result of an FMI call: [`ModelError`] is the one error type of the layer and its models.
+pub type FmiResult<T = ()> = Result<T, ModelError>;
 
 fn article(word: &str) -> &'static str {
     if word.starts_with(['a', 'e', 'i', 'o', 'u', 'A', 'E', 'I', 'O', 'U']) {
@@ -132,7 +107,7 @@ fn article(word: &str) -> &'static str {
 }
 
 fn err<T>(message: String) -> FmiResult<T> {
-    Err(FmiError::Error(message))
+    Err(ModelError::Error(message))
 }
 
 /// A saved FMU state (`fmi2FMUstate` points at one of these; only the instance dereferences it).
@@ -144,8 +119,13 @@ pub struct Snapshot {
 /// An opaque handle of a [`Snapshot`] owned by an instance (its address).
 pub type StateHandle = usize;
 
-/// Relative tolerance when comparing the master's `currentCommunicationPoint` with ours.
-const TIME_EPS: f64 = 1e-9;
+/// A communication point may be off the expected time by this many units in the last place
+/// (masters compute times as t₀ + n·h or by accumulation; both round within a few ulps).
+const TIME_ULPS: f64 = 16.0;
+/// ... and by this fraction of the model's time step (or this many seconds for a closed-form
+/// model), whichever is larger. A master whose times cannot resolve half a model step is refused.
+const TIME_STEP_FRACTION: f64 = 1e-6;
+const TIME_ABS: f64 = 1e-12;
 
 /// One instance of one model.
 pub struct Instance {
@@ -156,6 +136,9 @@ pub struct Instance {
     logger: Logger,
     model: Box<dyn DynModel>,
     state: FmiState,
+    /// The state before the call that moved the instance into `Error` (what a state saved in
+    /// `Error` records: the failing call changed nothing else).
+    before_error: FmiState,
     time: f64,
     start_time: f64,
     stop_time: Option<f64>,
@@ -198,7 +181,7 @@ impl Instance {
             },
         };
         let model =
-            Self::create_model(entry, name, resource_dir.as_deref(), log).map_err(|e| e.message().to_string())?;
+            Self::create_model(entry, None, name, resource_dir.as_deref(), log).map_err(|e| e.message().to_string())?;
         let meta = Arc::clone(model.meta());
         if meta.info.name != entry.name {
             return Err(format!("model entry {} has a table named {}", entry.name, meta.info.name));
@@ -211,6 +194,7 @@ impl Instance {
             logger,
             model,
             state: S::Instantiated,
+            before_error: S::Instantiated,
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
@@ -218,37 +202,43 @@ impl Instance {
             dirty: true,
             snapshots: BTreeMap::new(),
         };
+        let resources = match &inst.resource_dir {
+            Some(dir) => format!("resources in {}", dir.display()),
+            None => "no resources folder (fmuResourceLocation not given or not a local file: URI)".to_string(),
+        };
         inst.event(&format!(
-            "instantiated {} \"{}\" (GUID {}), resources {:?}",
-            inst.meta.info.name, inst.name, inst.meta.guid, inst.resource_dir
+            "instantiated {} \"{}\" (GUID {}), {resources}",
+            inst.meta.info.name, inst.name, inst.meta.guid
         ));
         Ok(inst)
     }
 
-    /// Instantiate the model and apply the table's start values through its setters.
+    /// Instantiate the model (anew, or as a fresh copy of `template` sharing its table) and
+    /// apply the table's start values through its setters.
     fn create_model(
         entry: &'static ModelEntry,
+        template: Option<&dyn DynModel>,
         name: &str,
         resource_dir: Option<&std::path::Path>,
         log: &dyn ModelLog,
     ) -> FmiResult<Box<dyn DynModel>> {
         let ctx = InstantiateContext { instance_name: name, resource_dir, log };
-        let mut model = (entry.instantiate)(&ctx)?;
+        let mut model = match template {
+            Some(t) => t.fresh(&ctx)?,
+            None => (entry.instantiate)(&ctx)?,
+        };
         let meta = Arc::clone(model.meta());
         for (i, v) in meta.variables.iter().enumerate() {
             let Some(start) = &v.start else { continue };
             if !v.settable {
                 continue;
             }
-            use super::variables::Value;
-            let done = match start {
-                Value::Real(x) => model.set_real(i, *x),
-                Value::Integer(x) => model.set_integer(i, *x),
-                Value::Boolean(x) => model.set_boolean(i, *x),
-                Value::String(x) => model.set_string(i, x),
-            };
-            if done.is_none() {
-                return Err(FmiError::Fatal(format!("start value of `{}` could not be applied (table bug)", v.name)));
+            match model.set(i, start) {
+                Some(Ok(())) => {}
+                Some(Err(e)) => {
+                    return Err(ModelError::Fatal(format!("start value of `{}` refused: {e} (table bug)", v.name)))
+                }
+                None => return Err(ModelError::Fatal(format!("`{}` has no setter (table bug)", v.name))),
             }
         }
         Ok(model)
@@ -276,16 +266,19 @@ impl Instance {
 
     /// Log `e` (prefixed with the function's name) and move to the state FMI 2.0 prescribes
     /// after it. Every error path goes here; the returned error carries the logged text.
-    pub fn fail(&mut self, function: &str, e: FmiError) -> FmiError {
+    pub fn fail(&mut self, function: &str, e: ModelError) -> ModelError {
         let text = format!("{function}: {}", e.message());
         let (level, next, e) = match e {
-            FmiError::Discard(_) => (LogLevel::Warning, None, FmiError::Discard(text)),
-            FmiError::Error(_) => (LogLevel::Error, Some(S::Error), FmiError::Error(text)),
-            FmiError::Fatal(_) => (LogLevel::Fatal, Some(S::Fatal), FmiError::Fatal(text)),
+            ModelError::Discard(_) => (LogLevel::Warning, None, ModelError::Discard(text)),
+            ModelError::Error(_) => (LogLevel::Error, Some(S::Error), ModelError::Error(text)),
+            ModelError::Fatal(_) => (LogLevel::Fatal, Some(S::Fatal), ModelError::Fatal(text)),
         };
         let category = if level == LogLevel::Warning { LogCategory::Warnings } else { LogCategory::Errors };
         self.logger.log(level, category, e.message());
         if let Some(s) = next {
+            if !matches!(self.state, S::Error | S::Fatal) {
+                self.before_error = self.state;
+            }
             if self.state != S::Fatal {
                 self.state = s;
             }
@@ -318,10 +311,19 @@ impl Instance {
         self.call("fmi2SetDebugLogging", ANY_BUT_FATAL, |s| {
             if categories.is_empty() {
                 s.logger.set_all(on);
-                Ok(())
             } else {
-                s.logger.set_categories(on, categories).map_err(FmiError::Error)
+                for unknown in s.logger.set_categories(on, categories) {
+                    s.logger.log(
+                        LogLevel::Warning,
+                        LogCategory::Warnings,
+                        &format!(
+                            "fmi2SetDebugLogging: unknown log category \"{unknown}\" ignored; the categories are {}",
+                            LogCategory::ALL.map(|c| c.name()).join(", ")
+                        ),
+                    );
+                }
             }
+            Ok(())
         })
     }
 
@@ -344,9 +346,9 @@ impl Instance {
             s.time = start;
             s.last_successful_time = start;
             s.stop_time = stop;
-            s.event(&format!(
-                "setup experiment: start {start}, stop {stop:?}, tolerance {tolerance:?} (fixed-step model)"
-            ));
+            let stop = stop.map_or("none".to_string(), |e| e.to_string());
+            let tolerance = tolerance.map_or("none".to_string(), |t| format!("{t} (unused: fixed-step model)"));
+            s.event(&format!("setup experiment: start {start} s, stop {stop}, tolerance {tolerance}"));
             Ok(())
         })
     }
@@ -383,9 +385,10 @@ impl Instance {
 
     pub fn reset(&mut self) -> FmiResult {
         self.call("fmi2Reset", FREE_LIKE, |s| {
-            let model = Self::create_model(s.entry, &s.name, s.resource_dir.as_deref(), &s.logger)?;
+            let model = Self::create_model(s.entry, Some(&*s.model), &s.name, s.resource_dir.as_deref(), &s.logger)?;
             s.model = model;
             s.state = S::Instantiated;
+            s.before_error = S::Instantiated;
             s.time = 0.0;
             s.start_time = 0.0;
             s.stop_time = None;
@@ -436,48 +439,48 @@ impl Instance {
     }
 
     /// The typed getters: length, state and value-reference checks, then `get` per scalar.
-    fn get_scalars<T>(
+    fn get_scalars<T: super::variables::VarValue>(
         &mut self,
         function: &str,
         ty: VarType,
         vrs: &[u32],
         out: &mut [T],
-        get: impl Fn(&dyn DynModel, usize) -> Option<T>,
     ) -> FmiResult {
         self.call(function, GET, |s| {
             Self::check_lengths(vrs.len(), out.len())?;
             s.ensure_outputs()?;
             for (vr, o) in vrs.iter().zip(out.iter_mut()) {
                 let (i, _) = s.scalar(*vr, ty)?;
-                *o = get(&*s.model, i).ok_or_else(|| FmiError::Fatal(format!("no {} getter for {vr}", ty.as_str())))?;
+                *o = s
+                    .model
+                    .get(i)
+                    .as_ref()
+                    .and_then(T::from_value)
+                    .ok_or_else(|| ModelError::Fatal(format!("no {} getter for {vr} (table bug)", ty.as_str())))?;
             }
             Ok(())
         })
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> FmiResult {
-        self.get_scalars("fmi2GetReal", VarType::Real, vrs, out, |m, i| m.get_real(i))
+        self.get_scalars("fmi2GetReal", VarType::Real, vrs, out)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> FmiResult {
-        self.get_scalars("fmi2GetInteger", VarType::Integer, vrs, out, |m, i| m.get_integer(i))
+        self.get_scalars("fmi2GetInteger", VarType::Integer, vrs, out)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> FmiResult {
-        self.get_scalars("fmi2GetBoolean", VarType::Boolean, vrs, out, |m, i| m.get_boolean(i))
+        self.get_scalars("fmi2GetBoolean", VarType::Boolean, vrs, out)
     }
 
     /// Strings are appended to `out` (one per value reference).
     pub fn get_string(&mut self, vrs: &[u32], out: &mut Vec<String>) -> FmiResult {
-        self.call("fmi2GetString", GET, |s| {
-            s.ensure_outputs()?;
-            out.clear();
-            for vr in vrs {
-                let (i, _) = s.scalar(*vr, VarType::String)?;
-                out.push(s.model.get_string(i).ok_or_else(|| FmiError::Fatal(format!("no String getter for {vr}")))?);
-            }
-            Ok(())
-        })
+        out.clear();
+        let mut values = vec![String::new(); vrs.len()];
+        self.get_scalars("fmi2GetString", VarType::String, vrs, &mut values)?;
+        *out = values;
+        Ok(())
     }
 
     /// May `v` be set in the current state? (FMI 2.0 §4.2.4, fmi2SetXXX rows.)
@@ -514,73 +517,71 @@ impl Instance {
         }
     }
 
-    fn check_range(v: &ScalarVariable, x: f64) -> FmiResult {
-        if let (Some(lo), Some(hi)) = (v.min, v.max) {
-            if !(lo..=hi).contains(&x) {
-                return err(format!("`{}` must be in [{lo}, {hi}], received {x}", v.name));
-            }
-        }
-        Ok(())
-    }
-
-    /// All checks before any value is written, so that a rejected call changes nothing.
-    fn prepare_set(&self, vrs: &[u32], ty: VarType, nvalues: usize) -> FmiResult {
-        Self::check_lengths(vrs.len(), nvalues)?;
-        for vr in vrs {
-            let (_, v) = self.scalar(*vr, ty)?;
-            self.check_settable(v)?;
-        }
-        Ok(())
-    }
-
-    /// The typed setters: every check (`check` per value included) before any value is
-    /// written, so that a rejected call changes nothing; then `set` per scalar.
-    fn set_scalars<T>(
-        &mut self,
-        function: &str,
-        ty: VarType,
-        vrs: &[u32],
-        values: &[T],
-        check: impl Fn(u32, &ScalarVariable, &T) -> FmiResult,
-        set: impl Fn(&mut dyn DynModel, usize, &T) -> Option<()>,
-    ) -> FmiResult {
+    /// The setters: every check (state, causality, type, finiteness, range) before any value
+    /// is written; then the values through the model's setters. A setter that still refuses a
+    /// value gets every value of the call written before it back, so a rejected call changes
+    /// nothing.
+    fn set_values(&mut self, function: &str, ty: VarType, vrs: &[u32], values: Vec<Value>) -> FmiResult {
         self.call(function, SET, |s| {
-            s.prepare_set(vrs, ty, values.len())?;
-            for (vr, x) in vrs.iter().zip(values) {
-                check(*vr, &s.meta.variables[*vr as usize], x)?;
+            for vr in vrs {
+                let (_, v) = s.scalar(*vr, ty)?;
+                s.check_settable(v)?;
             }
-            for (vr, x) in vrs.iter().zip(values) {
-                set(&mut *s.model, *vr as usize, x)
-                    .ok_or_else(|| FmiError::Fatal(format!("no {} setter for {vr}", ty.as_str())))?;
+            for (vr, x) in vrs.iter().zip(&values) {
+                let v = &s.meta.variables[*vr as usize];
+                v.check(x).map_err(|e| ModelError::Error(format!("{e} (value reference {vr})")))?;
+            }
+            let meta = Arc::clone(&s.meta);
+            let mut written: Vec<(usize, Value)> = Vec::with_capacity(vrs.len());
+            for (vr, x) in vrs.iter().zip(&values) {
+                let i = *vr as usize;
+                let old = s.model.get(i);
+                match s.model.set(i, x) {
+                    Some(Ok(())) => written.extend(old.map(|o| (i, o))),
+                    refused => {
+                        for (j, o) in written.iter().rev() {
+                            let _ = s.model.set(*j, o);
+                        }
+                        return Err(match refused {
+                            Some(Err(e)) => ModelError::Error(format!("`{}`: {e}", meta.variables[i].name)),
+                            _ => ModelError::Fatal(format!("`{}` has no setter (table bug)", meta.variables[i].name)),
+                        });
+                    }
+                }
             }
             s.dirty = true;
             Ok(())
         })
     }
 
+    fn set_typed<T: super::variables::VarValue + Clone>(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        values: &[T],
+    ) -> FmiResult {
+        if vrs.len() != values.len() {
+            let e = ModelError::Error(format!("{} value references but {} values", vrs.len(), values.len()));
+            return Err(self.fail(function, e));
+        }
+        self.set_values(function, T::TYPE, vrs, values.iter().cloned().map(T::into_value).collect())
+    }
+
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
-        let finite_in_range = |vr: u32, v: &ScalarVariable, x: &f64| {
-            if !x.is_finite() {
-                return err(format!("`{}` (value reference {vr}) must be finite, received {x}", v.name));
-            }
-            Self::check_range(v, *x)
-        };
-        self.set_scalars("fmi2SetReal", VarType::Real, vrs, values, finite_in_range, |m, i, x| m.set_real(i, *x))
+        self.set_typed("fmi2SetReal", vrs, values)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
-        let in_range = |_: u32, v: &ScalarVariable, x: &i32| Self::check_range(v, f64::from(*x));
-        self.set_scalars("fmi2SetInteger", VarType::Integer, vrs, values, in_range, |m, i, x| m.set_integer(i, *x))
+        self.set_typed("fmi2SetInteger", vrs, values)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> FmiResult {
-        let any = |_: u32, _: &ScalarVariable, _: &bool| Ok(());
-        self.set_scalars("fmi2SetBoolean", VarType::Boolean, vrs, values, any, |m, i, x| m.set_boolean(i, *x))
+        self.set_typed("fmi2SetBoolean", vrs, values)
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> FmiResult {
-        let any = |_: u32, _: &ScalarVariable, _: &&str| Ok(());
-        self.set_scalars("fmi2SetString", VarType::String, vrs, values, any, |m, i, x| m.set_string(i, x))
+        let owned: Vec<String> = values.iter().map(|v| v.to_string()).collect();
+        self.set_typed("fmi2SetString", vrs, &owned)
     }
 
     // ----- stepping ---------------------------------------------------------------------------
@@ -595,15 +596,17 @@ impl Instance {
             if h < 0.0 {
                 return err(format!("communicationStepSize must be >= 0, received {h}"));
             }
-            let tol = TIME_EPS * s.time.abs().max(1.0);
+            let tol = s.time_tolerance(t.abs().max((t + h).abs()))?;
             if (t - s.time).abs() > tol {
                 return err(format!(
-                    "currentCommunicationPoint must be the time reached by the last step, expected {}, received {t}",
-                    s.time
+                    "currentCommunicationPoint must be the time reached by the last step, expected {}, received {t} \
+                     ({:e} s off; at most {tol:e} s accepted)",
+                    s.time,
+                    (t - s.time).abs()
                 ));
             }
             if let Some(stop) = s.stop_time {
-                if t + h > stop + TIME_EPS * stop.abs().max(1.0) {
+                if t + h > stop + tol {
                     return err(format!("step to {} goes past stopTime = {stop} given in fmi2SetupExperiment", t + h));
                 }
             }
@@ -619,11 +622,28 @@ impl Instance {
                 }
                 Err(ModelError::Discard(m)) => {
                     s.state = S::StepFailed;
-                    Err(FmiError::Discard(m))
+                    Err(ModelError::Discard(m))
                 }
-                Err(e) => Err(e.into()),
+                Err(e) => Err(e),
             }
         })
+    }
+
+    /// How far a communication point may be off the expected time at magnitude `t`: a few ulps
+    /// of `t`, at least a millionth of the model's time step. Refused when doubles at `t` are too
+    /// coarse to resolve half a model step (e.g. a start time of 1e15 s, where they are 0.125 s
+    /// apart).
+    fn time_tolerance(&self, t: f64) -> FmiResult<f64> {
+        let ulps = TIME_ULPS * f64::EPSILON * t.max(1.0);
+        match self.model.time_step() {
+            Some(step) if ulps > 0.5 * step => err(format!(
+                "at t = {t:e} s doubles are {:e} s apart, too coarse for this model's time step of {step:e} s; \
+                 use a start time closer to 0 (the model's clock starts at startTime anyway)",
+                ulps / TIME_ULPS
+            )),
+            Some(step) => Ok(ulps.max(TIME_STEP_FRACTION * step)),
+            None => Ok(ulps.max(TIME_ABS)),
+        }
     }
 
     pub fn cancel_step(&mut self) -> FmiResult {
@@ -636,7 +656,7 @@ impl Instance {
     /// since fmi2DoStep never returns fmi2Pending. Answers fmi2Discard, as the standard says.
     pub fn status_unavailable(&mut self, function: &str, kind: &str) -> FmiResult {
         self.call(function, STATUS, |_| {
-            Err(FmiError::Discard(format!(
+            Err(ModelError::Discard(format!(
                 "status {kind} is not available: fmi2DoStep is synchronous and never returns fmi2Pending"
             )))
         })
@@ -665,46 +685,98 @@ impl Instance {
 
     // ----- FMU state --------------------------------------------------------------------------
 
+    /// The FMI states a saved state may hold (a state saved in `Error` records the state before
+    /// the failing call, see [`Instance::fail`]).
+    const RESTORABLE: &'static [FmiState] =
+        &[S::Instantiated, S::InitializationMode, S::StepComplete, S::StepFailed, S::Terminated];
+
+    /// Layout of the payload: the FMI state and times, then the value of every parameter and
+    /// input in value-reference order (each in its type's layout), then the model's part.
     fn serialize_now(&self) -> Vec<u8> {
         let mut w = StateWriter::new();
-        w.u8(self.state.to_byte());
+        let st = if matches!(self.state, S::Error | S::Fatal) { self.before_error } else { self.state };
+        w.u8(st.to_byte());
         w.f64(self.time);
         w.f64(self.start_time);
         w.bool(self.stop_time.is_some());
         w.f64(self.stop_time.unwrap_or(0.0));
         w.f64(self.last_successful_time);
-        w.bool(self.dirty);
+        for (i, v) in self.meta.variables.iter().enumerate() {
+            if v.settable {
+                // A settable scalar always has a getter: `None` cannot happen for a valid table.
+                if let Some(value) = self.model.get(i) {
+                    w.value(&value);
+                }
+            }
+        }
         self.model.save_state(&mut w);
         state::seal(&self.meta.guid, &w.into_bytes())
     }
 
+    /// Restores a state into a fresh model: the saved values go through the checks of
+    /// `fmi2Set*` (type, finiteness, range, the model's own setter), the model checks its part,
+    /// and only a state that passes everything replaces the current one. On error nothing changed.
     fn restore(&mut self, bytes: &[u8]) -> FmiResult {
-        let payload = state::open(&self.meta.guid, bytes).map_err(FmiError::Error)?;
+        let payload = state::open(&self.meta.guid, bytes).map_err(ModelError::Error)?;
         let mut r = StateReader::new(payload);
-        let e = FmiError::Error;
-        let st = r.u8().map_err(e)?;
-        let st = FmiState::from_byte(st).ok_or_else(|| FmiError::Error(format!("saved FMI state {st} unknown")))?;
+        let e = |m: String| ModelError::Error(format!("saved FMU state: {m}"));
+        let byte = r.u8().map_err(e)?;
+        let st = FmiState::from_byte(byte).filter(|st| Self::RESTORABLE.contains(st)).ok_or_else(|| {
+            e(format!("FMI state {byte} cannot be restored (expected one of {:?})", Self::RESTORABLE))
+        })?;
         let time = r.f64().map_err(e)?;
         let start_time = r.f64().map_err(e)?;
         let has_stop = r.bool().map_err(e)?;
         let stop = r.f64().map_err(e)?;
         let last = r.f64().map_err(e)?;
-        let dirty = r.bool().map_err(e)?;
-        // From here on the model is overwritten: a failure leaves the instance in Error.
-        self.model.load_state(&mut r)?;
+        if !(time.is_finite() && start_time.is_finite() && last.is_finite() && stop.is_finite()) {
+            return Err(e(format!(
+                "times must be finite, found time {time}, start {start_time}, last successful {last}, stop {stop}"
+            )));
+        }
+        if !(start_time <= time && start_time <= last && last <= time) || (has_stop && stop < time) {
+            return Err(e(format!(
+                "times out of order: start {start_time} <= last successful {last} <= time {time} <= stop {} expected",
+                if has_stop { stop.to_string() } else { "none".to_string() }
+            )));
+        }
+        if st == S::Instantiated && time != start_time {
+            return Err(e(format!("an instantiated state is at its start time {start_time}, found {time}")));
+        }
+        let log = NullLog;
+        let mut model =
+            Self::create_model(self.entry, Some(&*self.model), &self.name, self.resource_dir.as_deref(), &log)?;
+        let meta = Arc::clone(&self.meta);
+        for (i, v) in meta.variables.iter().enumerate().filter(|(_, v)| v.settable) {
+            let value = r.value(v.var_type).map_err(e)?;
+            v.check(&value).map_err(e)?;
+            match model.set(i, &value) {
+                Some(Ok(())) => {}
+                Some(Err(m)) => return Err(e(format!("`{}`: {m}", v.name))),
+                None => return Err(ModelError::Fatal(format!("`{}` has no setter (table bug)", v.name))),
+            }
+        }
+        let initialized = matches!(st, S::StepComplete | S::StepFailed | S::Terminated);
+        let ctx = RestoreContext { initialized, time, start_time, log: &log };
+        model.load_state(&mut r, &ctx).map_err(|x| e(x.message().to_string()))?;
         r.finish().map_err(e)?;
+        if initialized {
+            self.time_tolerance(time.abs())?;
+        }
+        self.model = model;
         self.state = st;
+        self.before_error = st;
         self.time = time;
         self.start_time = start_time;
         self.stop_time = has_stop.then_some(stop);
         self.last_successful_time = last;
-        self.dirty = dirty;
+        self.dirty = true;
         Ok(())
     }
 
     fn snapshot(&self, handle: StateHandle) -> FmiResult<&Snapshot> {
         self.snapshots.get(&handle).map(|b| &**b).ok_or_else(|| {
-            FmiError::Error(format!("FMU state {handle:#x} was not created by this instance or was freed"))
+            ModelError::Error(format!("FMU state {handle:#x} was not created by this instance or was freed"))
         })
     }
 
@@ -715,7 +787,7 @@ impl Instance {
             match existing {
                 Some(h) => {
                     let snap = s.snapshots.get_mut(&h).ok_or_else(|| {
-                        FmiError::Error(format!("FMU state {h:#x} was not created by this instance or was freed"))
+                        ModelError::Error(format!("FMU state {h:#x} was not created by this instance or was freed"))
                     })?;
                     snap.bytes = bytes;
                     Ok(h)
@@ -744,7 +816,9 @@ impl Instance {
     pub fn free_fmu_state(&mut self, handle: StateHandle) -> FmiResult {
         self.call("fmi2FreeFMUstate", FREE_LIKE, |s| {
             s.snapshots.remove(&handle).map(|_| ()).ok_or_else(|| {
-                FmiError::Error(format!("FMU state {handle:#x} was not created by this instance or was already freed"))
+                ModelError::Error(format!(
+                    "FMU state {handle:#x} was not created by this instance or was already freed"
+                ))
             })
         })
     }
@@ -771,11 +845,11 @@ impl Instance {
     /// `fmi2DeSerializeFMUstate`: check the envelope and keep the bytes as a new state.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], existing: Option<StateHandle>) -> FmiResult<StateHandle> {
         self.call("fmi2DeSerializeFMUstate", FREE_LIKE, |s| {
-            state::open(&s.meta.guid, bytes).map_err(FmiError::Error)?;
+            state::open(&s.meta.guid, bytes).map_err(ModelError::Error)?;
             match existing {
                 Some(h) => {
                     let snap = s.snapshots.get_mut(&h).ok_or_else(|| {
-                        FmiError::Error(format!("FMU state {h:#x} was not created by this instance or was freed"))
+                        ModelError::Error(format!("FMU state {h:#x} was not created by this instance or was freed"))
                     })?;
                     snap.bytes = bytes.to_vec();
                     Ok(h)

@@ -100,18 +100,15 @@ impl Logger {
         };
     }
 
-    /// `fmi2SetDebugLogging` with categories; unknown names are an error naming the valid ones.
-    pub fn set_categories(&mut self, on: bool, names: &[&str]) -> Result<(), String> {
+    /// `fmi2SetDebugLogging` with categories: switches the known ones and returns the names it
+    /// does not know (the caller warns about them; FMI lets an FMU ignore them).
+    pub fn set_categories<'a>(&mut self, on: bool, names: &[&'a str]) -> Vec<&'a str> {
         let mut bits = 0;
+        let mut unknown = Vec::new();
         for n in names {
             match LogCategory::from_name(n) {
                 Some(c) => bits |= c.bit(),
-                None => {
-                    return Err(format!(
-                        "unknown log category \"{n}\"; expected one of {}",
-                        LogCategory::ALL.map(|c| c.name()).join(", ")
-                    ))
-                }
+                None => unknown.push(*n),
             }
         }
         if on {
@@ -119,7 +116,7 @@ impl Logger {
         } else {
             self.enabled &= !bits;
         }
-        Ok(())
+        unknown
     }
 
     pub fn is_enabled(&self, category: LogCategory) -> bool {
@@ -163,20 +160,21 @@ mod tests {
         log.warning("w1");
         log.error("x1");
         assert_eq!(c.0.lock().unwrap().iter().map(|m| m.2.as_str()).collect::<Vec<_>>(), ["w1", "x1"]);
-        l.set_categories(true, &["logEvents"]).unwrap();
+        assert!(l.set_categories(true, &["logEvents"]).is_empty());
         let log: &dyn ModelLog = &l;
         log.event("e2");
         assert_eq!(c.0.lock().unwrap().last().unwrap().1, "logEvents");
-        l.set_categories(false, &["logEvents", "logWarnings", "logErrors"]).unwrap();
+        assert!(l.set_categories(false, &["logEvents", "logWarnings", "logErrors"]).is_empty());
         let n = c.0.lock().unwrap().len();
         let log: &dyn ModelLog = &l;
         log.error("dropped");
         assert_eq!(c.0.lock().unwrap().len(), n);
-        l.set_categories(true, &["logAll"]).unwrap();
+        assert!(l.set_categories(true, &["logAll"]).is_empty());
         let log: &dyn ModelLog = &l;
         log.event("e3");
         assert_eq!(c.0.lock().unwrap().len(), n + 1);
-        let e = l.set_categories(true, &["logNothing"]).unwrap_err();
-        assert!(e.contains("logNothing") && e.contains("logEvents"), "{e}");
+        let before = l.enabled;
+        assert_eq!(l.set_categories(true, &["logNothing", "logEvents"]), ["logNothing"]);
+        assert_eq!(l.enabled, before | LogCategory::Events.bit(), "the known category is still switched");
     }
 }

@@ -18,7 +18,7 @@ pub mod units;
 pub mod variables;
 
 pub use log::{LogCategory, LogLevel, ModelLog, NullLog};
-pub use model::{DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo};
+pub use model::{DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, RestoreContext};
 pub use registry::ModelEntry;
 pub use state::{StateReader, StateWriter};
 pub use variables::{Var, VariableTable};

@@ -6,18 +6,25 @@ use super::log::ModelLog;
 use super::state::{StateReader, StateWriter};
 use super::variables::VariableTable;
 
-/// Why a model call failed; mapped to `fmi2Discard` / `fmi2Error` / `fmi2Fatal` once, at the
-/// C boundary. The message says what was expected and what was received.
+/// Why a call failed: the one error type of the FMI layer and of its models. It becomes
+/// `fmi2Discard` / `fmi2Error` / `fmi2Fatal` once, at the C boundary. The message says what was
+/// expected and what was received.
+///
+/// Which to use (the README's "Errors at the boundary" lists every cause):
+/// - [`ModelError::Discard`]: a step could not be completed although every argument was valid
+///   (the integration diverged, the step asks for more work than one call may do). The
+///   instance is rolled back to the start of the step and intact; `fmi2GetRealStatus
+///   (fmi2LastSuccessfulTime)` tells where it stands.
+/// - [`ModelError::Error`]: a bad argument, value, file or call sequence. Nothing was changed;
+///   the instance needs `fmi2SetFMUstate` or `fmi2Reset` to go on (FMI 2.0 §2.1.3).
+/// - [`ModelError::Fatal`]: a bug of this library (a table that does not match its model).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ModelError {
-    /// The step could not be completed as asked; the instance can go on (`fmi2Discard`).
     #[error("{0}")]
     Discard(String),
-    /// This instance cannot go on (`fmi2Error`); reset, restore a state, or free it.
     #[error("{0}")]
     Error(String),
-    /// This instance is corrupted beyond repair (`fmi2Fatal`).
     #[error("{0}")]
     Fatal(String),
 }
@@ -26,6 +33,12 @@ impl ModelError {
     /// Shorthand for [`ModelError::Error`].
     pub fn error(message: impl Into<String>) -> Self {
         ModelError::Error(message.into())
+    }
+    /// The message.
+    pub fn message(&self) -> &str {
+        match self {
+            ModelError::Discard(m) | ModelError::Error(m) | ModelError::Fatal(m) => m,
+        }
     }
 }
 
@@ -56,14 +69,29 @@ pub struct InstantiateContext<'a> {
     pub log: &'a dyn ModelLog,
 }
 
+/// What a model gets when a saved FMU state is restored into it.
+pub struct RestoreContext<'a> {
+    /// The state was saved after `fmi2ExitInitializationMode` (the model had been initialized).
+    pub initialized: bool,
+    /// Time of the saved state, and the experiment's start time (s).
+    pub time: f64,
+    pub start_time: f64,
+    pub log: &'a dyn ModelLog,
+}
+
 /// A model that the generic FMI 2.0 Co-Simulation layer can export.
 ///
-/// The layer owns the call sequence, value-reference checks, range and finiteness checks of
-/// inputs, time bookkeeping, logging and state envelopes; the model only computes. Its life:
-/// `instantiate` → start values of the table applied through the setters → (sets) →
+/// The layer owns the call sequence, value-reference checks, type, range and finiteness checks
+/// of every value set, time bookkeeping, logging and FMU states; the model only computes. Its
+/// life: `instantiate` → start values of the table applied through the setters → (sets) →
 /// `enter_initialization` → (sets/gets) → `exit_initialization` → (`do_step`, sets, gets)*.
 /// `fmi2Reset` instantiates it anew. Before any get that follows a set, the layer calls
 /// `update_outputs`; `exit_initialization` and `do_step` must leave the outputs current.
+///
+/// FMU states: the layer saves the value of every parameter and input itself, from the table,
+/// and restores a state into a fresh instance by setting those values through the same checks
+/// as `fmi2Set*`, as if they had been set one by one. The model saves and loads only what the
+/// values do not hold (integrated states, held controller values, …).
 pub trait FmuModel: Sized + Send + 'static {
     /// The one table of variables: the only place the model declares its interface, with
     /// start values computed by code where needed. Built at each instantiation and reset (and
@@ -90,11 +118,18 @@ pub trait FmuModel: Sized + Send + 'static {
     /// Advance from `time` to `time + step` (`step ≥ 0`, finite; checked by the layer).
     fn do_step(&mut self, time: f64, step: f64, log: &dyn ModelLog) -> Result<(), ModelError>;
 
-    /// Append everything that determines the future of this instance (parameters, inputs,
-    /// states, held controller values …) to `out`.
+    /// The model's finest time step (s), e.g. the integration step of a fixed-step model, once
+    /// initialized; `None` for a closed-form model. The layer accepts a communication point a
+    /// small fraction of it off the expected time, and refuses times too large to resolve it.
+    fn time_step(&self) -> Option<f64> {
+        None
+    }
+
+    /// Append what determines the future of this instance beyond the values of its parameters
+    /// and inputs (which the layer saves): integrated states, held controller values, …
     fn save_state(&self, out: &mut StateWriter);
 
-    /// Restore what `save_state` wrote. The layer has checked the envelope (magic, version,
-    /// model, length, checksum); the model checks its own content.
-    fn load_state(&mut self, input: &mut StateReader<'_>) -> Result<(), ModelError>;
+    /// Restore what `save_state` wrote, into a fresh instance whose parameters and inputs
+    /// already hold the saved values. Check everything: the bytes may be forged.
+    fn load_state(&mut self, input: &mut StateReader<'_>, ctx: &RestoreContext<'_>) -> Result<(), ModelError>;
 }

@@ -177,12 +177,9 @@ fn write(info: &ModelInfo, vars: &[ScalarVariable], guid: &str) -> String {
     if !outputs.is_empty() {
         x.push_str("    <Outputs>\n");
         for v in &outputs {
-            // Outputs depend on inputs (and states); parameters are not listed (FMI 2.0 §2.2.8).
-            let deps = v
-                .depends_on
-                .as_ref()
-                .map(|d| d.iter().copied().filter(|&j| vars[j].causality == Causality::Input).collect::<Vec<_>>());
-            write_unknown(&mut x, v, deps.as_deref());
+            // The inputs it depends on directly (direct feedthrough); parameters are not
+            // listed here (FMI 2.0 §2.2.8: the knowns of <Outputs> are inputs and states).
+            write_unknown(&mut x, v, v.depends_on.as_deref().unwrap_or(&[]));
         }
         x.push_str("    </Outputs>\n");
     }
@@ -194,20 +191,21 @@ fn write(info: &ModelInfo, vars: &[ScalarVariable], guid: &str) -> String {
         })
         .collect();
     if !initial_unknowns.is_empty() {
+        // At initialization every unknown also depends on every parameter with initial
+        // exact/approx (the initial state is computed from them).
+        let parameters: Vec<usize> = (0..vars.len())
+            .filter(|&j| {
+                vars[j].causality == Causality::Parameter
+                    && matches!(vars[j].initial, Some(Initial::Exact | Initial::Approx))
+            })
+            .collect();
         x.push_str("    <InitialUnknowns>\n");
         for v in &initial_unknowns {
-            // Initial unknowns depend on inputs and on parameters with initial exact/approx.
-            let deps = v.depends_on.as_ref().map(|d| {
-                d.iter()
-                    .copied()
-                    .filter(|&j| {
-                        vars[j].causality == Causality::Input
-                            || (vars[j].causality == Causality::Parameter
-                                && matches!(vars[j].initial, Some(Initial::Exact | Initial::Approx)))
-                    })
-                    .collect::<Vec<_>>()
-            });
-            write_unknown(&mut x, v, deps.as_deref());
+            let mut deps = parameters.clone();
+            deps.extend(v.depends_on.iter().flatten().copied());
+            deps.sort_unstable();
+            deps.dedup();
+            write_unknown(&mut x, v, &deps);
         }
         x.push_str("    </InitialUnknowns>\n");
     }
@@ -223,15 +221,13 @@ fn fmt_bound(v: &ScalarVariable, b: f64) -> String {
     }
 }
 
-fn write_unknown(x: &mut String, v: &ScalarVariable, deps: Option<&[usize]>) {
+fn write_unknown(x: &mut String, v: &ScalarVariable, deps: &[usize]) {
     let _ = write!(x, "      <Unknown index=\"{}\"", v.vr + 1);
-    if let Some(d) = deps {
-        let list: Vec<String> = d.iter().map(|j| (j + 1).to_string()).collect();
-        let _ = write!(x, " dependencies=\"{}\"", list.join(" "));
-        if !d.is_empty() {
-            let kinds = vec!["dependent"; d.len()];
-            let _ = write!(x, " dependenciesKind=\"{}\"", kinds.join(" "));
-        }
+    let list: Vec<String> = deps.iter().map(|j| (j + 1).to_string()).collect();
+    let _ = write!(x, " dependencies=\"{}\"", list.join(" "));
+    if !deps.is_empty() {
+        let kinds = vec!["dependent"; deps.len()];
+        let _ = write!(x, " dependenciesKind=\"{}\"", kinds.join(" "));
     }
     x.push_str("/>\n");
 }

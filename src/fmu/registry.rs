@@ -4,29 +4,29 @@
 use std::sync::Arc;
 
 use super::log::ModelLog;
-use super::model::{FmuModel, InstantiateContext, ModelError};
+use super::model::{FmuModel, InstantiateContext, ModelError, RestoreContext};
 use super::state::{StateReader, StateWriter};
-use super::variables::{Access, TableMeta, VariableTable};
+use super::variables::{TableMeta, Value, VariableTable};
 
 /// A model behind a pointer: table-driven accessors by scalar index plus the model's calls.
-/// The accessors return `None` when the scalar at `index` is not of the asked type or has no
-/// setter (the instance checks before, so that would be a bug).
+/// `get` and `set` return `None` when there is no scalar at `index` or it has no setter (the
+/// instance checks before, so that would be a bug of the table).
 pub trait DynModel: Send {
     fn meta(&self) -> &Arc<TableMeta>;
-    fn get_real(&self, index: usize) -> Option<f64>;
-    fn get_integer(&self, index: usize) -> Option<i32>;
-    fn get_boolean(&self, index: usize) -> Option<bool>;
-    fn get_string(&self, index: usize) -> Option<String>;
-    fn set_real(&mut self, index: usize, value: f64) -> Option<()>;
-    fn set_integer(&mut self, index: usize, value: i32) -> Option<()>;
-    fn set_boolean(&mut self, index: usize, value: bool) -> Option<()>;
-    fn set_string(&mut self, index: usize, value: &str) -> Option<()>;
+    /// The value of scalar `index` (of the scalar's type).
+    fn get(&self, index: usize) -> Option<Value>;
+    /// Writes `value` (already checked against the scalar's declaration) through its setter,
+    /// which may still refuse it with a message.
+    fn set(&mut self, index: usize, value: &Value) -> Option<Result<(), String>>;
+    /// A new instance of the same model, sharing this one's table.
+    fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Box<dyn DynModel>, ModelError>;
     fn enter_initialization(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError>;
     fn exit_initialization(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError>;
     fn update_outputs(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError>;
     fn do_step(&mut self, time: f64, step: f64, log: &dyn ModelLog) -> Result<(), ModelError>;
+    fn time_step(&self) -> Option<f64>;
     fn save_state(&self, out: &mut StateWriter);
-    fn load_state(&mut self, input: &mut StateReader<'_>) -> Result<(), ModelError>;
+    fn load_state(&mut self, input: &mut StateReader<'_>, ctx: &RestoreContext<'_>) -> Result<(), ModelError>;
 }
 
 /// A model with its table.
@@ -35,75 +35,21 @@ struct Bound<M> {
     table: VariableTable<M>,
 }
 
-impl<M> Bound<M> {
-    fn element(&self, index: usize) -> Option<(usize, Access<M>)> {
-        Some((self.table.meta.variables.get(index)?.element, *self.table.access.get(index)?))
-    }
-}
-
 impl<M: FmuModel> DynModel for Bound<M> {
     fn meta(&self) -> &Arc<TableMeta> {
         &self.table.meta
     }
-    fn get_real(&self, index: usize) -> Option<f64> {
-        match self.element(index)? {
-            (e, Access::Real { get, .. }) => Some(get(&self.model, e)),
-            _ => None,
-        }
+    fn get(&self, index: usize) -> Option<Value> {
+        let element = self.table.meta.variables.get(index)?.element;
+        Some(self.table.access.get(index)?.get(&self.model, element))
     }
-    fn get_integer(&self, index: usize) -> Option<i32> {
-        match self.element(index)? {
-            (e, Access::Integer { get, .. }) => Some(get(&self.model, e)),
-            _ => None,
-        }
+    fn set(&mut self, index: usize, value: &Value) -> Option<Result<(), String>> {
+        let element = self.table.meta.variables.get(index)?.element;
+        self.table.access.get(index)?.set(&mut self.model, element, value)
     }
-    fn get_boolean(&self, index: usize) -> Option<bool> {
-        match self.element(index)? {
-            (e, Access::Boolean { get, .. }) => Some(get(&self.model, e)),
-            _ => None,
-        }
-    }
-    fn get_string(&self, index: usize) -> Option<String> {
-        match self.element(index)? {
-            (e, Access::String { get, .. }) => Some(get(&self.model, e)),
-            _ => None,
-        }
-    }
-    fn set_real(&mut self, index: usize, value: f64) -> Option<()> {
-        match self.element(index)? {
-            (e, Access::Real { set: Some(set), .. }) => {
-                set(&mut self.model, e, value);
-                Some(())
-            }
-            _ => None,
-        }
-    }
-    fn set_integer(&mut self, index: usize, value: i32) -> Option<()> {
-        match self.element(index)? {
-            (e, Access::Integer { set: Some(set), .. }) => {
-                set(&mut self.model, e, value);
-                Some(())
-            }
-            _ => None,
-        }
-    }
-    fn set_boolean(&mut self, index: usize, value: bool) -> Option<()> {
-        match self.element(index)? {
-            (e, Access::Boolean { set: Some(set), .. }) => {
-                set(&mut self.model, e, value);
-                Some(())
-            }
-            _ => None,
-        }
-    }
-    fn set_string(&mut self, index: usize, value: &str) -> Option<()> {
-        match self.element(index)? {
-            (e, Access::String { set: Some(set), .. }) => {
-                set(&mut self.model, e, value);
-                Some(())
-            }
-            _ => None,
-        }
+    fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Box<dyn DynModel>, ModelError> {
+        let table = VariableTable { meta: Arc::clone(&self.table.meta), access: self.table.access.clone() };
+        Ok(Box::new(Bound { model: M::instantiate(ctx)?, table }))
     }
     fn enter_initialization(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
         self.model.enter_initialization(time, log)
@@ -117,11 +63,14 @@ impl<M: FmuModel> DynModel for Bound<M> {
     fn do_step(&mut self, time: f64, step: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
         self.model.do_step(time, step, log)
     }
+    fn time_step(&self) -> Option<f64> {
+        self.model.time_step()
+    }
     fn save_state(&self, out: &mut StateWriter) {
         self.model.save_state(out)
     }
-    fn load_state(&mut self, input: &mut StateReader<'_>) -> Result<(), ModelError> {
-        self.model.load_state(input)
+    fn load_state(&mut self, input: &mut StateReader<'_>, ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
+        self.model.load_state(input, ctx)
     }
 }
 

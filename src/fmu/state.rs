@@ -12,12 +12,19 @@
 //! | 8 | FNV-1a 64 checksum of everything before it |
 //!
 //! A truncated, extended or corrupted buffer, another model's or another version's state is
-//! rejected with a message saying what was expected and what was found.
+//! rejected with a message saying what was expected and what was found. The checksum guards
+//! against accidents, not forgery: whatever the envelope holds is validated on restore as if
+//! each value had been set through `fmi2Set*`.
+//!
+//! The same [`StateWriter`] / [`StateReader`] write every model's part and the snapshots of the
+//! closed loop used without FMI (`crate::servicer`): there is one state format.
+
+use super::variables::{Value, VarType};
 
 /// First bytes of every serialized state.
 pub const MAGIC: &[u8; 8] = b"FFSFMU2S";
 /// Bumped whenever the layout of the envelope or of the layer's part changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const GUID_LEN: usize = 38;
 const HEADER: usize = 8 + 4 + GUID_LEN + 8;
 
@@ -63,6 +70,16 @@ impl StateWriter {
     pub fn bytes(&mut self, b: &[u8]) {
         self.u64(b.len() as u64);
         self.buf.extend_from_slice(b);
+    }
+    /// A value of a variable, in the layout of its type (the type itself is not written: the
+    /// reader knows it from the variable table).
+    pub fn value(&mut self, v: &Value) {
+        match v {
+            Value::Real(x) => self.f64(*x),
+            Value::Integer(i) => self.i32(*i),
+            Value::Boolean(b) => self.bool(*b),
+            Value::String(s) => self.str(s),
+        }
     }
     pub fn len(&self) -> usize {
         self.buf.len()
@@ -140,6 +157,15 @@ impl<'a> StateReader<'a> {
         let n = usize::try_from(n).map_err(|_| format!("state string length {n} too large"))?;
         let b = self.take(n, "a String")?;
         String::from_utf8(b.to_vec()).map_err(|e| format!("state String is not UTF-8: {e}"))
+    }
+    /// Reads a value of type `ty` written by [`StateWriter::value`].
+    pub fn value(&mut self, ty: VarType) -> Result<Value, String> {
+        Ok(match ty {
+            VarType::Real => Value::Real(self.f64()?),
+            VarType::Integer => Value::Integer(self.i32()?),
+            VarType::Boolean => Value::Boolean(self.bool()?),
+            VarType::String => Value::String(self.string()?),
+        })
     }
     /// Reads what [`StateWriter::bytes`] wrote.
     pub fn bytes(&mut self) -> Result<&'a [u8], String> {

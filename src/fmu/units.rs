@@ -24,6 +24,7 @@ const fn u(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> UnitDef {
 pub const KNOWN_UNITS: &[UnitDef] = &[
     u("s", 0, 0, 1, 0),
     u("1/s", 0, 0, -1, 0),
+    u("1/s2", 0, 0, -2, 0),
     u("m", 0, 1, 0, 0),
     u("m/s", 0, 1, -1, 0),
     u("m/s2", 0, 1, -2, 0),

@@ -122,47 +122,78 @@ impl Value {
     }
 }
 
-/// Accessors of one variable (scalar or array) into the model `M`. The `usize` argument is the
-/// 0-based element index (always 0 for a scalar).
-pub enum Access<M> {
-    Real { get: fn(&M, usize) -> f64, set: Option<fn(&mut M, usize, f64)> },
-    Integer { get: fn(&M, usize) -> i32, set: Option<fn(&mut M, usize, i32)> },
-    Boolean { get: fn(&M, usize) -> bool, set: Option<fn(&mut M, usize, bool)> },
-    String { get: fn(&M, usize) -> String, set: Option<fn(&mut M, usize, &str)> },
+/// Getter of one variable: `(model, 0-based element) → value` (always of the variable's type).
+type Getter<M> = Arc<dyn Fn(&M, usize) -> Value + Send + Sync>;
+/// Setter of one variable: `(model, element, value)`; the value has the variable's type and has
+/// passed [`check_value`]. A setter may still refuse a value with a message (e.g. an Integer
+/// that names no mode).
+type Setter<M> = Arc<dyn Fn(&mut M, usize, &Value) -> Result<(), String> + Send + Sync>;
+
+/// Accessors of one variable (scalar or array) into the model `M`.
+pub struct Access<M> {
+    ty: VarType,
+    get: Getter<M>,
+    set: Option<Setter<M>>,
 }
 
-// Manual impls: `derive` would require `M: Clone`.
+// Manual impl: `derive` would require `M: Clone`.
 impl<M> Clone for Access<M> {
     fn clone(&self) -> Self {
-        *self
+        Access { ty: self.ty, get: Arc::clone(&self.get), set: self.set.clone() }
     }
 }
-impl<M> Copy for Access<M> {}
 
-impl<M> Access<M> {
-    fn var_type(&self) -> VarType {
-        match self {
-            Access::Real { .. } => VarType::Real,
-            Access::Integer { .. } => VarType::Integer,
-            Access::Boolean { .. } => VarType::Boolean,
-            Access::String { .. } => VarType::String,
-        }
+impl<M: 'static> Access<M> {
+    pub fn var_type(&self) -> VarType {
+        self.ty
     }
-    fn settable(&self) -> bool {
-        match self {
-            Access::Real { set, .. } => set.is_some(),
-            Access::Integer { set, .. } => set.is_some(),
-            Access::Boolean { set, .. } => set.is_some(),
-            Access::String { set, .. } => set.is_some(),
-        }
+    pub fn settable(&self) -> bool {
+        self.set.is_some()
     }
+    /// The value of element `i`.
+    pub fn get(&self, m: &M, i: usize) -> Value {
+        (self.get)(m, i)
+    }
+    /// Writes `value` into element `i` through the setter (`None`: no setter).
+    pub fn set(&self, m: &mut M, i: usize, value: &Value) -> Option<Result<(), String>> {
+        self.set.as_ref().map(|set| set(m, i, value))
+    }
+    /// The same accessors on an outer model `N` that contains an `M`.
+    fn lift<N: 'static>(self, outer: fn(&N) -> &M, outer_mut: fn(&mut N) -> &mut M) -> Access<N> {
+        let get = self.get;
+        let set = self.set.map(|set| -> Setter<N> { Arc::new(move |n: &mut N, i, v: &Value| set(outer_mut(n), i, v)) });
+        Access { ty: self.ty, get: Arc::new(move |n: &N, i| get(outer(n), i)), set }
+    }
+}
+
+/// Checks a value against a variable's declaration: its type, finiteness (Real) and its range
+/// (Real and Integer). `name` is the flattened name used in the message.
+pub fn check_value(name: &str, ty: VarType, min: Option<f64>, max: Option<f64>, value: &Value) -> Result<(), String> {
+    let x = match value {
+        v if v.var_type() != ty => {
+            return Err(format!("`{name}` is a {}, received a {} value", ty.as_str(), v.var_type().as_str()));
+        }
+        Value::Real(x) if !x.is_finite() => return Err(format!("`{name}` must be finite, received {x}")),
+        Value::Real(x) => *x,
+        Value::Integer(i) => f64::from(*i),
+        Value::Boolean(_) | Value::String(_) => return Ok(()),
+    };
+    let below = min.is_some_and(|lo| x < lo);
+    let above = max.is_some_and(|hi| x > hi);
+    if below || above {
+        let lo = min.map_or("-inf".to_string(), |v| v.to_string());
+        let hi = max.map_or("inf".to_string(), |v| v.to_string());
+        return Err(format!("`{name}` must be in [{lo}, {hi}], received {x}"));
+    }
+    Ok(())
 }
 
 /// A Rust type that is one of the FMI 2.0 base types.
-pub trait VarValue: Sized {
+pub trait VarValue: Sized + 'static {
     const TYPE: VarType;
     fn into_value(self) -> Value;
-    fn access<M>(get: fn(&M, usize) -> Self) -> Access<M>;
+    /// The Rust value of a [`Value`] of this type.
+    fn from_value(v: &Value) -> Option<Self>;
 }
 
 impl VarValue for f64 {
@@ -170,8 +201,11 @@ impl VarValue for f64 {
     fn into_value(self) -> Value {
         Value::Real(self)
     }
-    fn access<M>(get: fn(&M, usize) -> Self) -> Access<M> {
-        Access::Real { get, set: None }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Real(x) => Some(*x),
+            _ => None,
+        }
     }
 }
 impl VarValue for i32 {
@@ -179,8 +213,11 @@ impl VarValue for i32 {
     fn into_value(self) -> Value {
         Value::Integer(self)
     }
-    fn access<M>(get: fn(&M, usize) -> Self) -> Access<M> {
-        Access::Integer { get, set: None }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Integer(x) => Some(*x),
+            _ => None,
+        }
     }
 }
 impl VarValue for bool {
@@ -188,8 +225,11 @@ impl VarValue for bool {
     fn into_value(self) -> Value {
         Value::Boolean(self)
     }
-    fn access<M>(get: fn(&M, usize) -> Self) -> Access<M> {
-        Access::Boolean { get, set: None }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Boolean(x) => Some(*x),
+            _ => None,
+        }
     }
 }
 impl VarValue for String {
@@ -197,8 +237,11 @@ impl VarValue for String {
     fn into_value(self) -> Value {
         Value::String(self)
     }
-    fn access<M>(get: fn(&M, usize) -> Self) -> Access<M> {
-        Access::String { get, set: None }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::String(x) => Some(x.clone()),
+            _ => None,
+        }
     }
 }
 
@@ -206,7 +249,8 @@ impl VarValue for String {
 ///
 /// Built with [`Var::real`], [`Var::integer`], [`Var::boolean`] or [`Var::string`] and the
 /// chained setters below; the causality defaults to `local` until one of
-/// [`Var::parameter`], [`Var::input`] or [`Var::output`] is called.
+/// [`Var::parameter`], [`Var::input`] or [`Var::output`] is called. A declaration may be made
+/// on a part of a model (say its parameter struct) and [lifted](Var::lift) into the model.
 pub struct Var<M> {
     name: &'static str,
     len: Option<usize>,
@@ -224,9 +268,9 @@ pub struct Var<M> {
     setter_mismatch: bool,
 }
 
-impl<M> Var<M> {
-    fn new(name: &'static str, access: Access<M>) -> Self {
-        let variability = match access.var_type() {
+impl<M: 'static> Var<M> {
+    fn new<T: VarValue>(name: &'static str, get: impl Fn(&M, usize) -> T + Send + Sync + 'static) -> Self {
+        let variability = match T::TYPE {
             VarType::Real => Variability::Continuous,
             _ => Variability::Discrete,
         };
@@ -242,28 +286,97 @@ impl<M> Var<M> {
             min: None,
             max: None,
             depends_on: None,
-            access,
+            access: Access { ty: T::TYPE, get: Arc::new(move |m: &M, i| get(m, i).into_value()), set: None },
             setter_mismatch: false,
         }
     }
 
     /// A Real variable read with `get(model, element)`.
-    pub fn real(name: &'static str, get: fn(&M, usize) -> f64) -> Self {
-        Self::new(name, f64::access(get))
+    pub fn real(name: &'static str, get: impl Fn(&M, usize) -> f64 + Send + Sync + 'static) -> Self {
+        Self::new(name, get)
     }
     /// An Integer variable read with `get(model, element)`.
-    pub fn integer(name: &'static str, get: fn(&M, usize) -> i32) -> Self {
-        Self::new(name, i32::access(get))
+    pub fn integer(name: &'static str, get: impl Fn(&M, usize) -> i32 + Send + Sync + 'static) -> Self {
+        Self::new(name, get)
     }
     /// A Boolean variable read with `get(model, element)`.
-    pub fn boolean(name: &'static str, get: fn(&M, usize) -> bool) -> Self {
-        Self::new(name, bool::access(get))
+    pub fn boolean(name: &'static str, get: impl Fn(&M, usize) -> bool + Send + Sync + 'static) -> Self {
+        Self::new(name, get)
     }
     /// A String variable read with `get(model, element)`.
-    pub fn string(name: &'static str, get: fn(&M, usize) -> String) -> Self {
-        Self::new(name, String::access(get))
+    pub fn string(name: &'static str, get: impl Fn(&M, usize) -> String + Send + Sync + 'static) -> Self {
+        Self::new(name, get)
     }
 
+    /// The declared name (of the whole array for an array).
+    pub fn name(&self) -> &'static str {
+        self.name
+    }
+    /// Number of scalars (1 for a scalar).
+    pub fn len(&self) -> usize {
+        self.len.unwrap_or(1)
+    }
+    /// Whether it has no scalars (never: an empty array is refused by the table).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// The flattened name of element `i` (`name[i+1]` for an array).
+    pub fn element_name(&self, i: usize) -> String {
+        match self.len {
+            Some(_) => format!("{}[{}]", self.name, i + 1),
+            None => self.name.to_string(),
+        }
+    }
+    pub fn causality(&self) -> Causality {
+        self.causality
+    }
+    pub fn variability_of(&self) -> Variability {
+        self.variability
+    }
+    /// The start value of element `i`, if declared.
+    pub fn start_value(&self, i: usize) -> Option<&Value> {
+        match self.start.len() {
+            0 => None,
+            1 => self.start.first(),
+            _ => self.start.get(i),
+        }
+    }
+    /// The value of element `i` in `m`.
+    pub fn value(&self, m: &M, i: usize) -> Value {
+        self.access.get(m, i)
+    }
+    /// Checks `value` against the declaration (type, finite, range) and writes it into element
+    /// `i` of `m`; on error nothing is written.
+    pub fn set_value(&self, m: &mut M, i: usize, value: &Value) -> Result<(), String> {
+        let name = self.element_name(i);
+        check_value(&name, self.access.ty, self.min, self.max, value)?;
+        self.access.set(m, i, value).unwrap_or_else(|| Err(format!("`{name}` cannot be set")))
+    }
+    /// Checks the current values of `m` against the declaration (finite, in range).
+    pub fn check(&self, m: &M) -> Result<(), String> {
+        (0..self.len())
+            .try_for_each(|i| check_value(&self.element_name(i), self.access.ty, self.min, self.max, &self.value(m, i)))
+    }
+
+    /// The same declaration on an outer model `N` that holds this one's `M`: reads go through
+    /// `outer`, writes through `outer_mut` (which may also note that something changed).
+    pub fn lift<N: 'static>(self, outer: fn(&N) -> &M, outer_mut: fn(&mut N) -> &mut M) -> Var<N> {
+        Var {
+            name: self.name,
+            len: self.len,
+            causality: self.causality,
+            variability: self.variability,
+            initial: self.initial,
+            start: self.start,
+            unit: self.unit,
+            description: self.description,
+            min: self.min,
+            max: self.max,
+            depends_on: self.depends_on,
+            access: self.access.lift(outer, outer_mut),
+            setter_mismatch: self.setter_mismatch,
+        }
+    }
     /// Make it an array of `len` elements, flattened to `name[1]..name[len]`.
     pub fn array(mut self, len: usize) -> Self {
         self.len = Some(len);
@@ -324,53 +437,75 @@ impl<M> Var<M> {
         self
     }
     /// Allowed range, written as min/max and enforced by `fmi2Set*` (Real and Integer).
-    pub fn range(mut self, min: f64, max: f64) -> Self {
+    pub fn range(self, min: f64, max: f64) -> Self {
+        self.min(min).max(max)
+    }
+    /// Lower bound only (written as `min`, enforced like [`Var::range`]).
+    pub fn min(mut self, min: f64) -> Self {
         self.min = Some(min);
+        self
+    }
+    /// Upper bound only (written as `max`, enforced like [`Var::range`]).
+    pub fn max(mut self, max: f64) -> Self {
         self.max = Some(max);
         self
     }
-    /// Names (whole arrays or single elements) of the variables this output depends on. An
-    /// output without this declaration depends on everything (no `dependencies` attribute).
-    pub fn depends_on(mut self, names: &[&'static str]) -> Self {
-        self.depends_on = Some(names.to_vec());
+    /// The inputs (whole arrays or single elements) this output depends on directly, within
+    /// the same communication point (direct feedthrough). Every output declares this, with `&[]`
+    /// for outputs that depend on the state only. At initialization every output also depends
+    /// on every parameter (written into `<InitialUnknowns>` by the generator).
+    pub fn depends_on(mut self, inputs: &[&'static str]) -> Self {
+        self.depends_on = Some(inputs.to_vec());
+        self
+    }
+
+    fn setter<T: VarValue>(
+        mut self,
+        f: impl Fn(&mut M, usize, T) -> Result<(), String> + Send + Sync + 'static,
+    ) -> Self {
+        if self.access.ty != T::TYPE {
+            self.setter_mismatch = true;
+            return self;
+        }
+        let name = self.name;
+        self.access.set = Some(Arc::new(move |m: &mut M, i, v: &Value| match T::from_value(v) {
+            Some(x) => f(m, i, x),
+            None => Err(format!("`{name}` is a {}, received a {} value", T::TYPE.as_str(), v.var_type().as_str())),
+        }));
         self
     }
 
     /// The setter of a Real variable.
-    pub fn set_real(mut self, f: fn(&mut M, usize, f64)) -> Self {
-        if let Access::Real { set, .. } = &mut self.access {
-            *set = Some(f);
-        } else {
-            self.setter_mismatch = true;
-        }
-        self
+    pub fn set_real(self, f: impl Fn(&mut M, usize, f64) + Send + Sync + 'static) -> Self {
+        self.setter(move |m, i, x: f64| {
+            f(m, i, x);
+            Ok(())
+        })
     }
-    /// The setter of an Integer variable.
-    pub fn set_integer(mut self, f: fn(&mut M, usize, i32)) -> Self {
-        if let Access::Integer { set, .. } = &mut self.access {
-            *set = Some(f);
-        } else {
-            self.setter_mismatch = true;
-        }
-        self
+    /// The setter of an Integer variable that accepts every value in its range.
+    pub fn set_integer(self, f: impl Fn(&mut M, usize, i32) + Send + Sync + 'static) -> Self {
+        self.setter(move |m, i, x: i32| {
+            f(m, i, x);
+            Ok(())
+        })
+    }
+    /// The setter of an Integer variable that may refuse a value (e.g. one naming no mode).
+    pub fn try_set_integer(self, f: impl Fn(&mut M, usize, i32) -> Result<(), String> + Send + Sync + 'static) -> Self {
+        self.setter(f)
     }
     /// The setter of a Boolean variable.
-    pub fn set_boolean(mut self, f: fn(&mut M, usize, bool)) -> Self {
-        if let Access::Boolean { set, .. } = &mut self.access {
-            *set = Some(f);
-        } else {
-            self.setter_mismatch = true;
-        }
-        self
+    pub fn set_boolean(self, f: impl Fn(&mut M, usize, bool) + Send + Sync + 'static) -> Self {
+        self.setter(move |m, i, x: bool| {
+            f(m, i, x);
+            Ok(())
+        })
     }
     /// The setter of a String variable.
-    pub fn set_string(mut self, f: fn(&mut M, usize, &str)) -> Self {
-        if let Access::String { set, .. } = &mut self.access {
-            *set = Some(f);
-        } else {
-            self.setter_mismatch = true;
-        }
-        self
+    pub fn set_string(self, f: impl Fn(&mut M, usize, &str) + Send + Sync + 'static) -> Self {
+        self.setter(move |m, i, x: String| {
+            f(m, i, &x);
+            Ok(())
+        })
     }
 }
 
@@ -392,10 +527,18 @@ pub struct ScalarVariable {
     pub description: &'static str,
     pub min: Option<f64>,
     pub max: Option<f64>,
-    /// 0-based indices of the scalars this one depends on; `None` = depends on all.
+    /// Outputs: 0-based indices of the inputs it depends on directly (direct feedthrough);
+    /// `None` for other causalities.
     pub depends_on: Option<Vec<usize>>,
     /// Whether a setter exists.
     pub settable: bool,
+}
+
+impl ScalarVariable {
+    /// Checks `value` against this variable's type, finiteness and range.
+    pub fn check(&self, value: &Value) -> Result<(), String> {
+        check_value(&self.name, self.var_type, self.min, self.max, value)
+    }
 }
 
 /// The non-generic part of a [`VariableTable`]: the flattened variables, the model's metadata,
@@ -439,7 +582,7 @@ pub struct TableError {
     pub message: String,
 }
 
-impl<M> VariableTable<M> {
+impl<M: 'static> VariableTable<M> {
     /// Flatten, number, check and describe `vars`. Fails on the first broken rule, with a
     /// message naming the variable.
     pub fn new(info: ModelInfo, vars: Vec<Var<M>>) -> Result<Self, TableError> {
@@ -479,7 +622,7 @@ impl<M> VariableTable<M> {
                     depends_on: None,
                     settable: var.access.settable(),
                 });
-                access.push(var.access);
+                access.push(var.access.clone());
             }
         }
         check_names(&variables).map_err(err)?;
@@ -505,11 +648,13 @@ impl<M> VariableTable<M> {
                 deps.dedup();
                 for d in &deps {
                     let c = variables[*d].causality;
-                    if c == Causality::Output || c == Causality::Local {
+                    if c != Causality::Input {
                         return Err(err(format!(
-                            "`{}` depends on `{}`, an {}; dependencies must be inputs or parameters",
+                            "`{}` depends on `{}`, {} {}; direct dependencies are inputs (every output \
+                             depends on the parameters at initialization anyway)",
                             var.name,
                             variables[*d].name,
+                            article(c.as_str()),
                             c.as_str()
                         )));
                     }
@@ -537,7 +682,7 @@ impl<M> VariableTable<M> {
 }
 
 /// FMI 2.0 rules for one declaration (before flattening).
-fn check_declaration<M>(var: &Var<M>) -> Result<(), String> {
+fn check_declaration<M: 'static>(var: &Var<M>) -> Result<(), String> {
     if var.setter_mismatch {
         return Err(format!("a setter of another type than {} was given", var.access.var_type().as_str()));
     }
@@ -562,17 +707,14 @@ fn check_declaration<M>(var: &Var<M>) -> Result<(), String> {
         if !(lo <= hi) {
             return Err(format!("range min {lo} > max {hi}"));
         }
+    }
+    if var.min.is_some() || var.max.is_some() {
         if !matches!(ty, VarType::Real | VarType::Integer) {
             return Err(format!("a range is only allowed for Real and Integer, not {}", ty.as_str()));
         }
-        for v in &var.start {
-            let x = match v {
-                Value::Real(x) => *x,
-                Value::Integer(i) => f64::from(*i),
-                _ => continue,
-            };
-            if x < lo || x > hi {
-                return Err(format!("start value {x} outside its range [{lo}, {hi}]"));
+        for (i, v) in var.start.iter().enumerate() {
+            if let Err(e) = check_value(&var.element_name(i), ty, var.min, var.max, v) {
+                return Err(format!("start value outside its range: {e}"));
             }
         }
     }
@@ -611,6 +753,9 @@ fn check_declaration<M>(var: &Var<M>) -> Result<(), String> {
     if var.depends_on.is_some() && var.causality != Causality::Output {
         return Err("only outputs declare dependencies".into());
     }
+    if var.depends_on.is_none() && var.causality == Causality::Output {
+        return Err("an output must declare the inputs it depends on directly (`depends_on(&[])` for none)".into());
+    }
     Ok(())
 }
 
@@ -643,6 +788,14 @@ fn check_names(vars: &[ScalarVariable]) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+fn article(word: &str) -> &'static str {
+    if word.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    }
 }
 
 fn structured_name_ok(name: &str) -> bool {
@@ -688,7 +841,8 @@ mod tests {
             Var::real("a", |m: &M, _| m.a).set_real(|m, _, x| m.a = x).tunable().start(1.0).unit("m"),
             Var::real("v", |m: &M, i| m.v[i]).set_real(|m, i, x| m.v[i] = x).input().array(3).starts(&[1.0, 2.0, 3.0]),
             Var::integer("k", |m: &M, _| m.k).set_integer(|m, _, x| m.k = x).fixed().start(2).range(0.0, 3.0),
-            Var::real("out.y", |m: &M, i| m.v[i] * m.a).output().array(3).depends_on(&["v", "a"]),
+            Var::real("out.y", |m: &M, i| m.v[i] * m.a).output().array(3).depends_on(&["v"]),
+            Var::real("out.z", |m: &M, _| m.a).output().depends_on(&[]),
         ]
     }
 
@@ -696,13 +850,14 @@ mod tests {
     fn flattening_numbering_and_dependencies() {
         let t = VariableTable::new(info(), good()).expect("valid table");
         let names: Vec<&str> = t.meta.variables.iter().map(|v| v.name.as_str()).collect();
-        assert_eq!(names, ["a", "v[1]", "v[2]", "v[3]", "k", "out.y[1]", "out.y[2]", "out.y[3]"]);
+        assert_eq!(names, ["a", "v[1]", "v[2]", "v[3]", "k", "out.y[1]", "out.y[2]", "out.y[3]", "out.z"]);
         for (i, v) in t.meta.variables.iter().enumerate() {
             assert_eq!(v.vr as usize, i);
         }
         assert_eq!(t.meta.by_name("v[3]").unwrap().start, Some(Value::Real(3.0)));
-        assert_eq!(t.meta.by_name("out.y[2]").unwrap().depends_on, Some(vec![0, 1, 2, 3]));
-        assert_eq!(t.access.len(), 8);
+        assert_eq!(t.meta.by_name("out.y[2]").unwrap().depends_on, Some(vec![1, 2, 3]));
+        assert_eq!(t.meta.by_name("out.z").unwrap().depends_on, Some(vec![]));
+        assert_eq!(t.access.len(), 9);
     }
 
     fn expect_err(vars: Vec<Var<M>>, needle: &str) {
@@ -713,12 +868,43 @@ mod tests {
     }
 
     #[test]
+    fn values_are_checked_and_lifted_declarations_reach_the_inner_part() {
+        struct Outer {
+            inner: M,
+            touched: bool,
+        }
+        let k = Var::integer("k", |m: &M, _| m.k).set_integer(|m, _, x| m.k = x).fixed().start(2).range(0.0, 3.0);
+        let mut m = M::default();
+        assert!(k.set_value(&mut m, 0, &Value::Integer(3)).is_ok());
+        let e = k.set_value(&mut m, 0, &Value::Integer(4)).unwrap_err();
+        assert!(e.contains("`k` must be in [0, 3], received 4"), "{e}");
+        assert!(k.set_value(&mut m, 0, &Value::Real(1.0)).unwrap_err().contains("is a Integer"));
+        assert_eq!(m.k, 3, "a refused value is not written");
+        let lifted = k.lift(
+            |o: &Outer| &o.inner,
+            |o: &mut Outer| {
+                o.touched = true;
+                &mut o.inner
+            },
+        );
+        let mut o = Outer { inner: M::default(), touched: false };
+        lifted.set_value(&mut o, 0, &Value::Integer(1)).unwrap();
+        assert_eq!((o.inner.k, o.touched), (1, true));
+        assert_eq!(lifted.value(&o, 0), Value::Integer(1));
+        let v = Var::real("v", |m: &M, i| m.v[i]).set_real(|m, i, x| m.v[i] = x).input().array(3).min(0.0).start(0.0);
+        let mut m = M::default();
+        m.v[2] = -1.0;
+        assert!(v.check(&m).unwrap_err().contains("`v[3]` must be in [0, inf], received -1"));
+        assert!(v.set_value(&mut m, 0, &Value::Real(f64::INFINITY)).unwrap_err().contains("finite"));
+    }
+
+    #[test]
     fn broken_rules_are_reported() {
         let mut v = good();
-        v.push(Var::real("a", |m: &M, _| m.a).output());
+        v.push(Var::real("a", |m: &M, _| m.a).output().depends_on(&[]));
         expect_err(v, "used twice");
         let mut v = good();
-        v.push(Var::real("out", |m: &M, _| m.a).output());
+        v.push(Var::real("out", |m: &M, _| m.a).output().depends_on(&[]));
         expect_err(v, "prefix of");
         let mut v = good();
         v.push(Var::real("p", |m: &M, _| m.a).set_real(|m, _, x| m.a = x).fixed());
@@ -728,7 +914,13 @@ mod tests {
         expect_err(v, "not a variable");
         let mut v = good();
         v.push(Var::real("q", |m: &M, _| m.a).output().depends_on(&["out.y"]));
-        expect_err(v, "dependencies must be inputs or parameters");
+        expect_err(v, "direct dependencies are inputs");
+        let mut v = good();
+        v.push(Var::real("q", |m: &M, _| m.a).output().depends_on(&["a"]));
+        expect_err(v, "direct dependencies are inputs");
+        let mut v = good();
+        v.push(Var::real("q", |m: &M, _| m.a).output());
+        expect_err(v, "must declare the inputs");
         let mut v = good();
         v.push(Var::real("q", |m: &M, _| m.a).set_real(|m, _, x| m.a = x).fixed().start(1.0).unit("furlong"));
         expect_err(v, "not one of the known units");
@@ -742,7 +934,7 @@ mod tests {
         v.push(Var::integer("j", |m: &M, _| m.k).set_integer(|m, _, x| m.k = x).fixed().start(7).range(0.0, 3.0));
         expect_err(v, "outside its range");
         let mut v = good();
-        v.push(Var::real("2bad", |m: &M, _| m.a).output());
+        v.push(Var::real("2bad", |m: &M, _| m.a).output().depends_on(&[]));
         expect_err(v, "not a legal structured name");
         let mut v = good();
         v.push(Var::real("z", |m: &M, _| m.a).set_real(|m, _, x| m.a = x).input().start(f64::NAN));

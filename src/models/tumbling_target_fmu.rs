@@ -2,8 +2,8 @@
 //! [`crate::tumbling_target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
 
 use crate::fmu::{
-    DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, StateReader, StateWriter, Var,
-    VariableTable,
+    DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
+    StateWriter, Var, VariableTable,
 };
 use crate::tumbling_target::{GraspState, TumbleParams};
 
@@ -13,8 +13,6 @@ pub struct TumblingTarget {
     params: TumbleParams,
     out: GraspState,
 }
-
-const PARAMS: &[&str] = &["tumble.axis", "tumble.rate", "spin.axis", "spin.rate", "center", "graspOffset"];
 
 fn table() -> VariableTable<TumblingTarget> {
     let d = TumbleParams::default();
@@ -62,36 +60,36 @@ fn table() -> VariableTable<TumblingTarget> {
             .output()
             .array(3)
             .unit("m")
-            .depends_on(PARAMS)
+            .depends_on(&[])
             .describe("Grasp point position in the inertial frame"),
         Var::real("grasp.orientation", |m: &M, i| m.out.orientation[i])
             .output()
             .array(4)
-            .depends_on(PARAMS)
+            .depends_on(&[])
             .describe("Grasp frame attitude, unit quaternion (w, x, y, z), inertial frame"),
         Var::real("grasp.velocity", |m: &M, i| m.out.velocity[i])
             .output()
             .array(3)
             .unit("m/s")
-            .depends_on(PARAMS)
+            .depends_on(&[])
             .describe("Grasp point linear velocity in the inertial frame"),
         Var::real("grasp.angularVelocity", |m: &M, i| m.out.angular_velocity[i])
             .output()
             .array(3)
             .unit("rad/s")
-            .depends_on(PARAMS)
+            .depends_on(&[])
             .describe("Grasp frame angular velocity in the inertial frame"),
         Var::real("grasp.acceleration", |m: &M, i| m.out.acceleration[i])
             .output()
             .array(3)
             .unit("m/s2")
-            .depends_on(PARAMS)
+            .depends_on(&[])
             .describe("Grasp point linear acceleration in the inertial frame"),
         Var::real("grasp.angularAcceleration", |m: &M, i| m.out.angular_acceleration[i])
             .output()
             .array(3)
             .unit("rad/s2")
-            .depends_on(PARAMS)
+            .depends_on(&[])
             .describe("Grasp frame angular acceleration in the inertial frame"),
     ];
     let info = ModelInfo {
@@ -130,51 +128,11 @@ impl FmuModel for TumblingTarget {
         self.compute(time + step)
     }
 
-    fn save_state(&self, out: &mut StateWriter) {
-        let p = &self.params;
-        out.f64s(&p.tumble_axis);
-        out.f64(p.tumble_rate);
-        out.f64s(&p.spin_axis);
-        out.f64(p.spin_rate);
-        out.f64s(&p.center);
-        out.f64s(&p.grasp_offset);
-        // outputs are a function of the parameters and the layer's time, but saving them keeps
-        // a restored instance bit-identical even before its next step
-        let o = &self.out;
-        for a in [
-            &o.position[..],
-            &o.orientation,
-            &o.velocity,
-            &o.angular_velocity,
-            &o.acceleration,
-            &o.angular_acceleration,
-        ] {
-            out.f64s(a);
-        }
-    }
+    /// Nothing beyond the parameters (which the layer saves): the outputs are a closed-form
+    /// function of them and of the time, recomputed on the next read.
+    fn save_state(&self, _out: &mut StateWriter) {}
 
-    fn load_state(&mut self, input: &mut StateReader<'_>) -> Result<(), ModelError> {
-        let e = ModelError::Error;
-        let mut s = TumblingTarget::default();
-        let p = &mut s.params;
-        input.f64s_into(&mut p.tumble_axis).map_err(e)?;
-        p.tumble_rate = input.f64().map_err(e)?;
-        input.f64s_into(&mut p.spin_axis).map_err(e)?;
-        p.spin_rate = input.f64().map_err(e)?;
-        input.f64s_into(&mut p.center).map_err(e)?;
-        input.f64s_into(&mut p.grasp_offset).map_err(e)?;
-        let o = &mut s.out;
-        for a in [
-            &mut o.position[..],
-            &mut o.orientation,
-            &mut o.velocity,
-            &mut o.angular_velocity,
-            &mut o.acceleration,
-            &mut o.angular_acceleration,
-        ] {
-            input.f64s_into(a).map_err(e)?;
-        }
-        *self = s;
+    fn load_state(&mut self, _input: &mut StateReader<'_>, _ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
         Ok(())
     }
 }

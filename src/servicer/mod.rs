@@ -1,0 +1,408 @@
+//! The closed loop: free-floating plant + sampled-data Cartesian impedance controller + target
+//! (`docs/model.md` §3–5).
+//!
+//! Small API, wrapped one-to-one by the FMU: [`Servicer::new`] from parameters →
+//! [`Servicer::set_inputs`] → [`Servicer::advance`] by any h ≥ 0 → [`Servicer::outputs`];
+//! [`Servicer::clone`] and [`Servicer::save`] / [`Servicer::load`] save and restore the complete
+//! state.
+//!
+//! **Time grid.** The plant is integrated with RK4 on the grid t_j = j·h from the start (h the
+//! integration step, a divisor of the control period T). The controller samples state and
+//! inputs at t_k = k·T and holds its torque (zero-order hold) until t_{k+1}; the flange wrench
+//! input `Fe` is sampled the same way at every grid point.
+//!
+//! **Sampling rule.** The sample at a grid point uses the state there and the inputs that hold
+//! there: those of the call to [`Servicer::advance`] whose interval `[t, t + h)` contains it.
+//! A grid point that is the end of a step is therefore *not* sampled by that step: its sample
+//! waits for the inputs of the next step (in FMI terms: the values set before
+//! `fmi2DoStep(t_c, h)` are the inputs at t_c). Until then [`Servicer::outputs`] shows the
+//! sample the current inputs give (direct feedthrough of `tau`, `error.*`, `reference.*`).
+//! A communication point between grid points is served by a partial step from the last grid
+//! state that is not committed, so the trajectory is the same whatever the communication steps.
+
+mod inputs;
+mod outputs;
+mod parameters;
+mod snapshot;
+
+pub use inputs::{initial_flange_pose, input_table, ServicerInputs};
+pub use outputs::Outputs;
+pub use parameters::{
+    parameter_table, ControllerKind, ServicerParameters, TrajectoryMode, AUTO_STEP_FLEXIBLE, AUTO_STEP_RIGID,
+    MAX_SUBSTEPS,
+};
+
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+
+use crate::control::{
+    drift_acceleration, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
+    wrench_acceleration, ControlContext, ControlLaw, OperationalSpace,
+};
+use crate::crba::crba;
+use crate::error::{Error, Result};
+use crate::jacobian::flange_jacobian;
+use crate::kinematics::{flange_pose, flange_twist};
+use crate::multibody::{Model, Vector13, Vector7};
+use crate::plant::{Plant, PlantConfig, PlantInput, PlantState};
+use crate::reduced::{base_momentum, reduced_dynamics};
+use crate::rnea::{nonlinear_effects, rnea};
+use crate::trajectory::{ReferenceTrajectory, TargetSample};
+
+/// At most this many integration steps in one call to [`Servicer::advance`] (about 4 s of
+/// computation on this project's machines): the bound on the work of one `fmi2DoStep`.
+pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
+
+/// What the controller computed at one control instant, held until the next.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ControlSample {
+    /// Motor torque τ_m.
+    torque: Vector7,
+    /// The target it tracked.
+    target: TargetSample,
+}
+
+/// Everything that changes while the loop runs (a plain value: cheap to save and restore).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LoopState {
+    /// Plant state at t = grid_index·h.
+    grid: PlantState,
+    grid_index: u64,
+    /// Current time (≥ the grid time, by less than one step; within `tol` of it when a sample
+    /// is pending).
+    time: f64,
+    /// The last control sample and the flange wrench sampled at the last grid point.
+    held: ControlSample,
+    held_fe: Vector6<f64>,
+    /// Grid index of the last sample taken (`u64::MAX` before the first): the sample at
+    /// `grid_index` is pending while this differs.
+    sampled_index: u64,
+    /// Whether the singularity warning was given.
+    warned_singular: bool,
+}
+
+/// The closed-loop servicer.
+#[derive(Clone, Debug)]
+pub struct Servicer {
+    params: ServicerParameters,
+    plant: Plant,
+    trajectory: ReferenceTrajectory,
+    h: f64,
+    substeps: u64,
+    inputs: ServicerInputs,
+    state: LoopState,
+    /// The pending control sample with the current inputs, once computed (derived data: cleared
+    /// when inputs or gains change, never saved).
+    provisional: Option<(u64, ControlSample)>,
+    /// Messages for the importer's log (warnings), drained by [`Servicer::take_messages`].
+    messages: Vec<String>,
+}
+
+impl Servicer {
+    /// The loop at t = 0: base at the origin at rest, joints at q0 with θ = q0, inputs at their
+    /// start values (target = initial flange pose, zero twist, torque and wrench). The first
+    /// sample is taken with the inputs of the first step.
+    pub fn new(model: Model, params: ServicerParameters) -> Result<Self> {
+        params.validate()?;
+        let (p0, r0) = initial_flange_pose(&model, &params.q0);
+        let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
+        let config =
+            PlantConfig { flexible: params.flexible_joints, elasticity: params.elasticity, gravity: params.gravity };
+        let plant = Plant::new(model, config)?;
+        let target = TargetSample::at_rest(p0, r0);
+        let state = LoopState {
+            grid: PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0),
+            grid_index: 0,
+            time: 0.0,
+            held: ControlSample { torque: Vector7::zeros(), target },
+            held_fe: Vector6::zeros(),
+            sampled_index: u64::MAX,
+            warned_singular: false,
+        };
+        Ok(Self {
+            h: params.effective_integration_step(),
+            substeps: params.substeps()?,
+            params,
+            plant,
+            trajectory,
+            inputs: ServicerInputs::at_rest(p0, r0),
+            state,
+            provisional: None,
+            messages: Vec::new(),
+        })
+    }
+
+    pub fn parameters(&self) -> &ServicerParameters {
+        &self.params
+    }
+    pub fn model(&self) -> &Model {
+        &self.plant.model
+    }
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+    /// The integration step h (s).
+    pub fn integration_step(&self) -> f64 {
+        self.h
+    }
+    pub fn inputs(&self) -> &ServicerInputs {
+        &self.inputs
+    }
+    /// The plant state on the integration grid (at or just before [`Servicer::time`]).
+    pub fn grid_state(&self) -> &PlantState {
+        &self.state.grid
+    }
+
+    /// Sets the inputs. Values are checked where they are used (when a sample is taken, before
+    /// anything changes), because an importer may set a quaternion one component at a time.
+    pub fn set_inputs(&mut self, inputs: ServicerInputs) {
+        *self.inputs_mut() = inputs;
+    }
+
+    /// The inputs, for changing some of them.
+    pub fn inputs_mut(&mut self) -> &mut ServicerInputs {
+        self.provisional = None;
+        &mut self.inputs
+    }
+
+    /// Changes the tunable parameters (the gains) between steps; a difference in any other
+    /// parameter is refused, naming it. Validated first; on error nothing changes.
+    pub fn set_parameters(&mut self, params: &ServicerParameters) -> Result<()> {
+        let fixed = self.params.fixed_differences(params);
+        if !fixed.is_empty() {
+            return Err(Error::invalid(
+                fixed.join(", "),
+                "a new value",
+                "fixed parameter: set before initialization only (only the gains are tunable)",
+            ));
+        }
+        params.validate()?;
+        self.params = *params;
+        self.provisional = None;
+        Ok(())
+    }
+
+    /// Tolerance for "this time is that grid point".
+    fn tol(&self) -> f64 {
+        1e-6 * self.h
+    }
+
+    /// Advances the loop by `step ≥ 0` seconds. On error nothing has changed. Errors:
+    /// [`Error::Numerical`] when the integration diverges, [`Error::TooMuchWork`] for a step of
+    /// more than [`MAX_STEPS_PER_CALL`] integration steps, others for bad inputs.
+    pub fn advance(&mut self, step: f64) -> Result<()> {
+        if !(step.is_finite() && step >= 0.0) {
+            return Err(Error::invalid("communication step size", step, "must be finite and >= 0"));
+        }
+        let steps = ((self.state.time + step + self.tol()) / self.h).floor() - self.state.grid_index as f64;
+        if steps > MAX_STEPS_PER_CALL as f64 {
+            return Err(Error::TooMuchWork(format!(
+                "a step of {step} s needs {steps:.3e} integration steps of {} s, more than the {MAX_STEPS_PER_CALL} one \
+                 call may do; split it into steps of at most {} s",
+                self.h,
+                MAX_STEPS_PER_CALL as f64 * self.h
+            )));
+        }
+        self.check_inputs()?;
+        let saved = self.state;
+        let result = self.advance_unchecked(step);
+        if result.is_err() {
+            self.state = saved;
+        }
+        result
+    }
+
+    fn advance_unchecked(&mut self, step: f64) -> Result<()> {
+        let t_end = self.state.time + step;
+        let tol = self.tol();
+        while (self.state.grid_index + 1) as f64 * self.h <= t_end + tol {
+            if self.sample_pending() {
+                self.take_sample()?;
+            }
+            let input = PlantInput {
+                motor_torque: self.state.held.torque,
+                base_wrench: Vector6::zeros(),
+                flange_wrench: self.state.held_fe,
+            };
+            self.plant.step_rk4(&mut self.state.grid, &input, self.h)?;
+            self.state.grid_index += 1;
+        }
+        // A grid point strictly inside this step's interval is sampled with this step's inputs;
+        // one at its end waits for the next step's.
+        if self.sample_pending() && self.grid_time() < t_end - tol {
+            self.take_sample()?;
+        }
+        self.state.time = t_end;
+        Ok(())
+    }
+
+    fn grid_time(&self) -> f64 {
+        self.state.grid_index as f64 * self.h
+    }
+
+    /// The sample of the current grid point has not been taken.
+    fn sample_pending(&self) -> bool {
+        self.state.sampled_index != self.state.grid_index
+    }
+
+    fn is_control_instant(&self) -> bool {
+        self.state.grid_index.is_multiple_of(self.substeps)
+    }
+
+    /// Takes the sample of the current grid point with the current inputs: the flange wrench,
+    /// and at a control instant the controller's torque and target.
+    fn take_sample(&mut self) -> Result<()> {
+        let j = self.state.grid_index;
+        if self.is_control_instant() {
+            self.state.held = match self.provisional.take() {
+                Some((k, sample)) if k == j => sample,
+                _ => self.control_sample()?,
+            };
+        }
+        self.state.held_fe = self.inputs.fe;
+        self.state.sampled_index = j;
+        Ok(())
+    }
+
+    /// The sample pending at the current grid point with the current inputs, computed once and
+    /// kept until the inputs or gains change (used by the outputs).
+    fn provisional_sample(&mut self) -> Result<ControlSample> {
+        let j = self.state.grid_index;
+        match self.provisional {
+            Some((k, sample)) if k == j => Ok(sample),
+            _ => {
+                let sample = self.control_sample()?;
+                self.provisional = Some((j, sample));
+                Ok(sample)
+            }
+        }
+    }
+
+    /// Checks the inputs that the next samples will use.
+    fn check_inputs(&self) -> Result<()> {
+        let finite = |name: &'static str, v: &[f64]| {
+            v.iter().enumerate().try_for_each(|(i, &value)| {
+                if value.is_finite() {
+                    Ok(())
+                } else {
+                    Err(Error::NonFiniteInput { name, index: i + 1, value })
+                }
+            })
+        };
+        finite("Fe", self.inputs.fe.as_slice())?;
+        match self.params.control_law() {
+            ControlLaw::External => finite("tauCommand", self.inputs.tau_command.as_slice())?,
+            ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => {}
+        }
+        match self.params.trajectory {
+            TrajectoryMode::Inputs => self.inputs.target.to_sample().map(|_| ())?,
+            TrajectoryMode::BuiltIn => {}
+        }
+        Ok(())
+    }
+
+    /// The target at time t: the built-in manoeuvre, or the inputs.
+    fn target_at(&self, t: f64) -> Result<TargetSample> {
+        match self.params.trajectory {
+            TrajectoryMode::BuiltIn => self.trajectory.sample(t),
+            TrajectoryMode::Inputs => self.inputs.target.to_sample(),
+        }
+    }
+
+    /// The controller at the current grid point (a control instant) with the current inputs.
+    fn control_sample(&mut self) -> Result<ControlSample> {
+        let t_k = self.grid_time();
+        let target = self.target_at(t_k)?;
+        let torque = match self.params.control_law() {
+            ControlLaw::External => self.inputs.tau_command,
+            ControlLaw::JacobianTranspose(gains) => {
+                self.with_control_context(&target, false, |k| jacobian_transpose_torque(&gains, k))?
+            }
+            ControlLaw::InverseDynamics(gains) => {
+                self.with_control_context(&target, true, |k| inverse_dynamics_torque(&gains, k))?
+            }
+        };
+        if !torque.iter().all(|v| v.is_finite()) {
+            return Err(Error::Numerical {
+                context: "controller".into(),
+                reason: format!("torque is not finite at t = {t_k} s"),
+            });
+        }
+        Ok(ControlSample { torque, target })
+    }
+
+    /// Builds what a Cartesian law sees at the current grid state (reduced dynamics of eq. 2–4,
+    /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it. `feedforward`: also compute μ
+    /// and the wrench acceleration (eq. 12), which only the inverse-dynamics law uses.
+    fn with_control_context(
+        &mut self,
+        target: &TargetSample,
+        feedforward: bool,
+        law: impl FnOnce(&ControlContext<'_>) -> Vector7,
+    ) -> Result<Vector7> {
+        let s = self.state.grid;
+        let nu = s.nu();
+        let g = self.params.gravity;
+        let plant = &mut self.plant;
+        plant.update_kinematics(&s);
+        let h = crba(&mut plant.data);
+        let jac = flange_jacobian(&plant.data);
+        let bias = nonlinear_effects(&mut plant.data, &nu, &g);
+        let reduced = reduced_dynamics(&h, &bias, &jac, &base_momentum(&plant.data))?;
+        let os = OperationalSpace::new(&reduced)?;
+        if os.is_regularized() && !self.state.warned_singular {
+            self.state.warned_singular = true;
+            self.messages.push(format!(
+                "near a dynamic singularity at t = {:.6} s: the operational-space inertia is regularized (Tikhonov {:.3e}); tracking degrades, torques stay finite",
+                self.state.grid_index as f64 * self.h,
+                os.regularization
+            ));
+        }
+        let pose = flange_pose(&plant.data);
+        let pose_error = pose_error(&pose.translation.vector, &pose.rotation, &target.position, &target.orientation);
+        let twist_error = twist_error(&flange_twist(&plant.data), &target.twist());
+        let gravity_torque = if g == Vector3::zeros() {
+            Vector7::zeros()
+        } else {
+            reduced.reduced_force(&rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), &g, &Vector6::zeros()))
+        };
+        let (drift, wrench) = if feedforward {
+            let mu = drift_acceleration(&mut plant.data, &nu, &g)?;
+            (mu, wrench_acceleration(&os.lambda_inv, &reduced, &self.inputs.fe))
+        } else {
+            (Vector6::zeros(), Vector6::zeros())
+        };
+        let k = ControlContext {
+            os: &os,
+            pose_error,
+            twist_error,
+            target_acceleration: target.twist_rate(),
+            q_dot: s.q_dot(),
+            null_space_damping: self.params.null_space_damping,
+            gravity_torque,
+            drift_acceleration: drift,
+            wrench_acceleration: wrench,
+        };
+        Ok(law(&k))
+    }
+
+    /// Plant state at the current time: the grid state, or a partial RK4 step from it with the
+    /// held torque and wrench.
+    pub fn current_state(&mut self) -> Result<PlantState> {
+        let dt = self.state.time - self.grid_time();
+        let mut s = self.state.grid;
+        if dt > self.tol() {
+            let input = PlantInput {
+                motor_torque: self.state.held.torque,
+                base_wrench: Vector6::zeros(),
+                flange_wrench: self.state.held_fe,
+            };
+            self.plant.step_rk4(&mut s, &input, dt)?;
+        }
+        Ok(s)
+    }
+
+    /// Warnings produced since the last call (e.g. the singularity warning, given once).
+    pub fn take_messages(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.messages)
+    }
+}

@@ -1,0 +1,96 @@
+//! The outputs of the closed loop at the current time (`docs/model.md` §5).
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use super::{Servicer, TrajectoryMode};
+use crate::centroidal::momentum;
+use crate::control::{pose_error, sigma_min};
+use crate::crba::crba;
+use crate::error::Result;
+use crate::jacobian::flange_jacobian;
+use crate::kinematics::flange_pose;
+use crate::multibody::{Vector13, Vector7};
+use crate::reduced::{base_momentum, reduced_dynamics};
+
+/// Outputs at the current time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outputs {
+    /// Commanded motor torque τ_m (held; at a pending control instant, the sample the current
+    /// inputs give).
+    pub tau: Vector7,
+    /// Measured joint torque: spring torque K(θ − q) when flexible, τ_m when rigid.
+    pub tau_joint: Vector7,
+    pub q: Vector7,
+    pub qd: Vector7,
+    pub base_position: Vector3<f64>,
+    pub base_orientation: UnitQuaternion<f64>,
+    pub base_velocity: Vector3<f64>,
+    pub base_angular_velocity: Vector3<f64>,
+    pub ee_position: Vector3<f64>,
+    pub ee_orientation: UnitQuaternion<f64>,
+    /// Δp = p_c − p_t against the reference at the current time.
+    pub error_position: Vector3<f64>,
+    /// Δφ = −2ηê against the reference at the current time.
+    pub error_orientation: Vector3<f64>,
+    pub momentum_linear: Vector3<f64>,
+    /// About the inertial origin.
+    pub momentum_angular: Vector3<f64>,
+    pub reference_position: Vector3<f64>,
+    pub reference_orientation: UnitQuaternion<f64>,
+    /// Smallest singular value of J*.
+    pub sigma_min: f64,
+}
+
+impl Servicer {
+    /// The outputs at the current time. At a grid point whose sample is pending (the end of a
+    /// step), `tau`, `error.*` and `reference.*` show the sample that the current inputs give:
+    /// the torque that will be applied from now on.
+    pub fn outputs(&mut self) -> Result<Outputs> {
+        let t = self.state.time;
+        let held = if self.sample_pending() && self.is_control_instant() {
+            self.provisional_sample()?
+        } else {
+            self.state.held
+        };
+        let s = self.current_state()?;
+        let reference = match self.params.trajectory {
+            TrajectoryMode::BuiltIn => self.trajectory.sample(t)?,
+            TrajectoryMode::Inputs => held.target,
+        };
+        let plant = &mut self.plant;
+        plant.update_kinematics(&s);
+        let h = momentum(&plant.data);
+        let pose = flange_pose(&plant.data);
+        let (p, r) = (pose.translation.vector, pose.rotation);
+        let nu = s.nu();
+        let mass = crba(&mut plant.data);
+        let jac = flange_jacobian(&plant.data);
+        let pb = base_momentum(&plant.data);
+        let reduced = reduced_dynamics(&mass, &Vector13::zeros(), &jac, &pb)?;
+        let tau = held.torque;
+        let tau_joint = match self.params.flexible_joints {
+            true => self.params.elasticity.spring_torque(&s.theta(), &s.q()),
+            false => tau,
+        };
+        let e = pose_error(&p, &r, &reference.position, &reference.orientation);
+        Ok(Outputs {
+            tau,
+            tau_joint,
+            q: s.q(),
+            qd: s.q_dot(),
+            base_position: s.base_position(),
+            base_orientation: s.base_orientation(),
+            base_velocity: Vector3::new(nu[0], nu[1], nu[2]),
+            base_angular_velocity: Vector3::new(nu[3], nu[4], nu[5]),
+            ee_position: p,
+            ee_orientation: r,
+            error_position: Vector3::new(e[0], e[1], e[2]),
+            error_orientation: Vector3::new(e[3], e[4], e[5]),
+            momentum_linear: Vector3::new(h[0], h[1], h[2]),
+            momentum_angular: Vector3::new(h[3], h[4], h[5]),
+            reference_position: reference.position,
+            reference_orientation: reference.orientation,
+            sigma_min: sigma_min(&reduced.j_star),
+        })
+    }
+}
