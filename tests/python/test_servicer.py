@@ -300,18 +300,37 @@ def test_zero_target_quaternion_is_rejected_and_loses_nothing(servicer):
 
 def test_invalid_parameters_are_named(servicer):
     u = servicer
+    # Outside the range declared in modelDescription.xml: refused when set, naming the variable,
+    # its range and the value, and nothing is written.
     for setter, needle in [
-        (lambda s: s.setInteger([u.vr["controller"]], [7]), "controller"),
-        (lambda s: s.setReal([u.vr["integrationStep"]], [3e-4]), "integrationStep"),
-        (lambda s: s.setReal([u.vr["joint.stiffness[3]"]], [-1.0]), "joint.stiffness[3]"),
-        (lambda s: s.setReal([u.vr["maneuver.duration"]], [0.0]), "maneuver.duration"),
+        (lambda s: s.setInteger([u.vr["controller"]], [7]), "`controller` must be in [0, 2], received 7"),
+        (lambda s: s.setReal([u.vr["joint.stiffness[3]"]], [-1.0]), "`joint.stiffness[3]` must be in [1, 10000000000], received -1"),
+        (lambda s: s.setReal([u.vr["maneuver.duration"]], [0.0]), "`maneuver.duration` must be in [0.001, 1000000000], received 0"),
+        (lambda s: s.setReal([u.vr["maneuver.displacement[1]"]], [1e308]), "`maneuver.displacement[1]` must be in [-10, 10]"),
     ]:
         s = u.slave()
         s.setupExperiment(startTime=0.0)
         s.enterInitializationMode()
-        setter(s)
-        expect_error(u, s.exitInitializationMode, needle)
+        expect_error(u, lambda: setter(s), needle)
         s.freeInstance()
+    # In range, but inconsistent with another parameter: refused at initialization.
+    s = u.slave()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([u.vr["integrationStep"]], [3e-4])
+    expect_error(u, s.exitInitializationMode, "integrationStep")
+    assert "must divide controlPeriod" in u.last_error()
+    s.freeInstance()
+    # Tunable gains are checked when set between steps too, and the instance goes on after a
+    # restore (the value was not written).
+    s = u.slave()
+    init(s, vr=u.vr)
+    state = s.getFMUstate()
+    expect_error(u, lambda: s.setReal([u.vr["jt.Kp[1]"]], [-5.0]), "`jt.Kp[1]` must be in [0, inf], received -5")
+    s.setFMUstate(state)
+    assert s.getReal([u.vr["jt.Kp[1]"]]) == [1000.0]
+    s.doStep(0.0, 1e-3)
+    s.freeInstance()
 
 
 def test_missing_and_malformed_urdf(servicer):
@@ -334,9 +353,25 @@ def test_missing_and_malformed_urdf(servicer):
 
 
 def test_urdf_warning_reaches_the_log(servicer):
+    """The shipped paper data (link 4 breaks the triangle inequality) is documented and gives no
+    warning in every run; a user URDF with such an inertia is warned about, naming the link."""
     s = servicer.slave()
     init(s, vr=servicer.vr)
-    assert any("link4" in m and "triangle" in m for (_, _, m) in servicer.messages), servicer.messages
+    assert not any("triangle" in m for (_, _, m) in servicer.messages), servicer.messages
+    s.freeInstance()
+    md = servicer.md
+    assert "triangle inequality" in next(v.description for v in md.modelVariables if v.name == "urdf")
+    res = pathlib.Path(servicer.dir) / "resources"
+    text = (res / "servicer.urdf").read_text()
+    assert 'mass value="4.1"' in text
+    (res / "mine.urdf").write_text(text.replace('mass value="4.1"', 'mass value="4.2"'))
+    s = servicer.slave()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setString([servicer.vr["urdf"]], ["mine.urdf"])
+    s.exitInitializationMode()
+    warnings = [m for (st, _, m) in servicer.messages if st == 1 and "triangle" in m]
+    assert warnings and "link4" in warnings[0], servicer.messages
     s.freeInstance()
 
 

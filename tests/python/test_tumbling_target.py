@@ -241,7 +241,8 @@ def test_instances_on_two_threads(tumbling):
 def test_log_messages_pass_percent_signs_verbatim(tumbling):
     # user text with printf conversions (%n would write memory) must reach the log verbatim
     s = tumbling.slave("100%d%s")
-    expect_error(tumbling, lambda: s.setDebugLogging(True, ["log%s%n%d"]), 'unknown log category "log%s%n%d"')
+    s.setDebugLogging(True, ["log%s%n%d"])  # unknown: ignored with a warning that quotes it verbatim
+    assert tumbling.messages[-1][0] == 1 and 'unknown log category "log%s%n%d" ignored' in tumbling.messages[-1][2]
     s.freeInstance()
 
 
@@ -254,5 +255,9 @@ def test_debug_logging_categories(tumbling):
     s.setDebugLogging(True, ["logEvents"])
     s.exitInitializationMode()
     assert tumbling.messages[-1][1] == "logEvents"
-    expect_error(tumbling, lambda: s.setDebugLogging(True, ["logNothing"]), "unknown log category \"logNothing\"")
+    # An unknown category is ignored with a warning (FMI allows it); the instance goes on.
+    s.setDebugLogging(True, ["logNothing"])
+    status, category, message = tumbling.messages[-1]
+    assert (status, category) == (1, "logWarnings") and 'unknown log category "logNothing" ignored' in message
+    s.doStep(0.0, 0.1)
     s.freeInstance()
