@@ -118,7 +118,8 @@ impl Plant {
     pub fn new(model: Model, config: PlantConfig) -> Result<Self> {
         config.elasticity.validate()?;
         if !config.gravity.iter().all(|g| g.is_finite()) {
-            return Err(Error::invalid("gravity", format!("{:?}", config.gravity.as_slice()), "must be finite"));
+            let g = config.gravity;
+            return Err(Error::invalid("gravity", format!("({}, {}, {})", g.x, g.y, g.z), "must be finite"));
         }
         Ok(Self { model, data: Data::default(), config, kinematics_of: None })
     }

@@ -220,7 +220,11 @@ pub fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> {
         ));
     }
     if &bytes[..8] != MAGIC {
-        return Err(format!("not a serialized state of this FMU: expected magic {:?}, found {:?}", MAGIC, &bytes[..8]));
+        return Err(format!(
+            "not a serialized state of this FMU: expected magic {}, found bytes {:02x?}",
+            String::from_utf8_lossy(MAGIC),
+            &bytes[..8]
+        ));
     }
     let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
     if version != FORMAT_VERSION {

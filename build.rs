@@ -1,0 +1,9 @@
+//! Exports only the FMI 2.0 functions from the cdylib (the FMU binary): see `exports.map`.
+
+fn main() {
+    let map = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("exports.map");
+    println!("cargo:rerun-if-changed={}", map.display());
+    if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
+        println!("cargo:rustc-cdylib-link-arg=-Wl,--version-script={}", map.display());
+    }
+}

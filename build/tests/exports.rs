@@ -1,0 +1,38 @@
+//! The FMU binary exports the FMI 2.0 functions and nothing else (no symbol of a dependency
+//! such as fmi-sys' `callback_log` that an importer could bind to by accident).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+#[test]
+fn only_fmi2_functions_are_exported() {
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--lib", "-p", "free-floating-servicer"])
+        .current_dir(repo())
+        .status()
+        .expect("run cargo");
+    assert!(status.success());
+    let target = match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(d) if Path::new(&d).is_absolute() => PathBuf::from(d),
+        Some(d) => repo().join(d),
+        None => repo().join("target"),
+    };
+    let so = target.join("release/libfree_floating_servicer.so");
+    let out = Command::new("nm").args(["-D", "--defined-only"]).arg(&so).output().expect("run nm");
+    assert!(out.status.success(), "nm failed: {}", String::from_utf8_lossy(&out.stderr));
+    let symbols: Vec<String> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
+        .collect();
+    let foreign: Vec<&String> = symbols.iter().filter(|s| !s.starts_with("fmi2")).collect();
+    assert!(foreign.is_empty(), "symbols other than fmi2*: {foreign:?}");
+    // Every function of the FMI 2.0 Co-Simulation API is there: 25 common ones and 9 of CS.
+    for f in ["fmi2Instantiate", "fmi2DoStep", "fmi2GetFMUstate", "fmi2DeSerializeFMUstate", "fmi2GetRealStatus"] {
+        assert!(symbols.iter().any(|s| s == f), "{f} missing from {symbols:?}");
+    }
+    assert_eq!(symbols.len(), 34, "{symbols:?}");
+}
