@@ -21,7 +21,7 @@ fn control_period(c: &mut Criterion) {
     }
     let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
     s.advance(4.0).unwrap();
-    c.bench_function("outputs (all of DESIGN §5)", |b| b.iter(|| s.outputs().unwrap()));
+    c.bench_function("outputs (all of docs/model.md §5)", |b| b.iter(|| s.outputs().unwrap()));
 }
 
 criterion_group!(benches, control_period);

@@ -46,15 +46,34 @@ class Extracted:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
-# The default URDF keeps the paper's link-4 inertia, which violates the triangle inequality; the
-# FMU says so once per instance (DESIGN §1). That is known and expected, so the examples drop it
-# and print every other message.
-_KNOWN = ("violates the triangle inequality",)
+def start_values(md) -> dict:
+    """Start value of every variable that has one, from the FMU's modelDescription.xml (the
+    examples never copy a default by hand), as Python numbers / bools / strings."""
+    out = {}
+    for v in md.modelVariables:
+        if v.start is None:
+            continue
+        if v.type == "Real":
+            out[v.name] = float(v.start)
+        elif v.type == "Integer":
+            out[v.name] = int(v.start)
+        elif v.type == "Boolean":
+            out[v.name] = v.start in (True, "true", "1", 1)
+        else:
+            out[v.name] = v.start
+    return out
+
+
+def default_experiment(md) -> tuple[float, float]:
+    """(stop time, step size) of the FMU's <DefaultExperiment>."""
+    d = md.defaultExperiment
+    return float(d.stopTime), float(d.stepSize)
 
 
 def quiet_logger(env, name, status, category, message):
+    """Prints warnings and errors, drops events."""
     text = message.decode(errors="replace") if isinstance(message, bytes) else str(message)
-    if status >= 1 and not any(k in text for k in _KNOWN):
+    if status >= 1:
         print(f"[{name.decode() if isinstance(name, bytes) else name}] {text}")
 
 
@@ -121,7 +140,7 @@ def rotation_angle(R: np.ndarray) -> np.ndarray:
 
 
 def error_rotation(q_current: np.ndarray, q_target: np.ndarray) -> np.ndarray:
-    """R_c R_t^T: the rotation from the target to the current frame (DESIGN §3: Δφ ≈ its rotation vector)."""
+    """R_c R_t^T: the rotation from the target to the current frame (docs/model.md §3: Δφ ≈ its rotation vector)."""
     Rc = quat_to_matrix(q_current)
     Rt = quat_to_matrix(q_target)
     return Rc @ np.swapaxes(Rt, -1, -2)

@@ -218,16 +218,20 @@ def approach(out):
 
 
 def final_bound(out, step):
-    """Bound of the final approach error, from the physics of the loop (see mission.md).
+    """Bound of the final approach error, from the physics of the loop.
 
-    The servicer samples the target at t_k and holds it for the 10 ms step (no extrapolation), so
-    at t_{k+1} the flange is compared with a grasp point that has moved on by |v_g|·h since the
-    sample; the impedance loop adds its own tracking lag, which is at most of the same size for the
-    slow tumble (settled error of the JT law to the centripetal acceleration ~ Λ a / K_p ≪ |v_g| h).
-    Bound: 2·|v_g|·h (+ 1e-5 m for the flexible-joint and sampled-data residue).
+    The master holds the target it read at t_k over the step [t_k, t_k + h) (the servicer samples
+    it at t_k itself: no extra control period of delay), so the position reference lags the grasp
+    point by a sawtooth from 0 to |v_g|·h. The impedance loop is slow against h (natural period
+    ≈ 1 s for K_p = 1000 N/m on the arm's ~30 kg), so it follows the mean reference: the flange
+    lags the grasp point by ≈ |v_g|·h/2 at every communication point. On top comes the steady
+    error of the Jacobian-transpose law to the centripetal acceleration of the tumbling grasp
+    point, Λ a_c / K_p with a_c = (0.0349 rad/s)² · 0.54 m = 6.6e-4 m/s²: 2e-5 to 3e-5 m for the
+    arm's translational operational-space inertia Λ of 30 to 45 kg along the path.
+    Bound: |v_g|·h/2 + 3e-5 m.
     """
     vg = np.nanmax(np.linalg.norm(col(out, "target", "grasp.velocity", 3), axis=1))
-    return 2.0 * vg * step + 1e-5
+    return 0.5 * vg * step + 3e-5
 
 
 def plots(times, out, path_dir: pathlib.Path, label):
@@ -331,9 +335,9 @@ def main(argv=None):
             "",
             f"- initial gap: {summary['gap0']:.4f} m",
             f"- final approach error (flange vs grasp point at t = {a.stop:g} s): {summary['final_pos']:.2e} m, {summary['final_ang_deg']:.2e}°",
-            f"- bound: 2·max|v_grasp|·h + 1e-5 m = {bound:.2e} m (the servicer holds the target sampled at t_k for one",
-            "  10 ms step, so the grasp point it is compared with at t_k+h has moved on by |v|·h; factor 2 for the",
-            "  impedance loop's own lag, 1e-5 m for flexible-joint and sampled-data residue)",
+            f"- bound: max|v_grasp|·h/2 + 3e-5 m = {bound:.2e} m (the master holds the target read at t_k for one",
+            "  step: the reference lags the grasp point by 0 to |v|·h, and the slow impedance loop follows its mean;",
+            "  3e-5 m bounds the Jacobian-transpose law's steady error to the centripetal acceleration Λ a_c / K_p)",
             f"- max base displacement: {summary['base_disp']:.3e} m",
             f"- fmpy master: {t_fmpy:.1f} s; {engine_line}",
             "",

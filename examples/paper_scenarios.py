@@ -6,7 +6,7 @@ configuration) through the packaged FreeFloatingServicer.fmu with fmpy.
 
 Writes into DIR:
   - figures in the style of the paper's Figs. 2–7, 10, 11, for the default 8 s manoeuvre (`T8s`)
-    and the "paper-speed" 2 s variant (`T2s`, DESIGN §4):
+    and the "paper-speed" 2 s variant (`T2s`, docs/model.md §4):
       fig02_reference_T*.png              reference trajectory x, y, z, θ
       fig03_jt_rigid_error_T*.png         §4.1 tracking error (position; Euler 321 ψ θ φ of R_c R_tᵀ)
       fig04_jt_rigid_base_T*.png          §4.1 relative motion of the satellite base
@@ -36,11 +36,11 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import ffs_common as fc  # noqa: E402
 
-MANEUVER_START = 1.0  # s, DESIGN §4 default `maneuver.start`
+MANEUVER_START = 1.0  # s, docs/model.md §4 default `maneuver.start`
 STOP_TIME = 12.0  # s, the FMU's default experiment
 STEADY_WINDOW = 1.0  # s: "steady state" = the last second of the run (t in [11, 12] s)
 
-# Joint defaults of DESIGN §1 (the paper publishes none): used to scale the sweep's damping.
+# Joint defaults of docs/model.md §1 (the paper publishes none): used to scale the sweep's damping.
 K_DEFAULT = np.array([15000, 15000, 10000, 10000, 5000, 5000, 5000], float)
 D_DEFAULT = np.array([15, 15, 10, 10, 5, 5, 5], float)
 B_DEFAULT = np.array([0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.1], float)
@@ -72,7 +72,7 @@ SCENARIOS = {
         paper=dict(pos=0.008, ang=0.8, pos_ss=0.004, ang_ss=0.4, note="Figs. 10–11, hardware (joint friction)"),
     ),
 }
-DURATIONS = (8.0, 2.0)  # s: DESIGN default and the "paper-speed" variant
+DURATIONS = (8.0, 2.0)  # s: docs/model.md default and the "paper-speed" variant
 
 OUTPUTS = (
     fc.names("error.position", 3)
@@ -363,7 +363,7 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
     lines = [
         "# Paper reproduction through FreeFloatingServicer.fmu (fmpy)",
         "",
-        "Written by `examples/paper_scenarios.py`. Built-in quintic trajectory (DESIGN §4): start 1 s,",
+        "Written by `examples/paper_scenarios.py`. Built-in quintic trajectory (docs/model.md §4): start 1 s,",
         "displacement (0.15, 0.10, −0.10) m, 20° pitch, duration T = 8 s (default) or 2 s (\"paper-speed\").",
         "",
         "Definitions: *tracking* = t ∈ [1 s, 1 s + T]; *steady* = max over the last second of the 12 s run",
@@ -392,7 +392,7 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
         "## Where we differ from the paper, and why",
         "",
         "- The paper publishes neither its trajectory (Fig. 2 has no numbers) nor its joint parameters",
-        "  (B, K, D of eq. 17–18). Ours are DESIGN §1 and §4 assumptions, so only the *ranking* and the",
+        "  (B, K, D of eq. 17–18). Ours are the assumptions of docs/model.md §1 and §4, so only the *ranking* and the",
         "  *mechanisms* are comparable, not the magnitudes. The error scales with the trajectory's",
         "  acceleration (peak 5.77·|Δp|/T² for a quintic): the 2 s variant is 16× more demanding than the",
         "  8 s default and brings the Jacobian-transpose error to the paper's order (0.007 m).",

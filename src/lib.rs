@@ -2,7 +2,7 @@
 //!
 //! A free-floating satellite base carrying a 7-dof torque-controlled arm with flexible joints,
 //! after De Stefano et al., *On-ground experimental verification of a torque controlled
-//! free-floating robot* (DLR). The contract is `DESIGN.md` of the project's shared folder.
+//! free-floating robot* (DLR). Model and conventions: `docs/model.md`.
 //!
 //! Conventions used everywhere in the crate:
 //! - SI units (m, kg, s, rad, N, N·m); inertial frame I, base frame b at the base centre of mass.

@@ -1,4 +1,4 @@
-//! Target of the Cartesian controllers (DESIGN §4): the built-in rest-to-rest quintic
+//! Target of the Cartesian controllers (docs/model.md §4): the built-in rest-to-rest quintic
 //! manoeuvre (`trajectory = 1`) or a target held from the inputs (`trajectory = 0`).
 //!
 //! Everything is in the inertial frame I; quaternions are scalar-first at the input boundary.
@@ -8,7 +8,7 @@ use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use crate::control::unit_quaternion_from_wxyz;
 use crate::error::{Error, Result};
 
-/// Parameters of the built-in manoeuvre (`maneuver.*` of DESIGN §5).
+/// Parameters of the built-in manoeuvre (`maneuver.*` of docs/model.md §5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ManeuverParameters {
     /// `maneuver.start`: time the motion starts, s.
@@ -137,7 +137,7 @@ fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
     Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
 }
 
-/// The built-in manoeuvre of DESIGN §4 from the initial flange pose (p0, R0):
+/// The built-in manoeuvre of docs/model.md §4 from the initial flange pose (p0, R0):
 /// p(t) = p0 + s·d, R(t) = Rot_y(s·θ) R0 (about the inertial y axis), s = quintic((t − start)/T);
 /// ṗ = ṡ d, ω = ṡ θ ŷ, p̈ = s̈ d, ω̇ = s̈ θ ŷ; at rest before start and after start + T.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -205,7 +205,7 @@ impl ReferenceTrajectory {
     }
 }
 
-/// Raw target inputs as an importer sets them (`target.*` of DESIGN §5); the orientation is
+/// Raw target inputs as an importer sets them (`target.*` of docs/model.md §5); the orientation is
 /// scalar-first (w, x, y, z) and need not be normalized.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TargetInputs {

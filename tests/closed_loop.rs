@@ -451,7 +451,7 @@ fn singular_configuration_gives_finite_torques() {
     }
 }
 
-/// DESIGN §3: halving the internal step changes every output by < 1e-8 of its scale (1 m,
+/// docs/model.md §3: halving the internal step changes every output by < 1e-8 of its scale (1 m,
 /// 1 rad, 1 N·m) over the default 12 s run, for the automatic steps (1 ms rigid, 0.5 ms
 /// flexible), both impedance controllers.
 #[test]

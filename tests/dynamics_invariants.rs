@@ -211,7 +211,7 @@ fn flange_jacobian_matches_finite_differences() {
     }
 }
 
-/// The initial flange pose of DESIGN §5: ≈ (0.0056, 0, 1.6400) m, identity orientation.
+/// The initial flange pose of docs/model.md §5: ≈ (0.0056, 0, 1.6400) m, identity orientation.
 #[test]
 fn initial_flange_pose_is_the_design_value() {
     let model = Model::servicer();

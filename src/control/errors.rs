@@ -263,7 +263,7 @@ mod tests {
         }
     }
 
-    /// The sign trap of DESIGN §3: the literal +2Eᵀê with F = −K_p Δx drives the flange away
+    /// The sign trap of docs/model.md §3: the literal +2Eᵀê with F = −K_p Δx drives the flange away
     /// from the target, to the spurious 180° equilibrium — even from a 10° error.
     #[test]
     fn literal_paper_sign_runs_to_the_spurious_180_degree_equilibrium() {

@@ -80,7 +80,7 @@ impl Model {
         super::urdf::build(text, file)
     }
 
-    /// The default model of DESIGN §1, embedded at compile time from `resources/servicer.urdf`.
+    /// The default model of docs/model.md §1, embedded at compile time from `resources/servicer.urdf`.
     pub fn servicer() -> Self {
         // The file is part of the crate and covered by tests: it always loads.
         Self::from_urdf_str(DEFAULT_URDF, "resources/servicer.urdf").expect("the shipped servicer.urdf loads")

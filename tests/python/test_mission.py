@@ -85,15 +85,18 @@ def test_the_comparison_can_tell_a_different_run(fmpy_run, fmu_dir):
 
 
 def test_final_approach_error_is_below_the_physical_bound(fmpy_run, libcosim_run):
-    """After closing the 2 cm gap the flange follows the tumbling grasp point. The servicer holds
-    the target sampled at t_k for one 10 ms step, so at t_k+h it lags the grasp point by about
-    |v_g|·h (1.9 cm/s × 10 ms ≈ 0.19 mm); the bound is twice that plus 1e-5 m
-    (mission_cosim.final_bound), ≈ 0.37 mm — a 50× reduction of the initial gap. Orientation: the
-    grasp frame turns at 2°/s, i.e. 0.02° per step; bound 0.05°."""
+    """After closing the 2 cm gap the flange follows the tumbling grasp point. The master holds the
+    target read at t_k over the 10 ms step and the servicer samples it at t_k (no extra control
+    period), so the reference lags the grasp point by a sawtooth of 0 to |v_g|·h; the impedance
+    loop (natural period ≈ 1 s) follows its mean, |v_g|·h/2 ≈ 0.09 mm, plus the steady error to
+    the centripetal acceleration, ≤ 3e-5 m: bound ≈ 0.12 mm (mission_cosim.final_bound); measured
+    0.111 mm over the last second, 0.099 mm at the end — a 200× reduction of the initial gap
+    (0.117 mm at the end with the old one-period delay). Orientation: the grasp frame turns at
+    2°/s, i.e. 0.02° per step; bound 0.05°."""
     for out in (fmpy_run[1], libcosim_run[1]):
         dp, ang, _ = mc.approach(out)
         bound = mc.final_bound(out, STEP)
-        assert 1e-4 < bound < 1e-3
+        assert 1e-4 < bound < 1.5e-4
         final = np.linalg.norm(dp[-100:], axis=1).max()  # the whole last second, not one sample
         assert final < bound, (final, bound)
         assert np.degrees(ang[-100:]).max() < 0.05

@@ -2,7 +2,7 @@
 
 The results-table numbers are produced here, in the test run, by the example's own code (quick
 mode: 1e-2 s output interval, five sweep points), and the tests check the paper's ranking on them.
-No tolerance is one of the paper's numbers (DESIGN §4): each is a physical or numerical bound,
+No tolerance is one of the paper's numbers (docs/model.md §4): each is a physical or numerical bound,
 justified where it is used.
 """
 

@@ -3,7 +3,7 @@
 
 Loads resources/servicer.urdf with a free-flyer root, evaluates the dynamics at a fixed set of
 states (deterministic seed) and writes tests/reference/pinocchio_reference.json in the
-project's conventions (DESIGN.md section 1-2):
+project's conventions (docs/model.md sections 1-2):
 
   configuration  x  = (c, quat_wxyz body->world, q)      c = base COM position (world)
   velocity       nu = [v_c (world); omega_b (world); qdot]  (13)
