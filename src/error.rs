@@ -20,6 +20,11 @@ pub enum Error {
     #[error("invalid parameter: {0}")]
     Declaration(String),
 
+    /// A saved state (snapshot bytes) that cannot be restored: truncated, corrupted, forged, or
+    /// of another robot model.
+    #[error("saved servicer state rejected: {0}")]
+    Snapshot(String),
+
     /// A step that asks for more work than one call may do (bounded work per call).
     #[error("{0}")]
     TooMuchWork(String),

@@ -364,7 +364,7 @@ fn corrupted_snapshots_are_rejected() {
         ("garbage", &[7u8; 64][..]),
     ] {
         let err = a.restore_bytes(b).unwrap_err();
-        assert!(matches!(err, Error::InvalidValue { .. }), "{name}: {err}");
+        assert!(matches!(err, Error::Snapshot(_)), "{name}: {err}");
         eprintln!("{name}: {err}");
     }
     assert_eq!(flat(&a.outputs().unwrap()), before);

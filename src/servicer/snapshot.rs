@@ -20,7 +20,7 @@ use crate::trajectory::TargetSample;
 const SNAPSHOT_TAG: &str = "{FreeFloatingServicer-closed-loop-v02}";
 
 fn bad(reason: impl Into<String>) -> Error {
-    Error::invalid("saved servicer state", "rejected", reason)
+    Error::Snapshot(reason.into())
 }
 
 /// Identifies the robot a state belongs to: a checksum of the model's numbers.
