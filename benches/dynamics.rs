@@ -60,7 +60,8 @@ fn kernels(c: &mut Criterion) {
         })
     });
     for flexible in [false, true] {
-        let mut plant = Plant::new(model.clone(), PlantConfig { flexible, ..Default::default() }).unwrap();
+        let elasticity = free_floating_servicer::servicer::ServicerParameters::default().elasticity;
+        let mut plant = Plant::new(model.clone(), PlantConfig { flexible, elasticity, gravity: Vector3::zeros() }).unwrap();
         let mut s = PlantState::at_rest(pos, rot, q);
         s.set_nu(&nu);
         let input = PlantInput { motor_torque: Vector7::repeat(0.01), ..Default::default() };
