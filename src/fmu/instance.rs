@@ -213,8 +213,8 @@ impl Instance {
         Ok(inst)
     }
 
-    /// Instantiate the model (anew, or as a fresh copy of `template` sharing its table) and
-    /// apply the table's start values through its setters.
+    /// Instantiate the model (anew, or as a fresh copy of `template` sharing its table and what
+    /// it loaded, for a state restore) and apply the table's start values through its setters.
     fn create_model(
         entry: &'static ModelEntry,
         template: Option<&dyn DynModel>,
@@ -385,7 +385,8 @@ impl Instance {
 
     pub fn reset(&mut self) -> FmiResult {
         self.call("fmi2Reset", FREE_LIKE, |s| {
-            let model = Self::create_model(s.entry, Some(&*s.model), &s.name, s.resource_dir.as_deref(), &s.logger)?;
+            // Anew (files are read again: fmi2Reset starts a new run).
+            let model = Self::create_model(s.entry, None, &s.name, s.resource_dir.as_deref(), &s.logger)?;
             s.model = model;
             s.state = S::Instantiated;
             s.before_error = S::Instantiated;

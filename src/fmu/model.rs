@@ -101,6 +101,13 @@ pub trait FmuModel: Sized + Send + 'static {
     /// Create the model. Values it sets are overwritten by the table's start values.
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError>;
 
+    /// A new instance into which a saved FMU state is restored: like `instantiate`, but it may
+    /// reuse what this instance has already read and parsed (files it loaded). Default:
+    /// `instantiate`.
+    fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
+        Self::instantiate(ctx)
+    }
+
     /// `fmi2EnterInitializationMode`: parameters with `initial="exact"` have their values.
     fn enter_initialization(&mut self, _time: f64, _log: &dyn ModelLog) -> Result<(), ModelError> {
         Ok(())

@@ -18,7 +18,8 @@ pub trait DynModel: Send {
     /// Writes `value` (already checked against the scalar's declaration) through its setter,
     /// which may still refuse it with a message.
     fn set(&mut self, index: usize, value: &Value) -> Option<Result<(), String>>;
-    /// A new instance of the same model, sharing this one's table.
+    /// A new instance of the same model for a state restore, sharing this one's table and
+    /// what it has loaded ([`FmuModel::fresh`]).
     fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Box<dyn DynModel>, ModelError>;
     fn enter_initialization(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError>;
     fn exit_initialization(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError>;
@@ -49,7 +50,7 @@ impl<M: FmuModel> DynModel for Bound<M> {
     }
     fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Box<dyn DynModel>, ModelError> {
         let table = VariableTable { meta: Arc::clone(&self.table.meta), access: self.table.access.clone() };
-        Ok(Box::new(Bound { model: M::instantiate(ctx)?, table }))
+        Ok(Box::new(Bound { model: self.model.fresh(ctx)?, table }))
     }
     fn enter_initialization(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
         self.model.enter_initialization(time, log)

@@ -32,7 +32,10 @@ pub struct ServicerFmu {
     servicer: Servicer,
     out: Outputs,
     initialized: bool,
-    /// The last model loaded, by file, so that a rebuild does not re-read it.
+    /// The built-in copy of the shipped URDF, parsed once per instance (used without a resources
+    /// folder, and to recognize the shipped file), and the last model loaded, by file, so that a
+    /// rebuild or a state restore does not parse it again.
+    builtin: Model,
     loaded: Option<(PathBuf, Model)>,
 }
 
@@ -219,7 +222,7 @@ impl ServicerFmu {
             Some(dir) => dir.join(&self.urdf),
             None if self.urdf == DEFAULT_URDF => {
                 log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
-                return Ok(Model::servicer());
+                return Ok(self.builtin.clone());
             }
             None => {
                 return Err(err(format!(
@@ -234,7 +237,7 @@ impl ServicerFmu {
             }
         }
         let model = Model::from_urdf_file(&path).map_err(err)?;
-        let shipped = Model::servicer();
+        let shipped = &self.builtin;
         let is_shipped = model.joints == shipped.joints
             && model.links == shipped.links
             && model.base == shipped.base
@@ -285,14 +288,14 @@ impl ServicerFmu {
     }
 }
 
-impl FmuModel for ServicerFmu {
-    fn variables() -> VariableTable<Self> {
-        table()
-    }
-
-    fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
+impl ServicerFmu {
+    fn with_models(
+        ctx: &InstantiateContext<'_>,
+        builtin: Model,
+        loaded: Option<(PathBuf, Model)>,
+    ) -> Result<Self, ModelError> {
         let params = ServicerParameters::default();
-        let mut servicer = Servicer::new(Model::servicer(), params).map_err(err)?;
+        let mut servicer = Servicer::new(builtin.clone(), params).map_err(err)?;
         let out = servicer.outputs().map_err(err)?;
         Ok(ServicerFmu {
             params,
@@ -302,8 +305,23 @@ impl FmuModel for ServicerFmu {
             servicer,
             out,
             initialized: false,
-            loaded: None,
+            builtin,
+            loaded,
         })
+    }
+}
+
+impl FmuModel for ServicerFmu {
+    fn variables() -> VariableTable<Self> {
+        table()
+    }
+
+    fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
+        Self::with_models(ctx, Model::servicer(), None)
+    }
+
+    fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
+        Self::with_models(ctx, self.builtin.clone(), self.loaded.clone())
     }
 
     fn exit_initialization(&mut self, _time: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
