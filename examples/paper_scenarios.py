@@ -23,7 +23,6 @@ One progress line per scenario goes to stdout.
 from __future__ import annotations
 
 import argparse
-import concurrent.futures as cf
 import csv
 import math
 import os
@@ -223,6 +222,100 @@ def sweep_task(controller: int, K: float, duration: float, interval: float, b_sc
         row.update(pos_track_max=float(e[track].max()), ang_track_max=float(a[track].max()), pos_run_max=float(e.max()), message="")
     row["seconds"] = time.perf_counter() - t0
     return row
+
+
+def sweep_case(controller: int, K: float, duration: float, b_scale: float = 1.0) -> dict:
+    """One explicit case of the sweep campaign: its table columns and its start values."""
+    sv, n = sweep_settings(K, b_scale)
+    sv.update(controller=controller, **{"maneuver.duration": duration})
+    sv.pop("flexibleJoints")  # fixed for the whole campaign
+    return dict(controller=controller, K=K, b_scale=b_scale, duration=duration, substeps=n, start=sv)
+
+
+def sweep_campaign(fmu, sweep_k, quick: bool, interval: float):
+    """The §4.3 stiffness sweep as a campaign of ffs_campaign (explicit cases, no random draw)."""
+    import ffs_campaign
+
+    cases = []
+    for d in DURATIONS:
+        for K in sweep_k:
+            for ctrl in (1, 2):
+                cases.append(sweep_case(ctrl, K, d))
+        if not quick:
+            for K in SWEEP_K_SMALL_B:
+                cases.append(sweep_case(2, K, d, 0.01))
+    track = ["maneuver.start", "maneuver.start + maneuver.duration"]
+    return ffs_campaign.from_dict(
+        dict(
+            name="stiffness_sweep",
+            description="§4.3 study: uniform joint stiffness K on all joints (flexible), damping ratio kept, "
+            "integration step from the sweep's rule (see results.md); diverging soft-joint points are failed cases.",
+            fmu=str(fmu),
+            stop_time=STOP_TIME,
+            step=interval,
+            start={"flexibleJoints": True},
+            cases=cases,
+            metrics=dict(
+                pos_track_max=dict(signal="|error.position|", reduce="max", window=track),
+                ang_track_max=dict(signal="angle(ee.orientation, reference.orientation)", reduce="max", window=track, scale=180.0 / math.pi),
+                pos_run_max=dict(signal="|error.position|", reduce="max"),
+            ),
+        ),
+        source="paper_scenarios.py stiffness sweep",
+    )
+
+
+def sweep_rows_of(outcome) -> list[dict]:
+    """Campaign rows -> the sweep's rows (a failed case: infinite errors, its message, the time reached)."""
+    rows = []
+    for r in outcome.rows:
+        row = {k: r[k] for k in ("controller", "K", "b_scale", "duration", "substeps")}
+        if r["status"] == "ok":
+            row.update(pos_track_max=r["pos_track_max"], ang_track_max=r["ang_track_max"], pos_run_max=r["pos_run_max"], failed_at=float("nan"), message="")
+        else:
+            row.update(pos_track_max=float("inf"), ang_track_max=float("inf"), pos_run_max=float("inf"), failed_at=r["t_end"], message=r["error"])
+        row["seconds"] = r["wall_time_s"]
+        rows.append(row)
+    return rows
+
+
+def _on_worker(fmu_file: str, task, *args):
+    """A Dask task of this module, on the worker's copy of the FMU (extracted once per worker)."""
+    if _FMU is None or str(_FMU.fmu) != fmu_file:
+        _init_worker(fmu_file)
+    return task(*args)
+
+
+def run_sweep_and_scenarios(fmu, out, sweep_k, quick, interval, sweep_interval, jobs, results, stiff_check):
+    """The scenarios (plain Dask tasks) and the sweep (a campaign) on one embedded Dask cluster.
+    Fills `results` with the scenarios' metrics; returns the sweep's rows and its step check."""
+    import ffs_campaign
+    from distributed import as_completed
+
+    import paper_scenarios as this  # tasks by reference to the module, also when run as a script
+
+    camp = sweep_campaign(fmu, sweep_k, quick, sweep_interval)
+    sweep_dir = pathlib.Path(out) / "stiffness_sweep"
+    with ffs_campaign.cluster(workers=jobs) as client:
+        scen = [
+            client.submit(this._on_worker, str(fmu), this.scenario_task, k, d, interval, str(out), pure=False)
+            for d in DURATIONS for k in SCENARIOS
+        ]
+        check = client.submit(this._on_worker, str(fmu), this._step_check, stiff_check[0], stiff_check[1], sweep_interval, pure=False)
+        outcome = ffs_campaign.run(camp, sweep_dir, client=client, progress=False, fresh=True)
+        for f in as_completed(scen):
+            res = f.result()
+            results.append(res)
+            if res["failed"]:
+                print(f"[scenario] {res['key']:<12} T={res['duration']:g} s  FAILED {res['failed']}", flush=True)
+            else:
+                print(
+                    f"[scenario] {res['key']:<12} T={res['duration']:g} s  max |Δp| {res['pos_track_max']:.3e} m, "
+                    f"max angle {res['ang_track_max']:.3e}°, steady {res['pos_steady']:.2e} m  ({res['seconds']:.1f} s)",
+                    flush=True,
+                )
+        step_check = check.result()
+    return sweep_rows_of(outcome), dict(step_check=step_check, dir=sweep_dir, outcome=outcome)
 
 
 # ----------------------------------------------------------------------------- figures
@@ -502,52 +595,23 @@ def main(argv=None):
     interval = 1e-2 if a.quick and a.interval == 1e-3 else a.interval
     sweep_interval = max(interval, 2e-3)  # only maxima are needed there
 
-    tasks = [("scenario", (k, d, interval, str(out))) for d in DURATIONS for k in SCENARIOS]
     sweep_k = SWEEP_K_QUICK if a.quick else SWEEP_K
-    for d in DURATIONS:
-        for K in sweep_k:
-            for ctrl in (1, 2):
-                tasks.append(("sweep", (ctrl, K, d, sweep_interval, 1.0)))
-        if not a.quick:
-            for K in SWEEP_K_SMALL_B:
-                tasks.append(("sweep", (2, K, d, sweep_interval, 0.01)))
     # the step check of the stiffest point: n and 2n substeps must agree
     stiff = max(sweep_k)
     n_stiff = sweep_settings(stiff)[1]
-
-    # longest first: the stiff points need many substeps
-    def cost(task):
-        kind, args = task
-        return sweep_settings(args[1], args[4])[1] if kind == "sweep" else 2
-
-    tasks.sort(key=cost, reverse=True)
-    results, sweep_rows = [], []
-    print(f"{len(tasks)} runs of {fmu.name} on {a.jobs} worker(s), output interval {interval:g} s", flush=True)
-    with cf.ProcessPoolExecutor(max_workers=a.jobs, initializer=_init_worker, initargs=(str(fmu),)) as pool:
-        futs = {}
-        for kind, args in tasks:
-            f = pool.submit(scenario_task if kind == "scenario" else sweep_task, *args)
-            futs[f] = (kind, args)
-        check = pool.submit(_step_check, stiff, n_stiff, sweep_interval)
-        for f in cf.as_completed(futs):
-            kind, args = futs[f]
-            res = f.result()
-            if kind == "scenario":
-                results.append(res)
-                if res["failed"]:
-                    print(f"[scenario] {res['key']:<12} T={res['duration']:g} s  FAILED {res['failed']}", flush=True)
-                else:
-                    print(
-                        f"[scenario] {res['key']:<12} T={res['duration']:g} s  max |Δp| {res['pos_track_max']:.3e} m, "
-                        f"max angle {res['ang_track_max']:.3e}°, steady {res['pos_steady']:.2e} m  ({res['seconds']:.1f} s)",
-                        flush=True,
-                    )
-            else:
-                sweep_rows.append(res)
-        step_check = check.result()[0]
+    results = []
+    print(f"{len(SCENARIOS) * len(DURATIONS)} scenario runs and the stiffness-sweep campaign of {fmu.name} on {a.jobs} Dask worker(s), output interval {interval:g} s", flush=True)
+    sweep_rows, sweep_out = run_sweep_and_scenarios(fmu, out, sweep_k, a.quick, interval, sweep_interval, a.jobs, results, (stiff, n_stiff))
+    step_check = sweep_out["step_check"][0]
     n_sweep = len(sweep_rows)
     n_lost = sum(1 for r in sweep_rows if not math.isfinite(r["pos_track_max"]))
-    print(f"[sweep]    {n_sweep} stiffness points done ({n_lost} diverged)", flush=True)
+    first = next((r["message"] for r in sweep_rows if r["message"]), "")
+    print(
+        f"[sweep]    {n_sweep} stiffness points done, {n_lost} failed (the FMU stopped a diverging run"
+        + (f", e.g. {first[:90]!r}" if first else "")
+        + f"); campaign table and summary in {sweep_out['dir']}",
+        flush=True,
+    )
 
     order = {k: i for i, k in enumerate(SCENARIOS)}
     results.sort(key=lambda m: (-m["duration"], order[m["key"]]))

@@ -6,3 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo run --release -p fmu-build
 .venv/bin/python examples/paper_scenarios.py --out out
+# the example campaigns (issue 11) in a short form: a few draws each, on the embedded Dask cluster
+.venv/bin/ffs-campaign run examples/campaigns/stiffness_dispersion.toml --runs 6 --out out/campaigns/stiffness_dispersion --fresh
+.venv/bin/ffs-campaign run examples/campaigns/mission_dispersion.toml --runs 8 --out out/campaigns/mission_dispersion --fresh

@@ -78,9 +78,9 @@ class Progress:
             self.draw()
 
     def note(self, text):
-        if self.enabled:
-            with self.lock:
-                self._print(text)
+        """Printed even without a bar: something the user must know (a lost case)."""
+        with self.lock:
+            self._print(text)
 
     def close(self, running=0):
         if not self.enabled:

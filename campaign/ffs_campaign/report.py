@@ -158,7 +158,7 @@ def write_summary(campaign, outcome, path):
         lines += ["", "## Failures, by message", "", "| cases | message (numbers shown as #) | first case |", "|---|---|---|"]
         by = collections.OrderedDict()
         for r in failed:
-            key = re.sub(r"[-+]?\d+(\.\d+)?([eE][-+]?\d+)?", "#", r.get("error") or "")
+            key = re.sub(r"(?<![A-Za-z_\d.])[-+]?\d+(\.\d+)?([eE][-+]?\d+)?(?![A-Za-z_\d])", "#", r.get("error") or "")
             by.setdefault(key, []).append(r)
         for key, rs in sorted(by.items(), key=lambda kv: -len(kv[1])):
             text = _md(key)

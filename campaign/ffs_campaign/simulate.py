@@ -90,10 +90,18 @@ def _logger(env, name, status, category, message):
 
 
 def _callbacks():
+    """This thread's callbacks, made the current target of fmpy's logger proxy.
+
+    fmpy's native logger proxy keeps one process-wide pointer to the logger last given to
+    addLoggerProxy, and every instance logs through it. Another fmpy user in the same worker (a
+    `simulate_fmu` task) leaves it pointing at a logger that may be freed by now: re-register ours
+    before every case."""
+    from ctypes import byref
+
+    from fmpy.logging import addLoggerProxy
+
     cb = getattr(_TLS, "callbacks", None)
     if cb is None:
-        from ctypes import byref
-
         from fmpy.fmi1 import calloc, free
         from fmpy.fmi2 import (
             fmi2CallbackAllocateMemoryTYPE,
@@ -101,15 +109,17 @@ def _callbacks():
             fmi2CallbackFunctions,
             fmi2CallbackLoggerTYPE,
         )
-        from fmpy.logging import addLoggerProxy
-
         cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(_logger)
+        pylogger = fmi2CallbackLoggerTYPE(_logger)
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(cb))  # formats the FMU's "%s" messages in C, as a real importer does
-        _KEEP_ALIVE.append(cb)
+        _KEEP_ALIVE.append((cb, pylogger))
         _TLS.callbacks = cb
+        _TLS.pylogger = pylogger
+    # addLoggerProxy takes cb.logger as the proxy's target and puts the proxy in its place (it
+    # ignores a cb whose logger already is the proxy): hand it our Python logger each time.
+    cb.logger = _TLS.pylogger
+    addLoggerProxy(byref(cb))  # formats the FMU's "%s" messages in C, as a real importer does
     return cb
 
 
@@ -153,7 +163,11 @@ def simulate(spec: dict, fmus: dict[str, _Loaded]):
         try:
             return fn(*args, **kw)
         except Exception as e:
-            raise CaseFailure(f"{what}: {_reason(e)}", t_now) from None
+            reason = _reason(e)
+            func = what.rsplit(": ", 1)[-1]
+            if func.startswith("fmi2") and reason.startswith(func + ":"):
+                what = what.rsplit(": ", 1)[0]  # the FMU's message names the function already
+            raise CaseFailure(f"{what}: {reason}", t_now) from None
 
     try:
         for inst, ld in fmus.items():
@@ -205,7 +219,7 @@ def simulate(spec: dict, fmus: dict[str, _Loaded]):
             transfer()
             t_now = times[k]
             for inst, s in slaves.items():
-                call(f"t = {times[k]:.6g} s: {inst}: fmi2DoStep", s.doStep, currentCommunicationPoint=times[k], communicationStepSize=times[k + 1] - times[k])
+                call(f"t = {times[k]:.6g} s, {inst}", s.doStep, currentCommunicationPoint=times[k], communicationStepSize=times[k + 1] - times[k])
             t_now = times[k + 1]
             sample(k + 1)
         for inst, s in slaves.items():

@@ -620,6 +620,11 @@ def _check_variable(ch: _Checker, key: str, name: str, fmus: dict, settable=True
         hint = f" (did you mean {', '.join(repr(c) for c in close)}?)" if close else ""
         ch.err(key, f"{f.model_name} has no variable {var!r}{hint}. Its variables (modelDescription.xml): {f.listing('all' if not settable else 'settable')}")
         return []
+    if not settable:
+        bad = [n for n in names if f.variables[n].type != "Real"]
+        if bad:
+            ch.err(key, f"{bad[0]} is {f.variables[bad[0]].type}: signals and connections are read with fmi2GetReal, use Real variables")
+            return []
     if settable:
         bad = [n for n in names if not f.settable(n)]
         if bad:
