@@ -58,7 +58,6 @@ def main(argv=None) -> int:
         print("ffs-campaign: --workers is for the embedded LocalCluster; with --scheduler the cluster's workers are used", file=sys.stderr)
         return 2
     out = pathlib.Path(a.out) if a.out else pathlib.Path("out") / "campaigns" / campaign.name
-    engine.install_sigterm_as_interrupt()
     try:
         o = engine.run(campaign, out, scheduler=a.scheduler, workers=a.workers, progress=not a.quiet, fresh=a.fresh, plots=not a.no_plots)
     except CampaignError as e:

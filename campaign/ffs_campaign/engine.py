@@ -147,16 +147,55 @@ def cluster(scheduler: str | None = None, workers: int | None = None, quiet: boo
             client.close()
         return
     n = workers or os.cpu_count() or 1
-    lc = LocalCluster(
-        n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-        silence_logs=logging.ERROR if quiet else logging.WARNING,
-    )
+    with _sigint_ignored():  # the worker processes inherit it: Ctrl-C is the client's to handle
+        lc = LocalCluster(
+            n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",  # no fixed port: no clash with another cluster
+            silence_logs=logging.ERROR if quiet else logging.WARNING,
+        )
     client = Client(lc)
     try:
         yield client
     finally:
         client.close()
         lc.close()
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+@contextlib.contextmanager
+def _interrupt_flag():
+    """SIGINT (Ctrl-C) and SIGTERM (a batch system ending the job) set a flag that the result loop
+    checks, so that the campaign stops between two results, never inside a Dask call."""
+    flag = threading.Event()
+    if threading.current_thread() is not threading.main_thread():
+        yield flag
+        return
+    old = {}
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        old[sig] = signal.signal(sig, lambda signum, frame: flag.set())
+    try:
+        yield flag
+    finally:
+        for sig, h in old.items():
+            signal.signal(sig, h)
+
+
+def _quiet_shutdown():
+    """After an interrupt, Dask's own complaints about the cancelled work are noise."""
+    import logging
+
+    for name in ("distributed", "tornado", "tornado.application", "asyncio"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
 
 
 def _threads(client) -> int:
@@ -270,22 +309,31 @@ def _submit(client, campaign, specs, journal, done_before, progress, stream):
     th.start()
     lost = 0
     ran = 0
+    ac = as_completed(futures, with_results=True, raise_errors=False)
     try:
-        for fut in as_completed(futures):
-            try:
-                row = fut.result()
-            except Exception as e:  # the task never returned: a worker died more often than allowed
-                lost += 1
-                bar.note(f"case lost ({type(e).__name__}: {e}); it is not journaled and a later run will do it")
-                continue
-            journal.append(row)
-            ran += 1
-            with lock:
-                finished.add(int(row["case"]))
-            bar.update(row["status"] != "ok")
-            fut.release()
+        with _interrupt_flag() as interrupted:
+            while not ac.is_empty():
+                if interrupted.is_set():
+                    raise KeyboardInterrupt
+                batch = ac.next_batch(block=False)
+                if not batch:
+                    time.sleep(0.02)
+                    continue
+                for fut, res in batch:
+                    if fut.status != "finished":  # the task never returned: a worker died more often than allowed
+                        lost += 1
+                        exc = res[1] if isinstance(res, tuple) and len(res) == 3 else res
+                        bar.note(f"case lost ({type(exc).__name__}: {exc}); it is not journaled and a later run will do it")
+                        continue
+                    journal.append(res)
+                    ran += 1
+                    with lock:
+                        finished.add(int(res["case"]))
+                    bar.update(res["status"] != "ok")
+                    fut.release()
     except BaseException:
         stop.set()
+        _quiet_shutdown()
         for f in futures:
             f.cancel()
         raise
@@ -299,13 +347,3 @@ def _submit(client, campaign, specs, journal, done_before, progress, stream):
     seconds = time.perf_counter() - t0
     bar.close(running=0)
     return ran, seconds, n_threads, lost
-
-
-def install_sigterm_as_interrupt():
-    """SIGTERM (a batch system ending the job) ends the campaign like Ctrl-C: journal kept, resumable."""
-
-    def handler(signum, frame):
-        raise KeyboardInterrupt
-
-    with contextlib.suppress(ValueError):
-        signal.signal(signal.SIGTERM, handler)

@@ -184,9 +184,10 @@ def repo_root(start: pathlib.Path) -> pathlib.Path | None:
 
 def packaged_fmu_dir(base: pathlib.Path) -> pathlib.Path:
     """Where `cargo run --release -p fmu-build` writes the FMUs: `$CARGO_TARGET_DIR/fmu` (relative
-    to the repository) or `target/fmu` of the repository holding `base` (else of the current
-    folder's repository, else the current folder)."""
-    root = repo_root(base.resolve()) or repo_root(pathlib.Path.cwd()) or pathlib.Path.cwd()
+    to the repository) or `target/fmu` of the repository holding `base`, else of the current
+    folder's repository, else of the repository this package is installed from (editable)."""
+    here = pathlib.Path(__file__).resolve().parent
+    root = repo_root(base.resolve()) or repo_root(pathlib.Path.cwd()) or repo_root(here) or pathlib.Path.cwd()
     target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", root / "target"))
     if not target.is_absolute():
         target = root / target
