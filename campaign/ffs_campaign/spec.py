@@ -460,8 +460,9 @@ class Campaign:
         return vals
 
     def fingerprint(self) -> str:
-        """Identifies the cases and what is computed of them; `runs` is left out (more runs only add cases)."""
-        raw = {k: v for k, v in self.raw.items() if k != "runs"}
+        """Identifies the cases and what is computed of them; `runs` is left out (more runs only add
+        cases), and so is the description."""
+        raw = {k: v for k, v in self.raw.items() if k not in ("runs", "description")}
         blob = json.dumps(dict(raw=raw, fmus={k: f.sha256 for k, f in self.fmus.items()}, stop=self.stop_time, step=self.step), sort_keys=True, default=str)
         return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
