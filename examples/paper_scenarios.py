@@ -297,12 +297,14 @@ def run_sweep_and_scenarios(fmu, out, sweep_k, quick, interval, sweep_interval, 
     camp = sweep_campaign(fmu, sweep_k, quick, sweep_interval)
     sweep_dir = pathlib.Path(out) / "stiffness_sweep"
     with ffs_campaign.cluster(workers=jobs) as client:
+        # longest first (Dask runs higher priorities first): the stiff sweep points need many
+        # substeps; a scenario costs about two
         scen = [
-            client.submit(this._on_worker, str(fmu), this.scenario_task, k, d, interval, str(out), pure=False)
+            client.submit(this._on_worker, str(fmu), this.scenario_task, k, d, interval, str(out), pure=False, priority=2)
             for d in DURATIONS for k in SCENARIOS
         ]
-        check = client.submit(this._on_worker, str(fmu), this._step_check, stiff_check[0], stiff_check[1], sweep_interval, pure=False)
-        outcome = ffs_campaign.run(camp, sweep_dir, client=client, progress=False, fresh=True)
+        check = client.submit(this._on_worker, str(fmu), this._step_check, stiff_check[0], stiff_check[1], sweep_interval, pure=False, priority=2 * stiff_check[1])
+        outcome = ffs_campaign.run(camp, sweep_dir, client=client, progress=False, fresh=True, plots=False, priority=lambda c: c["substeps"])
         for f in as_completed(scen):
             res = f.result()
             results.append(res)

@@ -215,9 +215,12 @@ def run(
     fresh: bool = False,
     plots: bool = True,
     stream=None,
+    priority=None,
 ) -> Outcome:
     """Run (or resume) the campaign into folder `out`; returns what was done. Failed cases are
-    results; KeyboardInterrupt propagates after the journal is closed (a later run resumes)."""
+    results; KeyboardInterrupt propagates after the journal is closed (a later run resumes).
+    `priority(inputs) -> int` (optional; the case's inputs and its `case` id): Dask runs higher priorities first (e.g. long cases
+    first, against a long tail); it changes the order of execution only, never the table."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     stream = stream or sys.stderr
@@ -240,7 +243,7 @@ def run(
             with contextlib.ExitStack() as stack:
                 if client is None:
                     client = stack.enter_context(cluster(scheduler, workers))
-                ran, seconds, n_workers, lost = _submit(client, campaign, specs, journal, done_before, progress, stream)
+                ran, seconds, n_workers, lost = _submit(client, campaign, specs, journal, done_before, progress, stream, priority)
     except KeyboardInterrupt:
         interrupted = True
         raise
@@ -260,7 +263,7 @@ def run(
     return outcome
 
 
-def _submit(client, campaign, specs, journal, done_before, progress, stream):
+def _submit(client, campaign, specs, journal, done_before, progress, stream, priority=None):
     from distributed import as_completed
 
     fp = campaign.fingerprint()
@@ -289,8 +292,13 @@ def _submit(client, campaign, specs, journal, done_before, progress, stream):
         stream=stream, enabled=progress, label=campaign.name, workers=n_threads,
     )
     t0 = time.perf_counter()
+    if priority:  # submitted in that order too: the first tasks go out before the last are submitted
+        specs = sorted(specs, key=lambda s: -int(priority(dict(s["inputs"], case=s["case"]))))
     futures = [
-        client.submit(run_case, s, fmu_data, topic, key=f"ffs-case-{fp}-{s['case']}", pure=False, retries=0)
+        client.submit(
+            run_case, s, fmu_data, topic, key=f"ffs-case-{fp}-{s['case']}", pure=False, retries=0,
+            priority=int(priority(dict(s["inputs"], case=s["case"]))) if priority else 0,
+        )
         for s in specs
     ]
     stop = threading.Event()

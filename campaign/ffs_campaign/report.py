@@ -109,7 +109,7 @@ def metric_definition(m) -> str:
     return d
 
 
-def write_summary(campaign, outcome, path):
+def write_summary(campaign, outcome, path, plots=True):
     rows = outcome.rows
     ok = [r for r in rows if r["status"] == "ok"]
     failed = [r for r in rows if r["status"] != "ok"]
@@ -167,8 +167,9 @@ def write_summary(campaign, outcome, path):
             lines.append(f"| {len(rs)} | {text} | {rs[0]['case']} |")
     lines += [
         "",
-        "Files: `results.parquet` / `results.csv` (one row per case), `plots/` (histograms, metrics against",
-        "the varied inputs, failure rate), `journal.jsonl` (the finished cases, read by a resumed run).",
+        "Files: `results.parquet` / `results.csv` (one row per case), "
+        + ("`plots/` (histograms, metrics against the varied inputs, failure rate), " if plots else "")
+        + "`journal.jsonl` (the finished cases, read by a resumed run).",
         "",
     ]
     path.write_text("\n".join(lines))
@@ -322,6 +323,6 @@ def write_plots(campaign, outcome, folder):
 def write_all(campaign, outcome, plots=True):
     out = outcome.out
     write_table(campaign, outcome.rows, out)
-    write_summary(campaign, outcome, out / "summary.md")
+    write_summary(campaign, outcome, out / "summary.md", plots=plots and bool(outcome.rows))
     if plots and outcome.rows:
         write_plots(campaign, outcome, out / "plots")

@@ -218,14 +218,17 @@ def test_fmu_is_extracted_once_per_worker(reference, client):
 # ----------------------------------------------------------------------------- determinism
 
 
-def test_same_seed_same_table_with_one_worker_and_another_seed_differs(reference, short_file, fmus, tmp_path):
+def test_same_seed_same_table_with_one_worker_in_reverse_order_and_another_seed_differs(reference, short_file, fmus, tmp_path):
+    """One worker instead of two, and the cases run last-first: the same table. Another seed: another table."""
     out, _ = reference
     camp = ffs_campaign.load(short_file, fmu_dir=fmus)
     with ffs_campaign.cluster(workers=1) as one:
-        o1 = ffs_campaign.run(camp, tmp_path / "one", client=one, progress=False)
+        o1 = ffs_campaign.run(camp, tmp_path / "one", client=one, progress=False, priority=lambda c: c["case"])
         other = ffs_campaign.from_dict({**camp.raw, "seed": 12}, base_dir=short_file.parent, fmu_dir=fmus)
-        o2 = ffs_campaign.run(other, tmp_path / "seed12", client=one, progress=False)
+        ffs_campaign.run(other, tmp_path / "seed12", client=one, progress=False, plots=False)
     assert o1.complete and len({r["worker"] for r in o1.rows}) == 1
+    order = [json.loads(x)["case"] for x in (tmp_path / "one" / "journal.jsonl").read_text().splitlines()[1:]]
+    assert order[0] == 5 and order != sorted(order), order  # it did run in another order
     assert stable(table(tmp_path / "one")) == stable(table(out))
     assert stable(table(tmp_path / "seed12")) != stable(table(out))
 
