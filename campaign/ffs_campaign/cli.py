@@ -5,7 +5,7 @@
     ffs-campaign check CAMPAIGN.toml [--runs N] [--show N] [--fmu-dir DIR]
 
 Exit status: 0 when every case finished (failed cases are results, not errors), 2 for an invalid
-campaign file, 3 when cases are left unfinished (lost workers: run again to resume), 130 when
+campaign file, 1 when the Dask scheduler cannot be reached, 3 when cases are left unfinished (lost workers: run again to resume), 130 when
 interrupted (Ctrl-C or SIGTERM: run again to resume).
 """
 
@@ -65,6 +65,10 @@ def main(argv=None) -> int:
         return 2
     except KeyboardInterrupt:
         return 130
+    except (OSError, TimeoutError) as e:  # e.g. no Dask scheduler at that address
+        where = f" (scheduler {a.scheduler})" if a.scheduler else ""
+        print(f"ffs-campaign: {type(e).__name__}{where}: {e}", file=sys.stderr)
+        return 1
     print(
         f"{campaign.name}: {o.ok} ok, {o.failed} failed of {o.total} cases"
         + (f", {o.missing} NOT FINISHED (run again to resume)" if o.missing else "")
