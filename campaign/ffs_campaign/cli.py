@@ -4,9 +4,9 @@
                                    [--fresh] [--no-plots] [--quiet] [--fmu-dir DIR]
     ffs-campaign check CAMPAIGN.toml [--runs N] [--show N] [--fmu-dir DIR]
 
-Exit status: 0 when every case finished (failed cases are results, not errors), 2 for an invalid
-campaign file, 1 when the Dask scheduler cannot be reached, 3 when cases are left unfinished (lost workers: run again to resume), 130 when
-interrupted (Ctrl-C or SIGTERM: run again to resume).
+Exit status: 0 when every case finished (failed cases are results, not errors), 1 when the Dask
+scheduler cannot be reached, 2 for an invalid campaign file, 3 when cases are left unfinished
+(lost workers: run again to resume), 130 when interrupted (Ctrl-C or SIGTERM: run again to resume).
 """
 
 from __future__ import annotations
