@@ -1,9 +1,9 @@
 """Worker side: one case = one fmpy co-simulation of the packaged FMU(s), reduced to its metrics.
 
 The FMUs arrive as bytes (scattered once to every worker by the client) with their SHA-256; each
-worker process unzips each FMU once, into a folder kept for the life of the process, and reads its
-model description once (`EXTRACTIONS` counts the unzips, for the tests). Every case then makes
-fresh `FMU2Slave` instances on that folder.
+worker process unzips each FMU once, into a folder kept for the life of the process, reads its
+model description and loads its shared library once (`EXTRACTIONS` counts the unzips, for the
+tests). Every case then makes fresh FMU instances (fmi2Instantiate … fmi2FreeInstance).
 
 The master loop is the fixed-step Jacobi scheme of examples/mission_cosim.py: outputs at t_k are
 read, connected inputs set, then every FMU steps t_k -> t_k+1; connected inputs are also set in
@@ -146,6 +146,19 @@ def _worker_name() -> str:
         return f"{socket.gethostname()}:{os.getpid()}"
 
 
+def _slave(ld: _Loaded, FMU2Slave):
+    """One fmpy FMU2Slave per FMU and thread: the shared library is loaded and its functions looked
+    up once; every case still gets a fresh FMU instance (fmi2Instantiate … fmi2FreeInstance)."""
+    slaves = getattr(_TLS, "slaves", None)
+    if slaves is None:
+        slaves = _TLS.slaves = {}
+    if ld.dir not in slaves:
+        slaves[ld.dir] = FMU2Slave(
+            guid=ld.md.guid, unzipDirectory=ld.dir, modelIdentifier=ld.md.coSimulation.modelIdentifier, instanceName="ffs-campaign",
+        )
+    return slaves[ld.dir]
+
+
 def simulate(spec: dict, fmus: dict[str, _Loaded]):
     """Run the case's co-simulation. Returns (times, {inst: (names, array)}), or raises CaseFailure."""
     from fmpy.fmi2 import FMU2Slave
@@ -171,10 +184,8 @@ def simulate(spec: dict, fmus: dict[str, _Loaded]):
 
     try:
         for inst, ld in fmus.items():
-            s = FMU2Slave(
-                guid=ld.md.guid, unzipDirectory=ld.dir, modelIdentifier=ld.md.coSimulation.modelIdentifier,
-                instanceName=f"{inst}-case{spec['case']}",
-            )
+            s = _slave(ld, FMU2Slave)
+            s.instanceName = f"{inst}-case{spec['case']}"
             call(f"{inst}: fmi2Instantiate", s.instantiate, callbacks=cb, loggingOn=False)
             slaves[inst] = s
             call(f"{inst}: fmi2SetupExperiment", s.setupExperiment, startTime=0.0)
@@ -228,7 +239,7 @@ def simulate(spec: dict, fmus: dict[str, _Loaded]):
     finally:
         for s in slaves.values():
             try:
-                s.freeInstance()
+                s.fmi2FreeInstance(s.component)  # the library stays loaded for the next case
             except Exception:
                 pass
         _TLS.messages = None
