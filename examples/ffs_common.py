@@ -64,6 +64,14 @@ def start_values(md) -> dict:
     return out
 
 
+def servicer_description():
+    """The checked-in modelDescription.xml of FreeFloatingServicer (generated from the variable
+    table; the packaging refuses an FMU whose copy differs), read without building anything."""
+    from fmpy import read_model_description
+
+    return read_model_description(str(REPO / "modelDescription" / "modelDescription.xml"))
+
+
 def default_experiment(md) -> tuple[float, float]:
     """(stop time, step size) of the FMU's <DefaultExperiment>."""
     d = md.defaultExperiment

@@ -35,14 +35,17 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import ffs_common as fc  # noqa: E402
 
-MANEUVER_START = 1.0  # s, docs/model.md §4 default `maneuver.start`
-STOP_TIME = 12.0  # s, the FMU's default experiment
+# Defaults come from the FMU's modelDescription.xml, never typed here (docs/model.md §1, §4).
+_MD = fc.servicer_description()
+_START = fc.start_values(_MD)
+MANEUVER_START = _START["maneuver.start"]  # s
+STOP_TIME = fc.default_experiment(_MD)[0]  # s, the FMU's default experiment
 STEADY_WINDOW = 1.0  # s: "steady state" = the last second of the run (t in [11, 12] s)
 
-# Joint defaults of docs/model.md §1 (the paper publishes none): used to scale the sweep's damping.
-K_DEFAULT = np.array([15000, 15000, 10000, 10000, 5000, 5000, 5000], float)
-D_DEFAULT = np.array([15, 15, 10, 10, 5, 5, 5], float)
-B_DEFAULT = np.array([0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.1], float)
+# Joint defaults (the paper publishes none): used to scale the sweep's damping.
+K_DEFAULT = np.array([_START[f"joint.stiffness[{i}]"] for i in range(1, 8)], float)
+D_DEFAULT = np.array([_START[f"joint.damping[{i}]"] for i in range(1, 8)], float)
+B_DEFAULT = np.array([_START[f"motor.inertia[{i}]"] for i in range(1, 8)], float)
 
 # key: (title, start values, paper figure numbers (error, base), paper's numbers)
 SCENARIOS = {
@@ -71,7 +74,8 @@ SCENARIOS = {
         paper=dict(pos=0.008, ang=0.8, pos_ss=0.004, ang_ss=0.4, note="Figs. 10–11, hardware (joint friction)"),
     ),
 }
-DURATIONS = (8.0, 2.0)  # s: docs/model.md default and the "paper-speed" variant
+PAPER_SPEED_DURATION = 2.0  # s: the "paper-speed" variant (docs/model.md §4)
+DURATIONS = (_START["maneuver.duration"], PAPER_SPEED_DURATION)  # s: the default and the paper-speed variant
 
 OUTPUTS = (
     fc.names("error.position", 3)
@@ -486,28 +490,9 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
         "",
         "## Where we differ from the paper, and why",
         "",
-        "- The paper publishes neither its trajectory (Fig. 2 has no numbers) nor its joint parameters",
-        "  (B, K, D of eq. 17–18). Ours are the assumptions of docs/model.md §1 and §4, so only the *ranking* and the",
-        "  *mechanisms* are comparable, not the magnitudes. The error scales with the trajectory's",
-        "  acceleration (peak 5.77·|Δp|/T² for a quintic): the 2 s variant is 16× more demanding than the",
-        "  8 s default and brings the Jacobian-transpose error to the paper's order (0.007 m).",
-        "- ID, rigid: the paper's 0.004 m comes from a mismatch between its controller model and its plant;",
-        "  our controller uses the exact model of the plant, so its error is only the sampled-data (1 kHz",
-        "  zero-order-hold) residue, orders of magnitude below the paper's. The paper's steady-state",
-        "  10⁻⁶ m holds (ours is smaller still).",
-        "- ID, flexible: the paper says the robot \"is not able to follow the reference trajectory\". Here",
-        "  the error grows by two to four orders of magnitude over ID rigid but stays bounded at the default",
-        "  stiffness, and rings slowly after the manoeuvre (large steady error). The stiffness sweep below",
-        "  shows why: with our parameters the degradation is set by the *motor inertia* B that the",
-        "  controller ignores (error ∝ B, nearly independent of K above ~10³ N·m/rad); outright loss of",
-        "  tracking (divergence) needs a much softer joint. At the paper-speed T = 2 s, ID with flexible",
-        "  joints gives ≈ 0.004 m — the paper's §4.2 figure; an unmodelled actuator inertia in the paper's",
-        "  plant would explain its ID number, but the paper does not say, so we leave it as a remark.",
-        "- JT, flexible (the configuration of the paper's experiment, §5): simulated without the joint",
-        "  friction, sensor noise and the KUKA-simulated base of the hardware facility, so our errors are",
-        "  far below the measured 0.008 m / 0.8° and the steady 0.004 m / 0.4° (which the paper attributes",
-        "  to joint friction). A quantitative match is not expected.",
-        "- Momentum drift is the plant's numerical conservation check (zero initial momentum, F_b = F_e = 0).",
+    ]
+    lines += differences(results)
+    lines += [
         "",
         "## §4.3 study: joint stiffness sweep (`stiffness_sweep.png`, `stiffness_sweep.csv`)",
         "",
@@ -526,6 +511,63 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
     lines += verdict
     lines += ["", timing, ""]
     (out / "results.md").write_text("\n".join(lines))
+
+
+def differences(results: list[dict]) -> list[str]:
+    """The "where we differ" section: every statement with a number is computed from this run;
+    lines marked *note* explain the default parameters and are not measurements."""
+    by = {(m["key"], m["duration"]): m for m in results if not m["failed"]}
+    slow, fast = DURATIONS
+    f = fc.fmt
+
+    def err(key, d, k="pos_track_max"):
+        m = by.get((key, d))
+        return None if m is None else m[k]
+
+    out = [
+        "- *Note:* the paper publishes neither its trajectory (Fig. 2 has no numbers) nor its joint",
+        "  parameters (B, K, D of eq. 17–18); ours are the assumptions of docs/model.md §1 and §4, so the",
+        "  *ranking* and the *mechanisms* are comparable, not the magnitudes.",
+        f"- Tracking error scales with the trajectory's acceleration (peak 5.77·|Δp|/T² for a quintic): the",
+        f"  {fast:g} s variant is {(slow / fast) ** 2:.3g}× more demanding than the {slow:g} s default.",
+    ]
+    jt_fast, jt_slow = err("jt_rigid", fast), err("jt_rigid", slow)
+    if jt_fast is not None and jt_slow is not None:
+        out.append(
+            f"  Jacobian transpose, rigid: {f(jt_slow)} m at {slow:g} s and {f(jt_fast)} m at {fast:g} s "
+            f"({jt_fast / jt_slow:.3g}× more), against the paper's 0.007 m ({jt_fast / 0.007:.2g}× of it at {fast:g} s)."
+        )
+    id_slow, id_ss = err("id_rigid", slow), err("id_rigid", slow, "pos_steady")
+    if id_slow is not None:
+        out.append(
+            f"- ID, rigid: {f(id_slow)} m while tracking, {0.004 / id_slow:.2g}× below the paper's 0.004 m; steady "
+            f"{f(id_ss)} m against the paper's 1e-6 m ({'within' if id_ss <= 1e-6 else 'above'} it). *Note:* our "
+            "controller uses the exact model of the plant, so its error is only the sampled-data (1 kHz "
+            "zero-order-hold) residue; the paper's 0.004 m needs a mismatch between its controller model and its plant."
+        )
+    idf_slow, idf_ss, idf_fast = err("id_flexible", slow), err("id_flexible", slow, "pos_steady"), err("id_flexible", fast)
+    if idf_slow is not None and id_slow is not None:
+        ratio = idf_slow / id_slow
+        out.append(
+            f"- ID, flexible: {f(idf_slow)} m while tracking, {ratio:.3g}× ID rigid (10^{math.log10(ratio):.1f}); "
+            f"steady {f(idf_ss)} m ({idf_ss / idf_slow:.2g} of the tracking error: it rings slowly after the manoeuvre)"
+            + (f"; at {fast:g} s {f(idf_fast)} m (the paper's §4.2 figure is 0.004 m)" if idf_fast is not None else "")
+            + ". The paper says the robot \"is not able to follow the reference trajectory\"; here the run "
+            + ("stays bounded" if idf_slow < 0.1 else "is lost")
+            + " at the default stiffness. The stiffness sweep below measures where tracking is lost and what "
+            "sets the degradation (the motor inertia B that the controller ignores)."
+        )
+    jtf_slow, jtf_ss = err("jt_flexible", slow), err("jt_flexible", slow, "pos_steady")
+    if jtf_slow is not None:
+        out.append(
+            f"- JT, flexible (the configuration of the paper's experiment, §5): {f(jtf_slow)} m while tracking and "
+            f"{f(jtf_ss)} m steady, {0.008 / jtf_slow:.2g}× and {0.004 / jtf_ss:.2g}× below the measured 0.008 m and "
+            "0.004 m. *Note:* simulated without the joint friction, sensor noise and KUKA-emulated base of the "
+            "hardware, to which the paper attributes its errors; a quantitative match is not expected."
+        )
+    drift = max((max(m["P_drift"], m["L_drift"]) for m in by.values()), default=float("nan"))
+    out.append(f"- Momentum drift (zero initial momentum, F_b = F_e = 0) is at most {f(drift)} over all runs: round-off.")
+    return out
 
 
 def sweep_verdict(rows, rigid) -> list[str]:
