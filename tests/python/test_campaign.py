@@ -287,7 +287,7 @@ def test_failing_cases_are_recorded_not_fatal(tmp_path, fmus):
     assert [r["status"] for r in rows] == ["ok", "failed", "failed", "failed"]
     assert math.isfinite(rows[0]["e_max"]) and all(math.isnan(r["e_max"]) for r in rows[1:])
     assert "setting joint.damping[2] = nan" in rows[1]["error"] and "finite" in rows[1]["error"]
-    assert "controller" in rows[2]["error"] and "(got 7)" in rows[2]["error"]
+    assert "setting controller = 7" in rows[2]["error"] and "`controller` must be in [0, 2], received 7" in rows[2]["error"]
     assert "diverged" in rows[3]["error"]
     # it diverges when the manoeuvre starts (t = 1 s, the default maneuver.start), not at t = 0
     assert 0.5 <= rows[3]["t_end"] <= 1.5 and rows[3]["error"].startswith(f"t = {rows[3]['t_end']:g} s")
