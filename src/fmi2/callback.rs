@@ -46,6 +46,7 @@ pub(crate) fn status_of(level: LogLevel) -> sys::fmi2Status {
     match level {
         LogLevel::Ok => sys::fmi2Status_fmi2OK,
         LogLevel::Warning => sys::fmi2Status_fmi2Warning,
+        LogLevel::Discard => sys::fmi2Status_fmi2Discard,
         LogLevel::Error => sys::fmi2Status_fmi2Error,
         LogLevel::Fatal => sys::fmi2Status_fmi2Fatal,
     }

@@ -269,11 +269,11 @@ impl Instance {
     pub fn fail(&mut self, function: &str, e: ModelError) -> ModelError {
         let text = format!("{function}: {}", e.message());
         let (level, next, e) = match e {
-            ModelError::Discard(_) => (LogLevel::Warning, None, ModelError::Discard(text)),
+            ModelError::Discard(_) => (LogLevel::Discard, None, ModelError::Discard(text)),
             ModelError::Error(_) => (LogLevel::Error, Some(S::Error), ModelError::Error(text)),
             ModelError::Fatal(_) => (LogLevel::Fatal, Some(S::Fatal), ModelError::Fatal(text)),
         };
-        let category = if level == LogLevel::Warning { LogCategory::Warnings } else { LogCategory::Errors };
+        let category = LogCategory::Errors;
         self.logger.log(level, category, e.message());
         if let Some(s) = next {
             if !matches!(self.state, S::Error | S::Fatal) {

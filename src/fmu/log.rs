@@ -42,6 +42,8 @@ impl LogCategory {
 pub enum LogLevel {
     Ok,
     Warning,
+    /// A step that could not be completed (the call returns fmi2Discard).
+    Discard,
     Error,
     Fatal,
 }
