@@ -50,9 +50,6 @@ impl StateWriter {
     pub fn u64(&mut self, x: u64) {
         self.buf.extend_from_slice(&x.to_le_bytes());
     }
-    pub fn u32(&mut self, x: u32) {
-        self.buf.extend_from_slice(&x.to_le_bytes());
-    }
     pub fn i32(&mut self, x: i32) {
         self.buf.extend_from_slice(&x.to_le_bytes());
     }
@@ -65,11 +62,6 @@ impl StateWriter {
     pub fn str(&mut self, s: &str) {
         self.u64(s.len() as u64);
         self.buf.extend_from_slice(s.as_bytes());
-    }
-    /// A length-prefixed byte string (e.g. a model's own snapshot).
-    pub fn bytes(&mut self, b: &[u8]) {
-        self.u64(b.len() as u64);
-        self.buf.extend_from_slice(b);
     }
     /// A value of a variable, in the layout of its type (the type itself is not written: the
     /// reader knows it from the variable table).
@@ -134,10 +126,6 @@ impl<'a> StateReader<'a> {
         let b = self.take(8, "a u64")?;
         Ok(u64::from_le_bytes(b.try_into().expect("8 bytes")))
     }
-    pub fn u32(&mut self) -> Result<u32, String> {
-        let b = self.take(4, "a u32")?;
-        Ok(u32::from_le_bytes(b.try_into().expect("4 bytes")))
-    }
     pub fn i32(&mut self) -> Result<i32, String> {
         let b = self.take(4, "an Integer")?;
         Ok(i32::from_le_bytes(b.try_into().expect("4 bytes")))
@@ -166,12 +154,6 @@ impl<'a> StateReader<'a> {
             VarType::Boolean => Value::Boolean(self.bool()?),
             VarType::String => Value::String(self.string()?),
         })
-    }
-    /// Reads what [`StateWriter::bytes`] wrote.
-    pub fn bytes(&mut self) -> Result<&'a [u8], String> {
-        let n = self.u64()?;
-        let n = usize::try_from(n).map_err(|_| format!("state byte string length {n} too large"))?;
-        self.take(n, "a byte string")
     }
     /// Fails unless everything was read.
     pub fn finish(&self) -> Result<(), String> {
