@@ -12,7 +12,7 @@ use free_floating_servicer::crba::crba;
 use free_floating_servicer::flexible_joint::JointElasticity;
 use free_floating_servicer::kinematics::forward_kinematics;
 use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
-use free_floating_servicer::plant::{Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::rnea::nonlinear_effects;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 
@@ -72,55 +72,65 @@ impl SmoothTorque {
     }
 }
 
-/// Test 2: torque-free motion, 100 s at 1 ms. Momentum: < 1e-9 relative. Energy: RK4 has no
-/// exact energy invariant, its global error is O(h⁴): the largest energy error over the run must
-/// shrink ~16× when the step halves (asserted > 8×: a second-order error would give 4×; the
-/// chaotic orbit makes the exact ratio vary between ~12 and ~40), and stay below 1e-9 relative.
+/// Test 2: torque-free motion, 100 s at 1 ms. Momentum: < 1e-9 relative. Energy: neither RK4 nor
+/// RK5 has an exact energy invariant; RK4's global error is O(h⁴): the largest energy error over
+/// the run must shrink ~16× when the step halves (asserted > 8×: a second-order error would give
+/// 4×; the chaotic orbit makes the exact ratio vary between ~12 and ~40), and stay below 1e-9
+/// relative. RK5 is held to the same bounds at 1 ms; its energy error there (≈ 2e-12, the same at
+/// 2 ms) is round-off, so its order is asserted by `integrators_converge_at_their_order` instead.
 #[test]
 fn torque_free_motion_conserves_momentum_and_energy() {
-    let mut results = Vec::new();
-    for &h in &[1e-3f64, 5e-4] {
-        let mut plant = Plant::new(Model::servicer(), rigid()).unwrap();
-        let mut s = moving_state();
-        let m0 = momentum_of(&mut plant, &s);
-        let e0 = plant.energy(&s);
-        let steps = (100.0 / h).round() as usize;
-        let (mut worst_m, mut de) = (0.0f64, 0.0f64);
-        for k in 0..steps {
-            plant.step_rk4(&mut s, &PlantInput::default(), h).unwrap();
-            if k % 100 == 0 || k + 1 == steps {
-                worst_m = worst_m.max(rel(&momentum_of(&mut plant, &s), &m0));
-                de = de.max(((plant.energy(&s) - e0) / e0).abs());
+    for (integrator, steps) in [(Integrator::Rk4, &[1e-3f64, 5e-4][..]), (Integrator::Rk5, &[1e-3][..])] {
+        let mut results = Vec::new();
+        for &h in steps {
+            let mut plant = Plant::new(Model::servicer(), rigid()).unwrap().with_integrator(integrator);
+            let mut s = moving_state();
+            let m0 = momentum_of(&mut plant, &s);
+            let e0 = plant.energy(&s);
+            let steps = (100.0 / h).round() as usize;
+            let every = (0.1 / h).round() as usize;
+            let (mut worst_m, mut de) = (0.0f64, 0.0f64);
+            for k in 0..steps {
+                plant.step(&mut s, &PlantInput::default(), h).unwrap();
+                if k % every == 0 || k + 1 == steps {
+                    worst_m = worst_m.max(rel(&momentum_of(&mut plant, &s), &m0));
+                    de = de.max(((plant.energy(&s) - e0) / e0).abs());
+                }
             }
+            eprintln!(
+                "{integrator:?}, h = {h}: momentum drift {worst_m:.3e} (relative), kinetic energy drift {de:.3e} (relative) over 100 s"
+            );
+            assert!(worst_m < 1e-9, "{integrator:?}, h = {h}: momentum drift {worst_m:e} over 100 s");
+            assert!(de < 1e-9, "{integrator:?}, h = {h}: energy drift {de:e} over 100 s");
+            results.push(de);
         }
-        eprintln!(
-            "h = {h}: momentum drift {worst_m:.3e} (relative), kinetic energy drift {de:.3e} (relative) over 100 s"
-        );
-        results.push((worst_m, de));
+        if integrator == Integrator::Rk4 {
+            let ratio = results[0] / results[1];
+            assert!(ratio > 8.0, "energy drift ratio for h → h/2 is {ratio}, fourth order expects ~16");
+        }
     }
-    let (m_1ms, e_1ms) = results[0];
-    assert!(m_1ms < 1e-9, "momentum drift {m_1ms:e} over 100 s");
-    assert!(e_1ms < 1e-9, "energy drift {e_1ms:e} over 100 s");
-    let ratio = results[0].1 / results[1].1;
-    assert!(ratio > 8.0, "energy drift ratio for h → h/2 is {ratio}, fourth order expects ~16");
 }
 
-/// Test 2, flexible joints (default K, D, B; 0.25 ms): internal spring torques conserve momentum too.
+/// Test 2, flexible joints (default K, D, B): internal spring torques conserve momentum too, with
+/// RK4 at 0.25 ms and RK5 at 1 ms.
 #[test]
 fn flexible_joints_conserve_momentum() {
-    let mut plant = Plant::new(Model::servicer(), PlantConfig::default()).unwrap();
-    // θ = q, θ̇ = q̇ at start; the link's Coriolis and centrifugal torques load the springs.
-    let mut s = moving_state();
-    let m0 = momentum_of(&mut plant, &s);
-    let mut worst = 0.0f64;
-    for k in 0..(20.0 / 2.5e-4) as usize {
-        plant.step_rk4(&mut s, &PlantInput::default(), 2.5e-4).unwrap();
-        if k % 400 == 0 {
-            worst = worst.max(rel(&momentum_of(&mut plant, &s), &m0));
+    for (integrator, h) in [(Integrator::Rk4, 2.5e-4f64), (Integrator::Rk5, 1e-3)] {
+        let mut plant = Plant::new(Model::servicer(), PlantConfig::default()).unwrap().with_integrator(integrator);
+        // θ = q, θ̇ = q̇ at start; the link's Coriolis and centrifugal torques load the springs.
+        let mut s = moving_state();
+        let m0 = momentum_of(&mut plant, &s);
+        let mut worst = 0.0f64;
+        let every = (0.1 / h) as usize;
+        for k in 0..(20.0 / h).round() as usize {
+            plant.step(&mut s, &PlantInput::default(), h).unwrap();
+            if k % every == 0 {
+                worst = worst.max(rel(&momentum_of(&mut plant, &s), &m0));
+            }
         }
+        eprintln!("flexible, {integrator:?}, 20 s at {h:e} s: momentum drift {worst:.3e}");
+        assert!(worst < 1e-9, "{integrator:?}: momentum drift {worst:e}");
     }
-    eprintln!("flexible, 20 s at 0.25 ms: momentum drift {worst:.3e}");
-    assert!(worst < 1e-9, "momentum drift {worst:e}");
 }
 
 /// Test 3: arbitrary smooth internal torques leave momentum unchanged, and the work they do
@@ -128,12 +138,16 @@ fn flexible_joints_conserve_momentum() {
 /// τ_k · Δq_k (rigid) or τ_k · Δθ_k (flexible), so the balance is limited by the integrator only.
 #[test]
 fn internal_torques_conserve_momentum_and_balance_energy() {
-    for flexible in [false, true] {
+    for (flexible, integrator, h) in [
+        (false, Integrator::Rk4, 1e-3),
+        (true, Integrator::Rk4, 2.5e-4),
+        (false, Integrator::Rk5, 1e-3),
+        (true, Integrator::Rk5, 5e-4),
+    ] {
         let elasticity = JointElasticity { damping: Vector7::zeros(), ..JointElasticity::default() };
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
-        let mut plant = Plant::new(Model::servicer(), config).unwrap();
+        let mut plant = Plant::new(Model::servicer(), config).unwrap().with_integrator(integrator);
         let torque = SmoothTorque::new(7, 0.3);
-        let h = if flexible { 2.5e-4 } else { 1e-3 };
         let mut s = moving_state();
         let m0 = momentum_of(&mut plant, &s);
         let e0 = plant.energy(&s);
@@ -143,7 +157,7 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
         for k in 0..steps {
             let tau = torque.at(k as f64 * h);
             let before = if flexible { s.theta() } else { s.q() };
-            plant.step_rk4(&mut s, &PlantInput { motor_torque: tau, ..Default::default() }, h).unwrap();
+            plant.step(&mut s, &PlantInput { motor_torque: tau, ..Default::default() }, h).unwrap();
             let after = if flexible { s.theta() } else { s.q() };
             work += tau.dot(&(after - before));
             if k % 100 == 0 {
@@ -152,7 +166,7 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
         }
         eprintln!("largest joint rate at the end: {:.2} rad/s (joint {})", s.q_dot().amax(), s.q_dot().iamax() + 1);
         let de = plant.energy(&s) - e0;
-        eprintln!("flexible = {flexible}: momentum drift {worst:.3e}, ΔE = {de:.6e} J, work = {work:.6e} J, |ΔE − W| = {:.3e} J", (de - work).abs());
+        eprintln!("{integrator:?}, h = {h:e}, flexible = {flexible}: momentum drift {worst:.3e}, ΔE = {de:.6e} J, work = {work:.6e} J, |ΔE − W| = {:.3e} J", (de - work).abs());
         assert!(worst < 1e-9, "momentum drift {worst:e} with internal torques");
         assert!(work.abs() > 0.01, "the torques should do real work, did {work} J");
         // Rigid: smooth motion, RK4 at 1 ms is accurate to ~1e-10 relative (test 2). Flexible: the
@@ -247,55 +261,69 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
 /// Test 8b: with D = 0, link kinetic + motor kinetic + spring energy is conserved up to the
 /// integrator's error. The joint modes (≈ 100–200 Hz) see ωh ≈ 0.3 at 0.25 ms, where RK4 damps
 /// an oscillator by ≈ (ωh)⁶/144 per step, so the bound is the integrator's: the drift must fall
-/// at least 16× (fourth order or better) when the step halves, and be < 1e-5 at 0.125 ms.
+/// at least 16× (fourth order or better) when the step halves, and be < 1e-5 at 0.125 ms. RK5
+/// (damping ≈ (ωh)⁶/720 per step, six evaluations) is run at 4× the step, 1 ms and 0.5 ms: the
+/// same > 16× fall and bound at 0.5 ms.
 #[test]
 fn undamped_flexible_joints_conserve_energy() {
     let elasticity = JointElasticity { damping: Vector7::zeros(), ..JointElasticity::default() };
-    let mut drifts = Vec::new();
-    for &h in &[2.5e-4f64, 1.25e-4] {
-        let mut plant =
-            Plant::new(Model::servicer(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() })
-                .unwrap();
-        // A small preload (1 mrad) puts energy into the joint modes.
-        let mut s = moving_state();
-        let theta = s.q() + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-3;
-        s.set_theta(&theta, &s.q_dot());
-        let e0 = plant.energy(&s);
-        let mut worst = 0.0f64;
-        for k in 0..(5.0 / h).round() as usize {
-            plant.step_rk4(&mut s, &PlantInput::default(), h).unwrap();
-            if k % 20 == 0 {
-                worst = worst.max(((plant.energy(&s) - e0) / e0).abs());
+    for (integrator, steps) in [(Integrator::Rk4, [2.5e-4f64, 1.25e-4]), (Integrator::Rk5, [5e-4, 2.5e-4])] {
+        let mut drifts = Vec::new();
+        for &h in &steps {
+            let mut plant =
+                Plant::new(Model::servicer(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() })
+                    .unwrap()
+                    .with_integrator(integrator);
+            // A small preload (1 mrad) puts energy into the joint modes.
+            let mut s = moving_state();
+            let theta = s.q() + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-3;
+            s.set_theta(&theta, &s.q_dot());
+            let e0 = plant.energy(&s);
+            let mut worst = 0.0f64;
+            let every = (5e-3 / h).round() as usize;
+            for k in 0..(5.0 / h).round() as usize {
+                plant.step(&mut s, &PlantInput::default(), h).unwrap();
+                if k % every == 0 {
+                    worst = worst.max(((plant.energy(&s) - e0) / e0).abs());
+                }
             }
+            eprintln!("flexible, D = 0, {integrator:?}, 5 s at {h:e} s: energy drift {worst:.3e} (relative)");
+            drifts.push(worst);
         }
-        eprintln!("flexible, D = 0, 5 s at {h:e} s: energy drift {worst:.3e} (relative)");
-        drifts.push(worst);
+        assert!(drifts[0] / drifts[1] > 16.0, "{integrator:?}: energy drift does not converge: {drifts:?}");
+        assert!(drifts[1] < 1e-5, "{integrator:?}: energy drift {:e} at {:e} s", drifts[1], steps[1]);
     }
-    assert!(drifts[0] / drifts[1] > 16.0, "energy drift does not converge: {drifts:?}");
-    assert!(drifts[1] < 1e-5, "energy drift {:e} at 0.125 ms", drifts[1]);
 }
 
-/// Test 9: the state after 10 s converges at fourth order: halving the step divides the change
-/// by ~16 (asserted within 12..20). The motion is gentle (rates ~0.1 rad/s): a 7-link chain
-/// spinning at 1 rad/s is chaotic over 10 s, and no integrator converges on a chaotic orbit.
+/// Test 9: the state after 10 s converges at the integrator's order: halving the step divides
+/// the change by ~16 for RK4 (asserted within 12..20) and ~32 for RK5 (asserted within 24..40).
+/// The motion is gentle (rates ~0.1 rad/s): a 7-link chain spinning at 1 rad/s is chaotic over
+/// 10 s, and no integrator converges on a chaotic orbit.
 #[test]
-fn rk4_converges_at_fourth_order() {
-    let torque = SmoothTorque::new(3, 0.1);
-    let run = |h: f64| {
-        let mut plant = Plant::new(Model::servicer(), rigid()).unwrap();
-        let mut s = moving_state();
-        s.set_nu(&(s.nu() * 0.1));
-        // Torque held over 4 ms intervals, identical for all step sizes (a divisor of 4 ms).
-        let per = (4e-3 / h).round() as usize;
-        for k in 0..(10.0 / h).round() as usize {
-            let tau = torque.at((k / per) as f64 * 4e-3);
-            plant.step_rk4(&mut s, &PlantInput { motor_torque: tau, ..Default::default() }, h).unwrap();
-        }
-        s.0
-    };
-    let (x4, x2, x1) = (run(4e-3), run(2e-3), run(1e-3));
-    let (d1, d2) = ((x4 - x2).amax(), (x2 - x1).amax());
-    let ratio = d1 / d2;
-    eprintln!("step 4→2 ms changes the state by {d1:.3e}, 2→1 ms by {d2:.3e}: ratio {ratio:.2}");
-    assert!((12.0..20.0).contains(&ratio), "convergence ratio {ratio}, fourth order expects 16");
+fn integrators_converge_at_their_order() {
+    // (integrator, coarsest step = torque hold, expected ratio)
+    for (integrator, coarse, expected) in [(Integrator::Rk4, 4e-3, 12.0..20.0), (Integrator::Rk5, 2e-2, 24.0..40.0)] {
+        let torque = SmoothTorque::new(3, 0.1);
+        let run = |h: f64| {
+            let mut plant = Plant::new(Model::servicer(), rigid()).unwrap().with_integrator(integrator);
+            let mut s = moving_state();
+            s.set_nu(&(s.nu() * 0.1));
+            // Torque held over intervals of the coarsest step, identical for all step sizes.
+            let per = (coarse / h).round() as usize;
+            for k in 0..(10.0 / h).round() as usize {
+                let tau = torque.at((k / per) as f64 * coarse);
+                plant.step(&mut s, &PlantInput { motor_torque: tau, ..Default::default() }, h).unwrap();
+            }
+            s.0
+        };
+        let (x4, x2, x1) = (run(coarse), run(coarse / 2.0), run(coarse / 4.0));
+        let (d1, d2) = ((x4 - x2).amax(), (x2 - x1).amax());
+        let ratio = d1 / d2;
+        eprintln!(
+            "{integrator:?}: step {coarse:e} → {:e} s changes the state by {d1:.3e}, then → {:e} s by {d2:.3e}: ratio {ratio:.2}",
+            coarse / 2.0,
+            coarse / 4.0
+        );
+        assert!(expected.contains(&ratio), "{integrator:?}: convergence ratio {ratio}, expected {expected:?}");
+    }
 }
