@@ -1,0 +1,256 @@
+//! Timings of the kernels and of one control period, for the comparison benchmark
+//! (`bash benches/compare.sh`), as one JSON object on stdout:
+//!
+//!     cargo bench --bench kernels -- --json            # all timings (median of batches), µs
+//!     cargo bench --bench kernels -- --run NAME N      # run workload NAME N times (for callgrind)
+//!
+//! A dedicated binary rather than criterion's estimates: one process times everything in the same
+//! conditions in about 10 s, and the same workloads run under `valgrind --tool=callgrind`, where
+//! instruction counts per call come from the difference of two runs of different length.
+//! `cargo bench --bench dynamics` / `--bench closed_loop` (criterion) remain for statistics.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use free_floating_servicer::aba::aba;
+use free_floating_servicer::control::OperationalSpace;
+use free_floating_servicer::crba::crba;
+use free_floating_servicer::jacobian::flange_jacobian;
+use free_floating_servicer::kinematics::{forward_kinematics, forward_velocities};
+use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
+use free_floating_servicer::rnea::nonlinear_effects;
+use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
+
+/// A moving state of the default arm (the dynamics benches' state).
+fn state() -> (Vector3<f64>, UnitQuaternion<f64>, Vector7, Vector13) {
+    let q = Vector7::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
+    let nu =
+        Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
+    (Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q, nu)
+}
+
+/// One workload: a closure doing one unit of work (one call, one step, one period).
+type Work = Box<dyn FnMut()>;
+
+/// Forward kinematics and twists of the benchmark state in a fresh workspace.
+fn kinematics_data(model: &Model) -> Data {
+    let (pos, rot, q, nu) = state();
+    let mut d = Data::default();
+    forward_kinematics(model, &mut d, &pos, &rot, &q);
+    forward_velocities(&mut d, &nu);
+    d
+}
+
+/// The workload `name`, with its label, or None if there is none of that name.
+fn workload(name: &str) -> Option<(&'static str, Work)> {
+    let model = Model::servicer();
+    let (pos, rot, q, nu) = state();
+    let mut force = Vector13::zeros();
+    force.fixed_rows_mut::<7>(6).copy_from(&Vector7::repeat(1.0));
+    let g = Vector3::zeros();
+    let mut d = kinematics_data(&model);
+    let plant_1ms = |integrator: Integrator, n: usize| -> Work {
+        let mut plant = Plant::new(Model::servicer(), PlantConfig::default()).unwrap().with_integrator(integrator);
+        let mut start = PlantState::at_rest(pos, rot, q);
+        start.set_nu(&nu);
+        let input = PlantInput { motor_torque: Vector7::repeat(0.01), ..Default::default() };
+        let h = 1e-3 / n as f64;
+        Box::new(move || {
+            let mut s = start;
+            for _ in 0..n {
+                plant.step(&mut s, black_box(&input), h).ok();
+            }
+            black_box(s);
+        })
+    };
+    let plant_step = |flexible: bool| -> Work {
+        let mut plant = Plant::new(Model::servicer(), PlantConfig { flexible, ..Default::default() }).unwrap();
+        let mut start = PlantState::at_rest(pos, rot, q);
+        start.set_nu(&nu);
+        let input = PlantInput { motor_torque: Vector7::repeat(0.01), ..Default::default() };
+        Box::new(move || {
+            let mut s = start;
+            plant.step(&mut s, black_box(&input), 2.5e-4).ok();
+            black_box(s);
+        })
+    };
+    let period = |controller: ControllerKind, flexible: bool| -> Work {
+        let p = ServicerParameters { controller, flexible_joints: flexible, ..Default::default() };
+        let mut s = Servicer::new(Model::servicer(), p).unwrap();
+        // The loop runs on through the manoeuvre: the cost of a period does not depend on where
+        // the arm is.
+        s.advance(1.0).unwrap();
+        Box::new(move || s.advance(1e-3).unwrap())
+    };
+    Some(match name {
+        "forward_kinematics" => (
+            "forward kinematics (poses, inertias, motion subspaces)",
+            Box::new(move || forward_kinematics(&model, &mut d, black_box(&pos), &rot, black_box(&q))),
+        ),
+        "forward_dynamics" => (
+            "forward dynamics: FK + ABA",
+            Box::new(move || {
+                forward_kinematics(&model, &mut d, black_box(&pos), &rot, black_box(&q));
+                black_box(aba(&mut d, black_box(&nu), &force, &g, &Vector6::zeros()).ok());
+            }),
+        ),
+        "aba" => (
+            "ABA alone (twists + 3 passes; FK given)",
+            Box::new(move || {
+                black_box(aba(&mut d, black_box(&nu), &force, &g, &Vector6::zeros()).ok());
+            }),
+        ),
+        "crba" => (
+            "CRBA, 13×13 mass matrix (FK given)",
+            Box::new(move || {
+                black_box(crba(black_box(&mut d)));
+            }),
+        ),
+        "rnea" => (
+            "RNEA bias forces (FK given)",
+            Box::new(move || {
+                black_box(nonlinear_effects(&mut d, black_box(&nu), &g));
+            }),
+        ),
+        "jacobian" => (
+            "flange Jacobian (FK given)",
+            Box::new(move || {
+                black_box(flange_jacobian(black_box(&d)));
+            }),
+        ),
+        "reduced" | "operational_space" => {
+            let (h, jac) = (crba(&mut d), flange_jacobian(&d));
+            let bias = nonlinear_effects(&mut d, &nu, &g);
+            let pb = base_momentum(&d);
+            if name == "reduced" {
+                (
+                    "reduced dynamics H*, C*, J* (H, b, J given)",
+                    Box::new(move || {
+                        black_box(reduced_dynamics(black_box(&h), &bias, &jac, &pb).ok());
+                    }),
+                )
+            } else {
+                let reduced = reduced_dynamics(&h, &bias, &jac, &pb).unwrap();
+                (
+                    "Λ: operational space (Cholesky of H*, Λ⁻¹, singularity measure)",
+                    Box::new(move || {
+                        black_box(OperationalSpace::new(black_box(&reduced)).ok());
+                    }),
+                )
+            }
+        }
+        "plant_step_rigid" => ("one RK4 plant step, rigid", plant_step(false)),
+        "plant_step_flexible" => ("one RK4 plant step, flexible", plant_step(true)),
+        "plant_1ms_rk4_2x" => {
+            ("plant over 1 ms, flexible: RK4, 2 × 0.5 ms (the default)", plant_1ms(Integrator::Rk4, 2))
+        }
+        "plant_1ms_rk4_1x" => ("plant over 1 ms, flexible: RK4, 1 × 1 ms", plant_1ms(Integrator::Rk4, 1)),
+        "plant_1ms_rk5_1x" => ("plant over 1 ms, flexible: RK5, 1 × 1 ms", plant_1ms(Integrator::Rk5, 1)),
+        "period_external_rigid" => {
+            ("1 ms control period, external torques, rigid", period(ControllerKind::External, false))
+        }
+        "period_external_flexible" => {
+            ("1 ms control period, external torques, flexible", period(ControllerKind::External, true))
+        }
+        "period_jt_rigid" => {
+            ("1 ms control period, Jacobian transpose, rigid", period(ControllerKind::JacobianTranspose, false))
+        }
+        "period_jt_flexible" => {
+            ("1 ms control period, Jacobian transpose, flexible", period(ControllerKind::JacobianTranspose, true))
+        }
+        "period_id_rigid" => {
+            ("1 ms control period, inverse dynamics, rigid", period(ControllerKind::InverseDynamics, false))
+        }
+        "period_id_flexible" => {
+            ("1 ms control period, inverse dynamics, flexible", period(ControllerKind::InverseDynamics, true))
+        }
+        "outputs" => {
+            let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+            s.advance(4.0).unwrap();
+            (
+                "all outputs (one Servicer::outputs call)",
+                Box::new(move || {
+                    black_box(s.outputs().ok());
+                }),
+            )
+        }
+        _ => return None,
+    })
+}
+
+/// Every workload, in the order of the table.
+const WORKLOADS: [&str; 20] = [
+    "forward_kinematics",
+    "forward_dynamics",
+    "aba",
+    "crba",
+    "rnea",
+    "jacobian",
+    "reduced",
+    "operational_space",
+    "plant_step_rigid",
+    "plant_step_flexible",
+    "plant_1ms_rk4_2x",
+    "plant_1ms_rk4_1x",
+    "plant_1ms_rk5_1x",
+    "period_external_rigid",
+    "period_external_flexible",
+    "period_jt_rigid",
+    "period_jt_flexible",
+    "period_id_rigid",
+    "period_id_flexible",
+    "outputs",
+];
+
+/// Fastest of `batches` batches of the time per call (µs), each batch ≈ 10 ms: on a shared,
+/// noisy machine the least disturbed batch is the most repeatable figure.
+fn time(work: &mut Work, batches: usize) -> f64 {
+    let t = Instant::now();
+    let mut n = 0usize;
+    while t.elapsed().as_secs_f64() < 0.01 {
+        work();
+        n += 1;
+    }
+    let mut samples: Vec<f64> = (0..batches)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..n {
+                work();
+            }
+            t.elapsed().as_secs_f64() / n as f64 * 1e6
+        })
+        .collect();
+    samples.sort_by(f64::total_cmp);
+    samples[0]
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "--run") {
+        let name = args.get(i + 1).expect("--run NAME N");
+        let n: usize = args.get(i + 2).and_then(|v| v.parse().ok()).expect("--run NAME N");
+        let (_, mut work) = workload(name).expect("unknown workload");
+        for _ in 0..n {
+            work();
+        }
+        return;
+    }
+    let json = args.iter().any(|a| a == "--json");
+    let mut rows = Vec::new();
+    for name in WORKLOADS {
+        let (label, mut work) = workload(name).expect("listed workload");
+        let us = time(&mut work, 31);
+        if json {
+            rows.push(format!("  \"{name}\": {{\"label\": {label:?}, \"us\": {us:.5}}}"));
+        } else {
+            // `cargo bench` without arguments: a readable list.
+            println!("{name:<26} {us:>9.3} µs  {label}");
+        }
+    }
+    if json {
+        println!("{{\n{}\n}}", rows.join(",\n"));
+    }
+}
