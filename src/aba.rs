@@ -19,27 +19,30 @@ pub fn aba(
     flange_wrench: &Vector6<f64>,
 ) -> Result<Vector13> {
     forward_velocities(data, nu);
-    // Pass 1: velocity-product accelerations c_k and bias forces p_k.
-    let mut c = [Vector6::zeros(); NJ + 1];
-    let mut ia = [Matrix6::zeros(); NJ + 1];
-    let mut pa = [Vector6::zeros(); NJ + 1];
-    c[0] = base_bias(nu, gravity);
-    for k in 0..=NJ {
-        let inertia = &data.inertia[k];
-        if k > 0 {
-            c[k] = cross_motion(&data.velocity[k], &data.joint_subspace[k - 1]) * nu[6 + k - 1];
+    // Pass 1: velocity-product accelerations c_k and bias forces p_k (arrays built in place: no
+    // zero-filled scratch).
+    let c: [Vector6<f64>; NJ + 1] = core::array::from_fn(|k| {
+        if k == 0 {
+            base_bias(nu, gravity)
+        } else {
+            cross_motion(&data.velocity[k], &data.joint_subspace[k - 1]) * nu[6 + k - 1]
         }
-        ia[k] = inertia.matrix();
-        pa[k] = cross_force(&data.velocity[k], &inertia.apply(&data.velocity[k]));
-    }
+    });
+    let mut ia: [Matrix6<f64>; NJ + 1] = core::array::from_fn(|k| data.inertia[k].matrix());
+    let mut pa: [Vector6<f64>; NJ + 1] =
+        core::array::from_fn(|k| cross_force(&data.velocity[k], &data.inertia[k].apply(&data.velocity[k])));
     pa[NJ] -= force_from_point(flange_wrench, &data.flange_position);
-    // Pass 2: articulated inertias from the tip.
+    // Pass 2: articulated inertias from the tip. I^a_k = I^A_k − u uᵀ/d (rank-one update in place:
+    // I^A_k is not needed afterwards), p^a_k = p^A_k + I^a_k c_k + u (τ_k − sᵀp^A_k)/d, with
+    // I^a_k c_k = I^A_k c_k − u (uᵀc_k)/d.
     let mut u_vec = [Vector6::zeros(); NJ];
     let mut d_inv = [0.0; NJ];
     let mut u_force = [0.0; NJ];
     for k in (1..=NJ).rev() {
         let s = data.joint_subspace[k - 1];
-        let u = ia[k] * s;
+        let (parent, child) = ia.split_at_mut(k);
+        let (ia_parent, ia_k) = (&mut parent[k - 1], &mut child[0]);
+        let u = *ia_k * s;
         let d = s.dot(&u);
         if !(d > 0.0) {
             return Err(Error::Numerical {
@@ -47,13 +50,14 @@ pub fn aba(
                 reason: format!("articulated inertia of joint {k} is {d}, not positive"),
             });
         }
+        let inv_d = 1.0 / d;
         let uf = generalized_force[6 + k - 1] - s.dot(&pa[k]);
-        let ia_child = ia[k] - u * u.transpose() / d;
-        let pa_child = pa[k] + ia_child * c[k] + u * (uf / d);
-        ia[k - 1] += ia_child;
+        let pa_child = pa[k] + *ia_k * c[k] + u * ((uf - u.dot(&c[k])) * inv_d);
+        ia_k.ger(-inv_d, &u, &u, 1.0);
+        *ia_parent += *ia_k;
         pa[k - 1] += pa_child;
         u_vec[k - 1] = u;
-        d_inv[k - 1] = 1.0 / d;
+        d_inv[k - 1] = inv_d;
         u_force[k - 1] = uf;
     }
     // Pass 3: the base, then the joints outwards. The base rows S_bᵀ(I^A_0 A_0 + p^A_0) = F_b
