@@ -2,7 +2,7 @@
 //! over the whole 13-dof system (eq. 1) — never the reduced one — so that the conservation of
 //! momentum is a test, not an assumption.
 
-use nalgebra::{Matrix2, Quaternion, SVector, UnitQuaternion, Vector2, Vector3, Vector6};
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 
 use crate::aba::aba;
 use crate::error::{Error, Result};
@@ -100,20 +100,20 @@ impl Default for PlantConfig {
 /// Time integration of the plant (one step of size h, inputs held constant over it).
 ///
 /// Measured on the default 12 s closed loop (`tests/integrators.rs`; figures in the README's
-/// Speed section): the fast joint modes (wrist ≈ 80–100 Hz, ωh ≈ 0.6 at 1 ms) are resolved by
-/// every method below at 1 ms, so the step is limited by accuracy, not stability.
+/// Speed section). The joint modes of the default arm at q0 lie at 32–141 Hz (ωh ≤ 0.9 at 1 ms):
+/// resolved, so the step is limited by accuracy, not stability. They are mostly link motion (the
+/// wrist links' effective inertias, 0.007–0.014 kg·m², are 7–13× below the motors' 0.1), which is
+/// why integrating the motor–spring subsystem apart does not help (a Lawson RK4 with the exact
+/// motor flow was 500× less accurate than RK4 at 1 ms and was dropped).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Integrator {
     /// Classical fourth-order Runge–Kutta, 4 evaluations of the dynamics per step: the reference.
     #[default]
     Rk4,
-    /// Butcher's fifth-order Runge–Kutta method, 6 evaluations per step.
+    /// Butcher's fifth-order Runge–Kutta method, 6 evaluations per step. At 1 ms it meets the
+    /// step-halving criterion of the default closed loop with both impedance controllers
+    /// (≤ 2e-10, the round-off of the run), where RK4 needs 0.5 ms (8 evaluations).
     Rk5,
-    /// Lawson's exponential RK4 (integrating factor): the linear motor–spring flow
-    /// `B θ̈ = −K θ − D θ̇` is integrated exactly (2×2 exponential per joint), the rest — link
-    /// dynamics, the link side of the spring, the motor torque — by RK4 in the rotated variables.
-    /// 4 evaluations per step; rigid joints fall back to RK4.
-    LawsonRk4,
 }
 
 /// Inputs held constant over an integration step.
@@ -139,8 +139,6 @@ pub struct Plant {
     kinematics_of: Option<[f64; 14]>,
     /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
     integrator: Integrator,
-    /// Exact motor–spring flows exp(h/2·L), exp(h·L) per joint for the last step h (Lawson).
-    motor_flow: Option<(f64, [Matrix2<f64>; NJ], [Matrix2<f64>; NJ])>,
 }
 
 impl Plant {
@@ -149,14 +147,7 @@ impl Plant {
         if !config.gravity.iter().all(|g| g.is_finite()) {
             return Err(Error::invalid("gravity", format!("{:?}", config.gravity.as_slice()), "must be finite"));
         }
-        Ok(Self {
-            model,
-            data: Data::default(),
-            config,
-            kinematics_of: None,
-            integrator: Integrator::Rk4,
-            motor_flow: None,
-        })
+        Ok(Self { model, data: Data::default(), config, kinematics_of: None, integrator: Integrator::Rk4 })
     }
 
     /// The same plant integrated by `integrator` in [`Plant::step`].
@@ -258,8 +249,6 @@ impl Plant {
         match self.integrator {
             Integrator::Rk4 => self.step_explicit(state, input, h, &RK4),
             Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5),
-            Integrator::LawsonRk4 if self.config.flexible => self.step_lawson(state, input, h),
-            Integrator::LawsonRk4 => self.step_explicit(state, input, h, &RK4),
         }
     }
 
@@ -294,56 +283,6 @@ impl Plant {
             next += k[i] * (tableau.b[i] * h);
         }
         self.finish_step(state, next, h)
-    }
-
-    /// Lawson's RK4 with the integrating factor exp(tL), L the motor–spring flow of
-    /// [`Integrator::LawsonRk4`]: with N(x) = f(x) − L x and E_c = exp(cL),
-    /// u₂ = E_{h/2}(x + h/2 N₁), u₃ = E_{h/2} x + h/2 N₂, u₄ = E_{h/2}(E_{h/2} x + h N₃),
-    /// x⁺ = E_{h/2}(E_{h/2}(x + h/6 N₁) + h/3 (N₂ + N₃)) + h/6 N₄.
-    fn step_lawson(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
-        let (half, _) = self.motor_flows(h);
-        let x = state.0;
-        let n1 = self.remainder(state, input, h)?;
-        let u2 = apply_motor_flow(&half, &(x + n1 * (0.5 * h)));
-        let n2 = self.remainder(&PlantState(u2), input, h)?;
-        let ex = apply_motor_flow(&half, &x);
-        let u3 = ex + n2 * (0.5 * h);
-        let n3 = self.remainder(&PlantState(u3), input, h)?;
-        let u4 = apply_motor_flow(&half, &(ex + n3 * h));
-        let n4 = self.remainder(&PlantState(u4), input, h)?;
-        let inner = apply_motor_flow(&half, &(x + n1 * (h / 6.0))) + (n2 + n3) * (h / 3.0);
-        let next = apply_motor_flow(&half, &inner) + n4 * (h / 6.0);
-        self.finish_step(state, next, h)
-    }
-
-    /// N(x) = f(x) − L x for the Lawson step: the motor rows keep q̇ and B⁻¹ τ_m.
-    fn remainder(&mut self, state: &PlantState, input: &PlantInput, h: f64) -> Result<StateVector> {
-        let mut d = self.derivative(state, input).map_err(|e| diverged(e, h))?;
-        let e = &self.config.elasticity;
-        for i in 0..NJ {
-            d[THETA + i] = state.0[NU + 6 + i];
-            d[THETA_DOT + i] = input.motor_torque[i] / e.motor_inertia[i];
-        }
-        Ok(d)
-    }
-
-    /// exp(h/2·L) and exp(h·L) per joint, cached for the last step size.
-    fn motor_flows(&mut self, h: f64) -> ([Matrix2<f64>; NJ], [Matrix2<f64>; NJ]) {
-        if let Some((cached, half, full)) = self.motor_flow {
-            if cached == h {
-                return (half, full);
-            }
-        }
-        let e = &self.config.elasticity;
-        let mut half = [Matrix2::identity(); NJ];
-        let mut full = [Matrix2::identity(); NJ];
-        for i in 0..NJ {
-            let l = Matrix2::new(0.0, 1.0, -e.stiffness[i] / e.motor_inertia[i], -e.damping[i] / e.motor_inertia[i]);
-            half[i] = expm2(&(l * (0.5 * h)));
-            full[i] = expm2(&(l * h));
-        }
-        self.motor_flow = Some((h, half, full));
-        (half, full)
     }
 
     /// Re-normalizes the base quaternion of `next` and commits it, unless it is not finite.
@@ -398,7 +337,6 @@ const BUTCHER_RK5: Tableau<6> = Tableau {
     b: [7.0 / 90.0, 0.0, 32.0 / 90.0, 12.0 / 90.0, 32.0 / 90.0, 7.0 / 90.0],
 };
 
-
 /// The error of a step whose evaluation failed or whose result is not finite.
 fn diverged(e: Error, h: f64) -> Error {
     Error::Numerical {
@@ -409,32 +347,3 @@ fn diverged(e: Error, h: f64) -> Error {
         ),
     }
 }
-
-/// exp(M) of a real 2×2 matrix: with μ = tr M / 2 and s² = μ² − det M,
-/// exp(M) = e^μ (C·1 + S·(M − μ1)), C = cosh s, S = sinh s / s (s² ≥ 0), or cos and sin of √(−s²).
-fn expm2(m: &Matrix2<f64>) -> Matrix2<f64> {
-    let mu = 0.5 * m.trace();
-    let s2 = mu * mu - m.determinant();
-    let (c, s) = if s2 > 0.0 {
-        let s = s2.sqrt();
-        (s.cosh(), if s > 1e-8 { s.sinh() / s } else { 1.0 + s2 / 6.0 })
-    } else {
-        let w = (-s2).sqrt();
-        (w.cos(), if w > 1e-8 { w.sin() / w } else { 1.0 + s2 / 6.0 })
-    };
-    (Matrix2::identity() * c + (m - Matrix2::identity() * mu) * s) * mu.exp()
-}
-
-/// Applies the per-joint motor–spring flow to the deflections (θ_i − q_i, θ̇_i − q̇_i) of `x`,
-/// the link state held.
-fn apply_motor_flow(flow: &[Matrix2<f64>; NJ], x: &StateVector) -> StateVector {
-    let mut y = *x;
-    for i in 0..NJ {
-        let (q, q_dot) = (x[Q + i], x[NU + 6 + i]);
-        let v = flow[i] * Vector2::new(x[THETA + i] - q, x[THETA_DOT + i] - q_dot);
-        y[THETA + i] = q + v[0];
-        y[THETA_DOT + i] = q_dot + v[1];
-    }
-    y
-}
-

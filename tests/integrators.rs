@@ -99,8 +99,9 @@ impl Loop {
                 jacobian_transpose_torque(&p.jt, p.null_space_damping, &os, &dx, &dxd, &q_dot, &Vector7::zeros())
             }
             ControllerKind::InverseDynamics => {
-                let free = free_floating_servicer::aba::aba(&mut self.data, &nu, &Vector13::zeros(), &g, &Vector6::zeros())
-                    .unwrap();
+                let free =
+                    free_floating_servicer::aba::aba(&mut self.data, &nu, &Vector13::zeros(), &g, &Vector6::zeros())
+                        .unwrap();
                 let mu = flange_acceleration(&mut self.data, &nu, &free);
                 inverse_dynamics_torque(
                     &p.id,
@@ -226,12 +227,7 @@ const H_REFERENCE: f64 = 6.25e-5;
 #[test]
 fn integrators_meet_the_step_halving_criterion() {
     // (integrator, step, whether the criterion must hold)
-    let candidates = [
-        (Integrator::Rk4, 5e-4, true),
-        (Integrator::Rk4, 1e-3, false),
-        (Integrator::LawsonRk4, 1e-3, false),
-        (Integrator::Rk5, 1e-3, true),
-    ];
+    let candidates = [(Integrator::Rk4, 5e-4, true), (Integrator::Rk4, 1e-3, false), (Integrator::Rk5, 1e-3, true)];
     let mut failures = Vec::new();
     for (controller, flexible) in [
         (ControllerKind::JacobianTranspose, true),
@@ -241,9 +237,6 @@ fn integrators_meet_the_step_halving_criterion() {
     ] {
         let reference = run(controller, flexible, Integrator::Rk4, H_REFERENCE);
         for (integrator, h, required) in candidates {
-            if !flexible && integrator == Integrator::LawsonRk4 {
-                continue; // falls back to RK4
-            }
             let a = run(controller, flexible, integrator, h);
             let b = run(controller, flexible, integrator, h / 2.0);
             let (halving, to_reference) = (difference(&a, &b), difference(&a, &reference));
@@ -256,7 +249,8 @@ fn integrators_meet_the_step_halving_criterion() {
                 line(&to_reference)
             );
             if required && max_of(&halving) >= 1e-8 {
-                failures.push(format!("{controller:?} flexible={flexible} {integrator:?} h={h}: {:e}", max_of(&halving)));
+                failures
+                    .push(format!("{controller:?} flexible={flexible} {integrator:?} h={h}: {:e}", max_of(&halving)));
             }
         }
     }
