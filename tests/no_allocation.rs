@@ -1,18 +1,29 @@
 //! The step loop allocates nothing: advancing the closed loop and reading its outputs, for every
-//! controller, rigid and flexible, counted by a global allocator.
+//! controller, rigid and flexible, and stepping the plant with every integrator, counted per
+//! thread by a global allocator.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-use free_floating_servicer::multibody::Model;
+use free_floating_servicer::multibody::{Model, Vector7};
+use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
+use nalgebra::{UnitQuaternion, Vector3};
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// Allocations made by this thread: the test harness's own threads (and the other test)
+    /// allocate while a test runs, and must not be counted in it.
+    static THREAD_ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+fn thread_allocations() -> usize {
+    THREAD_ALLOCATIONS.with(|c| c.get())
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        THREAD_ALLOCATIONS.with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -30,14 +41,40 @@ fn advancing_and_reading_outputs_does_not_allocate() {
             let p = ServicerParameters { controller, flexible_joints: flexible, ..Default::default() };
             let mut s = Servicer::new(Model::servicer(), p).unwrap();
             s.advance(1.0).unwrap();
-            let before = ALLOCATIONS.load(Ordering::SeqCst);
+            let before = thread_allocations();
             for _ in 0..500 {
                 s.advance(3.7e-3).unwrap(); // with partial steps between grid points
                 let o = s.outputs().unwrap();
                 assert!(o.q[0].is_finite());
             }
-            let n = ALLOCATIONS.load(Ordering::SeqCst) - before;
+            let n = thread_allocations() - before;
             assert_eq!(n, 0, "{controller:?}, flexible {flexible}: {n} heap allocations in 500 steps");
+        }
+    }
+}
+
+#[test]
+fn plant_steps_do_not_allocate_with_any_integrator() {
+    // The counter sees this thread's allocations.
+    let before = thread_allocations();
+    let probe = std::hint::black_box(vec![0u8; 16]);
+    assert_eq!(thread_allocations(), before + 1, "the counting allocator missed an allocation");
+    drop(probe);
+    for integrator in [Integrator::Rk4, Integrator::Rk5] {
+        for flexible in [false, true] {
+            let config = PlantConfig { flexible, ..PlantConfig::default() };
+            let mut plant = Plant::new(Model::servicer(), config).unwrap().with_integrator(integrator);
+            let q0 = Vector7::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
+            let mut s = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), q0);
+            let input = PlantInput { motor_torque: Vector7::repeat(0.1), ..PlantInput::default() };
+            plant.step(&mut s, &input, 1e-3).unwrap();
+            let before = thread_allocations();
+            for _ in 0..500 {
+                plant.step(&mut s, &input, 1e-3).unwrap();
+            }
+            let n = thread_allocations() - before;
+            assert!(s.q()[0].is_finite());
+            assert_eq!(n, 0, "{integrator:?}, flexible {flexible}: {n} heap allocations in 500 steps");
         }
     }
 }
