@@ -23,6 +23,7 @@ import argparse
 import csv
 import json
 import math
+import os
 import pathlib
 import shutil
 import subprocess
@@ -382,7 +383,8 @@ def main():
     finally:
         shutil.rmtree(work, ignore_errors=True)
     plot(sc, out / "scaling.png")
-    raw = {"ours": k, "pinocchio": pin, "mujoco": mj, "end_to_end": e2e, "scaling": sc}
+    load = os.getloadavg()
+    raw = {"ours": k, "pinocchio": pin, "mujoco": mj, "end_to_end": e2e, "scaling": sc, "loadavg": load}
     (out / "raw.json").write_text(json.dumps(raw, indent=1, default=str))
 
     mj_rk4 = mj["RK4"]["us_per_step"]  # µs per simulated ms, the reference of the last column
@@ -445,7 +447,10 @@ def main():
               f"inequality and was changed by MuJoCo's balanceinertia to {l4['moments_mujoco']}.",
               f"Pinocchio: the model of its URDF parser (free flyer), rebuilt in C++; its C++ aba equals the Python "
               f"one to {pin['max_diff_cpp_vs_python_aba']:.1e}. Rows 'per simulated ms' divide by MuJoCo's RK4 step "
-              f"at 1 ms ({mj_rk4:.2f} µs)."]
+              f"at 1 ms ({mj_rk4:.2f} µs).",
+              f"Machine: {os.cpu_count()} cores, load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} "
+              f"(1 / 5 / 15 min) at the end of the run: with other work on the cores, two instances on two threads "
+              f"cannot run in parallel, and whole-run figures are slower than the fastest batches."]
     md = "\n".join(lines) + "\n"
     (out / "results.md").write_text(md)
     print()
