@@ -266,10 +266,9 @@ impl Plant {
         let mut k = [StateVector::zeros(); S];
         for i in 0..S {
             let mut xi = x;
-            for j in 0..i {
-                let a = tableau.a[i][j];
+            for (kj, &a) in k.iter().zip(&tableau.a[i]).take(i) {
                 if a != 0.0 {
-                    xi += k[j] * (a * h);
+                    xi += kj * (a * h);
                 }
             }
             k[i] = if i == 0 {
@@ -279,8 +278,8 @@ impl Plant {
             };
         }
         let mut next = x;
-        for i in 0..S {
-            next += k[i] * (tableau.b[i] * h);
+        for (ki, &b) in k.iter().zip(&tableau.b) {
+            next += ki * (b * h);
         }
         self.finish_step(state, next, h)
     }
