@@ -91,6 +91,25 @@ pub struct PlantConfig {
     pub gravity: Vector3<f64>,
 }
 
+/// Time integration of the plant (one step of size h, inputs held constant over it).
+///
+/// Measured on the default 12 s closed loop (`tests/integrators.rs`; figures in the README's
+/// Speed section). The joint modes of the default arm at q0 lie at 32–141 Hz (ωh ≤ 0.9 at 1 ms):
+/// resolved, so the step is limited by accuracy, not stability. They are mostly link motion (the
+/// wrist links' effective inertias, 0.007–0.014 kg·m², are 7–13× below the motors' 0.1), which is
+/// why integrating the motor–spring subsystem apart does not help (a Lawson RK4 with the exact
+/// motor flow was 500× less accurate than RK4 at 1 ms and was dropped).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Integrator {
+    /// Classical fourth-order Runge–Kutta, 4 evaluations of the dynamics per step: the reference.
+    #[default]
+    Rk4,
+    /// Butcher's fifth-order Runge–Kutta method, 6 evaluations per step. At 1 ms it meets the
+    /// step-halving criterion of the default closed loop with both impedance controllers
+    /// (≤ 2e-10, the round-off of the run), where RK4 needs 0.5 ms (8 evaluations).
+    Rk5,
+}
+
 /// Inputs held constant over an integration step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantInput {
@@ -112,6 +131,8 @@ pub struct Plant {
     pub config: PlantConfig,
     /// Configuration (c, quaternion, q) whose forward kinematics `data` holds.
     kinematics_of: Option<[f64; 14]>,
+    /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
+    integrator: Integrator,
 }
 
 impl Plant {
@@ -121,7 +142,18 @@ impl Plant {
             let g = config.gravity;
             return Err(Error::invalid("gravity", format!("({}, {}, {})", g.x, g.y, g.z), "must be finite"));
         }
-        Ok(Self { model, data: Data::default(), config, kinematics_of: None })
+        Ok(Self { model, data: Data::default(), config, kinematics_of: None, integrator: Integrator::Rk4 })
+    }
+
+    /// The same plant integrated by `integrator` in [`Plant::step`].
+    pub fn with_integrator(mut self, integrator: Integrator) -> Self {
+        self.integrator = integrator;
+        self
+    }
+
+    /// The method of [`Plant::step`].
+    pub fn integrator(&self) -> Integrator {
+        self.integrator
     }
 
     /// Forward kinematics and twists of `state` into the workspace ([`Plant::data`]).
@@ -199,31 +231,64 @@ impl Plant {
         Ok(dx)
     }
 
-    /// One classical Runge–Kutta step of size `h` with inputs held constant; the base quaternion
-    /// is re-normalized at the end of the step. No heap allocation.
+    /// One classical Runge–Kutta step of size `h` with inputs held constant, whatever
+    /// [`Plant::integrator`] says (the reference); the base quaternion is re-normalized at the end
+    /// of the step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
-        let x = state.0;
-        let diverged = |e: Error| {
-            Error::Numerical {
-            context: "plant step".into(),
-            reason: format!(
-                "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
-                 and torques, or RK4 with step {h:e} s is too coarse for the joint stiffness/damping (reduce integrationStep)"
-            ),
+        self.step_explicit(state, input, h, &RK4)
+    }
+
+    /// One step of size `h` of the selected [`Integrator`], inputs held constant; the base
+    /// quaternion is re-normalized at the end of the step. No heap allocation.
+    pub fn step(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
+        match self.integrator {
+            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4),
+            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5),
         }
-        };
-        let k1 = self.derivative(state, input).map_err(diverged)?;
-        let k2 = self.derivative(&PlantState(x + k1 * (0.5 * h)), input).map_err(diverged)?;
-        let k3 = self.derivative(&PlantState(x + k2 * (0.5 * h)), input).map_err(diverged)?;
-        let k4 = self.derivative(&PlantState(x + k3 * h), input).map_err(diverged)?;
-        let mut next = PlantState(x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0));
+    }
+
+    /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant);
+    /// the base quaternion is re-normalized at the end of the step. No heap allocation.
+    fn step_explicit<const S: usize>(
+        &mut self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        h: f64,
+        tableau: &Tableau<S>,
+    ) -> Result<()> {
+        let x = state.0;
+        let diverged = |e: Error| diverged(e, h);
+        let mut k = [StateVector::zeros(); S];
+        for i in 0..S {
+            let mut xi = x;
+            for (kj, &a) in k.iter().zip(&tableau.a[i]).take(i) {
+                if a != 0.0 {
+                    xi += kj * (a * h);
+                }
+            }
+            k[i] = if i == 0 {
+                self.derivative(state, input).map_err(diverged)?
+            } else {
+                self.derivative(&PlantState(xi), input).map_err(diverged)?
+            };
+        }
+        let mut next = x;
+        for (ki, &b) in k.iter().zip(&tableau.b) {
+            next += ki * (b * h);
+        }
+        self.finish_step(state, next, h)
+    }
+
+    /// Re-normalizes the base quaternion of `next` and commits it, unless it is not finite.
+    fn finish_step(&mut self, state: &mut PlantState, next: StateVector, h: f64) -> Result<()> {
+        let mut next = PlantState(next);
         let r = next.base_orientation();
         next.set_base_orientation(&r);
         if !next.0.iter().all(|v| v.is_finite()) {
-            return Err(diverged(Error::Numerical {
-                context: "plant step".into(),
-                reason: "state became non-finite".into(),
-            }));
+            return Err(diverged(
+                Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() },
+                h,
+            ));
         }
         *state = next;
         Ok(())
@@ -238,5 +303,41 @@ impl Plant {
             e += self.config.elasticity.energy(&state.theta(), &state.q(), &state.theta_dot());
         }
         e - self.model.total_mass() * self.config.gravity.dot(&crate::centroidal::center_of_mass(&self.data))
+    }
+}
+
+/// Butcher tableau of an explicit Runge–Kutta method with `S` stages.
+struct Tableau<const S: usize> {
+    a: [[f64; S]; S],
+    b: [f64; S],
+}
+
+/// The classical fourth-order method.
+const RK4: Tableau<4> = Tableau {
+    a: [[0.0; 4], [0.5, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]],
+    b: [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
+};
+
+/// Butcher's fifth-order method with six stages (Butcher 2008, §236).
+const BUTCHER_RK5: Tableau<6> = Tableau {
+    a: [
+        [0.0; 6],
+        [0.25, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.125, 0.125, 0.0, 0.0, 0.0, 0.0],
+        [0.0, -0.5, 1.0, 0.0, 0.0, 0.0],
+        [3.0 / 16.0, 0.0, 0.0, 9.0 / 16.0, 0.0, 0.0],
+        [-3.0 / 7.0, 2.0 / 7.0, 12.0 / 7.0, -12.0 / 7.0, 8.0 / 7.0, 0.0],
+    ],
+    b: [7.0 / 90.0, 0.0, 32.0 / 90.0, 12.0 / 90.0, 32.0 / 90.0, 7.0 / 90.0],
+};
+
+/// The error of a step whose evaluation failed or whose result is not finite.
+fn diverged(e: Error, h: f64) -> Error {
+    Error::Numerical {
+        context: "plant step".into(),
+        reason: format!(
+            "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
+             and torques, or the integration step {h:e} s is too coarse for the joint stiffness/damping (reduce integrationStep)"
+        ),
     }
 }

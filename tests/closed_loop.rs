@@ -508,7 +508,7 @@ fn external_torque_is_sampled_and_held() {
     i.tau_command = Vector7::from([0.5, -0.2, 0.1, 0.3, 0.0, 0.01, -0.01]);
     s.set_inputs(i);
     s.advance(1.5e-3).unwrap();
-    // The instant at 0 was sampled before the command was set; the one at 1 ms sees it.
+    // The command set before the first step is the torque from t = 0 on (held at 1.5 ms).
     assert_eq!(s.outputs().unwrap().tau, i.tau_command);
     assert!(s.outputs().unwrap().qd.norm() > 0.0);
     // Target inputs are unused with the built-in trajectory: a zero quaternion there is no error.

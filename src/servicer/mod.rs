@@ -6,8 +6,8 @@
 //! [`Servicer::clone`] and [`Servicer::save`] / [`Servicer::load`] save and restore the complete
 //! state.
 //!
-//! **Time grid.** The plant is integrated with RK4 on the grid t_j = j·h from the start (h the
-//! integration step, a divisor of the control period T). The controller samples state and
+//! **Time grid.** The plant is integrated (RK5 or RK4, `docs/model.md` §3) on the grid t_j = j·h
+//! from the start (h the integration step, a divisor of the control period T). The controller samples state and
 //! inputs at t_k = k·T and holds its torque (zero-order hold) until t_{k+1}; the flange wrench
 //! input `Fe` is sampled the same way at every grid point.
 //!
@@ -28,8 +28,8 @@ mod snapshot;
 pub use inputs::{initial_flange_pose, input_table, ServicerInputs};
 pub use outputs::Outputs;
 pub use parameters::{
-    parameter_table, ControllerKind, ServicerParameters, TrajectoryMode, AUTO_STEP_FLEXIBLE, AUTO_STEP_RIGID,
-    MAX_SUBSTEPS,
+    parameter_table, ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP,
+    AUTO_STEP_RK4_FLEXIBLE, MAX_SUBSTEPS,
 };
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -43,7 +43,7 @@ use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
 use crate::multibody::{Model, Vector13, Vector7};
-use crate::plant::{Plant, PlantConfig, PlantInput, PlantState};
+use crate::plant::{Plant, PlantInput, PlantState};
 use crate::reduced::{base_momentum, reduced_dynamics};
 use crate::rnea::{nonlinear_effects, rnea};
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
@@ -105,9 +105,7 @@ impl Servicer {
         params.validate()?;
         let (p0, r0) = initial_flange_pose(&model, &params.q0);
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
-        let config =
-            PlantConfig { flexible: params.flexible_joints, elasticity: params.elasticity, gravity: params.gravity };
-        let plant = Plant::new(model, config)?;
+        let plant = Plant::new(model, params.plant_config())?.with_integrator(params.effective_integrator());
         let target = TargetSample::at_rest(p0, r0);
         let state = LoopState {
             grid: PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0),
@@ -216,23 +214,40 @@ impl Servicer {
         let tol = self.tol();
         while (self.state.grid_index + 1) as f64 * self.h <= t_end + tol {
             if self.sample_pending() {
-                self.take_sample()?;
+                self.take_sample().map_err(|e| self.diverged(e))?;
             }
             let input = PlantInput {
                 motor_torque: self.state.held.torque,
                 base_wrench: Vector6::zeros(),
                 flange_wrench: self.state.held_fe,
             };
-            self.plant.step_rk4(&mut self.state.grid, &input, self.h)?;
+            self.plant.step(&mut self.state.grid, &input, self.h)?;
             self.state.grid_index += 1;
         }
         // A grid point strictly inside this step's interval is sampled with this step's inputs;
         // one at its end waits for the next step's.
         if self.sample_pending() && self.grid_time() < t_end - tol {
-            self.take_sample()?;
+            self.take_sample().map_err(|e| self.diverged(e))?;
         }
         self.state.time = t_end;
         Ok(())
+    }
+
+    /// A numerical failure of the controller during a step means that the integrated state has
+    /// diverged (the initial state is sound): say so, with the remedies.
+    fn diverged(&self, e: Error) -> Error {
+        match e {
+            Error::Numerical { context, reason } => Error::Numerical {
+                context: format!("controller at t = {} s", self.grid_time()),
+                reason: format!(
+                    "{context}: {reason}. The state has diverged: either the closed loop is unstable for these gains, \
+                     joint parameters and torques, or the integration step {:e} s is too coarse for the joint \
+                     stiffness/damping (reduce integrationStep)",
+                    self.h
+                ),
+            },
+            other => other,
+        }
     }
 
     fn grid_time(&self) -> f64 {
@@ -385,8 +400,8 @@ impl Servicer {
         Ok(law(&k))
     }
 
-    /// Plant state at the current time: the grid state, or a partial RK4 step from it with the
-    /// held torque and wrench.
+    /// Plant state at the current time: the grid state, or a partial integration step from it
+    /// with the held torque and wrench.
     pub fn current_state(&mut self) -> Result<PlantState> {
         let dt = self.state.time - self.grid_time();
         let mut s = self.state.grid;
@@ -396,7 +411,7 @@ impl Servicer {
                 base_wrench: Vector6::zeros(),
                 flange_wrench: self.state.held_fe,
             };
-            self.plant.step_rk4(&mut s, &input, dt)?;
+            self.plant.step(&mut s, &input, dt)?;
         }
         Ok(s)
     }

@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 use crate::flexible_joint::JointElasticity;
 use crate::fmu::variables::{Value, Var, Variability};
 use crate::multibody::Vector7;
+use crate::plant::{Integrator, PlantConfig};
 use crate::trajectory::ManeuverParameters;
 
 /// Which torque reaches the motors (`controller` parameter).
@@ -58,6 +59,28 @@ impl TrajectoryMode {
     }
 }
 
+/// Which method integrates the plant (`integrator` parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IntegratorChoice {
+    /// 0: RK5 for flexible joints, RK4 for rigid ones (each at 1 ms with the automatic step).
+    Automatic = 0,
+    /// 1: classical RK4, the reference (automatic step 0.5 ms flexible, 1 ms rigid).
+    Rk4 = 1,
+    /// 2: Butcher's RK5 (automatic step 1 ms).
+    Rk5 = 2,
+}
+
+impl IntegratorChoice {
+    pub fn from_index(i: i64) -> Result<Self> {
+        match i {
+            0 => Ok(Self::Automatic),
+            1 => Ok(Self::Rk4),
+            2 => Ok(Self::Rk5),
+            other => Err(Error::invalid("integrator", other, "expected 0 (automatic), 1 (RK4) or 2 (RK5)")),
+        }
+    }
+}
+
 /// Every parameter of the closed loop. The values of [`Default`] are the start values of
 /// [`parameter_table`]; nothing else holds them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -76,17 +99,20 @@ pub struct ServicerParameters {
     pub q0: Vector7,
     /// Uniform gravity (m/s², inertial).
     pub gravity: Vector3<f64>,
-    /// RK4 step (s), a divisor of the control period; 0 = automatic ([`AUTO_STEP_RIGID`],
-    /// [`AUTO_STEP_FLEXIBLE`]).
+    /// The plant's integration method.
+    pub integrator: IntegratorChoice,
+    /// Integration step (s), a divisor of the control period; 0 = automatic
+    /// ([`ServicerParameters::effective_integration_step`]).
     pub integration_step: f64,
     pub maneuver: ManeuverParameters,
 }
 
-/// Automatic integration steps (`integrationStep = 0`). Halving them changes every output of
-/// the default 12 s run by ≤ 1e-12 (rigid) and ≤ 1.5e-9 (flexible, ID), inside the 1e-8 of
-/// `docs/model.md` §3 (test `automatic_integration_step_is_converged`).
-pub const AUTO_STEP_RIGID: f64 = 1e-3;
-pub const AUTO_STEP_FLEXIBLE: f64 = 5e-4;
+/// Automatic integration steps (`integrationStep = 0`): 1 ms, except RK4 with flexible joints
+/// (0.5 ms: at 1 ms RK4 misses the accuracy criterion with the inverse-dynamics controller).
+/// Halving them changes every output of the default 12 s run by less than the 1e-8 of
+/// `docs/model.md` §3 (tests `automatic_integration_step_is_converged`, `tests/integrators.rs`).
+pub const AUTO_STEP: f64 = 1e-3;
+pub const AUTO_STEP_RK4_FLEXIBLE: f64 = 5e-4;
 /// At most this many integration steps per control period (bounds the work of one period).
 pub const MAX_SUBSTEPS: u64 = 1000;
 
@@ -212,13 +238,22 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .range(-100.0, 100.0)
             .unit("m/s2")
             .describe("Uniform gravity in the inertial frame (0 in orbit)"),
+        Var::integer("integrator", |p: &P, _| p.integrator as i32)
+            .try_set_integer(|p, _, v| {
+                p.integrator = IntegratorChoice::from_index(v.into()).map_err(|e| e.to_string())?;
+                Ok(())
+            })
+            .fixed()
+            .start(0)
+            .range(0.0, 2.0)
+            .describe("Plant integration method: 0 automatic (RK5 for flexible joints, RK4 for rigid), 1 RK4 (the reference), 2 RK5"),
         Var::real("integrationStep", |p: &P, _| p.integration_step)
             .set_real(|p, _, v| p.integration_step = v)
             .fixed()
             .start(0.0)
             .range(0.0, 1.0)
             .unit("s")
-            .describe("RK4 step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms rigid, 0.5 ms flexible)"),
+            .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints)"),
         Var::real("maneuver.start", |p: &P, _| p.maneuver.start)
             .set_real(|p, _, v| p.maneuver.start = v)
             .fixed()
@@ -286,9 +321,15 @@ impl ServicerParameters {
             },
             q0: Vector7::zeros(),
             gravity: Vector3::zeros(),
+            integrator: IntegratorChoice::Automatic,
             integration_step: 0.0,
             maneuver: ManeuverParameters { start: 0.0, duration: 0.0, displacement: Vector3::zeros(), rotation: 0.0 },
         }
+    }
+
+    /// The plant these parameters describe (joints, elasticity, gravity).
+    pub fn plant_config(&self) -> PlantConfig {
+        PlantConfig { flexible: self.flexible_joints, elasticity: self.elasticity, gravity: self.gravity }
     }
 
     /// The control law selected by `controller`, with its gains.
@@ -300,12 +341,23 @@ impl ServicerParameters {
         }
     }
 
-    /// The RK4 step actually used.
+    /// The integration method actually used.
+    pub fn effective_integrator(&self) -> Integrator {
+        match (self.integrator, self.flexible_joints) {
+            (IntegratorChoice::Automatic, true) | (IntegratorChoice::Rk5, _) => Integrator::Rk5,
+            (IntegratorChoice::Automatic, false) | (IntegratorChoice::Rk4, _) => Integrator::Rk4,
+        }
+    }
+
+    /// The integration step actually used.
     pub fn effective_integration_step(&self) -> f64 {
         if self.integration_step > 0.0 {
             self.integration_step
         } else {
-            let auto = if self.flexible_joints { AUTO_STEP_FLEXIBLE } else { AUTO_STEP_RIGID };
+            let auto = match (self.effective_integrator(), self.flexible_joints) {
+                (Integrator::Rk4, true) => AUTO_STEP_RK4_FLEXIBLE,
+                (Integrator::Rk4, false) | (Integrator::Rk5, _) => AUTO_STEP,
+            };
             // Never longer than the control period.
             auto.min(self.control_period)
         }

@@ -1,0 +1,127 @@
+//! Accuracy of the plant integrators (parameter `integrator`) in the default 12 s closed loop,
+//! through the `Servicer` itself: per method and step, the criterion of `docs/model.md` §3
+//! (halving the step changes every output by < 1e-8 of its scale: 1 m, 1 rad, 1 N·m) and the
+//! distance to a fine RK4 reference.
+//!
+//! `cargo test --release --test integrators -- --nocapture` prints the table per output group.
+
+use free_floating_servicer::multibody::Model;
+use free_floating_servicer::servicer::{ControllerKind, IntegratorChoice, Outputs, Servicer, ServicerParameters};
+use nalgebra::UnitQuaternion;
+
+/// Output groups of `docs/model.md` §5 compared by the criterion.
+const GROUPS: [&str; 9] = ["tau", "tauJoint", "q", "qd", "base", "ee", "error", "momentum", "sigmaMin"];
+
+fn groups(o: &Outputs) -> [Vec<f64>; 9] {
+    let quat = |q: &UnitQuaternion<f64>| vec![q.w, q.i, q.j, q.k];
+    [
+        o.tau.as_slice().to_vec(),
+        o.tau_joint.as_slice().to_vec(),
+        o.q.as_slice().to_vec(),
+        o.qd.as_slice().to_vec(),
+        [
+            o.base_position.as_slice(),
+            &quat(&o.base_orientation),
+            o.base_velocity.as_slice(),
+            o.base_angular_velocity.as_slice(),
+        ]
+        .concat(),
+        [o.ee_position.as_slice(), &quat(&o.ee_orientation)].concat(),
+        [o.error_position.as_slice(), o.error_orientation.as_slice()].concat(),
+        [o.momentum_linear.as_slice(), o.momentum_angular.as_slice()].concat(),
+        vec![o.sigma_min],
+    ]
+}
+
+/// The outputs every 10 ms over the default 12 s run.
+fn run(controller: ControllerKind, flexible: bool, integrator: IntegratorChoice, h: f64) -> Vec<[Vec<f64>; 9]> {
+    let p = ServicerParameters {
+        controller,
+        flexible_joints: flexible,
+        integrator,
+        integration_step: h,
+        ..ServicerParameters::default()
+    };
+    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    (0..1200)
+        .map(|_| {
+            s.advance(1e-2).unwrap();
+            groups(&s.outputs().unwrap())
+        })
+        .collect()
+}
+
+/// Largest absolute difference per output group.
+fn difference(a: &[[Vec<f64>; 9]], b: &[[Vec<f64>; 9]]) -> [f64; 9] {
+    let mut worst = [0.0f64; 9];
+    for (x, y) in a.iter().zip(b) {
+        for g in 0..9 {
+            for (u, v) in x[g].iter().zip(&y[g]) {
+                worst[g] = worst[g].max((u - v).abs());
+            }
+        }
+    }
+    worst
+}
+
+fn max_of(d: &[f64; 9]) -> f64 {
+    d.iter().fold(0.0f64, |m, v| m.max(*v))
+}
+
+fn line(d: &[f64; 9]) -> String {
+    GROUPS.iter().zip(d).map(|(g, v)| format!("{g} {v:.1e}")).collect::<Vec<_>>().join(", ")
+}
+
+/// Fine RK4 reference: 1/16 ms. Halving it further changes the outputs by no more than the
+/// round-off of the run (≈ 2e-10 on tauJoint = K(θ − q), K = 1.5e4, ≤ 2e-12 elsewhere).
+const H_REFERENCE: f64 = 6.25e-5;
+
+/// Every method at the step the automatic choice uses meets the criterion in the default run,
+/// for both impedance controllers, rigid and flexible; the table (halving change, distance to the
+/// fine RK4 reference) is printed for each candidate, including RK4 at 1 ms with flexible joints,
+/// which misses it with the inverse-dynamics controller (so it is not an automatic choice).
+#[test]
+fn integrators_meet_the_step_halving_criterion() {
+    use IntegratorChoice::{Rk4, Rk5};
+    // (integrator, step, flexible joints, whether the criterion must hold)
+    let candidates =
+        [(Rk4, 5e-4, true, true), (Rk4, 1e-3, true, false), (Rk5, 1e-3, true, true), (Rk4, 1e-3, false, true)];
+    let mut failures = Vec::new();
+    for controller in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
+        for flexible in [true, false] {
+            let reference = run(controller, flexible, Rk4, H_REFERENCE);
+            for (integrator, h, _, required) in candidates.iter().filter(|c| c.2 == flexible) {
+                let a = run(controller, flexible, *integrator, *h);
+                let b = run(controller, flexible, *integrator, h / 2.0);
+                let (halving, to_reference) = (difference(&a, &b), difference(&a, &reference));
+                eprintln!(
+                    "{controller:?} flexible={flexible} {integrator:?} h={h:e}: halving changes outputs by {:.2e} ({}); \
+                     distance to RK4 at {H_REFERENCE:e}: {:.2e} ({})",
+                    max_of(&halving),
+                    line(&halving),
+                    max_of(&to_reference),
+                    line(&to_reference)
+                );
+                if *required && max_of(&halving) >= 1e-8 {
+                    failures.push(format!(
+                        "{controller:?} flexible={flexible} {integrator:?} h={h}: {:e}",
+                        max_of(&halving)
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "criterion not met: {failures:?}");
+}
+
+/// The automatic choice is RK5 at 1 ms with flexible joints and RK4 at 1 ms with rigid ones.
+#[test]
+fn the_automatic_choice() {
+    use free_floating_servicer::plant::Integrator;
+    for (flexible, method) in [(true, Integrator::Rk5), (false, Integrator::Rk4)] {
+        let p = ServicerParameters { flexible_joints: flexible, ..ServicerParameters::default() };
+        assert_eq!((p.effective_integrator(), p.effective_integration_step()), (method, 1e-3));
+    }
+    let p = ServicerParameters { integrator: IntegratorChoice::Rk4, ..ServicerParameters::default() };
+    assert_eq!(p.effective_integration_step(), 5e-4);
+}
