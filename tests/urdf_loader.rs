@@ -43,8 +43,9 @@ fn a_missing_file_is_named() {
 #[test]
 fn malformed_xml_is_an_error() {
     expect_error("<robot name=\"x\"><link name=\"a\">", "XML", "malformed");
-    expect_error("not xml at all", "XML", "malformed");
-    expect_error("", "XML", "malformed");
+    expect_error("not xml at all", "XML", "not a URDF");
+    expect_error("", "XML", "not a URDF");
+    expect_error("<robot><link name=\"a\"></robot>", "XML", "does not match");
 }
 
 #[test]

@@ -176,17 +176,12 @@ impl ServicerFmu {
     /// The robot model named by `urdf` in the resources folder (cached by path).
     fn model(&mut self, log: &dyn ModelLog) -> Result<Model, ModelError> {
         let path = match &self.resource_dir {
-            Some(dir) => dir.join(&self.urdf),
             None if self.urdf == DEFAULT_URDF => {
                 log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
                 return Ok(Model::servicer());
             }
-            None => {
-                return Err(err(format!(
-                    "urdf = \"{}\" cannot be found: the importer gave no fmuResourceLocation",
-                    self.urdf
-                )))
-            }
+            // Which names may be opened: the one rule of crate::multibody::urdf (README "URDF files").
+            dir => crate::multibody::urdf::resolve_urdf_path(dir.as_deref(), &self.urdf).map_err(err)?,
         };
         let key = path.display().to_string();
         if let Some((k, m)) = &self.loaded {

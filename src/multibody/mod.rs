@@ -5,7 +5,7 @@
 
 mod data;
 mod model;
-mod urdf;
+pub mod urdf;
 
 pub use data::Data;
 pub use model::{Body, Joint, Model, NJ, NV};

@@ -62,14 +62,21 @@ pub struct Model {
 
 impl Model {
     /// Loads a model from a URDF file. See [`Model::from_urdf_str`] for what is accepted.
+    ///
+    /// Only a regular file is read, without blocking and up to
+    /// [`MAX_URDF_BYTES`](super::urdf::MAX_URDF_BYTES) (see [`super::urdf::read_urdf_file`]);
+    /// which names may be given is decided by [`super::urdf::resolve_urdf_path`].
     pub fn from_urdf_file(path: &std::path::Path) -> Result<Self> {
-        let label = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| crate::Error::urdf(&label, "file", format!("cannot be read: {e}")))?;
+        let label = super::urdf::shown_path(&path.to_string_lossy());
+        let text = super::urdf::read_urdf_file(path, &label)?;
         Self::from_urdf_str(&text, &label)
     }
 
     /// Loads a model from URDF text; `file` names the source in error messages.
+    ///
+    /// The text is checked first by a bounded, non-recursive pass (size, nesting depth, element
+    /// and attribute counts: [`super::urdf`]), so no input can exhaust the stack or take
+    /// seconds and gigabytes.
     ///
     /// Accepted: a tree whose movable joints form one serial chain of [`NJ`] revolute (or
     /// continuous) joints from a floating root link; fixed joints anywhere (their child links

@@ -1,4 +1,13 @@
 //! URDF → [`Model`]: one serial chain of revolute joints on a floating root, fixed links lumped.
+//!
+//! Reading is bounded before any recursive code runs: [`resolve_urdf_path`] decides which file
+//! a `urdf` name may open, [`read_urdf_file`] reads only regular files without blocking and up
+//! to [`MAX_URDF_BYTES`], and a streaming, non-recursive pass (`xml`) enforces the size, depth
+//! and count limits and hands urdf-rs a canonical copy of exactly the tree it checked. Names
+//! from the file that appear in error messages are sanitized and shortened ([`shown`]).
+
+mod file;
+mod xml;
 
 use std::collections::HashMap;
 
@@ -6,6 +15,69 @@ use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::model::{Body, Joint, Model, NJ};
 use crate::error::{Error, Result};
+
+pub use file::{read_urdf_file, resolve_urdf_path, MAX_NAME_BYTES};
+pub use xml::{MAX_ATTRIBUTES, MAX_ATTRIBUTE_BYTES, MAX_DEPTH, MAX_ELEMENTS, MAX_URDF_BYTES};
+
+/// Longest name from a URDF quoted in a message (longer ones are cut, marked with `…`).
+pub const MAX_SHOWN_CHARS: usize = 64;
+
+/// A name read from a URDF, fit for a log message: control and other non-printing characters
+/// escaped, at most [`MAX_SHOWN_CHARS`] characters.
+pub fn shown(name: &str) -> String {
+    cut(name, MAX_SHOWN_CHARS)
+}
+
+/// A file name given by the user, fit for a message (escaped, at most 256 characters).
+pub(crate) fn shown_path(name: &str) -> String {
+    cut(name, 256)
+}
+
+fn cut(s: &str, max: usize) -> String {
+    let mut out = String::new();
+    for (n, c) in s.chars().enumerate() {
+        if n == max {
+            out.push('…');
+            break;
+        }
+        if c.is_control() || invisible(c) {
+            out.extend(c.escape_unicode());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// At most 8 names, each [`shown`], for a message listing several.
+fn shown_list<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    let mut v: Vec<String> = Vec::new();
+    let mut more = 0usize;
+    for n in names {
+        if v.len() < 8 {
+            v.push(format!("'{}'", shown(n)));
+        } else {
+            more += 1;
+        }
+    }
+    if more > 0 {
+        v.push(format!("and {more} more"));
+    }
+    format!("[{}]", v.join(", "))
+}
+
+/// Zero-width and bidirectional-control characters, which can make a message read differently.
+fn invisible(c: char) -> bool {
+    matches!(c, '\u{200b}'..='\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2060}'..='\u{206f}' | '\u{feff}')
+}
+
+fn link(name: &str) -> String {
+    format!("link '{}'", shown(name))
+}
+
+fn joint(name: &str) -> String {
+    format!("joint '{}'", shown(name))
+}
 
 fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let rot = UnitQuaternion::from_euler_angles(p.rpy[0], p.rpy[1], p.rpy[2]);
@@ -55,7 +127,7 @@ fn check_finite(file: &str, element: &str, values: &[f64]) -> Result<()> {
 /// Checks positive mass and a symmetric positive-definite inertia; returns a warning when the
 /// principal moments violate the triangle inequality (positive definite but not realizable).
 fn check_body(file: &str, body: &Body) -> Result<Option<String>> {
-    let element = format!("link '{}'", body.name);
+    let element = link(&body.name);
     if !(body.mass > 0.0) {
         return Err(Error::urdf(file, element, format!("mass must be positive for a moving body, got {}", body.mass)));
     }
@@ -75,17 +147,18 @@ fn check_body(file: &str, body: &Body) -> Result<Option<String>> {
     let tol = 1e-12 * (a + b + c);
     if a > b + c + tol || b > a + c + tol || c > a + b + tol {
         return Ok(Some(format!(
-            "link '{}': inertia violates the triangle inequality (principal moments {a}, {b}, {c} kg·m²): \
+            "{}: inertia violates the triangle inequality (principal moments {a}, {b}, {c} kg·m²): \
              positive definite but not physically realizable; kept as given",
-            body.name
+            link(&body.name)
         )));
     }
     Ok(None)
 }
 
 pub(super) fn build(text: &str, file: &str) -> Result<Model> {
-    let robot =
-        urdf_rs::read_from_string(text).map_err(|e| Error::urdf(file, "XML", format!("malformed URDF: {e}")))?;
+    let canonical = xml::canonical(text, file)?;
+    let robot = urdf_rs::read_from_string(&canonical)
+        .map_err(|e| Error::urdf(file, "XML", format!("malformed URDF: {}", cut(&e.to_string(), 200))))?;
     if robot.links.is_empty() {
         return Err(Error::urdf(file, "robot", "no <link> element"));
     }
@@ -98,14 +171,14 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
     let mut parent_of: HashMap<&str, &urdf_rs::Joint> = HashMap::new();
     let mut children: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
     for j in &robot.joints {
-        let element = format!("joint '{}'", j.name);
-        for (role, link) in [("parent", &j.parent.link), ("child", &j.child.link)] {
-            if !links.contains_key(link.as_str()) {
-                return Err(Error::urdf(file, element.clone(), format!("{role} link '{link}' is not defined")));
+        let element = joint(&j.name);
+        for (role, name) in [("parent", &j.parent.link), ("child", &j.child.link)] {
+            if !links.contains_key(name.as_str()) {
+                return Err(Error::urdf(file, element.clone(), format!("{role} {} is not defined", link(name))));
             }
         }
         if parent_of.insert(j.child.link.as_str(), j).is_some() {
-            return Err(Error::urdf(file, element, format!("link '{}' has two parent joints", j.child.link)));
+            return Err(Error::urdf(file, element, format!("{} has two parent joints", link(&j.child.link))));
         }
         children.entry(j.parent.link.as_str()).or_default().push(j);
     }
@@ -113,7 +186,13 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
     let root = match roots.as_slice() {
         [r] => *r,
         [] => return Err(Error::urdf(file, "robot", "no root link (the joints form a cycle)")),
-        many => return Err(Error::urdf(file, "robot", format!("several root links {many:?}: not one tree"))),
+        many => {
+            return Err(Error::urdf(
+                file,
+                "robot",
+                format!("several root links {}: not one tree", shown_list(many.iter().copied())),
+            ))
+        }
     };
 
     // Walk the chain body by body. A body is a link plus everything fixed to it.
@@ -133,22 +212,17 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
         while let Some((name, pose_in_body)) = stack.pop() {
             visited += 1;
             if visited > robot.links.len() {
-                return Err(Error::urdf(file, format!("link '{name}'"), "the joints form a cycle"));
+                return Err(Error::urdf(file, link(name), "the joints form a cycle"));
             }
-            let link = links[name];
-            let inertial = &link.inertial;
+            let inertial = &links[name].inertial;
             let i = &inertial.inertia;
             check_finite(
                 file,
-                &format!("link '{name}' <inertial>"),
+                &format!("{} <inertial>", link(name)),
                 &[inertial.mass.value, i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz],
             )?;
             if inertial.mass.value < 0.0 {
-                return Err(Error::urdf(
-                    file,
-                    format!("link '{name}'"),
-                    format!("negative mass {}", inertial.mass.value),
-                ));
+                return Err(Error::urdf(file, link(name), format!("negative mass {}", inertial.mass.value)));
             }
             if inertial.mass.value > 0.0 {
                 let origin = pose(&inertial.origin);
@@ -162,7 +236,7 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
                 leaves.push((name.to_string(), pose_in_body));
             }
             for j in kids {
-                let element = format!("joint '{}'", j.name);
+                let element = joint(&j.name);
                 check_finite(
                     file,
                     &element,
@@ -197,7 +271,7 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
         }
         bodies.push(body);
         if let Some((j, origin)) = incoming {
-            let element = format!("joint '{}'", j.name);
+            let element = joint(&j.name);
             let axis = Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
             check_finite(file, &element, axis.as_slice())?;
             let axis =
@@ -226,16 +300,14 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
                     match leaves.as_slice() {
                         [] => (Isometry3::identity(), body_name),
                         [(n, p)] => (*p, n.clone()),
-                        many => {
-                            return Err(Error::urdf(
-                                file,
-                                format!("link '{body_name}'"),
-                                format!(
-                                    "ambiguous flange: several leaf links {:?} are fixed to the last link; name one 'flange'",
-                                    many.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>()
-                                ),
-                            ))
-                        }
+                        many => return Err(Error::urdf(
+                            file,
+                            link(&body_name),
+                            format!(
+                                "ambiguous flange: several leaf links {} are fixed to the last link; name one 'flange'",
+                                shown_list(many.iter().map(|(n, _)| n.as_str()))
+                            ),
+                        )),
                     }
                 };
                 break;
@@ -248,10 +320,10 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             many => {
                 return Err(Error::urdf(
                     file,
-                    format!("link '{body_name}'"),
+                    link(&body_name),
                     format!(
-                        "branching tree: the serial chain splits into movable joints {:?}",
-                        many.iter().map(|(j, _)| j.name.as_str()).collect::<Vec<_>>()
+                        "branching tree: the serial chain splits into movable joints {}",
+                        shown_list(many.iter().map(|(j, _)| j.name.as_str()))
                     ),
                 ))
             }
@@ -262,9 +334,10 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             file,
             "robot",
             format!(
-                "{} of {} links are not connected to the root '{root}' (a cycle or a detached part)",
+                "{} of {} links are not connected to the root '{}' (a cycle or a detached part)",
                 robot.links.len() - visited,
-                robot.links.len()
+                robot.links.len(),
+                shown(root)
             ),
         ));
     }
