@@ -300,14 +300,16 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
                     match leaves.as_slice() {
                         [] => (Isometry3::identity(), body_name),
                         [(n, p)] => (*p, n.clone()),
-                        many => return Err(Error::urdf(
-                            file,
-                            link(&body_name),
-                            format!(
+                        many => {
+                            return Err(Error::urdf(
+                                file,
+                                link(&body_name),
+                                format!(
                                 "ambiguous flange: several leaf links {} are fixed to the last link; name one 'flange'",
                                 shown_list(many.iter().map(|(n, _)| n.as_str()))
                             ),
-                        )),
+                            ))
+                        }
                     }
                 };
                 break;

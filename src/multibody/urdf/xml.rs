@@ -66,16 +66,20 @@ pub(crate) fn canonical(text: &str, file: &str) -> Result<String> {
         let at = reader.buffer_position();
         let event = match reader.read_event() {
             Ok(e) => e,
-            Err(e) => return Err(xml(format!("malformed XML at byte {}: {}", reader.error_position(), describe(&e)))),
+            Err(e) => {
+                return Err(xml(format!("malformed URDF (XML) at byte {}: {}", reader.error_position(), describe(&e))))
+            }
         };
         match event {
             Event::Start(ref e) | Event::Empty(ref e) => {
                 let empty = matches!(event, Event::Empty(_));
                 if root_done {
-                    return Err(xml(format!("malformed XML at byte {at}: a second element after the root element")));
+                    return Err(xml(format!(
+                        "malformed URDF (XML) at byte {at}: a second element after the root element"
+                    )));
                 }
-                let name =
-                    element_name(e).ok_or_else(|| xml(format!("malformed XML at byte {at}: invalid element name")))?;
+                let name = element_name(e)
+                    .ok_or_else(|| xml(format!("malformed URDF (XML) at byte {at}: invalid element name")))?;
                 if !root_seen {
                     if name != "robot" {
                         return Err(not_a_urdf(file, "the root element is not <robot>"));
@@ -89,7 +93,8 @@ pub(crate) fn canonical(text: &str, file: &str) -> Result<String> {
                 out.push('<');
                 out.push_str(name);
                 for a in e.attributes() {
-                    let a = a.map_err(|e| xml(format!("malformed XML at byte {at}: {}", describe(&e.into()))))?;
+                    let a =
+                        a.map_err(|e| xml(format!("malformed URDF (XML) at byte {at}: {}", describe(&e.into()))))?;
                     attributes += 1;
                     if attributes > MAX_ATTRIBUTES {
                         return Err(xml(format!("more than {MAX_ATTRIBUTES} attributes (the limit; byte {at})")));
@@ -97,16 +102,16 @@ pub(crate) fn canonical(text: &str, file: &str) -> Result<String> {
                     let key = std::str::from_utf8(a.key.as_ref())
                         .ok()
                         .filter(|k| is_name(k))
-                        .ok_or_else(|| xml(format!("malformed XML at byte {at}: invalid attribute name")))?;
+                        .ok_or_else(|| xml(format!("malformed URDF (XML) at byte {at}: invalid attribute name")))?;
                     if a.value.len() > MAX_ATTRIBUTE_BYTES {
                         return Err(xml(format!(
                             "an attribute value at byte {at} is {} bytes long, more than the limit of {MAX_ATTRIBUTE_BYTES}",
                             a.value.len()
                         )));
                     }
-                    let value = a
-                        .decode_and_unescape_value(reader.decoder())
-                        .map_err(|e| xml(format!("malformed XML at byte {at}: attribute value: {}", describe(&e))))?;
+                    let value = a.decode_and_unescape_value(reader.decoder()).map_err(|e| {
+                        xml(format!("malformed URDF (XML) at byte {at}: attribute value: {}", describe(&e)))
+                    })?;
                     // `write!` to a String cannot fail.
                     let _ = write!(out, " {key}=\"{}\"", quick_xml::escape::escape(value.as_ref()));
                 }
@@ -131,7 +136,7 @@ pub(crate) fn canonical(text: &str, file: &str) -> Result<String> {
                 let name = std::str::from_utf8(qname.as_ref())
                     .ok()
                     .filter(|n| is_name(n))
-                    .ok_or_else(|| xml(format!("malformed XML at byte {at}: invalid element name")))?;
+                    .ok_or_else(|| xml(format!("malformed URDF (XML) at byte {at}: invalid element name")))?;
                 out.push_str("</");
                 out.push_str(name);
                 out.push('>');
@@ -160,7 +165,9 @@ pub(crate) fn canonical(text: &str, file: &str) -> Result<String> {
                     Err(_) => false,
                 };
                 if !known {
-                    return Err(xml(format!("malformed XML at byte {at}: unknown entity or character reference")));
+                    return Err(xml(format!(
+                        "malformed URDF (XML) at byte {at}: unknown entity or character reference"
+                    )));
                 }
             }
             Event::DocType(_) => {
@@ -174,7 +181,7 @@ pub(crate) fn canonical(text: &str, file: &str) -> Result<String> {
         return Err(not_a_urdf(file, "no <robot> element"));
     }
     if depth != 0 {
-        return Err(xml(format!("malformed XML: {depth} element(s) not closed at the end of the file")));
+        return Err(xml(format!("malformed URDF (XML): {depth} element(s) not closed at the end of the file")));
     }
     Ok(out)
 }
