@@ -2,7 +2,10 @@
 //! the official FMI 2.0 headers with our cbindgen header (signature mismatches do not
 //! compile, -Werror), dlopens the `.so` taken out of a freshly packaged TumblingTarget.fmu
 //! (resources in a folder whose name has a space, so the URI is percent-encoded), runs it,
-//! and runs it again under valgrind memcheck: zero errors, zero definite leaks.
+//! and runs it again under valgrind memcheck: zero errors, zero definite leaks. The program
+//! also runs lifecycle loops (instantiate → init → steps → reset → steps → free, repeated, and
+//! several instances alive at once) on TumblingTarget and on FreeFloatingServicer with the
+//! URDF from its packaged resources/, through the same library.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -89,6 +92,20 @@ fn c_program_with_official_headers_runs_clean_under_valgrind() {
     let uri = percent_encode(&unpacked.join("resources"));
     assert!(uri.contains("%20"), "{uri}");
 
+    // FreeFloatingServicer's resources (its URDF) from its own package; same library.
+    let servicer = MODELS.iter().find(|m| m.name() == "FreeFloatingServicer").unwrap();
+    let servicer_resources = work.join("unpacked servicer/resources");
+    std::fs::create_dir_all(&servicer_resources).unwrap();
+    let mut n_resources = 0;
+    for e in stage(servicer, &repo(), &[]).unwrap() {
+        if let Some(name) = e.path.strip_prefix("resources/") {
+            std::fs::write(servicer_resources.join(name), &e.bytes).unwrap();
+            n_resources += 1;
+        }
+    }
+    assert!(n_resources > 0 && servicer_resources.join("servicer.urdf").is_file());
+    let servicer_uri = percent_encode(&servicer_resources);
+
     // a mismatching declaration must not compile: the check can fail
     let broken = gcc(&work.join("broken"), &include, &["-DABI_CHECK_MISMATCH"]);
     assert!(!broken.status.success(), "a wrong signature compiled; the ABI check would not catch one");
@@ -104,14 +121,27 @@ fn c_program_with_official_headers_runs_clean_under_valgrind() {
         uri,
         meta.by_name("grasp.position[1]").unwrap().vr.to_string(),
         meta.by_name("tumble.rate").unwrap().vr.to_string(),
+        // the second model of the lifecycle loops: q[1..7] out, q0[1] the per-instance parameter
+        (servicer.meta)().guid.clone(),
+        servicer_uri,
+        (servicer.meta)().by_name("q[1]").unwrap().vr.to_string(),
+        "7".to_string(),
+        (servicer.meta)().by_name("q0[1]").unwrap().vr.to_string(),
     ];
+    for i in 1..=7 {
+        assert_eq!(
+            (servicer.meta)().by_name(&format!("q[{i}]")).unwrap().vr,
+            (servicer.meta)().by_name("q[1]").unwrap().vr + i as u32 - 1
+        );
+    }
     let run = Command::new(&exe).args(&args).output().unwrap();
     let stdout = String::from_utf8_lossy(&run.stdout);
     assert!(
-        run.status.success() && stdout.contains(", 0 failed"),
+        run.status.success() && stdout.contains(", 0 failed") && stdout.contains("lifecycle loops on 2 models"),
         "abi_check failed: {stdout}\n{}",
         String::from_utf8_lossy(&run.stderr)
     );
+    print!("{stdout}");
 
     let vg = Command::new("valgrind")
         .args([
@@ -128,6 +158,8 @@ fn c_program_with_official_headers_runs_clean_under_valgrind() {
     let err = String::from_utf8_lossy(&vg.stderr);
     assert!(vg.status.success(), "valgrind reported errors or definite leaks:\n{err}");
     assert!(!err.contains("definitely lost"), "{err}");
-    assert!(String::from_utf8_lossy(&vg.stdout).contains(", 0 failed"));
+    let vg_out = String::from_utf8_lossy(&vg.stdout);
+    assert!(vg_out.contains(", 0 failed") && vg_out.contains("lifecycle loops on 2 models"), "{vg_out}");
+    println!("under valgrind memcheck: {}", vg_out.trim().replace('\n', "; "));
     let _ = std::fs::remove_dir_all(&work);
 }

@@ -5,9 +5,15 @@
  * checked against the official fmi2XxxTYPE (compile with -Werror).
  *
  * Run time: abi_check LIB.so GUID RESOURCE_URI VR_POSITION1 VR_FIXED_PARAM
+ *                    [GUID2 RESOURCE_URI2 VR_OUTPUT2 N_OUTPUT2 VR_FIXED_PARAM2]
  * dlopens the packaged library, exercises the functions (wrong GUID, a 10 s simulation,
- * FMU state get/set/serialize/deserialize, illegal calls, reset), frees everything and
- * dlcloses. Meant to run under valgrind memcheck. Exit code 0 if every check passed.
+ * FMU state get/set/serialize/deserialize, illegal calls, reset), then for each model given
+ * (the second one is another model of the same library, e.g. FreeFloatingServicer with its URDF)
+ * runs lifecycle loops: instantiate → initialize → steps → reset → steps → free, repeated,
+ * leaving FMU states to fmi2FreeInstance, freeing from every state (stepComplete, terminated,
+ * error), and several instances alive at once, interleaved and freed out of order; frees
+ * everything and dlcloses. Meant to run under valgrind memcheck. Exit code 0 if every check
+ * passed.
  */
 #include <dlfcn.h>
 #include <math.h>
@@ -133,9 +139,124 @@ static void *load(void *lib, const char *name) {
 
 #define LOAD(f) api.f = (fmi2##f##TYPE *)load(lib, "fmi2" #f)
 
+/* One model of the library for the lifecycle loops: what to instantiate, which outputs to read,
+ * and a fixed parameter to give each instance its own value. */
+typedef struct {
+    const char *guid, *resources;
+    fmi2ValueReference out[16];
+    size_t n_out;
+    fmi2ValueReference param;
+} Model;
+
+/* Initialize `c` with `param` = value, run `steps` steps of h, read the outputs into `out`. */
+static int init_and_run(const Api *api, const Model *m, fmi2Component c, double value, int steps, double h,
+                        fmi2Real *out) {
+    int ok = api->SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK;
+    ok = ok && api->EnterInitializationMode(c) == fmi2OK;
+    ok = ok && api->SetReal(c, &m->param, 1, &value) == fmi2OK;
+    ok = ok && api->ExitInitializationMode(c) == fmi2OK;
+    double t = 0.0;
+    for (int k = 0; ok && k < steps; k++) {
+        ok = api->DoStep(c, t, h, fmi2True) == fmi2OK;
+        t += h;
+    }
+    ok = ok && api->GetReal(c, m->out, m->n_out, out) == fmi2OK;
+    for (size_t i = 0; ok && i < m->n_out; i++) ok = isfinite(out[i]);
+    return ok;
+}
+
+/* The reference: a fresh instance alone, freed at once. */
+static int solo(const Api *api, const Model *m, fmi2CallbackFunctions *cb, double value, int steps, double h,
+                fmi2Real *out) {
+    fmi2Component c = api->Instantiate("solo", fmi2CoSimulation, m->guid, m->resources, cb, fmi2False, fmi2False);
+    if (!c) return 0;
+    int ok = init_and_run(api, m, c, value, steps, h, out);
+    api->FreeInstance(c);
+    return ok;
+}
+
+/* Instantiate → init → steps → reset → init → steps → free, `rounds` times, every round
+ * reproducing the solo run bit for bit, ending in a different state each round; then
+ * `alive` instances at once, interleaved, freed out of order. */
+static void lifecycle_loops(const Api *api, const Model *m, fmi2CallbackFunctions *cb, int rounds, int steps,
+                            double h) {
+    fmi2Real want[16], got[16];
+    CHECK(m->n_out <= 16, "too many outputs");
+    CHECK(solo(api, m, cb, 0.25, steps, h, want), "%s: solo run", m->guid);
+    for (int r = 0; r < rounds; r++) {
+        fmi2Component c = api->Instantiate("loop", fmi2CoSimulation, m->guid, m->resources, cb, fmi2False, fmi2False);
+        CHECK(c != NULL, "%s: instantiate round %d", m->guid, r);
+        if (!c) return;
+        CHECK(init_and_run(api, m, c, 0.25, steps, h, got) && memcmp(got, want, m->n_out * sizeof *got) == 0,
+              "%s: round %d, first run", m->guid, r);
+        fmi2FMUstate s = NULL;
+        CHECK(api->GetFMUstate(c, &s) == fmi2OK && s != NULL, "GetFMUstate");
+        CHECK(api->Reset(c) == fmi2OK, "Reset round %d", r);
+        CHECK(init_and_run(api, m, c, 0.25, steps, h, got) && memcmp(got, want, m->n_out * sizeof *got) == 0,
+              "%s: round %d, after fmi2Reset the run is the same bit for bit", m->guid, r);
+        CHECK(api->SetFMUstate(c, s) == fmi2OK, "SetFMUstate round %d", r);
+        CHECK(api->GetReal(c, m->out, m->n_out, got) == fmi2OK && memcmp(got, want, m->n_out * sizeof *got) == 0,
+              "%s: round %d, the state saved before the reset", m->guid, r);
+        switch (r % 4) {
+            case 0: /* free the state, then the instance from stepComplete */
+                CHECK(api->FreeFMUstate(c, &s) == fmi2OK && s == NULL, "FreeFMUstate");
+                break;
+            case 1: /* leave the state to fmi2FreeInstance, free from terminated */
+                CHECK(api->Terminate(c) == fmi2OK, "Terminate");
+                break;
+            case 2: /* free from the error state */
+                CHECK(api->DoStep(c, 1e9, h, fmi2True) == fmi2Error, "a wrong communication point is an error");
+                break;
+            default: /* reset once more and free from instantiated, with the state still alive */
+                CHECK(api->Reset(c) == fmi2OK, "Reset");
+                break;
+        }
+        api->FreeInstance(c);
+    }
+
+    /* several instances alive at once, each with its own parameter, interleaved */
+    enum { ALIVE = 4 };
+    fmi2Component cs[ALIVE];
+    fmi2Real solo_out[ALIVE][16], out[16];
+    double values[ALIVE] = {0.0, 0.1, 0.2, 0.3};
+    char name[32];
+    for (int i = 0; i < ALIVE; i++) {
+        CHECK(solo(api, m, cb, values[i], steps, h, solo_out[i]), "solo %d", i);
+        snprintf(name, sizeof name, "alive %d", i);
+        cs[i] = api->Instantiate(name, fmi2CoSimulation, m->guid, m->resources, cb, fmi2False, fmi2False);
+        CHECK(cs[i] != NULL, "instantiate %d", i);
+        if (!cs[i]) return;
+    }
+    for (int i = 0; i < ALIVE; i++) {
+        CHECK(api->SetupExperiment(cs[i], fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK, "setup %d", i);
+        CHECK(api->EnterInitializationMode(cs[i]) == fmi2OK, "enter %d", i);
+        CHECK(api->SetReal(cs[i], &m->param, 1, &values[i]) == fmi2OK, "set %d", i);
+        CHECK(api->ExitInitializationMode(cs[i]) == fmi2OK, "exit %d", i);
+    }
+    double t = 0.0;
+    for (int k = 0; k < steps; k++) {
+        for (int i = 0; i < ALIVE; i++) CHECK(api->DoStep(cs[i], t, h, fmi2True) == fmi2OK, "step %d of %d", k, i);
+        t += h;
+    }
+    CHECK(memcmp(solo_out[0], solo_out[1], m->n_out * sizeof(fmi2Real)) != 0, "%s: the parameter matters", m->guid);
+    int order[ALIVE] = {2, 0, 3, 1};
+    for (int j = 0; j < ALIVE; j++) {
+        int i = order[j];
+        CHECK(api->GetReal(cs[i], m->out, m->n_out, out) == fmi2OK &&
+                  memcmp(out, solo_out[i], m->n_out * sizeof(fmi2Real)) == 0,
+              "%s: instance %d alive beside others equals its solo run", m->guid, i);
+        fmi2FMUstate s = NULL;
+        CHECK(api->GetFMUstate(cs[i], &s) == fmi2OK, "GetFMUstate %d (left to FreeInstance)", i);
+        api->FreeInstance(cs[i]);
+    }
+}
+
 int main(int argc, char **argv) {
-    if (argc != 6) {
-        fprintf(stderr, "usage: %s LIB.so GUID RESOURCE_URI VR_POSITION1 VR_FIXED_PARAM\n", argv[0]);
+    if (argc != 6 && argc != 11) {
+        fprintf(stderr,
+                "usage: %s LIB.so GUID RESOURCE_URI VR_POSITION1 VR_FIXED_PARAM "
+                "[GUID2 RESOURCE_URI2 VR_OUTPUT2 N_OUTPUT2 VR_FIXED_PARAM2]\n",
+                argv[0]);
         return 2;
     }
     const char *guid = argv[2], *resources = argv[3];
@@ -269,6 +390,18 @@ int main(int argc, char **argv) {
     CHECK(memcmp(pa, pb, sizeof pa) != 0, "b is not moved by a's step");
     api.FreeInstance(a);
     api.FreeInstance(b);
+
+    /* lifecycle loops: this model, then the second one if given */
+    Model tumbling = {guid, resources, {vr_pos, vr_pos + 1, vr_pos + 2}, 3, vr_fixed};
+    lifecycle_loops(&api, &tumbling, &cb, 8, 100, 0.01);
+    if (argc == 11) {
+        Model second = {argv[6], argv[7], {0}, 0, (fmi2ValueReference)strtoul(argv[10], NULL, 10)};
+        second.n_out = (size_t)strtoul(argv[9], NULL, 10);
+        fmi2ValueReference vr0 = (fmi2ValueReference)strtoul(argv[8], NULL, 10);
+        for (size_t i = 0; i < second.n_out && i < 16; i++) second.out[i] = vr0 + (fmi2ValueReference)i;
+        lifecycle_loops(&api, &second, &cb, 4, 20, 1e-3);
+    }
+    printf("abi_check: lifecycle loops on %d models\n", argc == 11 ? 2 : 1);
 
     dlclose(lib);
     printf("abi_check: %d checks, %d failed\n", checks, failures);
