@@ -10,7 +10,7 @@ use free_floating_servicer::multibody::urdf::{resolve_urdf_path, MAX_DEPTH, MAX_
 use free_floating_servicer::multibody::Model;
 use free_floating_servicer::Error;
 
-const GOOD: &str = include_str!("../resources/servicer.urdf");
+const GOOD: &str = include_str!("../../resources/servicer.urdf");
 
 /// Stack of the worker threads some co-simulation masters run FMUs on.
 const SMALL_STACK: usize = 256 * 1024;

@@ -1,10 +1,10 @@
 //! What reading a URDF may cost (issue 10, item 6, last bullet): a 30 MB URDF of 100,000 fixed
 //! links took 7.6 s and 1.2 GB. The limits of `multibody::urdf` reject it, and everything over
 //! a limit, in milliseconds and without memory to speak of; the largest accepted file stays
-//! well under a second. Peak memory is measured with the kernel's high-water mark (reset through
-//! `/proc/self/clear_refs`), so this file holds one test, and its process runs nothing else.
+//! well under a second. Each load is measured in a fresh process (this test binary again, running
+//! only this test), so the kernel's high-water mark of resident memory is the load's.
 //!
-//! `cargo test --release --test urdf_cost -- --nocapture` prints the figures.
+//! `cargo test --release --test hostile cost -- --nocapture` prints the figures.
 
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 use free_floating_servicer::multibody::urdf::{MAX_ATTRIBUTE_BYTES, MAX_ELEMENTS, MAX_URDF_BYTES};
 use free_floating_servicer::multibody::Model;
 
-const GOOD: &str = include_str!("../resources/servicer.urdf");
+const GOOD: &str = include_str!("../../resources/servicer.urdf");
 
 /// The default robot with `n` fixed links chained to the base; each carries `pad` attributes
 /// of `pad_len` bytes (ignored by the loader, but read).
@@ -53,7 +53,7 @@ fn measure(path: &std::path::Path) -> (Duration, Option<f64>, Result<usize, Stri
     let out = std::process::Command::new(std::env::current_exe().unwrap())
         .args([
             "--exact",
-            "rejections_are_fast_and_small_and_accepted_files_bounded",
+            "cost::rejections_are_fast_and_small_and_accepted_files_bounded",
             "--nocapture",
             "--test-threads=1",
         ])

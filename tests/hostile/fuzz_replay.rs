@@ -1,0 +1,67 @@
+//! The fuzzer's committed seeds and corpus (`fuzz/seeds/<target>/`, `fuzz/corpus/<target>/`), replayed through the same harness
+//! code as the libFuzzer targets (`fuzz/src/harness.rs`), without instrumentation: the short
+//! bounded run of the fuzzer that every `cargo test` does. A crash, a panic, a non-OK status
+//! without a log message or a non-finite output after fmi2OK fails here.
+
+#[path = "../../fuzz/src/harness.rs"]
+#[allow(dead_code)]
+mod harness;
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+/// Replays the hand-made seeds (`fuzz/seeds/`) and the corpus the fuzzer grew from them.
+fn replay(target: &str) -> usize {
+    replay_sets(target, &["fuzz/seeds", "fuzz/corpus"])
+}
+
+fn replay_sets(target: &str, sets: &[&str]) -> usize {
+    let mut files = Vec::new();
+    for set in sets {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(set).join(target);
+        if !dir.is_dir() {
+            continue;
+        }
+        files.extend(
+            std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())).map(|e| e.unwrap().path()),
+        );
+    }
+    files.sort();
+    let t = Instant::now();
+    for f in &files {
+        let data = std::fs::read(f).unwrap();
+        let start = Instant::now();
+        if let Err(p) = std::panic::catch_unwind(|| harness::run(target, &data)) {
+            panic!("{}: {}", f.display(), p.downcast_ref::<String>().map_or("panic", |s| s.as_str()));
+        }
+        // The bound of fuzz/run.sh's -timeout, for one input.
+        assert!(start.elapsed() < Duration::from_secs(10), "{}: {:?}", f.display(), start.elapsed());
+    }
+    println!("{target}: {} inputs replayed in {:.2} s", files.len(), t.elapsed().as_secs_f64());
+    files.len()
+}
+
+#[test]
+fn call_sequence_corpus() {
+    assert!(replay("call_sequence") >= 10, "the corpus is committed");
+}
+
+#[test]
+fn urdf_text_corpus() {
+    assert!(replay("urdf_text") >= 10, "the corpus is committed");
+}
+
+#[test]
+fn state_bytes_corpus() {
+    assert!(replay("state_bytes") >= 10, "the corpus is committed");
+}
+
+/// Inputs the fuzzer found that break an invariant because of bugs that the FMU-boundary work
+/// (issue 8 / issue 10 item 5: states validated like set values) fixes; see fuzz/README.md.
+/// Run it with `--ignored` after that lands, then move the files into fuzz/corpus/.
+#[test]
+#[ignore = "fails until restored FMU states are validated (issue 10 item 5)"]
+fn known_findings_replay_clean() {
+    let n: usize = ["call_sequence", "urdf_text", "state_bytes"].iter().map(|t| replay_sets(t, &["fuzz/known"])).sum();
+    assert!(n > 0);
+}
