@@ -2,11 +2,14 @@
 # Installs what the project needs on a fresh machine (idempotent; run as root or with sudo):
 #  - libclang-dev (bindgen of fmi-sys), valgrind (C ABI memcheck), a C compiler
 #  - a Python venv in .venv with fmpy, pytest, numpy, matplotlib from requirements.txt
+#  - the importers of the importer matrix: fmutool and ecospy (requirements-importers.txt, with
+#    Debian's libtbb12 for ecospy), and with FFS_FMI_SIM=1 fmi-sim 0.7.0 (cargo install into
+#    .tools/fmi-sim, about 10-20 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
-for pkg in libclang-dev valgrind gcc python3-venv; do
+for pkg in libclang-dev valgrind gcc python3-venv libtbb12; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need_apt+=("$pkg")
 done
 if [ ${#need_apt[@]} -gt 0 ]; then
@@ -14,15 +17,23 @@ if [ ${#need_apt[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need_apt[@]}" || {
     # python3-venv is not needed where the Python already ships venv (pyenv builds do)
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libclang-dev valgrind gcc; }
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libclang-dev valgrind gcc libtbb12; }
 fi
 
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
 if ! .venv/bin/python -c 'import fmpy, pytest, numpy, matplotlib' 2>/dev/null \
-   || ! cmp -s requirements.txt .venv/.requirements.installed; then
+   || ! cat requirements.txt requirements-importers.txt | cmp -s - .venv/.requirements.installed; then
   .venv/bin/python -m pip install -q --upgrade pip
-  .venv/bin/python -m pip install -q -r requirements.txt
-  cp requirements.txt .venv/.requirements.installed
+  .venv/bin/python -m pip install -q -r requirements.txt -r requirements-importers.txt
+  cat requirements.txt requirements-importers.txt > .venv/.requirements.installed
+fi
+# ecospy's bundled programs come without their run bit.
+ecos_bin="$(.venv/bin/python -c 'import importlib.util as u; print(u.find_spec("ecospy").submodule_search_locations[0])')/binaries"
+chmod +x "$ecos_bin/ecos" "$ecos_bin/proxyfmu"
+
+# fmi-sim (rust-fmi) only on request: its cargo install compiles arrow and takes long.
+if [ "${FFS_FMI_SIM:-0}" = 1 ] && [ ! -x .tools/fmi-sim/bin/fmi-sim ]; then
+  cargo install --locked --root .tools/fmi-sim fmi-sim --version 0.7.0
 fi

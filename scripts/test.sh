@@ -6,5 +6,5 @@ bash scripts/setup.sh
 cargo test --workspace --release
 if compgen -G "tests/python/test_*.py" >/dev/null; then
   cargo run --release -p fmu-build
-  .venv/bin/python -m pytest -q tests/python
+  .venv/bin/python -m pytest -q -rs tests/python  # -rs: every skipped test says why
 fi
