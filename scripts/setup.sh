@@ -4,7 +4,7 @@
 #  - a Python venv in .venv with fmpy, pytest, numpy, matplotlib from requirements.txt
 #  - the importers of the importer matrix: fmutool and ecospy (requirements-importers.txt, with
 #    Debian's libtbb12 for ecospy), and with FFS_FMI_SIM=1 fmi-sim 0.7.0 (cargo install into
-#    .tools/fmi-sim, about 10-20 minutes on 2 cores)
+#    .tools/fmi-sim: 554 s of CPU time, 5-10 minutes on 2 idle cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -10,11 +10,13 @@ the package registries by scripts/setup.sh.
 Why 1e-12 holds: every importer drives the same binary through the same call sequence at the
 same step size; they differ only in how they form the communication points (k·h or a running
 sum), i.e. by a few ulp of t (Ecos's running sum is 6e-13 s off k·h at t = 6.8 s), and the
-FMU serves an off-grid point by a partial step on its own absolute grid. Measured: Ecos 3e-14,
-fmi-sim bit for bit; 1e-12 leaves that margin and still catches any real difference (another
-step, input or start value changes outputs by far more than 1e-9).
+FMU serves an off-grid point by a partial step on its own absolute grid. Measured: Ecos and
+fmi-sim both 3.2e-14 from fmpy (error.orientation[2] at t = 6.763 s); 1e-12 leaves that margin
+and still catches any real difference (another step, input or start value changes outputs by
+far more than 1e-9).
 
-fmi-sim is compiled by `cargo install` (about 10-20 minutes on 2 cores), so it is installed and
+fmi-sim is compiled by `cargo install` (554 s of CPU time; 28 min wall measured on a loaded
+2-core machine), so it is installed and
 tested only with FFS_FMI_SIM=1 (README, "Importer matrix"); without it its test is skipped and
 says so. With FFS_FMI_SIM=1 a missing fmi-sim fails the test.
 """
