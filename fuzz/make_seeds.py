@@ -1,7 +1,7 @@
 """Writes the hand-made seed inputs of the fuzz targets into fuzz/seeds/<target>/ (the fuzzer
 grows fuzz/corpus/ from them; see fuzz/README.md). The byte layout is the one that
 fuzz/src/harness.rs reads: call_sequence = model, loggingOn, then ops with their arguments;
-state_bytes = model, mode, initialize-first flag, then mode-specific bytes; urdf_text = the file's bytes."""
+state_bytes = model, mode, instance byte (fresh if % 8 == 0, then initialized if & 8), then mode-specific bytes; urdf_text = the file's bytes."""
 
 import pathlib
 import struct
@@ -84,9 +84,9 @@ def urdf_variants():
 
 def state_seeds():
     yield "servicer_unchanged", bytes([0, 2, 0])
-    yield "tumbling_unchanged", bytes([1, 3, 1])
-    yield "servicer_raw_empty", bytes([0, 0, 0])
-    yield "servicer_sealed_empty", bytes([0, 1, 1])
+    yield "tumbling_unchanged", bytes([1, 3, 8])
+    yield "servicer_raw_empty", bytes([0, 0, 1])
+    yield "servicer_sealed_empty", bytes([0, 1, 8])
     yield "servicer_time_nan", bytes([0, 2, 0]) + bytes(u16(1)) + bytes([2, NAN])
     yield "servicer_flip", bytes([0, 2, 0]) + bytes(u16(300)) + bytes([1, 3])
     yield "servicer_truncate", bytes([0, 2, 0]) + bytes(u16(200)) + bytes([3])
@@ -97,7 +97,9 @@ def state_seeds():
 
 def known_findings():
     """Inputs that break an invariant today, for bugs that another part of issue 10 fixes
-    (fuzz/README.md): replayed by an ignored test until then, not by the suite."""
+    (fuzz/README.md): replayed by an ignored test until then, not by the suite. fuzz/known/
+    also holds crash inputs the fuzzer found (copied from fuzz/artifacts/), listed in
+    fuzz/README.md."""
     # Item 5: a sealed state with FMI state byte 8 (fatal) is accepted; the instance is then
     # fatal for good (fmi2GetFMUstate of the state just restored fails).
     yield "state_bytes", "fatal_state_byte", bytes([0, 2, 0]) + bytes(u16(0)) + bytes([0, 8])

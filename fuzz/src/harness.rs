@@ -667,11 +667,28 @@ pub fn call_sequence(data: &[u8]) {
 
 // ----- target (b): URDF text ---------------------------------------------------------------------
 
-/// URDF text written to the resources folder and loaded by a FreeFloatingServicer instance
-/// on a thread with a 256 KB stack; if it loads, a few steps run and the outputs are checked.
+/// URDF text written to the resources folder and read, on a thread with a 256 KB stack, the
+/// way the FMU reads it (`Model::from_urdf_file`: the bounded pass, then urdf-rs and the model
+/// checks); then, for every text that loads and for one in eight of the others (chosen by
+/// length, so the choice is deterministic), loaded by a FreeFloatingServicer instance through
+/// the C functions, with a few steps and the outputs checked. (Instantiating the servicer costs
+/// milliseconds; reading the file alone keeps the fuzzer fast on the parser.)
 pub fn urdf_text(data: &[u8]) {
     let env = env();
     std::fs::write(&env.urdf_file, data).expect("write fuzz.urdf");
+    let path = env.urdf_file.clone();
+    let direct = std::thread::Builder::new()
+        .stack_size(URDF_STACK)
+        .spawn(move || free_floating_servicer::multibody::Model::from_urdf_file(&path).is_ok())
+        .expect("spawn")
+        .join();
+    let loads = match direct {
+        Ok(ok) => ok,
+        Err(p) => std::panic::resume_unwind(p),
+    };
+    if !loads && data.len() % 8 != 0 {
+        return;
+    }
     let t = std::thread::Builder::new()
         .stack_size(URDF_STACK)
         .spawn(move || unsafe {
@@ -716,7 +733,7 @@ pub fn state_bytes(data: &[u8]) {
     let model = &env.models[m];
     let guid = model.guid.to_str().expect("GUID");
     let mode = r.u8() % 4;
-    let initialize = r.bool();
+    let initialize_byte = r.u8();
     let bytes = match mode {
         0 => r.rest().to_vec(),
         1 => state::seal(guid, r.rest()),
@@ -743,11 +760,11 @@ pub fn state_bytes(data: &[u8]) {
         }
     };
     unsafe {
-        let c = instantiate(env, m, &CString::new("state").expect("name"), Some(&env.uri), false);
-        assert!(!c.is_null());
-        if initialize {
-            init(c);
-        }
+        // One instance per model is kept and put back into the base state before each input
+        // (instantiating the servicer costs milliseconds); one input in eight, and whenever
+        // the kept one cannot be restored, uses a fresh instance instead, initialized or not.
+        let fresh = initialize_byte % 8 == 0;
+        let c = if fresh { fresh_instance(env, m, initialize_byte & 8 != 0) } else { kept_instance(env, m) };
         let mut s: sys::fmi2FMUstate = std::ptr::null_mut();
         let st = checked("fmi2DeSerializeFMUstate", || {
             x::fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const sys::fmi2Byte, bytes.len(), &mut s)
@@ -790,10 +807,60 @@ pub fn state_bytes(data: &[u8]) {
                     get_all_reals(model, c);
                 }
             }
+            free_state(c, again);
+            free_state(c, back);
         }
-        x::fmi2FreeInstance(c);
+        if !s.is_null() {
+            free_state(c, s);
+        }
+        if fresh {
+            x::fmi2FreeInstance(c);
+        }
     }
     LOG.with(|l| l.borrow_mut().clear());
+}
+
+unsafe fn free_state(c: sys::fmi2Component, s: sys::fmi2FMUstate) {
+    let mut s = s;
+    checked("fmi2FreeFMUstate", || unsafe { x::fmi2FreeFMUstate(c, &mut s) });
+}
+
+unsafe fn fresh_instance(env: &Env, m: usize, initialize: bool) -> sys::fmi2Component {
+    let c = unsafe { instantiate(env, m, &CString::new("state").expect("name"), Some(&env.uri), false) };
+    assert!(!c.is_null());
+    if initialize {
+        unsafe { init(c) };
+    }
+    c
+}
+
+thread_local! {
+    /// Per model: a kept instance and the base state deserialized into it.
+    static KEPT: RefCell<[Option<(usize, usize)>; 2]> = const { RefCell::new([None, None]) };
+}
+
+/// The kept instance of model `m`, restored to the base state (made anew if that fails).
+unsafe fn kept_instance(env: &Env, m: usize) -> sys::fmi2Component {
+    let restored = KEPT.with(|k| {
+        k.borrow()[m].filter(|&(c, s)| unsafe { x::fmi2SetFMUstate(c as sys::fmi2Component, s as sys::fmi2FMUstate) } == OK)
+    });
+    LOG.with(|l| l.borrow_mut().clear());
+    if let Some((c, _)) = restored {
+        return c as sys::fmi2Component;
+    }
+    KEPT.with(|k| {
+        if let Some((c, _)) = k.borrow_mut()[m].take() {
+            unsafe { x::fmi2FreeInstance(c as sys::fmi2Component) };
+        }
+    });
+    let c = unsafe { fresh_instance(env, m, false) };
+    let base = &env.base_states[m];
+    let mut s: sys::fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { x::fmi2DeSerializeFMUstate(c, base.as_ptr() as *const sys::fmi2Byte, base.len(), &mut s) }, OK);
+    assert_eq!(unsafe { x::fmi2SetFMUstate(c, s) }, OK, "the base state restores");
+    KEPT.with(|k| k.borrow_mut()[m] = Some((c as usize, s as usize)));
+    LOG.with(|l| l.borrow_mut().clear());
+    c
 }
 
 /// Which target a corpus folder belongs to.
