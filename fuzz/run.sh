@@ -14,6 +14,8 @@
 # script uses the stable toolchain with RUSTC_BOOTSTRAP=1, which unlocks them; it installs
 # cargo-fuzz 0.13.2 into .tools/cargo-fuzz (git-ignored) on first use.
 # FFS_FUZZ_UNBOUNDED=1 lifts the harness's bounds on step sizes and periods (fuzz/README.md).
+# FUZZ_SANITIZER=none builds without AddressSanitizer (faster; the library's unsafe code is only
+# the C boundary in src/fmi2/, which the default AddressSanitizer build checks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,7 +29,7 @@ TARGETS=(call_sequence urdf_text state_bytes)
 
 if [ "${1:-}" = cmin ]; then
   t="${2:?usage: bash fuzz/run.sh cmin TARGET}"
-  exec cargo fuzz cmin --fuzz-dir fuzz "$t" "fuzz/corpus/$t"
+  exec cargo fuzz cmin --fuzz-dir fuzz -s "${FUZZ_SANITIZER:-address}" "$t" "fuzz/corpus/$t"
 fi
 
 what="${1:-all}"
@@ -47,7 +49,7 @@ for t in "${targets[@]}"; do
   [ -f "fuzz/dict/$t.dict" ] && dict=("-dict=fuzz/dict/$t.dict")
   log="fuzz/artifacts/$t/last-run.log"
   start=$(date +%s)
-  cargo fuzz run --fuzz-dir fuzz "$t" "fuzz/corpus/$t" "fuzz/seeds/$t" -- \
+  cargo fuzz run --fuzz-dir fuzz -s "${FUZZ_SANITIZER:-address}" "$t" "fuzz/corpus/$t" "fuzz/seeds/$t" -- \
     -runs="$runs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="fuzz/artifacts/$t/" "${dict[@]}" "$@" 2>&1 | tee "$log"
   secs=$(( $(date +%s) - start ))

@@ -842,7 +842,8 @@ thread_local! {
 /// The kept instance of model `m`, restored to the base state (made anew if that fails).
 unsafe fn kept_instance(env: &Env, m: usize) -> sys::fmi2Component {
     let restored = KEPT.with(|k| {
-        k.borrow()[m].filter(|&(c, s)| unsafe { x::fmi2SetFMUstate(c as sys::fmi2Component, s as sys::fmi2FMUstate) } == OK)
+        k.borrow()[m]
+            .filter(|&(c, s)| unsafe { x::fmi2SetFMUstate(c as sys::fmi2Component, s as sys::fmi2FMUstate) } == OK)
     });
     LOG.with(|l| l.borrow_mut().clear());
     if let Some((c, _)) = restored {
