@@ -219,17 +219,12 @@ impl ServicerFmu {
     /// default's known finding (link 4) is an event; a user URDF's findings are warnings.
     fn model(&mut self, log: &dyn ModelLog) -> Result<Model, ModelError> {
         let path = match &self.resource_dir {
-            Some(dir) => dir.join(&self.urdf),
             None if self.urdf == DEFAULT_URDF => {
                 log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
                 return Ok(self.builtin.clone());
             }
-            None => {
-                return Err(err(format!(
-                    "urdf = \"{}\" cannot be found: the importer gave no fmuResourceLocation",
-                    self.urdf
-                )))
-            }
+            // Which names may be opened: the one rule of crate::multibody::urdf (README "URDF files").
+            dir => crate::multibody::urdf::resolve_urdf_path(dir.as_deref(), &self.urdf).map_err(err)?,
         };
         if let Some((p, m)) = &self.loaded {
             if *p == path {
