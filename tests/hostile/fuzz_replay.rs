@@ -56,11 +56,10 @@ fn state_bytes_corpus() {
     assert!(replay("state_bytes") >= 10, "the corpus is committed");
 }
 
-/// Inputs the fuzzer found that break an invariant because of bugs that the FMU-boundary work
-/// (issue 8 / issue 10 item 5: states validated like set values) fixes; see fuzz/README.md.
-/// Run it with `--ignored` after that lands, then move the files into fuzz/corpus/.
+/// Inputs the fuzzer found that broke an invariant (a sealed state with FMI state byte 8 accepted,
+/// forged TumblingTarget states restored with NaN parameters), fixed by validating restored states
+/// like set values: the regression tests of those findings (fuzz/README.md).
 #[test]
-#[ignore = "fails until restored FMU states are validated (issue 10 item 5)"]
 fn known_findings_replay_clean() {
     let n: usize = ["call_sequence", "urdf_text", "state_bytes"].iter().map(|t| replay_sets(t, &["fuzz/known"])).sum();
     assert!(n > 0);
