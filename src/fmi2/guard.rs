@@ -11,7 +11,6 @@ use sys::{fmi2Boolean, fmi2Byte, fmi2Component, fmi2FMUstate, fmi2Integer, fmi2R
 use super::callback::{to_cstring, CallbackSink};
 use crate::fmu::instance::{FmiResult, Instance};
 use crate::fmu::log::{LogCategory, LogLevel, LogSink, NullSink};
-use crate::fmu::registry::find_by_guid;
 use crate::fmu::ModelError;
 use crate::models::MODELS;
 
@@ -193,10 +192,6 @@ pub(crate) unsafe fn instantiate(
             Ok(g) => g,
             Err(why) => return fail(format!("fmuGUID must be a UTF-8 C string, received {why}")),
         };
-        let entry = match find_by_guid(MODELS, guid) {
-            Ok(e) => e,
-            Err(msg) => return fail(msg),
-        };
         // SAFETY: as above.
         let location = match unsafe { c_str(resource_location) } {
             Ok(l) => Some(l),
@@ -207,13 +202,13 @@ pub(crate) unsafe fn instantiate(
             }
         };
         let sink = Box::new(CallbackSink::new(callbacks.as_ref().expect("checked"), name));
-        match Instance::new(entry, name, location, sink, logging_on != 0) {
+        match Instance::matching(MODELS, Some(guid), name, location, sink, logging_on != 0) {
             Ok(instance) => {
                 let comp =
                     Box::new(Component { magic: MAGIC, instance, strings: Vec::new(), string_values: Vec::new() });
                 Box::into_raw(comp) as fmi2Component
             }
-            Err(msg) => fail(format!("{} could not be instantiated: {msg}", entry.name())),
+            Err(msg) => fail(msg),
         }
     }));
     r.unwrap_or(std::ptr::null_mut())

@@ -14,7 +14,7 @@ use std::sync::Arc;
 
 use super::log::{LogCategory, LogLevel, LogSink, Logger, ModelLog, NullLog};
 use super::model::{InstantiateContext, ModelError, RestoreContext};
-use super::registry::{DynModel, ModelEntry};
+use super::registry::{unknown_guid, DynModel, ModelEntry};
 use super::resource::resource_dir_from_uri;
 use super::state::{self, StateReader, StateWriter};
 use super::variables::{Causality, Initial, ScalarVariable, TableMeta, Value, VarType, Variability};
@@ -168,6 +168,19 @@ impl Instance {
         sink: Box<dyn LogSink>,
         logging_on: bool,
     ) -> Result<Self, String> {
+        Self::matching(std::slice::from_ref(entry), None, name, resource_location, sink, logging_on)
+    }
+
+    /// `fmi2Instantiate` of the model among `models` whose GUID is `guid` (the first of them
+    /// when `guid` is `None`); each candidate's table is built once.
+    pub fn matching(
+        models: &'static [ModelEntry],
+        guid: Option<&str>,
+        name: &str,
+        resource_location: Option<&str>,
+        sink: Box<dyn LogSink>,
+        logging_on: bool,
+    ) -> Result<Self, String> {
         let logger = Logger::new(sink, logging_on);
         let log: &dyn ModelLog = &logger;
         let resource_dir = match resource_location {
@@ -180,8 +193,16 @@ impl Instance {
                 }
             },
         };
-        let model =
-            Self::create_model(entry, None, name, resource_dir.as_deref(), log).map_err(|e| e.message().to_string())?;
+        let mut found = None;
+        for entry in models {
+            let created = Self::create_model(entry, None, guid, name, resource_dir.as_deref(), log)
+                .map_err(|e| format!("{} could not be instantiated: {}", entry.name, e.message()))?;
+            if let Some(model) = created {
+                found = Some((entry, model));
+                break;
+            }
+        }
+        let (entry, model) = found.ok_or_else(|| unknown_guid(models, guid.unwrap_or("")))?;
         let meta = Arc::clone(model.meta());
         if meta.info.name != entry.name {
             return Err(format!("model entry {} has a table named {}", entry.name, meta.info.name));
@@ -218,14 +239,18 @@ impl Instance {
     fn create_model(
         entry: &'static ModelEntry,
         template: Option<&dyn DynModel>,
+        guid: Option<&str>,
         name: &str,
         resource_dir: Option<&std::path::Path>,
         log: &dyn ModelLog,
-    ) -> FmiResult<Box<dyn DynModel>> {
+    ) -> FmiResult<Option<Box<dyn DynModel>>> {
         let ctx = InstantiateContext { instance_name: name, resource_dir, log };
         let mut model = match template {
             Some(t) => t.fresh(&ctx)?,
-            None => (entry.instantiate)(&ctx)?,
+            None => match (entry.instantiate)(&ctx, guid)? {
+                Some(m) => m,
+                None => return Ok(None),
+            },
         };
         let meta = Arc::clone(model.meta());
         for (i, v) in meta.variables.iter().enumerate() {
@@ -241,7 +266,13 @@ impl Instance {
                 None => return Err(ModelError::Fatal(format!("`{}` has no setter (table bug)", v.name))),
             }
         }
-        Ok(model)
+        Ok(Some(model))
+    }
+
+    /// [`Instance::create_model`] of this instance's own model, anew or from its template.
+    fn recreate(&self, template: Option<&dyn DynModel>, log: &dyn ModelLog) -> FmiResult<Box<dyn DynModel>> {
+        Self::create_model(self.entry, template, None, &self.name, self.resource_dir.as_deref(), log)?
+            .ok_or_else(|| ModelError::Fatal("the model entry gave no model (registry bug)".into()))
     }
 
     pub fn state(&self) -> FmiState {
@@ -386,7 +417,7 @@ impl Instance {
     pub fn reset(&mut self) -> FmiResult {
         self.call("fmi2Reset", FREE_LIKE, |s| {
             // Anew (files are read again: fmi2Reset starts a new run).
-            let model = Self::create_model(s.entry, None, &s.name, s.resource_dir.as_deref(), &s.logger)?;
+            let model = s.recreate(None, &s.logger)?;
             s.model = model;
             s.state = S::Instantiated;
             s.before_error = S::Instantiated;
@@ -745,8 +776,7 @@ impl Instance {
             return Err(e(format!("an instantiated state is at its start time {start_time}, found {time}")));
         }
         let log = NullLog;
-        let mut model =
-            Self::create_model(self.entry, Some(&*self.model), &self.name, self.resource_dir.as_deref(), &log)?;
+        let mut model = self.recreate(Some(&*self.model), &log)?;
         let meta = Arc::clone(&self.meta);
         for (i, v) in meta.variables.iter().enumerate().filter(|(_, v)| v.settable) {
             let value = r.value(v.var_type).map_err(e)?;

@@ -81,8 +81,10 @@ pub struct ModelEntry {
     pub name: &'static str,
     /// Build the table and return its metadata (variables, modelDescription.xml, GUID).
     pub meta: fn() -> Arc<TableMeta>,
-    /// `FmuModel::instantiate` with its table, boxed.
-    pub instantiate: fn(&InstantiateContext<'_>) -> Result<Box<dyn DynModel>, ModelError>,
+    /// Builds the table and, unless `guid` is given and is not the table's GUID (then `Ok(None)`),
+    /// instantiates the model with it (`FmuModel::instantiate`), boxed: one table build serves
+    /// both the GUID check of `fmi2Instantiate` and the instance.
+    pub instantiate: fn(&InstantiateContext<'_>, Option<&str>) -> Result<Option<Box<dyn DynModel>>, ModelError>,
     /// Files of the repository's `resources/` folder to ship in the .fmu's `resources/`.
     pub resources: &'static [&'static str],
     /// Where the checked-in, generated modelDescription.xml lives, relative to the repository.
@@ -93,9 +95,15 @@ fn meta_of<M: FmuModel>() -> Arc<TableMeta> {
     M::variables().meta
 }
 
-fn instantiate_boxed<M: FmuModel>(ctx: &InstantiateContext<'_>) -> Result<Box<dyn DynModel>, ModelError> {
+fn instantiate_boxed<M: FmuModel>(
+    ctx: &InstantiateContext<'_>,
+    guid: Option<&str>,
+) -> Result<Option<Box<dyn DynModel>>, ModelError> {
     let table = M::variables();
-    Ok(Box::new(Bound { model: M::instantiate(ctx)?, table }))
+    if guid.is_some_and(|g| g != table.meta.guid) {
+        return Ok(None);
+    }
+    Ok(Some(Box::new(Bound { model: M::instantiate(ctx)?, table })))
 }
 
 impl ModelEntry {
@@ -114,18 +122,16 @@ impl ModelEntry {
     }
 }
 
-/// The entry whose GUID is `guid`, or a message listing the known models and GUIDs.
+/// The entry whose GUID is `guid`, or [`unknown_guid`]'s message.
 pub fn find_by_guid<'a>(models: &'a [ModelEntry], guid: &str) -> Result<&'a ModelEntry, String> {
-    let mut known = Vec::new();
-    for m in models {
-        let g = (m.meta)().guid.clone();
-        if g == guid {
-            return Ok(m);
-        }
-        known.push(format!("{} {g}", m.name));
-    }
-    Err(format!(
+    models.iter().find(|m| (m.meta)().guid == guid).ok_or_else(|| unknown_guid(models, guid))
+}
+
+/// The message for a GUID that none of `models` has, listing the known models and GUIDs.
+pub fn unknown_guid(models: &[ModelEntry], guid: &str) -> String {
+    let known: Vec<String> = models.iter().map(|m| format!("{} {}", m.name, (m.meta)().guid)).collect();
+    format!(
         "unknown fmuGUID \"{guid}\": this binary serves {}; the modelDescription.xml does not belong to this binary",
         known.join(", ")
-    ))
+    )
 }
