@@ -275,11 +275,16 @@ impl ServicerFmu {
     }
 
     fn refresh_outputs(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
-        self.out = self.servicer.outputs().map_err(boundary_error)?;
+        let out = self.servicer.outputs();
+        self.log_messages(log);
+        self.out = out.map_err(boundary_error)?;
+        Ok(())
+    }
+
+    fn log_messages(&mut self, log: &dyn ModelLog) {
         for m in self.servicer.take_messages() {
             log.warning(&m);
         }
-        Ok(())
     }
 }
 
@@ -332,8 +337,10 @@ impl FmuModel for ServicerFmu {
 
     fn do_step(&mut self, _time: f64, step: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
         self.sync_parameters(log)?;
-        self.servicer.advance(step).map_err(boundary_error)?;
-        self.refresh_outputs(log)
+        let out = self.servicer.advance_to_outputs(step);
+        self.log_messages(log);
+        self.out = out.map_err(boundary_error)?;
+        Ok(())
     }
 
     fn time_step(&self) -> Option<f64> {

@@ -209,6 +209,22 @@ impl Servicer {
         result
     }
 
+    /// [`Servicer::advance`], then the outputs at the new time, as one operation: if the outputs
+    /// cannot be computed (a state that diverged without becoming non-finite), the step is
+    /// rolled back too, and the error says the state diverged.
+    pub fn advance_to_outputs(&mut self, step: f64) -> Result<Outputs> {
+        let saved = self.state;
+        self.advance(step)?;
+        match self.outputs() {
+            Ok(out) => Ok(out),
+            Err(e) => {
+                self.state = saved;
+                self.provisional = None;
+                Err(self.diverged(e))
+            }
+        }
+    }
+
     fn advance_unchecked(&mut self, step: f64) -> Result<()> {
         let t_end = self.state.time + step;
         let tol = self.tol();
