@@ -86,6 +86,9 @@ fn integrators_meet_the_step_halving_criterion() {
     // (integrator, step, flexible joints, whether the criterion must hold)
     let candidates =
         [(Rk4, 5e-4, true, true), (Rk4, 1e-3, true, false), (Rk5, 1e-3, true, true), (Rk4, 1e-3, false, true)];
+    // RK4 at 1 ms with flexible joints must hold with the Jacobian transpose (the automatic
+    // choice there), not with inverse dynamics.
+    let rk4_1ms_flexible_required = |c: ControllerKind| c == ControllerKind::JacobianTranspose;
     let mut failures = Vec::new();
     for controller in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
         for flexible in [true, false] {
@@ -102,7 +105,9 @@ fn integrators_meet_the_step_halving_criterion() {
                     max_of(&to_reference),
                     line(&to_reference)
                 );
-                if *required && max_of(&halving) >= 1e-8 {
+                let required = *required
+                    || (*integrator == Rk4 && *h == 1e-3 && flexible && rk4_1ms_flexible_required(controller));
+                if required && max_of(&halving) >= 1e-8 {
                     failures.push(format!(
                         "{controller:?} flexible={flexible} {integrator:?} h={h}: {:e}",
                         max_of(&halving)
@@ -114,14 +119,28 @@ fn integrators_meet_the_step_halving_criterion() {
     assert!(failures.is_empty(), "criterion not met: {failures:?}");
 }
 
-/// The automatic choice is RK5 at 1 ms with flexible joints and RK4 at 1 ms with rigid ones.
+/// The automatic choice is the cheapest that the criterion test above accepts: RK4 at 1 ms with
+/// rigid joints or the Jacobian transpose (4 evaluations per period), else RK5 at 1 ms (6, where
+/// RK4 needs 0.5 ms: 8).
 #[test]
 fn the_automatic_choice() {
-    use free_floating_servicer::plant::Integrator;
-    for (flexible, method) in [(true, Integrator::Rk5), (false, Integrator::Rk4)] {
-        let p = ServicerParameters { flexible_joints: flexible, ..ServicerParameters::default() };
-        assert_eq!((p.effective_integrator(), p.effective_integration_step()), (method, 1e-3));
+    use free_floating_servicer::plant::Integrator::{Rk4, Rk5};
+    use ControllerKind::{External, InverseDynamics, JacobianTranspose};
+    for (controller, flexible, method) in [
+        (JacobianTranspose, true, Rk4),
+        (InverseDynamics, true, Rk5),
+        (External, true, Rk5),
+        (JacobianTranspose, false, Rk4),
+        (InverseDynamics, false, Rk4),
+        (External, false, Rk4),
+    ] {
+        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::default() };
+        assert_eq!((p.effective_integrator(), p.effective_integration_step()), (method, 1e-3), "{controller:?}");
     }
-    let p = ServicerParameters { integrator: IntegratorChoice::Rk4, ..ServicerParameters::default() };
+    let p = ServicerParameters {
+        controller: InverseDynamics,
+        integrator: IntegratorChoice::Rk4,
+        ..ServicerParameters::default()
+    };
     assert_eq!(p.effective_integration_step(), 5e-4);
 }

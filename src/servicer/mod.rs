@@ -42,10 +42,10 @@ use crate::crba::crba;
 use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
-use crate::multibody::{Model, Vector13, Vector7};
+use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
 use crate::plant::{Plant, PlantInput, PlantState};
 use crate::reduced::{base_momentum, reduced_dynamics};
-use crate::rnea::{nonlinear_effects, rnea};
+use crate::rnea::rnea;
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
 
 /// At most this many integration steps in one call to [`Servicer::advance`] (about 4 s of
@@ -59,6 +59,15 @@ struct ControlSample {
     torque: Vector7,
     /// The target it tracked.
     target: TargetSample,
+}
+
+/// The sample pending at grid point `index` with the current inputs, and the generalized
+/// Jacobian of that state when the law computed it (the outputs reuse it for σ_min).
+#[derive(Clone, Copy, Debug)]
+struct Provisional {
+    index: u64,
+    sample: ControlSample,
+    j_star: Option<Matrix6x7>,
 }
 
 /// Everything that changes while the loop runs (a plain value: cheap to save and restore).
@@ -92,7 +101,7 @@ pub struct Servicer {
     state: LoopState,
     /// The pending control sample with the current inputs, once computed (derived data: cleared
     /// when inputs or gains change, never saved).
-    provisional: Option<(u64, ControlSample)>,
+    provisional: Option<Provisional>,
     /// Messages for the importer's log (warnings), drained by [`Servicer::take_messages`].
     messages: Vec<String>,
 }
@@ -285,8 +294,8 @@ impl Servicer {
         let j = self.state.grid_index;
         if self.is_control_instant() {
             self.state.held = match self.provisional.take() {
-                Some((k, sample)) if k == j => sample,
-                _ => self.control_sample()?,
+                Some(p) if p.index == j => p.sample,
+                _ => self.control_sample()?.0,
             };
         }
         self.state.held_fe = self.inputs.fe;
@@ -295,15 +304,16 @@ impl Servicer {
     }
 
     /// The sample pending at the current grid point with the current inputs, computed once and
-    /// kept until the inputs or gains change (used by the outputs).
-    fn provisional_sample(&mut self) -> Result<ControlSample> {
-        let j = self.state.grid_index;
+    /// kept until the inputs or gains change (used by the outputs), with J* of the state if the
+    /// law computed it.
+    fn provisional_sample(&mut self) -> Result<(ControlSample, Option<Matrix6x7>)> {
+        let index = self.state.grid_index;
         match self.provisional {
-            Some((k, sample)) if k == j => Ok(sample),
+            Some(p) if p.index == index => Ok((p.sample, p.j_star)),
             _ => {
-                let sample = self.control_sample()?;
-                self.provisional = Some((j, sample));
-                Ok(sample)
+                let (sample, j_star) = self.control_sample()?;
+                self.provisional = Some(Provisional { index, sample, j_star });
+                Ok((sample, j_star))
             }
         }
     }
@@ -339,17 +349,20 @@ impl Servicer {
         }
     }
 
-    /// The controller at the current grid point (a control instant) with the current inputs.
-    fn control_sample(&mut self) -> Result<ControlSample> {
+    /// The controller at the current grid point (a control instant) with the current inputs, and
+    /// J* of the state when the law needed it.
+    fn control_sample(&mut self) -> Result<(ControlSample, Option<Matrix6x7>)> {
         let t_k = self.grid_time();
         let target = self.target_at(t_k)?;
-        let torque = match self.params.control_law() {
-            ControlLaw::External => self.inputs.tau_command,
+        let (torque, j_star) = match self.params.control_law() {
+            ControlLaw::External => (self.inputs.tau_command, None),
             ControlLaw::JacobianTranspose(gains) => {
-                self.with_control_context(&target, false, |k| jacobian_transpose_torque(&gains, k))?
+                let (tau, j) = self.with_control_context(&target, false, |k| jacobian_transpose_torque(&gains, k))?;
+                (tau, Some(j))
             }
             ControlLaw::InverseDynamics(gains) => {
-                self.with_control_context(&target, true, |k| inverse_dynamics_torque(&gains, k))?
+                let (tau, j) = self.with_control_context(&target, true, |k| inverse_dynamics_torque(&gains, k))?;
+                (tau, Some(j))
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -358,18 +371,19 @@ impl Servicer {
                 reason: format!("torque is not finite at t = {t_k} s"),
             });
         }
-        Ok(ControlSample { torque, target })
+        Ok((ControlSample { torque, target }, j_star))
     }
 
     /// Builds what a Cartesian law sees at the current grid state (reduced dynamics of eq. 2–4,
-    /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it. `feedforward`: also compute μ
-    /// and the wrench acceleration (eq. 12), which only the inverse-dynamics law uses.
+    /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it; returns the torque and J*.
+    /// `feedforward`: also compute μ and the wrench acceleration (eq. 12), which only the
+    /// inverse-dynamics law uses. Neither law uses C* (the bias of eq. 2), so it is not computed.
     fn with_control_context(
         &mut self,
         target: &TargetSample,
         feedforward: bool,
         law: impl FnOnce(&ControlContext<'_>) -> Vector7,
-    ) -> Result<Vector7> {
+    ) -> Result<(Vector7, Matrix6x7)> {
         let s = self.state.grid;
         let nu = s.nu();
         let g = self.params.gravity;
@@ -377,8 +391,7 @@ impl Servicer {
         plant.update_kinematics(&s);
         let h = crba(&mut plant.data);
         let jac = flange_jacobian(&plant.data);
-        let bias = nonlinear_effects(&mut plant.data, &nu, &g);
-        let reduced = reduced_dynamics(&h, &bias, &jac, &base_momentum(&plant.data))?;
+        let reduced = reduced_dynamics(&h, &Vector13::zeros(), &jac, &base_momentum(&plant.data))?;
         let os = OperationalSpace::new(&reduced)?;
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
@@ -413,7 +426,7 @@ impl Servicer {
             drift_acceleration: drift,
             wrench_acceleration: wrench,
         };
-        Ok(law(&k))
+        Ok((law(&k), reduced.j_star))
     }
 
     /// Plant state at the current time: the grid state, or a partial integration step from it

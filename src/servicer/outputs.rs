@@ -47,10 +47,10 @@ impl Servicer {
     /// the torque that will be applied from now on.
     pub fn outputs(&mut self) -> Result<Outputs> {
         let t = self.state.time;
-        let held = if self.sample_pending() && self.is_control_instant() {
+        let (held, j_star) = if self.sample_pending() && self.is_control_instant() {
             self.provisional_sample()?
         } else {
-            self.state.held
+            (self.state.held, None)
         };
         let s = self.current_state()?;
         let reference = match self.params.trajectory {
@@ -63,10 +63,15 @@ impl Servicer {
         let pose = flange_pose(&plant.data);
         let (p, r) = (pose.translation.vector, pose.rotation);
         let nu = s.nu();
-        let mass = crba(&mut plant.data);
-        let jac = flange_jacobian(&plant.data);
-        let pb = base_momentum(&plant.data);
-        let reduced = reduced_dynamics(&mass, &Vector13::zeros(), &jac, &pb)?;
+        let j_star = match j_star {
+            // The pending sample's controller computed J* of this very (grid) state.
+            Some(j) => j,
+            None => {
+                let mass = crba(&mut plant.data);
+                let jac = flange_jacobian(&plant.data);
+                reduced_dynamics(&mass, &Vector13::zeros(), &jac, &base_momentum(&plant.data))?.j_star
+            }
+        };
         let tau = held.torque;
         let tau_joint = match self.params.flexible_joints {
             true => self.params.elasticity.spring_torque(&s.theta(), &s.q()),
@@ -90,7 +95,7 @@ impl Servicer {
             momentum_angular: Vector3::new(h[3], h[4], h[5]),
             reference_position: reference.position,
             reference_orientation: reference.orientation,
-            sigma_min: sigma_min(&reduced.j_star),
+            sigma_min: sigma_min(&j_star),
         })
     }
 }

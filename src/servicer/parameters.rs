@@ -62,9 +62,10 @@ impl TrajectoryMode {
 /// Which method integrates the plant (`integrator` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IntegratorChoice {
-    /// 0: RK5 for flexible joints, RK4 for rigid ones (each at 1 ms with the automatic step).
+    /// 0: the cheaper of RK4 and RK5 that meets the accuracy criterion at its automatic step:
+    /// RK4 at 1 ms with rigid joints or the Jacobian transpose, RK5 at 1 ms otherwise.
     Automatic = 0,
-    /// 1: classical RK4, the reference (automatic step 0.5 ms flexible, 1 ms rigid).
+    /// 1: classical RK4, the reference.
     Rk4 = 1,
     /// 2: Butcher's RK5 (automatic step 1 ms).
     Rk5 = 2,
@@ -107,10 +108,10 @@ pub struct ServicerParameters {
     pub maneuver: ManeuverParameters,
 }
 
-/// Automatic integration steps (`integrationStep = 0`): 1 ms, except RK4 with flexible joints
-/// (0.5 ms: at 1 ms RK4 misses the accuracy criterion with the inverse-dynamics controller).
-/// Halving them changes every output of the default 12 s run by less than the 1e-8 of
-/// `docs/model.md` §3 (tests `automatic_integration_step_is_converged`, `tests/integrators.rs`).
+/// Automatic integration steps (`integrationStep = 0`, see
+/// [`ServicerParameters::effective_integration_step`]). Halving them changes every output of the
+/// default 12 s run by less than the 1e-8 of `docs/model.md` §3 (tests
+/// `automatic_integration_step_is_converged`, `tests/integrators.rs`).
 pub const AUTO_STEP: f64 = 1e-3;
 pub const AUTO_STEP_RK4_FLEXIBLE: f64 = 5e-4;
 /// At most this many integration steps per control period (bounds the work of one period).
@@ -246,14 +247,14 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .fixed()
             .start(0)
             .range(0.0, 2.0)
-            .describe("Plant integration method: 0 automatic (RK5 for flexible joints, RK4 for rigid), 1 RK4 (the reference), 2 RK5"),
+            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints or controller 1, else RK5 at 1 ms), 1 RK4 (the reference), 2 RK5"),
         Var::real("integrationStep", |p: &P, _| p.integration_step)
             .set_real(|p, _, v| p.integration_step = v)
             .fixed()
             .start(0.0)
             .range(0.0, 1.0)
             .unit("s")
-            .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints)"),
+            .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints and controller 0 or 2)"),
         Var::real("maneuver.start", |p: &P, _| p.maneuver.start)
             .set_real(|p, _, v| p.maneuver.start = v)
             .fixed()
@@ -341,26 +342,43 @@ impl ServicerParameters {
         }
     }
 
-    /// The integration method actually used.
+    /// The integration method actually used: the one asked for, or with `integrator = 0` the
+    /// cheaper of RK4 and RK5 at its automatic step ([`Self::effective_integration_step`]).
     pub fn effective_integrator(&self) -> Integrator {
-        match (self.integrator, self.flexible_joints) {
-            (IntegratorChoice::Automatic, true) | (IntegratorChoice::Rk5, _) => Integrator::Rk5,
-            (IntegratorChoice::Automatic, false) | (IntegratorChoice::Rk4, _) => Integrator::Rk4,
+        match self.integrator {
+            IntegratorChoice::Rk4 => Integrator::Rk4,
+            IntegratorChoice::Rk5 => Integrator::Rk5,
+            // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else RK5 at 1 ms
+            // (6), cheaper than RK4 at 0.5 ms (8).
+            IntegratorChoice::Automatic => match self.rk4_step() {
+                AUTO_STEP => Integrator::Rk4,
+                _ => Integrator::Rk5,
+            },
         }
     }
 
-    /// The integration step actually used.
+    /// The largest step (a divisor of 1 ms) at which RK4 meets the accuracy criterion of
+    /// `docs/model.md` §3 in the default run of this controller (`tests/integrators.rs`): 1 ms with
+    /// rigid joints and with the Jacobian transpose (1.5e-9), 0.5 ms with flexible joints under
+    /// inverse dynamics (1 ms gives 2.4e-8) or external torques (whose content is the user's).
+    fn rk4_step(&self) -> f64 {
+        match (self.flexible_joints, self.controller) {
+            (false, _) | (true, ControllerKind::JacobianTranspose) => AUTO_STEP,
+            (true, ControllerKind::InverseDynamics | ControllerKind::External) => AUTO_STEP_RK4_FLEXIBLE,
+        }
+    }
+
+    /// The integration step actually used: `integrationStep`, or with 0 the automatic step of
+    /// the method (RK5: 1 ms; RK4: [`Self::rk4_step`]), never longer than the control period.
     pub fn effective_integration_step(&self) -> f64 {
         if self.integration_step > 0.0 {
-            self.integration_step
-        } else {
-            let auto = match (self.effective_integrator(), self.flexible_joints) {
-                (Integrator::Rk4, true) => AUTO_STEP_RK4_FLEXIBLE,
-                (Integrator::Rk4, false) | (Integrator::Rk5, _) => AUTO_STEP,
-            };
-            // Never longer than the control period.
-            auto.min(self.control_period)
+            return self.integration_step;
         }
+        let auto = match self.effective_integrator() {
+            Integrator::Rk4 => self.rk4_step(),
+            Integrator::Rk5 => AUTO_STEP,
+        };
+        auto.min(self.control_period)
     }
 
     /// Number of integration steps per control period (1 ..= [`MAX_SUBSTEPS`]).
