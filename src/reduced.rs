@@ -1,7 +1,7 @@
 //! Reduced (fixed-momentum) quantities of eq. 2–4, after Umetani–Yoshida: the base is
 //! eliminated from eq. 1 using the conservation of momentum.
 
-use nalgebra::{Cholesky, Matrix6, SMatrix, Vector6, U6};
+use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6};
 
 use crate::centroidal::momentum;
 use crate::error::{Error, Result};
@@ -21,11 +21,55 @@ pub struct ReducedDynamics {
     pub drift: Vector6<f64>,
     /// `H_b⁻¹ H_bm` (6×7): base velocity produced per joint rate at zero momentum (negated).
     pub base_coupling: SMatrix<f64, 6, 7>,
-    /// `H_bm` (6×7) and the Cholesky factor of `H_b`, kept for the quantities below.
+    /// `H_bm` (6×7) and the factorization of `H_b`, kept for the quantities below.
     h_bm: SMatrix<f64, 6, 7>,
-    h_b_factor: Cholesky<f64, U6>,
+    h_b_factor: BaseFactor,
     /// Base columns of the flange Jacobian, `J_b` (6×6).
     j_b: Matrix6<f64>,
+}
+
+/// Factorization of the base inertia H_b (6×6). In the coordinates [v_com; ω] of the base its
+/// linear block is exactly M·1 (M the total mass: the CRBA computes it so), H_b = [[M·1, B],
+/// [Bᵀ, J]], so H_b x = y is solved through the 3×3 Schur complement S = J − BᵀB/M:
+/// x₂ = S⁻¹(y₂ − Bᵀy₁/M), x₁ = (y₁ − Bx₂)/M. Any other H_b (a matrix from elsewhere) gets a 6×6
+/// Cholesky factor.
+#[derive(Clone, Copy, Debug)]
+enum BaseFactor {
+    Structured { mass: f64, b: Matrix3<f64>, schur: Cholesky<f64, U3> },
+    General(Cholesky<f64, U6>),
+}
+
+impl BaseFactor {
+    fn new(hb: &Matrix6<f64>) -> Option<Self> {
+        let m = hb[(0, 0)];
+        let linear = hb.fixed_view::<3, 3>(0, 0);
+        if m > 0.0 && linear == Matrix3::identity() * m {
+            let b = hb.fixed_view::<3, 3>(0, 3).into_owned();
+            let j = hb.fixed_view::<3, 3>(3, 3).into_owned();
+            if hb.fixed_view::<3, 3>(3, 0) == b.transpose() {
+                let schur = (j - b.transpose() * b / m).cholesky()?;
+                return Some(BaseFactor::Structured { mass: m, b, schur });
+            }
+        }
+        hb.cholesky().map(BaseFactor::General)
+    }
+
+    /// `H_b⁻¹ y` for a 6×N right-hand side.
+    fn solve<const N: usize>(&self, y: &SMatrix<f64, 6, N>) -> SMatrix<f64, 6, N> {
+        match self {
+            BaseFactor::Structured { mass, b, schur } => {
+                let y1 = y.fixed_rows::<3>(0);
+                let y2 = y.fixed_rows::<3>(3);
+                let x2: SMatrix<f64, 3, N> = schur.solve(&(y2 - b.transpose() * y1 / *mass));
+                let x1: SMatrix<f64, 3, N> = (y1 - b * x2) / *mass;
+                let mut x = SMatrix::<f64, 6, N>::zeros();
+                x.fixed_rows_mut::<3>(0).copy_from(&x1);
+                x.fixed_rows_mut::<3>(3).copy_from(&x2);
+                x
+            }
+            BaseFactor::General(c) => c.solve(y),
+        }
+    }
 }
 
 impl ReducedDynamics {
@@ -37,7 +81,7 @@ impl ReducedDynamics {
     pub fn reduced_force(&self, g: &Vector13) -> Vector7 {
         let gb: Vector6<f64> = g.fixed_rows::<6>(0).into_owned();
         let gm: Vector7 = g.fixed_rows::<7>(6).into_owned();
-        gm - self.h_bm.transpose() * self.h_b_factor.solve(&gb)
+        gm - self.h_bm.transpose() * self.h_b_factor.solve::<1>(&gb)
     }
 
     /// `Λ_b⁻¹ = J_b H_b⁻¹ J_bᵀ` (eq. 12): with Λ⁻¹ it maps a flange wrench to the flange
@@ -64,11 +108,11 @@ pub fn reduced_dynamics(
     let hb = h.fixed_view::<6, 6>(0, 0).into_owned();
     let hbm = h.fixed_view::<6, 7>(0, 6).into_owned();
     let hm = h.fixed_view::<7, 7>(6, 6).into_owned();
-    let chol = hb.cholesky().ok_or_else(|| Error::Numerical {
+    let chol = BaseFactor::new(&hb).ok_or_else(|| Error::Numerical {
         context: "reduced dynamics".into(),
         reason: "base inertia H_b is not positive definite".into(),
     })?;
-    let coupling = chol.solve(&hbm);
+    let coupling = chol.solve::<7>(&hbm);
     let cb: Vector6<f64> = bias.fixed_rows::<6>(0).into_owned();
     let cm: Vector7 = bias.fixed_rows::<7>(6).into_owned();
     let jb = jacobian.fixed_view::<6, 6>(0, 0).into_owned();
@@ -78,12 +122,43 @@ pub fn reduced_dynamics(
     h_star = (h_star + h_star.transpose()) * 0.5;
     Ok(ReducedDynamics {
         h_star,
-        c_star: cm - hbm.transpose() * chol.solve(&cb),
+        c_star: cm - hbm.transpose() * chol.solve::<1>(&cb),
         j_star: jm - jb * coupling,
-        drift: jb * chol.solve(base_momentum),
+        drift: jb * chol.solve::<1>(base_momentum),
         base_coupling: coupling,
         h_bm: hbm,
         h_b_factor: chol,
         j_b: jb,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::crba::crba;
+    use crate::kinematics::forward_kinematics;
+    use crate::multibody::Model;
+    use nalgebra::{UnitQuaternion, Vector3};
+
+    /// The structured solve equals a 6×6 Cholesky solve of the CRBA's H_b (a base offset from the
+    /// origin and a tilted attitude, so B and J are full); a matrix without the structure falls
+    /// back to the general factor.
+    #[test]
+    fn the_structured_base_solve_is_the_cholesky_solve() {
+        let mut data = Data::default();
+        let q = Vector7::from([0.3, -0.7, 1.1, -1.4, 0.5, 0.9, -0.2]);
+        let attitude = UnitQuaternion::from_euler_angles(0.4, -0.3, 1.2);
+        forward_kinematics(&Model::servicer(), &mut data, &Vector3::new(0.7, -1.2, 2.0), &attitude, &q);
+        let hb = crba(&mut data).fixed_view::<6, 6>(0, 0).into_owned();
+        let f = BaseFactor::new(&hb).unwrap();
+        assert!(matches!(f, BaseFactor::Structured { .. }), "the CRBA's H_b has the structure");
+        let y = SMatrix::<f64, 6, 7>::from_fn(|i, j| (i as f64 + 1.0) * 0.3 - j as f64 * 0.7);
+        let exact = hb.cholesky().unwrap().solve(&y);
+        let rel = (f.solve::<7>(&y) - exact).amax() / exact.amax();
+        assert!(rel < 1e-13, "structured vs Cholesky: {rel:e}");
+        let mut other = hb;
+        other[(0, 1)] += 1e-3;
+        other[(1, 0)] += 1e-3;
+        assert!(matches!(BaseFactor::new(&other), Some(BaseFactor::General(_))));
+    }
 }
