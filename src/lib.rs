@@ -17,6 +17,7 @@
 #![deny(unsafe_code)]
 
 pub mod aba;
+pub mod base_emulator;
 pub mod centroidal;
 pub mod control;
 pub mod crba;
@@ -24,11 +25,13 @@ pub mod error;
 pub mod flexible_joint;
 pub mod fmi2;
 pub mod fmu;
+pub mod friction;
 pub mod jacobian;
 pub mod kinematics;
 pub mod models;
 pub mod multibody;
 pub mod plant;
+pub mod prescribed_base;
 pub mod reduced;
 pub mod rnea;
 pub mod servicer;

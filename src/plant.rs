@@ -7,8 +7,10 @@ use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use crate::aba::aba;
 use crate::error::{Error, Result};
 use crate::flexible_joint::JointElasticity;
+use crate::friction::JointFriction;
 use crate::kinematics::{forward_kinematics, forward_velocities};
 use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
+use crate::prescribed_base::arm_forward_dynamics;
 
 /// Length of the flat state vector.
 pub const NX: usize = 3 + 4 + NJ + NJ + 13 + NJ;
@@ -79,6 +81,13 @@ impl PlantState {
     pub fn base_twist(&self) -> Vector6<f64> {
         self.0.fixed_rows::<6>(NU).into_owned()
     }
+    /// Sets the base COM, attitude and twist [v_com; ω_b], keeping the joints and motors (a
+    /// prescribed base, `docs/model.md` §8).
+    pub fn set_base(&mut self, position: &Vector3<f64>, orientation: &UnitQuaternion<f64>, twist: &Vector6<f64>) {
+        self.0.fixed_rows_mut::<3>(C).copy_from(position);
+        self.set_base_orientation(orientation);
+        self.0.fixed_rows_mut::<6>(NU).copy_from(twist);
+    }
 }
 
 /// Fixed plant parameters.
@@ -100,6 +109,20 @@ pub struct PlantInput {
     pub base_wrench: Vector6<f64>,
     /// Flange wrench F_e = [force; torque about the flange origin] (inertial).
     pub flange_wrench: Vector6<f64>,
+    /// Base acceleration ν̇_b = [a_com; α_b] (inertial), used with [`BaseMode::Prescribed`]
+    /// only (`docs/model.md` §8).
+    pub base_acceleration: Vector6<f64>,
+}
+
+/// How the base moves (`docs/model.md` §8).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum BaseMode {
+    /// Free floating: both rows of eq. 1, the base driven by F_b (zero for the servicer).
+    #[default]
+    FreeFloating,
+    /// Prescribed: the base follows [`PlantInput::base_acceleration`] and the arm obeys the
+    /// second row of eq. 1 (the arm on the facility's emulating robot).
+    Prescribed,
 }
 
 /// The plant with its model and workspace.
@@ -110,6 +133,10 @@ pub struct Plant {
     /// Workspace; `pub(crate)` so that poses are only computed through the plant.
     pub(crate) data: Data,
     pub config: PlantConfig,
+    /// Joint friction (`docs/model.md` §7; none unless set with [`Plant::with_friction`]).
+    friction: JointFriction,
+    /// Free-floating or prescribed base (`docs/model.md` §8; set with [`Plant::with_base`]).
+    base: BaseMode,
     /// Configuration (c, quaternion, q) whose forward kinematics `data` holds.
     kinematics_of: Option<[f64; 14]>,
 }
@@ -121,7 +148,42 @@ impl Plant {
             let g = config.gravity;
             return Err(Error::invalid("gravity", format!("({}, {}, {})", g.x, g.y, g.z), "must be finite"));
         }
-        Ok(Self { model, data: Data::default(), config, kinematics_of: None })
+        Ok(Self {
+            model,
+            data: Data::default(),
+            config,
+            friction: JointFriction::none(),
+            base: BaseMode::FreeFloating,
+            kinematics_of: None,
+        })
+    }
+
+    /// The plant with joint friction (validated).
+    pub fn with_friction(mut self, friction: JointFriction) -> Result<Self> {
+        friction.validate()?;
+        self.friction = friction;
+        Ok(self)
+    }
+
+    /// The plant with a free-floating or prescribed base.
+    pub fn with_base(mut self, base: BaseMode) -> Self {
+        self.base = base;
+        self
+    }
+
+    pub fn friction(&self) -> &JointFriction {
+        &self.friction
+    }
+
+    pub fn base_mode(&self) -> BaseMode {
+        self.base
+    }
+
+    /// Friction torque τ_f at `state`: of the motor rate θ̇ (flexible joints) or of the joint
+    /// rate q̇ (rigid), `docs/model.md` §7; exactly zero without friction.
+    pub fn friction_torque(&self, state: &PlantState) -> Vector7 {
+        let rate = if self.config.flexible { state.theta_dot() } else { state.q_dot() };
+        self.friction.torque(&rate)
     }
 
     /// Forward kinematics and twists of `state` into the workspace ([`Plant::data`]).
@@ -141,7 +203,8 @@ impl Plant {
         &self.data
     }
 
-    /// Link-side joint torque τ_J (flexible: spring and damper; rigid: τ_m).
+    /// Link-side joint torque τ_J (flexible: spring and damper; rigid: `motor_torque`, which
+    /// [`Plant::derivative`] passes net of friction).
     pub fn joint_torque(&self, state: &PlantState, motor_torque: &Vector7) -> Vector7 {
         if self.config.flexible {
             self.config.elasticity.joint_torque(&state.theta(), &state.q(), &state.theta_dot(), &state.q_dot())
@@ -171,11 +234,28 @@ impl Plant {
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         let nu = state.nu();
         self.ensure_kinematics(state);
-        let tau_joint = self.joint_torque(state, &input.motor_torque);
-        let mut force = Vector13::zeros();
-        force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
-        force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
-        let nu_dot = aba(&mut self.data, &nu, &force, &self.config.gravity, &input.flange_wrench)?;
+        // Motor torque net of friction (docs/model.md §7): what drives the motor (flexible) or
+        // the link (rigid). Exactly τ_m without friction.
+        let motor_torque = input.motor_torque - self.friction_torque(state);
+        let tau_joint = self.joint_torque(state, &motor_torque);
+        let nu_dot = match self.base {
+            BaseMode::FreeFloating => {
+                let mut force = Vector13::zeros();
+                force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
+                force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
+                aba(&mut self.data, &nu, &force, &self.config.gravity, &input.flange_wrench)?
+            }
+            // docs/model.md §8: the base moves with the held acceleration, the arm follows the
+            // second row of eq. 1.
+            BaseMode::Prescribed => arm_forward_dynamics(
+                &mut self.data,
+                &nu,
+                &input.base_acceleration,
+                &tau_joint,
+                &self.config.gravity,
+                &input.flange_wrench,
+            )?,
+        };
 
         let mut dx = StateVector::zeros();
         dx.fixed_rows_mut::<3>(C).copy_from(&nu.fixed_rows::<3>(0));
@@ -189,7 +269,7 @@ impl Plant {
         dx.fixed_rows_mut::<13>(NU).copy_from(&nu_dot);
         if self.config.flexible {
             dx.fixed_rows_mut::<NJ>(THETA).copy_from(&state.theta_dot());
-            let theta_ddot = self.config.elasticity.motor_acceleration(&input.motor_torque, &tau_joint);
+            let theta_ddot = self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint);
             dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
         } else {
             // Rigid: the motor is the link.

@@ -6,9 +6,11 @@
 
 use crate::fmu::ModelEntry;
 
+mod base_emulator_fmu;
 mod servicer_fmu;
 mod tumbling_target_fmu;
 
+pub use base_emulator_fmu::BaseEmulatorFmu;
 pub use servicer_fmu::ServicerFmu;
 pub use tumbling_target_fmu::TumblingTarget;
 
@@ -16,4 +18,9 @@ pub use tumbling_target_fmu::TumblingTarget;
 pub static MODELS: &[ModelEntry] = &[
     ModelEntry::of::<ServicerFmu>("FreeFloatingServicer", &["servicer.urdf"], "modelDescription/modelDescription.xml"),
     ModelEntry::of::<TumblingTarget>("TumblingTarget", &[], "modelDescription/TumblingTarget/modelDescription.xml"),
+    ModelEntry::of::<BaseEmulatorFmu>(
+        "BaseEmulator",
+        &["servicer.urdf"],
+        "modelDescription/BaseEmulator/modelDescription.xml",
+    ),
 ];

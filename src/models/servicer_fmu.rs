@@ -38,7 +38,8 @@ pub struct ServicerFmu {
 
 /// Every input: the direct dependencies of the outputs that the control sample feeds (the
 /// union over the modes: `tau` reads the targets with controllers 1 and 2, `tauCommand` with
-/// controller 0, `Fe` with controller 2; `tauJoint` is `tau` with rigid joints).
+/// controller 0, `Fe` with controller 2, the base motion with a prescribed base; `tauJoint` is
+/// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration).
 const ALL_INPUTS: &[&str] = &[
     "target.position",
     "target.orientation",
@@ -48,7 +49,20 @@ const ALL_INPUTS: &[&str] = &[
     "target.angularAcceleration",
     "tauCommand",
     "Fe",
+    "baseMotion.position",
+    "baseMotion.orientation",
+    "baseMotion.velocity",
+    "baseMotion.angularVelocity",
+    "baseMotion.acceleration",
+    "baseMotion.angularAcceleration",
 ];
+
+/// With a prescribed base (`baseMode = 1`), a pending control instant shows the base pose and
+/// twist of the inputs now set (`docs/model.md` §8): the outputs computed from the base pose
+/// depend on these directly.
+const BASE_POSE: &[&str] = &["baseMotion.position", "baseMotion.orientation"];
+const BASE_POSE_TWIST: &[&str] =
+    &["baseMotion.position", "baseMotion.orientation", "baseMotion.velocity", "baseMotion.angularVelocity"];
 
 fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
     [q.w, q.i, q.j, q.k][i]
@@ -108,68 +122,68 @@ fn table() -> VariableTable<ServicerFmu> {
                 .array(3)
                 .unit("m")
                 .describe("Base centre of mass, inertial frame"),
-            &[],
+            &["baseMotion.position"],
         ),
         out(
             Var::real("base.orientation", |m: &M, i| wxyz(&m.out.base_orientation, i))
                 .array(4)
                 .describe("Base attitude, quaternion (w, x, y, z), base to inertial"),
-            &[],
+            &["baseMotion.orientation"],
         ),
         out(
             Var::real("base.velocity", |m: &M, i| m.out.base_velocity[i])
                 .array(3)
                 .unit("m/s")
                 .describe("Base centre-of-mass velocity, inertial frame"),
-            &[],
+            &["baseMotion.velocity"],
         ),
         out(
             Var::real("base.angularVelocity", |m: &M, i| m.out.base_angular_velocity[i])
                 .array(3)
                 .unit("rad/s")
                 .describe("Base angular velocity, inertial frame"),
-            &[],
+            &["baseMotion.angularVelocity"],
         ),
         out(
             Var::real("ee.position", |m: &M, i| m.out.ee_position[i])
                 .array(3)
                 .unit("m")
                 .describe("Flange position, inertial frame"),
-            &[],
+            BASE_POSE,
         ),
         out(
             Var::real("ee.orientation", |m: &M, i| wxyz(&m.out.ee_orientation, i))
                 .array(4)
                 .describe("Flange orientation, quaternion (w, x, y, z)"),
-            &[],
+            &["baseMotion.orientation"],
         ),
         out(
             Var::real("error.position", |m: &M, i| m.out.error_position[i])
                 .array(3)
                 .unit("m")
                 .describe("Position error p_c - p_t (eq. 6)"),
-            &["target.position"],
+            &["target.position", "baseMotion.position", "baseMotion.orientation"],
         ),
         out(
             Var::real("error.orientation", |m: &M, i| m.out.error_orientation[i])
                 .array(3)
                 .unit("rad")
                 .describe("Orientation error -2 eta e of R_t R_c^T (eq. 5, restoring sign)"),
-            &["target.orientation"],
+            &["target.orientation", "baseMotion.orientation"],
         ),
         out(
             Var::real("momentum.linear", |m: &M, i| m.out.momentum_linear[i])
                 .array(3)
                 .unit("kg.m/s")
-                .describe("Total linear momentum"),
-            &[],
+                .describe("Total linear momentum (with a prescribed base: of the arm and a base of the URDF's mass moving as prescribed; zero for a faithful emulation)"),
+            BASE_POSE_TWIST,
         ),
         out(
             Var::real("momentum.angular", |m: &M, i| m.out.momentum_angular[i])
                 .array(3)
                 .unit("kg.m2/s")
                 .describe("Total angular momentum about the inertial origin"),
-            &[],
+            BASE_POSE_TWIST,
         ),
         out(
             Var::real("reference.position", |m: &M, i| m.out.reference_position[i])
@@ -187,7 +201,21 @@ fn table() -> VariableTable<ServicerFmu> {
         out(
             Var::real("singularity.sigmaMin", |m: &M, _| m.out.sigma_min)
                 .describe("Smallest singular value of the generalized Jacobian J*: distance to a dynamic singularity"),
-            &[],
+            BASE_POSE,
+        ),
+        out(
+            Var::real("baseWrench.force", |m: &M, i| m.out.base_wrench[i])
+                .array(3)
+                .unit("N")
+                .describe("Force the arm exerts on its base at the arm mount, arm-mount frame (a force-torque sensor at the mount; docs/model.md section 8)"),
+            ALL_INPUTS,
+        ),
+        out(
+            Var::real("baseWrench.torque", |m: &M, i| m.out.base_wrench[3 + i])
+                .array(3)
+                .unit("N.m")
+                .describe("Torque the arm exerts on its base about the arm-mount origin, arm-mount frame"),
+            ALL_INPUTS,
         ),
     ]);
     let info = ModelInfo {
@@ -200,54 +228,62 @@ fn table() -> VariableTable<ServicerFmu> {
 
 /// A failure of the loop at the boundary: a step that could not be completed although its
 /// arguments were valid is a Discard (the loop is rolled back), anything else an Error.
-fn boundary_error(e: Error) -> ModelError {
+pub(crate) fn boundary_error(e: Error) -> ModelError {
     match e {
         Error::Numerical { .. } | Error::TooMuchWork(_) => ModelError::Discard(e.to_string()),
         _ => ModelError::Error(e.to_string()),
     }
 }
 
-fn err(e: impl std::fmt::Display) -> ModelError {
+pub(crate) fn err(e: impl std::fmt::Display) -> ModelError {
     ModelError::error(e.to_string())
 }
 
+/// The robot model named by `urdf` in the resources folder `resource_dir`, cached by path in
+/// `cache` (shared by the models that read the servicer's URDF). The shipped default's known
+/// finding (link 4) is an event; a user URDF's findings are warnings.
+pub(crate) fn load_robot(
+    resource_dir: Option<&std::path::Path>,
+    urdf: &str,
+    cache: &mut Option<(PathBuf, Model)>,
+    log: &dyn ModelLog,
+) -> Result<Model, ModelError> {
+    let path = match resource_dir {
+        Some(dir) => dir.join(urdf),
+        None if urdf == DEFAULT_URDF => {
+            log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
+            return Ok(Model::servicer());
+        }
+        None => {
+            return Err(err(format!("urdf = \"{urdf}\" cannot be found: the importer gave no fmuResourceLocation")))
+        }
+    };
+    if let Some((p, m)) = cache {
+        if *p == path {
+            return Ok(m.clone());
+        }
+    }
+    let model = Model::from_urdf_file(&path).map_err(err)?;
+    let shipped = Model::servicer();
+    let is_shipped = model.joints == shipped.joints
+        && model.links == shipped.links
+        && model.base == shipped.base
+        && model.flange_translation == shipped.flange_translation;
+    for w in &model.warnings {
+        if is_shipped {
+            log.event(&format!("{w} (the shipped paper data, accepted as documented)"));
+        } else {
+            log.warning(w);
+        }
+    }
+    *cache = Some((path, model.clone()));
+    Ok(model)
+}
+
 impl ServicerFmu {
-    /// The robot model named by `urdf` in the resources folder (cached by path). The shipped
-    /// default's known finding (link 4) is an event; a user URDF's findings are warnings.
+    /// The robot model named by `urdf` in the resources folder (cached by path).
     fn model(&mut self, log: &dyn ModelLog) -> Result<Model, ModelError> {
-        let path = match &self.resource_dir {
-            Some(dir) => dir.join(&self.urdf),
-            None if self.urdf == DEFAULT_URDF => {
-                log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
-                return Ok(Model::servicer());
-            }
-            None => {
-                return Err(err(format!(
-                    "urdf = \"{}\" cannot be found: the importer gave no fmuResourceLocation",
-                    self.urdf
-                )))
-            }
-        };
-        if let Some((p, m)) = &self.loaded {
-            if *p == path {
-                return Ok(m.clone());
-            }
-        }
-        let model = Model::from_urdf_file(&path).map_err(err)?;
-        let shipped = Model::servicer();
-        let is_shipped = model.joints == shipped.joints
-            && model.links == shipped.links
-            && model.base == shipped.base
-            && model.flange_translation == shipped.flange_translation;
-        for w in &model.warnings {
-            if is_shipped {
-                log.event(&format!("{w} (the shipped paper data, accepted as documented)"));
-            } else {
-                log.warning(w);
-            }
-        }
-        self.loaded = Some((path, model.clone()));
-        Ok(model)
+        load_robot(self.resource_dir.as_deref(), &self.urdf, &mut self.loaded, log)
     }
 
     /// Builds the loop from the parameters as set (at t = 0), keeping the inputs.

@@ -4,9 +4,12 @@
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
+use crate::control::unit_quaternion_from_wxyz;
+use crate::error::{Error, Result};
 use crate::fmu::variables::Var;
 use crate::kinematics::{flange_pose, forward_kinematics};
 use crate::multibody::{Data, Model, Vector7};
+use crate::prescribed_base::BaseMotion;
 use crate::trajectory::{TargetInputs, TargetSample};
 
 /// Inputs of the closed loop, held between calls to [`super::Servicer::advance`].
@@ -17,6 +20,64 @@ pub struct ServicerInputs {
     pub tau_command: Vector7,
     /// `Fe` = [force; torque about the flange origin] applied to the flange (inertial).
     pub fe: Vector6<f64>,
+    /// `baseMotion.*`: the base motion with a prescribed base (`baseMode = 1`, `docs/model.md` §8).
+    pub base_motion: BaseMotionInputs,
+}
+
+/// The `baseMotion.*` inputs as set (components as the importer gave them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BaseMotionInputs {
+    /// Base COM position, m.
+    pub position: [f64; 3],
+    /// Base attitude (w, x, y, z), normalized on use.
+    pub orientation: [f64; 4],
+    /// Base COM velocity, m/s.
+    pub velocity: [f64; 3],
+    /// Base angular velocity, rad/s.
+    pub angular_velocity: [f64; 3],
+    /// Base COM acceleration, m/s².
+    pub acceleration: [f64; 3],
+    /// Base angular acceleration, rad/s².
+    pub angular_acceleration: [f64; 3],
+}
+
+impl Default for BaseMotionInputs {
+    /// At rest at the origin with identity attitude: the initial base of the free-floating model.
+    fn default() -> Self {
+        BaseMotionInputs {
+            position: [0.0; 3],
+            orientation: [1.0, 0.0, 0.0, 0.0],
+            velocity: [0.0; 3],
+            angular_velocity: [0.0; 3],
+            acceleration: [0.0; 3],
+            angular_acceleration: [0.0; 3],
+        }
+    }
+}
+
+impl BaseMotionInputs {
+    /// Validates (finite; orientation normalizable) and converts, naming the offending input.
+    pub fn to_motion(&self) -> Result<BaseMotion> {
+        let v = |name: &'static str, c: &[f64; 3]| -> Result<Vector3<f64>> {
+            for (i, &value) in c.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
+                }
+            }
+            Ok(Vector3::new(c[0], c[1], c[2]))
+        };
+        let [w, x, y, z] = self.orientation;
+        let orientation = unit_quaternion_from_wxyz(self.orientation)
+            .map_err(|e| Error::invalid("baseMotion.orientation", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+        Ok(BaseMotion {
+            position: v("baseMotion.position", &self.position)?,
+            orientation,
+            velocity: v("baseMotion.velocity", &self.velocity)?,
+            angular_velocity: v("baseMotion.angularVelocity", &self.angular_velocity)?,
+            acceleration: v("baseMotion.acceleration", &self.acceleration)?,
+            angular_acceleration: v("baseMotion.angularAcceleration", &self.angular_acceleration)?,
+        })
+    }
 }
 
 impl ServicerInputs {
@@ -26,6 +87,7 @@ impl ServicerInputs {
             target: TargetInputs::from_sample(&TargetSample::at_rest(position, orientation)),
             tau_command: Vector7::zeros(),
             fe: Vector6::zeros(),
+            base_motion: BaseMotionInputs::default(),
         }
     }
 }
@@ -100,5 +162,46 @@ pub fn input_table() -> Vec<Var<ServicerInputs>> {
             .array(6)
             .start(0.0)
             .describe("External flange wrench [N x3; N.m x3 about the flange origin], inertial frame, sampled on the integration grid"),
+        Var::real("baseMotion.position", |m: &I, i| m.base_motion.position[i])
+            .set_real(|m, i, v| m.base_motion.position[i] = v)
+            .input()
+            .array(3)
+            .start(0.0)
+            .unit("m")
+            .describe("Prescribed base (baseMode = 1): base centre of mass, inertial frame, sampled every controlPeriod"),
+        Var::real("baseMotion.orientation", |m: &I, i| m.base_motion.orientation[i])
+            .set_real(|m, i, v| m.base_motion.orientation[i] = v)
+            .input()
+            .array(4)
+            .starts(&[1.0, 0.0, 0.0, 0.0])
+            .describe("Prescribed base (baseMode = 1): base attitude, quaternion (w, x, y, z), base to inertial, normalized on use"),
+        Var::real("baseMotion.velocity", |m: &I, i| m.base_motion.velocity[i])
+            .set_real(|m, i, v| m.base_motion.velocity[i] = v)
+            .input()
+            .array(3)
+            .start(0.0)
+            .unit("m/s")
+            .describe("Prescribed base (baseMode = 1): base centre-of-mass velocity, inertial frame"),
+        Var::real("baseMotion.angularVelocity", |m: &I, i| m.base_motion.angular_velocity[i])
+            .set_real(|m, i, v| m.base_motion.angular_velocity[i] = v)
+            .input()
+            .array(3)
+            .start(0.0)
+            .unit("rad/s")
+            .describe("Prescribed base (baseMode = 1): base angular velocity, inertial frame"),
+        Var::real("baseMotion.acceleration", |m: &I, i| m.base_motion.acceleration[i])
+            .set_real(|m, i, v| m.base_motion.acceleration[i] = v)
+            .input()
+            .array(3)
+            .start(0.0)
+            .unit("m/s2")
+            .describe("Prescribed base (baseMode = 1): base centre-of-mass acceleration, inertial frame, held over the control period"),
+        Var::real("baseMotion.angularAcceleration", |m: &I, i| m.base_motion.angular_acceleration[i])
+            .set_real(|m, i, v| m.base_motion.angular_acceleration[i] = v)
+            .input()
+            .array(3)
+            .start(0.0)
+            .unit("rad/s2")
+            .describe("Prescribed base (baseMode = 1): base angular acceleration, inertial frame, held over the control period"),
     ]
 }

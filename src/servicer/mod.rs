@@ -25,11 +25,11 @@ mod outputs;
 mod parameters;
 mod snapshot;
 
-pub use inputs::{initial_flange_pose, input_table, ServicerInputs};
+pub use inputs::{initial_flange_pose, input_table, BaseMotionInputs, ServicerInputs};
 pub use outputs::Outputs;
 pub use parameters::{
-    parameter_table, ControllerKind, ServicerParameters, TrajectoryMode, AUTO_STEP_FLEXIBLE, AUTO_STEP_RIGID,
-    MAX_SUBSTEPS,
+    base_mode_from_index, parameter_table, ControllerKind, ServicerParameters, TrajectoryMode, AUTO_STEP_FLEXIBLE,
+    AUTO_STEP_RIGID, MAX_SUBSTEPS,
 };
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -43,7 +43,7 @@ use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
 use crate::multibody::{Model, Vector13, Vector7};
-use crate::plant::{Plant, PlantConfig, PlantInput, PlantState};
+use crate::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
 use crate::reduced::{base_momentum, reduced_dynamics};
 use crate::rnea::{nonlinear_effects, rnea};
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
@@ -59,6 +59,9 @@ struct ControlSample {
     torque: Vector7,
     /// The target it tracked.
     target: TargetSample,
+    /// The base acceleration ν̇_b sampled with a prescribed base (zero when free floating),
+    /// held like the torque (`docs/model.md` §8).
+    base_acceleration: Vector6<f64>,
 }
 
 /// Everything that changes while the loop runs (a plain value: cheap to save and restore).
@@ -78,6 +81,28 @@ struct LoopState {
     sampled_index: u64,
     /// Whether the singularity warning was given.
     warned_singular: bool,
+}
+
+/// The step that resolves friction on rigid joints: [`parameters::FRICTION_STEP_FRACTION`] of
+/// m / (F_c/v_s + F_v)_max with m the smallest eigenvalue of H* at q0 (`docs/model.md` §7).
+fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
+    let mut data = crate::multibody::Data::default();
+    crate::kinematics::forward_kinematics(
+        plant.model(),
+        &mut data,
+        &Vector3::zeros(),
+        &UnitQuaternion::identity(),
+        &params.q0,
+    );
+    let h = crba(&mut data);
+    let jac = flange_jacobian(&data);
+    match reduced_dynamics(&h, &Vector13::zeros(), &jac, &Vector6::zeros()) {
+        Ok(r) => {
+            parameters::FRICTION_STEP_FRACTION * r.h_star.symmetric_eigenvalues().min()
+                / params.friction.max_slope().max()
+        }
+        Err(_) => f64::NAN,
+    }
 }
 
 /// The closed-loop servicer.
@@ -107,17 +132,28 @@ impl Servicer {
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
         let config =
             PlantConfig { flexible: params.flexible_joints, elasticity: params.elasticity, gravity: params.gravity };
-        let plant = Plant::new(model, config)?;
+        let plant = Plant::new(model, config)?.with_friction(params.friction)?.with_base(params.base);
         let target = TargetSample::at_rest(p0, r0);
         let state = LoopState {
             grid: PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0),
             grid_index: 0,
             time: 0.0,
-            held: ControlSample { torque: Vector7::zeros(), target },
+            held: ControlSample { torque: Vector7::zeros(), target, base_acceleration: Vector6::zeros() },
             held_fe: Vector6::zeros(),
             sampled_index: u64::MAX,
             warned_singular: false,
         };
+        let mut messages = Vec::new();
+        match (params.flexible_joints, params.friction.is_active(), params.integration_step == 0.0) {
+            (false, true, true) => messages.push(format!(
+                "friction on rigid joints: the automatic integration step ({} s) does not resolve it; set integrationStep \
+                 <= {:.2e} s (0.25 x the smallest joint-space inertia at q0 x friction.smoothingVelocity / the largest \
+                 friction slope, docs/model.md section 7)",
+                params.effective_integration_step(),
+                rigid_friction_step(&plant, &params)
+            )),
+            (false, true, false) | (true, _, _) | (false, false, _) => {}
+        }
         Ok(Self {
             h: params.effective_integration_step(),
             substeps: params.substeps()?,
@@ -127,7 +163,7 @@ impl Servicer {
             inputs: ServicerInputs::at_rest(p0, r0),
             state,
             provisional: None,
-            messages: Vec::new(),
+            messages,
         })
     }
 
@@ -218,11 +254,7 @@ impl Servicer {
             if self.sample_pending() {
                 self.take_sample()?;
             }
-            let input = PlantInput {
-                motor_torque: self.state.held.torque,
-                base_wrench: Vector6::zeros(),
-                flange_wrench: self.state.held_fe,
-            };
+            let input = self.held_input();
             self.plant.step_rk4(&mut self.state.grid, &input, self.h)?;
             self.state.grid_index += 1;
         }
@@ -248,15 +280,30 @@ impl Servicer {
         self.state.grid_index.is_multiple_of(self.substeps)
     }
 
+    /// What the plant integrates over the next step: the held torque, flange wrench and base
+    /// acceleration (the latter used with a prescribed base only).
+    fn held_input(&self) -> PlantInput {
+        PlantInput {
+            motor_torque: self.state.held.torque,
+            base_wrench: Vector6::zeros(),
+            flange_wrench: self.state.held_fe,
+            base_acceleration: self.state.held.base_acceleration,
+        }
+    }
+
     /// Takes the sample of the current grid point with the current inputs: the flange wrench,
-    /// and at a control instant the controller's torque and target.
+    /// and at a control instant the controller's torque and target and, with a prescribed base,
+    /// the base motion (the base state is set to the sampled pose and twist).
     fn take_sample(&mut self) -> Result<()> {
         let j = self.state.grid_index;
         if self.is_control_instant() {
-            self.state.held = match self.provisional.take() {
+            let sample = match self.provisional.take() {
                 Some((k, sample)) if k == j => sample,
                 _ => self.control_sample()?,
             };
+            let grid = self.state.grid;
+            self.state.grid = self.sampled_state(&grid)?;
+            self.state.held = sample;
         }
         self.state.held_fe = self.inputs.fe;
         self.state.sampled_index = j;
@@ -297,7 +344,41 @@ impl Servicer {
             TrajectoryMode::Inputs => self.inputs.target.to_sample().map(|_| ())?,
             TrajectoryMode::BuiltIn => {}
         }
+        match self.params.base {
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion().map(|_| ())?,
+            BaseMode::FreeFloating => {}
+        }
         Ok(())
+    }
+
+    /// The plant state that a control sample at the current grid point sees, `docs/model.md` §8:
+    /// with a prescribed base, `s` with the base pose and twist of the `baseMotion.*` inputs
+    /// (and, at t = 0 with flexible joints, the motors where the springs carry the arm's weight,
+    /// K(θ − q) = g(q)); free floating, `s` itself.
+    fn sampled_state(&mut self, s: &PlantState) -> Result<PlantState> {
+        match self.params.base {
+            BaseMode::FreeFloating => Ok(*s),
+            BaseMode::Prescribed => {
+                let m = self.inputs.base_motion.to_motion()?;
+                let mut out = *s;
+                out.set_base(&m.position, &m.orientation, &m.twist());
+                if self.state.grid_index == 0 && self.params.flexible_joints {
+                    let load = self.arm_gravity_torque(&out);
+                    let theta = out.q() + load.component_div(&self.params.elasticity.stiffness);
+                    out.set_theta(&theta, &out.q_dot());
+                }
+                Ok(out)
+            }
+        }
+    }
+
+    /// g(q): the joint torques that hold the arm still against gravity with its base held, at
+    /// the base attitude of `s` (joint rows of RNEA at zero velocity and acceleration).
+    fn arm_gravity_torque(&mut self, s: &PlantState) -> Vector7 {
+        let plant = &mut self.plant;
+        plant.update_kinematics(s);
+        let g = rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), &self.params.gravity, &Vector6::zeros());
+        g.fixed_rows::<7>(6).into_owned()
     }
 
     /// The target at time t: the built-in manoeuvre, or the inputs.
@@ -312,13 +393,19 @@ impl Servicer {
     fn control_sample(&mut self) -> Result<ControlSample> {
         let t_k = self.grid_time();
         let target = self.target_at(t_k)?;
+        let grid = self.state.grid;
+        let s = self.sampled_state(&grid)?;
+        let base_acceleration = match self.params.base {
+            BaseMode::FreeFloating => Vector6::zeros(),
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion()?.twist_rate(),
+        };
         let torque = match self.params.control_law() {
             ControlLaw::External => self.inputs.tau_command,
             ControlLaw::JacobianTranspose(gains) => {
-                self.with_control_context(&target, false, |k| jacobian_transpose_torque(&gains, k))?
+                self.with_control_context(&s, &target, false, |k| jacobian_transpose_torque(&gains, k))?
             }
             ControlLaw::InverseDynamics(gains) => {
-                self.with_control_context(&target, true, |k| inverse_dynamics_torque(&gains, k))?
+                self.with_control_context(&s, &target, true, |k| inverse_dynamics_torque(&gains, k))?
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -327,21 +414,35 @@ impl Servicer {
                 reason: format!("torque is not finite at t = {t_k} s"),
             });
         }
-        Ok(ControlSample { torque, target })
+        Ok(ControlSample { torque, target, base_acceleration })
     }
 
-    /// Builds what a Cartesian law sees at the current grid state (reduced dynamics of eq. 2–4,
+    /// Builds what a Cartesian law sees at the sampled state `s` (reduced dynamics of eq. 2–4,
     /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it. `feedforward`: also compute μ
     /// and the wrench acceleration (eq. 12), which only the inverse-dynamics law uses.
+    ///
+    /// The controller's model is the free-floating robot in both base modes (the facility
+    /// verifies the free-floating controller). Its gravity: free floating, the plant's field
+    /// (C* and μ hold it, and the JT law adds g*, which is zero for a uniform field); on a
+    /// prescribed base, the emulated orbit (no gravity in the model) plus the arm's gravity
+    /// torque g(q) on the current base attitude, which both laws add (`docs/model.md` §8).
     fn with_control_context(
         &mut self,
+        s: &PlantState,
         target: &TargetSample,
         feedforward: bool,
         law: impl FnOnce(&ControlContext<'_>) -> Vector7,
     ) -> Result<Vector7> {
-        let s = self.state.grid;
+        let s = *s;
         let nu = s.nu();
-        let g = self.params.gravity;
+        let g = match self.params.base {
+            BaseMode::FreeFloating => self.params.gravity,
+            BaseMode::Prescribed => Vector3::zeros(),
+        };
+        let arm_gravity = match self.params.base {
+            BaseMode::FreeFloating => Vector7::zeros(),
+            BaseMode::Prescribed => self.arm_gravity_torque(&s) * self.params.gravity_compensation,
+        };
         let plant = &mut self.plant;
         plant.update_kinematics(&s);
         let h = crba(&mut plant.data);
@@ -360,10 +461,19 @@ impl Servicer {
         let pose = flange_pose(&plant.data);
         let pose_error = pose_error(&pose.translation.vector, &pose.rotation, &target.position, &target.orientation);
         let twist_error = twist_error(&flange_twist(&plant.data), &target.twist());
-        let gravity_torque = if g == Vector3::zeros() {
-            Vector7::zeros()
-        } else {
-            reduced.reduced_force(&rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), &g, &Vector6::zeros()))
+        let gravity_torque = match self.params.base {
+            // g* (eq. 8, §5), added by the JT law; the ID law's μ holds gravity instead.
+            BaseMode::FreeFloating if feedforward || g == Vector3::zeros() => Vector7::zeros(),
+            BaseMode::FreeFloating => {
+                reduced.reduced_force(&rnea(
+                    &mut plant.data,
+                    &Vector13::zeros(),
+                    &Vector13::zeros(),
+                    &g,
+                    &Vector6::zeros(),
+                )) * self.params.gravity_compensation
+            }
+            BaseMode::Prescribed => arm_gravity,
         };
         let (drift, wrench) = if feedforward {
             let mu = drift_acceleration(&mut plant.data, &nu, &g)?;
@@ -391,11 +501,7 @@ impl Servicer {
         let dt = self.state.time - self.grid_time();
         let mut s = self.state.grid;
         if dt > self.tol() {
-            let input = PlantInput {
-                motor_torque: self.state.held.torque,
-                base_wrench: Vector6::zeros(),
-                flange_wrench: self.state.held_fe,
-            };
+            let input = self.held_input();
             self.plant.step_rk4(&mut s, &input, dt)?;
         }
         Ok(s)

@@ -10,6 +10,8 @@ use crate::error::Result;
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::flange_pose;
 use crate::multibody::{Vector13, Vector7};
+use crate::plant::PlantInput;
+use crate::prescribed_base::plant_mount_wrench;
 use crate::reduced::{base_momentum, reduced_dynamics};
 
 /// Outputs at the current time.
@@ -39,6 +41,9 @@ pub struct Outputs {
     pub reference_orientation: UnitQuaternion<f64>,
     /// Smallest singular value of J*.
     pub sigma_min: f64,
+    /// Wrench the arm exerts on its base at the arm mount, [force; torque about the mount
+    /// origin] in the arm-mount frame (`docs/model.md` §8).
+    pub base_wrench: nalgebra::Vector6<f64>,
 }
 
 impl Servicer {
@@ -47,12 +52,15 @@ impl Servicer {
     /// the torque that will be applied from now on.
     pub fn outputs(&mut self) -> Result<Outputs> {
         let t = self.state.time;
-        let held = if self.sample_pending() && self.is_control_instant() {
-            self.provisional_sample()?
-        } else {
-            self.state.held
-        };
+        let pending = self.sample_pending() && self.is_control_instant();
+        let held = if pending { self.provisional_sample()? } else { self.state.held };
         let s = self.current_state()?;
+        // At a pending control instant the state is the one the sample sees (with a prescribed
+        // base: the base of the current inputs).
+        let s = if pending { self.sampled_state(&s)? } else { s };
+        let input =
+            PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
+        let base_wrench = plant_mount_wrench(&mut self.plant, &s, &input)?;
         let reference = match self.params.trajectory {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t)?,
             TrajectoryMode::Inputs => held.target,
@@ -70,7 +78,7 @@ impl Servicer {
         let tau = held.torque;
         let tau_joint = match self.params.flexible_joints {
             true => self.params.elasticity.spring_torque(&s.theta(), &s.q()),
-            false => tau,
+            false => tau - plant.friction_torque(&s),
         };
         let e = pose_error(&p, &r, &reference.position, &reference.orientation);
         Ok(Outputs {
@@ -91,6 +99,7 @@ impl Servicer {
             reference_position: reference.position,
             reference_orientation: reference.orientation,
             sigma_min: sigma_min(&reduced.j_star),
+            base_wrench,
         })
     }
 }

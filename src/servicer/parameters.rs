@@ -10,7 +10,9 @@ use crate::control::{ControlLaw, InverseDynamicsGains, JacobianTransposeGains};
 use crate::error::{Error, Result};
 use crate::flexible_joint::JointElasticity;
 use crate::fmu::variables::{Value, Var, Variability};
+use crate::friction::JointFriction;
 use crate::multibody::Vector7;
+use crate::plant::BaseMode;
 use crate::trajectory::ManeuverParameters;
 
 /// Which torque reaches the motors (`controller` parameter).
@@ -58,6 +60,17 @@ impl TrajectoryMode {
     }
 }
 
+/// The `baseMode` parameter: 0 free-floating, 1 prescribed (`docs/model.md` §8).
+pub fn base_mode_from_index(i: i64) -> Result<BaseMode> {
+    match i {
+        0 => Ok(BaseMode::FreeFloating),
+        1 => Ok(BaseMode::Prescribed),
+        other => {
+            Err(Error::invalid("baseMode", other, "expected 0 (free-floating) or 1 (prescribed: baseMotion.* inputs)"))
+        }
+    }
+}
+
 /// Every parameter of the closed loop. The values of [`Default`] are the start values of
 /// [`parameter_table`]; nothing else holds them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -80,6 +93,12 @@ pub struct ServicerParameters {
     /// [`AUTO_STEP_FLEXIBLE`]).
     pub integration_step: f64,
     pub maneuver: ManeuverParameters,
+    /// Joint friction (`docs/model.md` §7); zero by default.
+    pub friction: JointFriction,
+    /// Free-floating (default) or prescribed base (`docs/model.md` §8).
+    pub base: BaseMode,
+    /// Scale of the gravity torque the Cartesian laws add (1 = exact; `docs/model.md` §8).
+    pub gravity_compensation: f64,
 }
 
 /// Automatic integration steps (`integrationStep = 0`). Halving them changes every output of
@@ -87,6 +106,11 @@ pub struct ServicerParameters {
 /// `docs/model.md` §3 (test `automatic_integration_step_is_converged`).
 pub const AUTO_STEP_RIGID: f64 = 1e-3;
 pub const AUTO_STEP_FLEXIBLE: f64 = 5e-4;
+/// With friction on flexible joints the automatic step is at most this fraction of the
+/// fastest friction time constant min_i B_i / (F_c,i/v_s + F_v,i) (`docs/model.md` §7): the
+/// measured bound for halving the step to change every output of the default 12 s run by
+/// < 1e-8 (F_c = 1 N·m at v_s = 0.01 rad/s needs 0.25 ms, at 3 N·m 0.125 ms).
+pub const FRICTION_STEP_FRACTION: f64 = 0.25;
 /// At most this many integration steps per control period (bounds the work of one period).
 pub const MAX_SUBSTEPS: u64 = 1000;
 
@@ -218,7 +242,7 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .start(0.0)
             .range(0.0, 1.0)
             .unit("s")
-            .describe("RK4 step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms rigid, 0.5 ms flexible)"),
+            .describe("RK4 step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms rigid, 0.5 ms flexible, shorter with friction on flexible joints: docs/model.md section 7)"),
         Var::real("maneuver.start", |p: &P, _| p.maneuver.start)
             .set_real(|p, _, v| p.maneuver.start = v)
             .fixed()
@@ -248,6 +272,44 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .range(-2.0 * std::f64::consts::PI, 2.0 * std::f64::consts::PI)
             .unit("rad")
             .describe("Flange rotation of the built-in manoeuvre about the inertial y axis"),
+        Var::real("friction.coulomb", |p: &P, i| p.friction.coulomb[i])
+            .set_real(|p, i, v| p.friction.coulomb[i] = v)
+            .fixed()
+            .array(7)
+            .start(0.0)
+            .range(0.0, 1e3)
+            .unit("N.m")
+            .describe("Coulomb friction level F_c per joint, on the motor (flexible joints) or the joint (rigid), regularized by tanh(v/friction.smoothingVelocity) (docs/model.md section 7)"),
+        Var::real("friction.viscous", |p: &P, i| p.friction.viscous[i])
+            .set_real(|p, i, v| p.friction.viscous[i] = v)
+            .fixed()
+            .array(7)
+            .start(0.0)
+            .range(0.0, 1e4)
+            .unit("N.m.s/rad")
+            .describe("Viscous friction coefficient F_v per joint, on the motor (flexible joints) or the joint (rigid)"),
+        Var::real("friction.smoothingVelocity", |p: &P, _| p.friction.smoothing_velocity)
+            .set_real(|p, _, v| p.friction.smoothing_velocity = v)
+            .fixed()
+            .start(1e-3)
+            .range(1e-6, 10.0)
+            .unit("rad/s")
+            .describe("Rate v_s of the tanh regularization of Coulomb friction: F_c tanh(v/v_s); no effect while friction.coulomb = 0"),
+        Var::integer("baseMode", |p: &P, _| p.base as i32)
+            .try_set_integer(|p, _, v| {
+                p.base = base_mode_from_index(v.into()).map_err(|e| e.to_string())?;
+                Ok(())
+            })
+            .fixed()
+            .start(0)
+            .range(0.0, 1.0)
+            .describe("0: free-floating base (eq. 1); 1: prescribed base, moved by the baseMotion.* inputs (the ground facility's emulating robot, second row of eq. 1; docs/model.md section 8)"),
+        Var::real("gravityCompensation", |p: &P, _| p.gravity_compensation)
+            .set_real(|p, _, v| p.gravity_compensation = v)
+            .fixed()
+            .start(1.0)
+            .range(0.0, 2.0)
+            .describe("Scale of the gravity torque the Cartesian controllers add, computed by RNEA on the current base attitude: 1 = exact (g* free-floating, g(q) on a prescribed base)"),
     ]
 }
 
@@ -288,6 +350,9 @@ impl ServicerParameters {
             gravity: Vector3::zeros(),
             integration_step: 0.0,
             maneuver: ManeuverParameters { start: 0.0, duration: 0.0, displacement: Vector3::zeros(), rotation: 0.0 },
+            friction: JointFriction { coulomb: Vector7::zeros(), viscous: Vector7::zeros(), smoothing_velocity: 0.0 },
+            base: BaseMode::FreeFloating,
+            gravity_compensation: 0.0,
         }
     }
 
@@ -307,7 +372,24 @@ impl ServicerParameters {
         } else {
             let auto = if self.flexible_joints { AUTO_STEP_FLEXIBLE } else { AUTO_STEP_RIGID };
             // Never longer than the control period.
-            auto.min(self.control_period)
+            let auto = auto.min(self.control_period);
+            match (self.flexible_joints, self.friction.is_active()) {
+                (true, true) => {
+                    // docs/model.md §7: the motor-side friction adds the rate constant
+                    // (F_c/v_s + F_v)/B; the step resolves it, as a divisor of the period.
+                    let slope = self.friction.max_slope().component_div(&self.elasticity.motor_inertia).max();
+                    let bound = FRICTION_STEP_FRACTION / slope;
+                    if bound >= auto {
+                        auto
+                    } else {
+                        let n = (self.control_period / bound).ceil().min(MAX_SUBSTEPS as f64);
+                        self.control_period / n
+                    }
+                }
+                // Rigid joints: the friction's rate constant depends on the configuration's
+                // joint-space inertia; the loop warns and the user sets integrationStep.
+                (false, true) | (true, false) | (false, false) => auto,
+            }
         }
     }
 
@@ -342,6 +424,7 @@ impl ServicerParameters {
             var.check(self).map_err(Error::Declaration)?;
         }
         self.maneuver.validate()?;
+        self.friction.validate()?;
         self.substeps()?;
         Ok(())
     }

@@ -17,7 +17,7 @@ use crate::trajectory::TargetSample;
 
 /// Tag of a standalone snapshot in the envelope of `crate::fmu::state` (in the place of an
 /// FMU's GUID: 38 bytes), so the same envelope, length and checksum guard both.
-const SNAPSHOT_TAG: &str = "{FreeFloatingServicer-closed-loop-v02}";
+const SNAPSHOT_TAG: &str = "{FreeFloatingServicer-closed-loop-v03}";
 
 fn bad(reason: impl Into<String>) -> Error {
     Error::Snapshot(reason.into())
@@ -103,7 +103,7 @@ impl Servicer {
             grid,
             grid_index,
             time,
-            held: ControlSample { torque, target },
+            held: ControlSample { torque, target, base_acceleration },
             held_fe,
             sampled_index,
             warned_singular,
@@ -114,6 +114,7 @@ impl Servicer {
         w.f64(*time);
         w.f64s(torque.as_slice());
         write_target(w, target);
+        w.f64s(base_acceleration.as_slice());
         w.f64s(held_fe.as_slice());
         w.u64(*sampled_index);
         w.bool(*warned_singular);
@@ -133,6 +134,8 @@ impl Servicer {
         let mut torque = Vector7::zeros();
         r.f64s_into(torque.as_mut_slice()).map_err(bad)?;
         let target = read_target(r)?;
+        let mut base_acceleration = Vector6::zeros();
+        r.f64s_into(base_acceleration.as_mut_slice()).map_err(bad)?;
         let mut held_fe = Vector6::zeros();
         r.f64s_into(held_fe.as_mut_slice()).map_err(bad)?;
         let sampled_index = r.u64().map_err(bad)?;
@@ -141,7 +144,7 @@ impl Servicer {
             grid,
             grid_index,
             time,
-            held: ControlSample { torque, target },
+            held: ControlSample { torque, target, base_acceleration },
             held_fe,
             sampled_index,
             warned_singular,
@@ -153,7 +156,14 @@ impl Servicer {
     }
 
     fn check_loop_state(&self, s: &LoopState) -> Result<()> {
-        let finite = s.grid.0.iter().chain(s.held.torque.iter()).chain(s.held_fe.iter()).all(|v| v.is_finite());
+        let finite = s
+            .grid
+            .0
+            .iter()
+            .chain(s.held.torque.iter())
+            .chain(s.held_fe.iter())
+            .chain(s.held.base_acceleration.iter())
+            .all(|v| v.is_finite());
         if !finite || !s.time.is_finite() {
             return Err(bad("state values are not finite"));
         }

@@ -1,0 +1,663 @@
+//! The base emulator of the ground facility (paper §5, Fig. 8; `docs/model.md` §9): from the
+//! measured joint positions and rates of the arm, integrate the motion that the servicer's base
+//! would have if it floated free, and the motion of the industrial robot that emulates it.
+//!
+//! **Free-floating base.** With zero total momentum (the servicer starts at rest), momentum
+//! conservation gives the base twist algebraically (eq. 1's first row integrated once, better
+//! conditioned than integrating the accelerations):
+//!
+//! H_b(x_b, q) ν_b + H_bm(x_b, q) q̇ = 0   ⇒   ν_b = M(x_b, q, q̇) = −H_b⁻¹ H_bm q̇,
+//!
+//! with H_b, H_bm the blocks of the mass matrix of the same URDF (CRBA). The base pose x_b = (c,
+//! R) follows from ċ = v_com, Ṙ = [ω_b]× R.
+//!
+//! **Sampling.** On the grid t_k = k·T (T = `samplePeriod`) the emulator samples q_k, q̇_k (the
+//! inputs that hold at t_k, as FreeFloatingServicer samples its inputs). Over [t_k, t_{k+1}] the
+//! joints are extrapolated to first order, q(τ) = q_k + τ q̇_k, q̇(τ) = q̇_k, and the pose is
+//! integrated by RK4 with ν_b = M(x_b, q(τ), q̇(τ)). The command at t_{k+1} is
+//! pose x_{k+1}, twist ν̂_{k+1} = M(x_{k+1}, q(T), q̇_k), acceleration â_{k+1} = (ν̂_{k+1} − ν̂_k)/T:
+//! every output at t_{k+1} depends on samples up to t_k only (no direct feedthrough: this is the
+//! facility's one-sample loop delay, and makes the loop with the servicer well posed for any
+//! master). The pose lags the free-floating base by about T/2, the twist by T, the acceleration
+//! by 1.5 T.
+//!
+//! **The emulating robot** follows the command with a pure delay of n_d periods
+//! (`tracking.delay`) and a second-order low-pass of bandwidth f (`tracking.bandwidth`, 0 =
+//! ideal) and damping ζ, on the position and, with the rotation vector of R_ref Rᵀ, on the
+//! attitude: ẍ = ω_n²(x_ref − x) − 2ζω_n ẋ with ω_n = 2πf; the reference over a period is the
+//! delayed command extrapolated with its twist and acceleration. Defaults: ideal (no delay,
+//! infinite bandwidth): the robot's motion is the command.
+//!
+//! Between grid points the outputs are the robot's motion extrapolated with its acceleration
+//! held (as the servicer's prescribed base moves between samples). No heap allocation after
+//! construction.
+
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
+
+use crate::crba::crba;
+use crate::error::{Error, Result};
+use crate::kinematics::forward_kinematics;
+use crate::multibody::{Data, Model, Vector7};
+use crate::prescribed_base::BaseMotion;
+use crate::spatial::{angular, linear, spatial};
+
+/// At most this many periods of delay (1 s at the default 1 ms).
+pub const MAX_DELAY_SAMPLES: usize = 1000;
+/// At most this many filter substeps per period.
+pub const MAX_FILTER_SUBSTEPS: usize = 1000;
+/// RK4 substeps of the filter per period: ω_n·T/n ≤ this (RK4's error per substep in the
+/// filter mode ~ (ω_n T/n)⁵/120 ≤ 3e-6 relative).
+const FILTER_STEP: f64 = 0.1;
+
+/// How the emulating robot follows the command.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Tracking {
+    /// Exactly (infinite bandwidth).
+    Ideal,
+    /// Second-order low-pass ω_n²/(s² + 2ζω_n s + ω_n²) on position and attitude.
+    SecondOrder { omega: f64, zeta: f64 },
+}
+
+/// Parameters of the emulator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EmulatorParameters {
+    /// T (s): the sampling period of the joint measurements and of the command.
+    pub sample_period: f64,
+    /// Base COM and attitude at t = 0 (inertial).
+    pub initial_position: Vector3<f64>,
+    /// (w, x, y, z), normalized on use.
+    pub initial_orientation: [f64; 4],
+    /// Pure delay of the emulating robot (s): a whole number of periods.
+    pub delay: f64,
+    /// Bandwidth f (Hz) of the emulating robot's second-order tracking; 0 = ideal.
+    pub bandwidth: f64,
+    /// Damping ratio ζ of that tracking.
+    pub damping: f64,
+}
+
+impl Default for EmulatorParameters {
+    /// T = 1 ms, base at the origin with identity attitude (FreeFloatingServicer's initial base),
+    /// ideal tracking (the start values of the FMU's variable table).
+    fn default() -> Self {
+        EmulatorParameters {
+            sample_period: 1e-3,
+            initial_position: Vector3::zeros(),
+            initial_orientation: [1.0, 0.0, 0.0, 0.0],
+            delay: 0.0,
+            bandwidth: 0.0,
+            damping: 1.0,
+        }
+    }
+}
+
+impl EmulatorParameters {
+    /// Checks the values and the relations between them; names the FMI parameter.
+    pub fn validate(&self) -> Result<()> {
+        let t = self.sample_period;
+        if !(t.is_finite() && t > 0.0) {
+            return Err(Error::invalid("samplePeriod", t, "must be finite and > 0"));
+        }
+        self.delay_samples()?;
+        self.tracking()?;
+        crate::control::unit_quaternion_from_wxyz(self.initial_orientation)?;
+        if !self.initial_position.iter().all(|v| v.is_finite()) {
+            return Err(Error::invalid("initial.position", self.initial_position.norm(), "must be finite"));
+        }
+        Ok(())
+    }
+
+    /// n_d = delay / T, a whole number ≤ [`MAX_DELAY_SAMPLES`].
+    pub fn delay_samples(&self) -> Result<usize> {
+        let n = (self.delay / self.sample_period).round();
+        if !(self.delay.is_finite() && self.delay >= 0.0)
+            || (n * self.sample_period - self.delay).abs() > 1e-9 * self.sample_period.max(self.delay)
+        {
+            return Err(Error::invalid(
+                "tracking.delay",
+                self.delay,
+                format!("must be >= 0 and a whole number of samplePeriod = {} s", self.sample_period),
+            ));
+        }
+        if n > MAX_DELAY_SAMPLES as f64 {
+            return Err(Error::invalid(
+                "tracking.delay",
+                self.delay,
+                format!("is {n} sample periods, more than the {MAX_DELAY_SAMPLES} allowed"),
+            ));
+        }
+        Ok(n as usize)
+    }
+
+    /// The tracking model of `tracking.bandwidth` and `tracking.damping`.
+    pub fn tracking(&self) -> Result<Tracking> {
+        let (f, zeta) = (self.bandwidth, self.damping);
+        if !(f.is_finite() && f >= 0.0) {
+            return Err(Error::invalid("tracking.bandwidth", f, "must be finite and >= 0 (0 = ideal)"));
+        }
+        if !(zeta.is_finite() && zeta > 0.0) {
+            return Err(Error::invalid("tracking.damping", zeta, "must be finite and > 0"));
+        }
+        if f == 0.0 {
+            return Ok(Tracking::Ideal);
+        }
+        let omega = 2.0 * std::f64::consts::PI * f;
+        if filter_substeps(omega, self.sample_period) > MAX_FILTER_SUBSTEPS {
+            return Err(Error::invalid(
+                "tracking.bandwidth",
+                f,
+                format!("needs more than {MAX_FILTER_SUBSTEPS} filter steps per samplePeriod"),
+            ));
+        }
+        Ok(Tracking::SecondOrder { omega, zeta })
+    }
+}
+
+fn filter_substeps(omega: f64, period: f64) -> usize {
+    ((omega * period / FILTER_STEP).ceil() as usize).max(1)
+}
+
+/// Pose vector [c (3), quaternion w, x, y, z (4)].
+type Pose = SVector<f64, 7>;
+/// Filter state [p (3), quaternion (4), v (3), ω (3)].
+type FilterState = SVector<f64, 13>;
+
+fn pose_of(position: &Vector3<f64>, r: &UnitQuaternion<f64>) -> Pose {
+    Pose::from_column_slice(&[position.x, position.y, position.z, r.w, r.i, r.j, r.k])
+}
+
+fn quaternion_of(v: &[f64]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(v[0], v[1], v[2], v[3]))
+}
+
+/// ½ [0; ω] ⊗ q with ω inertial, as [w, x, y, z].
+fn quaternion_rate(q: &[f64], w: &Vector3<f64>) -> [f64; 4] {
+    let dq = Quaternion::new(0.0, w.x, w.y, w.z) * Quaternion::new(q[0], q[1], q[2], q[3]) * 0.5;
+    [dq.w, dq.i, dq.j, dq.k]
+}
+
+/// The motion at `tau` after `m`, with its acceleration held: what the servicer's prescribed
+/// base does over a period (position and attitude to second order).
+pub fn extrapolate(m: &BaseMotion, tau: f64) -> BaseMotion {
+    if tau == 0.0 {
+        return *m;
+    }
+    let rotation = m.angular_velocity * tau + m.angular_acceleration * (0.5 * tau * tau);
+    BaseMotion {
+        position: m.position + m.velocity * tau + m.acceleration * (0.5 * tau * tau),
+        orientation: UnitQuaternion::from_scaled_axis(rotation) * m.orientation,
+        velocity: m.velocity + m.acceleration * tau,
+        angular_velocity: m.angular_velocity + m.angular_acceleration * tau,
+        ..*m
+    }
+}
+
+/// Rotation vector of `a · bᵀ` (inertial), robust for small angles.
+fn rotation_vector(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> Vector3<f64> {
+    (a * b.inverse()).scaled_axis()
+}
+
+const PREDICT: bool = false;
+
+/// The joints over a period from sample k: q(τ) = q_k + τ q̇_k + ½ τ² q̈_k, q̇(τ) = q̇_k + τ q̈_k,
+/// with q̈_k = (q̇_k − q̇_{k−1})/T (second-order hold from the last two samples).
+struct JointHold {
+    q: Vector7,
+    q_dot: Vector7,
+    q_ddot: Vector7,
+}
+
+impl JointHold {
+    fn at(&self, tau: f64) -> (Vector7, Vector7) {
+        (self.q + self.q_dot * tau + self.q_ddot * (0.5 * tau * tau), self.q_dot + self.q_ddot * tau)
+    }
+}
+
+/// The emulator's dynamic state (a plain value: cheap to save and restore).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct EmulatorState {
+    grid_index: u64,
+    /// Time since the start (≥ grid time by less than one period).
+    time: f64,
+    /// Grid index of the last sample taken (`u64::MAX` before the first).
+    sampled_index: u64,
+    /// The joint positions and rates of the last sample.
+    sampled_q: Vector7,
+    sampled_q_dot: Vector7,
+    /// The joint rates of the sample before (zero before the first: at rest).
+    previous_q_dot: Vector7,
+    /// The free-floating command at the grid point (pose, twist ν̂, acceleration â).
+    command: BaseMotion,
+    /// The emulating robot's motion at the grid point.
+    robot: BaseMotion,
+    /// Next slot of the delay line.
+    head: usize,
+}
+
+/// The base emulator.
+#[derive(Clone, Debug)]
+pub struct BaseEmulator {
+    params: EmulatorParameters,
+    model: Model,
+    data: Data,
+    tracking: Tracking,
+    /// Inputs: measured joint positions and rates.
+    q: Vector7,
+    q_dot: Vector7,
+    state: EmulatorState,
+    /// The last n_d + 1 commands (ring buffer, allocated once): `delay_line[head]` is the
+    /// oldest, the one the robot follows.
+    delay_line: Vec<BaseMotion>,
+    /// Slots of the delay line as they were before the current call (for the rollback of a
+    /// failed call without allocating): `undo_count` slots from `undo_head`.
+    undo: Vec<BaseMotion>,
+    undo_head: usize,
+    undo_count: usize,
+}
+
+impl BaseEmulator {
+    /// The emulator at t = 0: the base at its initial pose at rest (the emulated system starts at
+    /// rest with zero momentum), joints at `q0` at rest.
+    pub fn new(model: Model, params: EmulatorParameters, q0: Vector7) -> Result<Self> {
+        params.validate()?;
+        let r0 = crate::control::unit_quaternion_from_wxyz(params.initial_orientation)?;
+        let rest = BaseMotion::at_rest(params.initial_position, r0);
+        let n_d = params.delay_samples()?;
+        Ok(BaseEmulator {
+            tracking: params.tracking()?,
+            params,
+            model,
+            data: Data::default(),
+            q: q0,
+            q_dot: Vector7::zeros(),
+            state: EmulatorState {
+                grid_index: 0,
+                time: 0.0,
+                sampled_index: u64::MAX,
+                sampled_q: q0,
+                sampled_q_dot: Vector7::zeros(),
+                previous_q_dot: Vector7::zeros(),
+                command: rest,
+                robot: rest,
+                head: 0,
+            },
+            delay_line: vec![rest; n_d + 1],
+            undo: vec![rest; n_d + 1],
+            undo_head: 0,
+            undo_count: 0,
+        })
+    }
+
+    pub fn parameters(&self) -> &EmulatorParameters {
+        &self.params
+    }
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+    pub fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// Sets the measured joint positions and rates (checked when sampled).
+    pub fn set_joints(&mut self, q: &Vector7, q_dot: &Vector7) {
+        self.q = *q;
+        self.q_dot = *q_dot;
+    }
+    pub fn joints(&self) -> (Vector7, Vector7) {
+        (self.q, self.q_dot)
+    }
+    /// The measured joint positions, for setting some of them.
+    pub fn q_mut(&mut self) -> &mut Vector7 {
+        &mut self.q
+    }
+    /// The measured joint rates, for setting some of them.
+    pub fn q_dot_mut(&mut self) -> &mut Vector7 {
+        &mut self.q_dot
+    }
+    /// The sample period T (s).
+    pub fn sample_period(&self) -> f64 {
+        self.params.sample_period
+    }
+
+    fn tol(&self) -> f64 {
+        1e-6 * self.params.sample_period
+    }
+
+    /// ν_b = M(x_b, q, q̇) = −H_b⁻¹ H_bm q̇ (zero momentum).
+    pub fn base_twist(
+        &mut self,
+        position: &Vector3<f64>,
+        orientation: &UnitQuaternion<f64>,
+        q: &Vector7,
+        q_dot: &Vector7,
+    ) -> Result<Vector6<f64>> {
+        forward_kinematics(&self.model, &mut self.data, position, orientation, q);
+        let h = crba(&mut self.data);
+        let hb = h.fixed_view::<6, 6>(0, 0).into_owned();
+        let hbm = h.fixed_view::<6, 7>(0, 6).into_owned();
+        let chol = hb.cholesky().ok_or_else(|| Error::Numerical {
+            context: "base emulator".into(),
+            reason: "base inertia H_b is not positive definite".into(),
+        })?;
+        Ok(-chol.solve(&(hbm * q_dot)))
+    }
+
+    /// Time derivative of the pose at `tau` into the period of sample (q, q̇).
+    fn pose_rate(&mut self, x: &Pose, joints: &JointHold, tau: f64) -> Result<Pose> {
+        let c = Vector3::new(x[0], x[1], x[2]);
+        let r = quaternion_of(&x.as_slice()[3..7]);
+        let (q, q_dot) = joints.at(tau);
+        let nu = self.base_twist(&c, &r, &q, &q_dot)?;
+        let (v, w) = (linear(&nu), angular(&nu));
+        let dq = quaternion_rate(&x.as_slice()[3..7], &w);
+        Ok(Pose::from_column_slice(&[v.x, v.y, v.z, dq[0], dq[1], dq[2], dq[3]]))
+    }
+
+    /// Advances by `step ≥ 0` s. On error nothing has changed.
+    pub fn advance(&mut self, step: f64) -> Result<()> {
+        if !(step.is_finite() && step >= 0.0) {
+            return Err(Error::invalid("communication step size", step, "must be finite and >= 0"));
+        }
+        let t = self.params.sample_period;
+        let periods = ((self.state.time + step + self.tol()) / t).floor() - self.state.grid_index as f64;
+        if periods > crate::servicer::MAX_STEPS_PER_CALL as f64 {
+            return Err(Error::TooMuchWork(format!(
+                "a step of {step} s is {periods:.3e} sample periods, more than the {} one call may do; split it",
+                crate::servicer::MAX_STEPS_PER_CALL
+            )));
+        }
+        for (name, v) in [("q", &self.q), ("qd", &self.q_dot)] {
+            for (i, &value) in v.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
+                }
+            }
+        }
+        let saved = self.state;
+        self.undo_head = self.state.head;
+        self.undo_count = 0;
+        let result = self.advance_unchecked(step);
+        if result.is_err() {
+            self.state = saved;
+            let n = self.delay_line.len();
+            for i in 0..self.undo_count {
+                let slot = (self.undo_head + i) % n;
+                self.delay_line[slot] = self.undo[slot];
+            }
+        }
+        result
+    }
+
+    fn advance_unchecked(&mut self, step: f64) -> Result<()> {
+        let t_end = self.state.time + step;
+        let (t, tol) = (self.params.sample_period, self.tol());
+        while (self.state.grid_index + 1) as f64 * t <= t_end + tol {
+            if self.sample_pending() {
+                self.take_sample();
+            }
+            self.period()?;
+        }
+        // A grid point strictly inside this step's interval is sampled with this step's inputs;
+        // one at its end waits for the next step's (the sampling rule of docs/model.md §5).
+        if self.sample_pending() && (self.state.grid_index as f64 * t) < t_end - tol {
+            self.take_sample();
+        }
+        self.state.time = t_end;
+        Ok(())
+    }
+
+    fn sample_pending(&self) -> bool {
+        self.state.sampled_index != self.state.grid_index
+    }
+
+    fn take_sample(&mut self) {
+        self.state.previous_q_dot = self.state.sampled_q_dot;
+        self.state.sampled_q = self.q;
+        self.state.sampled_q_dot = self.q_dot;
+        self.state.sampled_index = self.state.grid_index;
+    }
+
+    /// Writes `command` into the slot at `head` (kept for the rollback) and moves `head` on.
+    fn push(&mut self, command: BaseMotion) {
+        let n = self.delay_line.len();
+        let slot = self.state.head;
+        if self.undo_count < n {
+            self.undo[slot] = self.delay_line[slot];
+            self.undo_count += 1;
+        }
+        self.delay_line[slot] = command;
+        self.state.head = (slot + 1) % n;
+    }
+
+    /// The period [t_k, t_{k+1}] from sample k.
+    fn period(&mut self) -> Result<()> {
+        let t = self.params.sample_period;
+        let joints = JointHold {
+            q: self.state.sampled_q,
+            q_dot: self.state.sampled_q_dot,
+            q_ddot: (self.state.sampled_q_dot - self.state.previous_q_dot) / t,
+        };
+        // Free-floating base over the period: RK4 on the pose with the joints extrapolated.
+        let c = self.state.command;
+        let x = pose_of(&c.position, &c.orientation);
+        let k1 = self.pose_rate(&x, &joints, 0.0)?;
+        let k2 = self.pose_rate(&(x + k1 * (0.5 * t)), &joints, 0.5 * t)?;
+        let k3 = self.pose_rate(&(x + k2 * (0.5 * t)), &joints, 0.5 * t)?;
+        let k4 = self.pose_rate(&(x + k3 * t), &joints, t)?;
+        let next = x + (k1 + (k2 + k3) * 2.0 + k4) * (t / 6.0);
+        let position = Vector3::new(next[0], next[1], next[2]);
+        let orientation = quaternion_of(&next.as_slice()[3..7]);
+        let (q_end, q_dot_end) = joints.at(if PREDICT { t } else { 0.0 });
+        let q_end = if PREDICT { q_end } else { joints.at(t).0 };
+        let twist = self.base_twist(&position, &orientation, &q_end, &q_dot_end)?;
+        let rate = (twist - c.twist()) / t;
+        let command = BaseMotion {
+            position,
+            orientation,
+            velocity: linear(&twist),
+            angular_velocity: angular(&twist),
+            acceleration: linear(&rate),
+            angular_acceleration: angular(&rate),
+        };
+        let finite = next.iter().chain(twist.iter()).chain(rate.iter()).all(|v| v.is_finite());
+        if !finite {
+            return Err(Error::Numerical {
+                context: "base emulator".into(),
+                reason: "the base motion is not finite".into(),
+            });
+        }
+        // The robot over the period follows the delayed command for t_k (the oldest slot); after
+        // the push of the command for t_{k+1}, the oldest slot is the delayed one for t_{k+1}.
+        self.state.robot = match self.tracking {
+            Tracking::Ideal => {
+                self.push(command);
+                self.delay_line[self.state.head]
+            }
+            Tracking::SecondOrder { omega, zeta } => {
+                let reference = self.delay_line[self.state.head];
+                let x = self.filter(&reference, omega, zeta)?;
+                self.push(command);
+                filter_motion(&x, &self.delay_line[self.state.head], omega, zeta)
+            }
+        };
+        self.state.command = command;
+        self.state.grid_index += 1;
+        Ok(())
+    }
+
+    /// The robot's filter over one period with the reference `r` extrapolated.
+    fn filter(&self, r: &BaseMotion, omega: f64, zeta: f64) -> Result<FilterState> {
+        let t = self.params.sample_period;
+        let n = filter_substeps(omega, t);
+        let h = t / n as f64;
+        let s = &self.state.robot;
+        let mut x = FilterState::zeros();
+        x.fixed_rows_mut::<7>(0).copy_from(&pose_of(&s.position, &s.orientation));
+        x.fixed_rows_mut::<3>(7).copy_from(&s.velocity);
+        x.fixed_rows_mut::<3>(10).copy_from(&s.angular_velocity);
+        let f = |x: &FilterState, tau: f64| -> FilterState {
+            let m = filter_motion(x, &extrapolate(r, tau), omega, zeta);
+            let dq = quaternion_rate(&x.as_slice()[3..7], &m.angular_velocity);
+            let mut d = FilterState::zeros();
+            d.fixed_rows_mut::<3>(0).copy_from(&m.velocity);
+            d.fixed_rows_mut::<4>(3).copy_from_slice(&dq);
+            d.fixed_rows_mut::<3>(7).copy_from(&m.acceleration);
+            d.fixed_rows_mut::<3>(10).copy_from(&m.angular_acceleration);
+            d
+        };
+        for i in 0..n {
+            let tau = i as f64 * h;
+            let k1 = f(&x, tau);
+            let k2 = f(&(x + k1 * (0.5 * h)), tau + 0.5 * h);
+            let k3 = f(&(x + k2 * (0.5 * h)), tau + 0.5 * h);
+            let k4 = f(&(x + k3 * h), tau + h);
+            x += (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
+            let q = quaternion_of(&x.as_slice()[3..7]);
+            x.fixed_rows_mut::<4>(3).copy_from_slice(&[q.w, q.i, q.j, q.k]);
+        }
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(Error::Numerical {
+                context: "base emulator".into(),
+                reason: "the tracking filter diverged".into(),
+            });
+        }
+        Ok(x)
+    }
+
+    /// The emulating robot's motion at the current time: its motion at the last grid point
+    /// extrapolated with its acceleration.
+    pub fn motion(&self) -> BaseMotion {
+        extrapolate(&self.state.robot, self.state.time - self.state.grid_index as f64 * self.params.sample_period)
+    }
+
+    /// The free-floating command at the current time (before the robot's delay and tracking).
+    pub fn command(&self) -> BaseMotion {
+        extrapolate(&self.state.command, self.state.time - self.state.grid_index as f64 * self.params.sample_period)
+    }
+
+    /// Appends the dynamic state.
+    pub fn save(&self, w: &mut crate::fmu::StateWriter) {
+        let s = &self.state;
+        w.u64(s.grid_index);
+        w.f64(s.time);
+        w.u64(s.sampled_index);
+        w.f64s(s.sampled_q.as_slice());
+        w.f64s(s.sampled_q_dot.as_slice());
+        w.f64s(s.previous_q_dot.as_slice());
+        write_motion(w, &s.command);
+        write_motion(w, &s.robot);
+        w.u64(s.head as u64);
+        w.u64(self.delay_line.len() as u64);
+        self.delay_line.iter().for_each(|m| write_motion(w, m));
+    }
+
+    /// Restores what [`BaseEmulator::save`] wrote into an emulator built with the same
+    /// parameters. Everything is checked (the bytes may be forged); on error nothing changes.
+    pub fn load(&mut self, r: &mut crate::fmu::StateReader<'_>) -> Result<()> {
+        let bad = |m: String| Error::Snapshot(m);
+        let grid_index = r.u64().map_err(bad)?;
+        let time = r.f64().map_err(bad)?;
+        let sampled_index = r.u64().map_err(bad)?;
+        let (mut sampled_q, mut sampled_q_dot, mut previous_q_dot) =
+            (Vector7::zeros(), Vector7::zeros(), Vector7::zeros());
+        r.f64s_into(sampled_q.as_mut_slice()).map_err(bad)?;
+        r.f64s_into(sampled_q_dot.as_mut_slice()).map_err(bad)?;
+        r.f64s_into(previous_q_dot.as_mut_slice()).map_err(bad)?;
+        if !sampled_q.iter().chain(sampled_q_dot.iter()).chain(previous_q_dot.iter()).all(|v| v.is_finite()) {
+            return Err(bad("the sampled joint values are not finite".into()));
+        }
+        let command = read_motion(r)?;
+        let robot = read_motion(r)?;
+        let head = r.u64().map_err(bad)? as usize;
+        let n = r.u64().map_err(bad)? as usize;
+        if n != self.delay_line.len() || head >= n {
+            return Err(bad(format!(
+                "delay line of {n} samples (head {head}) does not match tracking.delay ({} samples)",
+                self.delay_line.len()
+            )));
+        }
+        let mut line = self.delay_line.clone();
+        for m in line.iter_mut() {
+            *m = read_motion(r)?;
+        }
+        let t = self.params.sample_period;
+        let t_grid = grid_index as f64 * t;
+        let tol = self.tol();
+        if !(time.is_finite() && t_grid - tol <= time && time < t_grid + t - tol) {
+            return Err(bad(format!("time {time} s does not lie on sample period {grid_index} of {t} s")));
+        }
+        // The sample of the current grid point is taken (strictly inside a step) or pending (the
+        // time is the grid point itself).
+        let previous = if grid_index == 0 { u64::MAX } else { grid_index - 1 };
+        let pending_ok = sampled_index == previous && (time - t_grid).abs() <= tol;
+        if !(sampled_index == grid_index || pending_ok) {
+            return Err(bad(format!(
+                "sample index {sampled_index} does not fit grid index {grid_index} at time {time} s"
+            )));
+        }
+        self.state = EmulatorState {
+            grid_index,
+            time,
+            sampled_index,
+            sampled_q,
+            sampled_q_dot,
+            previous_q_dot,
+            command,
+            robot,
+            head,
+        };
+        self.delay_line.copy_from_slice(&line);
+        Ok(())
+    }
+}
+
+/// The robot's motion from the filter state `x` and the reference `r` at the same time:
+/// pose and twist from the state, acceleration from the filter equation.
+fn filter_motion(x: &FilterState, r: &BaseMotion, omega: f64, zeta: f64) -> BaseMotion {
+    let position = Vector3::new(x[0], x[1], x[2]);
+    let orientation = quaternion_of(&x.as_slice()[3..7]);
+    let velocity: Vector3<f64> = x.fixed_rows::<3>(7).into_owned();
+    let angular_velocity: Vector3<f64> = x.fixed_rows::<3>(10).into_owned();
+    let w2 = omega * omega;
+    let acceleration = (r.position - position) * w2 - velocity * (2.0 * zeta * omega);
+    let angular_acceleration =
+        rotation_vector(&r.orientation, &orientation) * w2 - angular_velocity * (2.0 * zeta * omega);
+    BaseMotion { position, orientation, velocity, angular_velocity, acceleration, angular_acceleration }
+}
+
+fn write_motion(w: &mut crate::fmu::StateWriter, m: &BaseMotion) {
+    let q = &m.orientation;
+    w.f64s(m.position.as_slice());
+    w.f64s(&[q.w, q.i, q.j, q.k]);
+    for v in [&m.velocity, &m.angular_velocity, &m.acceleration, &m.angular_acceleration] {
+        w.f64s(v.as_slice());
+    }
+}
+
+fn read_motion(r: &mut crate::fmu::StateReader<'_>) -> Result<BaseMotion> {
+    let bad = |m: String| Error::Snapshot(m);
+    let mut v = [Vector3::zeros(); 5];
+    let mut q = [0.0; 4];
+    r.f64s_into(v[0].as_mut_slice()).map_err(bad)?;
+    r.f64s_into(&mut q).map_err(bad)?;
+    for x in v.iter_mut().skip(1) {
+        r.f64s_into(x.as_mut_slice()).map_err(bad)?;
+    }
+    let quaternion = Quaternion::new(q[0], q[1], q[2], q[3]);
+    if !v.iter().flat_map(|x| x.iter()).chain(q.iter()).all(|x| x.is_finite()) || (quaternion.norm() - 1.0).abs() > 1e-9
+    {
+        return Err(bad("a saved base motion is not finite or its attitude is not a unit quaternion".into()));
+    }
+    Ok(BaseMotion {
+        position: v[0],
+        orientation: UnitQuaternion::new_unchecked(quaternion),
+        velocity: v[1],
+        angular_velocity: v[2],
+        acceleration: v[3],
+        angular_acceleration: v[4],
+    })
+}
+
+/// `[v; ω]` of a motion (for tests and analysis).
+pub fn twist_of(m: &BaseMotion) -> Vector6<f64> {
+    spatial(m.velocity, m.angular_velocity)
+}

@@ -1,0 +1,257 @@
+//! `BaseEmulator` as an FMU: its variable table and the `FmuModel` glue around
+//! [`crate::base_emulator`] (`docs/model.md` §9). Inputs `q`, `qd` wire 1:1 to the servicer's
+//! outputs of the same names; outputs `base.*` to its `baseMotion.*` inputs (`baseMode = 1`).
+
+use std::path::PathBuf;
+
+use nalgebra::UnitQuaternion;
+
+use super::servicer_fmu::{boundary_error, err, load_robot, DEFAULT_URDF};
+use crate::base_emulator::{BaseEmulator, EmulatorParameters};
+use crate::fmu::{
+    DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
+    StateWriter, Var, VariableTable,
+};
+use crate::multibody::{Model, Vector7};
+use crate::prescribed_base::BaseMotion;
+use crate::servicer::ServicerParameters;
+
+/// The FMU model: parameters as set, and the emulator (with its inputs).
+pub struct BaseEmulatorFmu {
+    params: EmulatorParameters,
+    /// A parameter was set since the emulator was last built.
+    params_changed: bool,
+    urdf: String,
+    resource_dir: Option<PathBuf>,
+    emulator: BaseEmulator,
+    /// The emulating robot's motion and the free-floating command at the current time.
+    motion: BaseMotion,
+    command: BaseMotion,
+    initialized: bool,
+    loaded: Option<(PathBuf, Model)>,
+}
+
+fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
+    [q.w, q.i, q.j, q.k][i]
+}
+
+fn table() -> VariableTable<BaseEmulatorFmu> {
+    type M = BaseEmulatorFmu;
+    let d = EmulatorParameters::default();
+    let q0 = ServicerParameters::default().q0;
+    let out = |v: Var<M>| v.output().depends_on(&[]);
+    let vars = vec![
+        Var::string("urdf", |m: &M, _| m.urdf.clone())
+            .set_string(|m, _, v| {
+                m.urdf = v.to_string();
+                m.params_changed = true;
+            })
+            .fixed()
+            .start(DEFAULT_URDF.to_string())
+            .describe("Robot description of the servicer, relative to the FMU's resources/ folder (the same file as FreeFloatingServicer's)"),
+        Var::real("samplePeriod", |m: &M, _| m.params.sample_period)
+            .set_real(|m, _, v| {
+                m.params.sample_period = v;
+                m.params_changed = true;
+            })
+            .fixed()
+            .start(d.sample_period)
+            .range(1e-5, 1.0)
+            .unit("s")
+            .describe("Sampling period T of the joint measurements and of the base command (use it as the communication step)"),
+        Var::real("initial.position", |m: &M, i| m.params.initial_position[i])
+            .set_real(|m, i, v| {
+                m.params.initial_position[i] = v;
+                m.params_changed = true;
+            })
+            .fixed()
+            .array(3)
+            .starts(d.initial_position.as_slice())
+            .range(-1e6, 1e6)
+            .unit("m")
+            .describe("Base centre of mass at t = 0, inertial frame (FreeFloatingServicer starts at the origin)"),
+        Var::real("initial.orientation", |m: &M, i| m.params.initial_orientation[i])
+            .set_real(|m, i, v| {
+                m.params.initial_orientation[i] = v;
+                m.params_changed = true;
+            })
+            .fixed()
+            .array(4)
+            .starts(&d.initial_orientation)
+            .range(-1.0, 1.0)
+            .describe("Base attitude at t = 0, quaternion (w, x, y, z), normalized on use"),
+        Var::real("tracking.delay", |m: &M, _| m.params.delay)
+            .set_real(|m, _, v| {
+                m.params.delay = v;
+                m.params_changed = true;
+            })
+            .fixed()
+            .start(d.delay)
+            .range(0.0, 1.0)
+            .unit("s")
+            .describe("Pure delay of the emulating robot, a whole number of samplePeriod (0 = none)"),
+        Var::real("tracking.bandwidth", |m: &M, _| m.params.bandwidth)
+            .set_real(|m, _, v| {
+                m.params.bandwidth = v;
+                m.params_changed = true;
+            })
+            .fixed()
+            .start(d.bandwidth)
+            .range(0.0, 1e4)
+            .unit("Hz")
+            .describe("Bandwidth of the emulating robot's second-order position and attitude tracking (0 = ideal)"),
+        Var::real("tracking.damping", |m: &M, _| m.params.damping)
+            .set_real(|m, _, v| {
+                m.params.damping = v;
+                m.params_changed = true;
+            })
+            .fixed()
+            .start(d.damping)
+            .range(0.01, 10.0)
+            .describe("Damping ratio of the emulating robot's second-order tracking"),
+        Var::real("q", |m: &M, i| m.emulator.joints().0[i])
+            .set_real(|m, i, v| m.emulator.q_mut()[i] = v)
+            .input()
+            .array(7)
+            .starts(q0.as_slice())
+            .unit("rad")
+            .describe("Measured joint angles of the arm (link side), sampled every samplePeriod"),
+        Var::real("qd", |m: &M, i| m.emulator.joints().1[i])
+            .set_real(|m, i, v| m.emulator.q_dot_mut()[i] = v)
+            .input()
+            .array(7)
+            .start(0.0)
+            .unit("rad/s")
+            .describe("Measured joint rates of the arm (link side), sampled every samplePeriod"),
+        out(Var::real("base.position", |m: &M, i| m.motion.position[i])
+            .array(3)
+            .unit("m")
+            .describe("Base centre of mass imposed by the emulating robot, inertial frame")),
+        out(Var::real("base.orientation", |m: &M, i| wxyz(&m.motion.orientation, i))
+            .array(4)
+            .describe("Base attitude imposed by the emulating robot, quaternion (w, x, y, z), base to inertial")),
+        out(Var::real("base.velocity", |m: &M, i| m.motion.velocity[i])
+            .array(3)
+            .unit("m/s")
+            .describe("Base centre-of-mass velocity, inertial frame")),
+        out(Var::real("base.angularVelocity", |m: &M, i| m.motion.angular_velocity[i])
+            .array(3)
+            .unit("rad/s")
+            .describe("Base angular velocity, inertial frame")),
+        out(Var::real("base.acceleration", |m: &M, i| m.motion.acceleration[i])
+            .array(3)
+            .unit("m/s2")
+            .describe("Base centre-of-mass acceleration, inertial frame")),
+        out(Var::real("base.angularAcceleration", |m: &M, i| m.motion.angular_acceleration[i])
+            .array(3)
+            .unit("rad/s2")
+            .describe("Base angular acceleration, inertial frame")),
+        out(Var::real("command.position", |m: &M, i| m.command.position[i])
+            .array(3)
+            .unit("m")
+            .describe("Free-floating base centre of mass integrated from the joints (the command, before the robot's delay and tracking)")),
+        out(Var::real("command.orientation", |m: &M, i| wxyz(&m.command.orientation, i))
+            .array(4)
+            .describe("Free-floating base attitude integrated from the joints, quaternion (w, x, y, z)")),
+    ];
+    let info = ModelInfo {
+        name: "BaseEmulator",
+        description: "Base emulator of the ground facility (De Stefano et al., Fig. 8): integrates the free-floating base motion of the servicer from its measured joint positions and rates (momentum conservation, same URDF) and models the emulating robot's delay and tracking bandwidth",
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 12.0, step_size: 1e-3 },
+    };
+    VariableTable::new(info, vars).expect("the BaseEmulator table is valid (tested)")
+}
+
+impl BaseEmulatorFmu {
+    /// Builds the emulator from the parameters as set (at t = 0), keeping the inputs.
+    fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
+        let model = load_robot(self.resource_dir.as_deref(), &self.urdf, &mut self.loaded, log)?;
+        let (q, qd) = self.emulator.joints();
+        let mut e = BaseEmulator::new(model, self.params, q).map_err(err)?;
+        e.set_joints(&q, &qd);
+        self.emulator = e;
+        self.params_changed = false;
+        Ok(())
+    }
+
+    fn refresh_outputs(&mut self) {
+        self.motion = self.emulator.motion();
+        self.command = self.emulator.command();
+    }
+}
+
+impl FmuModel for BaseEmulatorFmu {
+    fn variables() -> VariableTable<Self> {
+        table()
+    }
+
+    fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
+        let params = EmulatorParameters::default();
+        let q0: Vector7 = ServicerParameters::default().q0;
+        let emulator = BaseEmulator::new(Model::servicer(), params, q0).map_err(err)?;
+        let (motion, command) = (emulator.motion(), emulator.command());
+        Ok(BaseEmulatorFmu {
+            params,
+            params_changed: false,
+            urdf: DEFAULT_URDF.to_string(),
+            resource_dir: ctx.resource_dir.map(PathBuf::from),
+            emulator,
+            motion,
+            command,
+            initialized: false,
+            loaded: None,
+        })
+    }
+
+    fn exit_initialization(&mut self, _time: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
+        self.rebuild(log)?;
+        self.initialized = true;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    /// Before initialization the outputs show the initial pose of the parameters as set.
+    fn update_outputs(&mut self, _time: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
+        if !self.initialized && self.params_changed {
+            self.rebuild(log)?;
+        }
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    fn do_step(&mut self, _time: f64, step: f64, _log: &dyn ModelLog) -> Result<(), ModelError> {
+        self.emulator.advance(step).map_err(boundary_error)?;
+        self.refresh_outputs();
+        Ok(())
+    }
+
+    fn time_step(&self) -> Option<f64> {
+        self.initialized.then(|| self.emulator.sample_period())
+    }
+
+    fn save_state(&self, out: &mut StateWriter) {
+        if self.initialized {
+            self.emulator.save(out);
+        }
+    }
+
+    fn load_state(&mut self, input: &mut StateReader<'_>, ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
+        if !ctx.initialized {
+            return Ok(());
+        }
+        self.rebuild(ctx.log)?;
+        self.initialized = true;
+        self.emulator.load(input).map_err(err)?;
+        let expected = ctx.time - ctx.start_time;
+        let tol = 1e-6 * self.emulator.sample_period() + 16.0 * f64::EPSILON * ctx.time.abs().max(1.0);
+        if (self.emulator.time() - expected).abs() > tol {
+            return Err(err(format!(
+                "the emulator's time {} s does not match the state's time {} s since the start",
+                self.emulator.time(),
+                expected
+            )));
+        }
+        self.refresh_outputs();
+        Ok(())
+    }
+}
