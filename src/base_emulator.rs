@@ -523,15 +523,25 @@ impl BaseEmulator {
         Ok(x)
     }
 
+    /// Time since the last grid point (0 within the grid tolerance).
+    fn since_grid(&self) -> f64 {
+        let tau = self.state.time - self.state.grid_index as f64 * self.params.sample_period;
+        if tau > self.tol() {
+            tau
+        } else {
+            0.0
+        }
+    }
+
     /// The emulating robot's motion at the current time: its motion at the last grid point
     /// extrapolated with its acceleration.
     pub fn motion(&self) -> BaseMotion {
-        extrapolate(&self.state.robot, self.state.time - self.state.grid_index as f64 * self.params.sample_period)
+        extrapolate(&self.state.robot, self.since_grid())
     }
 
     /// The free-floating command at the current time (before the robot's delay and tracking).
     pub fn command(&self) -> BaseMotion {
-        extrapolate(&self.state.command, self.state.time - self.state.grid_index as f64 * self.params.sample_period)
+        extrapolate(&self.state.command, self.since_grid())
     }
 
     /// Appends the dynamic state.

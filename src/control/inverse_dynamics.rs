@@ -19,16 +19,14 @@ pub struct InverseDynamicsGains {
     pub m: Vector6<f64>,
 }
 
-/// `τ = J*ᵀ Λ (u − μ − (Λ⁻¹ + Λ_b⁻¹) F_e) + (I − J*ᵀ J̄*ᵀ) Γ + g` (eq. 13, using
-/// H* J̄* = J*ᵀ Λ), `u = M ẍ_t − K_p Δx − K_d Δẋ` (eq. 15), with g the context's gravity torque:
-/// zero free floating (μ holds gravity), g(q) on a prescribed base (`docs/model.md` §8).
+/// `τ = J*ᵀ Λ (u − μ − (Λ⁻¹ + Λ_b⁻¹) F_e) + (I − J*ᵀ J̄*ᵀ) Γ` (eq. 13, using H* J̄* = J*ᵀ Λ),
+/// `u = M ẍ_t − K_p Δx − K_d Δẋ` (eq. 15).
 pub fn inverse_dynamics_torque(gains: &InverseDynamicsGains, k: &ControlContext<'_>) -> Vector7 {
     let u = gains.m.component_mul(&k.target_acceleration)
         - gains.kp.component_mul(&k.pose_error)
         - gains.kd.component_mul(&k.twist_error);
     k.os.j_star.transpose() * k.os.lambda_apply(&(u - k.drift_acceleration - k.wrench_acceleration))
         + k.null_space_damping_torque()
-        + k.gravity_torque
 }
 
 /// μ of eq. 12: the flange acceleration of the current state with zero joint torque and zero

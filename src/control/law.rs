@@ -34,9 +34,7 @@ pub struct ControlContext<'a> {
     pub q_dot: Vector7,
     /// D_n of the null-space damping Γ = −D_n q̇ (eq. 8).
     pub null_space_damping: f64,
-    /// The gravity torque the law adds on top of its model: free floating, the reduced g* for
-    /// the Jacobian transpose (zero in orbit, §5) and zero for inverse dynamics (its μ holds
-    /// gravity); on a prescribed base, the arm's g(q) for both (`docs/model.md` §8).
+    /// The reduced gravity torque g* (zero in orbit), which the Jacobian transpose adds (§5).
     pub gravity_torque: Vector7,
     /// μ: flange acceleration of the current state at τ = 0, gravity included (eq. 12).
     pub drift_acceleration: Vector6<f64>,

@@ -57,13 +57,6 @@ const ALL_INPUTS: &[&str] = &[
     "baseMotion.angularAcceleration",
 ];
 
-/// With a prescribed base (`baseMode = 1`), a pending control instant shows the base pose and
-/// twist of the inputs now set (`docs/model.md` §8): the outputs computed from the base pose
-/// depend on these directly.
-const BASE_POSE: &[&str] = &["baseMotion.position", "baseMotion.orientation"];
-const BASE_POSE_TWIST: &[&str] =
-    &["baseMotion.position", "baseMotion.orientation", "baseMotion.velocity", "baseMotion.angularVelocity"];
-
 fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
     [q.w, q.i, q.j, q.k][i]
 }
@@ -122,68 +115,68 @@ fn table() -> VariableTable<ServicerFmu> {
                 .array(3)
                 .unit("m")
                 .describe("Base centre of mass, inertial frame"),
-            &["baseMotion.position"],
+            &[],
         ),
         out(
             Var::real("base.orientation", |m: &M, i| wxyz(&m.out.base_orientation, i))
                 .array(4)
                 .describe("Base attitude, quaternion (w, x, y, z), base to inertial"),
-            &["baseMotion.orientation"],
+            &[],
         ),
         out(
             Var::real("base.velocity", |m: &M, i| m.out.base_velocity[i])
                 .array(3)
                 .unit("m/s")
                 .describe("Base centre-of-mass velocity, inertial frame"),
-            &["baseMotion.velocity"],
+            &[],
         ),
         out(
             Var::real("base.angularVelocity", |m: &M, i| m.out.base_angular_velocity[i])
                 .array(3)
                 .unit("rad/s")
                 .describe("Base angular velocity, inertial frame"),
-            &["baseMotion.angularVelocity"],
+            &[],
         ),
         out(
             Var::real("ee.position", |m: &M, i| m.out.ee_position[i])
                 .array(3)
                 .unit("m")
                 .describe("Flange position, inertial frame"),
-            BASE_POSE,
+            &[],
         ),
         out(
             Var::real("ee.orientation", |m: &M, i| wxyz(&m.out.ee_orientation, i))
                 .array(4)
                 .describe("Flange orientation, quaternion (w, x, y, z)"),
-            &["baseMotion.orientation"],
+            &[],
         ),
         out(
             Var::real("error.position", |m: &M, i| m.out.error_position[i])
                 .array(3)
                 .unit("m")
                 .describe("Position error p_c - p_t (eq. 6)"),
-            &["target.position", "baseMotion.position", "baseMotion.orientation"],
+            &["target.position"],
         ),
         out(
             Var::real("error.orientation", |m: &M, i| m.out.error_orientation[i])
                 .array(3)
                 .unit("rad")
                 .describe("Orientation error -2 eta e of R_t R_c^T (eq. 5, restoring sign)"),
-            &["target.orientation", "baseMotion.orientation"],
+            &["target.orientation"],
         ),
         out(
             Var::real("momentum.linear", |m: &M, i| m.out.momentum_linear[i])
                 .array(3)
                 .unit("kg.m/s")
                 .describe("Total linear momentum (with a prescribed base: of the arm and a base of the URDF's mass moving as prescribed; zero for a faithful emulation)"),
-            BASE_POSE_TWIST,
+            &[],
         ),
         out(
             Var::real("momentum.angular", |m: &M, i| m.out.momentum_angular[i])
                 .array(3)
                 .unit("kg.m2/s")
                 .describe("Total angular momentum about the inertial origin"),
-            BASE_POSE_TWIST,
+            &[],
         ),
         out(
             Var::real("reference.position", |m: &M, i| m.out.reference_position[i])
@@ -201,7 +194,7 @@ fn table() -> VariableTable<ServicerFmu> {
         out(
             Var::real("singularity.sigmaMin", |m: &M, _| m.out.sigma_min)
                 .describe("Smallest singular value of the generalized Jacobian J*: distance to a dynamic singularity"),
-            BASE_POSE,
+            &[],
         ),
         out(
             Var::real("baseWrench.force", |m: &M, i| m.out.base_wrench[i])

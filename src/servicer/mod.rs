@@ -105,6 +105,14 @@ fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
     }
 }
 
+/// g(q): the joint torques that hold the arm still against `gravity` with its base held, at the
+/// base attitude of `s` (joint rows of RNEA at zero velocity and acceleration, `docs/model.md` §8).
+fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> Vector7 {
+    plant.update_kinematics(s);
+    let g = rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), gravity, &Vector6::zeros());
+    g.fixed_rows::<7>(6).into_owned()
+}
+
 /// The closed-loop servicer.
 #[derive(Clone, Debug)]
 pub struct Servicer {
@@ -132,10 +140,20 @@ impl Servicer {
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
         let config =
             PlantConfig { flexible: params.flexible_joints, elasticity: params.elasticity, gravity: params.gravity };
-        let plant = Plant::new(model, config)?.with_friction(params.friction)?.with_base(params.base);
+        let mut plant = Plant::new(model, config)?.with_friction(params.friction)?.with_base(params.base);
         let target = TargetSample::at_rest(p0, r0);
+        let mut grid = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0);
+        match (params.base, params.flexible_joints) {
+            // docs/model.md §8: on a held base the arm starts at rest in 1 g, its springs carrying
+            // its weight, K(θ₀ − q₀) = g(q₀) (the first sample redoes this for the sampled attitude).
+            (BaseMode::Prescribed, true) => {
+                let load = arm_gravity_torque(&mut plant, &grid, &params.gravity);
+                grid.set_theta(&(params.q0 + load.component_div(&params.elasticity.stiffness)), &Vector7::zeros());
+            }
+            (BaseMode::Prescribed, false) | (BaseMode::FreeFloating, _) => {}
+        }
         let state = LoopState {
-            grid: PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0),
+            grid,
             grid_index: 0,
             time: 0.0,
             held: ControlSample { torque: Vector7::zeros(), target, base_acceleration: Vector6::zeros() },
@@ -363,7 +381,7 @@ impl Servicer {
                 let mut out = *s;
                 out.set_base(&m.position, &m.orientation, &m.twist());
                 if self.state.grid_index == 0 && self.params.flexible_joints {
-                    let load = self.arm_gravity_torque(&out);
+                    let load = self.arm_gravity(&out);
                     let theta = out.q() + load.component_div(&self.params.elasticity.stiffness);
                     out.set_theta(&theta, &out.q_dot());
                 }
@@ -372,13 +390,9 @@ impl Servicer {
         }
     }
 
-    /// g(q): the joint torques that hold the arm still against gravity with its base held, at
-    /// the base attitude of `s` (joint rows of RNEA at zero velocity and acceleration).
-    fn arm_gravity_torque(&mut self, s: &PlantState) -> Vector7 {
-        let plant = &mut self.plant;
-        plant.update_kinematics(s);
-        let g = rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), &self.params.gravity, &Vector6::zeros());
-        g.fixed_rows::<7>(6).into_owned()
+    /// g(q) at the base attitude of `s` (see [`arm_gravity_torque`]).
+    fn arm_gravity(&mut self, s: &PlantState) -> Vector7 {
+        arm_gravity_torque(&mut self.plant, s, &self.params.gravity)
     }
 
     /// The target at time t: the built-in manoeuvre, or the inputs.
@@ -399,13 +413,25 @@ impl Servicer {
             BaseMode::FreeFloating => Vector6::zeros(),
             BaseMode::Prescribed => self.inputs.base_motion.to_motion()?.twist_rate(),
         };
+        // docs/model.md §8: on a prescribed base the Cartesian laws add g(q) for the arm on the
+        // current base attitude (RNEA), scaled by gravityCompensation.
+        let compensation = match self.params.base {
+            BaseMode::FreeFloating => None,
+            BaseMode::Prescribed => Some(self.arm_gravity(&s) * self.params.gravity_compensation),
+        };
+        let with_compensation = |tau: Vector7| match compensation {
+            None => tau,
+            Some(g) => tau + g,
+        };
         let torque = match self.params.control_law() {
             ControlLaw::External => self.inputs.tau_command,
             ControlLaw::JacobianTranspose(gains) => {
-                self.with_control_context(&s, &target, false, |k| jacobian_transpose_torque(&gains, k))?
+                with_compensation(
+                    self.with_control_context(&s, &target, false, |k| jacobian_transpose_torque(&gains, k))?,
+                )
             }
             ControlLaw::InverseDynamics(gains) => {
-                self.with_control_context(&s, &target, true, |k| inverse_dynamics_torque(&gains, k))?
+                with_compensation(self.with_control_context(&s, &target, true, |k| inverse_dynamics_torque(&gains, k))?)
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -424,8 +450,8 @@ impl Servicer {
     /// The controller's model is the free-floating robot in both base modes (the facility
     /// verifies the free-floating controller). Its gravity: free floating, the plant's field
     /// (C* and μ hold it, and the JT law adds g*, which is zero for a uniform field); on a
-    /// prescribed base, the emulated orbit (no gravity in the model) plus the arm's gravity
-    /// torque g(q) on the current base attitude, which both laws add (`docs/model.md` §8).
+    /// prescribed base, the emulated orbit: no gravity in the model, and the loop adds the arm's
+    /// gravity torque g(q) to either law (`docs/model.md` §8).
     fn with_control_context(
         &mut self,
         s: &PlantState,
@@ -438,10 +464,6 @@ impl Servicer {
         let g = match self.params.base {
             BaseMode::FreeFloating => self.params.gravity,
             BaseMode::Prescribed => Vector3::zeros(),
-        };
-        let arm_gravity = match self.params.base {
-            BaseMode::FreeFloating => Vector7::zeros(),
-            BaseMode::Prescribed => self.arm_gravity_torque(&s) * self.params.gravity_compensation,
         };
         let plant = &mut self.plant;
         plant.update_kinematics(&s);
@@ -462,8 +484,8 @@ impl Servicer {
         let pose_error = pose_error(&pose.translation.vector, &pose.rotation, &target.position, &target.orientation);
         let twist_error = twist_error(&flange_twist(&plant.data), &target.twist());
         let gravity_torque = match self.params.base {
-            // g* (eq. 8, §5), added by the JT law; the ID law's μ holds gravity instead.
-            BaseMode::FreeFloating if feedforward || g == Vector3::zeros() => Vector7::zeros(),
+            // g* (eq. 8, §5), which the JT law adds (zero for a uniform field).
+            BaseMode::FreeFloating if g == Vector3::zeros() => Vector7::zeros(),
             BaseMode::FreeFloating => {
                 reduced.reduced_force(&rnea(
                     &mut plant.data,
@@ -473,7 +495,8 @@ impl Servicer {
                     &Vector6::zeros(),
                 )) * self.params.gravity_compensation
             }
-            BaseMode::Prescribed => arm_gravity,
+            // The model is the orbit: g(q) is added by the loop (`control_sample`).
+            BaseMode::Prescribed => Vector7::zeros(),
         };
         let (drift, wrench) = if feedforward {
             let mu = drift_acceleration(&mut plant.data, &nu, &g)?;

@@ -54,10 +54,10 @@ impl Servicer {
         let t = self.state.time;
         let pending = self.sample_pending() && self.is_control_instant();
         let held = if pending { self.provisional_sample()? } else { self.state.held };
+        // The plant state at t (with a prescribed base, the base as integrated with the held
+        // acceleration: the sample at a pending control instant sets it to the inputs only when
+        // it is taken, docs/model.md §8; the outputs depend on the state, not on those inputs).
         let s = self.current_state()?;
-        // At a pending control instant the state is the one the sample sees (with a prescribed
-        // base: the base of the current inputs).
-        let s = if pending { self.sampled_state(&s)? } else { s };
         let input =
             PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
         let base_wrench = plant_mount_wrench(&mut self.plant, &s, &input)?;
