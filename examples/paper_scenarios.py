@@ -430,6 +430,9 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
     ]
     lines += verdict
     lines += ["", timing, ""]
+    facility = out / "facility" / "results.md"  # written by examples/facility_cosim.py (scripts/run.sh)
+    if facility.is_file():
+        lines += [facility.read_text()]
     (out / "results.md").write_text("\n".join(lines))
 
 

@@ -5,4 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo run --release -p fmu-build
+.venv/bin/python examples/facility_cosim.py --out out/facility
 .venv/bin/python examples/paper_scenarios.py --out out
