@@ -99,7 +99,9 @@ impl EmulatorParameters {
         }
         self.delay_samples()?;
         self.tracking()?;
-        crate::control::unit_quaternion_from_wxyz(self.initial_orientation)?;
+        let [w, x, y, z] = self.initial_orientation;
+        crate::control::unit_quaternion_from_wxyz(self.initial_orientation)
+            .map_err(|e| Error::invalid("initial.orientation", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
         if !self.initial_position.iter().all(|v| v.is_finite()) {
             return Err(Error::invalid("initial.position", self.initial_position.norm(), "must be finite"));
         }

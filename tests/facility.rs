@@ -87,6 +87,22 @@ fn zero_friction_changes_nothing_bit_for_bit() {
     }
 }
 
+/// With rigid joints the automatic step does not resolve friction (its rate constant depends on
+/// the configuration's joint-space inertia): the loop says so, naming the step to set; flexible
+/// joints adapt the step and say nothing.
+#[test]
+fn rigid_joints_with_friction_warn_about_the_step() {
+    let mut p = ServicerParameters { flexible_joints: false, ..Default::default() };
+    p.friction.coulomb = Vector7::repeat(0.5);
+    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let m = s.take_messages();
+    assert!(m.len() == 1 && m[0].contains("set integrationStep"), "{m:?}");
+    // the step it names: 0.25 · λ_min(H*(q0)) · v_s / (F_c/v_s) = 0.25 · 0.0068 · 1e-3 / 0.5
+    assert!(m[0].contains("3.41e-6"), "{}", m[0]);
+    let flexible = ServicerParameters { flexible_joints: true, ..p };
+    assert!(Servicer::new(Model::servicer(), flexible).unwrap().take_messages().is_empty());
+}
+
 /// A friction coefficient too small to matter takes the friction path and reproduces the
 /// frictionless run of the default manoeuvre: the law is continuous at zero (1e-12 N·m gives
 /// differences ~1e-12 of the outputs' scale, not a jump).

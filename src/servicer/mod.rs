@@ -19,6 +19,10 @@
 //! sample the current inputs give (direct feedthrough of `tau`, `error.*`, `reference.*`).
 //! A communication point between grid points is served by a partial step from the last grid
 //! state that is not committed, so the trajectory is the same whatever the communication steps.
+//!
+//! **Prescribed base** (`baseMode = 1`, `docs/model.md` §8): a control sample also sets the base
+//! state to the `baseMotion.*` inputs, whose acceleration the plant then holds like the torque; the
+//! Cartesian laws add g(q) for the arm on the sampled base attitude.
 
 mod inputs;
 mod outputs;

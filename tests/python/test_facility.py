@@ -63,6 +63,46 @@ def test_base_emulator_validates_and_declares_no_feedthrough(fmu_dir):
     assert "baseMotion.acceleration[1]" in deps["tau[1]"] and "baseMotion.angularAcceleration[3]" in deps["baseWrench.torque[2]"]
 
 
+def test_bad_emulator_parameters_are_refused_by_name(fmu_dir):
+    """A delay that is not a whole number of sample periods, or a zero initial attitude, is an
+    fmi2Error at initialization whose message names the parameter."""
+    from fmpy.fmi1 import FMICallException
+
+    e = fc.Extracted(fmu_dir / "BaseEmulator.fmu")
+    messages = []
+
+    def log(env, name, status, category, message):
+        messages.append(message.decode())
+
+    from ctypes import byref
+    from fmpy.fmi1 import calloc, free
+    from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+    from fmpy.logging import addLoggerProxy
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(log)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    try:
+        for name, value in [("tracking.delay", 0.0015), ("initial.orientation[1]", 0.0)]:
+            s = FMU2Slave(guid=e.md.guid, unzipDirectory=e.dir, modelIdentifier="BaseEmulator", instanceName="bad")
+            s.instantiate(callbacks=cb)
+            s.setupExperiment(startTime=0.0)
+            s.enterInitializationMode()
+            s.setReal([e.vr[name]], [value])
+            with pytest.raises(FMICallException):
+                s.exitInitializationMode()
+            assert any(name.split("[")[0] in m for m in messages), (name, messages[-3:])
+            s.freeInstance()
+    finally:
+        e.close()
+        _KEEP.append((cb, log))
+
+
+_KEEP = []  # fmpy's logger proxy keeps a pointer to the last logger: keep them alive
+
+
 def test_the_ssd_closes_the_loop(fmu_dir):
     comps, conns = fac.mc.read_ssd(fac.SSD)
     assert set(comps) == {"servicer", "emulator"}
