@@ -24,6 +24,17 @@ if not FMU_DIR.is_absolute():
     FMU_DIR = REPO / FMU_DIR
 
 
+@pytest.fixture(autouse=True)
+def _working_directory_is_the_repository():
+    """fmpy's FMU2Slave chdirs into the FMU's binaries folder while it loads the library and back
+    after; two threads instantiating at once (the tests of instances on two threads) can leave
+    the process in that folder, which the fixture then deletes, and every later FMU2Slave fails
+    in os.getcwd(). Each test starts and ends in the repository."""
+    os.chdir(REPO)
+    yield
+    os.chdir(REPO)
+
+
 def fmu_path(name: str) -> pathlib.Path:
     p = FMU_DIR / f"{name}.fmu"
     if not p.is_file():
