@@ -13,13 +13,15 @@
 //!
 //! **Sampling.** On the grid t_k = k·T (T = `samplePeriod`) the emulator samples q_k, q̇_k (the
 //! inputs that hold at t_k, as FreeFloatingServicer samples its inputs). Over [t_k, t_{k+1}] the
-//! joints are extrapolated to first order, q(τ) = q_k + τ q̇_k, q̇(τ) = q̇_k, and the pose is
-//! integrated by RK4 with ν_b = M(x_b, q(τ), q̇(τ)). The command at t_{k+1} is
-//! pose x_{k+1}, twist ν̂_{k+1} = M(x_{k+1}, q(T), q̇_k), acceleration â_{k+1} = (ν̂_{k+1} − ν̂_k)/T:
-//! every output at t_{k+1} depends on samples up to t_k only (no direct feedthrough: this is the
-//! facility's one-sample loop delay, and makes the loop with the servicer well posed for any
-//! master). The pose lags the free-floating base by about T/2, the twist by T, the acceleration
-//! by 1.5 T.
+//! joints are extrapolated from the last two samples (second-order hold),
+//! q(τ) = q_k + τ q̇_k + ½ τ² q̈_k, q̇(τ) = q̇_k + τ q̈_k with q̈_k = (q̇_k − q̇_{k−1})/T, and the pose
+//! is integrated by one RK4 step with ν_b = M(x_b, q(τ), q̇(τ)). The command at t_{k+1} is the
+//! pose x_{k+1}, the twist ν̂_{k+1} = M(x_{k+1}, q(T), q̇_k) and the acceleration
+//! â_{k+1} = (ν̂_{k+1} − ν̂_k)/T: every output at t_{k+1} depends on samples up to t_k only (no
+//! direct feedthrough: the facility's one-sample loop delay, and a loop with the servicer that
+//! is well posed for any master). Fed with a free-floating run, the pose follows that run's base
+//! to O(T²); the twist lags by T and the acceleration by 1.5 T (the rate is not extrapolated:
+//! doing so makes the loop with the servicer diverge).
 //!
 //! **The emulating robot** follows the command with a pure delay of n_d periods
 //! (`tracking.delay`) and a second-order low-pass of bandwidth f (`tracking.bandwidth`, 0 =
@@ -197,8 +199,6 @@ pub fn extrapolate(m: &BaseMotion, tau: f64) -> BaseMotion {
 fn rotation_vector(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> Vector3<f64> {
     (a * b.inverse()).scaled_axis()
 }
-
-const PREDICT: bool = false;
 
 /// The joints over a period from sample k: q(τ) = q_k + τ q̇_k + ½ τ² q̈_k, q̇(τ) = q̇_k + τ q̈_k,
 /// with q̈_k = (q̇_k − q̇_{k−1})/T (second-order hold from the last two samples).
@@ -448,9 +448,10 @@ impl BaseEmulator {
         let next = x + (k1 + (k2 + k3) * 2.0 + k4) * (t / 6.0);
         let position = Vector3::new(next[0], next[1], next[2]);
         let orientation = quaternion_of(&next.as_slice()[3..7]);
-        let (q_end, q_dot_end) = joints.at(if PREDICT { t } else { 0.0 });
-        let q_end = if PREDICT { q_end } else { joints.at(t).0 };
-        let twist = self.base_twist(&position, &orientation, &q_end, &q_dot_end)?;
+        // The twist at t_{k+1}: the configuration extrapolated, the rate measured at t_k. An
+        // extrapolated rate would feed the arm's reaction back with a gain above one: the loop
+        // with the servicer diverges (docs/model.md §9).
+        let twist = self.base_twist(&position, &orientation, &joints.at(t).0, &joints.q_dot)?;
         let rate = (twist - c.twist()) / t;
         let command = BaseMotion {
             position,

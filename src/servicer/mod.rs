@@ -166,15 +166,15 @@ impl Servicer {
             warned_singular: false,
         };
         let mut messages = Vec::new();
-        match (params.flexible_joints, params.friction.is_active(), params.integration_step == 0.0) {
-            (false, true, true) => messages.push(format!(
+        // docs/model.md §7: with rigid joints the automatic step does not resolve friction.
+        if !params.flexible_joints && params.friction.is_active() && params.integration_step == 0.0 {
+            messages.push(format!(
                 "friction on rigid joints: the automatic integration step ({} s) does not resolve it; set integrationStep \
                  <= {:.2e} s (0.25 x the smallest joint-space inertia at q0 x friction.smoothingVelocity / the largest \
                  friction slope, docs/model.md section 7)",
                 params.effective_integration_step(),
                 rigid_friction_step(&plant, &params)
-            )),
-            (false, true, false) | (true, _, _) | (false, false, _) => {}
+            ));
         }
         Ok(Self {
             h: params.effective_integration_step(),

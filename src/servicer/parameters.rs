@@ -373,22 +373,19 @@ impl ServicerParameters {
             let auto = if self.flexible_joints { AUTO_STEP_FLEXIBLE } else { AUTO_STEP_RIGID };
             // Never longer than the control period.
             let auto = auto.min(self.control_period);
-            match (self.flexible_joints, self.friction.is_active()) {
-                (true, true) => {
-                    // docs/model.md §7: the motor-side friction adds the rate constant
-                    // (F_c/v_s + F_v)/B; the step resolves it, as a divisor of the period.
-                    let slope = self.friction.max_slope().component_div(&self.elasticity.motor_inertia).max();
-                    let bound = FRICTION_STEP_FRACTION / slope;
-                    if bound >= auto {
-                        auto
-                    } else {
-                        let n = (self.control_period / bound).ceil().min(MAX_SUBSTEPS as f64);
-                        self.control_period / n
-                    }
-                }
-                // Rigid joints: the friction's rate constant depends on the configuration's
-                // joint-space inertia; the loop warns and the user sets integrationStep.
-                (false, true) | (true, false) | (false, false) => auto,
+            // docs/model.md §7: friction on the motors adds the rate constant (F_c/v_s + F_v)/B,
+            // which the step resolves, as a divisor of the period. With rigid joints that rate
+            // depends on the configuration's joint-space inertia: the loop warns instead.
+            if !(self.flexible_joints && self.friction.is_active()) {
+                return auto;
+            }
+            let slope = self.friction.max_slope().component_div(&self.elasticity.motor_inertia).max();
+            let bound = FRICTION_STEP_FRACTION / slope;
+            if bound >= auto {
+                auto
+            } else {
+                let n = (self.control_period / bound).ceil().min(MAX_SUBSTEPS as f64);
+                self.control_period / n
             }
         }
     }
