@@ -41,7 +41,8 @@ pub struct ServicerFmu {
 
 /// Every input: the direct dependencies of the outputs that the control sample feeds (the
 /// union over the modes: `tau` reads the targets with controllers 1 and 2, `tauCommand` with
-/// controller 0, `Fe` with controller 2; `tauJoint` is `tau` with rigid joints).
+/// controller 0, `Fe` with controller 2, the base motion with a prescribed base; `tauJoint` is
+/// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration).
 const ALL_INPUTS: &[&str] = &[
     "target.position",
     "target.orientation",
@@ -51,6 +52,12 @@ const ALL_INPUTS: &[&str] = &[
     "target.angularAcceleration",
     "tauCommand",
     "Fe",
+    "baseMotion.position",
+    "baseMotion.orientation",
+    "baseMotion.velocity",
+    "baseMotion.angularVelocity",
+    "baseMotion.acceleration",
+    "baseMotion.angularAcceleration",
 ];
 
 fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
@@ -164,7 +171,7 @@ fn table() -> VariableTable<ServicerFmu> {
             Var::real("momentum.linear", |m: &M, i| m.out.momentum_linear[i])
                 .array(3)
                 .unit("kg.m/s")
-                .describe("Total linear momentum"),
+                .describe("Total linear momentum (with a prescribed base: of the arm and a base of the URDF's mass moving as prescribed; zero for a faithful emulation)"),
             &[],
         ),
         out(
@@ -192,6 +199,20 @@ fn table() -> VariableTable<ServicerFmu> {
                 .describe("Smallest singular value of the generalized Jacobian J*: distance to a dynamic singularity"),
             &[],
         ),
+        out(
+            Var::real("baseWrench.force", |m: &M, i| m.out.base_wrench[i])
+                .array(3)
+                .unit("N")
+                .describe("Force the arm exerts on its base at the arm mount, arm-mount frame (a force-torque sensor at the mount; docs/model.md section 8)"),
+            ALL_INPUTS,
+        ),
+        out(
+            Var::real("baseWrench.torque", |m: &M, i| m.out.base_wrench[3 + i])
+                .array(3)
+                .unit("N.m")
+                .describe("Torque the arm exerts on its base about the arm-mount origin, arm-mount frame"),
+            ALL_INPUTS,
+        ),
     ]);
     let info = ModelInfo {
         name: "FreeFloatingServicer",
@@ -203,49 +224,60 @@ fn table() -> VariableTable<ServicerFmu> {
 
 /// A failure of the loop at the boundary: a step that could not be completed although its
 /// arguments were valid is a Discard (the loop is rolled back), anything else an Error.
-fn boundary_error(e: Error) -> ModelError {
+pub(crate) fn boundary_error(e: Error) -> ModelError {
     match e {
         Error::Numerical { .. } | Error::TooMuchWork(_) => ModelError::Discard(e.to_string()),
         _ => ModelError::Error(e.to_string()),
     }
 }
 
-fn err(e: impl std::fmt::Display) -> ModelError {
+pub(crate) fn err(e: impl std::fmt::Display) -> ModelError {
     ModelError::error(e.to_string())
 }
 
+/// The robot model named by `urdf` in the resources folder `resource_dir`, cached by path in
+/// `cache` (shared by the models that read the servicer's URDF). The shipped default's known
+/// finding (link 4) is an event; a user URDF's findings are warnings.
+pub(crate) fn load_robot(
+    resource_dir: Option<&std::path::Path>,
+    urdf: &str,
+    builtin: &Model,
+    cache: &mut Option<(PathBuf, Model)>,
+    log: &dyn ModelLog,
+) -> Result<Model, ModelError> {
+    let path = match resource_dir {
+        None if urdf == DEFAULT_URDF => {
+            log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
+            return Ok(builtin.clone());
+        }
+        // Which names may be opened: the one rule of crate::multibody::urdf (README "URDF files").
+        dir => crate::multibody::urdf::resolve_urdf_path(dir, urdf).map_err(err)?,
+    };
+    if let Some((p, m)) = cache {
+        if *p == path {
+            return Ok(m.clone());
+        }
+    }
+    let model = Model::from_urdf_file(&path).map_err(err)?;
+    let is_shipped = model.joints == builtin.joints
+        && model.links == builtin.links
+        && model.base == builtin.base
+        && model.flange_translation == builtin.flange_translation;
+    for w in &model.warnings {
+        if is_shipped {
+            log.event(&format!("{w} (the shipped paper data, accepted as documented)"));
+        } else {
+            log.warning(w);
+        }
+    }
+    *cache = Some((path, model.clone()));
+    Ok(model)
+}
+
 impl ServicerFmu {
-    /// The robot model named by `urdf` in the resources folder (cached by path). The shipped
-    /// default's known finding (link 4) is an event; a user URDF's findings are warnings.
+    /// The robot model named by `urdf` in the resources folder (cached by path).
     fn model(&mut self, log: &dyn ModelLog) -> Result<Model, ModelError> {
-        let path = match &self.resource_dir {
-            None if self.urdf == DEFAULT_URDF => {
-                log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
-                return Ok(self.builtin.clone());
-            }
-            // Which names may be opened: the one rule of crate::multibody::urdf (README "URDF files").
-            dir => crate::multibody::urdf::resolve_urdf_path(dir.as_deref(), &self.urdf).map_err(err)?,
-        };
-        if let Some((p, m)) = &self.loaded {
-            if *p == path {
-                return Ok(m.clone());
-            }
-        }
-        let model = Model::from_urdf_file(&path).map_err(err)?;
-        let shipped = &self.builtin;
-        let is_shipped = model.joints == shipped.joints
-            && model.links == shipped.links
-            && model.base == shipped.base
-            && model.flange_translation == shipped.flange_translation;
-        for w in &model.warnings {
-            if is_shipped {
-                log.event(&format!("{w} (the shipped paper data, accepted as documented)"));
-            } else {
-                log.warning(w);
-            }
-        }
-        self.loaded = Some((path, model.clone()));
-        Ok(model)
+        load_robot(self.resource_dir.as_deref(), &self.urdf, &self.builtin, &mut self.loaded, log)
     }
 
     /// Builds the loop from the parameters as set (at t = 0), keeping the inputs.

@@ -19,17 +19,21 @@
 //! sample the current inputs give (direct feedthrough of `tau`, `error.*`, `reference.*`).
 //! A communication point between grid points is served by a partial step from the last grid
 //! state that is not committed, so the trajectory is the same whatever the communication steps.
+//!
+//! **Prescribed base** (`baseMode = 1`, `docs/model.md` §8): a control sample also sets the base
+//! state to the `baseMotion.*` inputs, whose acceleration the plant then holds like the torque; the
+//! Cartesian laws add g(q) for the arm on the sampled base attitude.
 
 mod inputs;
 mod outputs;
 mod parameters;
 mod snapshot;
 
-pub use inputs::{initial_flange_pose, input_table, ServicerInputs};
+pub use inputs::{initial_flange_pose, input_table, BaseMotionInputs, ServicerInputs};
 pub use outputs::Outputs;
 pub use parameters::{
-    parameter_table, ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP,
-    AUTO_STEP_RK4_FLEXIBLE, MAX_SUBSTEPS,
+    base_mode_from_index, parameter_table, ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode,
+    AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE, MAX_SUBSTEPS,
 };
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -43,7 +47,7 @@ use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
 use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
-use crate::plant::{Plant, PlantInput, PlantState};
+use crate::plant::{BaseMode, Plant, PlantInput, PlantState};
 use crate::reduced::{base_momentum, reduced_dynamics};
 use crate::rnea::rnea;
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
@@ -59,6 +63,9 @@ struct ControlSample {
     torque: Vector7,
     /// The target it tracked.
     target: TargetSample,
+    /// The base acceleration ν̇_b sampled with a prescribed base (zero when free floating),
+    /// held like the torque (`docs/model.md` §8).
+    base_acceleration: Vector6<f64>,
 }
 
 /// The sample pending at grid point `index` with the current inputs, and the generalized
@@ -89,6 +96,36 @@ struct LoopState {
     warned_singular: bool,
 }
 
+/// The step that resolves friction on rigid joints: [`parameters::FRICTION_STEP_FRACTION`] of
+/// m / (F_c/v_s + F_v)_max with m the smallest eigenvalue of H* at q0 (`docs/model.md` §7).
+fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
+    let mut data = crate::multibody::Data::default();
+    crate::kinematics::forward_kinematics(
+        plant.model(),
+        &mut data,
+        &Vector3::zeros(),
+        &UnitQuaternion::identity(),
+        &params.q0,
+    );
+    let h = crba(&mut data);
+    let jac = flange_jacobian(&data);
+    match reduced_dynamics(&h, &Vector13::zeros(), &jac, &Vector6::zeros()) {
+        Ok(r) => {
+            parameters::FRICTION_STEP_FRACTION * r.h_star.symmetric_eigenvalues().min()
+                / params.friction.max_slope().max()
+        }
+        Err(_) => f64::NAN,
+    }
+}
+
+/// g(q): the joint torques that hold the arm still against `gravity` with its base held, at the
+/// base attitude of `s` (joint rows of RNEA at zero velocity and acceleration, `docs/model.md` §8).
+fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> Vector7 {
+    plant.update_kinematics(s);
+    let g = rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), gravity, &Vector6::zeros());
+    g.fixed_rows::<7>(6).into_owned()
+}
+
 /// The closed-loop servicer.
 #[derive(Clone, Debug)]
 pub struct Servicer {
@@ -114,17 +151,41 @@ impl Servicer {
         params.validate()?;
         let (p0, r0) = initial_flange_pose(&model, &params.q0);
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
-        let plant = Plant::new(model, params.plant_config())?.with_integrator(params.effective_integrator());
+        let mut plant = Plant::new(model, params.plant_config())?
+            .with_integrator(params.effective_integrator())
+            .with_friction(params.friction)?
+            .with_base(params.base);
         let target = TargetSample::at_rest(p0, r0);
+        let mut grid = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0);
+        match (params.base, params.flexible_joints) {
+            // docs/model.md §8: on a held base the arm starts at rest in 1 g, its springs carrying
+            // its weight, K(θ₀ − q₀) = g(q₀) (the first sample redoes this for the sampled attitude).
+            (BaseMode::Prescribed, true) => {
+                let load = arm_gravity_torque(&mut plant, &grid, &params.gravity);
+                grid.set_theta(&(params.q0 + load.component_div(&params.elasticity.stiffness)), &Vector7::zeros());
+            }
+            (BaseMode::Prescribed, false) | (BaseMode::FreeFloating, _) => {}
+        }
         let state = LoopState {
-            grid: PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0),
+            grid,
             grid_index: 0,
             time: 0.0,
-            held: ControlSample { torque: Vector7::zeros(), target },
+            held: ControlSample { torque: Vector7::zeros(), target, base_acceleration: Vector6::zeros() },
             held_fe: Vector6::zeros(),
             sampled_index: u64::MAX,
             warned_singular: false,
         };
+        let mut messages = Vec::new();
+        // docs/model.md §7: with rigid joints the automatic step does not resolve friction.
+        if !params.flexible_joints && params.friction.is_active() && params.integration_step == 0.0 {
+            messages.push(format!(
+                "friction on rigid joints: the automatic integration step ({} s) does not resolve it; set integrationStep \
+                 <= {:.2e} s (0.25 x the smallest joint-space inertia at q0 x friction.smoothingVelocity / the largest \
+                 friction slope, docs/model.md section 7)",
+                params.effective_integration_step(),
+                rigid_friction_step(&plant, &params)
+            ));
+        }
         Ok(Self {
             h: params.effective_integration_step(),
             substeps: params.substeps()?,
@@ -134,7 +195,7 @@ impl Servicer {
             inputs: ServicerInputs::at_rest(p0, r0),
             state,
             provisional: None,
-            messages: Vec::new(),
+            messages,
         })
     }
 
@@ -241,11 +302,7 @@ impl Servicer {
             if self.sample_pending() {
                 self.take_sample().map_err(|e| self.diverged(e))?;
             }
-            let input = PlantInput {
-                motor_torque: self.state.held.torque,
-                base_wrench: Vector6::zeros(),
-                flange_wrench: self.state.held_fe,
-            };
+            let input = self.held_input();
             self.plant.step(&mut self.state.grid, &input, self.h)?;
             self.state.grid_index += 1;
         }
@@ -288,15 +345,30 @@ impl Servicer {
         self.state.grid_index.is_multiple_of(self.substeps)
     }
 
+    /// What the plant integrates over the next step: the held torque, flange wrench and base
+    /// acceleration (the latter used with a prescribed base only).
+    fn held_input(&self) -> PlantInput {
+        PlantInput {
+            motor_torque: self.state.held.torque,
+            base_wrench: Vector6::zeros(),
+            flange_wrench: self.state.held_fe,
+            base_acceleration: self.state.held.base_acceleration,
+        }
+    }
+
     /// Takes the sample of the current grid point with the current inputs: the flange wrench,
-    /// and at a control instant the controller's torque and target.
+    /// and at a control instant the controller's torque and target and, with a prescribed base,
+    /// the base motion (the base state is set to the sampled pose and twist).
     fn take_sample(&mut self) -> Result<()> {
         let j = self.state.grid_index;
         if self.is_control_instant() {
-            self.state.held = match self.provisional.take() {
+            let sample = match self.provisional.take() {
                 Some(p) if p.index == j => p.sample,
                 _ => self.control_sample()?.0,
             };
+            let grid = self.state.grid;
+            self.state.grid = self.sampled_state(&grid)?;
+            self.state.held = sample;
         }
         self.state.held_fe = self.inputs.fe;
         self.state.sampled_index = j;
@@ -338,7 +410,37 @@ impl Servicer {
             TrajectoryMode::Inputs => self.inputs.target.to_sample().map(|_| ())?,
             TrajectoryMode::BuiltIn => {}
         }
+        match self.params.base {
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion().map(|_| ())?,
+            BaseMode::FreeFloating => {}
+        }
         Ok(())
+    }
+
+    /// The plant state that a control sample at the current grid point sees, `docs/model.md` §8:
+    /// with a prescribed base, `s` with the base pose and twist of the `baseMotion.*` inputs
+    /// (and, at t = 0 with flexible joints, the motors where the springs carry the arm's weight,
+    /// K(θ − q) = g(q)); free floating, `s` itself.
+    fn sampled_state(&mut self, s: &PlantState) -> Result<PlantState> {
+        match self.params.base {
+            BaseMode::FreeFloating => Ok(*s),
+            BaseMode::Prescribed => {
+                let m = self.inputs.base_motion.to_motion()?;
+                let mut out = *s;
+                out.set_base(&m.position, &m.orientation, &m.twist());
+                if self.state.grid_index == 0 && self.params.flexible_joints {
+                    let load = self.arm_gravity(&out);
+                    let theta = out.q() + load.component_div(&self.params.elasticity.stiffness);
+                    out.set_theta(&theta, &out.q_dot());
+                }
+                Ok(out)
+            }
+        }
+    }
+
+    /// g(q) at the base attitude of `s` (see [`arm_gravity_torque`]).
+    fn arm_gravity(&mut self, s: &PlantState) -> Vector7 {
+        arm_gravity_torque(&mut self.plant, s, &self.params.gravity)
     }
 
     /// The target at time t: the built-in manoeuvre, or the inputs.
@@ -354,15 +456,32 @@ impl Servicer {
     fn control_sample(&mut self) -> Result<(ControlSample, Option<Matrix6x7>)> {
         let t_k = self.grid_time();
         let target = self.target_at(t_k)?;
+        let grid = self.state.grid;
+        let s = self.sampled_state(&grid)?;
+        let base_acceleration = match self.params.base {
+            BaseMode::FreeFloating => Vector6::zeros(),
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion()?.twist_rate(),
+        };
+        // docs/model.md §8: on a prescribed base the Cartesian laws add g(q) for the arm on the
+        // current base attitude (RNEA), scaled by gravityCompensation.
+        let compensation = match self.params.base {
+            BaseMode::FreeFloating => None,
+            BaseMode::Prescribed => Some(self.arm_gravity(&s) * self.params.gravity_compensation),
+        };
+        let with_compensation = |tau: Vector7| match compensation {
+            None => tau,
+            Some(g) => tau + g,
+        };
         let (torque, j_star) = match self.params.control_law() {
             ControlLaw::External => (self.inputs.tau_command, None),
             ControlLaw::JacobianTranspose(gains) => {
-                let (tau, j) = self.with_control_context(&target, false, |k| jacobian_transpose_torque(&gains, k))?;
-                (tau, Some(j))
+                let (tau, j) =
+                    self.with_control_context(&s, &target, false, |k| jacobian_transpose_torque(&gains, k))?;
+                (with_compensation(tau), Some(j))
             }
             ControlLaw::InverseDynamics(gains) => {
-                let (tau, j) = self.with_control_context(&target, true, |k| inverse_dynamics_torque(&gains, k))?;
-                (tau, Some(j))
+                let (tau, j) = self.with_control_context(&s, &target, true, |k| inverse_dynamics_torque(&gains, k))?;
+                (with_compensation(tau), Some(j))
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -371,22 +490,32 @@ impl Servicer {
                 reason: format!("torque is not finite at t = {t_k} s"),
             });
         }
-        Ok((ControlSample { torque, target }, j_star))
+        Ok((ControlSample { torque, target, base_acceleration }, j_star))
     }
 
-    /// Builds what a Cartesian law sees at the current grid state (reduced dynamics of eq. 2–4,
+    /// Builds what a Cartesian law sees at the sampled state `s` (reduced dynamics of eq. 2–4,
     /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it; returns the torque and J*.
     /// `feedforward`: also compute μ and the wrench acceleration (eq. 12), which only the
     /// inverse-dynamics law uses. Neither law uses C* (the bias of eq. 2), so it is not computed.
+    ///
+    /// The controller's model is the free-floating robot in both base modes (the facility
+    /// verifies the free-floating controller). Its gravity: free floating, the plant's field
+    /// (μ holds it, and the JT law adds g*, which is zero for a uniform field); on a
+    /// prescribed base, the emulated orbit: no gravity in the model, and the loop adds the arm's
+    /// gravity torque g(q) to either law (`docs/model.md` §8).
     fn with_control_context(
         &mut self,
+        s: &PlantState,
         target: &TargetSample,
         feedforward: bool,
         law: impl FnOnce(&ControlContext<'_>) -> Vector7,
     ) -> Result<(Vector7, Matrix6x7)> {
-        let s = self.state.grid;
+        let s = *s;
         let nu = s.nu();
-        let g = self.params.gravity;
+        let g = match self.params.base {
+            BaseMode::FreeFloating => self.params.gravity,
+            BaseMode::Prescribed => Vector3::zeros(),
+        };
         let plant = &mut self.plant;
         plant.update_kinematics(&s);
         let h = crba(&mut plant.data);
@@ -404,10 +533,20 @@ impl Servicer {
         let pose = flange_pose(&plant.data);
         let pose_error = pose_error(&pose.translation.vector, &pose.rotation, &target.position, &target.orientation);
         let twist_error = twist_error(&flange_twist(&plant.data), &target.twist());
-        let gravity_torque = if g == Vector3::zeros() {
-            Vector7::zeros()
-        } else {
-            reduced.reduced_force(&rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), &g, &Vector6::zeros()))
+        let gravity_torque = match self.params.base {
+            // g* (eq. 8, §5), which the JT law adds (zero for a uniform field).
+            BaseMode::FreeFloating if g == Vector3::zeros() => Vector7::zeros(),
+            BaseMode::FreeFloating => {
+                reduced.reduced_force(&rnea(
+                    &mut plant.data,
+                    &Vector13::zeros(),
+                    &Vector13::zeros(),
+                    &g,
+                    &Vector6::zeros(),
+                )) * self.params.gravity_compensation
+            }
+            // The model is the orbit: g(q) is added by the loop (`control_sample`).
+            BaseMode::Prescribed => Vector7::zeros(),
         };
         let (drift, wrench) = if feedforward {
             let mu = drift_acceleration(&mut plant.data, &nu, &g)?;
@@ -435,11 +574,7 @@ impl Servicer {
         let dt = self.state.time - self.grid_time();
         let mut s = self.state.grid;
         if dt > self.tol() {
-            let input = PlantInput {
-                motor_torque: self.state.held.torque,
-                base_wrench: Vector6::zeros(),
-                flange_wrench: self.state.held_fe,
-            };
+            let input = self.held_input();
             self.plant.step(&mut s, &input, dt)?;
         }
         Ok(s)

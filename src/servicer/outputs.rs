@@ -10,6 +10,8 @@ use crate::error::Result;
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::flange_pose;
 use crate::multibody::{Vector13, Vector7};
+use crate::plant::PlantInput;
+use crate::prescribed_base::plant_mount_wrench;
 use crate::reduced::{base_momentum, reduced_dynamics};
 
 /// Outputs at the current time.
@@ -39,6 +41,9 @@ pub struct Outputs {
     pub reference_orientation: UnitQuaternion<f64>,
     /// Smallest singular value of J*.
     pub sigma_min: f64,
+    /// Wrench the arm exerts on its base at the arm mount, [force; torque about the mount
+    /// origin] in the arm-mount frame (`docs/model.md` §8).
+    pub base_wrench: nalgebra::Vector6<f64>,
 }
 
 impl Servicer {
@@ -52,7 +57,14 @@ impl Servicer {
         } else {
             (self.state.held, None)
         };
+        // The plant state at t (with a prescribed base, the base as integrated with the held
+        // acceleration: the sample at a pending control instant sets it to the inputs only when
+        // it is taken, docs/model.md §8; the outputs depend on the state, not on those inputs).
+        // σ_min(J*) does not depend on the base pose, so the pending sample's J* serves.
         let s = self.current_state()?;
+        let input =
+            PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
+        let base_wrench = plant_mount_wrench(&mut self.plant, &s, &input)?;
         let reference = match self.params.trajectory {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t)?,
             TrajectoryMode::Inputs => held.target,
@@ -75,7 +87,7 @@ impl Servicer {
         let tau = held.torque;
         let tau_joint = match self.params.flexible_joints {
             true => self.params.elasticity.spring_torque(&s.theta(), &s.q()),
-            false => tau,
+            false => tau - plant.friction_torque(&s),
         };
         let e = pose_error(&p, &r, &reference.position, &reference.orientation);
         Ok(Outputs {
@@ -96,6 +108,7 @@ impl Servicer {
             reference_position: reference.position,
             reference_orientation: reference.orientation,
             sigma_min: sigma_min(&j_star),
+            base_wrench,
         })
     }
 }
