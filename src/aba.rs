@@ -42,7 +42,8 @@ pub fn aba(
         let s = data.joint_subspace[k - 1];
         let (parent, child) = ia.split_at_mut(k);
         let (ia_parent, ia_k) = (&mut parent[k - 1], &mut child[0]);
-        let u = *ia_k * s;
+        // By reference: a Matrix6 by value is a 288-byte copy (memcpy) per use.
+        let u = &*ia_k * s;
         let d = s.dot(&u);
         if !(d > 0.0) {
             return Err(Error::Numerical {
@@ -52,9 +53,9 @@ pub fn aba(
         }
         let inv_d = 1.0 / d;
         let uf = generalized_force[6 + k - 1] - s.dot(&pa[k]);
-        let pa_child = pa[k] + *ia_k * c[k] + u * ((uf - u.dot(&c[k])) * inv_d);
+        let pa_child = pa[k] + &*ia_k * c[k] + u * ((uf - u.dot(&c[k])) * inv_d);
         ia_k.ger(-inv_d, &u, &u, 1.0);
-        *ia_parent += *ia_k;
+        *ia_parent += &*ia_k;
         pa[k - 1] += pa_child;
         u_vec[k - 1] = u;
         d_inv[k - 1] = inv_d;
