@@ -32,8 +32,8 @@ pub fn aba(
     let mut pa: [Vector6<f64>; NJ + 1] =
         core::array::from_fn(|k| cross_force(&data.velocity[k], &data.inertia[k].apply(&data.velocity[k])));
     pa[NJ] -= force_from_point(flange_wrench, &data.flange_position);
-    // Pass 2: articulated inertias from the tip. I^a_k = I^A_k − u uᵀ/d (rank-one update in place:
-    // I^A_k is not needed afterwards), p^a_k = p^A_k + I^a_k c_k + u (τ_k − sᵀp^A_k)/d, with
+    // Pass 2: articulated inertias from the tip. I^a_k = I^A_k − u uᵀ/d (added to the parent
+    // directly: I^A_k is not needed afterwards), p^a_k = p^A_k + I^a_k c_k + u (τ_k − sᵀp^A_k)/d, with
     // I^a_k c_k = I^A_k c_k − u (uᵀc_k)/d.
     let mut u_vec = [Vector6::zeros(); NJ];
     let mut d_inv = [0.0; NJ];
@@ -41,9 +41,8 @@ pub fn aba(
     for k in (1..=NJ).rev() {
         let s = data.joint_subspace[k - 1];
         let (parent, child) = ia.split_at_mut(k);
-        let (ia_parent, ia_k) = (&mut parent[k - 1], &mut child[0]);
-        // By reference: a Matrix6 by value is a 288-byte copy (memcpy) per use.
-        let u = &*ia_k * s;
+        let (ia_parent, ia_k) = (&mut parent[k - 1], &child[0]);
+        let u = ia_k * s;
         let d = s.dot(&u);
         if !(d > 0.0) {
             return Err(Error::Numerical {
@@ -53,9 +52,15 @@ pub fn aba(
         }
         let inv_d = 1.0 / d;
         let uf = generalized_force[6 + k - 1] - s.dot(&pa[k]);
-        let pa_child = pa[k] + &*ia_k * c[k] + u * ((uf - u.dot(&c[k])) * inv_d);
-        ia_k.ger(-inv_d, &u, &u, 1.0);
-        *ia_parent += &*ia_k;
+        let pa_child = pa[k] + ia_k * c[k] + u * ((uf - u.dot(&c[k])) * inv_d);
+        // I^a_k = I^A_k − u uᵀ/d, added to the parent in one pass (I^A_k is not needed again).
+        let scaled = u * inv_d;
+        let (pm, km) = (ia_parent.as_mut_slice(), ia_k.as_slice());
+        for col in 0..6 {
+            for row in 0..6 {
+                pm[6 * col + row] += km[6 * col + row] - u[row] * scaled[col];
+            }
+        }
         pa[k - 1] += pa_child;
         u_vec[k - 1] = u;
         d_inv[k - 1] = inv_d;
