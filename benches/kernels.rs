@@ -149,9 +149,12 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         "plant_step_rigid" => ("one RK4 plant step, rigid", plant_step(false)),
         "plant_step_flexible" => ("one RK4 plant step, flexible", plant_step(true)),
         "plant_1ms_rk4_2x" => {
-            ("plant over 1 ms, flexible: RK4, 2 × 0.5 ms (the default)", plant_1ms(Integrator::Rk4, 2))
+            ("plant over 1 ms, flexible: RK4, 2 × 0.5 ms (the former automatic step)", plant_1ms(Integrator::Rk4, 2))
         }
-        "plant_1ms_rk4_1x" => ("plant over 1 ms, flexible: RK4, 1 × 1 ms", plant_1ms(Integrator::Rk4, 1)),
+        "plant_1ms_rk4_1x" => (
+            "plant over 1 ms, flexible: RK4, 1 × 1 ms (automatic with the Jacobian transpose)",
+            plant_1ms(Integrator::Rk4, 1),
+        ),
         "plant_1ms_rk5_1x" => ("plant over 1 ms, flexible: RK5, 1 × 1 ms", plant_1ms(Integrator::Rk5, 1)),
         "period_external_rigid" => {
             ("1 ms control period, external torques, rigid", period(ControllerKind::External, false))
