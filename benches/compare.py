@@ -409,6 +409,9 @@ def main():
                 "period_id_rigid", "period_id_flexible"]:
         row("ours: " + k[key]["label"], k[key]["us"], k[key]["us"], "controller + plant")
     row("ours: all outputs (one Servicer::outputs)", k["outputs"]["us"])
+    if "run_default_10ms" in k:  # the FMU's work without fmpy: compare with the fmpy rows below
+        r = k["run_default_10ms"]["us"]
+        row("ours: " + k["run_default_10ms"]["label"], r, r, f"{1e3 / r:.0f} sim s / wall s, a whole run")
     for integ in ("RK4", "EULER"):
         m = mj[integ]
         row(f"MuJoCo {mj['version']} mj_step {integ} 1 ms (mujoco.rollout, fastest 1 s chunk)",

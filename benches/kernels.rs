@@ -1,7 +1,7 @@
 //! Timings of the kernels and of one control period, for the comparison benchmark
 //! (`bash benches/compare.sh`), as one JSON object on stdout:
 //!
-//!     cargo bench --bench kernels -- --json            # all timings (median of batches), µs
+//!     cargo bench --bench kernels -- --json            # all timings (fastest of batches), µs
 //!     cargo bench --bench kernels -- --run NAME N      # run workload NAME N times (for callgrind)
 //!
 //! A dedicated binary rather than criterion's estimates: one process times everything in the same
@@ -184,12 +184,22 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
                 }),
             )
         }
+        "run_default_10ms" => (
+            "the default 12 s run in Rust, 10 ms steps, outputs read per step (per simulated ms)",
+            Box::new(move || {
+                let mut s = Servicer::new(model.clone(), ServicerParameters::default()).unwrap();
+                for _ in 0..1200 {
+                    s.advance(1e-2).unwrap();
+                    black_box(s.outputs().ok());
+                }
+            }),
+        ),
         _ => return None,
     })
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 20] = [
+const WORKLOADS: [&str; 21] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -210,6 +220,7 @@ const WORKLOADS: [&str; 20] = [
     "period_id_rigid",
     "period_id_flexible",
     "outputs",
+    "run_default_10ms",
 ];
 
 /// Fastest of `batches` batches of the time per call (µs), each batch ≈ 10 ms: on a shared,
@@ -249,7 +260,11 @@ fn main() {
     let mut rows = Vec::new();
     for name in WORKLOADS {
         let (label, mut work) = workload(name).expect("listed workload");
-        let us = time(&mut work, 31);
+        let us = match name {
+            // One call is the whole 12 s run: per simulated ms, like the fmpy rows.
+            "run_default_10ms" => time(&mut work, 5) / 12_000.0,
+            _ => time(&mut work, 31),
+        };
         if json {
             rows.push(format!("  \"{name}\": {{\"label\": {label:?}, \"us\": {us:.5}}}"));
         } else {
