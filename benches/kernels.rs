@@ -151,11 +151,10 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         "plant_1ms_rk4_2x" => {
             ("plant over 1 ms, flexible: RK4, 2 × 0.5 ms (the former automatic step)", plant_1ms(Integrator::Rk4, 2))
         }
-        "plant_1ms_rk4_1x" => (
-            "plant over 1 ms, flexible: RK4, 1 × 1 ms (automatic with the Jacobian transpose)",
-            plant_1ms(Integrator::Rk4, 1),
-        ),
-        "plant_1ms_rk5_1x" => ("plant over 1 ms, flexible: RK5, 1 × 1 ms", plant_1ms(Integrator::Rk5, 1)),
+        "plant_1ms_rk4_1x" => ("plant over 1 ms, flexible: RK4, 1 × 1 ms", plant_1ms(Integrator::Rk4, 1)),
+        "plant_1ms_rk5_1x" => {
+            ("plant over 1 ms, flexible: RK5, 1 × 1 ms (the automatic choice)", plant_1ms(Integrator::Rk5, 1))
+        }
         "period_external_rigid" => {
             ("1 ms control period, external torques, rigid", period(ControllerKind::External, false))
         }

@@ -377,7 +377,7 @@ impl BaseEmulator {
         let saved = self.state;
         self.undo_head = self.state.head;
         self.undo_count = 0;
-        let result = self.advance_unchecked(step);
+        let result = self.advance_unchecked(step).and_then(|()| self.check_outputs());
         if result.is_err() {
             self.state = saved;
             let n = self.delay_line.len();
@@ -540,6 +540,25 @@ impl BaseEmulator {
     /// extrapolated with its acceleration.
     pub fn motion(&self) -> BaseMotion {
         extrapolate(&self.state.robot, self.since_grid())
+    }
+
+    /// Whether the outputs at the current time are finite: a finite but enormous state (a
+    /// forged one, say) can still overflow them, and NaN must not leave unnoticed.
+    pub fn check_outputs(&self) -> Result<()> {
+        for (name, m) in [("motion", self.motion()), ("command", self.command())] {
+            let o = m.orientation;
+            let finite = [m.position, m.velocity, m.angular_velocity, m.acceleration, m.angular_acceleration]
+                .iter()
+                .all(|v| v.iter().all(|x| x.is_finite()))
+                && [o.w, o.i, o.j, o.k].iter().all(|x| x.is_finite());
+            if !finite {
+                return Err(Error::Numerical {
+                    context: "base emulator".into(),
+                    reason: format!("the {name} outputs are not finite at t = {} s", self.state.time),
+                });
+            }
+        }
+        Ok(())
     }
 
     /// The free-floating command at the current time (before the robot's delay and tracking).

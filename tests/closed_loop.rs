@@ -21,33 +21,6 @@ fn params(controller: ControllerKind, flexible: bool) -> ServicerParameters {
     ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::default() }
 }
 
-/// Flattens every output into one vector, for comparisons.
-fn flat(o: &Outputs) -> Vec<f64> {
-    let q = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
-    let mut v = Vec::new();
-    for x in [&o.tau, &o.tau_joint, &o.q, &o.qd] {
-        v.extend_from_slice(x.as_slice());
-    }
-    for x in [
-        &o.base_position,
-        &o.base_velocity,
-        &o.base_angular_velocity,
-        &o.ee_position,
-        &o.error_position,
-        &o.error_orientation,
-        &o.momentum_linear,
-        &o.momentum_angular,
-        &o.reference_position,
-    ] {
-        v.extend_from_slice(x.as_slice());
-    }
-    v.extend_from_slice(&q(&o.base_orientation));
-    v.extend_from_slice(&q(&o.ee_orientation));
-    v.extend_from_slice(&q(&o.reference_orientation));
-    v.push(o.sigma_min);
-    v
-}
-
 /// Runs the default 12 s manoeuvre at 1 ms output steps; returns the largest position and
 /// orientation errors during tracking, the largest after the manoeuvre (t ≥ 9.5 s) and the
 /// largest momentum norm.
@@ -288,7 +261,7 @@ fn communication_step_does_not_change_the_trajectory() {
                 break;
             }
             s.advance(h).unwrap();
-            out.push((s.time(), flat(&s.outputs().unwrap())));
+            out.push((s.time(), s.outputs().unwrap().values()));
         }
         out
     };
@@ -341,7 +314,7 @@ fn restored_state_continues_bit_for_bit() {
         }
     }
     let (oa, ov, ob) =
-        (flat(&a.outputs().unwrap()), flat(&from_value.outputs().unwrap()), flat(&from_bytes.outputs().unwrap()));
+        (a.outputs().unwrap().values(), from_value.outputs().unwrap().values(), from_bytes.outputs().unwrap().values());
     let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&oa), bits(&ov), "restored value diverged");
     assert_eq!(bits(&oa), bits(&ob), "restored bytes diverged");
@@ -354,7 +327,7 @@ fn corrupted_snapshots_are_rejected() {
     let mut a = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
     a.advance(0.05).unwrap();
     let bytes = a.to_bytes();
-    let before = flat(&a.outputs().unwrap());
+    let before = a.outputs().unwrap().values();
     let mut flipped = bytes.clone();
     flipped[200] ^= 0x10;
     for (name, b) in [
@@ -367,7 +340,7 @@ fn corrupted_snapshots_are_rejected() {
         assert!(matches!(err, Error::Snapshot(_)), "{name}: {err}");
         eprintln!("{name}: {err}");
     }
-    assert_eq!(flat(&a.outputs().unwrap()), before);
+    assert_eq!(a.outputs().unwrap().values(), before);
     // Another robot model is refused.
     let other = Model::from_urdf_str(
         &include_str!("../resources/servicer.urdf").replace("<mass value=\"4.1\"/>", "<mass value=\"4.2\"/>"),
@@ -403,7 +376,7 @@ fn target_quaternion_handling() {
 
     let (mut s, _) = regulation(ControllerKind::JacobianTranspose, Vector3::zeros(), UnitQuaternion::identity());
     s.advance(1e-3).unwrap();
-    let before = (s.time(), flat(&s.outputs().unwrap()));
+    let before = (s.time(), s.outputs().unwrap().values());
     let good = *s.inputs();
     let mut i = good;
     i.target.orientation = [0.0; 4];
@@ -413,7 +386,7 @@ fn target_quaternion_handling() {
     // The pending sample reads the inputs now set (direct feedthrough): the outputs refuse them too.
     assert!(matches!(s.outputs().unwrap_err(), Error::InvalidQuaternion { .. }));
     s.set_inputs(good);
-    assert_eq!((s.time(), flat(&s.outputs().unwrap())), before, "a rejected step changes nothing");
+    assert_eq!((s.time(), s.outputs().unwrap().values()), before, "a rejected step changes nothing");
     i.target.orientation = [f64::NAN, 0.0, 0.0, 1.0];
     s.set_inputs(i);
     assert!(s.advance(1e-3).is_err());
@@ -442,7 +415,7 @@ fn singular_configuration_gives_finite_torques() {
         for _ in 0..300 {
             s.advance(1e-3).unwrap();
             let o = s.outputs().unwrap();
-            assert!(flat(&o).iter().all(|v| v.is_finite()), "{controller:?}: non-finite output");
+            assert!(o.values().iter().all(|v| v.is_finite()), "{controller:?}: non-finite output");
             messages.extend(s.take_messages());
         }
         eprintln!("{controller:?}: {messages:?}");
@@ -470,7 +443,7 @@ fn automatic_integration_step_is_converged() {
         for _ in 0..1200 {
             a.advance(1e-2).unwrap();
             b.advance(1e-2).unwrap();
-            let (oa, ob) = (flat(&a.outputs().unwrap()), flat(&b.outputs().unwrap()));
+            let (oa, ob) = (a.outputs().unwrap().values(), b.outputs().unwrap().values());
             worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
         }
         eprintln!("{controller:?}, flexible {flexible}: halving the step changes outputs by {worst:.3e}");

@@ -20,34 +20,6 @@ fn earth() -> Vector3<f64> {
     Vector3::new(0.0, 0.0, -9.81)
 }
 
-/// Every output as one vector (for bit-for-bit comparisons).
-fn flat(o: &Outputs) -> Vec<f64> {
-    let q = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
-    let mut v = Vec::new();
-    for x in [&o.tau, &o.tau_joint, &o.q, &o.qd] {
-        v.extend_from_slice(x.as_slice());
-    }
-    for x in [
-        &o.base_position,
-        &o.base_velocity,
-        &o.base_angular_velocity,
-        &o.ee_position,
-        &o.error_position,
-        &o.error_orientation,
-        &o.momentum_linear,
-        &o.momentum_angular,
-        &o.reference_position,
-    ] {
-        v.extend_from_slice(x.as_slice());
-    }
-    v.extend_from_slice(&q(&o.base_orientation));
-    v.extend_from_slice(&q(&o.ee_orientation));
-    v.extend_from_slice(&q(&o.reference_orientation));
-    v.push(o.sigma_min);
-    v.extend_from_slice(o.base_wrench.as_slice());
-    v
-}
-
 // ----------------------------------------------------------------------------- friction (§7)
 
 /// The defaults add nothing: no friction, free-floating base, exact gravity compensation, the
@@ -118,7 +90,7 @@ fn vanishing_friction_is_continuous_with_none() {
     for _ in 0..300 {
         a.advance(1e-2).unwrap();
         b.advance(1e-2).unwrap();
-        let (oa, ob) = (flat(&a.outputs().unwrap()), flat(&b.outputs().unwrap()));
+        let (oa, ob) = (a.outputs().unwrap().values(), b.outputs().unwrap().values());
         worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
     }
     assert!(worst > 0.0 && worst < 1e-9, "1e-12 N·m of friction changes the outputs by {worst:e}");
@@ -199,7 +171,7 @@ fn automatic_step_with_friction_is_converged() {
         for _ in 0..1200 {
             a.advance(1e-2).unwrap();
             b.advance(1e-2).unwrap();
-            let (oa, ob) = (flat(&a.outputs().unwrap()), flat(&b.outputs().unwrap()));
+            let (oa, ob) = (a.outputs().unwrap().values(), b.outputs().unwrap().values());
             worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
         }
         eprintln!(

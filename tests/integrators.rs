@@ -10,9 +10,9 @@ use free_floating_servicer::servicer::{ControllerKind, IntegratorChoice, Outputs
 use nalgebra::UnitQuaternion;
 
 /// Output groups of `docs/model.md` §5 compared by the criterion.
-const GROUPS: [&str; 9] = ["tau", "tauJoint", "q", "qd", "base", "ee", "error", "momentum", "sigmaMin"];
+const GROUPS: [&str; 10] = ["tau", "tauJoint", "q", "qd", "base", "ee", "error", "momentum", "sigmaMin", "baseWrench"];
 
-fn groups(o: &Outputs) -> [Vec<f64>; 9] {
+fn groups(o: &Outputs) -> [Vec<f64>; 10] {
     let quat = |q: &UnitQuaternion<f64>| vec![q.w, q.i, q.j, q.k];
     [
         o.tau.as_slice().to_vec(),
@@ -30,11 +30,12 @@ fn groups(o: &Outputs) -> [Vec<f64>; 9] {
         [o.error_position.as_slice(), o.error_orientation.as_slice()].concat(),
         [o.momentum_linear.as_slice(), o.momentum_angular.as_slice()].concat(),
         vec![o.sigma_min],
+        o.base_wrench.as_slice().to_vec(),
     ]
 }
 
 /// The outputs every 10 ms over the default 12 s run.
-fn run(controller: ControllerKind, flexible: bool, integrator: IntegratorChoice, h: f64) -> Vec<[Vec<f64>; 9]> {
+fn run(controller: ControllerKind, flexible: bool, integrator: IntegratorChoice, h: f64) -> Vec<[Vec<f64>; 10]> {
     let p = ServicerParameters {
         controller,
         flexible_joints: flexible,
@@ -52,10 +53,10 @@ fn run(controller: ControllerKind, flexible: bool, integrator: IntegratorChoice,
 }
 
 /// Largest absolute difference per output group.
-fn difference(a: &[[Vec<f64>; 9]], b: &[[Vec<f64>; 9]]) -> [f64; 9] {
-    let mut worst = [0.0f64; 9];
+fn difference(a: &[[Vec<f64>; 10]], b: &[[Vec<f64>; 10]]) -> [f64; 10] {
+    let mut worst = [0.0f64; 10];
     for (x, y) in a.iter().zip(b) {
-        for g in 0..9 {
+        for g in 0..10 {
             for (u, v) in x[g].iter().zip(&y[g]) {
                 worst[g] = worst[g].max((u - v).abs());
             }
@@ -64,11 +65,11 @@ fn difference(a: &[[Vec<f64>; 9]], b: &[[Vec<f64>; 9]]) -> [f64; 9] {
     worst
 }
 
-fn max_of(d: &[f64; 9]) -> f64 {
+fn max_of(d: &[f64; 10]) -> f64 {
     d.iter().fold(0.0f64, |m, v| m.max(*v))
 }
 
-fn line(d: &[f64; 9]) -> String {
+fn line(d: &[f64; 10]) -> String {
     GROUPS.iter().zip(d).map(|(g, v)| format!("{g} {v:.1e}")).collect::<Vec<_>>().join(", ")
 }
 
@@ -79,16 +80,14 @@ const H_REFERENCE: f64 = 6.25e-5;
 /// Every method at the step the automatic choice uses meets the criterion in the default run,
 /// for both impedance controllers, rigid and flexible; the table (halving change, distance to the
 /// fine RK4 reference) is printed for each candidate, including RK4 at 1 ms with flexible joints,
-/// which misses it with the inverse-dynamics controller (so it is not an automatic choice).
+/// which misses it (`baseWrench` under the Jacobian transpose, `tauJoint` under inverse dynamics),
+/// so it is not an automatic choice.
 #[test]
 fn integrators_meet_the_step_halving_criterion() {
     use IntegratorChoice::{Rk4, Rk5};
     // (integrator, step, flexible joints, whether the criterion must hold)
     let candidates =
         [(Rk4, 5e-4, true, true), (Rk4, 1e-3, true, false), (Rk5, 1e-3, true, true), (Rk4, 1e-3, false, true)];
-    // RK4 at 1 ms with flexible joints must hold with the Jacobian transpose (the automatic
-    // choice there), not with inverse dynamics.
-    let rk4_1ms_flexible_required = |c: ControllerKind| c == ControllerKind::JacobianTranspose;
     let mut failures = Vec::new();
     for controller in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
         for flexible in [true, false] {
@@ -105,9 +104,7 @@ fn integrators_meet_the_step_halving_criterion() {
                     max_of(&to_reference),
                     line(&to_reference)
                 );
-                let required = *required
-                    || (*integrator == Rk4 && *h == 1e-3 && flexible && rk4_1ms_flexible_required(controller));
-                if required && max_of(&halving) >= 1e-8 {
+                if *required && max_of(&halving) >= 1e-8 {
                     failures.push(format!(
                         "{controller:?} flexible={flexible} {integrator:?} h={h}: {:e}",
                         max_of(&halving)
@@ -120,14 +117,14 @@ fn integrators_meet_the_step_halving_criterion() {
 }
 
 /// The automatic choice is the cheapest that the criterion test above accepts: RK4 at 1 ms with
-/// rigid joints or the Jacobian transpose (4 evaluations per period), else RK5 at 1 ms (6, where
-/// RK4 needs 0.5 ms: 8).
+/// rigid joints (4 evaluations per period), RK5 at 1 ms with flexible joints (6, where RK4 needs
+/// 0.5 ms: 8).
 #[test]
 fn the_automatic_choice() {
     use free_floating_servicer::plant::Integrator::{Rk4, Rk5};
     use ControllerKind::{External, InverseDynamics, JacobianTranspose};
     for (controller, flexible, method) in [
-        (JacobianTranspose, true, Rk4),
+        (JacobianTranspose, true, Rk5),
         (InverseDynamics, true, Rk5),
         (External, true, Rk5),
         (JacobianTranspose, false, Rk4),

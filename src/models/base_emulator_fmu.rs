@@ -262,6 +262,7 @@ impl FmuModel for BaseEmulatorFmu {
                 expected
             )));
         }
+        self.emulator.check_outputs().map_err(err)?;
         self.refresh_outputs();
         Ok(())
     }

@@ -6,7 +6,7 @@ use super::{Servicer, TrajectoryMode};
 use crate::centroidal::momentum;
 use crate::control::{pose_error, sigma_min};
 use crate::crba::crba;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::flange_pose;
 use crate::multibody::{Vector13, Vector7};
@@ -44,6 +44,66 @@ pub struct Outputs {
     /// Wrench the arm exerts on its base at the arm mount, [force; torque about the mount
     /// origin] in the arm-mount frame (`docs/model.md` §8).
     pub base_wrench: nalgebra::Vector6<f64>,
+}
+
+impl Outputs {
+    /// The name of the first output that is not finite, if any (no allocation: the loop's
+    /// outputs are checked every step, `docs/model.md` §6).
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
+        let q = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
+        let named: [(&'static str, bool); 19] = [
+            ("tau", finite(self.tau.as_slice())),
+            ("tauJoint", finite(self.tau_joint.as_slice())),
+            ("q", finite(self.q.as_slice())),
+            ("qd", finite(self.qd.as_slice())),
+            ("base.position", finite(self.base_position.as_slice())),
+            ("base.orientation", finite(&q(&self.base_orientation))),
+            ("base.velocity", finite(self.base_velocity.as_slice())),
+            ("base.angularVelocity", finite(self.base_angular_velocity.as_slice())),
+            ("ee.position", finite(self.ee_position.as_slice())),
+            ("ee.orientation", finite(&q(&self.ee_orientation))),
+            ("error.position", finite(self.error_position.as_slice())),
+            ("error.orientation", finite(self.error_orientation.as_slice())),
+            ("momentum.linear", finite(self.momentum_linear.as_slice())),
+            ("momentum.angular", finite(self.momentum_angular.as_slice())),
+            ("reference.position", finite(self.reference_position.as_slice())),
+            ("reference.orientation", finite(&q(&self.reference_orientation))),
+            ("singularity.sigmaMin", self.sigma_min.is_finite()),
+            ("baseWrench.force", finite(&self.base_wrench.as_slice()[..3])),
+            ("baseWrench.torque", finite(&self.base_wrench.as_slice()[3..])),
+        ];
+        named.iter().find(|(_, ok)| !ok).map(|(name, _)| *name)
+    }
+
+    /// Every output as one vector in a fixed order (joint vectors, then 3-vectors, quaternions
+    /// as w, x, y, z, σ_min, the mount wrench): for comparisons in tests and tools, not the loop.
+    pub fn values(&self) -> Vec<f64> {
+        let wxyz = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
+        let mut v = Vec::with_capacity(72);
+        for x in [&self.tau, &self.tau_joint, &self.q, &self.qd] {
+            v.extend_from_slice(x.as_slice());
+        }
+        for x in [
+            &self.base_position,
+            &self.base_velocity,
+            &self.base_angular_velocity,
+            &self.ee_position,
+            &self.error_position,
+            &self.error_orientation,
+            &self.momentum_linear,
+            &self.momentum_angular,
+            &self.reference_position,
+        ] {
+            v.extend_from_slice(x.as_slice());
+        }
+        for r in [&self.base_orientation, &self.ee_orientation, &self.reference_orientation] {
+            v.extend_from_slice(&wxyz(r));
+        }
+        v.push(self.sigma_min);
+        v.extend_from_slice(self.base_wrench.as_slice());
+        v
+    }
 }
 
 impl Servicer {
@@ -90,7 +150,7 @@ impl Servicer {
             false => tau - plant.friction_torque(&s),
         };
         let e = pose_error(&p, &r, &reference.position, &reference.orientation);
-        Ok(Outputs {
+        let out = Outputs {
             tau,
             tau_joint,
             q: s.q(),
@@ -109,6 +169,15 @@ impl Servicer {
             reference_orientation: reference.orientation,
             sigma_min: sigma_min(&j_star),
             base_wrench,
-        })
+        };
+        // NaN never leaves unnoticed: a finite state can still overflow an output (e.g. the
+        // mount wrench of a forged, enormous velocity).
+        match out.first_non_finite() {
+            None => Ok(out),
+            Some(name) => Err(Error::Numerical {
+                context: "outputs".into(),
+                reason: format!("{name} is not finite at t = {t} s"),
+            }),
+        }
     }
 }

@@ -64,7 +64,7 @@ impl TrajectoryMode {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IntegratorChoice {
     /// 0: the cheaper of RK4 and RK5 that meets the accuracy criterion at its automatic step:
-    /// RK4 at 1 ms with rigid joints or the Jacobian transpose, RK5 at 1 ms otherwise.
+    /// RK4 at 1 ms with rigid joints, RK5 at 1 ms with flexible joints.
     Automatic = 0,
     /// 1: classical RK4, the reference.
     Rk4 = 1,
@@ -270,14 +270,14 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .fixed()
             .start(0)
             .range(0.0, 2.0)
-            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints or controller 1, else RK5 at 1 ms), 1 RK4 (the reference), 2 RK5"),
+            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK5 at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5"),
         Var::real("integrationStep", |p: &P, _| p.integration_step)
             .set_real(|p, _, v| p.integration_step = v)
             .fixed()
             .start(0.0)
             .range(0.0, 1.0)
             .unit("s")
-            .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints and controller 0 or 2; shorter with friction on flexible joints: docs/model.md section 7)"),
+            .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints; shorter with friction on flexible joints: docs/model.md section 7)"),
         Var::real("maneuver.start", |p: &P, _| p.maneuver.start)
             .set_real(|p, _, v| p.maneuver.start = v)
             .fixed()
@@ -422,13 +422,14 @@ impl ServicerParameters {
     }
 
     /// The largest step (a divisor of 1 ms) at which RK4 meets the accuracy criterion of
-    /// `docs/model.md` §3 in the default run of this controller (`tests/integrators.rs`): 1 ms with
-    /// rigid joints and with the Jacobian transpose (1.5e-9), 0.5 ms with flexible joints under
-    /// inverse dynamics (1 ms gives 2.4e-8) or external torques (whose content is the user's).
+    /// `docs/model.md` §3 in the default runs (`tests/integrators.rs`): 1 ms with rigid joints
+    /// (≤ 5e-12), 0.5 ms with flexible joints (at 1 ms `baseWrench` changes by 1.5e-8 N under the
+    /// Jacobian transpose and `tauJoint` by 2.4e-8 N·m under inverse dynamics).
     fn rk4_step(&self) -> f64 {
-        match (self.flexible_joints, self.controller) {
-            (false, _) | (true, ControllerKind::JacobianTranspose) => AUTO_STEP,
-            (true, ControllerKind::InverseDynamics | ControllerKind::External) => AUTO_STEP_RK4_FLEXIBLE,
+        if self.flexible_joints {
+            AUTO_STEP_RK4_FLEXIBLE
+        } else {
+            AUTO_STEP
         }
     }
 
