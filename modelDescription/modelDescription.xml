@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FreeFloatingServicer"
-  guid="{00c83124-de98-0508-513a-45684c898af6}"
+  guid="{4c0f42ef-8388-0e9d-5cc8-7df39728bc45}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"
@@ -346,11 +346,11 @@
       <Real unit="m/s2" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints or controller 1, else RK5 at 1 ms), 1 RK4 (the reference), 2 RK5" causality="parameter" variability="fixed">
+    <ScalarVariable name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK5 at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5" causality="parameter" variability="fixed">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="integrationStep" valueReference="67" description="Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints and controller 0 or 2; shorter with friction on flexible joints: docs/model.md section 7)" causality="parameter" variability="fixed">
+    <ScalarVariable name="integrationStep" valueReference="67" description="Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints; shorter with friction on flexible joints: docs/model.md section 7)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 69 -->

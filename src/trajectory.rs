@@ -205,28 +205,32 @@ impl ReferenceTrajectory {
     }
 }
 
-/// Raw target inputs as an importer sets them (`target.*` of docs/model.md §5); the orientation is
-/// scalar-first (w, x, y, z) and need not be normalized.
+/// Raw pose, twist and acceleration inputs as an importer sets them (`target.*` and
+/// `baseMotion.*` of docs/model.md §5); the orientation is scalar-first (w, x, y, z) and need not
+/// be normalized.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TargetInputs {
-    /// `target.position`, m.
+pub struct MotionInputs {
+    /// Position, m.
     pub position: [f64; 3],
-    /// `target.orientation` (w, x, y, z).
+    /// Orientation (w, x, y, z).
     pub orientation: [f64; 4],
-    /// `target.velocity`, m/s.
+    /// Velocity, m/s.
     pub velocity: [f64; 3],
-    /// `target.angularVelocity`, rad/s.
+    /// Angular velocity, rad/s.
     pub angular_velocity: [f64; 3],
-    /// `target.acceleration`, m/s².
+    /// Acceleration, m/s².
     pub acceleration: [f64; 3],
-    /// `target.angularAcceleration`, rad/s².
+    /// Angular acceleration, rad/s².
     pub angular_acceleration: [f64; 3],
 }
 
-impl Default for TargetInputs {
+/// The `target.*` inputs.
+pub type TargetInputs = MotionInputs;
+
+impl Default for MotionInputs {
     /// At rest at the origin with identity orientation (1, 0, 0, 0).
     fn default() -> Self {
-        TargetInputs {
+        MotionInputs {
             position: [0.0; 3],
             orientation: [1.0, 0.0, 0.0, 0.0],
             velocity: [0.0; 3],
@@ -237,7 +241,7 @@ impl Default for TargetInputs {
     }
 }
 
-impl TargetInputs {
+impl MotionInputs {
     /// The inputs that reproduce a sample (e.g. start values from the initial flange pose).
     pub fn from_sample(sample: &TargetSample) -> Self {
         let a = |v: &Vector3<f64>| [v.x, v.y, v.z];

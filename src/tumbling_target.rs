@@ -52,6 +52,8 @@ pub enum TumbleError {
     ZeroTumbleAxis([f64; 3]),
     #[error("spin.axis must be a non-zero vector when spin.rate = {rate} != 0, received {axis:?}")]
     ZeroSpinAxis { axis: [f64; 3], rate: f64 },
+    #[error("the grasp point's {0} is not finite at t = {1} s (parameters or time too large)")]
+    NonFiniteOutput(&'static str, f64),
 }
 
 fn unit_axis(a: [f64; 3]) -> Option<Unit<Vector3<f64>>> {
@@ -88,14 +90,27 @@ impl TumbleParams {
         let v = w.cross(&r);
         let acc = alpha.cross(&r) + w.cross(&v);
         let c = q.quaternion().coords; // [x, y, z, w]
-        Ok(GraspState {
+        let state = GraspState {
             position: p.into(),
             orientation: [c[3], c[0], c[1], c[2]],
             velocity: v.into(),
             angular_velocity: w.into(),
             acceleration: acc.into(),
             angular_acceleration: alpha.into(),
-        })
+        };
+        // Values in range can still overflow (ω² r): NaN and ±inf never leave unnoticed.
+        let fields: [(&'static str, &[f64]); 6] = [
+            ("position", &state.position),
+            ("orientation", &state.orientation),
+            ("velocity", &state.velocity),
+            ("angular velocity", &state.angular_velocity),
+            ("acceleration", &state.acceleration),
+            ("angular acceleration", &state.angular_acceleration),
+        ];
+        match fields.iter().find(|(_, v)| !v.iter().all(|x| x.is_finite())) {
+            Some((name, _)) => Err(TumbleError::NonFiniteOutput(name, t)),
+            None => Ok(state),
+        }
     }
 }
 

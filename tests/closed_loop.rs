@@ -11,7 +11,7 @@ use free_floating_servicer::multibody::{Model, Vector13, Vector7};
 use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
 use free_floating_servicer::rnea::nonlinear_effects;
 use free_floating_servicer::servicer::{
-    initial_flange_pose, ControllerKind, Outputs, Servicer, ServicerParameters, TrajectoryMode,
+    initial_flange_pose, ControllerKind, Servicer, ServicerParameters, TrajectoryMode,
 };
 use free_floating_servicer::trajectory::{TargetInputs, TargetSample};
 use free_floating_servicer::Error;

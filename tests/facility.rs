@@ -12,7 +12,7 @@ use free_floating_servicer::kinematics::forward_kinematics;
 use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::prescribed_base::{arm_forward_dynamics, force_on_arm, BaseMotion};
-use free_floating_servicer::servicer::{Outputs, Servicer, ServicerParameters, TrajectoryMode};
+use free_floating_servicer::servicer::{Servicer, ServicerParameters, TrajectoryMode};
 use free_floating_servicer::spatial::{cross_force, spatial};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 

@@ -248,7 +248,7 @@ unsafe fn get_all_reals(m: &Model, c: sys::fmi2Component) -> sys::fmi2Status {
     let st = checked("fmi2GetReal", || unsafe { x::fmi2GetReal(c, m.reals.as_ptr(), m.reals.len(), out.as_mut_ptr()) });
     if st == OK {
         for (vr, v) in m.reals.iter().zip(&out) {
-            assert!(v.is_finite(), "fmi2GetReal returned fmi2OK with value reference {vr} = {v}");
+            assert!(v.is_finite(), "fmi2GetReal returned fmi2OK with value reference {vr} = {v} (model {:?})", m.guid);
         }
     }
     st

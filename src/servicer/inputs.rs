@@ -10,7 +10,7 @@ use crate::fmu::variables::Var;
 use crate::kinematics::{flange_pose, forward_kinematics};
 use crate::multibody::{Data, Model, Vector7};
 use crate::prescribed_base::BaseMotion;
-use crate::trajectory::{TargetInputs, TargetSample};
+use crate::trajectory::{MotionInputs, TargetInputs, TargetSample};
 
 /// Inputs of the closed loop, held between calls to [`super::Servicer::advance`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,39 +24,13 @@ pub struct ServicerInputs {
     pub base_motion: BaseMotionInputs,
 }
 
-/// The `baseMotion.*` inputs as set (components as the importer gave them).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BaseMotionInputs {
-    /// Base COM position, m.
-    pub position: [f64; 3],
-    /// Base attitude (w, x, y, z), normalized on use.
-    pub orientation: [f64; 4],
-    /// Base COM velocity, m/s.
-    pub velocity: [f64; 3],
-    /// Base angular velocity, rad/s.
-    pub angular_velocity: [f64; 3],
-    /// Base COM acceleration, m/s².
-    pub acceleration: [f64; 3],
-    /// Base angular acceleration, rad/s².
-    pub angular_acceleration: [f64; 3],
-}
+/// The `baseMotion.*` inputs as set (components as the importer gave them; default: at rest at
+/// the origin with identity attitude, the initial base of the free-floating model).
+pub type BaseMotionInputs = MotionInputs;
 
-impl Default for BaseMotionInputs {
-    /// At rest at the origin with identity attitude: the initial base of the free-floating model.
-    fn default() -> Self {
-        BaseMotionInputs {
-            position: [0.0; 3],
-            orientation: [1.0, 0.0, 0.0, 0.0],
-            velocity: [0.0; 3],
-            angular_velocity: [0.0; 3],
-            acceleration: [0.0; 3],
-            angular_acceleration: [0.0; 3],
-        }
-    }
-}
-
-impl BaseMotionInputs {
-    /// Validates (finite; orientation normalizable) and converts, naming the offending input.
+impl MotionInputs {
+    /// As the `baseMotion.*` inputs: validates (finite; orientation normalizable) and converts,
+    /// naming the offending input.
     pub fn to_motion(&self) -> Result<BaseMotion> {
         let v = |name: &'static str, c: &[f64; 3]| -> Result<Vector3<f64>> {
             for (i, &value) in c.iter().enumerate() {
