@@ -542,7 +542,7 @@ impl BaseEmulator {
         extrapolate(&self.state.robot, self.since_grid())
     }
 
-    /// Whether the outputs at the current time are finite: a finite but enormous state (a
+    /// Checks that the outputs at the current time are finite: a finite but enormous state (a
     /// forged one, say) can still overflow them, and NaN must not leave unnoticed.
     pub fn check_outputs(&self) -> Result<()> {
         for (name, m) in [("motion", self.motion()), ("command", self.command())] {
