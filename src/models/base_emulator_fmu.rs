@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use nalgebra::UnitQuaternion;
 
-use super::servicer_fmu::{boundary_error, err, load_robot, DEFAULT_URDF};
+use super::servicer_fmu::{boundary_error, check_restored_time, err, load_robot, DEFAULT_URDF};
 use crate::base_emulator::{BaseEmulator, EmulatorParameters};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
@@ -253,15 +253,7 @@ impl FmuModel for BaseEmulatorFmu {
         self.rebuild(ctx.log)?;
         self.initialized = true;
         self.emulator.load(input).map_err(err)?;
-        let expected = ctx.time - ctx.start_time;
-        let tol = 1e-6 * self.emulator.sample_period() + 16.0 * f64::EPSILON * ctx.time.abs().max(1.0);
-        if (self.emulator.time() - expected).abs() > tol {
-            return Err(err(format!(
-                "the emulator's time {} s does not match the state's time {} s since the start",
-                self.emulator.time(),
-                expected
-            )));
-        }
+        check_restored_time("the emulator's", self.emulator.time(), self.emulator.sample_period(), ctx)?;
         self.emulator.check_outputs().map_err(err)?;
         self.refresh_outputs();
         Ok(())

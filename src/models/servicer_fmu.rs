@@ -274,6 +274,24 @@ pub(crate) fn load_robot(
     Ok(model)
 }
 
+/// A restored model's own clock (time since the start, `model_time`) must match the FMI
+/// state's, to the communication-point tolerance of the grid `step`.
+pub(crate) fn check_restored_time(
+    what: &str,
+    model_time: f64,
+    step: f64,
+    ctx: &RestoreContext<'_>,
+) -> Result<(), ModelError> {
+    let expected = ctx.time - ctx.start_time;
+    let tol = 1e-6 * step + 16.0 * f64::EPSILON * ctx.time.abs().max(1.0);
+    if (model_time - expected).abs() > tol {
+        return Err(err(format!(
+            "{what} time {model_time} s does not match the state's time {expected} s since the start"
+        )));
+    }
+    Ok(())
+}
+
 impl ServicerFmu {
     /// The robot model named by `urdf` in the resources folder (cached by path).
     fn model(&mut self, log: &dyn ModelLog) -> Result<Model, ModelError> {
@@ -392,15 +410,6 @@ impl FmuModel for ServicerFmu {
         self.rebuild(ctx.log)?;
         self.initialized = true;
         self.servicer.load_loop(input).map_err(err)?;
-        let expected = ctx.time - ctx.start_time;
-        let tol = 1e-6 * self.servicer.integration_step() + 16.0 * f64::EPSILON * ctx.time.abs().max(1.0);
-        if (self.servicer.time() - expected).abs() > tol {
-            return Err(err(format!(
-                "the loop's time {} s does not match the state's time {} s since the start",
-                self.servicer.time(),
-                expected
-            )));
-        }
-        Ok(())
+        check_restored_time("the loop's", self.servicer.time(), self.servicer.integration_step(), ctx)
     }
 }
