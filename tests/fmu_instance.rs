@@ -2,28 +2,15 @@
 //! argument checks, FMU states, step independence, threads, and the checked-in
 //! modelDescription.xml files. (The C ABI is tested by `c_abi.rs` and tests/python.)
 
+mod common;
+use common::Collect;
 use std::path::Path;
-use std::sync::{Arc, Mutex};
 
 use free_floating_servicer::fmu::instance::{FmiState, Instance};
-use free_floating_servicer::fmu::log::{LogCategory, LogLevel, LogSink};
 use free_floating_servicer::fmu::ModelEntry;
 use free_floating_servicer::fmu::ModelError;
 use free_floating_servicer::models::MODELS;
 use free_floating_servicer::tumbling_target::TumbleParams;
-
-#[derive(Clone, Default)]
-struct Collect(Arc<Mutex<Vec<String>>>);
-impl LogSink for Collect {
-    fn emit(&self, _: LogLevel, c: LogCategory, m: &str) {
-        self.0.lock().unwrap().push(format!("[{}] {m}", c.name()));
-    }
-}
-impl Collect {
-    fn last(&self) -> String {
-        self.0.lock().unwrap().last().cloned().unwrap_or_default()
-    }
-}
 
 fn entry() -> &'static ModelEntry {
     MODELS.iter().find(|m| m.name() == "TumblingTarget").expect("TumblingTarget is exported")

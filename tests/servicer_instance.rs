@@ -2,27 +2,13 @@
 //! sampling rule at communication points, direct feedthrough, FMU states that hold exactly what
 //! was set, and forged states that are refused as if their values had been set one by one.
 
-use std::sync::{Arc, Mutex};
-
+mod common;
+use common::Collect;
 use free_floating_servicer::fmu::instance::{FmiState, Instance};
-use free_floating_servicer::fmu::log::{LogCategory, LogLevel, LogSink};
 use free_floating_servicer::fmu::state::{open, seal};
 use free_floating_servicer::fmu::variables::VarType;
 use free_floating_servicer::fmu::{ModelEntry, ModelError};
 use free_floating_servicer::models::MODELS;
-
-#[derive(Clone, Default)]
-struct Collect(Arc<Mutex<Vec<String>>>);
-impl LogSink for Collect {
-    fn emit(&self, _: LogLevel, c: LogCategory, m: &str) {
-        self.0.lock().unwrap().push(format!("[{}] {m}", c.name()));
-    }
-}
-impl Collect {
-    fn last(&self) -> String {
-        self.0.lock().unwrap().last().cloned().unwrap_or_default()
-    }
-}
 
 fn entry() -> &'static ModelEntry {
     MODELS.iter().find(|m| m.name() == "FreeFloatingServicer").expect("exported")

@@ -1,4 +1,5 @@
-//! Shared helpers of the integration tests: seeded random states of the default model.
+//! Shared helpers of the integration tests: seeded random states of the default model, and a
+//! log sink for FMU instances.
 #![allow(dead_code)]
 
 use free_floating_servicer::kinematics::forward_kinematics;
@@ -55,4 +56,26 @@ where
 {
     let scale = reference.iter().fold(1.0f64, |m, v| m.max(v.abs()));
     ours.iter().zip(reference.iter()).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / scale
+}
+
+/// A log sink that keeps every message as "[category] text" (for the FMU-instance tests).
+#[derive(Clone, Default)]
+pub struct Collect(pub std::sync::Arc<std::sync::Mutex<Vec<String>>>);
+
+impl free_floating_servicer::fmu::log::LogSink for Collect {
+    fn emit(
+        &self,
+        _: free_floating_servicer::fmu::log::LogLevel,
+        c: free_floating_servicer::fmu::log::LogCategory,
+        m: &str,
+    ) {
+        self.0.lock().unwrap().push(format!("[{}] {m}", c.name()));
+    }
+}
+
+impl Collect {
+    /// The last message, or "".
+    pub fn last(&self) -> String {
+        self.0.lock().unwrap().last().cloned().unwrap_or_default()
+    }
 }
