@@ -152,9 +152,11 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             ("plant over 1 ms, flexible: RK4, 2 × 0.5 ms (the former automatic step)", plant_1ms(Integrator::Rk4, 2))
         }
         "plant_1ms_rk4_1x" => ("plant over 1 ms, flexible: RK4, 1 × 1 ms", plant_1ms(Integrator::Rk4, 1)),
-        "plant_1ms_rk5_1x" => {
-            ("plant over 1 ms, flexible: RK5, 1 × 1 ms (the automatic choice)", plant_1ms(Integrator::Rk5, 1))
-        }
+        "plant_1ms_rk5_1x" => ("plant over 1 ms, flexible: RK5, 1 × 1 ms", plant_1ms(Integrator::Rk5, 1)),
+        "plant_1ms_rk4_5stage_1x" => (
+            "plant over 1 ms, flexible: five-stage RK4, 1 × 1 ms (the automatic choice)",
+            plant_1ms(Integrator::Rk4FiveStage, 1),
+        ),
         "period_external_rigid" => {
             ("1 ms control period, external torques, rigid", period(ControllerKind::External, false))
         }
@@ -198,7 +200,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 21] = [
+const WORKLOADS: [&str; 22] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -212,6 +214,7 @@ const WORKLOADS: [&str; 21] = [
     "plant_1ms_rk4_2x",
     "plant_1ms_rk4_1x",
     "plant_1ms_rk5_1x",
+    "plant_1ms_rk4_5stage_1x",
     "period_external_rigid",
     "period_external_flexible",
     "period_jt_rigid",

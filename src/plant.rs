@@ -117,6 +117,11 @@ pub enum Integrator {
     /// step-halving criterion of the default closed loop with both impedance controllers
     /// (≤ 2e-10, the round-off of the run), where RK4 needs 0.5 ms (8 evaluations).
     Rk5,
+    /// A five-stage fourth-order method ([`RK4_FIVE_STAGE`]), 5 evaluations per step, whose
+    /// stability polynomial is the fifth-degree Taylor polynomial of eˣ — the same as
+    /// [`Integrator::Rk5`]'s, so on the (nearly linear) joint modes it is as accurate as RK5 —
+    /// with its other fifth-order error coefficients made small (`docs/model.md` §3).
+    Rk4FiveStage,
 }
 
 /// Inputs held constant over an integration step.
@@ -325,6 +330,7 @@ impl Plant {
         match self.integrator {
             Integrator::Rk4 => self.step_explicit(state, input, h, &RK4),
             Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5),
+            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE),
         }
     }
 
@@ -412,6 +418,23 @@ const BUTCHER_RK5: Tableau<6> = Tableau {
     b: [7.0 / 90.0, 0.0, 32.0 / 90.0, 12.0 / 90.0, 32.0 / 90.0, 7.0 / 90.0],
 };
 
+/// A five-stage, fourth-order explicit method with `b·A³c = 1/120` (the tall tree of order 5,
+/// so that its stability polynomial is 1 + z + … + z⁵/120, like Butcher's RK5: fifth order on
+/// linear dynamics), and the other eight fifth-order error coefficients minimized: principal
+/// error norm ‖τ⁽⁵⁾‖₂ = 9.2e-5, against 1.45e-2 for classical RK4. Coefficients from
+/// `scripts/derive_tableau.py` (constrained least squares, then Newton on the order conditions
+/// to round-off); `tests::five_stage_method_meets_its_order_conditions` checks them.
+const RK4_FIVE_STAGE: Tableau<5> = Tableau {
+    a: [
+        [0.0; 5],
+        [0.331972534694127, 0.0, 0.0, 0.0, 0.0],
+        [-0.5105286217684858, 1.054677149850855, 0.0, 0.0, 0.0],
+        [0.9027097705917526, -0.834967689844304, 0.8929393940869531, 0.0, 0.0],
+        [1.2637424836977837, -1.4447746718993781, 1.246011540293045, -0.06545845127735962, 0.0],
+    ],
+    b: [0.11433592628980617, 0.3830985511065134, 0.22607602421248735, 0.6836909837417173, -0.4072014853505243],
+};
+
 /// The error of a step whose evaluation failed or whose result is not finite.
 fn diverged(e: Error, h: f64) -> Error {
     Error::Numerical {
@@ -420,5 +443,67 @@ fn diverged(e: Error, h: f64) -> Error {
             "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
              and torques, or the integration step {h:e} s is too coarse for the joint stiffness/damping (reduce integrationStep)"
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Tableau, BUTCHER_RK5, RK4, RK4_FIVE_STAGE};
+
+    /// The elementary weights Φ(t) of the rooted trees of order ≤ 5 with their densities γ(t)
+    /// and symmetries σ(t) (Butcher 2008, §31): the order conditions are Φ(t) = 1/γ(t), the
+    /// error coefficients (Φ(t) − 1/γ(t))/σ(t).
+    fn trees<const S: usize>(m: &Tableau<S>) -> Vec<(usize, f64, f64, f64)> {
+        let c: [f64; S] = core::array::from_fn(|i| m.a[i].iter().sum());
+        let a_times = |v: &[f64; S]| -> [f64; S] { core::array::from_fn(|i| (0..S).map(|j| m.a[i][j] * v[j]).sum()) };
+        let mul = |u: &[f64; S], v: &[f64; S]| -> [f64; S] { core::array::from_fn(|i| u[i] * v[i]) };
+        let pow = |k: i32| -> [f64; S] { core::array::from_fn(|i| c[i].powi(k)) };
+        let b = |v: &[f64; S]| -> f64 { (0..S).map(|i| m.b[i] * v[i]).sum() };
+        let one = [1.0; S];
+        let ac = a_times(&c);
+        let a2c = a_times(&ac);
+        vec![
+            (1, b(&one), 1.0, 1.0),
+            (2, b(&c), 2.0, 1.0),
+            (3, b(&pow(2)), 3.0, 2.0),
+            (3, b(&ac), 6.0, 1.0),
+            (4, b(&pow(3)), 4.0, 6.0),
+            (4, b(&mul(&c, &ac)), 8.0, 1.0),
+            (4, b(&a_times(&pow(2))), 12.0, 2.0),
+            (4, b(&a2c), 24.0, 1.0),
+            (5, b(&pow(4)), 5.0, 24.0),
+            (5, b(&mul(&pow(2), &ac)), 10.0, 2.0),
+            (5, b(&mul(&c, &a_times(&pow(2)))), 15.0, 2.0),
+            (5, b(&mul(&c, &a2c)), 30.0, 1.0),
+            (5, b(&mul(&ac, &ac)), 20.0, 2.0),
+            (5, b(&a_times(&pow(3))), 20.0, 6.0),
+            (5, b(&a_times(&mul(&c, &ac))), 40.0, 1.0),
+            (5, b(&a_times(&a_times(&pow(2)))), 60.0, 2.0),
+            (5, b(&a_times(&a2c)), 120.0, 1.0),
+        ]
+    }
+
+    /// Norm of the fifth-order error coefficients, and the largest residual of the conditions
+    /// of order ≤ `order`.
+    fn check<const S: usize>(m: &Tableau<S>, order: usize) -> (f64, f64) {
+        let t = trees(m);
+        let residual = t.iter().filter(|x| x.0 <= order).map(|x| (x.1 - 1.0 / x.2).abs()).fold(0.0, f64::max);
+        let error = t.iter().filter(|x| x.0 == 5).map(|x| ((x.1 - 1.0 / x.2) / x.3).powi(2)).sum::<f64>().sqrt();
+        (residual, error)
+    }
+
+    #[test]
+    fn five_stage_method_meets_its_order_conditions() {
+        let (residual, error) = check(&RK4_FIVE_STAGE, 4);
+        // A few ulp: the coefficients are the nearest doubles of a solution.
+        assert!(residual < 4e-16, "order-4 conditions off by {residual:e}");
+        // The tall tree b·A³c = 1/120: the stability polynomial is the Taylor polynomial of degree 5.
+        let tall = trees(&RK4_FIVE_STAGE).last().unwrap().1;
+        assert!((tall - 1.0 / 120.0).abs() < 4e-17, "b·A³c = {tall}");
+        let (_, rk4_error) = check(&RK4, 4);
+        assert!((error - 9.19e-5).abs() < 1e-7, "principal error norm {error:e}");
+        assert!((rk4_error - 1.4505e-2).abs() < 1e-6, "RK4's principal error norm {rk4_error:e}");
+        // The references meet theirs (to a few ulp: the fractions are rounded to doubles).
+        assert!(check(&RK4, 4).0 < 4e-16 && check(&BUTCHER_RK5, 5).0 < 4e-16);
     }
 }

@@ -85,11 +85,16 @@ impl SmoothTorque {
 /// RK5 has an exact energy invariant; RK4's global error is O(h⁴): the largest energy error over
 /// the run must shrink ~16× when the step halves (asserted > 8×: a second-order error would give
 /// 4×; the chaotic orbit makes the exact ratio vary between ~12 and ~40), and stay below 1e-9
-/// relative. RK5 is held to the same bounds at 1 ms; its energy error there (≈ 2e-12, the same at
-/// 2 ms) is round-off, so its order is asserted by `integrators_converge_at_their_order` instead.
+/// relative. RK5 and the five-stage RK4 are held to the same bounds at 1 ms; their energy errors
+/// there (≈ 2e-12 and 7e-13, against 1e-10 for RK4) are round-off, so their order is asserted by
+/// `integrators_converge_at_their_order` instead.
 #[test]
 fn torque_free_motion_conserves_momentum_and_energy() {
-    for (integrator, steps) in [(Integrator::Rk4, &[1e-3f64, 5e-4][..]), (Integrator::Rk5, &[1e-3][..])] {
+    for (integrator, steps) in [
+        (Integrator::Rk4, &[1e-3f64, 5e-4][..]),
+        (Integrator::Rk5, &[1e-3][..]),
+        (Integrator::Rk4FiveStage, &[1e-3][..]),
+    ] {
         let mut results = Vec::new();
         for &h in steps {
             let mut plant = Plant::new(Model::servicer(), rigid()).unwrap().with_integrator(integrator);
@@ -121,10 +126,10 @@ fn torque_free_motion_conserves_momentum_and_energy() {
 }
 
 /// Test 2, flexible joints (default K, D, B): internal spring torques conserve momentum too, with
-/// RK4 at 0.25 ms and RK5 at 1 ms.
+/// RK4 at 0.25 ms, RK5 and the five-stage RK4 at 1 ms.
 #[test]
 fn flexible_joints_conserve_momentum() {
-    for (integrator, h) in [(Integrator::Rk4, 2.5e-4f64), (Integrator::Rk5, 1e-3)] {
+    for (integrator, h) in [(Integrator::Rk4, 2.5e-4f64), (Integrator::Rk5, 1e-3), (Integrator::Rk4FiveStage, 1e-3)] {
         let mut plant = Plant::new(Model::servicer(), flexible()).unwrap().with_integrator(integrator);
         // θ = q, θ̇ = q̇ at start; the link's Coriolis and centrifugal torques load the springs.
         let mut s = moving_state();
@@ -152,6 +157,7 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
         (true, Integrator::Rk4, 2.5e-4),
         (false, Integrator::Rk5, 1e-3),
         (true, Integrator::Rk5, 5e-4),
+        (true, Integrator::Rk4FiveStage, 2.5e-4),
     ] {
         let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
@@ -272,11 +278,16 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
 /// an oscillator by ≈ (ωh)⁶/144 per step, so the bound is the integrator's: the drift must fall
 /// at least 16× (fourth order or better) when the step halves, and be < 1e-5 at 0.125 ms. RK5
 /// (damping ≈ (ωh)⁶/720 per step, six evaluations) is run at 4× the step, 1 ms and 0.5 ms: the
-/// same > 16× fall and bound at 0.5 ms.
+/// same > 16× fall and bound at 0.5 ms. The five-stage RK4 is a fourth-order method: held to
+/// RK4's steps and bounds (its drift is ≈ 5× smaller than RK4's at the same step).
 #[test]
 fn undamped_flexible_joints_conserve_energy() {
     let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
-    for (integrator, steps) in [(Integrator::Rk4, [2.5e-4f64, 1.25e-4]), (Integrator::Rk5, [5e-4, 2.5e-4])] {
+    for (integrator, steps) in [
+        (Integrator::Rk4, [2.5e-4f64, 1.25e-4]),
+        (Integrator::Rk5, [5e-4, 2.5e-4]),
+        (Integrator::Rk4FiveStage, [2.5e-4, 1.25e-4]),
+    ] {
         let mut drifts = Vec::new();
         for &h in &steps {
             let mut plant =
@@ -305,13 +316,19 @@ fn undamped_flexible_joints_conserve_energy() {
 }
 
 /// Test 9: the state after 10 s converges at the integrator's order: halving the step divides
-/// the change by ~16 for RK4 (asserted within 12..20) and ~32 for RK5 (asserted within 24..40).
+/// the change by ~16 for RK4 and the five-stage RK4 (asserted within 12..20; the latter's error
+/// constant is ~100× smaller, so it is run from the step RK5 starts at) and ~32 for RK5
+/// (asserted within 24..40).
 /// The motion is gentle (rates ~0.1 rad/s): a 7-link chain spinning at 1 rad/s is chaotic over
 /// 10 s, and no integrator converges on a chaotic orbit.
 #[test]
 fn integrators_converge_at_their_order() {
     // (integrator, coarsest step = torque hold, expected ratio)
-    for (integrator, coarse, expected) in [(Integrator::Rk4, 4e-3, 12.0..20.0), (Integrator::Rk5, 2e-2, 24.0..40.0)] {
+    for (integrator, coarse, expected) in [
+        (Integrator::Rk4, 4e-3, 12.0..20.0),
+        (Integrator::Rk5, 2e-2, 24.0..40.0),
+        (Integrator::Rk4FiveStage, 2e-2, 12.0..20.0),
+    ] {
         let torque = SmoothTorque::new(3, 0.1);
         let run = |h: f64| {
             let mut plant = Plant::new(Model::servicer(), rigid()).unwrap().with_integrator(integrator);

@@ -84,10 +84,10 @@ const H_REFERENCE: f64 = 6.25e-5;
 /// so it is not an automatic choice.
 #[test]
 fn integrators_meet_the_step_halving_criterion() {
-    use IntegratorChoice::{Rk4, Rk5};
+    use IntegratorChoice::{Rk4, Rk4FiveStage, Rk5};
     // (integrator, step, flexible joints, whether the criterion must hold)
     let candidates =
-        [(Rk4, 5e-4, true, true), (Rk4, 1e-3, true, false), (Rk5, 1e-3, true, true), (Rk4, 1e-3, false, true)];
+        [(Rk4, 5e-4, true, true), (Rk4, 1e-3, true, false), (Rk5, 1e-3, true, true), (Rk4FiveStage, 1e-3, true, true), (Rk4, 1e-3, false, true)];
     let mut failures = Vec::new();
     for controller in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
         for flexible in [true, false] {
@@ -117,16 +117,16 @@ fn integrators_meet_the_step_halving_criterion() {
 }
 
 /// The automatic choice is the cheapest that the criterion test above accepts: RK4 at 1 ms with
-/// rigid joints (4 evaluations per period), RK5 at 1 ms with flexible joints (6, where RK4 needs
-/// 0.5 ms: 8).
+/// rigid joints (4 evaluations per period), the five-stage RK4 at 1 ms with flexible joints (5,
+/// where RK5 needs 6 and RK4 0.5 ms: 8).
 #[test]
 fn the_automatic_choice() {
-    use free_floating_servicer::plant::Integrator::{Rk4, Rk5};
+    use free_floating_servicer::plant::Integrator::{Rk4, Rk4FiveStage};
     use ControllerKind::{External, InverseDynamics, JacobianTranspose};
     for (controller, flexible, method) in [
-        (JacobianTranspose, true, Rk5),
-        (InverseDynamics, true, Rk5),
-        (External, true, Rk5),
+        (JacobianTranspose, true, Rk4FiveStage),
+        (InverseDynamics, true, Rk4FiveStage),
+        (External, true, Rk4FiveStage),
         (JacobianTranspose, false, Rk4),
         (InverseDynamics, false, Rk4),
         (External, false, Rk4),

@@ -63,13 +63,15 @@ impl TrajectoryMode {
 /// Which method integrates the plant (`integrator` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IntegratorChoice {
-    /// 0: the cheaper of RK4 and RK5 that meets the accuracy criterion at its automatic step:
-    /// RK4 at 1 ms with rigid joints, RK5 at 1 ms with flexible joints.
+    /// 0: the cheapest method that meets the accuracy criterion at its automatic step: RK4 at
+    /// 1 ms with rigid joints, the five-stage RK4 at 1 ms with flexible joints.
     Automatic = 0,
     /// 1: classical RK4, the reference.
     Rk4 = 1,
     /// 2: Butcher's RK5 (automatic step 1 ms).
     Rk5 = 2,
+    /// 3: the five-stage fourth-order method of `docs/model.md` §3 (automatic step 1 ms).
+    Rk4FiveStage = 3,
 }
 
 impl IntegratorChoice {
@@ -78,7 +80,12 @@ impl IntegratorChoice {
             0 => Ok(Self::Automatic),
             1 => Ok(Self::Rk4),
             2 => Ok(Self::Rk5),
-            other => Err(Error::invalid("integrator", other, "expected 0 (automatic), 1 (RK4) or 2 (RK5)")),
+            3 => Ok(Self::Rk4FiveStage),
+            other => Err(Error::invalid(
+                "integrator",
+                other,
+                "expected 0 (automatic), 1 (RK4), 2 (RK5) or 3 (five-stage RK4)",
+            )),
         }
     }
 }
@@ -269,8 +276,8 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             })
             .fixed()
             .start(0)
-            .range(0.0, 2.0)
-            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK5 at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5"),
+            .range(0.0, 3.0)
+            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, the five-stage RK4 at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4 (docs/model.md section 3)"),
         Var::real("integrationStep", |p: &P, _| p.integration_step)
             .set_real(|p, _, v| p.integration_step = v)
             .fixed()
@@ -407,16 +414,18 @@ impl ServicerParameters {
     }
 
     /// The integration method actually used: the one asked for, or with `integrator = 0` the
-    /// cheaper of RK4 and RK5 at its automatic step ([`Self::effective_integration_step`]).
+    /// cheapest that meets the accuracy criterion at its automatic step
+    /// ([`Self::effective_integration_step`]).
     pub fn effective_integrator(&self) -> Integrator {
         match self.integrator {
             IntegratorChoice::Rk4 => Integrator::Rk4,
             IntegratorChoice::Rk5 => Integrator::Rk5,
-            // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else RK5 at 1 ms
-            // (6), cheaper than RK4 at 0.5 ms (8).
+            IntegratorChoice::Rk4FiveStage => Integrator::Rk4FiveStage,
+            // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else the
+            // five-stage RK4 at 1 ms (5), cheaper than RK5 at 1 ms (6) or RK4 at 0.5 ms (8).
             IntegratorChoice::Automatic => match self.rk4_step() {
                 AUTO_STEP => Integrator::Rk4,
-                _ => Integrator::Rk5,
+                _ => Integrator::Rk4FiveStage,
             },
         }
     }
@@ -441,7 +450,7 @@ impl ServicerParameters {
         }
         let auto = match self.effective_integrator() {
             Integrator::Rk4 => self.rk4_step(),
-            Integrator::Rk5 => AUTO_STEP,
+            Integrator::Rk5 | Integrator::Rk4FiveStage => AUTO_STEP,
         };
         // Never longer than the control period.
         let auto = auto.min(self.control_period);
