@@ -185,6 +185,16 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
                 }),
             )
         }
+        "do_step_1ms" => {
+            let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+            s.advance(1.0).unwrap();
+            (
+                "one 1 ms fmi2DoStep of the default loop: the period and every output (Servicer::advance_to_outputs)",
+                Box::new(move || {
+                    black_box(s.advance_to_outputs(1e-3).ok());
+                }),
+            )
+        }
         "run_default_10ms" => (
             "the default 12 s run in Rust, 10 ms steps, outputs read per step (per simulated ms)",
             Box::new(move || {
@@ -200,7 +210,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 22] = [
+const WORKLOADS: [&str; 23] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -222,6 +232,7 @@ const WORKLOADS: [&str; 22] = [
     "period_id_rigid",
     "period_id_flexible",
     "outputs",
+    "do_step_1ms",
     "run_default_10ms",
 ];
 

@@ -14,7 +14,7 @@ bin=$(ls -t target/release/deps/kernels-* | grep -v '\.d$' | head -1)
 all=(forward_kinematics forward_dynamics aba crba rnea jacobian reduced operational_space
      plant_step_flexible plant_1ms_rk4_2x plant_1ms_rk4_1x plant_1ms_rk5_1x plant_1ms_rk4_5stage_1x
      period_external_rigid period_external_flexible period_jt_rigid period_jt_flexible
-     period_id_rigid period_id_flexible outputs)
+     period_id_rigid period_id_flexible outputs do_step_1ms)
 [ $# -gt 0 ] && all=("$@")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -23,7 +23,7 @@ ir() { # workload n -> total instructions
   grep -E '^summary:|^totals:' "$tmp/out" | head -1 | awk '{print $2}'
 }
 for w in "${all[@]}"; do
-  case $w in period_*|outputs) n1=50; n2=250 ;; plant_*) n1=100; n2=500 ;; *) n1=500; n2=2500 ;; esac
+  case $w in period_*|outputs|do_step_*) n1=50; n2=250 ;; plant_*) n1=100; n2=500 ;; *) n1=500; n2=2500 ;; esac
   a=$(ir "$w" $n1); b=$(ir "$w" $n2)
   echo "$w $(( (b - a) / (n2 - n1) ))"
 done

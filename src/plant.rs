@@ -163,6 +163,11 @@ pub struct Plant {
     base: BaseMode,
     /// Configuration (c, quaternion, q) whose forward kinematics `data` holds.
     kinematics_of: Option<[f64; 14]>,
+    /// A derivative kept by [`Plant::derivative_kept`] with its state and inputs: the next
+    /// [`Plant::derivative`] call takes it, and returns it if its state and inputs are the same
+    /// bits (the outputs' mount wrench at a communication point is the first stage of the next
+    /// step).
+    kept: Option<(StateVector, PlantInput, StateVector)>,
     /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
     integrator: Integrator,
 }
@@ -181,6 +186,7 @@ impl Plant {
             friction: JointFriction::none(),
             base: BaseMode::FreeFloating,
             kinematics_of: None,
+            kept: None,
             integrator: Integrator::Rk4,
         })
     }
@@ -270,6 +276,23 @@ impl Plant {
 
     /// Time derivative of the state.
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
+        if let Some((x, u, dx)) = self.kept.take() {
+            if same_bits(x.as_slice(), state.0.as_slice()) && same_input(&u, input) {
+                return Ok(dx);
+            }
+        }
+        self.evaluate(state, input)
+    }
+
+    /// [`Plant::derivative`], kept for the next call (which returns it without evaluating if it
+    /// is at the same state with the same inputs).
+    pub fn derivative_kept(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
+        let dx = self.derivative(state, input)?;
+        self.kept = Some((state.0, *input, dx));
+        Ok(dx)
+    }
+
+    fn evaluate(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         let nu = state.nu();
         self.ensure_kinematics(state);
         // Motor torque net of friction (docs/model.md §7): what drives the motor (flexible) or
@@ -391,6 +414,18 @@ impl Plant {
         }
         e - self.model.total_mass() * self.config.gravity.dot(&crate::centroidal::center_of_mass(&self.data))
     }
+}
+
+/// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself).
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+fn same_input(a: &PlantInput, b: &PlantInput) -> bool {
+    same_bits(a.motor_torque.as_slice(), b.motor_torque.as_slice())
+        && same_bits(a.base_wrench.as_slice(), b.base_wrench.as_slice())
+        && same_bits(a.flange_wrench.as_slice(), b.flange_wrench.as_slice())
+        && same_bits(a.base_acceleration.as_slice(), b.base_acceleration.as_slice())
 }
 
 /// Butcher tableau of an explicit Runge–Kutta method with `S` stages.

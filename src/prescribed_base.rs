@@ -126,8 +126,9 @@ pub fn mount_wrench(model: &Model, data: &Data, force_on_arm: &Vector6<f64>) -> 
 /// arm-mount frame (a force–torque sensor at the mount), at `state` of `plant` under `input`:
 /// [`mount_wrench`] of [`force_on_arm`] with ν̇ from the plant's own dynamics (either base mode).
 pub fn plant_mount_wrench(plant: &mut Plant, state: &PlantState, input: &PlantInput) -> Result<Vector6<f64>> {
-    // The derivative's generalized-velocity rows are ν̇.
-    let nu_dot = PlantState(plant.derivative(state, input)?).nu();
+    // The derivative's generalized-velocity rows are ν̇; kept, because at a communication point
+    // it is also the next step's first stage.
+    let nu_dot = PlantState(plant.derivative_kept(state, input)?).nu();
     let gravity = plant.config.gravity;
     let f = force_on_arm(&mut plant.data, &state.nu(), &nu_dot, &gravity, &input.flange_wrench);
     Ok(mount_wrench(&plant.model, &plant.data, &f))

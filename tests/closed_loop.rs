@@ -507,3 +507,51 @@ fn unstable_integration_step_is_reported() {
     assert!(e.contains("reduce integrationStep"), "{e}");
     assert_eq!(s.time(), before, "a failed step changes nothing");
 }
+
+/// Reading the outputs changes nothing: the mount wrench's plant derivative, kept for the next
+/// step's first stage, is that stage's derivative bit for bit, and is not used when the inputs
+/// change after the read (a new `tauCommand`, `Fe` or base motion: another torque, flange
+/// wrench or base state at the stage). Runs with outputs read after every 1 ms step, every 10
+/// ms or never give the same bits, for the external, both impedance laws, flexible and rigid,
+/// free-floating and prescribed base.
+#[test]
+fn reading_outputs_leaves_the_trajectory_unchanged() {
+    use free_floating_servicer::plant::BaseMode;
+    for (controller, flexible, base) in [
+        (ControllerKind::External, true, BaseMode::FreeFloating),
+        (ControllerKind::JacobianTranspose, true, BaseMode::FreeFloating),
+        (ControllerKind::InverseDynamics, true, BaseMode::FreeFloating),
+        (ControllerKind::JacobianTranspose, false, BaseMode::FreeFloating),
+        (ControllerKind::JacobianTranspose, true, BaseMode::Prescribed),
+    ] {
+        let p = ServicerParameters { base, ..params(controller, flexible) };
+        let run = |read_every: Option<usize>| {
+            let mut s = Servicer::new(Model::servicer(), p).unwrap();
+            let mut states = Vec::new();
+            for k in 0..3000 {
+                s.advance(1e-3).unwrap();
+                if read_every.is_some_and(|n| k % n == 0) {
+                    s.outputs().unwrap();
+                }
+                // Inputs of the next step, set after the read.
+                let t = k as f64 * 1e-3;
+                let inputs = s.inputs_mut();
+                inputs.tau_command = Vector7::repeat(0.05 * (7.0 * t).sin());
+                inputs.fe = Vector6::new(0.2 * (3.0 * t).cos(), 0.0, 0.1, 0.0, 0.01 * t, 0.0);
+                inputs.base_motion.position = [1e-3 * (2.0 * t).sin(), 0.0, 0.0];
+                inputs.base_motion.velocity = [2e-3 * (2.0 * t).cos(), 0.0, 0.0];
+                inputs.base_motion.acceleration = [-4e-3 * (2.0 * t).sin(), 0.0, 0.0];
+                if k % 100 == 99 {
+                    states.push(s.current_state().unwrap().0);
+                }
+            }
+            states
+        };
+        let bits = |v: &Vec<free_floating_servicer::plant::StateVector>| -> Vec<u64> {
+            v.iter().flat_map(|x| x.iter().map(|f| f.to_bits())).collect()
+        };
+        let never = bits(&run(None));
+        assert_eq!(bits(&run(Some(1))), never, "{controller:?} flexible={flexible} {base:?}: read every step");
+        assert_eq!(bits(&run(Some(10))), never, "{controller:?} flexible={flexible} {base:?}: read every 10 steps");
+    }
+}
