@@ -411,7 +411,7 @@ fn singular_configuration_gives_finite_torques() {
         s.set_inputs(i);
         let mut messages = s.take_messages();
         let o0 = s.outputs().unwrap();
-        assert!(o0.sigma_min < 1e-6, "q = 0 should be singular, σ_min = {}", o0.sigma_min);
+        assert!(o0.sigma_min() < 1e-6, "q = 0 should be singular, σ_min = {}", o0.sigma_min());
         for _ in 0..300 {
             s.advance(1e-3).unwrap();
             let o = s.outputs().unwrap();

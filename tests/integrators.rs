@@ -29,7 +29,7 @@ fn groups(o: &Outputs) -> [Vec<f64>; 10] {
         [o.ee_position.as_slice(), &quat(&o.ee_orientation)].concat(),
         [o.error_position.as_slice(), o.error_orientation.as_slice()].concat(),
         [o.momentum_linear.as_slice(), o.momentum_angular.as_slice()].concat(),
-        vec![o.sigma_min],
+        vec![o.sigma_min()],
         o.base_wrench.as_slice().to_vec(),
     ]
 }

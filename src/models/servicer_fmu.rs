@@ -195,7 +195,7 @@ fn table() -> VariableTable<ServicerFmu> {
             &["target.orientation"],
         ),
         out(
-            Var::real("singularity.sigmaMin", |m: &M, _| m.out.sigma_min)
+            Var::real("singularity.sigmaMin", |m: &M, _| m.out.sigma_min())
                 .describe("Smallest singular value of the generalized Jacobian J*: distance to a dynamic singularity"),
             &[],
         ),

@@ -9,7 +9,7 @@ use crate::crba::crba;
 use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::flange_pose;
-use crate::multibody::{Vector13, Vector7};
+use crate::multibody::{Matrix6x7, Vector13, Vector7};
 use crate::plant::PlantInput;
 use crate::prescribed_base::plant_mount_wrench;
 use crate::reduced::{base_momentum, reduced_dynamics};
@@ -39,14 +39,22 @@ pub struct Outputs {
     pub momentum_angular: Vector3<f64>,
     pub reference_position: Vector3<f64>,
     pub reference_orientation: UnitQuaternion<f64>,
-    /// Smallest singular value of J*.
-    pub sigma_min: f64,
+    /// J* at this state; its smallest singular value σ_min, the output
+    /// `singularity.sigmaMin`, is computed when asked for ([`Outputs::sigma_min`]: a 6×6
+    /// symmetric eigenproblem, as much work as a sixth of a control period, that an importer
+    /// not reading it does not pay).
+    pub j_star: Matrix6x7,
     /// Wrench the arm exerts on its base at the arm mount, [force; torque about the mount
     /// origin] in the arm-mount frame (`docs/model.md` §8).
     pub base_wrench: nalgebra::Vector6<f64>,
 }
 
 impl Outputs {
+    /// σ_min(J*), the output `singularity.sigmaMin`: the distance to a dynamic singularity.
+    pub fn sigma_min(&self) -> f64 {
+        sigma_min(&self.j_star)
+    }
+
     /// The name of the first output that is not finite, if any (no allocation: the loop's
     /// outputs are checked every step, `docs/model.md` §6).
     pub fn first_non_finite(&self) -> Option<&'static str> {
@@ -69,7 +77,9 @@ impl Outputs {
             ("momentum.angular", finite(self.momentum_angular.as_slice())),
             ("reference.position", finite(self.reference_position.as_slice())),
             ("reference.orientation", finite(&q(&self.reference_orientation))),
-            ("singularity.sigmaMin", self.sigma_min.is_finite()),
+            // Finite and below 1e100 (so that J*J*ᵀ cannot overflow), its eigenvalues and σ_min
+            // are finite.
+            ("singularity.sigmaMin", self.j_star.iter().all(|v| v.is_finite() && v.abs() < 1e100)),
             ("baseWrench.force", finite(&self.base_wrench.as_slice()[..3])),
             ("baseWrench.torque", finite(&self.base_wrench.as_slice()[3..])),
         ];
@@ -100,7 +110,7 @@ impl Outputs {
         for r in [&self.base_orientation, &self.ee_orientation, &self.reference_orientation] {
             v.extend_from_slice(&wxyz(r));
         }
-        v.push(self.sigma_min);
+        v.push(self.sigma_min());
         v.extend_from_slice(self.base_wrench.as_slice());
         v
     }
@@ -167,7 +177,7 @@ impl Servicer {
             momentum_angular: Vector3::new(h[3], h[4], h[5]),
             reference_position: reference.position,
             reference_orientation: reference.orientation,
-            sigma_min: sigma_min(&j_star),
+            j_star,
             base_wrench,
         };
         // NaN never leaves unnoticed: a finite state can still overflow an output (e.g. the
