@@ -51,8 +51,17 @@ pub fn forward_kinematics(
 #[inline]
 fn rotate_about(r: &Matrix3<f64>, axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
     let (sin, cos) = angle.sin_cos();
-    let along = |k: usize| axis[k] == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0;
-    if let Some(k) = (0..3).find(|&k| along(k)) {
+    let (x, y, z) = (axis.x, axis.y, axis.z);
+    let along = if y == 0.0 && z == 0.0 && x == 1.0 {
+        Some(0)
+    } else if z == 0.0 && x == 0.0 && y == 1.0 {
+        Some(1)
+    } else if x == 0.0 && y == 0.0 && z == 1.0 {
+        Some(2)
+    } else {
+        None
+    };
+    if let Some(k) = along {
         // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
         let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());

@@ -373,7 +373,7 @@ impl Plant {
             let mut xi = x;
             for (kj, &a) in k.iter().zip(&tableau.a[i]).take(i) {
                 if a != 0.0 {
-                    xi += kj * (a * h);
+                    xi.axpy(a * h, kj, 1.0);
                 }
             }
             k[i] = if i == 0 {
@@ -384,7 +384,9 @@ impl Plant {
         }
         let mut next = x;
         for (ki, &b) in k.iter().zip(&tableau.b) {
-            next += ki * (b * h);
+            if b != 0.0 {
+                next.axpy(b * h, ki, 1.0);
+            }
         }
         self.finish_step(state, next, h)
     }
@@ -394,7 +396,8 @@ impl Plant {
         let mut next = PlantState(next);
         let r = next.base_orientation();
         next.set_base_orientation(&r);
-        if !next.0.iter().all(|v| v.is_finite()) {
+        // Without short-circuit: one vectorized pass over the state.
+        if !next.0.iter().fold(true, |ok, v| ok & v.is_finite()) {
             return Err(diverged(
                 Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() },
                 h,
