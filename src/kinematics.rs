@@ -28,7 +28,7 @@ pub fn forward_kinematics(
     for i in 0..NJ {
         let joint = &model.joints[i];
         let (rp, pp) = (data.rotation[i], data.position[i]);
-        let r_joint = if joint.origin_rotation == Matrix3::identity() { rp } else { rp * joint.origin_rotation };
+        let r_joint = if is_identity(&joint.origin_rotation) { rp } else { rp * joint.origin_rotation };
         let axis = joint.axis.into_inner();
         let axis_parent = r_joint * axis;
         let position = pp + rp * joint.origin_translation;
@@ -44,6 +44,15 @@ pub fn forward_kinematics(
     let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
     data.flange_position = pl + rl * model.flange_translation;
     data.flange_rotation = rl * model.flange_rotation;
+}
+
+/// Whether `m` is exactly the identity (element by element, without iterators: called per joint
+/// in every evaluation).
+#[inline]
+fn is_identity(m: &Matrix3<f64>) -> bool {
+    let s = m.as_slice();
+    (s[0] == 1.0) & (s[4] == 1.0) & (s[8] == 1.0) & (s[1] == 0.0) & (s[2] == 0.0) & (s[3] == 0.0)
+        & (s[5] == 0.0) & (s[6] == 0.0) & (s[7] == 0.0)
 }
 
 /// `r · R(axis, angle)`: Rodrigues, R = cos·1 + sin·[a]× + (1 − cos)·a aᵀ, with the common case of

@@ -166,7 +166,7 @@ pub struct Plant {
     /// A derivative kept by [`Plant::derivative_kept`] with its state and inputs: the next
     /// [`Plant::derivative`] call takes it, and returns it if its state and inputs are the same
     /// bits (the outputs' mount wrench at a communication point is the first stage of the next
-    /// step).
+    /// step). Dropped when friction or base mode change; `config` is fixed for a plant's life.
     kept: Option<(StateVector, PlantInput, StateVector)>,
     /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
     integrator: Integrator,
@@ -206,12 +206,14 @@ impl Plant {
     pub fn with_friction(mut self, friction: JointFriction) -> Result<Self> {
         friction.validate()?;
         self.friction = friction;
+        self.kept = None;
         Ok(self)
     }
 
     /// The plant with a free-floating or prescribed base.
     pub fn with_base(mut self, base: BaseMode) -> Self {
         self.base = base;
+        self.kept = None;
         self
     }
 
