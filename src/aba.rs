@@ -1,6 +1,6 @@
 //! Articulated-body algorithm (Featherstone §7.3) with a floating base, in inertial coordinates.
 
-use nalgebra::{Matrix6, Vector3, Vector6};
+use nalgebra::{Vector3, Vector6};
 
 use crate::error::{Error, Result};
 use crate::kinematics::forward_velocities;
@@ -20,7 +20,8 @@ pub fn aba(
 ) -> Result<Vector13> {
     forward_velocities(data, nu);
     // Pass 1: velocity-product accelerations c_k and bias forces p_k (arrays built in place: no
-    // zero-filled scratch).
+    // zero-filled scratch), and the rigid inertias that start the articulated ones, written into
+    // the workspace (a local array of eight 6×6 matrices is built and moved at every call).
     let c: [Vector6<f64>; NJ + 1] = core::array::from_fn(|k| {
         if k == 0 {
             base_bias(nu, gravity)
@@ -28,7 +29,10 @@ pub fn aba(
             cross_motion(&data.velocity[k], &data.joint_subspace[k - 1]) * nu[6 + k - 1]
         }
     });
-    let mut ia: [Matrix6<f64>; NJ + 1] = core::array::from_fn(|k| data.inertia[k].matrix());
+    for k in 0..=NJ {
+        data.articulated[k] = data.inertia[k].matrix();
+    }
+    let ia = &mut data.articulated;
     let mut pa: [Vector6<f64>; NJ + 1] =
         core::array::from_fn(|k| cross_force(&data.velocity[k], &data.inertia[k].apply(&data.velocity[k])));
     pa[NJ] -= force_from_point(flange_wrench, &data.flange_position);

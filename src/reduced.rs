@@ -5,7 +5,7 @@ use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6};
 
 use crate::centroidal::momentum;
 use crate::error::{Error, Result};
-use crate::multibody::{Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
+use crate::multibody::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
 
 /// Generalized inertia, bias and Jacobian of the free-floating arm.
 #[derive(Clone, Copy, Debug)]
@@ -51,8 +51,8 @@ impl BaseFactor {
             }
         }
         if structured {
-            let b = hb.fixed_view::<3, 3>(0, 3).into_owned();
-            let j = hb.fixed_view::<3, 3>(3, 3).into_owned();
+            let b: Matrix3<f64> = block(hb, 0, 3);
+            let j: Matrix3<f64> = block(hb, 3, 3);
             let schur = (j - b.transpose() * b / m).cholesky()?;
             return Some(BaseFactor::Structured { mass: m, b, schur });
         }
@@ -110,21 +110,30 @@ pub fn reduced_dynamics(
     jacobian: &Matrix6x13,
     base_momentum: &Vector6<f64>,
 ) -> Result<ReducedDynamics> {
-    let hb = h.fixed_view::<6, 6>(0, 0).into_owned();
-    let hbm = h.fixed_view::<6, 7>(0, 6).into_owned();
-    let hm = h.fixed_view::<7, 7>(6, 6).into_owned();
+    let hb: Matrix6<f64> = block(h, 0, 0);
+    let hbm: SMatrix<f64, 6, 7> = block(h, 0, 6);
+    let hm: Matrix7 = block(h, 6, 6);
     let chol = BaseFactor::new(&hb).ok_or_else(|| Error::Numerical {
         context: "reduced dynamics".into(),
         reason: "base inertia H_b is not positive definite".into(),
     })?;
     let coupling = chol.solve::<7>(&hbm);
-    let cb: Vector6<f64> = bias.fixed_rows::<6>(0).into_owned();
-    let cm: Vector7 = bias.fixed_rows::<7>(6).into_owned();
-    let jb = jacobian.fixed_view::<6, 6>(0, 0).into_owned();
-    let jm = jacobian.fixed_view::<6, 7>(0, 6).into_owned();
-    let mut h_star = hm - hbm.transpose() * coupling;
-    // Symmetrize away round-off so that Cholesky and eigen-solvers see an exactly symmetric matrix.
-    h_star = (h_star + h_star.transpose()) * 0.5;
+    let cb: Vector6<f64> = block(bias, 0, 0);
+    let cm: Vector7 = block(bias, 6, 0);
+    let jb: Matrix6<f64> = block(jacobian, 0, 0);
+    let jm: Matrix6x7 = block(jacobian, 0, 6);
+    // H* = H_m − H_bmᵀ (H_b⁻¹ H_bm), its lower triangle by dot products of columns, mirrored:
+    // exactly symmetric for Cholesky and eigen-solvers.
+    let mut h_star = hm;
+    for j in 0..7 {
+        for i in j..7 {
+            let (a, b) = (hbm.column(i), coupling.column(j));
+            let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
+            let v = 0.5 * ((hm[(i, j)] - dot) + (hm[(j, i)] - dot));
+            h_star[(i, j)] = v;
+            h_star[(j, i)] = v;
+        }
+    }
     Ok(ReducedDynamics {
         h_star,
         c_star: cm - hbm.transpose() * chol.solve::<1>(&cb),

@@ -16,13 +16,13 @@ pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
 /// Linear part of a spatial vector (rows 0..3).
 #[inline]
 pub fn linear(m: &Vector6<f64>) -> Vector3<f64> {
-    m.fixed_rows::<3>(0).into_owned()
+    Vector3::new(m[0], m[1], m[2])
 }
 
 /// Angular part of a spatial vector (rows 3..6).
 #[inline]
 pub fn angular(m: &Vector6<f64>) -> Vector3<f64> {
-    m.fixed_rows::<3>(3).into_owned()
+    Vector3::new(m[3], m[4], m[5])
 }
 
 /// Builds `[a; b]`.
@@ -96,12 +96,18 @@ impl SpatialInertia {
 
     /// The 6×6 matrix.
     pub fn matrix(&self) -> Matrix6<f64> {
-        let h = skew(&self.first_moment);
-        let mut x = Matrix6::zeros();
-        x.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * self.mass));
-        x.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-h));
-        x.fixed_view_mut::<3, 3>(3, 0).copy_from(&h);
-        x.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.rotational);
+        // Element by element: nalgebra's block views copy through iterators, and this is built
+        // for every body in every ABA call.
+        let (m, h, r) = (self.mass, &self.first_moment, &self.rotational);
+        #[rustfmt::skip]
+        let x = Matrix6::new(
+            m,    0.0,  0.0,  0.0,       h.z,       -h.y,
+            0.0,  m,    0.0,  -h.z,      0.0,       h.x,
+            0.0,  0.0,  m,    h.y,       -h.x,      0.0,
+            0.0,  -h.z, h.y,  r[(0, 0)], r[(0, 1)], r[(0, 2)],
+            h.z,  0.0,  -h.x, r[(1, 0)], r[(1, 1)], r[(1, 2)],
+            -h.y, h.x,  0.0,  r[(2, 0)], r[(2, 1)], r[(2, 2)],
+        );
         x
     }
 }

@@ -29,6 +29,8 @@ pub struct Data {
     pub(crate) composite: [SpatialInertia; NJ + 1],
     pub(crate) acceleration: [Vector6<f64>; NJ + 1],
     pub(crate) force: [Vector6<f64>; NJ + 1],
+    /// Articulated-body inertias of the ABA (filled in place: no array built and moved per call).
+    pub(crate) articulated: [Matrix6<f64>; NJ + 1],
 }
 
 impl Default for Data {
@@ -46,6 +48,7 @@ impl Default for Data {
             composite: [SpatialInertia::zero(); NJ + 1],
             acceleration: [Vector6::zeros(); NJ + 1],
             force: [Vector6::zeros(); NJ + 1],
+            articulated: [Matrix6::zeros(); NJ + 1],
         }
     }
 }

@@ -24,3 +24,28 @@ pub type Matrix13 = SMatrix<f64, NV, NV>;
 pub type Matrix6x7 = SMatrix<f64, 6, NJ>;
 /// Flange Jacobian w.r.t. all generalized velocities (6×13).
 pub type Matrix6x13 = SMatrix<f64, 6, NV>;
+
+/// The `R`×`C` block of `m` at row `r0`, column `c0`, copied element by element (nalgebra's
+/// `fixed_view(..).into_owned()` copies through iterators, several times slower in the loop).
+#[inline]
+pub(crate) fn block<const R: usize, const C: usize, const M: usize, const N: usize>(
+    m: &SMatrix<f64, M, N>,
+    r0: usize,
+    c0: usize,
+) -> SMatrix<f64, R, C> {
+    SMatrix::from_fn(|i, j| m[(r0 + i, c0 + j)])
+}
+
+/// The `N` entries of `v` from `at` (as [`block`], for vectors).
+#[inline]
+pub(crate) fn segment<const N: usize, const D: usize>(v: &SVector<f64, D>, at: usize) -> SVector<f64, N> {
+    SVector::from_fn(|i, _| v[at + i])
+}
+
+/// Writes `x` into `v` from `at`, element by element.
+#[inline]
+pub(crate) fn set_segment<const N: usize, const D: usize>(v: &mut SVector<f64, D>, at: usize, x: &SVector<f64, N>) {
+    for i in 0..N {
+        v[at + i] = x[i];
+    }
+}
