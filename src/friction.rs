@@ -58,7 +58,9 @@ impl JointFriction {
 
     /// Whether any coefficient is non-zero.
     pub fn is_active(&self) -> bool {
-        self.coulomb.iter().chain(self.viscous.iter()).any(|&c| c != 0.0)
+        // Over slices, without short-circuit: this is asked at every plant evaluation.
+        let (c, v) = (self.coulomb.as_slice(), self.viscous.as_slice());
+        c.iter().zip(v).fold(false, |any, (&c, &v)| any | (c != 0.0) | (v != 0.0))
     }
 
     /// Friction torque τ_f(v) = F_c tanh(v/v_s) + F_v v (N·m) at rates `rate`, to be subtracted
