@@ -25,12 +25,9 @@ pub fn crba(data: &mut Data) -> Matrix13 {
     // H_b = S_bᵀ I^c_0 S_b, one column at a time: S_bᵀ I^c_0 (S_b e_k).
     let c = data.base_com;
     for k in 0..6 {
-        let col = Vector6::from_fn(|i, _| data.base_subspace[(i, k)]);
+        let col = data.base_subspace.column(k).into_owned();
         let f = data.composite[0].apply(&col);
-        let hk = base_transpose_apply(&c, &f);
-        for i in 0..6 {
-            h[(i, k)] = hk[i];
-        }
+        h.fixed_view_mut::<6, 1>(0, k).copy_from(&base_transpose_apply(&c, &f));
     }
     for j in 0..NJ {
         // Force needed to move the subtree of joint j at unit rate.
@@ -42,11 +39,8 @@ pub fn crba(data: &mut Data) -> Matrix13 {
             h[(6 + j, 6 + i)] = hij;
         }
         let hbj = base_transpose_apply(&c, &f);
-        // Element by element (block views copy through iterators).
-        for i in 0..6 {
-            h[(i, 6 + j)] = hbj[i];
-            h[(6 + j, i)] = hbj[i];
-        }
+        h.fixed_view_mut::<6, 1>(0, 6 + j).copy_from(&hbj);
+        h.fixed_view_mut::<1, 6>(6 + j, 0).copy_from(&hbj.transpose());
     }
     h
 }

@@ -28,7 +28,7 @@ pub fn forward_kinematics(
     for i in 0..NJ {
         let joint = &model.joints[i];
         let (rp, pp) = (data.rotation[i], data.position[i]);
-        let r_joint = if is_identity(&joint.origin_rotation) { rp } else { rp * joint.origin_rotation };
+        let r_joint = if joint.origin_rotation == Matrix3::identity() { rp } else { rp * joint.origin_rotation };
         let axis = joint.axis.into_inner();
         let axis_parent = r_joint * axis;
         let position = pp + rp * joint.origin_translation;
@@ -46,31 +46,13 @@ pub fn forward_kinematics(
     data.flange_rotation = rl * model.flange_rotation;
 }
 
-/// Whether `m` is exactly the identity (element by element, without iterators: called per joint
-/// in every evaluation).
-#[inline]
-fn is_identity(m: &Matrix3<f64>) -> bool {
-    let s = m.as_slice();
-    (s[0] == 1.0) & (s[4] == 1.0) & (s[8] == 1.0) & (s[1] == 0.0) & (s[2] == 0.0) & (s[3] == 0.0)
-        & (s[5] == 0.0) & (s[6] == 0.0) & (s[7] == 0.0)
-}
-
 /// `r · R(axis, angle)`: Rodrigues, R = cos·1 + sin·[a]× + (1 − cos)·a aᵀ, with the common case of
 /// an axis along x, y or z of the joint frame done on two columns only.
 #[inline]
 fn rotate_about(r: &Matrix3<f64>, axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
     let (sin, cos) = angle.sin_cos();
-    let (x, y, z) = (axis.x, axis.y, axis.z);
-    let along = if y == 0.0 && z == 0.0 && x == 1.0 {
-        Some(0)
-    } else if z == 0.0 && x == 0.0 && y == 1.0 {
-        Some(1)
-    } else if x == 0.0 && y == 0.0 && z == 1.0 {
-        Some(2)
-    } else {
-        None
-    };
-    if let Some(k) = along {
+    let along = |k: usize| axis[k] == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0;
+    if let Some(k) = (0..3).find(|&k| along(k)) {
         // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
         let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());

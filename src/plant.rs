@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::flexible_joint::JointElasticity;
 use crate::friction::JointFriction;
 use crate::kinematics::{forward_kinematics, forward_velocities};
-use crate::multibody::{segment, set_segment, Data, Model, Vector13, Vector7, NJ};
+use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
 use crate::prescribed_base::arm_forward_dynamics;
 
 /// Length of the flat state vector.
@@ -35,15 +35,15 @@ impl PlantState {
     /// everything at rest.
     pub fn at_rest(base_position: Vector3<f64>, base_orientation: UnitQuaternion<f64>, q: Vector7) -> Self {
         let mut s = PlantState(StateVector::zeros());
-        set_segment(&mut s.0, C, &base_position);
+        s.0.fixed_rows_mut::<3>(C).copy_from(&base_position);
         s.set_base_orientation(&base_orientation);
-        set_segment(&mut s.0, Q, &q);
-        set_segment(&mut s.0, THETA, &q);
+        s.0.fixed_rows_mut::<NJ>(Q).copy_from(&q);
+        s.0.fixed_rows_mut::<NJ>(THETA).copy_from(&q);
         s
     }
 
     pub fn base_position(&self) -> Vector3<f64> {
-        segment(&self.0, C)
+        self.0.fixed_rows::<3>(C).into_owned()
     }
     /// Base attitude, normalized.
     pub fn base_orientation(&self) -> UnitQuaternion<f64> {
@@ -52,41 +52,41 @@ impl PlantState {
     }
     pub fn set_base_orientation(&mut self, r: &UnitQuaternion<f64>) {
         let (w, i, j, k) = (r.w, r.i, r.j, r.k);
-        self.0.as_mut_slice()[QUAT..QUAT + 4].copy_from_slice(&[w, i, j, k]);
+        self.0.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[w, i, j, k]);
     }
     pub fn q(&self) -> Vector7 {
-        segment(&self.0, Q)
+        self.0.fixed_rows::<NJ>(Q).into_owned()
     }
     pub fn theta(&self) -> Vector7 {
-        segment(&self.0, THETA)
+        self.0.fixed_rows::<NJ>(THETA).into_owned()
     }
     /// Generalized velocity ν = [v_com; ω_b; q̇].
     pub fn nu(&self) -> Vector13 {
-        segment(&self.0, NU)
+        self.0.fixed_rows::<13>(NU).into_owned()
     }
     pub fn set_nu(&mut self, nu: &Vector13) {
-        set_segment(&mut self.0, NU, nu);
+        self.0.fixed_rows_mut::<13>(NU).copy_from(nu);
     }
     pub fn q_dot(&self) -> Vector7 {
-        segment(&self.0, NU + 6)
+        self.0.fixed_rows::<NJ>(NU + 6).into_owned()
     }
     pub fn theta_dot(&self) -> Vector7 {
-        segment(&self.0, THETA_DOT)
+        self.0.fixed_rows::<NJ>(THETA_DOT).into_owned()
     }
     pub fn set_theta(&mut self, theta: &Vector7, theta_dot: &Vector7) {
-        set_segment(&mut self.0, THETA, theta);
-        set_segment(&mut self.0, THETA_DOT, theta_dot);
+        self.0.fixed_rows_mut::<NJ>(THETA).copy_from(theta);
+        self.0.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(theta_dot);
     }
     /// Base COM velocity and angular velocity (inertial).
     pub fn base_twist(&self) -> Vector6<f64> {
-        segment(&self.0, NU)
+        self.0.fixed_rows::<6>(NU).into_owned()
     }
     /// Sets the base COM, attitude and twist [v_com; ω_b], keeping the joints and motors (a
     /// prescribed base, `docs/model.md` §8).
     pub fn set_base(&mut self, position: &Vector3<f64>, orientation: &UnitQuaternion<f64>, twist: &Vector6<f64>) {
-        set_segment(&mut self.0, C, position);
+        self.0.fixed_rows_mut::<3>(C).copy_from(position);
         self.set_base_orientation(orientation);
-        set_segment(&mut self.0, NU, twist);
+        self.0.fixed_rows_mut::<6>(NU).copy_from(twist);
     }
 }
 
@@ -304,8 +304,8 @@ impl Plant {
         let nu_dot = match self.base {
             BaseMode::FreeFloating => {
                 let mut force = Vector13::zeros();
-                set_segment(&mut force, 0, &input.base_wrench);
-                set_segment(&mut force, 6, &tau_joint);
+                force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
+                force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
                 aba(&mut self.data, &nu, &force, &self.config.gravity, &input.flange_wrench)?
             }
             // docs/model.md §8: the base moves with the held acceleration, the arm follows the
@@ -321,23 +321,23 @@ impl Plant {
         };
 
         let mut dx = StateVector::zeros();
-        set_segment::<3, NX>(&mut dx, C, &segment(&nu, 0));
+        dx.fixed_rows_mut::<3>(C).copy_from(&nu.fixed_rows::<3>(0));
         // q̇_b = ½ [0; ω] ⊗ q_b with ω in inertial coordinates. Uses the stored (not re-normalized)
         // quaternion so that the flow is smooth in the state.
         let qv = state.0.fixed_rows::<4>(QUAT);
         let qb = Quaternion::new(qv[0], qv[1], qv[2], qv[3]);
         let dq = Quaternion::new(0.0, nu[3], nu[4], nu[5]) * qb * 0.5;
-        dx.as_mut_slice()[QUAT..QUAT + 4].copy_from_slice(&[dq.w, dq.i, dq.j, dq.k]);
-        set_segment::<NJ, NX>(&mut dx, Q, &segment(&nu, 6));
-        set_segment(&mut dx, NU, &nu_dot);
+        dx.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[dq.w, dq.i, dq.j, dq.k]);
+        dx.fixed_rows_mut::<NJ>(Q).copy_from(&nu.fixed_rows::<NJ>(6));
+        dx.fixed_rows_mut::<13>(NU).copy_from(&nu_dot);
         if self.config.flexible {
-            set_segment(&mut dx, THETA, &state.theta_dot());
+            dx.fixed_rows_mut::<NJ>(THETA).copy_from(&state.theta_dot());
             let theta_ddot = self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint);
-            set_segment(&mut dx, THETA_DOT, &theta_ddot);
+            dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
         } else {
             // Rigid: the motor is the link.
-            set_segment::<NJ, NX>(&mut dx, THETA, &segment(&nu, 6));
-            set_segment::<NJ, NX>(&mut dx, THETA_DOT, &segment(&nu_dot, 6));
+            dx.fixed_rows_mut::<NJ>(THETA).copy_from(&nu.fixed_rows::<NJ>(6));
+            dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&nu_dot.fixed_rows::<NJ>(6));
         }
         Ok(dx)
     }

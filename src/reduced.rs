@@ -42,19 +42,14 @@ enum BaseFactor {
 impl BaseFactor {
     fn new(hb: &Matrix6<f64>) -> Option<Self> {
         let m = hb[(0, 0)];
-        // Element by element (no iterators: this runs every control period).
-        let mut structured = m > 0.0;
-        for i in 0..3 {
-            for j in 0..3 {
-                let linear = if i == j { m } else { 0.0 };
-                structured &= hb[(i, j)] == linear && hb[(3 + j, i)] == hb[(i, 3 + j)];
+        let linear = hb.fixed_view::<3, 3>(0, 0);
+        if m > 0.0 && linear == Matrix3::identity() * m {
+            let b = hb.fixed_view::<3, 3>(0, 3).into_owned();
+            let j = hb.fixed_view::<3, 3>(3, 3).into_owned();
+            if hb.fixed_view::<3, 3>(3, 0) == b.transpose() {
+                let schur = (j - b.transpose() * b / m).cholesky()?;
+                return Some(BaseFactor::Structured { mass: m, b, schur });
             }
-        }
-        if structured {
-            let b: Matrix3<f64> = block(hb, 0, 3);
-            let j: Matrix3<f64> = block(hb, 3, 3);
-            let schur = (j - b.transpose() * b / m).cholesky()?;
-            return Some(BaseFactor::Structured { mass: m, b, schur });
         }
         hb.cholesky().map(BaseFactor::General)
     }

@@ -16,13 +16,13 @@ pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
 /// Linear part of a spatial vector (rows 0..3).
 #[inline]
 pub fn linear(m: &Vector6<f64>) -> Vector3<f64> {
-    Vector3::new(m[0], m[1], m[2])
+    m.fixed_rows::<3>(0).into_owned()
 }
 
 /// Angular part of a spatial vector (rows 3..6).
 #[inline]
 pub fn angular(m: &Vector6<f64>) -> Vector3<f64> {
-    Vector3::new(m[3], m[4], m[5])
+    m.fixed_rows::<3>(3).into_owned()
 }
 
 /// Builds `[a; b]`.

@@ -36,16 +36,3 @@ pub(crate) fn block<const R: usize, const C: usize, const M: usize, const N: usi
     SMatrix::from_fn(|i, j| m[(r0 + i, c0 + j)])
 }
 
-/// The `N` entries of `v` from `at` (as [`block`], for vectors).
-#[inline]
-pub(crate) fn segment<const N: usize, const D: usize>(v: &SVector<f64, D>, at: usize) -> SVector<f64, N> {
-    SVector::from_fn(|i, _| v[at + i])
-}
-
-/// Writes `x` into `v` from `at`, element by element.
-#[inline]
-pub(crate) fn set_segment<const N: usize, const D: usize>(v: &mut SVector<f64, D>, at: usize, x: &SVector<f64, N>) {
-    for i in 0..N {
-        v[at + i] = x[i];
-    }
-}
