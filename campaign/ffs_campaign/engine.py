@@ -328,7 +328,10 @@ def _submit(client, campaign, specs, journal, done_before, progress, stream, pri
                     time.sleep(0.02)
                     continue
                 for fut, res in batch:
-                    if fut.status != "finished":  # the task never returned: a worker died more often than allowed
+                    # A result in hand is kept even if the future's status has moved on since (its
+                    # worker died after the result was fetched and Dask marks the data lost). Only
+                    # a task that never returned (a worker died more often than allowed) is lost.
+                    if not (isinstance(res, dict) and "case" in res):
                         lost += 1
                         exc = res[1] if isinstance(res, tuple) and len(res) == 3 else res
                         bar.note(f"case lost ({type(exc).__name__}: {exc}); it is not journaled and a later run will do it")
