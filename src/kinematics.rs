@@ -3,7 +3,7 @@
 
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3, Vector6};
 
-use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
+use crate::multibody::{Data, Model, Turn, Vector13, Vector7, NJ};
 use crate::spatial::{skew, spatial, SpatialInertia};
 
 /// Poses of all link frames and of the flange, body inertias about the origin and the motion
@@ -28,11 +28,11 @@ pub fn forward_kinematics(
     for i in 0..NJ {
         let joint = &model.joints[i];
         let (rp, pp) = (data.rotation[i], data.position[i]);
-        let r_joint = if joint.origin_rotation == Matrix3::identity() { rp } else { rp * joint.origin_rotation };
-        let axis = joint.axis.into_inner();
+        let r_joint = if joint.origin_is_identity() { rp } else { rp * joint.origin_rotation() };
+        let axis = joint.axis().into_inner();
         let axis_parent = r_joint * axis;
         let position = pp + rp * joint.origin_translation;
-        let rotation = rotate_about(&r_joint, &axis, q[i]);
+        let rotation = rotate_about(&r_joint, joint.turn(), &axis, q[i]);
         data.rotation[i + 1] = rotation;
         data.position[i + 1] = position;
         data.joint_subspace[i] = spatial(position.cross(&axis_parent), axis_parent);
@@ -46,22 +46,24 @@ pub fn forward_kinematics(
     data.flange_rotation = rl * model.flange_rotation;
 }
 
-/// `r · R(axis, angle)`: Rodrigues, R = cos·1 + sin·[a]× + (1 − cos)·a aᵀ, with the common case of
-/// an axis along x, y or z of the joint frame done on two columns only.
+/// `r · R(axis, angle)`: Rodrigues, R = cos·1 + sin·[a]× + (1 − cos)·a aᵀ; about ±e_k of the
+/// joint frame (`turn`, decided once per joint) on two columns only.
 #[inline]
-fn rotate_about(r: &Matrix3<f64>, axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
-    let (sin, cos) = angle.sin_cos();
-    let along = |k: usize| axis[k] == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0;
-    if let Some(k) = (0..3).find(|&k| along(k)) {
-        // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());
-        let mut out = *r;
-        out.set_column(i, &(ci * cos + cj * sin));
-        out.set_column(j, &(cj * cos - ci * sin));
-        return out;
+fn rotate_about(r: &Matrix3<f64>, turn: Turn, axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
+    let (sin, cos) = crate::trig::sin_cos(angle);
+    match turn {
+        Turn::Coordinate { k, sign } => {
+            // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
+            let sin = sign * sin;
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());
+            let mut out = *r;
+            out.set_column(i, &(ci * cos + cj * sin));
+            out.set_column(j, &(cj * cos - ci * sin));
+            out
+        }
+        Turn::General => r * (Matrix3::identity() * cos + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos)),
     }
-    r * (Matrix3::identity() * cos + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos))
 }
 
 /// Body twists at the origin for generalized velocity ν (requires [`forward_kinematics`]):
@@ -110,16 +112,31 @@ pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) ->
 #[cfg(test)]
 mod tests {
     use super::rotate_about;
+    use crate::multibody::{Joint, Turn};
     use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
     #[test]
     fn fast_axis_rotation_equals_the_general_formula() {
         let r = Rotation3::from_euler_angles(0.3, -0.7, 1.1).into_inner();
-        for axis in [Vector3::x(), Vector3::y(), Vector3::z(), Vector3::new(0.6, 0.0, 0.8), -Vector3::z()] {
+        let axes =
+            [Vector3::x(), Vector3::y(), Vector3::z(), Vector3::new(0.6, 0.0, 0.8), -Vector3::z(), -Vector3::x()];
+        for axis in axes {
+            let joint = Joint::new(
+                "j".into(),
+                Matrix3::identity(),
+                Vector3::zeros(),
+                Unit::new_normalize(axis),
+                (-1.0, 1.0),
+                (0.0, 0.0),
+            );
+            let coordinate = axis.iter().filter(|v| **v != 0.0).count() == 1;
+            assert_eq!(matches!(joint.turn(), Turn::Coordinate { .. }), coordinate, "axis {axis:?}");
             for angle in [-2.0, 0.0, 0.4, 3.0] {
                 let expected = r * Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle).into_inner();
-                let got: Matrix3<f64> = rotate_about(&r, &axis, angle);
-                assert!((got - expected).amax() < 1e-15, "axis {axis:?}, angle {angle}");
+                let fast: Matrix3<f64> = rotate_about(&r, joint.turn(), &axis, angle);
+                let general: Matrix3<f64> = rotate_about(&r, Turn::General, &axis, angle);
+                assert!((fast - expected).amax() < 1e-15, "axis {axis:?}, angle {angle}");
+                assert!((general - expected).amax() < 1e-15, "axis {axis:?}, angle {angle}");
             }
         }
     }

@@ -37,6 +37,7 @@ pub mod rnea;
 pub mod servicer;
 pub mod spatial;
 pub mod trajectory;
+pub mod trig;
 pub mod tumbling_target;
 
 pub use error::{Error, Result};

@@ -278,9 +278,12 @@ impl Plant {
 
     /// Time derivative of the state.
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
-        if let Some((x, u, dx)) = self.kept.take() {
-            if same_bits(x.as_slice(), state.0.as_slice()) && same_input(&u, input) {
-                return Ok(dx);
+        // Looked at before it is taken: taking moves the whole option, present or not.
+        if self.kept.is_some() {
+            if let Some((x, u, dx)) = self.kept.take() {
+                if same_bits(x.as_slice(), state.0.as_slice()) && same_input(&u, input) {
+                    return Ok(dx);
+                }
             }
         }
         self.evaluate(state, input)

@@ -108,7 +108,7 @@ pub fn force_on_arm(
 /// The arm-mount frame: origin at joint 1 and the orientation of joint 1's frame at q₁ = 0
 /// (fixed in the base), as (origin, rotation mount → inertial). Requires forward kinematics.
 pub fn mount_frame(model: &Model, data: &Data) -> (Vector3<f64>, Matrix3<f64>) {
-    (data.position[1], data.rotation[0] * model.joints[0].origin_rotation)
+    (data.position[1], data.rotation[0] * model.joints[0].origin_rotation())
 }
 
 /// The wrench [force; torque about the mount origin] that the arm exerts on its base, in the

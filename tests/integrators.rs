@@ -86,8 +86,13 @@ const H_REFERENCE: f64 = 6.25e-5;
 fn integrators_meet_the_step_halving_criterion() {
     use IntegratorChoice::{Rk4, Rk4FiveStage, Rk5};
     // (integrator, step, flexible joints, whether the criterion must hold)
-    let candidates =
-        [(Rk4, 5e-4, true, true), (Rk4, 1e-3, true, false), (Rk5, 1e-3, true, true), (Rk4FiveStage, 1e-3, true, true), (Rk4, 1e-3, false, true)];
+    let candidates = [
+        (Rk4, 5e-4, true, true),
+        (Rk4, 1e-3, true, false),
+        (Rk5, 1e-3, true, true),
+        (Rk4FiveStage, 1e-3, true, true),
+        (Rk4, 1e-3, false, true),
+    ];
     let mut failures = Vec::new();
     for controller in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
         for flexible in [true, false] {

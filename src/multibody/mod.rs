@@ -8,7 +8,7 @@ mod model;
 pub mod urdf;
 
 pub use data::Data;
-pub use model::{Body, Joint, Model, NJ, NV};
+pub use model::{Body, Joint, Model, Turn, NJ, NV};
 
 use nalgebra::{SMatrix, SVector};
 
@@ -35,4 +35,3 @@ pub(crate) fn block<const R: usize, const C: usize, const M: usize, const N: usi
 ) -> SMatrix<f64, R, C> {
     SMatrix::from_fn(|i, j| m[(r0 + i, c0 + j)])
 }
-

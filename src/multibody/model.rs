@@ -20,22 +20,86 @@ pub struct Body {
     pub inertia: Matrix3<f64>,
 }
 
-/// A revolute joint of the serial chain.
+/// A revolute joint of the serial chain. The frame and the axis are read through accessors: the
+/// joint keeps, next to them, what forward kinematics derives from them once (whether the
+/// origin rotation is the identity, whether the axis is a coordinate axis), and that must not go
+/// stale.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
     pub name: String,
     /// Orientation of the joint frame (= child link frame at q = 0) in the parent link frame.
-    pub origin_rotation: Matrix3<f64>,
+    origin_rotation: Matrix3<f64>,
     /// Origin of the joint frame in the parent link frame (m).
     pub origin_translation: Vector3<f64>,
     /// Rotation axis in the joint frame.
-    pub axis: Unit<Vector3<f64>>,
+    axis: Unit<Vector3<f64>>,
     /// Position limits (rad); reported, never enforced by the dynamics.
     pub lower: f64,
     pub upper: f64,
     /// Effort limit (N·m) and velocity limit (rad/s) as written in the URDF (0 = not given).
     pub effort: f64,
     pub velocity: f64,
+    /// Derived from `origin_rotation` and `axis` by [`Joint::new`].
+    origin_is_identity: bool,
+    turn: Turn,
+}
+
+/// How a joint turns its frame: about ±e_k of the joint frame (k = 0, 1, 2: the rotation mixes
+/// two columns only), or about a general axis (Rodrigues).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Turn {
+    Coordinate { k: usize, sign: f64 },
+    General,
+}
+
+impl Joint {
+    /// A joint with origin `origin_rotation`, `origin_translation` in the parent link frame and
+    /// rotation axis `axis` in the joint frame.
+    pub fn new(
+        name: String,
+        origin_rotation: Matrix3<f64>,
+        origin_translation: Vector3<f64>,
+        axis: Unit<Vector3<f64>>,
+        (lower, upper): (f64, f64),
+        (effort, velocity): (f64, f64),
+    ) -> Self {
+        let a = axis.into_inner();
+        let turn = (0..3)
+            .find(|&k| a[k].abs() == 1.0 && a[(k + 1) % 3] == 0.0 && a[(k + 2) % 3] == 0.0)
+            .map_or(Turn::General, |k| Turn::Coordinate { k, sign: a[k] });
+        Self {
+            name,
+            origin_is_identity: origin_rotation == Matrix3::identity(),
+            origin_rotation,
+            origin_translation,
+            axis,
+            lower,
+            upper,
+            effort,
+            velocity,
+            turn,
+        }
+    }
+
+    /// Orientation of the joint frame (= child link frame at q = 0) in the parent link frame.
+    pub fn origin_rotation(&self) -> &Matrix3<f64> {
+        &self.origin_rotation
+    }
+
+    /// Whether the origin rotation is exactly the identity (forward kinematics skips the product).
+    pub fn origin_is_identity(&self) -> bool {
+        self.origin_is_identity
+    }
+
+    /// Rotation axis in the joint frame.
+    pub fn axis(&self) -> &Unit<Vector3<f64>> {
+        &self.axis
+    }
+
+    /// How the joint turns its frame.
+    pub fn turn(&self) -> Turn {
+        self.turn
+    }
 }
 
 /// A free-floating base carrying a serial chain of [`NJ`] revolute joints, ending in a flange.

@@ -281,16 +281,14 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             } else {
                 (j.limit.lower, j.limit.upper)
             };
-            joints.push(Joint {
-                name: j.name.clone(),
-                origin_rotation: origin.rotation.to_rotation_matrix().into_inner(),
-                origin_translation: origin.translation.vector,
+            joints.push(Joint::new(
+                j.name.clone(),
+                origin.rotation.to_rotation_matrix().into_inner(),
+                origin.translation.vector,
                 axis,
-                lower,
-                upper,
-                effort: j.limit.effort,
-                velocity: j.limit.velocity,
-            });
+                (lower, upper),
+                (j.limit.effort, j.limit.velocity),
+            ));
         }
         match movable.as_slice() {
             [] => {

@@ -362,12 +362,27 @@ impl Servicer {
     fn take_sample(&mut self) -> Result<()> {
         let j = self.state.grid_index;
         if self.is_control_instant() {
-            let sample = match self.provisional.take() {
-                Some(p) if p.index == j => p.sample,
-                _ => self.control_sample()?.0,
+            // The provisional sample is looked at before it is taken: taking moves the whole
+            // option, present or not.
+            let sample = match self.provisional.as_ref().map(|p| p.index) {
+                Some(index) if index == j => self.provisional.take().map(|p| p.sample),
+                _ => None,
             };
-            let grid = self.state.grid;
-            self.state.grid = self.sampled_state(&grid)?;
+            let sample = match sample {
+                Some(sample) => sample,
+                None => {
+                    self.provisional = None;
+                    self.control_sample()?.0
+                }
+            };
+            match self.params.base {
+                // The sampled state is the grid state (no copy of it).
+                BaseMode::FreeFloating => {}
+                BaseMode::Prescribed => {
+                    let grid = self.state.grid;
+                    self.state.grid = self.sampled_state(&grid)?;
+                }
+            }
             self.state.held = sample;
         }
         self.state.held_fe = self.inputs.fe;

@@ -32,7 +32,7 @@ fn model_fingerprint(model: &Model) -> u64 {
     };
     body(&mut w, &model.base);
     for (j, l) in model.joints.iter().zip(&model.links) {
-        j.origin_rotation.iter().chain(j.origin_translation.iter()).chain(j.axis.iter()).for_each(|v| w.f64(*v));
+        j.origin_rotation().iter().chain(j.origin_translation.iter()).chain(j.axis().iter()).for_each(|v| w.f64(*v));
         body(&mut w, l);
     }
     model.flange_rotation.iter().chain(model.flange_translation.iter()).for_each(|v| w.f64(*v));
