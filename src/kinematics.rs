@@ -30,7 +30,10 @@ pub fn forward_kinematics(
         let (rp, pp) = (data.rotation[i], data.position[i]);
         let r_joint = if joint.origin_is_identity() { rp } else { rp * joint.origin_rotation() };
         let axis = joint.axis().into_inner();
-        let axis_parent = r_joint * axis;
+        let axis_parent = match joint.turn() {
+            Turn::Coordinate { k, sign } => r_joint.column(k) * sign,
+            Turn::General => r_joint * axis,
+        };
         let position = pp + rp * joint.origin_translation;
         let rotation = rotate_about(&r_joint, joint.turn(), &axis, q[i]);
         data.rotation[i + 1] = rotation;
@@ -39,7 +42,7 @@ pub fn forward_kinematics(
         let link = &model.links[i];
         let com = position + rotation * link.com;
         data.inertia[i + 1] =
-            SpatialInertia::from_com(link.mass, &com, &(rotation * link.inertia * rotation.transpose()));
+            SpatialInertia::from_com(link.mass, &com, &(turn_inertia(&rotation, &link.inertia) * rotation.transpose()));
     }
     let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
     data.flange_position = pl + rl * model.flange_translation;
@@ -63,6 +66,29 @@ fn rotate_about(r: &Matrix3<f64>, turn: Turn, axis: &Vector3<f64>, angle: f64) -
             out
         }
         Turn::General => r * (Matrix3::identity() * cos + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos)),
+    }
+}
+
+/// `R I`, a column scaling when I is diagonal.
+#[inline(always)]
+fn turn_inertia(r: &Matrix3<f64>, i: &Matrix3<f64>) -> Matrix3<f64> {
+    if i[(1, 0)] == 0.0
+        && i[(2, 0)] == 0.0
+        && i[(2, 1)] == 0.0
+        && i[(0, 1)] == 0.0
+        && i[(0, 2)] == 0.0
+        && i[(1, 2)] == 0.0
+    {
+        let mut out = *r;
+        for k in 0..3 {
+            let d = i[(k, k)];
+            out[(0, k)] *= d;
+            out[(1, k)] *= d;
+            out[(2, k)] *= d;
+        }
+        out
+    } else {
+        r * i
     }
 }
 
