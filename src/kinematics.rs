@@ -19,8 +19,11 @@ pub fn forward_kinematics(
     data.base_com = *base_position;
     data.rotation[0] = r0;
     data.position[0] = base_position - r0 * model.base.com;
-    data.inertia[0] =
-        SpatialInertia::from_com(model.base.mass, base_position, &(r0 * model.base.inertia * r0.transpose()));
+    data.inertia[0] = SpatialInertia::from_com(
+        model.base.mass,
+        base_position,
+        &(turn_inertia(&r0, &model.base.inertia) * r0.transpose()),
+    );
     let mut s = nalgebra::Matrix6::identity();
     s.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(base_position));
     data.base_subspace = s;
