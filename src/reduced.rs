@@ -97,6 +97,18 @@ pub fn base_momentum(data: &Data) -> Vector6<f64> {
     data.base_subspace.transpose() * momentum(data)
 }
 
+/// The same base momentum from the mass matrix: the base rows of `H ν` (`∂T/∂ν_b`). Where H is
+/// at hand this is one 6×13 product instead of a sum over the bodies.
+pub fn base_momentum_from_mass_matrix(h: &Matrix13, nu: &Vector13) -> Vector6<f64> {
+    let mut p = Vector6::zeros();
+    for (col, &v) in nu.iter().enumerate() {
+        for (row, out) in p.iter_mut().enumerate() {
+            *out += h[(row, col)] * v;
+        }
+    }
+    p
+}
+
 /// Eliminates the base from eq. 1 given the mass matrix `h`, the bias `bias` (velocity and
 /// gravity terms), the flange Jacobian `jacobian` and the base momentum `base_momentum`.
 pub fn reduced_dynamics(
@@ -152,6 +164,22 @@ mod tests {
     /// The structured solve equals a 6×6 Cholesky solve of the CRBA's H_b (a base offset from the
     /// origin and a tilted attitude, so B and J are full); a matrix without the structure falls
     /// back to the general factor.
+    /// The base rows of H ν are the base momentum summed over the bodies (two independent
+    /// routes: the CRBA's composite inertias and the bodies' twists).
+    #[test]
+    fn base_momentum_is_the_base_rows_of_h_nu() {
+        let mut data = Data::default();
+        let q = Vector7::from([0.3, -0.7, 1.1, -1.4, 0.5, 0.9, -0.2]);
+        let nu = Vector13::from_fn(|i, _| 0.3 * (i as f64 + 1.0).sin());
+        let attitude = UnitQuaternion::from_euler_angles(0.4, -0.3, 1.2);
+        forward_kinematics(&Model::servicer(), &mut data, &Vector3::new(0.7, -1.2, 2.0), &attitude, &q);
+        crate::kinematics::forward_velocities(&mut data, &nu);
+        let h = crba(&mut data);
+        let (summed, from_h) = (base_momentum(&data), base_momentum_from_mass_matrix(&h, &nu));
+        // Round-off of sums of ~10 terms of magnitude ≤ |p|·10 (the base is 150 kg at 2 m).
+        assert!((summed - from_h).amax() < 1e-12 * summed.amax().max(1.0), "{summed} vs {from_h}");
+    }
+
     #[test]
     fn the_structured_base_solve_is_the_cholesky_solve() {
         let mut data = Data::default();

@@ -48,7 +48,7 @@ use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
 use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
 use crate::plant::{BaseMode, Plant, PlantInput, PlantState};
-use crate::reduced::{base_momentum, reduced_dynamics};
+use crate::reduced::{base_momentum_from_mass_matrix, reduced_dynamics};
 use crate::rnea::rnea;
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
 
@@ -535,7 +535,7 @@ impl Servicer {
         plant.update_kinematics(&s);
         let h = crba(&mut plant.data);
         let jac = flange_jacobian(&plant.data);
-        let reduced = reduced_dynamics(&h, &Vector13::zeros(), &jac, &base_momentum(&plant.data))?;
+        let reduced = reduced_dynamics(&h, &Vector13::zeros(), &jac, &base_momentum_from_mass_matrix(&h, &nu))?;
         let os = OperationalSpace::new(&reduced)?;
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
