@@ -3,7 +3,7 @@
 
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3, Vector6};
 
-use crate::multibody::{Data, Model, Turn, Vector13, Vector7, NJ};
+use crate::multibody::{Body, Data, Model, Turn, Vector13, Vector7, NJ};
 use crate::spatial::{skew, spatial, SpatialInertia};
 
 /// Poses of all link frames and of the flange, body inertias about the origin and the motion
@@ -19,11 +19,8 @@ pub fn forward_kinematics(
     data.base_com = *base_position;
     data.rotation[0] = r0;
     data.position[0] = base_position - r0 * model.base.com;
-    data.inertia[0] = SpatialInertia::from_com(
-        model.base.mass,
-        base_position,
-        &(turn_inertia(&r0, &model.base.inertia) * r0.transpose()),
-    );
+    data.inertia[0] =
+        SpatialInertia::from_com(model.base.mass, base_position, &(turn_inertia(&r0, &model.base) * r0.transpose()));
     let mut s = nalgebra::Matrix6::identity();
     s.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(base_position));
     data.base_subspace = s;
@@ -34,7 +31,7 @@ pub fn forward_kinematics(
         let r_joint = if joint.origin_is_identity() { rp } else { rp * joint.origin_rotation() };
         let axis = joint.axis().into_inner();
         let axis_parent = match joint.turn() {
-            Turn::Coordinate { k, sign } => r_joint.column(k) * sign,
+            Turn::Coordinate { k, sign, .. } => r_joint.column(k) * sign,
             Turn::General => r_joint * axis,
         };
         let position = pp + rp * joint.origin_translation;
@@ -45,7 +42,7 @@ pub fn forward_kinematics(
         let link = &model.links[i];
         let com = position + rotation * link.com;
         data.inertia[i + 1] =
-            SpatialInertia::from_com(link.mass, &com, &(turn_inertia(&rotation, &link.inertia) * rotation.transpose()));
+            SpatialInertia::from_com(link.mass, &com, &(turn_inertia(&rotation, link) * rotation.transpose()));
     }
     let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
     data.flange_position = pl + rl * model.flange_translation;
@@ -58,10 +55,9 @@ pub fn forward_kinematics(
 fn rotate_about(r: &Matrix3<f64>, turn: Turn, axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
     let (sin, cos) = crate::trig::sin_cos(angle);
     match turn {
-        Turn::Coordinate { k, sign } => {
+        Turn::Coordinate { others: (i, j), sign, .. } => {
             // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
             let sin = sign * sin;
-            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
             let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());
             let mut out = *r;
             out.set_column(i, &(ci * cos + cj * sin));
@@ -72,16 +68,11 @@ fn rotate_about(r: &Matrix3<f64>, turn: Turn, axis: &Vector3<f64>, angle: f64) -
     }
 }
 
-/// `R I`, a column scaling when I is diagonal.
+/// `R I_c` of `body`: a column scaling when its inertia is diagonal.
 #[inline(always)]
-fn turn_inertia(r: &Matrix3<f64>, i: &Matrix3<f64>) -> Matrix3<f64> {
-    if i[(1, 0)] == 0.0
-        && i[(2, 0)] == 0.0
-        && i[(2, 1)] == 0.0
-        && i[(0, 1)] == 0.0
-        && i[(0, 2)] == 0.0
-        && i[(1, 2)] == 0.0
-    {
+fn turn_inertia(r: &Matrix3<f64>, body: &Body) -> Matrix3<f64> {
+    let i = body.inertia();
+    if body.inertia_is_diagonal() {
         let mut out = *r;
         for k in 0..3 {
             let d = i[(k, k)];

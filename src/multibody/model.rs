@@ -8,7 +8,9 @@ pub const NJ: usize = 7;
 /// Number of generalized velocities: 6 of the floating base, then the joints.
 pub const NV: usize = 6 + NJ;
 
-/// Rigid-body inertial parameters in the body's own frame.
+/// Rigid-body inertial parameters in the body's own frame. The rotational inertia is read through
+/// an accessor: the body keeps, next to it, whether it is diagonal (forward kinematics then turns
+/// it by a column scaling), and that must not go stale.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Body {
     pub name: String,
@@ -17,7 +19,26 @@ pub struct Body {
     /// Centre of mass in the body frame (m).
     pub com: Vector3<f64>,
     /// Rotational inertia about the centre of mass, body axes (kg·m²).
-    pub inertia: Matrix3<f64>,
+    inertia: Matrix3<f64>,
+    /// Whether every off-diagonal element of `inertia` is zero.
+    inertia_is_diagonal: bool,
+}
+
+impl Body {
+    pub fn new(name: String, mass: f64, com: Vector3<f64>, inertia: Matrix3<f64>) -> Self {
+        let inertia_is_diagonal = (0..3).all(|i| (0..3).all(|j| i == j || inertia[(i, j)] == 0.0));
+        Self { name, mass, com, inertia, inertia_is_diagonal }
+    }
+
+    /// Rotational inertia about the centre of mass, body axes (kg·m²).
+    pub fn inertia(&self) -> &Matrix3<f64> {
+        &self.inertia
+    }
+
+    /// Whether the body axes are principal axes (the inertia is diagonal).
+    pub fn inertia_is_diagonal(&self) -> bool {
+        self.inertia_is_diagonal
+    }
 }
 
 /// A revolute joint of the serial chain. The frame and the axis are read through accessors: the
@@ -48,7 +69,12 @@ pub struct Joint {
 /// two columns only), or about a general axis (Rodrigues).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Turn {
-    Coordinate { k: usize, sign: f64 },
+    /// About `sign`·e_k; the rotation mixes the columns `others` = (k + 1, k + 2) mod 3.
+    Coordinate {
+        k: usize,
+        others: (usize, usize),
+        sign: f64,
+    },
     General,
 }
 
@@ -66,7 +92,7 @@ impl Joint {
         let a = axis.into_inner();
         let turn = (0..3)
             .find(|&k| a[k].abs() == 1.0 && a[(k + 1) % 3] == 0.0 && a[(k + 2) % 3] == 0.0)
-            .map_or(Turn::General, |k| Turn::Coordinate { k, sign: a[k] });
+            .map_or(Turn::General, |k| Turn::Coordinate { k, others: ((k + 1) % 3, (k + 2) % 3), sign: a[k] });
         Self {
             name,
             origin_is_identity: origin_rotation == Matrix3::identity(),

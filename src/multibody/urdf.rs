@@ -112,7 +112,7 @@ impl Lump {
         } else {
             (Vector3::zeros(), Matrix3::zeros())
         };
-        Body { name, mass: self.mass, com, inertia }
+        Body::new(name, self.mass, com, inertia)
     }
 }
 
@@ -131,7 +131,7 @@ fn check_body(file: &str, body: &Body) -> Result<Option<String>> {
     if !(body.mass > 0.0) {
         return Err(Error::urdf(file, element, format!("mass must be positive for a moving body, got {}", body.mass)));
     }
-    let eig = body.inertia.symmetric_eigenvalues();
+    let eig = body.inertia().symmetric_eigenvalues();
     let min = eig.min();
     if !(min > 0.0) {
         return Err(Error::urdf(

@@ -28,7 +28,7 @@ fn model_fingerprint(model: &Model) -> u64 {
     let mut w = StateWriter::new();
     let body = |w: &mut StateWriter, b: &Body| {
         w.f64(b.mass);
-        b.com.iter().chain(b.inertia.iter()).for_each(|v| w.f64(*v));
+        b.com.iter().chain(b.inertia().iter()).for_each(|v| w.f64(*v));
     };
     body(&mut w, &model.base);
     for (j, l) in model.joints.iter().zip(&model.links) {
