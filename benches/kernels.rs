@@ -195,6 +195,23 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
                 }),
             )
         }
+        "do_step_1ms_new_torque" => {
+            // A master that sets a new torque command after reading the outputs (flexible
+            // joints, external torques): the kept link accelerations are reused, the motor
+            // accelerations recomputed.
+            let p = ServicerParameters { controller: ControllerKind::External, ..Default::default() };
+            let mut s = Servicer::new(Model::servicer(), p).unwrap();
+            s.advance(1.0).unwrap();
+            let mut k = 0u32;
+            (
+                "one 1 ms fmi2DoStep, external torques, flexible, a new tauCommand set after each read",
+                Box::new(move || {
+                    k += 1;
+                    s.inputs_mut().tau_command = Vector7::repeat(0.05 * (f64::from(k) * 7e-3).sin());
+                    black_box(s.advance_to_outputs(1e-3).ok());
+                }),
+            )
+        }
         "run_default_10ms" => (
             "the default 12 s run in Rust, 10 ms steps, outputs read per step (per simulated ms)",
             Box::new(move || {
@@ -210,7 +227,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 23] = [
+const WORKLOADS: [&str; 24] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -233,6 +250,7 @@ const WORKLOADS: [&str; 23] = [
     "period_id_flexible",
     "outputs",
     "do_step_1ms",
+    "do_step_1ms_new_torque",
     "run_default_10ms",
 ];
 

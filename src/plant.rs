@@ -280,13 +280,33 @@ impl Plant {
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         // Looked at before it is taken: taking moves the whole option, present or not.
         if self.kept.is_some() {
-            if let Some((x, u, dx)) = self.kept.take() {
-                if same_bits(x.as_slice(), state.0.as_slice()) && same_input(&u, input) {
-                    return Ok(dx);
+            if let Some((x, u, mut dx)) = self.kept.take() {
+                if same_bits(x.as_slice(), state.0.as_slice()) {
+                    if same_input(&u, input) {
+                        return Ok(dx);
+                    }
+                    // With flexible joints the links feel the springs, not the motor torque: a
+                    // new motor torque (the next control sample) changes only the motor
+                    // accelerations, recomputed here by the same code as in a full evaluation
+                    // (so the result has the same bits).
+                    if self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..u }, input)
+                    {
+                        let theta_ddot = self.motor_acceleration(state, input);
+                        dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
+                        return Ok(dx);
+                    }
                 }
             }
         }
         self.evaluate(state, input)
+    }
+
+    /// Motor accelerations of flexible joints, `B⁻¹ (τ_m − τ_friction − τ_J)` with the joint
+    /// (spring) torque τ_J of the state: the same three steps as `evaluate`.
+    fn motor_acceleration(&self, state: &PlantState, input: &PlantInput) -> Vector7 {
+        let motor_torque = input.motor_torque - self.friction_torque(state);
+        let tau_joint = self.joint_torque(state, &motor_torque);
+        self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint)
     }
 
     /// [`Plant::derivative`], kept for the next call (which returns it without evaluating if it

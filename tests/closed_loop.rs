@@ -513,7 +513,9 @@ fn unstable_integration_step_is_reported() {
 /// change after the read (a new `tauCommand`, `Fe` or base motion: another torque, flange
 /// wrench or base state at the stage). Runs with outputs read after every 1 ms step, every 10
 /// ms or never give the same bits, for the external, both impedance laws, flexible and rigid,
-/// free-floating and prescribed base.
+/// free-floating and prescribed base; and with only the torque command changed after the read
+/// (with flexible joints the kept link accelerations are then reused, the motor accelerations
+/// recomputed).
 #[test]
 fn reading_outputs_leaves_the_trajectory_unchanged() {
     use free_floating_servicer::plant::BaseMode;
@@ -525,33 +527,45 @@ fn reading_outputs_leaves_the_trajectory_unchanged() {
         (ControllerKind::JacobianTranspose, true, BaseMode::Prescribed),
     ] {
         let p = ServicerParameters { base, ..params(controller, flexible) };
-        let run = |read_every: Option<usize>| {
-            let mut s = Servicer::new(Model::servicer(), p).unwrap();
-            let mut states = Vec::new();
-            for k in 0..3000 {
-                s.advance(1e-3).unwrap();
-                if read_every.is_some_and(|n| k % n == 0) {
-                    s.outputs().unwrap();
+        // What changes after a read: every input, or only the motor torque command (the kept
+        // derivative then differs from the next stage only in the motor torque).
+        for only_torque in [false, true] {
+            let run = |read_every: Option<usize>| {
+                let mut s = Servicer::new(Model::servicer(), p).unwrap();
+                let mut states = Vec::new();
+                for k in 0..3000 {
+                    s.advance(1e-3).unwrap();
+                    if read_every.is_some_and(|n| k % n == 0) {
+                        s.outputs().unwrap();
+                    }
+                    // Inputs of the next step, set after the read.
+                    let t = k as f64 * 1e-3;
+                    let inputs = s.inputs_mut();
+                    inputs.tau_command = Vector7::repeat(0.05 * (7.0 * t).sin());
+                    if only_torque {
+                        inputs.fe = Vector6::new(0.2, 0.0, 0.1, 0.0, 0.01, 0.0);
+                        if k % 100 == 99 {
+                            states.push(s.current_state().unwrap().0);
+                        }
+                        continue;
+                    }
+                    inputs.fe = Vector6::new(0.2 * (3.0 * t).cos(), 0.0, 0.1, 0.0, 0.01 * t, 0.0);
+                    inputs.base_motion.position = [1e-3 * (2.0 * t).sin(), 0.0, 0.0];
+                    inputs.base_motion.velocity = [2e-3 * (2.0 * t).cos(), 0.0, 0.0];
+                    inputs.base_motion.acceleration = [-4e-3 * (2.0 * t).sin(), 0.0, 0.0];
+                    if k % 100 == 99 {
+                        states.push(s.current_state().unwrap().0);
+                    }
                 }
-                // Inputs of the next step, set after the read.
-                let t = k as f64 * 1e-3;
-                let inputs = s.inputs_mut();
-                inputs.tau_command = Vector7::repeat(0.05 * (7.0 * t).sin());
-                inputs.fe = Vector6::new(0.2 * (3.0 * t).cos(), 0.0, 0.1, 0.0, 0.01 * t, 0.0);
-                inputs.base_motion.position = [1e-3 * (2.0 * t).sin(), 0.0, 0.0];
-                inputs.base_motion.velocity = [2e-3 * (2.0 * t).cos(), 0.0, 0.0];
-                inputs.base_motion.acceleration = [-4e-3 * (2.0 * t).sin(), 0.0, 0.0];
-                if k % 100 == 99 {
-                    states.push(s.current_state().unwrap().0);
-                }
-            }
-            states
-        };
-        let bits = |v: &Vec<free_floating_servicer::plant::StateVector>| -> Vec<u64> {
-            v.iter().flat_map(|x| x.iter().map(|f| f.to_bits())).collect()
-        };
-        let never = bits(&run(None));
-        assert_eq!(bits(&run(Some(1))), never, "{controller:?} flexible={flexible} {base:?}: read every step");
-        assert_eq!(bits(&run(Some(10))), never, "{controller:?} flexible={flexible} {base:?}: read every 10 steps");
+                states
+            };
+            let bits = |v: &Vec<free_floating_servicer::plant::StateVector>| -> Vec<u64> {
+                v.iter().flat_map(|x| x.iter().map(|f| f.to_bits())).collect()
+            };
+            let never = bits(&run(None));
+            let case = format!("{controller:?} flexible={flexible} {base:?} only_torque={only_torque}");
+            assert_eq!(bits(&run(Some(1))), never, "{case}: read every step");
+            assert_eq!(bits(&run(Some(10))), never, "{case}: read every 10 steps");
+        }
     }
 }
