@@ -57,12 +57,17 @@ pub fn aba(
         let inv_d = 1.0 / d;
         let uf = generalized_force[6 + k - 1] - s.dot(&pa[k]);
         let pa_child = pa[k] + ia_k * c[k] + u * ((uf - u.dot(&c[k])) * inv_d);
-        // I^a_k = I^A_k − u uᵀ/d, added to the parent in one pass (I^A_k is not needed again).
+        // I^a_k = I^A_k − u uᵀ/d, added to the parent in one pass (I^A_k is not needed again);
+        // the lower triangle computed and mirrored, so every I^A stays exactly symmetric.
         let scaled = u * inv_d;
         let (pm, km) = (ia_parent.as_mut_slice(), ia_k.as_slice());
         for col in 0..6 {
-            for row in 0..6 {
-                pm[6 * col + row] += km[6 * col + row] - u[row] * scaled[col];
+            for row in col..6 {
+                let v = km[6 * col + row] - u[row] * scaled[col];
+                pm[6 * col + row] += v;
+                if row != col {
+                    pm[6 * row + col] += v;
+                }
             }
         }
         pa[k - 1] += pa_child;
