@@ -8,7 +8,7 @@ use free_floating_servicer::jacobian::flange_jacobian;
 use free_floating_servicer::kinematics::forward_kinematics;
 use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::plant::{Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
+use free_floating_servicer::reduced::reduced_dynamics;
 use free_floating_servicer::rnea::nonlinear_effects;
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
@@ -53,7 +53,8 @@ fn kernels(c: &mut Criterion) {
             let h = crba(&mut data);
             let bias = nonlinear_effects(&mut data, black_box(&nu), &g);
             let jac = flange_jacobian(&data);
-            let red = reduced_dynamics(&h, &bias, &jac, &base_momentum(&data)).unwrap();
+            let red = reduced_dynamics(&h, &jac).unwrap();
+            black_box(red.reduced_force(&bias));
             let hinv_jt = red.h_star.cholesky().unwrap().solve(&red.j_star.transpose());
             let lambda_inv = red.j_star * hinv_jt;
             lambda_inv.cholesky().unwrap().inverse()

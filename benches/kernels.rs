@@ -19,7 +19,7 @@ use free_floating_servicer::jacobian::flange_jacobian;
 use free_floating_servicer::kinematics::{forward_kinematics, forward_velocities};
 use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
+use free_floating_servicer::reduced::reduced_dynamics;
 use free_floating_servicer::rnea::nonlinear_effects;
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -127,17 +127,15 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         ),
         "reduced" | "operational_space" => {
             let (h, jac) = (crba(&mut d), flange_jacobian(&d));
-            let bias = nonlinear_effects(&mut d, &nu, &g);
-            let pb = base_momentum(&d);
             if name == "reduced" {
                 (
-                    "reduced dynamics H*, C*, J* (H, b, J given)",
+                    "reduced dynamics H*, J* (H, J given)",
                     Box::new(move || {
-                        black_box(reduced_dynamics(black_box(&h), &bias, &jac, &pb).ok());
+                        black_box(reduced_dynamics(black_box(&h), &jac).ok());
                     }),
                 )
             } else {
-                let reduced = reduced_dynamics(&h, &bias, &jac, &pb).unwrap();
+                let reduced = reduced_dynamics(&h, &jac).unwrap();
                 (
                     "Λ: operational space (Cholesky of H*, Λ⁻¹, singularity measure)",
                     Box::new(move || {

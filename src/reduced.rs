@@ -7,18 +7,16 @@ use crate::centroidal::momentum;
 use crate::error::{Error, Result};
 use crate::multibody::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
 
-/// Generalized inertia, bias and Jacobian of the free-floating arm.
+/// Generalized inertia and Jacobian of the free-floating arm; the bias C* and the drift of eq. 4
+/// on request ([`ReducedDynamics::reduced_force`], [`ReducedDynamics::drift`]): the controllers
+/// need neither (they measure the flange twist from the kinematics), so neither is computed per
+/// control period.
 #[derive(Clone, Copy, Debug)]
 pub struct ReducedDynamics {
     /// `H* = H_m − H_bmᵀ H_b⁻¹ H_bm` (7×7, eq. 2).
     pub h_star: Matrix7,
-    /// `C* = c_m − H_bmᵀ H_b⁻¹ c_b` (7, eq. 2; the paper prints 6).
-    pub c_star: Vector7,
     /// Generalized Jacobian `J* = J_m − J_b H_b⁻¹ H_bm` (6×7, eq. 3).
     pub j_star: Matrix6x7,
-    /// Drift `J_b H_b⁻¹ [P; L]` of eq. 4 (6), with [P; L] the momentum conjugate to the base
-    /// coordinates: linear momentum and angular momentum about the base COM.
-    pub drift: Vector6<f64>,
     /// `H_b⁻¹ H_bm` (6×7): base velocity produced per joint rate at zero momentum (negated).
     pub base_coupling: SMatrix<f64, 6, 7>,
     /// `H_bm` (6×7) and the factorization of `H_b`, kept for the quantities below.
@@ -74,7 +72,9 @@ impl BaseFactor {
 
 impl ReducedDynamics {
     /// Reduced generalized force of a generalized force `g` (13) acting on the whole system:
-    /// `g_m − H_bmᵀ H_b⁻¹ g_b`. With `g = rnea(q, 0, 0; gravity)` this is the reduced gravity
+    /// `g_m − H_bmᵀ H_b⁻¹ g_b`. With `g` the bias c(q, ν) of eq. 1 this is
+    /// `C* = c_m − H_bmᵀ H_b⁻¹ c_b` (eq. 2; the paper prints 6 rows, it has 7); with
+    /// `g = rnea(q, 0, 0; gravity)` it is the reduced gravity
     /// torque g* that the controllers compensate on ground (paper §5); for a free-floating robot
     /// in a uniform field it vanishes (the whole system falls together), which this computes
     /// rather than assumes.
@@ -82,6 +82,13 @@ impl ReducedDynamics {
         let gb: Vector6<f64> = g.fixed_rows::<6>(0).into_owned();
         let gm: Vector7 = g.fixed_rows::<7>(6).into_owned();
         gm - self.h_bm.transpose() * self.h_b_factor.solve::<1>(&gb)
+    }
+
+    /// Drift `J_b H_b⁻¹ [P; L]` of eq. 4 (6) for the momentum conjugate to the base coordinates
+    /// (`base_momentum`: linear momentum and angular momentum about the base COM):
+    /// `ẋ_e = J* q̇ + drift`.
+    pub fn drift(&self, base_momentum: &Vector6<f64>) -> Vector6<f64> {
+        self.j_b * self.h_b_factor.solve::<1>(base_momentum)
     }
 
     /// `Λ_b⁻¹ = J_b H_b⁻¹ J_bᵀ` (eq. 12): with Λ⁻¹ it maps a flange wrench to the flange
@@ -97,26 +104,8 @@ pub fn base_momentum(data: &Data) -> Vector6<f64> {
     data.base_subspace.transpose() * momentum(data)
 }
 
-/// The same base momentum from the mass matrix: the base rows of `H ν` (`∂T/∂ν_b`). Where H is
-/// at hand this is one 6×13 product instead of a sum over the bodies.
-pub fn base_momentum_from_mass_matrix(h: &Matrix13, nu: &Vector13) -> Vector6<f64> {
-    let mut p = Vector6::zeros();
-    for (col, &v) in nu.iter().enumerate() {
-        for (row, out) in p.iter_mut().enumerate() {
-            *out += h[(row, col)] * v;
-        }
-    }
-    p
-}
-
-/// Eliminates the base from eq. 1 given the mass matrix `h`, the bias `bias` (velocity and
-/// gravity terms), the flange Jacobian `jacobian` and the base momentum `base_momentum`.
-pub fn reduced_dynamics(
-    h: &Matrix13,
-    bias: &Vector13,
-    jacobian: &Matrix6x13,
-    base_momentum: &Vector6<f64>,
-) -> Result<ReducedDynamics> {
+/// Eliminates the base from eq. 1 given the mass matrix `h` and the flange Jacobian `jacobian`.
+pub fn reduced_dynamics(h: &Matrix13, jacobian: &Matrix6x13) -> Result<ReducedDynamics> {
     let hb: Matrix6<f64> = block(h, 0, 0);
     let hbm: SMatrix<f64, 6, 7> = block(h, 0, 6);
     let hm: Matrix7 = block(h, 6, 6);
@@ -125,8 +114,6 @@ pub fn reduced_dynamics(
         reason: "base inertia H_b is not positive definite".into(),
     })?;
     let coupling = chol.solve::<7>(&hbm);
-    let cb: Vector6<f64> = block(bias, 0, 0);
-    let cm: Vector7 = block(bias, 6, 0);
     let jb: Matrix6<f64> = block(jacobian, 0, 0);
     let jm: Matrix6x7 = block(jacobian, 0, 6);
     // H* = H_m − H_bmᵀ (H_b⁻¹ H_bm), its lower triangle by dot products of columns, mirrored:
@@ -143,9 +130,7 @@ pub fn reduced_dynamics(
     }
     Ok(ReducedDynamics {
         h_star,
-        c_star: cm - hbm.transpose() * chol.solve::<1>(&cb),
         j_star: jm - jb * coupling,
-        drift: jb * chol.solve::<1>(base_momentum),
         base_coupling: coupling,
         h_bm: hbm,
         h_b_factor: chol,
@@ -164,22 +149,6 @@ mod tests {
     /// The structured solve equals a 6×6 Cholesky solve of the CRBA's H_b (a base offset from the
     /// origin and a tilted attitude, so B and J are full); a matrix without the structure falls
     /// back to the general factor.
-    /// The base rows of H ν are the base momentum summed over the bodies (two independent
-    /// routes: the CRBA's composite inertias and the bodies' twists).
-    #[test]
-    fn base_momentum_is_the_base_rows_of_h_nu() {
-        let mut data = Data::default();
-        let q = Vector7::from([0.3, -0.7, 1.1, -1.4, 0.5, 0.9, -0.2]);
-        let nu = Vector13::from_fn(|i, _| 0.3 * (i as f64 + 1.0).sin());
-        let attitude = UnitQuaternion::from_euler_angles(0.4, -0.3, 1.2);
-        forward_kinematics(&Model::servicer(), &mut data, &Vector3::new(0.7, -1.2, 2.0), &attitude, &q);
-        crate::kinematics::forward_velocities(&mut data, &nu);
-        let h = crba(&mut data);
-        let (summed, from_h) = (base_momentum(&data), base_momentum_from_mass_matrix(&h, &nu));
-        // Round-off of sums of ~10 terms of magnitude ≤ |p|·10 (the base is 150 kg at 2 m).
-        assert!((summed - from_h).amax() < 1e-12 * summed.amax().max(1.0), "{summed} vs {from_h}");
-    }
-
     #[test]
     fn the_structured_base_solve_is_the_cholesky_solve() {
         let mut data = Data::default();

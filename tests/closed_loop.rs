@@ -8,8 +8,7 @@ use free_floating_servicer::crba::crba;
 use free_floating_servicer::jacobian::flange_jacobian;
 use free_floating_servicer::kinematics::flange_acceleration;
 use free_floating_servicer::multibody::{Model, Vector13, Vector7};
-use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
-use free_floating_servicer::rnea::nonlinear_effects;
+use free_floating_servicer::reduced::reduced_dynamics;
 use free_floating_servicer::servicer::{
     initial_flange_pose, ControllerKind, Servicer, ServicerParameters, TrajectoryMode,
 };
@@ -155,9 +154,7 @@ fn null_space_torque_produces_no_flange_acceleration() {
         let mut data = common::kinematics_at(&model, &st);
         let h = crba(&mut data);
         let jac = flange_jacobian(&data);
-        let b = nonlinear_effects(&mut data, &st.nu, &Vector3::zeros());
-        free_floating_servicer::kinematics::forward_velocities(&mut data, &st.nu);
-        let red = reduced_dynamics(&h, &b, &jac, &base_momentum(&data)).unwrap();
+        let red = reduced_dynamics(&h, &jac).unwrap();
         let os = OperationalSpace::new(&red).unwrap();
         if os.is_regularized() {
             // Near a singularity Λ is damped and the projection is only approximate.

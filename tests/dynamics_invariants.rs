@@ -32,8 +32,7 @@ fn mass_matrices_are_symmetric_positive_definite() {
         assert!(is_spd(&h), "H not SPD at q = {:?}", s.q.as_slice());
         let min_eig = h.symmetric_eigenvalues().min();
         assert!(min_eig > 0.0, "smallest eigenvalue of H is {min_eig}");
-        let b = nonlinear_effects(&mut data, &s.nu, &Vector3::zeros());
-        let red = reduced_dynamics(&h, &b, &flange_jacobian(&data), &base_momentum(&data)).unwrap();
+        let red = reduced_dynamics(&h, &flange_jacobian(&data)).unwrap();
         let hs = red.h_star;
         assert!((hs - hs.transpose()).amax() <= 1e-14 * hs.amax());
         let eig = hs.symmetric_eigenvalues();
@@ -117,17 +116,17 @@ fn generalized_jacobian_gives_the_flange_twist() {
             s.nu.fixed_rows_mut::<6>(0).copy_from(&nub);
         }
         forward_velocities(&mut data, &s.nu);
-        let b = nonlinear_effects(&mut data, &s.nu, &Vector3::zeros());
         let pb = base_momentum(&data);
-        let red = reduced_dynamics(&h, &b, &jac, &pb).unwrap();
+        let red = reduced_dynamics(&h, &jac).unwrap();
         forward_velocities(&mut data, &s.nu);
         let twist = flange_twist(&data);
-        let predicted = red.j_star * qd + red.drift;
+        let drift = red.drift(&pb);
+        let predicted = red.j_star * qd + drift;
         if case % 2 == 0 {
             assert!(pb.norm() < 1e-12, "momentum should be zero, is {:e}", pb.norm());
             assert!((twist - red.j_star * qd).norm() < 1e-10, "zero momentum: {:e}", (twist - red.j_star * qd).norm());
         } else {
-            assert!(red.drift.norm() > 1e-3, "drift should matter in this case");
+            assert!(drift.norm() > 1e-3, "drift should matter in this case");
             assert!((twist - predicted).norm() < 1e-10, "with momentum: {:e}", (twist - predicted).norm());
         }
         // The Jacobian itself: J ν is the flange twist.
@@ -149,13 +148,12 @@ fn reduced_dynamics_reproduce_full_forward_dynamics() {
         let h = crba(&mut data);
         let jac = flange_jacobian(&data);
         let b = nonlinear_effects(&mut data, &s.nu, &g);
-        let pb = base_momentum(&data);
-        let red = reduced_dynamics(&h, &b, &jac, &pb).unwrap();
+        let red = reduced_dynamics(&h, &jac).unwrap();
         let mut force = Vector13::zeros();
         force.fixed_rows_mut::<7>(6).copy_from(&tau);
         let a = aba(&mut data, &s.nu, &force, &g, &fe).unwrap();
         let qdd: Vector7 = a.fixed_rows::<7>(6).into_owned();
-        let lhs = red.h_star * qdd + red.c_star;
+        let lhs = red.h_star * qdd + red.reduced_force(&b);
         let rhs = tau + red.j_star.transpose() * fe;
         let scale = rhs.amax().max(1.0);
         assert!((lhs - rhs).amax() < 1e-10 * scale, "case {case}: |H*q̈ + C* − τ − J*ᵀF_e| = {:e}", (lhs - rhs).amax());

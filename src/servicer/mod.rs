@@ -48,7 +48,7 @@ use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
 use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
 use crate::plant::{BaseMode, Plant, PlantInput, PlantState};
-use crate::reduced::{base_momentum_from_mass_matrix, reduced_dynamics};
+use crate::reduced::reduced_dynamics;
 use crate::rnea::rnea;
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
 
@@ -109,7 +109,7 @@ fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
     );
     let h = crba(&mut data);
     let jac = flange_jacobian(&data);
-    match reduced_dynamics(&h, &Vector13::zeros(), &jac, &Vector6::zeros()) {
+    match reduced_dynamics(&h, &jac) {
         Ok(r) => {
             parameters::FRICTION_STEP_FRACTION * r.h_star.symmetric_eigenvalues().min()
                 / params.friction.max_slope().max()
@@ -535,7 +535,7 @@ impl Servicer {
         plant.update_kinematics(&s);
         let h = crba(&mut plant.data);
         let jac = flange_jacobian(&plant.data);
-        let reduced = reduced_dynamics(&h, &Vector13::zeros(), &jac, &base_momentum_from_mass_matrix(&h, &nu))?;
+        let reduced = reduced_dynamics(&h, &jac)?;
         let os = OperationalSpace::new(&reduced)?;
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;

@@ -9,10 +9,10 @@ use crate::crba::crba;
 use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::flange_pose;
-use crate::multibody::{Matrix6x7, Vector13, Vector7};
+use crate::multibody::{Matrix6x7, Vector7};
 use crate::plant::PlantInput;
 use crate::prescribed_base::plant_mount_wrench;
-use crate::reduced::{base_momentum, reduced_dynamics};
+use crate::reduced::reduced_dynamics;
 
 /// Outputs at the current time.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -151,7 +151,7 @@ impl Servicer {
             None => {
                 let mass = crba(&mut plant.data);
                 let jac = flange_jacobian(&plant.data);
-                reduced_dynamics(&mass, &Vector13::zeros(), &jac, &base_momentum(&plant.data))?.j_star
+                reduced_dynamics(&mass, &jac)?.j_star
             }
         };
         let tau = held.torque;
