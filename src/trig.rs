@@ -74,6 +74,15 @@ fn exponent(x: f64) -> i64 {
     ((x.to_bits() >> 52) & 0x7ff) as i64
 }
 
+/// One more round of the reduction: the remainder `r` of the previous round less `nf` times the
+/// next part `p` of π/2, and the error term `w` (with the tail `pt`).
+#[inline(always)]
+fn next_round(nf: f64, r: f64, p: f64, pt: f64) -> (f64, f64) {
+    let w = nf * p;
+    let next = r - w;
+    (next, nf * pt - ((r - next) - w))
+}
+
 /// `(sin x, cos x)`.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
@@ -97,17 +106,11 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let ex = exponent(x);
     if ex - exponent(y0) > 16 {
         // Cancellation: second round, 118 bits.
-        let t = r;
-        w = nf * PIO2_2;
-        r = t - w;
-        w = nf * PIO2_2T - ((t - r) - w);
+        (r, w) = next_round(nf, r, PIO2_2, PIO2_2T);
         y0 = r - w;
         if ex - exponent(y0) > 49 {
             // Third round, 151 bits: enough for every argument below MEDIUM.
-            let t = r;
-            w = nf * PIO2_3;
-            r = t - w;
-            w = nf * PIO2_3T - ((t - r) - w);
+            (r, w) = next_round(nf, r, PIO2_3, PIO2_3T);
             y0 = r - w;
         }
     }
