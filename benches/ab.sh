@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Before/after timing on a noisy machine: this tree's kernel benchmark and FMU against those of a
+# git revision, run alternately in one session, so that a slow minute hits both:
+#
+#     bash benches/ab.sh REV [ROUNDS]      # default 10 rounds
+#
+# Builds REV in a temporary worktree (target directory target/ab-base), then alternates the two
+# `benches/kernels.rs` binaries ROUNDS times and the two FMUs' bare fmpy loop (the default 12 s
+# run, 10 ms steps, one output; benches/compare.py's Slave) 3 × ROUNDS times. Prints, per row,
+# the fastest time of each side and their ratio (fastest: the least disturbed run of each), and
+# the median ratio. Needs the bench venv (`bash benches/compare.sh --quick` sets it up).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rev=${1:?usage: bash benches/ab.sh REV [ROUNDS]}
+rounds=${2:-10}
+[ -x .venv-bench/bin/python ] || { echo "run bash benches/compare.sh --quick first (it sets up .venv-bench)" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'git worktree remove --force "$tmp/base" >/dev/null 2>&1 || true; rm -rf "$tmp"' EXIT
+git worktree add -q --detach "$tmp/base" "$rev"
+base_target=$PWD/target/ab-base
+(cd "$tmp/base" && CARGO_TARGET_DIR=$base_target cargo bench --bench kernels --no-run 2>/dev/null \
+  && CARGO_TARGET_DIR=$base_target cargo run -q --release -p fmu-build >/dev/null)
+cargo bench --bench kernels --no-run 2>/dev/null
+cargo run -q --release -p fmu-build >/dev/null
+newest() { ls -t "$1"/release/deps/kernels-* | grep -v '\.d$' | head -1; }
+kernels=("$(newest "$base_target")" "$(newest target)")
+fmus=("$base_target/fmu/FreeFloatingServicer.fmu" "target/fmu/FreeFloatingServicer.fmu")
+rows="forward_dynamics|period_jt_rigid|period_jt_flexible|period_id_flexible|do_step_1ms|run_default_10ms"
+for _ in $(seq "$rounds"); do
+  for side in 0 1; do
+    "${kernels[$side]}" 2>/dev/null | grep -E "^($rows) " | awk -v s="$side" '{print s, $1, $2}' >> "$tmp/times"
+  done
+done
+for _ in $(seq "$rounds"); do
+  for side in 0 1; do
+    .venv-bench/bin/python - "${fmus[$side]}" "$side" >> "$tmp/times" <<'EOF'
+import pathlib, sys
+sys.path.insert(0, "benches")
+import compare
+fmu, side = pathlib.Path(sys.argv[1]), sys.argv[2]
+for _ in range(3):
+    wall, _inside = compare.Slave(fmu=fmu, outputs="one").run(12.0, 1e-2)
+    print(side, "fmpy_loop_10ms_one_output", wall / 12.0 * 1e3)
+EOF
+  done
+done
+python3 - "$tmp/times" "$rev" <<'EOF'
+import collections, statistics, sys
+times = collections.defaultdict(lambda: ([], []))
+for line in open(sys.argv[1]):
+    side, name, us = line.split()
+    times[name][int(side)].append(float(us))
+print(f"{'µs (per simulated ms for the runs)':38s} {sys.argv[2][:12]:>12s} {'this tree':>10s} {'ratio':>7s} {'median ratio':>13s}")
+for name, (before, after) in times.items():
+    print(f"{name:38s} {min(before):12.3f} {min(after):10.3f} {min(after) / min(before):7.3f} "
+          f"{statistics.median(after) / statistics.median(before):13.3f}")
+EOF
