@@ -278,35 +278,42 @@ impl Plant {
 
     /// Time derivative of the state.
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
-        // Looked at before it is taken: taking moves the whole option, present or not.
-        if self.kept.is_some() {
-            if let Some((x, u, mut dx)) = self.kept.take() {
-                if same_bits(x.as_slice(), state.0.as_slice()) {
-                    if same_input(&u, input) {
-                        return Ok(dx);
-                    }
-                    // With flexible joints the links feel the springs, not the motor torque: a
-                    // new motor torque (the next control sample) changes only the motor
-                    // accelerations, recomputed here by the same code as in a full evaluation
-                    // (so the result has the same bits).
-                    if self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..u }, input)
-                    {
-                        let theta_ddot = self.motor_acceleration(state, input);
-                        dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
-                        return Ok(dx);
-                    }
-                }
-            }
+        match self.take_kept(state, input) {
+            Some(dx) => Ok(dx),
+            None => self.evaluate(state, input),
         }
-        self.evaluate(state, input)
     }
 
-    /// Motor accelerations of flexible joints, `B⁻¹ (τ_m − τ_friction − τ_J)` with the joint
-    /// (spring) torque τ_J of the state: the same three steps as `evaluate`.
-    fn motor_acceleration(&self, state: &PlantState, input: &PlantInput) -> Vector7 {
+    /// The kept derivative (which is dropped either way) if it holds for `state` and `input`:
+    /// kept at the same state bits with the same inputs, or, with flexible joints, with only
+    /// another motor torque. The links feel the springs, not the motor torque, so a new motor
+    /// torque (the next control sample) changes only the motor accelerations, recomputed by the
+    /// same code as in a full evaluation (so the result has the same bits).
+    fn take_kept(&mut self, state: &PlantState, input: &PlantInput) -> Option<StateVector> {
+        // Looked at before it is taken: taking moves the whole option, present or not.
+        self.kept.as_ref()?;
+        let (x, u, mut dx) = self.kept.take()?;
+        if !same_bits(x.as_slice(), state.0.as_slice()) {
+            return None;
+        }
+        if same_input(&u, input) {
+            return Some(dx);
+        }
+        if !(self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..u }, input)) {
+            return None;
+        }
+        let (motor_torque, tau_joint) = self.drive_torques(state, input);
+        let theta_ddot = self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint);
+        dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
+        Some(dx)
+    }
+
+    /// The motor torque net of friction (`docs/model.md` §7: what drives the motor when flexible,
+    /// the link when rigid; exactly τ_m without friction) and the joint torque on the link side.
+    fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (Vector7, Vector7) {
         let motor_torque = input.motor_torque - self.friction_torque(state);
         let tau_joint = self.joint_torque(state, &motor_torque);
-        self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint)
+        (motor_torque, tau_joint)
     }
 
     /// [`Plant::derivative`], kept for the next call (which returns it without evaluating if it
@@ -320,10 +327,7 @@ impl Plant {
     fn evaluate(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         let nu = state.nu();
         self.ensure_kinematics(state);
-        // Motor torque net of friction (docs/model.md §7): what drives the motor (flexible) or
-        // the link (rigid). Exactly τ_m without friction.
-        let motor_torque = input.motor_torque - self.friction_torque(state);
-        let tau_joint = self.joint_torque(state, &motor_torque);
+        let (motor_torque, tau_joint) = self.drive_torques(state, input);
         let nu_dot = match self.base {
             BaseMode::FreeFloating => {
                 let mut force = Vector13::zeros();

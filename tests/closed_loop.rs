@@ -541,15 +541,12 @@ fn reading_outputs_leaves_the_trajectory_unchanged() {
                     inputs.tau_command = Vector7::repeat(0.05 * (7.0 * t).sin());
                     if only_torque {
                         inputs.fe = Vector6::new(0.2, 0.0, 0.1, 0.0, 0.01, 0.0);
-                        if k % 100 == 99 {
-                            states.push(s.current_state().unwrap().0);
-                        }
-                        continue;
+                    } else {
+                        inputs.fe = Vector6::new(0.2 * (3.0 * t).cos(), 0.0, 0.1, 0.0, 0.01 * t, 0.0);
+                        inputs.base_motion.position = [1e-3 * (2.0 * t).sin(), 0.0, 0.0];
+                        inputs.base_motion.velocity = [2e-3 * (2.0 * t).cos(), 0.0, 0.0];
+                        inputs.base_motion.acceleration = [-4e-3 * (2.0 * t).sin(), 0.0, 0.0];
                     }
-                    inputs.fe = Vector6::new(0.2 * (3.0 * t).cos(), 0.0, 0.1, 0.0, 0.01 * t, 0.0);
-                    inputs.base_motion.position = [1e-3 * (2.0 * t).sin(), 0.0, 0.0];
-                    inputs.base_motion.velocity = [2e-3 * (2.0 * t).cos(), 0.0, 0.0];
-                    inputs.base_motion.acceleration = [-4e-3 * (2.0 * t).sin(), 0.0, 0.0];
                     if k % 100 == 99 {
                         states.push(s.current_state().unwrap().0);
                     }

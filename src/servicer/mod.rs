@@ -364,16 +364,10 @@ impl Servicer {
         if self.is_control_instant() {
             // The provisional sample is looked at before it is taken: taking moves the whole
             // option, present or not.
-            let sample = match self.provisional.as_ref().map(|p| p.index) {
-                Some(index) if index == j => self.provisional.take().map(|p| p.sample),
-                _ => None,
-            };
-            let sample = match sample {
-                Some(sample) => sample,
-                None => {
-                    self.provisional = None;
-                    self.control_sample()?.0
-                }
+            let provisional = if self.provisional.is_some() { self.provisional.take() } else { None };
+            let sample = match provisional {
+                Some(p) if p.index == j => p.sample,
+                _ => self.control_sample()?.0,
             };
             match self.params.base {
                 // The sampled state is the grid state (no copy of it).
