@@ -37,7 +37,8 @@ impl JointElasticity {
     /// Transmitted joint torque `τ_J = K(θ − q) + D(θ̇ − q̇)`.
     #[inline]
     pub fn joint_torque(&self, theta: &Vector7, q: &Vector7, theta_dot: &Vector7, q_dot: &Vector7) -> Vector7 {
-        self.stiffness.component_mul(&(theta - q)) + self.damping.component_mul(&(theta_dot - q_dot))
+        // One pass over the joints (the same operations, so the same bits, as the vector form).
+        Vector7::from_fn(|i, _| self.stiffness[i] * (theta[i] - q[i]) + self.damping[i] * (theta_dot[i] - q_dot[i]))
     }
 
     /// Measured joint torque: the spring torque `K(θ − q)`.

@@ -159,6 +159,9 @@ pub struct Plant {
     pub config: PlantConfig,
     /// Joint friction (`docs/model.md` §7; none unless set with [`Plant::with_friction`]).
     friction: JointFriction,
+    /// `friction.is_active()`, decided when the friction is set: without friction the motor
+    /// torque is used as it is (the same bits as subtracting the friction torque, +0.0).
+    friction_active: bool,
     /// Free-floating or prescribed base (`docs/model.md` §8; set with [`Plant::with_base`]).
     base: BaseMode,
     /// Configuration (c, quaternion, q) whose forward kinematics `data` holds.
@@ -184,6 +187,7 @@ impl Plant {
             data: Data::default(),
             config,
             friction: JointFriction::none(),
+            friction_active: false,
             base: BaseMode::FreeFloating,
             kinematics_of: None,
             kept: None,
@@ -206,6 +210,7 @@ impl Plant {
     pub fn with_friction(mut self, friction: JointFriction) -> Result<Self> {
         friction.validate()?;
         self.friction = friction;
+        self.friction_active = friction.is_active();
         self.kept = None;
         Ok(self)
     }
@@ -311,7 +316,8 @@ impl Plant {
     /// The motor torque net of friction (`docs/model.md` §7: what drives the motor when flexible,
     /// the link when rigid; exactly τ_m without friction) and the joint torque on the link side.
     fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (Vector7, Vector7) {
-        let motor_torque = input.motor_torque - self.friction_torque(state);
+        let motor_torque =
+            if self.friction_active { input.motor_torque - self.friction_torque(state) } else { input.motor_torque };
         let tau_joint = self.joint_torque(state, &motor_torque);
         (motor_torque, tau_joint)
     }
