@@ -29,9 +29,9 @@ pub fn aba(
             cross_motion(&data.velocity[k], &data.joint_subspace[k - 1]) * nu[6 + k - 1]
         }
     });
-    for k in 0..=NJ {
-        data.articulated[k] = data.inertia[k].matrix();
-    }
+    // The tip's articulated inertia is its rigid one; every other starts in the pass below, when
+    // its child adds to it.
+    data.articulated[NJ] = data.inertia[NJ].matrix();
     let ia = &mut data.articulated;
     let mut pa: [Vector6<f64>; NJ + 1] =
         core::array::from_fn(|k| cross_force(&data.velocity[k], &data.inertia[k].apply(&data.velocity[k])));
@@ -46,6 +46,7 @@ pub fn aba(
         let s = data.joint_subspace[k - 1];
         let (parent, child) = ia.split_at_mut(k);
         let (ia_parent, ia_k) = (&mut parent[k - 1], &child[0]);
+        let inertia_parent = &data.inertia[k - 1];
         let u = ia_k * s;
         let d = s.dot(&u);
         if !(d > 0.0) {
@@ -57,17 +58,16 @@ pub fn aba(
         let inv_d = 1.0 / d;
         let uf = generalized_force[6 + k - 1] - s.dot(&pa[k]);
         let pa_child = pa[k] + ia_k * c[k] + u * ((uf - u.dot(&c[k])) * inv_d);
-        // I^a_k = I^A_k − u uᵀ/d, added to the parent in one pass (I^A_k is not needed again);
-        // the lower triangle computed and mirrored, so every I^A stays exactly symmetric.
-        let scaled = u * inv_d;
-        let (pm, km) = (ia_parent.as_mut_slice(), ia_k.as_slice());
+        // I^A_{k−1} = I_{k−1} + I^a_k with I^a_k = I^A_k − w wᵀ, w = u/√d (I^A_k is not needed
+        // again): one pass over all 36 entries, which vectorizes, and w_i w_j = w_j w_i, so
+        // every I^A stays exactly symmetric.
+        let w = u * inv_d.sqrt();
+        let rigid = inertia_parent.matrix();
+        let (pm, km, rm) = (ia_parent.as_mut_slice(), ia_k.as_slice(), rigid.as_slice());
         for col in 0..6 {
-            for row in col..6 {
-                let v = km[6 * col + row] - u[row] * scaled[col];
-                pm[6 * col + row] += v;
-                if row != col {
-                    pm[6 * row + col] += v;
-                }
+            for row in 0..6 {
+                let e = 6 * col + row;
+                pm[e] = rm[e] + (km[e] - w[row] * w[col]);
             }
         }
         pa[k - 1] += pa_child;
