@@ -27,22 +27,31 @@ pub fn forward_kinematics(
 
     for i in 0..NJ {
         let joint = &model.joints[i];
-        let (rp, pp) = (data.rotation[i], data.position[i]);
-        let r_joint = if joint.origin_is_identity() { rp } else { rp * joint.origin_rotation() };
+        let link = &model.links[i];
+        // The parent frame is read and the child's written in place (no 3×3 copies).
+        let (parents, children) = data.rotation.split_at_mut(i + 1);
+        let rp = &parents[i];
+        let pp = data.position[i];
+        let position = pp + rp * joint.origin_translation;
+        let turned;
+        let r_joint = if joint.origin_is_identity() {
+            rp
+        } else {
+            turned = rp * joint.origin_rotation();
+            &turned
+        };
         let axis = joint.axis().into_inner();
         let axis_parent = match joint.turn() {
             Turn::Coordinate { k, sign, .. } => r_joint.column(k) * sign,
             Turn::General => r_joint * axis,
         };
-        let position = pp + rp * joint.origin_translation;
-        let rotation = rotate_about(&r_joint, joint.turn(), &axis, q[i]);
-        data.rotation[i + 1] = rotation;
+        let rotation = &mut children[0];
+        rotate_about(r_joint, joint.turn(), &axis, q[i], rotation);
         data.position[i + 1] = position;
         data.joint_subspace[i] = spatial(position.cross(&axis_parent), axis_parent);
-        let link = &model.links[i];
-        let com = position + rotation * link.com;
+        let com = position + *rotation * link.com;
         data.inertia[i + 1] =
-            SpatialInertia::from_com(link.mass, &com, &(turn_inertia(&rotation, link) * rotation.transpose()));
+            SpatialInertia::from_com(link.mass, &com, &(turn_inertia(rotation, link) * rotation.transpose()));
     }
     let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
     data.flange_position = pl + rl * model.flange_translation;
@@ -52,19 +61,20 @@ pub fn forward_kinematics(
 /// `r · R(axis, angle)`: Rodrigues, R = cos·1 + sin·[a]× + (1 − cos)·a aᵀ; about ±e_k of the
 /// joint frame (`turn`, decided once per joint) on two columns only.
 #[inline]
-fn rotate_about(r: &Matrix3<f64>, turn: Turn, axis: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
+fn rotate_about(r: &Matrix3<f64>, turn: Turn, axis: &Vector3<f64>, angle: f64, out: &mut Matrix3<f64>) {
     let (sin, cos) = crate::trig::sin_cos(angle);
     match turn {
-        Turn::Coordinate { others: (i, j), sign, .. } => {
+        Turn::Coordinate { k, others: (i, j), sign } => {
             // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
             let sin = sign * sin;
-            let (ci, cj) = (r.column(i).into_owned(), r.column(j).into_owned());
-            let mut out = *r;
+            let (ci, cj) = (r.column(i), r.column(j));
+            out.set_column(k, &r.column(k));
             out.set_column(i, &(ci * cos + cj * sin));
             out.set_column(j, &(cj * cos - ci * sin));
-            out
         }
-        Turn::General => r * (Matrix3::identity() * cos + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos)),
+        Turn::General => {
+            *out = r * (Matrix3::identity() * cos + skew(axis) * sin + axis * axis.transpose() * (1.0 - cos))
+        }
     }
 }
 
@@ -153,8 +163,9 @@ mod tests {
             assert_eq!(matches!(joint.turn(), Turn::Coordinate { .. }), coordinate, "axis {axis:?}");
             for angle in [-2.0, 0.0, 0.4, 3.0] {
                 let expected = r * Rotation3::from_axis_angle(&Unit::new_normalize(axis), angle).into_inner();
-                let fast: Matrix3<f64> = rotate_about(&r, joint.turn(), &axis, angle);
-                let general: Matrix3<f64> = rotate_about(&r, Turn::General, &axis, angle);
+                let (mut fast, mut general) = (Matrix3::zeros(), Matrix3::zeros());
+                rotate_about(&r, joint.turn(), &axis, angle, &mut fast);
+                rotate_about(&r, Turn::General, &axis, angle, &mut general);
                 assert!((fast - expected).amax() < 1e-15, "axis {axis:?}, angle {angle}");
                 assert!((general - expected).amax() < 1e-15, "axis {axis:?}, angle {angle}");
             }
