@@ -19,11 +19,25 @@ pub const MAX_REGULARIZATION: f64 = 1e-3;
 
 /// Smooth singularity measure of J* (see [`SINGULARITY_THRESHOLD`]).
 pub fn singularity_measure(j_star: &Matrix6x7) -> f64 {
-    let jjt: Matrix6<f64> = j_star * j_star.transpose();
+    let jjt = gram(&j_star.transpose());
     match jjt.cholesky() {
         Some(c) => c.l_dirty().diagonal().min().max(0.0),
         None => 0.0,
     }
+}
+
+/// `AᵀA` (6×6) of a 7×6 matrix: the lower triangle by dot products of columns, mirrored, so the
+/// result is exactly symmetric and costs 21 dot products instead of 36.
+fn gram(a: &SMatrix<f64, 7, 6>) -> Matrix6<f64> {
+    let mut g = Matrix6::zeros();
+    for j in 0..6 {
+        for i in j..6 {
+            let v = a.column(i).dot(&a.column(j));
+            g[(i, j)] = v;
+            g[(j, i)] = v;
+        }
+    }
+    g
 }
 
 /// Λ, Λ⁻¹, J*, H*⁻¹ J*ᵀ for one state.
@@ -46,9 +60,13 @@ impl OperationalSpace {
             context: "operational space".into(),
             reason: "H* is not positive definite".into(),
         })?;
-        let h_inv_jt = chol_h.solve(&reduced.j_star.transpose());
-        let mut lambda_inv = reduced.j_star * h_inv_jt;
-        lambda_inv = (lambda_inv + lambda_inv.transpose()) * 0.5;
+        // With H* = L Lᵀ and Y = L⁻¹ J*ᵀ: Λ⁻¹ = YᵀY (exactly symmetric) and H*⁻¹ J*ᵀ = L⁻ᵀ Y.
+        let l = chol_h.l_dirty();
+        let mut y = reduced.j_star.transpose();
+        l.solve_lower_triangular_unchecked_mut(&mut y);
+        let lambda_inv = gram(&y);
+        l.tr_solve_lower_triangular_unchecked_mut(&mut y);
+        let h_inv_jt = y;
         // Smooth ramp: none above the threshold, MAX_REGULARIZATION·tr(Λ⁻¹) at a singularity.
         let measure = singularity_measure(&reduced.j_star);
         let regularization = if measure >= SINGULARITY_THRESHOLD {
