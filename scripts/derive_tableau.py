@@ -1,7 +1,9 @@
 """Derives the five-stage fourth-order Runge-Kutta method of src/plant.rs (RK4_FIVE_STAGE,
 docs/model.md section 3).
 
-    python3 scripts/derive_tableau.py        # needs numpy and scipy; 5–12 minutes
+    .venv-analysis/bin/python scripts/derive_tableau.py     # 5–12 minutes
+
+(.venv-analysis: scripts/requirements-analysis.txt, numpy and scipy.)
 
 Unknowns: the ten a_ij (i > j) and five b_i of an explicit five-stage method, c = A 1.
 Constraints: the eight order conditions of order <= 4 and the tall tree of order 5,

@@ -146,3 +146,51 @@ fn the_automatic_choice() {
     };
     assert_eq!(p.effective_integration_step(), 5e-4);
 }
+
+/// The joint modes that set the integration step (`docs/model.md` §3): the flexible-joint model
+/// linearized at rest at the default q0, link side H* q̈ = K(θ − q) (the arm with its base free
+/// at zero momentum), motor side B θ̈ = −K(θ − q). Its seven non-zero frequencies are the ones
+/// quoted in the documentation and fed to `scripts/integrator_modes.py`; with D = 10⁻³ K (the
+/// defaults) the damping is proportional to the stiffness, so each mode has ζ = ω·D/(2K).
+#[test]
+fn joint_modes_of_the_default_arm() {
+    use free_floating_servicer::crba::crba;
+    use free_floating_servicer::jacobian::flange_jacobian;
+    use free_floating_servicer::kinematics::forward_kinematics;
+    use free_floating_servicer::multibody::Data;
+    use free_floating_servicer::reduced::reduced_dynamics;
+    use nalgebra::{SMatrix, Vector3};
+
+    let p = ServicerParameters::default();
+    let model = Model::servicer();
+    let mut data = Data::default();
+    forward_kinematics(&model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), &p.q0);
+    let h = crba(&mut data);
+    let h_star = reduced_dynamics(&h, &flange_jacobian(&data)).unwrap().h_star;
+    let (k, b) = (p.elasticity.stiffness, p.elasticity.motor_inertia);
+    // M = diag(H*, B), stiffness [[K, −K], [−K, K]]; ω² are the eigenvalues of L⁻¹ S L⁻ᵀ, M = L Lᵀ.
+    let mut mass = SMatrix::<f64, 14, 14>::zeros();
+    let mut stiffness = SMatrix::<f64, 14, 14>::zeros();
+    mass.fixed_view_mut::<7, 7>(0, 0).copy_from(&h_star);
+    for i in 0..7 {
+        mass[(7 + i, 7 + i)] = b[i];
+        stiffness[(i, i)] = k[i];
+        stiffness[(7 + i, 7 + i)] = k[i];
+        stiffness[(i, 7 + i)] = -k[i];
+        stiffness[(7 + i, i)] = -k[i];
+    }
+    let l = mass.cholesky().expect("M is positive definite").unpack();
+    let l_inv = l.try_inverse().unwrap();
+    let a = l_inv * stiffness * l_inv.transpose();
+    let mut hz: Vec<f64> = a
+        .symmetric_eigenvalues()
+        .iter()
+        .map(|w2| w2.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
+    hz.sort_by(f64::total_cmp);
+    println!("joint modes at q0 (Hz): {}", hz.iter().map(|f| format!("{f:.1}")).collect::<Vec<_>>().join(", "));
+    // Seven rigid modes (motor and link turning together) and seven joint modes.
+    assert!(hz[..7].iter().all(|f| *f < 1e-3), "{hz:?}");
+    assert!(hz[7] > 30.0 && hz[13] < 145.0, "the joint modes left the documented 32–141 Hz: {hz:?}");
+    assert!(p.elasticity.damping.iter().zip(k.iter()).all(|(d, k)| (d / k - 1e-3).abs() < 1e-15));
+}
