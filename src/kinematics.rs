@@ -99,10 +99,14 @@ fn turn_inertia(r: &Matrix3<f64>, body: &Body) -> Matrix3<f64> {
 /// Body twists at the origin for generalized velocity ν (requires [`forward_kinematics`]):
 /// `V_0 = S_b ν_b`, `V_i = V_{i−1} + S_i q̇_i`.
 pub fn forward_velocities(data: &mut Data, nu: &Vector13) {
-    let nu_b: Vector6<f64> = nu.fixed_rows::<6>(0).into_owned();
-    data.velocity[0] = data.base_subspace * nu_b;
+    // S_b = [1, [c]×; 0, 1] (forward_kinematics), so S_b ν_b = [v + c × ω; ω]; the twist is
+    // carried in a local and each body's stored once.
+    let (v, w) = (Vector3::new(nu[0], nu[1], nu[2]), Vector3::new(nu[3], nu[4], nu[5]));
+    let mut twist = spatial(v + data.base_com.cross(&w), w);
+    data.velocity[0] = twist;
     for i in 0..NJ {
-        data.velocity[i + 1] = data.velocity[i] + data.joint_subspace[i] * nu[6 + i];
+        twist += data.joint_subspace[i] * nu[6 + i];
+        data.velocity[i + 1] = twist;
     }
 }
 
