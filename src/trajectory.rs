@@ -196,13 +196,20 @@ impl ReferenceTrajectory {
         let y = Vector3::y();
         Ok(TargetSample {
             position: self.initial_position + s * p.displacement,
-            orientation: UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s * p.rotation) * self.initial_orientation,
+            orientation: rotation_about_y(s * p.rotation) * self.initial_orientation,
             velocity: s_dot * p.displacement,
             angular_velocity: (s_dot * p.rotation) * y,
             acceleration: s_ddot * p.displacement,
             angular_acceleration: (s_ddot * p.rotation) * y,
         })
     }
+}
+
+/// `Rot_y(angle)` as a unit quaternion (w, 0, sin ½angle, 0), by the kernels of `crate::trig`
+/// (the target is sampled every control period).
+fn rotation_about_y(angle: f64) -> UnitQuaternion<f64> {
+    let (sin, cos) = crate::trig::sin_cos(0.5 * angle);
+    UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(cos, 0.0, sin, 0.0))
 }
 
 /// Raw pose, twist and acceleration inputs as an importer sets them (`target.*` and
