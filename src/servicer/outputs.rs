@@ -58,7 +58,8 @@ impl Outputs {
     /// The name of the first output that is not finite, if any (no allocation: the loop's
     /// outputs are checked every step, `docs/model.md` §6).
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
+        // Without short-circuit: a vectorized pass per group (they are all finite but once).
+        let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
         let q = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
         let named: [(&'static str, bool); 19] = [
             ("tau", finite(self.tau.as_slice())),
@@ -79,7 +80,8 @@ impl Outputs {
             ("reference.orientation", finite(&q(&self.reference_orientation))),
             // Finite and below 1e100 (so that J*J*ᵀ cannot overflow), its eigenvalues and σ_min
             // are finite.
-            ("singularity.sigmaMin", self.j_star.iter().all(|v| v.is_finite() && v.abs() < 1e100)),
+            // (NaN fails the comparison.)
+            ("singularity.sigmaMin", self.j_star.iter().fold(true, |ok, v| ok & (v.abs() < 1e100))),
             ("baseWrench.force", finite(&self.base_wrench.as_slice()[..3])),
             ("baseWrench.torque", finite(&self.base_wrench.as_slice()[3..])),
         ];
