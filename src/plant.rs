@@ -290,7 +290,7 @@ impl Plant {
 
     /// [`Plant::derivative`] written into `dx` (every row), so that an integration stage is
     /// filled in place rather than returned and copied. Inlined into the stage loop, with the
-    /// rarely used [`Plant::take_kept`] kept out of line: together 680 instructions fewer per
+    /// rarely used [`Plant::take_kept`] kept out of line: together 760 instructions fewer per
     /// control period than returning the derivative (callgrind, `benches/profile.sh`).
     #[inline(always)]
     fn derivative_into(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
