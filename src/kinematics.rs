@@ -96,13 +96,20 @@ fn turn_inertia(r: &Matrix3<f64>, body: &Body) -> Matrix3<f64> {
     }
 }
 
+/// `S_b x` for a base motion x = [v; ω] of the base COM (velocity or acceleration): the motion
+/// at the inertial origin, [v + c × ω; ω], since `forward_kinematics` builds
+/// S_b = [1, [c]×; 0, 1] (kept in `data.base_subspace` for its columns and its transpose).
+#[inline]
+pub fn base_motion(data: &Data, x: &Vector6<f64>) -> Vector6<f64> {
+    let (v, w) = (Vector3::new(x[0], x[1], x[2]), Vector3::new(x[3], x[4], x[5]));
+    spatial(v + data.base_com.cross(&w), w)
+}
+
 /// Body twists at the origin for generalized velocity ν (requires [`forward_kinematics`]):
 /// `V_0 = S_b ν_b`, `V_i = V_{i−1} + S_i q̇_i`.
 pub fn forward_velocities(data: &mut Data, nu: &Vector13) {
-    // S_b = [1, [c]×; 0, 1] (forward_kinematics), so S_b ν_b = [v + c × ω; ω]; the twist is
-    // carried in a local and each body's stored once.
-    let (v, w) = (Vector3::new(nu[0], nu[1], nu[2]), Vector3::new(nu[3], nu[4], nu[5]));
-    let mut twist = spatial(v + data.base_com.cross(&w), w);
+    // The twist is carried in a local and each body's stored once.
+    let mut twist = base_motion(data, &nu.fixed_rows::<6>(0).into_owned());
     data.velocity[0] = twist;
     for i in 0..NJ {
         twist += data.joint_subspace[i] * nu[6 + i];
@@ -130,7 +137,7 @@ pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) ->
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
     let v = Vector3::new(nu[0], nu[1], nu[2]);
     let w = Vector3::new(nu[3], nu[4], nu[5]);
-    let mut a = data.base_subspace * nu_dot_b + spatial(v.cross(&w), Vector3::zeros());
+    let mut a = base_motion(data, &nu_dot_b) + spatial(v.cross(&w), Vector3::zeros());
     for i in 0..NJ {
         let s = data.joint_subspace[i];
         a += s * nu_dot[6 + i] + cross_motion(&data.velocity[i + 1], &s) * nu[6 + i];

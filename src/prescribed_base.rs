@@ -12,7 +12,7 @@
 use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 
 use crate::error::{Error, Result};
-use crate::kinematics::forward_velocities;
+use crate::kinematics::{base_motion, forward_velocities};
 use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
 use crate::plant::{Plant, PlantInput, PlantState};
 use crate::rnea::base_bias;
@@ -71,7 +71,7 @@ pub fn arm_forward_dynamics(
     // (gravity as a fictitious upward acceleration, as in `aba`), then the joints outwards.
     let mut out = Vector13::zeros();
     out.fixed_rows_mut::<6>(0).copy_from(base_acceleration);
-    let mut a = data.base_subspace * base_acceleration + base_bias(nu, gravity);
+    let mut a = base_motion(data, base_acceleration) + base_bias(nu, gravity);
     for k in 1..=NJ {
         let ap = a + c[k];
         let qdd = (u_force[k - 1] - u_vec[k - 1].dot(&ap)) * d_inv[k - 1];
@@ -94,7 +94,7 @@ pub fn force_on_arm(
 ) -> Vector6<f64> {
     forward_velocities(data, nu);
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
-    let mut a = data.base_subspace * nu_dot_b + base_bias(nu, gravity);
+    let mut a = base_motion(data, &nu_dot_b) + base_bias(nu, gravity);
     let mut f = -force_from_point(flange_wrench, &data.flange_position);
     for k in 1..=NJ {
         let s = data.joint_subspace[k - 1];

@@ -2,7 +2,7 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::kinematics::forward_velocities;
+use crate::kinematics::{base_motion, forward_velocities};
 use crate::multibody::{Data, Vector13, NJ};
 use crate::spatial::{cross_force, cross_motion, force_from_point, spatial};
 
@@ -26,7 +26,7 @@ pub fn rnea(
 ) -> Vector13 {
     forward_velocities(data, nu);
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
-    data.acceleration[0] = data.base_subspace * nu_dot_b + base_bias(nu, gravity);
+    data.acceleration[0] = base_motion(data, &nu_dot_b) + base_bias(nu, gravity);
     for i in 0..NJ {
         let s = data.joint_subspace[i];
         data.acceleration[i + 1] =

@@ -79,8 +79,7 @@ impl Outputs {
             ("reference.position", finite(self.reference_position.as_slice())),
             ("reference.orientation", finite(&q(&self.reference_orientation))),
             // Finite and below 1e100 (so that J*J*ᵀ cannot overflow), its eigenvalues and σ_min
-            // are finite.
-            // (NaN fails the comparison.)
+            // are finite; NaN fails the comparison.
             ("singularity.sigmaMin", self.j_star.iter().fold(true, |ok, v| ok & (v.abs() < 1e100))),
             ("baseWrench.force", finite(&self.base_wrench.as_slice()[..3])),
             ("baseWrench.torque", finite(&self.base_wrench.as_slice()[3..])),
