@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FreeFloatingServicer"
-  guid="{f4b0781a-3152-327d-a972-e2e986912d2d}"
+  guid="{c57b96c6-78c2-b29b-c06a-bb4cee695ff4}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"
@@ -346,8 +346,8 @@
       <Real unit="m/s2" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, the five-stage RK4 at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4 (docs/model.md section 3)" causality="parameter" variability="fixed">
-      <Integer min="0" max="3" start="0"/>
+    <ScalarVariable name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes (docs/model.md section 3)" causality="parameter" variability="fixed">
+      <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="integrationStep" valueReference="67" description="Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints; shorter with friction on flexible joints: docs/model.md section 7)" causality="parameter" variability="fixed">

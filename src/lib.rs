@@ -36,6 +36,7 @@ pub mod reduced;
 pub mod rnea;
 pub mod servicer;
 pub mod spatial;
+pub mod spring_modes;
 pub mod trajectory;
 pub mod trig;
 pub mod tumbling_target;

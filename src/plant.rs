@@ -11,6 +11,7 @@ use crate::friction::JointFriction;
 use crate::kinematics::{forward_kinematics, forward_velocities};
 use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
 use crate::prescribed_base::arm_forward_dynamics;
+use crate::spring_modes::SpringModes;
 
 /// Length of the flat state vector.
 pub const NX: usize = 3 + 4 + NJ + NJ + 13 + NJ;
@@ -122,6 +123,14 @@ pub enum Integrator {
     /// [`Integrator::Rk5`]'s, so on the (nearly linear) joint modes it is as accurate as RK5 —
     /// with its other fifth-order error coefficients made small (`docs/model.md` §3).
     Rk4FiveStage,
+    /// Classical RK4 with the fifth-order term of the joint springs' linear subsystem, 4
+    /// evaluations per step: on the joint modes its stability polynomial is the degree-5 Taylor
+    /// polynomial, like [`Integrator::Rk4FiveStage`]'s, at one evaluation less. The term
+    /// (h⁵/120) A⁴ k₁ (A the subsystem of [`SpringModes`] at the step's start) enters as a
+    /// forcing of the motor angles in stages 2–4, so every stage is the plant's own dynamics and
+    /// the links' momentum is conserved as by RK4 (`docs/model.md` §3). With rigid joints there
+    /// are no springs and it is RK4.
+    Rk4JointModes,
 }
 
 /// Inputs held constant over an integration step.
@@ -173,6 +182,11 @@ pub struct Plant {
     kept: Option<(StateVector, PlantInput, StateVector)>,
     /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
     integrator: Integrator,
+    /// The joint springs' linear subsystem with the configuration (c, quaternion, q) it belongs
+    /// to: computed by [`Plant::spring_modes`] or handed over by [`Plant::keep_spring_modes`]
+    /// (the controllers factor H* at the state the next step starts from). A function of the
+    /// configuration bits only, so where it came from does not change a bit of the step.
+    spring_modes: Option<([f64; 14], SpringModes)>,
 }
 
 impl Plant {
@@ -192,6 +206,7 @@ impl Plant {
             kinematics_of: None,
             kept: None,
             integrator: Integrator::Rk4,
+            spring_modes: None,
         })
     }
 
@@ -219,6 +234,7 @@ impl Plant {
     pub fn with_base(mut self, base: BaseMode) -> Self {
         self.base = base;
         self.kept = None;
+        self.spring_modes = None;
         self
     }
 
@@ -267,8 +283,7 @@ impl Plant {
     /// Forward kinematics of the configuration of `state` into the workspace, unless it already
     /// holds them (e.g. a controller sampled this state just before the integrator's first stage).
     fn ensure_kinematics(&mut self, state: &PlantState) {
-        let mut key = [0.0; 14];
-        key.copy_from_slice(&state.0.as_slice()[..14]);
+        let key = configuration_key(state);
         if self.kinematics_of != Some(key) {
             forward_kinematics(
                 &self.model,
@@ -279,6 +294,68 @@ impl Plant {
             );
             self.kinematics_of = Some(key);
         }
+    }
+
+    /// Whether [`Plant::step`] uses the joint springs' linear subsystem ([`Integrator::Rk4JointModes`]
+    /// with flexible joints), so that a caller that factors H* anyway may hand it over.
+    pub fn uses_spring_modes(&self) -> bool {
+        self.config.flexible && self.integrator == Integrator::Rk4JointModes
+    }
+
+    /// Hands over the joint springs' linear subsystem at the configuration of `state` (it must
+    /// be what [`Plant::spring_modes`] computes there, bit for bit: a controller's H* of the same
+    /// forward kinematics and CRBA); the next step from that configuration uses it.
+    pub fn keep_spring_modes(&mut self, state: &PlantState, modes: SpringModes) {
+        self.spring_modes = Some((configuration_key(state), modes));
+    }
+
+    /// The joint springs' linear subsystem at the configuration of `state`: the kept one, or from
+    /// the CRBA's H (H* free floating, H_m on a prescribed base), then kept.
+    pub fn spring_modes(&mut self, state: &PlantState) -> Result<SpringModes> {
+        let key = configuration_key(state);
+        if let Some((k, modes)) = &self.spring_modes {
+            if same_bits(k, &key) {
+                return Ok(*modes);
+            }
+        }
+        self.ensure_kinematics(state);
+        let h = crate::crba::crba(&mut self.data);
+        let not_definite = |what: &str| Error::Numerical {
+            context: "joint modes".into(),
+            reason: format!("{what} is not positive definite"),
+        };
+        let modes = match self.base {
+            BaseMode::FreeFloating => {
+                let (h_star, _) = crate::reduced::reduced_inertia(&h)?;
+                SpringModes::new(h_star.cholesky().ok_or_else(|| not_definite("H*"))?)
+            }
+            BaseMode::Prescribed => {
+                let h_m: crate::multibody::Matrix7 = crate::multibody::block(&h, 6, 6);
+                SpringModes::new(h_m.cholesky().ok_or_else(|| not_definite("H_m"))?)
+            }
+        };
+        self.spring_modes = Some((key, modes));
+        Ok(modes)
+    }
+
+    /// The motor-angle rates added to RK4's four stages that make up the fifth-order term of
+    /// `modes` ([`SpringModes::fifth_order_forcing`]: A Q w₁ + A² Q w₂) for a step of size `h`
+    /// whose first stage is `k1`. With RK4's stage k_i = A x_i + g_i, the forcing adds to the
+    /// step (h/6)(g₁ + 2g₂ + 2g₃ + g₄) + (h²/6) A(g₁ + g₂ + g₃) + (h³/12) A²(g₁ + g₂) + (h⁴/24) A³g₁
+    /// on the linear subsystem, so g₁ = 0, g₂ = 12w₂/h³, g₃ = 6w₁/h² − g₂, g₄ = −12w₁/h². The first
+    /// stage stays the derivative at the state (the kept derivative of the outputs).
+    fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [Vector7; 4] {
+        let part = |at: usize| -> Vector7 { k1.fixed_rows::<NJ>(at).into_owned() };
+        let (w1, w2) = modes.fifth_order_forcing(
+            &self.config.elasticity,
+            h,
+            &part(Q),
+            &part(THETA),
+            &part(NU + 6),
+            &part(THETA_DOT),
+        );
+        let g2 = w2 * (12.0 / h.powi(3));
+        [Vector7::zeros(), g2, w1 * (6.0 / (h * h)) - g2, w1 * (-12.0 / (h * h))]
     }
 
     /// Time derivative of the state.
@@ -393,36 +470,50 @@ impl Plant {
     /// [`Plant::integrator`] says (the reference); the base quaternion is re-normalized at the end
     /// of the step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
-        self.step_explicit(state, input, h, &RK4)
+        self.step_explicit(state, input, h, &RK4, None)
     }
 
     /// One step of size `h` of the selected [`Integrator`], inputs held constant; the base
     /// quaternion is re-normalized at the end of the step. No heap allocation.
     pub fn step(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
         match self.integrator {
-            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4),
-            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5),
-            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE),
+            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, None),
+            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, None),
+            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, None),
+            Integrator::Rk4JointModes if self.config.flexible => {
+                let modes = self.spring_modes(state).map_err(|e| diverged(e, h))?;
+                self.step_explicit(state, input, h, &RK4, Some(&modes))
+            }
+            Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, None),
         }
     }
 
-    /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant);
-    /// the base quaternion is re-normalized at the end of the step. No heap allocation.
+    /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
+    /// with the joint-mode forcing of the springs' linear subsystem `modes` if given (RK4 only:
+    /// [`Integrator::Rk4JointModes`]); the base quaternion is re-normalized at the end of the
+    /// step. No heap allocation.
     fn step_explicit<const S: usize>(
         &mut self,
         state: &mut PlantState,
         input: &PlantInput,
         h: f64,
         tableau: &Tableau<S>,
+        modes: Option<&SpringModes>,
     ) -> Result<()> {
         let x = state.0;
         let diverged = |e: Error| diverged(e, h);
         let mut k = [StateVector::zeros(); S];
+        // The stages' motor-angle forcing of the joint-mode term (RK4's stages only).
+        let mut forcing: Option<[Vector7; 4]> = None;
         for i in 0..S {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
                 self.derivative_into(state, input, &mut rest[0]).map_err(diverged)?;
+                if let Some(modes) = modes {
+                    debug_assert!(S == 4, "the joint-mode forcing is RK4's");
+                    forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
+                }
                 continue;
             }
             let mut xi = x;
@@ -432,6 +523,10 @@ impl Plant {
                 }
             }
             self.derivative_into(&PlantState(xi), input, &mut rest[0]).map_err(diverged)?;
+            if let Some(g) = &forcing {
+                let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);
+                theta_rate += g[i];
+            }
         }
         let mut next = x;
         for (ki, &b) in k.iter().zip(&tableau.b) {
@@ -468,6 +563,13 @@ impl Plant {
         }
         e - self.model.total_mass() * self.config.gravity.dot(&crate::centroidal::center_of_mass(&self.data))
     }
+}
+
+/// The configuration (c, quaternion, q) of `state`: the first 14 entries of the flat vector.
+fn configuration_key(state: &PlantState) -> [f64; 14] {
+    let mut key = [0.0; 14];
+    key.copy_from_slice(&state.0.as_slice()[..14]);
+    key
 }
 
 /// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself).

@@ -129,7 +129,12 @@ fn torque_free_motion_conserves_momentum_and_energy() {
 /// RK4 at 0.25 ms, RK5 and the five-stage RK4 at 1 ms.
 #[test]
 fn flexible_joints_conserve_momentum() {
-    for (integrator, h) in [(Integrator::Rk4, 2.5e-4f64), (Integrator::Rk5, 1e-3), (Integrator::Rk4FiveStage, 1e-3)] {
+    for (integrator, h) in [
+        (Integrator::Rk4, 2.5e-4f64),
+        (Integrator::Rk5, 1e-3),
+        (Integrator::Rk4FiveStage, 1e-3),
+        (Integrator::Rk4JointModes, 1e-3),
+    ] {
         let mut plant = Plant::new(Model::servicer(), flexible()).unwrap().with_integrator(integrator);
         // θ = q, θ̇ = q̇ at start; the link's Coriolis and centrifugal torques load the springs.
         let mut s = moving_state();
@@ -158,6 +163,7 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
         (false, Integrator::Rk5, 1e-3),
         (true, Integrator::Rk5, 5e-4),
         (true, Integrator::Rk4FiveStage, 2.5e-4),
+        (true, Integrator::Rk4JointModes, 2.5e-4),
     ] {
         let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
@@ -287,6 +293,7 @@ fn undamped_flexible_joints_conserve_energy() {
         (Integrator::Rk4, [2.5e-4f64, 1.25e-4]),
         (Integrator::Rk5, [5e-4, 2.5e-4]),
         (Integrator::Rk4FiveStage, [2.5e-4, 1.25e-4]),
+        (Integrator::Rk4JointModes, [2.5e-4, 1.25e-4]),
     ] {
         let mut drifts = Vec::new();
         for &h in &steps {

@@ -84,13 +84,14 @@ const H_REFERENCE: f64 = 6.25e-5;
 /// so it is not an automatic choice.
 #[test]
 fn integrators_meet_the_step_halving_criterion() {
-    use IntegratorChoice::{Rk4, Rk4FiveStage, Rk5};
+    use IntegratorChoice::{Rk4, Rk4FiveStage, Rk4JointModes, Rk5};
     // (integrator, step, flexible joints, whether the criterion must hold)
     let candidates = [
         (Rk4, 5e-4, true, true),
         (Rk4, 1e-3, true, false),
         (Rk5, 1e-3, true, true),
         (Rk4FiveStage, 1e-3, true, true),
+        (Rk4JointModes, 1e-3, true, true),
         (Rk4, 1e-3, false, true),
     ];
     let mut failures = Vec::new();
@@ -122,16 +123,16 @@ fn integrators_meet_the_step_halving_criterion() {
 }
 
 /// The automatic choice is the cheapest that the criterion test above accepts: RK4 at 1 ms with
-/// rigid joints (4 evaluations per period), the five-stage RK4 at 1 ms with flexible joints (5,
-/// where RK5 needs 6 and RK4 0.5 ms: 8).
+/// rigid joints (4 evaluations per period), RK4 with the joint-mode term at 1 ms with flexible
+/// joints (4 and the term, where the five-stage RK4 needs 5, RK5 6 and RK4 0.5 ms: 8).
 #[test]
 fn the_automatic_choice() {
-    use free_floating_servicer::plant::Integrator::{Rk4, Rk4FiveStage};
+    use free_floating_servicer::plant::Integrator::{Rk4, Rk4JointModes};
     use ControllerKind::{External, InverseDynamics, JacobianTranspose};
     for (controller, flexible, method) in [
-        (JacobianTranspose, true, Rk4FiveStage),
-        (InverseDynamics, true, Rk4FiveStage),
-        (External, true, Rk4FiveStage),
+        (JacobianTranspose, true, Rk4JointModes),
+        (InverseDynamics, true, Rk4JointModes),
+        (External, true, Rk4JointModes),
         (JacobianTranspose, false, Rk4),
         (InverseDynamics, false, Rk4),
         (External, false, Rk4),
@@ -182,11 +183,8 @@ fn joint_modes_of_the_default_arm() {
     let l = mass.cholesky().expect("M is positive definite").unpack();
     let l_inv = l.try_inverse().unwrap();
     let a = l_inv * stiffness * l_inv.transpose();
-    let mut hz: Vec<f64> = a
-        .symmetric_eigenvalues()
-        .iter()
-        .map(|w2| w2.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
-        .collect();
+    let mut hz: Vec<f64> =
+        a.symmetric_eigenvalues().iter().map(|w2| w2.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)).collect();
     hz.sort_by(f64::total_cmp);
     println!("joint modes at q0 (Hz): {}", hz.iter().map(|f| format!("{f:.1}")).collect::<Vec<_>>().join(", "));
     // Seven rigid modes (motor and link turning together) and seven joint modes.

@@ -70,7 +70,7 @@ fn plant_steps_do_not_allocate_with_any_integrator() {
     let probe = std::hint::black_box(vec![0u8; 16]);
     assert_eq!(thread_allocations(), before + 1, "the counting allocator missed an allocation");
     drop(probe);
-    for integrator in [Integrator::Rk4, Integrator::Rk5, Integrator::Rk4FiveStage] {
+    for integrator in [Integrator::Rk4, Integrator::Rk5, Integrator::Rk4FiveStage, Integrator::Rk4JointModes] {
         for flexible in [false, true] {
             let config = PlantConfig { flexible, ..ServicerParameters::default().plant_config() };
             let mut plant = Plant::new(Model::servicer(), config).unwrap().with_integrator(integrator);

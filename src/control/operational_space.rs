@@ -2,7 +2,7 @@
 //! Λ (eq. 10, regularized near singularities), the dynamically consistent null-space
 //! projection of eq. 8–9, and σ_min(J*).
 
-use nalgebra::{Cholesky, Matrix6, SMatrix, Vector6, U6};
+use nalgebra::{Cholesky, Matrix6, SMatrix, Vector6, U6, U7};
 
 use crate::error::{Error, Result};
 use crate::multibody::{Matrix6x7, Matrix7, Vector7};
@@ -52,6 +52,9 @@ pub struct OperationalSpace {
     lambda_inv_factor: Cholesky<f64, U6>,
     /// The Tikhonov term used (0 away from singularities).
     pub regularization: f64,
+    /// Cholesky factor of H*, which the plant's joint-mode term uses too
+    /// ([`crate::plant::Plant::keep_spring_modes`]).
+    pub h_star_factor: Cholesky<f64, U7>,
 }
 
 impl OperationalSpace {
@@ -80,7 +83,14 @@ impl OperationalSpace {
                 context: "operational space".into(), reason: "Λ⁻¹ is not positive semi-definite".into()
             }
         })?;
-        Ok(Self { j_star: reduced.j_star, h_inv_jt, lambda_inv, lambda_inv_factor, regularization })
+        Ok(Self {
+            j_star: reduced.j_star,
+            h_inv_jt,
+            lambda_inv,
+            lambda_inv_factor,
+            regularization,
+            h_star_factor: chol_h,
+        })
     }
 
     /// `Λ x` (regularized near singularities).

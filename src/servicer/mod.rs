@@ -50,6 +50,7 @@ use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
 use crate::plant::{BaseMode, Plant, PlantInput, PlantState};
 use crate::reduced::reduced_dynamics;
 use crate::rnea::rnea;
+use crate::spring_modes::SpringModes;
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
 
 /// At most this many integration steps in one call to [`Servicer::advance`] (about 4 s of
@@ -531,6 +532,15 @@ impl Servicer {
         let jac = flange_jacobian(&plant.data);
         let reduced = reduced_dynamics(&h, &jac)?;
         let os = OperationalSpace::new(&reduced)?;
+        // The next plant step starts from this configuration (free floating, the sampled state is
+        // the grid state): its joint-mode term takes H* from here rather than factor it again.
+        if plant.uses_spring_modes() {
+            match self.params.base {
+                BaseMode::FreeFloating => plant.keep_spring_modes(&s, SpringModes::new(os.h_star_factor)),
+                // The plant's arm sees H_m there, not the controller's H*.
+                BaseMode::Prescribed => {}
+            }
+        }
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
             self.messages.push(format!(

@@ -64,7 +64,7 @@ impl TrajectoryMode {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IntegratorChoice {
     /// 0: the cheapest method that meets the accuracy criterion at its automatic step: RK4 at
-    /// 1 ms with rigid joints, the five-stage RK4 at 1 ms with flexible joints.
+    /// 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints.
     Automatic = 0,
     /// 1: classical RK4, the reference.
     Rk4 = 1,
@@ -72,6 +72,9 @@ pub enum IntegratorChoice {
     Rk5 = 2,
     /// 3: the five-stage fourth-order method of `docs/model.md` §3 (automatic step 1 ms).
     Rk4FiveStage = 3,
+    /// 4: RK4 with the fifth-order term of the linearized joint modes (`docs/model.md` §3;
+    /// automatic step 1 ms).
+    Rk4JointModes = 4,
 }
 
 impl IntegratorChoice {
@@ -81,10 +84,11 @@ impl IntegratorChoice {
             1 => Ok(Self::Rk4),
             2 => Ok(Self::Rk5),
             3 => Ok(Self::Rk4FiveStage),
+            4 => Ok(Self::Rk4JointModes),
             other => Err(Error::invalid(
                 "integrator",
                 other,
-                "expected 0 (automatic), 1 (RK4), 2 (RK5) or 3 (five-stage RK4)",
+                "expected 0 (automatic), 1 (RK4), 2 (RK5), 3 (five-stage RK4) or 4 (RK4 with the joint-mode term)",
             )),
         }
     }
@@ -276,8 +280,8 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             })
             .fixed()
             .start(0)
-            .range(0.0, 3.0)
-            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, the five-stage RK4 at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4 (docs/model.md section 3)"),
+            .range(0.0, 4.0)
+            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes (docs/model.md section 3)"),
         Var::real("integrationStep", |p: &P, _| p.integration_step)
             .set_real(|p, _, v| p.integration_step = v)
             .fixed()
@@ -421,11 +425,13 @@ impl ServicerParameters {
             IntegratorChoice::Rk4 => Integrator::Rk4,
             IntegratorChoice::Rk5 => Integrator::Rk5,
             IntegratorChoice::Rk4FiveStage => Integrator::Rk4FiveStage,
-            // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else the
-            // five-stage RK4 at 1 ms (5), cheaper than RK5 at 1 ms (6) or RK4 at 0.5 ms (8).
+            IntegratorChoice::Rk4JointModes => Integrator::Rk4JointModes,
+            // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else RK4 with
+            // the joint-mode term at 1 ms (4 and the term), cheaper than the five-stage RK4 at
+            // 1 ms (5), RK5 at 1 ms (6) or RK4 at 0.5 ms (8).
             IntegratorChoice::Automatic => match self.rk4_step() {
                 AUTO_STEP => Integrator::Rk4,
-                _ => Integrator::Rk4FiveStage,
+                _ => Integrator::Rk4JointModes,
             },
         }
     }
@@ -450,7 +456,7 @@ impl ServicerParameters {
         }
         let auto = match self.effective_integrator() {
             Integrator::Rk4 => self.rk4_step(),
-            Integrator::Rk5 | Integrator::Rk4FiveStage => AUTO_STEP,
+            Integrator::Rk5 | Integrator::Rk4FiveStage | Integrator::Rk4JointModes => AUTO_STEP,
         };
         // Never longer than the control period.
         let auto = auto.min(self.control_period);
