@@ -152,8 +152,12 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         "plant_1ms_rk4_1x" => ("plant over 1 ms, flexible: RK4, 1 × 1 ms", plant_1ms(Integrator::Rk4, 1)),
         "plant_1ms_rk5_1x" => ("plant over 1 ms, flexible: RK5, 1 × 1 ms", plant_1ms(Integrator::Rk5, 1)),
         "plant_1ms_rk4_5stage_1x" => (
-            "plant over 1 ms, flexible: five-stage RK4, 1 × 1 ms (the automatic choice)",
+            "plant over 1 ms, flexible: five-stage RK4, 1 × 1 ms (the former automatic choice)",
             plant_1ms(Integrator::Rk4FiveStage, 1),
+        ),
+        "plant_1ms_rk4_joint_modes_1x" => (
+            "plant over 1 ms, flexible: RK4 with the joint-mode term, 1 × 1 ms (the automatic choice; H* from the plant's own CRBA)",
+            plant_1ms(Integrator::Rk4JointModes, 1),
         ),
         "period_external_rigid" => {
             ("1 ms control period, external torques, rigid", period(ControllerKind::External, false))
@@ -225,7 +229,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 24] = [
+const WORKLOADS: [&str; 25] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -240,6 +244,7 @@ const WORKLOADS: [&str; 24] = [
     "plant_1ms_rk4_1x",
     "plant_1ms_rk5_1x",
     "plant_1ms_rk4_5stage_1x",
+    "plant_1ms_rk4_joint_modes_1x",
     "period_external_rigid",
     "period_external_flexible",
     "period_jt_rigid",

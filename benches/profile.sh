@@ -12,7 +12,7 @@ command -v valgrind >/dev/null || { echo "valgrind is needed (apt-get install va
 cargo bench --bench kernels --no-run 2>/dev/null
 bin=$(ls -t target/release/deps/kernels-* | grep -v '\.d$' | head -1)
 all=(forward_kinematics forward_dynamics aba crba rnea jacobian reduced operational_space
-     plant_step_flexible plant_1ms_rk4_2x plant_1ms_rk4_1x plant_1ms_rk5_1x plant_1ms_rk4_5stage_1x
+     plant_step_flexible plant_1ms_rk4_2x plant_1ms_rk4_1x plant_1ms_rk5_1x plant_1ms_rk4_5stage_1x plant_1ms_rk4_joint_modes_1x
      period_external_rigid period_external_flexible period_jt_rigid period_jt_flexible
      period_id_rigid period_id_flexible outputs do_step_1ms do_step_1ms_new_torque)
 [ $# -gt 0 ] && all=("$@")

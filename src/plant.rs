@@ -326,7 +326,7 @@ impl Plant {
         };
         let modes = match self.base {
             BaseMode::FreeFloating => {
-                let (h_star, _) = crate::reduced::reduced_inertia(&h)?;
+                let h_star = crate::reduced::reduced_inertia(&h)?;
                 SpringModes::new(h_star.cholesky().ok_or_else(|| not_definite("H*"))?)
             }
             BaseMode::Prescribed => {

@@ -104,16 +104,15 @@ pub fn base_momentum(data: &Data) -> Vector6<f64> {
     data.base_subspace.transpose() * momentum(data)
 }
 
-/// The joint-space inertia of the free-floating arm, `H* = H_m − H_bmᵀ H_b⁻¹ H_bm` (eq. 2), and
-/// the base coupling `H_b⁻¹ H_bm`, of the mass matrix `h`: what [`reduced_dynamics`] and the
-/// plant's linearized joint modes ([`crate::spring_modes`]) share.
-pub fn reduced_inertia(h: &Matrix13) -> Result<(Matrix7, SMatrix<f64, 6, 7>)> {
-    let (h_star, coupling, _, _) = eliminate_base(h)?;
-    Ok((h_star, coupling))
+/// H* = H_m − H_bmᵀ H_b⁻¹ H_bm (eq. 2) of the mass matrix `h` alone, for the plant's joint-mode
+/// term ([`crate::spring_modes`]) when no controller has factored it: [`reduced_dynamics`]
+/// with a zero flange Jacobian (J* is then zero; H* does not depend on it).
+pub fn reduced_inertia(h: &Matrix13) -> Result<Matrix7> {
+    Ok(reduced_dynamics(h, &Matrix6x13::zeros())?.h_star)
 }
 
-/// H*, H_b⁻¹ H_bm, H_bm and the factor of H_b.
-fn eliminate_base(h: &Matrix13) -> Result<(Matrix7, SMatrix<f64, 6, 7>, SMatrix<f64, 6, 7>, BaseFactor)> {
+/// Eliminates the base from eq. 1 given the mass matrix `h` and the flange Jacobian `jacobian`.
+pub fn reduced_dynamics(h: &Matrix13, jacobian: &Matrix6x13) -> Result<ReducedDynamics> {
     let hb: Matrix6<f64> = block(h, 0, 0);
     let hbm: SMatrix<f64, 6, 7> = block(h, 0, 6);
     let hm: Matrix7 = block(h, 6, 6);
@@ -122,6 +121,8 @@ fn eliminate_base(h: &Matrix13) -> Result<(Matrix7, SMatrix<f64, 6, 7>, SMatrix<
         reason: "base inertia H_b is not positive definite".into(),
     })?;
     let coupling = chol.solve::<7>(&hbm);
+    let jb: Matrix6<f64> = block(jacobian, 0, 0);
+    let jm: Matrix6x7 = block(jacobian, 0, 6);
     // H* = H_m − H_bmᵀ (H_b⁻¹ H_bm), its lower triangle by dot products of columns, mirrored:
     // exactly symmetric for Cholesky and eigen-solvers.
     let mut h_star = hm;
@@ -134,14 +135,6 @@ fn eliminate_base(h: &Matrix13) -> Result<(Matrix7, SMatrix<f64, 6, 7>, SMatrix<
             h_star[(j, i)] = v;
         }
     }
-    Ok((h_star, coupling, hbm, chol))
-}
-
-/// Eliminates the base from eq. 1 given the mass matrix `h` and the flange Jacobian `jacobian`.
-pub fn reduced_dynamics(h: &Matrix13, jacobian: &Matrix6x13) -> Result<ReducedDynamics> {
-    let (h_star, coupling, hbm, chol) = eliminate_base(h)?;
-    let jb: Matrix6<f64> = block(jacobian, 0, 0);
-    let jm: Matrix6x7 = block(jacobian, 0, 6);
     Ok(ReducedDynamics {
         h_star,
         j_star: jm - jb * coupling,

@@ -70,3 +70,53 @@ impl SpringModes {
         (w1, w2)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::multibody::Matrix7;
+    use nalgebra::{DMatrix, DVector};
+
+    /// The forcing reproduces (h⁵/120) A⁴ k₁ of the explicit 28×28 subsystem matrix to round-off,
+    /// for a full SPD M and joint parameters that differ per joint (damping included, D ≠ 0).
+    #[test]
+    fn forcing_is_the_fifth_order_term() {
+        let x = Matrix7::from_fn(|i, j| ((i * 7 + j) as f64 * 0.37).sin());
+        let m = x * x.transpose() + Matrix7::identity() * 0.5;
+        let el = JointElasticity {
+            stiffness: Vector7::from_fn(|i, _| 1.0e4 + 2.0e3 * i as f64),
+            damping: Vector7::from_fn(|i, _| 8.0 + 3.0 * i as f64),
+            motor_inertia: Vector7::from_fn(|i, _| 0.1 + 0.02 * i as f64),
+        };
+        let modes = SpringModes::new(m.cholesky().unwrap());
+        let n = m.try_inverse().unwrap();
+        let (k, d, b) = (Matrix7::from_diagonal(&el.stiffness), Matrix7::from_diagonal(&el.damping), {
+            Matrix7::from_diagonal(&el.motor_inertia.map(|v| 1.0 / v))
+        });
+        // Rows and columns (q, θ, q̇, θ̇).
+        let mut a = DMatrix::<f64>::zeros(28, 28);
+        let mut put = |r: usize, c: usize, blk: &Matrix7| a.view_mut((7 * r, 7 * c), (7, 7)).copy_from(blk);
+        put(0, 2, &Matrix7::identity());
+        put(1, 3, &Matrix7::identity());
+        put(2, 0, &(-n * k));
+        put(2, 1, &(n * k));
+        put(2, 2, &(-n * d));
+        put(2, 3, &(n * d));
+        put(3, 0, &(b * k));
+        put(3, 1, &(-b * k));
+        put(3, 2, &(b * d));
+        put(3, 3, &(-b * d));
+        let state = DVector::from_fn(28, |i, _| 1e-3 * ((i as f64) * 1.3).cos());
+        let k1 = &a * &state;
+        let h: f64 = 1e-3;
+        let expected = &a * &a * &a * &a * &k1 * (h.powi(5) / 120.0);
+        let part = |v: &DVector<f64>, r: usize| Vector7::from_fn(|i, _| v[7 * r + i]);
+        let (w1, w2) = modes.fifth_order_forcing(&el, h, &part(&k1, 0), &part(&k1, 1), &part(&k1, 2), &part(&k1, 3));
+        let inject = |w: &Vector7| DVector::from_fn(28, |i, _| if (7..14).contains(&i) { w[i - 7] } else { 0.0 });
+        let got = &a * inject(&w1) + &a * &a * inject(&w2);
+        let err = (&got - &expected).amax() / expected.amax();
+        // The same sums in another order: round-off, a few ulp of the largest term (measured 5e-16).
+        assert!(err < 1e-14, "relative difference {err:e}");
+        assert!(expected.amax() > 0.0);
+    }
+}

@@ -17,6 +17,14 @@ pub const SINGULARITY_THRESHOLD: f64 = 0.02;
 /// default arm, the order of its translational inertia), so torques stay bounded.
 pub const MAX_REGULARIZATION: f64 = 1e-3;
 
+/// The Cholesky factor of H* (an error if H* is not positive definite).
+pub fn h_star_factor(reduced: &ReducedDynamics) -> Result<Cholesky<f64, U7>> {
+    reduced.h_star.cholesky().ok_or_else(|| Error::Numerical {
+        context: "operational space".into(),
+        reason: "H* is not positive definite".into(),
+    })
+}
+
 /// Smooth singularity measure of J* (see [`SINGULARITY_THRESHOLD`]).
 pub fn singularity_measure(j_star: &Matrix6x7) -> f64 {
     let jjt = gram(&j_star.transpose());
@@ -52,17 +60,16 @@ pub struct OperationalSpace {
     lambda_inv_factor: Cholesky<f64, U6>,
     /// The Tikhonov term used (0 away from singularities).
     pub regularization: f64,
-    /// Cholesky factor of H*, which the plant's joint-mode term uses too
-    /// ([`crate::plant::Plant::keep_spring_modes`]).
-    pub h_star_factor: Cholesky<f64, U7>,
 }
 
 impl OperationalSpace {
     pub fn new(reduced: &ReducedDynamics) -> Result<Self> {
-        let chol_h = reduced.h_star.cholesky().ok_or_else(|| Error::Numerical {
-            context: "operational space".into(),
-            reason: "H* is not positive definite".into(),
-        })?;
+        Self::from_factor(reduced, &h_star_factor(reduced)?)
+    }
+
+    /// [`OperationalSpace::new`] with the Cholesky factor of H* given ([`h_star_factor`]), so
+    /// that a caller that needs the factor too (the plant's joint-mode term) factors H* once.
+    pub fn from_factor(reduced: &ReducedDynamics, chol_h: &Cholesky<f64, U7>) -> Result<Self> {
         // With H* = L Lᵀ and Y = L⁻¹ J*ᵀ: Λ⁻¹ = YᵀY (exactly symmetric) and H*⁻¹ J*ᵀ = L⁻ᵀ Y.
         let l = chol_h.l_dirty();
         let mut y = reduced.j_star.transpose();
@@ -83,14 +90,7 @@ impl OperationalSpace {
                 context: "operational space".into(), reason: "Λ⁻¹ is not positive semi-definite".into()
             }
         })?;
-        Ok(Self {
-            j_star: reduced.j_star,
-            h_inv_jt,
-            lambda_inv,
-            lambda_inv_factor,
-            regularization,
-            h_star_factor: chol_h,
-        })
+        Ok(Self { j_star: reduced.j_star, h_inv_jt, lambda_inv, lambda_inv_factor, regularization })
     }
 
     /// `Λ x` (regularized near singularities).

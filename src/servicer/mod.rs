@@ -39,7 +39,7 @@ pub use parameters::{
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 use crate::control::{
-    drift_acceleration, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
+    drift_acceleration, h_star_factor, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
     wrench_acceleration, ControlContext, ControlLaw, OperationalSpace,
 };
 use crate::crba::crba;
@@ -531,12 +531,13 @@ impl Servicer {
         let h = crba(&mut plant.data);
         let jac = flange_jacobian(&plant.data);
         let reduced = reduced_dynamics(&h, &jac)?;
-        let os = OperationalSpace::new(&reduced)?;
+        let h_star = h_star_factor(&reduced)?;
+        let os = OperationalSpace::from_factor(&reduced, &h_star)?;
         // The next plant step starts from this configuration (free floating, the sampled state is
         // the grid state): its joint-mode term takes H* from here rather than factor it again.
         if plant.uses_spring_modes() {
             match self.params.base {
-                BaseMode::FreeFloating => plant.keep_spring_modes(&s, SpringModes::new(os.h_star_factor)),
+                BaseMode::FreeFloating => plant.keep_spring_modes(&s, SpringModes::new(h_star)),
                 // The plant's arm sees H_m there, not the controller's H*.
                 BaseMode::Prescribed => {}
             }
