@@ -192,3 +192,73 @@ fn joint_modes_of_the_default_arm() {
     assert!(hz[7] > 30.0 && hz[13] < 145.0, "the joint modes left the documented 32–141 Hz: {hz:?}");
     assert!(p.elasticity.damping.iter().zip(k.iter()).all(|(d, k)| (d / k - 1e-3).abs() < 1e-15));
 }
+
+/// On the joint modes the joint-mode term makes RK4's one-step map the degree-5 Taylor
+/// polynomial of the flow, the five-stage method's: one 1 ms step of the real plant from rest
+/// with the springs deflected by 10 µrad, against RK4 at 1/64 ms as the exact flow. On linear
+/// dynamics the two maps are the same polynomial; what separates their errors is the motion's
+/// nonlinearity, which grows with the deflection (measured 0.1 % of the error at 10 µrad, 1.1 %
+/// at 0.1 mrad, 11 % at 1 mrad), so they must agree to 1 % here. RK4's error is ≥ 5× larger (its
+/// polynomial stops at z⁴/24; measured 14×).
+#[test]
+fn joint_mode_term_gives_the_five_stage_polynomial() {
+    use free_floating_servicer::multibody::Vector7;
+    use free_floating_servicer::plant::{Integrator, Plant, PlantInput, PlantState};
+    use nalgebra::Vector3;
+
+    let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::default() };
+    let mut s0 = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), p.q0);
+    let theta = p.q0 + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-5;
+    s0.set_theta(&theta, &Vector7::zeros());
+    let input = PlantInput::default();
+    let step = |integrator: Integrator, h: f64, n: usize| {
+        let mut plant = Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(integrator);
+        let mut s = s0;
+        for _ in 0..n {
+            plant.step(&mut s, &input, h).unwrap();
+        }
+        s.0
+    };
+    let exact = step(Integrator::Rk4, 1e-3 / 64.0, 64);
+    let error = |integrator| (step(integrator, 1e-3, 1) - exact).norm();
+    let (joint_modes, five_stage, rk4) =
+        (error(Integrator::Rk4JointModes), error(Integrator::Rk4FiveStage), error(Integrator::Rk4));
+    println!("one 1 ms step from deflected springs: error {joint_modes:.4e} (joint-mode term), {five_stage:.4e} (five-stage), {rk4:.4e} (RK4)");
+    assert!((joint_modes - five_stage).abs() < 1e-2 * five_stage, "{joint_modes:e} vs {five_stage:e}");
+    assert!(rk4 > 5.0 * joint_modes, "RK4 {rk4:e} vs {joint_modes:e}");
+}
+
+/// H* handed over by a controller (the servicer's Jacobian-transpose and inverse-dynamics laws
+/// factor it at the state the step starts from) gives the same bits as the plant's own CRBA and
+/// factorization: where the factor came from does not change the trajectory.
+#[test]
+fn a_handed_over_h_star_changes_no_bit() {
+    use free_floating_servicer::control::h_star_factor;
+    use free_floating_servicer::crba::crba;
+    use free_floating_servicer::jacobian::flange_jacobian;
+    use free_floating_servicer::kinematics::forward_kinematics;
+    use free_floating_servicer::multibody::{Data, Vector13, Vector7};
+    use free_floating_servicer::plant::{Integrator, Plant, PlantInput, PlantState};
+    use free_floating_servicer::reduced::reduced_dynamics;
+    use free_floating_servicer::spring_modes::SpringModes;
+    use nalgebra::Vector3;
+
+    let p = ServicerParameters::default();
+    let mut s =
+        PlantState::at_rest(Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), p.q0);
+    s.set_nu(&Vector13::from_fn(|i, _| 0.3 * ((i as f64) * 0.7).sin()));
+    s.set_theta(&(p.q0 + Vector7::repeat(2e-3)), &Vector7::repeat(0.1));
+    let input = PlantInput { motor_torque: Vector7::repeat(0.5), ..PlantInput::default() };
+    let new_plant =
+        || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
+    let (mut own, mut handed) = (new_plant(), new_plant());
+    let mut data = Data::default();
+    forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
+    let reduced = reduced_dynamics(&crba(&mut data), &flange_jacobian(&data)).unwrap();
+    handed.keep_spring_modes(&s, SpringModes::new(h_star_factor(&reduced).unwrap()));
+    let (mut a, mut b) = (s, s);
+    own.step(&mut a, &input, 1e-3).unwrap();
+    handed.step(&mut b, &input, 1e-3).unwrap();
+    assert!(a.0.iter().zip(b.0.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{:?}", a.0 - b.0);
+    assert_ne!(a.0, s.0);
+}
