@@ -156,7 +156,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             plant_1ms(Integrator::Rk4FiveStage, 1),
         ),
         "plant_1ms_rk4_joint_modes_1x" => (
-            "plant over 1 ms, flexible: RK4 with the joint-mode term, 1 × 1 ms (the automatic choice; H* from the plant's own CRBA)",
+            "plant over 1 ms, flexible: RK4 with the joint-mode term, 1 × 1 ms (the automatic choice; the same start every call, so H* is factored once and kept, as when a controller hands it over)",
             plant_1ms(Integrator::Rk4JointModes, 1),
         ),
         "period_external_rigid" => {

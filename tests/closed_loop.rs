@@ -422,8 +422,8 @@ fn singular_configuration_gives_finite_torques() {
 }
 
 /// docs/model.md §3: halving the internal step changes every output by < 1e-8 of its scale (1 m,
-/// 1 rad, 1 N·m) over the default 12 s run, for the automatic steps (1 ms rigid, 0.5 ms
-/// flexible), both impedance controllers.
+/// 1 rad, 1 N·m) over the default 12 s run, for the automatic choice (1 ms: RK4 with rigid
+/// joints, RK4 with the joint-mode term with flexible joints), both impedance controllers.
 #[test]
 fn automatic_integration_step_is_converged() {
     for (controller, flexible) in [

@@ -6,7 +6,7 @@
 //! [`Servicer::clone`] and [`Servicer::save`] / [`Servicer::load`] save and restore the complete
 //! state.
 //!
-//! **Time grid.** The plant is integrated (RK4, RK5 or the five-stage RK4, `docs/model.md` §3) on the grid t_j = j·h
+//! **Time grid.** The plant is integrated (RK4, RK5, the five-stage RK4 or RK4 with the joint-mode term, `docs/model.md` §3) on the grid t_j = j·h
 //! from the start (h the integration step, a divisor of the control period T). The controller samples state and
 //! inputs at t_k = k·T and holds its torque (zero-order hold) until t_{k+1}; the flange wrench
 //! input `Fe` is sampled the same way at every grid point.
