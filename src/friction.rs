@@ -74,6 +74,16 @@ impl JointFriction {
         Vector7::from_fn(|i, _| self.coulomb[i] * (rate[i] * inv_vs).tanh() + self.viscous[i] * rate[i])
     }
 
+    /// Slope dτ_f/dv = F_c (1 − tanh²(v/v_s))/v_s + F_v (N·m·s/rad) at rates `rate`: the damping
+    /// the friction adds to the rate dynamics there (`docs/model.md` §3, the joint-mode term).
+    pub fn slope(&self, rate: &Vector7) -> Vector7 {
+        let inv_vs = 1.0 / self.smoothing_velocity;
+        Vector7::from_fn(|i, _| {
+            let t = (rate[i] * inv_vs).tanh();
+            self.coulomb[i] * (1.0 - t * t) * inv_vs + self.viscous[i]
+        })
+    }
+
     /// Largest slope dτ_f/dv at v = 0 over the joints, F_c/v_s + F_v (N·m·s/rad): the stiffness
     /// the regularization adds to the rate dynamics of a joint.
     pub fn max_slope(&self) -> Vector7 {
@@ -96,6 +106,29 @@ mod tests {
             coulomb: Vector7::from([1.0, 0.8, 0.6, 0.5, 0.3, 0.2, 0.1]),
             viscous: Vector7::from([0.2, 0.0, 0.1, 0.0, 0.05, 0.0, 0.01]),
             smoothing_velocity: 0.01,
+        }
+    }
+
+    /// The slope is the derivative of the torque: central differences with a step e = 1e-6 v_s,
+    /// at rates inside and well outside the regularization. Their truncation error is ~(e/v_s)² =
+    /// 1e-12 of the slope, their rounding ~2e-16·|τ|/e ≈ 2e-8 N·m·s/rad; the bound is 1e-7 of
+    /// max(slope, 1 N·m·s/rad).
+    #[test]
+    fn slope_is_the_derivative_of_the_torque() {
+        let f = some();
+        for v in [-0.05, -0.003, 0.0, 0.004, 0.02, 1.5] {
+            let rate = Vector7::repeat(v);
+            let e = 1e-6 * f.smoothing_velocity;
+            let fd = (f.torque(&rate.add_scalar(e)) - f.torque(&rate.add_scalar(-e))) / (2.0 * e);
+            let slope = f.slope(&rate);
+            for i in 0..7 {
+                assert!(
+                    (fd[i] - slope[i]).abs() <= 1e-7 * slope[i].abs().max(1.0),
+                    "v = {v}, joint {i}: {} vs {}",
+                    fd[i],
+                    slope[i]
+                );
+            }
         }
     }
 

@@ -338,24 +338,37 @@ impl Plant {
         Ok(modes)
     }
 
-    /// The motor-angle rates added to RK4's four stages that make up the fifth-order term of
-    /// `modes` ([`SpringModes::fifth_order_forcing`]: A Q w₁ + A² Q w₂) for a step of size `h`
-    /// whose first stage is `k1`. With RK4's stage k_i = A x_i + g_i, the forcing adds to the
-    /// step (h/6)(g₁ + 2g₂ + 2g₃ + g₄) + (h²/6) A(g₁ + g₂ + g₃) + (h³/12) A²(g₁ + g₂) + (h⁴/24) A³g₁
-    /// on the linear subsystem, so g₁ = 0, g₂ = 12w₂/h³, g₃ = 6w₁/h² − g₂, g₄ = −12w₁/h². The first
-    /// stage stays the derivative at the state (the kept derivative of the outputs).
-    fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [Vector7; 4] {
+    /// The motor forcing added to RK4's four stages (rates of the motor angles, motor
+    /// accelerations) that makes up the fifth-order term of `modes`
+    /// ([`SpringModes::fifth_order_forcing`]: Q w₀ + P u₀ + A Q w₁ + A² Q w₂) for a step of size `h`
+    /// whose first stage is `k1`. With RK4's stages k_i = A x_i + g_i, a forcing adds to the step
+    /// (h/6)(g₁ + 2g₂ + 2g₃ + g₄) + (h²/6) A(g₁ + g₂ + g₃) + (h³/12) A²(g₁ + g₂) + (h⁴/24) A³g₁ on the
+    /// linear subsystem, so g₁ = 0, g₂ = 12 Q w₂/h³, g₃ = 6 Q w₁/h² − g₂ and
+    /// g₄ = 6 (Q w₀ + P u₀)/h − 12 Q w₁/h². The first stage stays the derivative at the state (the
+    /// kept derivative of the outputs).
+    fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [StageForcing; 4] {
         let part = |at: usize| -> Vector7 { k1.fixed_rows::<NJ>(at).into_owned() };
-        let (w1, w2) = modes.fifth_order_forcing(
+        let theta_dot = part(THETA);
+        // docs/model.md §7: the motors' friction slope at the start (exactly zero without friction).
+        let slope = if self.friction_active { self.friction.slope(&theta_dot) } else { Vector7::zeros() };
+        let f = modes.fifth_order_forcing(
             &self.config.elasticity,
+            &slope,
             h,
             &part(Q),
-            &part(THETA),
+            &theta_dot,
             &part(NU + 6),
             &part(THETA_DOT),
         );
+        let [w0, w1, w2] = f.rate;
         let g2 = w2 * (12.0 / h.powi(3));
-        [Vector7::zeros(), g2, w1 * (6.0 / (h * h)) - g2, w1 * (-12.0 / (h * h))]
+        let zero = Vector7::zeros();
+        [
+            StageForcing { rate: zero, acceleration: zero },
+            StageForcing { rate: g2, acceleration: zero },
+            StageForcing { rate: w1 * (6.0 / (h * h)) - g2, acceleration: zero },
+            StageForcing { rate: w0 * (6.0 / h) - w1 * (12.0 / (h * h)), acceleration: f.acceleration * (6.0 / h) },
+        ]
     }
 
     /// Time derivative of the state.
@@ -504,7 +517,7 @@ impl Plant {
         let diverged = |e: Error| diverged(e, h);
         let mut k = [StateVector::zeros(); S];
         // The stages' motor-angle forcing of the joint-mode term (RK4's stages only).
-        let mut forcing: Option<[Vector7; 4]> = None;
+        let mut forcing: Option<[StageForcing; 4]> = None;
         for i in 0..S {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
@@ -525,7 +538,9 @@ impl Plant {
             self.derivative_into(&PlantState(xi), input, &mut rest[0]).map_err(diverged)?;
             if let Some(g) = &forcing {
                 let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);
-                theta_rate += g[i];
+                theta_rate += g[i].rate;
+                let mut theta_acceleration = rest[0].fixed_rows_mut::<NJ>(THETA_DOT);
+                theta_acceleration += g[i].acceleration;
             }
         }
         let mut next = x;
@@ -563,6 +578,14 @@ impl Plant {
         }
         e - self.model.total_mass() * self.config.gravity.dot(&crate::centroidal::center_of_mass(&self.data))
     }
+}
+
+/// What [`Integrator::Rk4JointModes`] adds to one RK4 stage: to the rates of the motor angles
+/// (the θ rows of the stage) and to the motor accelerations (the θ̇ rows).
+#[derive(Clone, Copy, Debug)]
+struct StageForcing {
+    rate: Vector7,
+    acceleration: Vector7,
 }
 
 /// The configuration (c, quaternion, q) of `state`: the first 14 entries of the flat vector.

@@ -2,13 +2,14 @@
 //! flexible-joint model with the link inertia held,
 //!
 //! ```text
-//! M q̈ = τ_J,   B θ̈ = −τ_J,   τ_J = K(θ − q) + D(θ̇ − q̇),
+//! M q̈ = τ_J,   B θ̈ = −τ_J − F θ̇,   τ_J = K(θ − q) + D(θ̇ − q̇),
 //! ```
 //!
-//! M = H* (eq. 2) with a free-floating base, H_m with a prescribed one. Its joint modes (32–141 Hz
-//! for the default arm) are what an RK4 step of 1 ms misses: RK4's stability polynomial stops at
-//! z⁴/24. [`SpringModes::fifth_order_forcing`] gives the missing term z⁵/120 as a forcing of the
-//! motor angles, which [`crate::plant::Integrator::Rk4JointModes`] adds to RK4's stages.
+//! M = H* (eq. 2) with a free-floating base, H_m with a prescribed one, F the slope of the motor
+//! friction at the step's start (§7; zero without friction). Its joint modes (32–141 Hz for the
+//! default arm) are what an RK4 step of 1 ms misses: RK4's stability polynomial stops at z⁴/24.
+//! [`SpringModes::fifth_order_forcing`] gives the missing term z⁵/120 as a forcing of the motors,
+//! which [`crate::plant::Integrator::Rk4JointModes`] adds to RK4's stages.
 
 use nalgebra::{Cholesky, U7};
 
@@ -21,6 +22,20 @@ pub struct SpringModes {
     link_inertia: Cholesky<f64, U7>,
 }
 
+/// Rows (q, θ, q̇, θ̇) of a vector of the subsystem.
+type Rows = (Vector7, Vector7, Vector7, Vector7);
+
+/// A forcing of the motors: rates of the motor angles (the θ rows) of orders 0, 1, 2 in A and a
+/// motor acceleration (the θ̇ rows) of order 0: it stands for Q w₀ + P u₀ + A Q w₁ + A² Q w₂, with
+/// Q w = (0, w, 0, 0) and P u = (0, 0, 0, u).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotorForcing {
+    /// w₀, w₁, w₂ (rad/s).
+    pub rate: [Vector7; 3],
+    /// u₀ (rad/s²).
+    pub acceleration: Vector7,
+}
+
 impl SpringModes {
     /// `link_inertia`: the Cholesky factor of H* = H_m − H_bmᵀ H_b⁻¹ H_bm (free-floating base: the
     /// base reacts at fixed momentum) or of H_m (prescribed base).
@@ -28,46 +43,49 @@ impl SpringModes {
         Self { link_inertia }
     }
 
-    /// The fifth-order term of one step of size h as a forcing of the motor angles.
+    /// The fifth-order term of one step of size h as a forcing of the motors.
     ///
-    /// Write the subsystem as x' = A x on x = (q, θ, q̇, θ̇), and let Q f = (0, f, 0, 0) inject a
-    /// motor-angle rate f. The term that RK4 leaves out of a step, (h⁵/120) A⁴ k₁ with k₁ = x' the
+    /// Write the subsystem as x' = A x on x = (q, θ, q̇, θ̇), and let aᵢ = Aⁱ k₁ with k₁ = x' the
     /// derivative at the step's start (rates `q_dot`, `theta_dot`, accelerations `q_ddot`,
-    /// `theta_ddot`), is exactly `A Q w₁ + A² Q w₂` with the returned (w₁, w₂):
+    /// `theta_ddot`); `friction_slope` is F. The term that RK4 leaves out of a step,
+    /// T = (h⁵/120) A⁴ k₁ = s a₄, is exactly the returned forcing, with dᵢ = τ_J(aᵢ₋₁) and
+    /// c₃ = (B⁻¹ + M⁻¹) d₃:
     ///
     /// ```text
-    /// w₂ = (h⁵/120) K⁻¹ d₃,   w₁ = (h⁵/120) K⁻¹ (d₄ + D c₃),   cᵢ = (B⁻¹ + M⁻¹) dᵢ,
-    /// d₁ = K(θ̇ − q̇) + D(θ̈ − q̈),   d₂ = K(θ̈ − q̈) − D c₁,   d₃ = −K c₁ − D c₂,   d₄ = −K c₂ − D c₃,
+    /// w₂ = s K⁻¹ d₃,   w₁ = s K⁻¹ (d₄ + D c₃),   w₀ = s (θ̇(a₃) + B⁻¹ d₃),   u₀ = −B⁻¹ F w₀.
     /// ```
     ///
-    /// where dᵢ = δτ_J(Aⁱ⁻¹k₁), the i-th derivative of τ_J in the linear model, and cᵢ the
-    /// deflection acceleration θ̈ − q̈ it causes. The rows of A⁴k₁ are q: M⁻¹d₃, θ: −B⁻¹d₃,
-    /// q̇: M⁻¹d₄, θ̇: −B⁻¹d₄; those of A Q w₁ + A² Q w₂ are q: M⁻¹K w₂, θ: −B⁻¹K w₂,
-    /// q̇: M⁻¹(K w₁ − D(B⁻¹ + M⁻¹)K w₂), θ̇: −B⁻¹(K w₁ − D(B⁻¹ + M⁻¹)K w₂); they agree row by row.
-    /// Three solves with the factor of M.
+    /// Row by row: q: M⁻¹K w₂ = s M⁻¹d₃; q̇: M⁻¹(K w₁ − D(B⁻¹ + M⁻¹)K w₂) = s M⁻¹d₄; θ: w₀ − B⁻¹K w₂
+    /// = s θ̇(a₃); θ̇: u₀ − B⁻¹(K w₁ − D(B⁻¹ + M⁻¹)K w₂) + B⁻¹FB⁻¹K w₂ = −s B⁻¹(d₄ + F θ̇(a₃)).
+    /// Without friction w₀ = u₀ = 0. Three solves with the factor of M.
     pub fn fifth_order_forcing(
         &self,
         elasticity: &JointElasticity,
+        friction_slope: &Vector7,
         h: f64,
         q_dot: &Vector7,
         theta_dot: &Vector7,
         q_ddot: &Vector7,
         theta_ddot: &Vector7,
-    ) -> (Vector7, Vector7) {
+    ) -> MotorForcing {
         let JointElasticity { stiffness: k, damping: d, motor_inertia: b } = elasticity;
-        // (B⁻¹ + M⁻¹) τ: the deflection acceleration θ̈ − q̈ a spring torque τ causes.
-        let compliance = |tau: &Vector7| tau.component_div(b) + self.link_inertia.solve(tau);
-        let d1 = k.component_mul(&(theta_dot - q_dot)) + d.component_mul(&(theta_ddot - q_ddot));
-        let c1 = compliance(&d1);
-        let d2 = k.component_mul(&(theta_ddot - q_ddot)) - d.component_mul(&c1);
-        let c2 = compliance(&d2);
-        let d3 = -(k.component_mul(&c1) + d.component_mul(&c2));
-        let c3 = compliance(&d3);
-        let d4 = -(k.component_mul(&c2) + d.component_mul(&c3));
+        let torque = |y: &Rows| k.component_mul(&(y.1 - y.0)) + d.component_mul(&(y.3 - y.2));
+        let apply = |y: &Rows| -> Rows {
+            let tau = torque(y);
+            (y.2, y.3, self.link_inertia.solve(&tau), -(tau + friction_slope.component_mul(&y.3)).component_div(b))
+        };
+        let a1 = apply(&(*q_dot, *theta_dot, *q_ddot, *theta_ddot));
+        let a2 = apply(&a1);
+        let a3 = apply(&a2);
+        let (d3, d4) = (torque(&a2), torque(&a3));
+        // a₃'s q̇ rows are M⁻¹ d₃.
+        let c3 = d3.component_div(b) + a3.2;
         let s = h.powi(5) / 120.0;
-        let w2 = d3.component_div(k) * s;
-        let w1 = (d4 + d.component_mul(&c3)).component_div(k) * s;
-        (w1, w2)
+        let w0 = (a3.3 + d3.component_div(b)) * s;
+        MotorForcing {
+            rate: [w0, (d4 + d.component_mul(&c3)).component_div(k) * s, d3.component_div(k) * s],
+            acceleration: -friction_slope.component_mul(&w0).component_div(b),
+        }
     }
 }
 
@@ -78,7 +96,8 @@ mod tests {
     use nalgebra::{DMatrix, DVector};
 
     /// The forcing reproduces (h⁵/120) A⁴ k₁ of the explicit 28×28 subsystem matrix to round-off,
-    /// for a full SPD M and joint parameters that differ per joint (damping included, D ≠ 0).
+    /// for a full SPD M and joint parameters that differ per joint, with damping and with and
+    /// without a friction slope.
     #[test]
     fn forcing_is_the_fifth_order_term() {
         let x = Matrix7::from_fn(|i, j| ((i * 7 + j) as f64 * 0.37).sin());
@@ -90,33 +109,43 @@ mod tests {
         };
         let modes = SpringModes::new(m.cholesky().unwrap());
         let n = m.try_inverse().unwrap();
-        let (k, d, b) = (Matrix7::from_diagonal(&el.stiffness), Matrix7::from_diagonal(&el.damping), {
-            Matrix7::from_diagonal(&el.motor_inertia.map(|v| 1.0 / v))
-        });
-        // Rows and columns (q, θ, q̇, θ̇).
-        let mut a = DMatrix::<f64>::zeros(28, 28);
-        let mut put = |r: usize, c: usize, blk: &Matrix7| a.view_mut((7 * r, 7 * c), (7, 7)).copy_from(blk);
-        put(0, 2, &Matrix7::identity());
-        put(1, 3, &Matrix7::identity());
-        put(2, 0, &(-n * k));
-        put(2, 1, &(n * k));
-        put(2, 2, &(-n * d));
-        put(2, 3, &(n * d));
-        put(3, 0, &(b * k));
-        put(3, 1, &(-b * k));
-        put(3, 2, &(b * d));
-        put(3, 3, &(-b * d));
-        let state = DVector::from_fn(28, |i, _| 1e-3 * ((i as f64) * 1.3).cos());
-        let k1 = &a * &state;
-        let h: f64 = 1e-3;
-        let expected = &a * &a * &a * &a * &k1 * (h.powi(5) / 120.0);
-        let part = |v: &DVector<f64>, r: usize| Vector7::from_fn(|i, _| v[7 * r + i]);
-        let (w1, w2) = modes.fifth_order_forcing(&el, h, &part(&k1, 0), &part(&k1, 1), &part(&k1, 2), &part(&k1, 3));
-        let inject = |w: &Vector7| DVector::from_fn(28, |i, _| if (7..14).contains(&i) { w[i - 7] } else { 0.0 });
-        let got = &a * inject(&w1) + &a * &a * inject(&w2);
-        let err = (&got - &expected).amax() / expected.amax();
-        // The same sums in another order: round-off, a few ulp of the largest term (measured 5e-16).
-        assert!(err < 1e-14, "relative difference {err:e}");
-        assert!(expected.amax() > 0.0);
+        let diag = |v: &Vector7| Matrix7::from_diagonal(v);
+        let (k, d, b) = (diag(&el.stiffness), diag(&el.damping), diag(&el.motor_inertia.map(|v| 1.0 / v)));
+        for slope in [Vector7::zeros(), Vector7::from_fn(|i, _| 50.0 * (i as f64 + 1.0))] {
+            let f = diag(&slope);
+            // Rows and columns (q, θ, q̇, θ̇).
+            let mut a = DMatrix::<f64>::zeros(28, 28);
+            let mut put = |r: usize, c: usize, blk: &Matrix7| a.view_mut((7 * r, 7 * c), (7, 7)).copy_from(blk);
+            put(0, 2, &Matrix7::identity());
+            put(1, 3, &Matrix7::identity());
+            put(2, 0, &(-n * k));
+            put(2, 1, &(n * k));
+            put(2, 2, &(-n * d));
+            put(2, 3, &(n * d));
+            put(3, 0, &(b * k));
+            put(3, 1, &(-b * k));
+            put(3, 2, &(b * d));
+            put(3, 3, &(-b * (d + f)));
+            let state = DVector::from_fn(28, |i, _| 1e-3 * ((i as f64) * 1.3).cos());
+            let k1 = &a * &state;
+            let h: f64 = 1e-3;
+            let expected = &a * &a * &a * &a * &k1 * (h.powi(5) / 120.0);
+            let part = |v: &DVector<f64>, r: usize| Vector7::from_fn(|i, _| v[7 * r + i]);
+            let forcing =
+                modes.fifth_order_forcing(&el, &slope, h, &part(&k1, 0), &part(&k1, 1), &part(&k1, 2), &part(&k1, 3));
+            let rows = |r: usize, w: &Vector7| {
+                DVector::from_fn(28, |i, _| if (7 * r..7 * r + 7).contains(&i) { w[i - 7 * r] } else { 0.0 })
+            };
+            let [w0, w1, w2] = forcing.rate;
+            let got = rows(1, &w0) + rows(3, &forcing.acceleration) + &a * rows(1, &w1) + &a * &a * rows(1, &w2);
+            let err = (&got - &expected).amax() / expected.amax();
+            // The same sums in another order: round-off, a few ulp of the largest term (measured
+            // 5e-16 and 7e-16).
+            assert!(err < 1e-14, "friction slope {slope:?}: relative difference {err:e}");
+            assert!(expected.amax() > 0.0);
+            if slope == Vector7::zeros() {
+                assert_eq!((w0, forcing.acceleration), (Vector7::zeros(), Vector7::zeros()));
+            }
+        }
     }
 }
