@@ -64,12 +64,14 @@ pub struct OperationalSpace {
 
 impl OperationalSpace {
     pub fn new(reduced: &ReducedDynamics) -> Result<Self> {
-        Self::from_factor(reduced, &h_star_factor(reduced)?)
+        Self::from_factor(reduced, h_star_factor(reduced)?)
     }
 
     /// [`OperationalSpace::new`] with the Cholesky factor of H* given ([`h_star_factor`]), so
     /// that a caller that needs the factor too (the plant's joint-mode term) factors H* once.
-    pub fn from_factor(reduced: &ReducedDynamics, chol_h: &Cholesky<f64, U7>) -> Result<Self> {
+    /// Inlined into [`OperationalSpace::new`], which then keeps the factor in a local.
+    #[inline(always)]
+    pub fn from_factor(reduced: &ReducedDynamics, chol_h: Cholesky<f64, U7>) -> Result<Self> {
         // With H* = L Lᵀ and Y = L⁻¹ J*ᵀ: Λ⁻¹ = YᵀY (exactly symmetric) and H*⁻¹ J*ᵀ = L⁻ᵀ Y.
         let l = chol_h.l_dirty();
         let mut y = reduced.j_star.transpose();

@@ -531,17 +531,18 @@ impl Servicer {
         let h = crba(&mut plant.data);
         let jac = flange_jacobian(&plant.data);
         let reduced = reduced_dynamics(&h, &jac)?;
-        let h_star = h_star_factor(&reduced)?;
-        let os = OperationalSpace::from_factor(&reduced, &h_star)?;
         // The next plant step starts from this configuration (free floating, the sampled state is
         // the grid state): its joint-mode term takes H* from here rather than factor it again.
-        if plant.uses_spring_modes() {
-            match self.params.base {
-                BaseMode::FreeFloating => plant.keep_spring_modes(&s, SpringModes::new(h_star)),
-                // The plant's arm sees H_m there, not the controller's H*.
-                BaseMode::Prescribed => {}
-            }
-        }
+        // On a prescribed base the plant's arm sees H_m there, not the controller's H*.
+        let hand_over = plant.uses_spring_modes() && self.params.base == BaseMode::FreeFloating;
+        let os = if hand_over {
+            let h_star = h_star_factor(&reduced)?;
+            let os = OperationalSpace::from_factor(&reduced, h_star)?;
+            plant.keep_spring_modes(&s, SpringModes::new(h_star));
+            os
+        } else {
+            OperationalSpace::new(&reduced)?
+        };
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
             self.messages.push(format!(
