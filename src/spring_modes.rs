@@ -14,12 +14,16 @@
 use nalgebra::{Cholesky, U7};
 
 use crate::flexible_joint::JointElasticity;
-use crate::multibody::Vector7;
+use crate::multibody::{Matrix7, Vector7};
 
-/// The factored link inertia M that the joint springs drive.
+/// The factored link inertia M = L Lᵀ that the joint springs drive.
 #[derive(Clone, Copy, Debug)]
 pub struct SpringModes {
-    link_inertia: Cholesky<f64, U7>,
+    /// The lower Cholesky factor L.
+    factor: Matrix7,
+    /// 1 / L_ii: the substitutions multiply (a division's latency, ×14 per solve, would set the
+    /// pace of the forcing's three dependent solves).
+    inverse_diagonal: Vector7,
 }
 
 /// Rows (q, θ, q̇, θ̇) of a vector of the subsystem.
@@ -40,7 +44,31 @@ impl SpringModes {
     /// `link_inertia`: the Cholesky factor of H* = H_m − H_bmᵀ H_b⁻¹ H_bm (free-floating base: the
     /// base reacts at fixed momentum) or of H_m (prescribed base).
     pub fn new(link_inertia: Cholesky<f64, U7>) -> Self {
-        Self { link_inertia }
+        let factor = link_inertia.unpack();
+        Self { inverse_diagonal: factor.diagonal().map(|d| 1.0 / d), factor }
+    }
+
+    /// M⁻¹ τ by forward and backward substitution with L.
+    #[inline]
+    fn solve(&self, tau: &Vector7) -> Vector7 {
+        let (l, r) = (&self.factor, &self.inverse_diagonal);
+        let mut y = Vector7::zeros();
+        for i in 0..7 {
+            let mut sum = tau[i];
+            for j in 0..i {
+                sum -= l[(i, j)] * y[j];
+            }
+            y[i] = sum * r[i];
+        }
+        let mut x = Vector7::zeros();
+        for i in (0..7).rev() {
+            let mut sum = y[i];
+            for j in i + 1..7 {
+                sum -= l[(j, i)] * x[j];
+            }
+            x[i] = sum * r[i];
+        }
+        x
     }
 
     /// The fifth-order term of one step of size h as a forcing of the motors.
@@ -72,7 +100,7 @@ impl SpringModes {
         let torque = |y: &Rows| k.component_mul(&(y.1 - y.0)) + d.component_mul(&(y.3 - y.2));
         let apply = |y: &Rows| -> Rows {
             let tau = torque(y);
-            (y.2, y.3, self.link_inertia.solve(&tau), -(tau + friction_slope.component_mul(&y.3)).component_div(b))
+            (y.2, y.3, self.solve(&tau), -(tau + friction_slope.component_mul(&y.3)).component_div(b))
         };
         let a1 = apply(&(*q_dot, *theta_dot, *q_ddot, *theta_ddot));
         let a2 = apply(&a1);
@@ -92,7 +120,6 @@ impl SpringModes {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::multibody::Matrix7;
     use nalgebra::{DMatrix, DVector};
 
     /// The forcing reproduces (h⁵/120) A⁴ k₁ of the explicit 28×28 subsystem matrix to round-off,
