@@ -404,7 +404,9 @@ def main():
     row("ours: one RK4 plant step, flexible", k["plant_step_flexible"]["us"])
     for key, note in [("plant_1ms_rk4_2x", "before: the automatic step"), ("plant_1ms_rk4_1x", "misses the accuracy criterion"),
                        ("plant_1ms_rk5_1x", "meets it, 6 evaluations"),
-                       ("plant_1ms_rk4_5stage_1x", "automatic with flexible joints: meets it, 5 evaluations")]:
+                       ("plant_1ms_rk4_5stage_1x", "meets it, 5 evaluations"),
+                       ("plant_1ms_rk4_joint_modes_1x", "automatic with flexible joints: meets it, 4 evaluations and the "
+                        "joint-mode term")]:
         row("ours: " + k[key]["label"], k[key]["us"], k[key]["us"], note)
     for key in ["period_external_rigid", "period_external_flexible", "period_jt_rigid", "period_jt_flexible",
                 "period_id_rigid", "period_id_flexible"]:
