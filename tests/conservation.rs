@@ -126,7 +126,9 @@ fn torque_free_motion_conserves_momentum_and_energy() {
 }
 
 /// Test 2, flexible joints (default K, D, B): internal spring torques conserve momentum too, with
-/// RK4 at 0.25 ms, RK5 and the five-stage RK4 at 1 ms.
+/// RK4 at 0.25 ms, RK5, the five-stage RK4 and RK4 with the joint-mode term at 1 ms (drifts 2e-13,
+/// 3e-13, 1.3e-11 and 2.3e-10 over these 20 s of fast motion; RK4 at 1 ms gives 1.0e-11, and the
+/// joint-mode term's falls 26× per halved step: the integrators' truncation, under the bound).
 #[test]
 fn flexible_joints_conserve_momentum() {
     for (integrator, h) in [
@@ -284,8 +286,9 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
 /// an oscillator by ≈ (ωh)⁶/144 per step, so the bound is the integrator's: the drift must fall
 /// at least 16× (fourth order or better) when the step halves, and be < 1e-5 at 0.125 ms. RK5
 /// (damping ≈ (ωh)⁶/720 per step, six evaluations) is run at 4× the step, 1 ms and 0.5 ms: the
-/// same > 16× fall and bound at 0.5 ms. The five-stage RK4 is a fourth-order method: held to
-/// RK4's steps and bounds (its drift is ≈ 5× smaller than RK4's at the same step).
+/// same > 16× fall and bound at 0.5 ms. The five-stage RK4 and RK4 with the joint-mode term are
+/// fourth-order methods: held to RK4's steps and bounds (their drifts are ≈ 5× smaller than RK4's
+/// at the same step).
 #[test]
 fn undamped_flexible_joints_conserve_energy() {
     let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
