@@ -87,7 +87,17 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         // The loop runs on through the manoeuvre: the cost of a period does not depend on where
         // the arm is.
         s.advance(1.0).unwrap();
-        Box::new(move || s.advance(1e-3).unwrap())
+        // External torques: a slow, small sinusoidal command (as `do_step_1ms_new_torque`), so
+        // that the arm moves; at rest under zero torque every stage would find the kinematics and
+        // the joint modes of the last one and the period would cost less than any real one.
+        let mut k = 0u32;
+        Box::new(move || {
+            if controller == ControllerKind::External {
+                k += 1;
+                s.inputs_mut().tau_command = Vector7::repeat(0.05 * (f64::from(k) * 7e-3).sin());
+            }
+            s.advance(1e-3).unwrap()
+        })
     };
     Some(match name {
         "forward_kinematics" => (
