@@ -195,15 +195,16 @@ fn joint_modes_of_the_default_arm() {
 
 /// On the joint modes the joint-mode term makes RK4's one-step map the degree-5 Taylor
 /// polynomial of the flow, the five-stage method's: one 1 ms step of the real plant from rest
-/// with the springs deflected by 10 µrad, against RK4 at 1/64 ms as the exact flow. On linear
-/// dynamics the two maps are the same polynomial; what separates their errors is the motion's
-/// nonlinearity, which grows with the deflection (measured 0.1 % of the error at 10 µrad, 1.1 %
-/// at 0.1 mrad, 11 % at 1 mrad), so they must agree to 1 % here. RK4's error is ≥ 5× larger (its
-/// polynomial stops at z⁴/24; measured 14×).
+/// with the springs deflected by 10 µrad, against RK4 at 1/64 ms as the exact flow, with a
+/// free-floating base (the springs drive H*) and a prescribed one at rest (they drive H_m). On
+/// linear dynamics the two maps are the same polynomial; what separates their errors is the
+/// motion's nonlinearity, which grows with the deflection (free floating: measured 0.1 % of the
+/// error at 10 µrad, 1.1 % at 0.1 mrad, 11 % at 1 mrad), so they must agree to 1 % here. RK4's
+/// error is ≥ 5× larger (its polynomial stops at z⁴/24; measured 14×).
 #[test]
 fn joint_mode_term_gives_the_five_stage_polynomial() {
     use free_floating_servicer::multibody::Vector7;
-    use free_floating_servicer::plant::{Integrator, Plant, PlantInput, PlantState};
+    use free_floating_servicer::plant::{BaseMode, Integrator, Plant, PlantInput, PlantState};
     use nalgebra::Vector3;
 
     let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::default() };
@@ -211,21 +212,24 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
     let theta = p.q0 + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-5;
     s0.set_theta(&theta, &Vector7::zeros());
     let input = PlantInput::default();
-    let step = |integrator: Integrator, h: f64, n: usize| {
-        let mut plant = Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(integrator);
-        let mut s = s0;
-        for _ in 0..n {
-            plant.step(&mut s, &input, h).unwrap();
-        }
-        s.0
-    };
-    let exact = step(Integrator::Rk4, 1e-3 / 64.0, 64);
-    let error = |integrator| (step(integrator, 1e-3, 1) - exact).norm();
-    let (joint_modes, five_stage, rk4) =
-        (error(Integrator::Rk4JointModes), error(Integrator::Rk4FiveStage), error(Integrator::Rk4));
-    println!("one 1 ms step from deflected springs: error {joint_modes:.4e} (joint-mode term), {five_stage:.4e} (five-stage), {rk4:.4e} (RK4)");
-    assert!((joint_modes - five_stage).abs() < 1e-2 * five_stage, "{joint_modes:e} vs {five_stage:e}");
-    assert!(rk4 > 5.0 * joint_modes, "RK4 {rk4:e} vs {joint_modes:e}");
+    for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
+        let step = |integrator: Integrator, h: f64, n: usize| {
+            let mut plant =
+                Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(integrator).with_base(base);
+            let mut s = s0;
+            for _ in 0..n {
+                plant.step(&mut s, &input, h).unwrap();
+            }
+            s.0
+        };
+        let exact = step(Integrator::Rk4, 1e-3 / 64.0, 64);
+        let error = |integrator| (step(integrator, 1e-3, 1) - exact).norm();
+        let (joint_modes, five_stage, rk4) =
+            (error(Integrator::Rk4JointModes), error(Integrator::Rk4FiveStage), error(Integrator::Rk4));
+        println!("{base:?}: one 1 ms step from deflected springs: error {joint_modes:.4e} (joint-mode term), {five_stage:.4e} (five-stage), {rk4:.4e} (RK4)");
+        assert!((joint_modes - five_stage).abs() < 1e-2 * five_stage, "{base:?}: {joint_modes:e} vs {five_stage:e}");
+        assert!(rk4 > 5.0 * joint_modes, "{base:?}: RK4 {rk4:e} vs {joint_modes:e}");
+    }
 }
 
 /// H* handed over by a controller (the servicer's Jacobian-transpose and inverse-dynamics laws
