@@ -29,14 +29,14 @@ pub struct SpringModes {
 /// Rows (q, θ, q̇, θ̇) of a vector of the subsystem.
 type Rows = (Vector7, Vector7, Vector7, Vector7);
 
-/// A forcing of the motors: rates of the motor angles (the θ rows) of orders 0, 1, 2 in A and a
-/// motor acceleration (the θ̇ rows) of order 0: it stands for Q w₀ + P u₀ + A Q w₁ + A² Q w₂, with
-/// Q w = (0, w, 0, 0) and P u = (0, 0, 0, u).
+/// A forcing of the motors that stands for the state increment Q w₀ + P u₀ + A Q w₁ + A² Q w₂,
+/// with Q w = (0, w, 0, 0) in the motor-angle rows and P u = (0, 0, 0, u) in the motor-rate rows
+/// (the plant turns it into rates and accelerations added to its stages).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MotorForcing {
-    /// w₀, w₁, w₂ (rad/s).
+    /// w₀ (rad), w₁ (rad·s), w₂ (rad·s²): A has units of 1/s.
     pub rate: [Vector7; 3],
-    /// u₀ (rad/s²).
+    /// u₀ (rad/s).
     pub acceleration: Vector7,
 }
 
