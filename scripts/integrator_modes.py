@@ -25,6 +25,11 @@ criterion at 1 ms where the five-stage method passes with a 3-6x margin. Prints 
 each method per mode, relative to the five-stage method's. The searches are local (SLSQP from
 random starts around RK4); for the partitioned method an argument, not the search, is the
 reason it cannot do better (see the printed note).
+
+Neither family replaced the five-stage method; what did is not a Runge-Kutta tableau: RK4 with
+the joint-mode term (docs/model.md section 3, "The joint-mode term") has the five-stage method's
+polynomial on these modes, exactly, with four stages, so on this measure it equals the
+five-stage method (test `joint_mode_term_gives_the_five_stage_polynomial` checks it on the plant).
 """
 import argparse
 from functools import lru_cache
