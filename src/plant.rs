@@ -320,18 +320,17 @@ impl Plant {
         }
         self.ensure_kinematics(state);
         let h = crate::crba::crba(&mut self.data);
-        let not_definite = |what: &str| Error::Numerical {
-            context: "joint modes".into(),
-            reason: format!("{what} is not positive definite"),
-        };
         let modes = match self.base {
-            BaseMode::FreeFloating => {
-                let h_star = crate::reduced::reduced_inertia(&h)?;
-                SpringModes::new(h_star.cholesky().ok_or_else(|| not_definite("H*"))?)
-            }
+            // H* does not depend on the flange Jacobian: the reduced dynamics with a zero one.
+            BaseMode::FreeFloating => SpringModes::new(
+                crate::reduced::reduced_dynamics(&h, &crate::multibody::Matrix6x13::zeros())?.h_star_factor()?,
+            ),
             BaseMode::Prescribed => {
                 let h_m: crate::multibody::Matrix7 = crate::multibody::block(&h, 6, 6);
-                SpringModes::new(h_m.cholesky().ok_or_else(|| not_definite("H_m"))?)
+                SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
+                    context: "joint modes".into(),
+                    reason: "H_m is not positive definite".into(),
+                })?)
             }
         };
         self.spring_modes = Some((key, modes));

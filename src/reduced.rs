@@ -1,7 +1,7 @@
 //! Reduced (fixed-momentum) quantities of eq. 2–4, after Umetani–Yoshida: the base is
 //! eliminated from eq. 1 using the conservation of momentum.
 
-use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6};
+use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6, U7};
 
 use crate::centroidal::momentum;
 use crate::error::{Error, Result};
@@ -71,6 +71,15 @@ impl BaseFactor {
 }
 
 impl ReducedDynamics {
+    /// The Cholesky factor of H*, which the operational space and the plant's joint-mode term
+    /// ([`crate::spring_modes`]) share (an error if H* is not positive definite).
+    pub fn h_star_factor(&self) -> Result<Cholesky<f64, U7>> {
+        self.h_star.cholesky().ok_or_else(|| Error::Numerical {
+            context: "reduced dynamics".into(),
+            reason: "H* is not positive definite".into(),
+        })
+    }
+
     /// Reduced generalized force of a generalized force `g` (13) acting on the whole system:
     /// `g_m − H_bmᵀ H_b⁻¹ g_b`. With `g` the bias c(q, ν) of eq. 1 this is
     /// `C* = c_m − H_bmᵀ H_b⁻¹ c_b` (eq. 2; the paper prints 6 rows, it has 7); with
@@ -102,13 +111,6 @@ impl ReducedDynamics {
 /// (requires forward velocities).
 pub fn base_momentum(data: &Data) -> Vector6<f64> {
     data.base_subspace.transpose() * momentum(data)
-}
-
-/// H* = H_m − H_bmᵀ H_b⁻¹ H_bm (eq. 2) of the mass matrix `h` alone, for the plant's joint-mode
-/// term ([`crate::spring_modes`]) when no controller has factored it: [`reduced_dynamics`]
-/// with a zero flange Jacobian (J* is then zero; H* does not depend on it).
-pub fn reduced_inertia(h: &Matrix13) -> Result<Matrix7> {
-    Ok(reduced_dynamics(h, &Matrix6x13::zeros())?.h_star)
 }
 
 /// Eliminates the base from eq. 1 given the mass matrix `h` and the flange Jacobian `jacobian`.

@@ -237,7 +237,6 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
 /// factorization: where the factor came from does not change the trajectory.
 #[test]
 fn a_handed_over_h_star_changes_no_bit() {
-    use free_floating_servicer::control::h_star_factor;
     use free_floating_servicer::crba::crba;
     use free_floating_servicer::jacobian::flange_jacobian;
     use free_floating_servicer::kinematics::forward_kinematics;
@@ -259,7 +258,7 @@ fn a_handed_over_h_star_changes_no_bit() {
     let mut data = Data::default();
     forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
     let reduced = reduced_dynamics(&crba(&mut data), &flange_jacobian(&data)).unwrap();
-    handed.keep_spring_modes(&s, SpringModes::new(h_star_factor(&reduced).unwrap()));
+    handed.keep_spring_modes(&s, SpringModes::new(reduced.h_star_factor().unwrap()));
     let (mut a, mut b) = (s, s);
     own.step(&mut a, &input, 1e-3).unwrap();
     handed.step(&mut b, &input, 1e-3).unwrap();

@@ -15,8 +15,7 @@ pub use inverse_dynamics::{drift_acceleration, inverse_dynamics_torque, wrench_a
 pub use jacobian_transpose::{jacobian_transpose_torque, JacobianTransposeGains};
 pub use law::{ControlContext, ControlLaw};
 pub use operational_space::{
-    h_star_factor, restoring_wrench, sigma_min, singularity_measure, OperationalSpace, MAX_REGULARIZATION,
-    SINGULARITY_THRESHOLD,
+    restoring_wrench, sigma_min, singularity_measure, OperationalSpace, MAX_REGULARIZATION, SINGULARITY_THRESHOLD,
 };
 
 pub use errors::{error_quaternion, orientation_error, pose_error, position_error, twist_error};

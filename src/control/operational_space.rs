@@ -17,14 +17,6 @@ pub const SINGULARITY_THRESHOLD: f64 = 0.02;
 /// default arm, the order of its translational inertia), so torques stay bounded.
 pub const MAX_REGULARIZATION: f64 = 1e-3;
 
-/// The Cholesky factor of H* (an error if H* is not positive definite).
-pub fn h_star_factor(reduced: &ReducedDynamics) -> Result<Cholesky<f64, U7>> {
-    reduced.h_star.cholesky().ok_or_else(|| Error::Numerical {
-        context: "operational space".into(),
-        reason: "H* is not positive definite".into(),
-    })
-}
-
 /// Smooth singularity measure of J* (see [`SINGULARITY_THRESHOLD`]).
 pub fn singularity_measure(j_star: &Matrix6x7) -> f64 {
     let jjt = gram(&j_star.transpose());
@@ -64,10 +56,11 @@ pub struct OperationalSpace {
 
 impl OperationalSpace {
     pub fn new(reduced: &ReducedDynamics) -> Result<Self> {
-        Self::from_factor(reduced, h_star_factor(reduced)?)
+        Self::from_factor(reduced, reduced.h_star_factor()?)
     }
 
-    /// [`OperationalSpace::new`] with the Cholesky factor of H* given ([`h_star_factor`]), so
+    /// [`OperationalSpace::new`] with the Cholesky factor of H* given
+    /// ([`ReducedDynamics::h_star_factor`]), so
     /// that a caller that needs the factor too (the plant's joint-mode term) factors H* once.
     /// Inlined into [`OperationalSpace::new`], which then keeps the factor in a local.
     #[inline(always)]

@@ -39,7 +39,7 @@ pub use parameters::{
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 use crate::control::{
-    drift_acceleration, h_star_factor, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
+    drift_acceleration, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
     wrench_acceleration, ControlContext, ControlLaw, OperationalSpace,
 };
 use crate::crba::crba;
@@ -536,7 +536,7 @@ impl Servicer {
         // On a prescribed base the plant's arm sees H_m there, not the controller's H*.
         let hand_over = plant.uses_spring_modes() && self.params.base == BaseMode::FreeFloating;
         let os = if hand_over {
-            let h_star = h_star_factor(&reduced)?;
+            let h_star = reduced.h_star_factor()?;
             let os = OperationalSpace::from_factor(&reduced, h_star)?;
             plant.keep_spring_modes(&s, SpringModes::new(h_star));
             os
