@@ -4,6 +4,7 @@
 use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6, U7};
 
 use crate::centroidal::momentum;
+use crate::crba::base_transpose_apply;
 use crate::error::{Error, Result};
 use crate::multibody::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
 
@@ -110,7 +111,7 @@ impl ReducedDynamics {
 /// Momentum conjugate to the base coordinates, `S_bᵀ [P; L_O] = [P; L about the base COM]`
 /// (requires forward velocities).
 pub fn base_momentum(data: &Data) -> Vector6<f64> {
-    data.base_subspace.transpose() * momentum(data)
+    base_transpose_apply(&data.base_com, &momentum(data))
 }
 
 /// Eliminates the base from eq. 1 given the mass matrix `h` and the flange Jacobian `jacobian`.

@@ -2,6 +2,7 @@
 
 use nalgebra::{Vector3, Vector6};
 
+use crate::crba::base_transpose_apply;
 use crate::kinematics::{base_motion, forward_velocities};
 use crate::multibody::{Data, Vector13, NJ};
 use crate::spatial::{cross_force, cross_motion, force_from_point, spatial};
@@ -44,7 +45,7 @@ pub fn rnea(
         let child = data.force[k];
         data.force[k - 1] += child;
     }
-    let fb = data.base_subspace.transpose() * data.force[0];
+    let fb = base_transpose_apply(&data.base_com, &data.force[0]);
     tau.fixed_rows_mut::<6>(0).copy_from(&fb);
     tau
 }
