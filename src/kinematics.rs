@@ -96,9 +96,9 @@ fn turn_inertia(r: &Matrix3<f64>, body: &Body) -> Matrix3<f64> {
     }
 }
 
-/// `S_b x` for a base motion x = [v; ω] of the base COM (velocity or acceleration): the motion
-/// at the inertial origin, [v + c × ω; ω], since `forward_kinematics` builds
-/// S_b = [1, [c]×; 0, 1] (kept in `data.base_subspace` for its columns; its transpose is
+/// `S_b x` for a base motion `x = [v; ω]` of the base COM (velocity or acceleration): the motion
+/// at the inertial origin, `[v + c × ω; ω]`, since `forward_kinematics` builds
+/// `S_b = [1, [c]×; 0, 1]` (kept in `data.base_subspace` for its columns; its transpose is
 /// `crba::base_transpose_apply`).
 #[inline]
 pub fn base_motion(data: &Data, x: &Vector6<f64>) -> Vector6<f64> {
