@@ -32,6 +32,12 @@ fn state() -> (Vector3<f64>, UnitQuaternion<f64>, Vector7, Vector13) {
     (Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q, nu)
 }
 
+/// The external torque command of period `k` in the external-torque workloads: small and slow
+/// (0.05 N·m, 1.1 Hz), so that the arm moves without running away.
+fn torque_command(k: u32) -> Vector7 {
+    Vector7::repeat(0.05 * (f64::from(k) * 7e-3).sin())
+}
+
 /// One workload: a closure doing one unit of work (one call, one step, one period).
 type Work = Box<dyn FnMut()>;
 
@@ -94,7 +100,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         Box::new(move || {
             if controller == ControllerKind::External {
                 k += 1;
-                s.inputs_mut().tau_command = Vector7::repeat(0.05 * (f64::from(k) * 7e-3).sin());
+                s.inputs_mut().tau_command = torque_command(k);
             }
             s.advance(1e-3).unwrap()
         })
@@ -219,7 +225,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
                 "one 1 ms fmi2DoStep, external torques, flexible, a new tauCommand set after each read",
                 Box::new(move || {
                     k += 1;
-                    s.inputs_mut().tau_command = Vector7::repeat(0.05 * (f64::from(k) * 7e-3).sin());
+                    s.inputs_mut().tau_command = torque_command(k);
                     black_box(s.advance_to_outputs(1e-3).ok());
                 }),
             )
