@@ -534,15 +534,11 @@ impl Servicer {
         // The next plant step starts from this configuration (free floating, the sampled state is
         // the grid state): its joint-mode term takes H* from here rather than factor it again.
         // On a prescribed base the plant's arm sees H_m there, not the controller's H*.
-        let hand_over = plant.uses_spring_modes() && self.params.base == BaseMode::FreeFloating;
-        let os = if hand_over {
-            let h_star = reduced.h_star_factor()?;
-            let os = OperationalSpace::from_factor(&reduced, h_star)?;
+        let h_star = reduced.h_star_factor()?;
+        let os = OperationalSpace::from_factor(&reduced, h_star)?;
+        if plant.uses_spring_modes() && self.params.base == BaseMode::FreeFloating {
             plant.keep_spring_modes(&s, SpringModes::new(h_star));
-            os
-        } else {
-            OperationalSpace::new(&reduced)?
-        };
+        }
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
             self.messages.push(format!(
