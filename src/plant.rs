@@ -492,7 +492,7 @@ impl Plant {
             Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, None),
             Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, None),
             Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, None),
-            Integrator::Rk4JointModes if self.config.flexible => {
+            Integrator::Rk4JointModes if self.uses_spring_modes() => {
                 let modes = self.spring_modes(state).map_err(|e| diverged(e, h))?;
                 self.step_explicit(state, input, h, &RK4, Some(&modes))
             }
