@@ -11,6 +11,8 @@ use crate::friction::JointFriction;
 use crate::kinematics::{forward_kinematics, forward_velocities};
 use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
 use crate::prescribed_base::arm_forward_dynamics;
+use crate::reduced::BaseElimination;
+use crate::rnea::rnea;
 use crate::spring_modes::SpringModes;
 
 /// Length of the flat state vector.
@@ -133,6 +135,44 @@ pub enum Integrator {
     Rk4JointModes,
 }
 
+/// Eq. 1's H factored at one configuration, what a step with the joint-mode term starts from:
+/// the link inertia M = L Lᵀ that the joint springs drive ([`SpringModes`]) and, with a
+/// free-floating base, the base's elimination. Its first stage solves eq. 1 with it
+/// (`docs/model.md` §3, *The first stage*).
+#[derive(Clone, Copy, Debug)]
+pub enum FactoredInertia {
+    /// M = H* (eq. 2) and the factor of H_b with H_b⁻¹ H_bm.
+    FreeFloating { h_star: SpringModes, base: BaseElimination },
+    /// M = H_m: the base's acceleration is given (`docs/model.md` §8).
+    Prescribed { h_m: SpringModes },
+}
+
+impl FactoredInertia {
+    /// The free-floating factor from the reduced dynamics of eq. 2–4 and H*'s Cholesky factor
+    /// ([`crate::reduced::ReducedDynamics::h_star_factor`]).
+    pub fn free_floating(
+        reduced: &crate::reduced::ReducedDynamics,
+        h_star: nalgebra::Cholesky<f64, nalgebra::U7>,
+    ) -> Self {
+        FactoredInertia::FreeFloating { h_star: SpringModes::new(h_star), base: reduced.base_elimination() }
+    }
+
+    /// The factored link inertia that the joint springs drive.
+    pub fn spring_modes(&self) -> &SpringModes {
+        match self {
+            FactoredInertia::FreeFloating { h_star, .. } => h_star,
+            FactoredInertia::Prescribed { h_m } => h_m,
+        }
+    }
+
+    fn base_mode(&self) -> BaseMode {
+        match self {
+            FactoredInertia::FreeFloating { .. } => BaseMode::FreeFloating,
+            FactoredInertia::Prescribed { .. } => BaseMode::Prescribed,
+        }
+    }
+}
+
 /// Inputs held constant over an integration step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantInput {
@@ -182,11 +222,12 @@ pub struct Plant {
     kept: Option<(StateVector, PlantInput, StateVector)>,
     /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
     integrator: Integrator,
-    /// The joint springs' linear subsystem with the configuration (c, quaternion, q) it belongs
-    /// to: computed by [`Plant::spring_modes`] or handed over by [`Plant::keep_spring_modes`]
-    /// (the controllers factor H* at the state the next step starts from). A function of the
-    /// configuration bits only, so where it came from does not change a bit of the step.
-    spring_modes: Option<([f64; 14], SpringModes)>,
+    /// H factored at the configuration (c, quaternion, q) it belongs to, for the joint-mode term
+    /// and the first stage: computed by [`Plant::factored_inertia`] or handed over by
+    /// [`Plant::keep_factored_inertia`] (the controllers factor H* at the state the next step
+    /// starts from). A function of the configuration bits only, so where it came from does not
+    /// change a bit of the step.
+    factored: Option<([f64; 14], FactoredInertia)>,
 }
 
 impl Plant {
@@ -206,7 +247,7 @@ impl Plant {
             kinematics_of: None,
             kept: None,
             integrator: Integrator::Rk4,
-            spring_modes: None,
+            factored: None,
         })
     }
 
@@ -234,7 +275,7 @@ impl Plant {
     pub fn with_base(mut self, base: BaseMode) -> Self {
         self.base = base;
         self.kept = None;
-        self.spring_modes = None;
+        self.factored = None;
         self
     }
 
@@ -297,44 +338,53 @@ impl Plant {
     }
 
     /// Whether [`Plant::step`] uses the joint springs' linear subsystem ([`Integrator::Rk4JointModes`]
-    /// with flexible joints), so that a caller that factors H* anyway may hand it over.
+    /// with flexible joints), so that a caller that factors H* anyway may hand it over. Then the
+    /// derivative at a step's start, and [`Plant::derivative`], solve eq. 1 with H factored
+    /// ([`FactoredInertia`]) rather than run the ABA.
     pub fn uses_spring_modes(&self) -> bool {
         self.config.flexible && self.integrator == Integrator::Rk4JointModes
     }
 
-    /// Hands over the joint springs' linear subsystem at the configuration of `state` (it must
-    /// be what [`Plant::spring_modes`] computes there, bit for bit: a controller's H* of the same
-    /// forward kinematics and CRBA); the next step from that configuration uses it.
-    pub fn keep_spring_modes(&mut self, state: &PlantState, modes: SpringModes) {
-        self.spring_modes = Some((configuration_key(state), modes));
+    /// Hands over H factored at the configuration of `state` (it must be what
+    /// [`Plant::factored_inertia`] computes there, bit for bit: a controller's reduced dynamics of
+    /// the same forward kinematics and CRBA); the next step from that configuration uses it. A
+    /// factor for the other base mode is ignored.
+    pub fn keep_factored_inertia(&mut self, state: &PlantState, factored: FactoredInertia) {
+        if factored.base_mode() == self.base {
+            self.factored = Some((configuration_key(state), factored));
+        }
     }
 
-    /// The joint springs' linear subsystem at the configuration of `state`: the kept one, or from
-    /// the CRBA's H (H* free floating, H_m on a prescribed base), then kept.
-    pub fn spring_modes(&mut self, state: &PlantState) -> Result<SpringModes> {
+    /// H factored at the configuration of `state`: the kept factor, or from the CRBA's H (H* and
+    /// the base elimination free floating, H_m on a prescribed base), then kept.
+    pub fn factored_inertia(&mut self, state: &PlantState) -> Result<FactoredInertia> {
         let key = configuration_key(state);
-        if let Some((k, modes)) = &self.spring_modes {
+        if let Some((k, factored)) = &self.factored {
             if same_bits(k, &key) {
-                return Ok(*modes);
+                return Ok(*factored);
             }
         }
         self.ensure_kinematics(state);
         let h = crate::crba::crba(&mut self.data);
-        let modes = match self.base {
-            // H* does not depend on the flange Jacobian: the reduced dynamics with a zero one.
-            BaseMode::FreeFloating => SpringModes::new(
-                crate::reduced::reduced_dynamics(&h, &crate::multibody::Matrix6x13::zeros())?.h_star_factor()?,
-            ),
+        let factored = match self.base {
+            // H* and the base elimination do not depend on the flange Jacobian: the reduced
+            // dynamics with a zero one.
+            BaseMode::FreeFloating => {
+                let reduced = crate::reduced::reduced_dynamics(&h, &crate::multibody::Matrix6x13::zeros())?;
+                FactoredInertia::free_floating(&reduced, reduced.h_star_factor()?)
+            }
             BaseMode::Prescribed => {
                 let h_m: crate::multibody::Matrix7 = crate::multibody::block(&h, 6, 6);
-                SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
-                    context: "joint modes".into(),
-                    reason: "H_m is not positive definite".into(),
-                })?)
+                FactoredInertia::Prescribed {
+                    h_m: SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
+                        context: "joint modes".into(),
+                        reason: "H_m is not positive definite".into(),
+                    })?),
+                }
             }
         };
-        self.spring_modes = Some((key, modes));
-        Ok(modes)
+        self.factored = Some((key, factored));
+        Ok(factored)
     }
 
     /// The motor forcing added to RK4's four stages (rates of the motor angles, motor
@@ -370,23 +420,36 @@ impl Plant {
         ]
     }
 
-    /// Time derivative of the state.
+    /// Time derivative of the state: the first stage of a step from `state` (with the joint-mode
+    /// term, from H factored there: [`Plant::uses_spring_modes`]).
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
+        let factored = if self.uses_spring_modes() { Some(self.factored_inertia(state)?) } else { None };
         let mut dx = StateVector::zeros();
-        self.derivative_into(state, input, &mut dx)?;
+        self.start_derivative_into(state, input, factored.as_ref(), &mut dx)?;
         Ok(dx)
     }
 
-    /// [`Plant::derivative`] written into `dx` (every row), so that an integration stage is
-    /// filled in place rather than returned and copied. Inlined into the stage loop, with the
-    /// rarely used [`Plant::take_kept`] kept out of line: together 760 instructions fewer per
-    /// control period than returning the derivative (callgrind, `benches/profile.sh`).
+    /// The derivative at a step's start written into `dx` (every row), so that the first stage
+    /// is filled in place rather than returned and copied: the kept derivative if it holds, else
+    /// from `factored` (the H that the joint-mode term uses, factored at `state`) or by the ABA.
+    /// Inlined into the step, with the rarely used [`Plant::take_kept`] kept out of line:
+    /// together 760 instructions fewer per control period than returning the derivative
+    /// (callgrind, `benches/profile.sh`).
     #[inline(always)]
-    fn derivative_into(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
+    fn start_derivative_into(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        factored: Option<&FactoredInertia>,
+        dx: &mut StateVector,
+    ) -> Result<()> {
         if self.kept.is_some() && self.take_kept(state, input, dx) {
             return Ok(());
         }
-        self.evaluate(state, input, dx)
+        match factored {
+            Some(factored) => self.evaluate_factored(state, input, factored, dx),
+            None => self.evaluate(state, input, dx),
+        }
     }
 
     /// Writes the kept derivative (which is dropped either way) into `dx` and returns true if it
@@ -433,7 +496,8 @@ impl Plant {
         Ok(dx)
     }
 
-    /// A full evaluation of the derivative into `dx` (every row is written).
+    /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA.
+    #[inline(always)]
     fn evaluate(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
         let nu = state.nu();
         self.ensure_kinematics(state);
@@ -456,7 +520,59 @@ impl Plant {
                 &input.flange_wrench,
             )?,
         };
+        self.assemble(state, &nu_dot, &motor_torque, &tau_joint, dx);
+        Ok(())
+    }
 
+    /// [`Plant::evaluate`] with ν̇ from eq. 1 solved with H factored at `state` (`docs/model.md`
+    /// §3, *The first stage*): the RNEA's generalized force at zero joint acceleration
+    /// (free floating: b(ν, g) − Jᵀ F_e; prescribed: with the given base acceleration), then
+    /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, 2.3k instructions fewer
+    /// than the ABA when the factor is at hand.
+    #[inline(never)]
+    fn evaluate_factored(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        factored: &FactoredInertia,
+        dx: &mut StateVector,
+    ) -> Result<()> {
+        let nu = state.nu();
+        self.ensure_kinematics(state);
+        let (motor_torque, tau_joint) = self.drive_torques(state, input);
+        let gravity = self.config.gravity;
+        let nu_dot = match factored {
+            FactoredInertia::FreeFloating { h_star, base } => {
+                let bias = rnea(&mut self.data, &nu, &Vector13::zeros(), &gravity, &input.flange_wrench);
+                let mut force = Vector13::zeros();
+                force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
+                force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
+                base.solve(h_star, &(force - bias))
+            }
+            FactoredInertia::Prescribed { h_m } => {
+                let mut nu_dot = Vector13::zeros();
+                nu_dot.fixed_rows_mut::<6>(0).copy_from(&input.base_acceleration);
+                let bias = rnea(&mut self.data, &nu, &nu_dot, &gravity, &input.flange_wrench);
+                let q_ddot = h_m.solve(&(tau_joint - bias.fixed_rows::<NJ>(6)));
+                nu_dot.fixed_rows_mut::<NJ>(6).copy_from(&q_ddot);
+                nu_dot
+            }
+        };
+        self.assemble(state, &nu_dot, &motor_torque, &tau_joint, dx);
+        Ok(())
+    }
+
+    /// Writes the derivative with link accelerations `nu_dot` into `dx` (every row).
+    #[inline(always)]
+    fn assemble(
+        &self,
+        state: &PlantState,
+        nu_dot: &Vector13,
+        motor_torque: &Vector7,
+        tau_joint: &Vector7,
+        dx: &mut StateVector,
+    ) {
+        let nu = state.nu();
         dx.fixed_rows_mut::<3>(C).copy_from(&nu.fixed_rows::<3>(0));
         // q̇_b = ½ [0; ω] ⊗ q_b with ω in inertial coordinates. Uses the stored (not re-normalized)
         // quaternion so that the flow is smooth in the state.
@@ -465,17 +581,16 @@ impl Plant {
         let dq = Quaternion::new(0.0, nu[3], nu[4], nu[5]) * qb * 0.5;
         dx.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[dq.w, dq.i, dq.j, dq.k]);
         dx.fixed_rows_mut::<NJ>(Q).copy_from(&nu.fixed_rows::<NJ>(6));
-        dx.fixed_rows_mut::<13>(NU).copy_from(&nu_dot);
+        dx.fixed_rows_mut::<13>(NU).copy_from(nu_dot);
         if self.config.flexible {
             dx.fixed_rows_mut::<NJ>(THETA).copy_from(&state.theta_dot());
-            let theta_ddot = self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint);
+            let theta_ddot = self.config.elasticity.motor_acceleration(motor_torque, tau_joint);
             dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
         } else {
             // Rigid: the motor is the link.
             dx.fixed_rows_mut::<NJ>(THETA).copy_from(&nu.fixed_rows::<NJ>(6));
             dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&nu_dot.fixed_rows::<NJ>(6));
         }
-        Ok(())
     }
 
     /// One classical Runge–Kutta step of size `h` with inputs held constant, whatever
@@ -493,24 +608,24 @@ impl Plant {
             Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, None),
             Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, None),
             Integrator::Rk4JointModes if self.uses_spring_modes() => {
-                let modes = self.spring_modes(state).map_err(|e| diverged(e, h))?;
-                self.step_explicit(state, input, h, &RK4, Some(&modes))
+                let factored = self.factored_inertia(state).map_err(|e| diverged(e, h))?;
+                self.step_explicit(state, input, h, &RK4, Some(&factored))
             }
             Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, None),
         }
     }
 
     /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
-    /// with the joint-mode forcing of the springs' linear subsystem `modes` if given (RK4 only:
-    /// [`Integrator::Rk4JointModes`]); the base quaternion is re-normalized at the end of the
-    /// step. No heap allocation.
+    /// with, if `factored` is given (RK4 only: [`Integrator::Rk4JointModes`]), the first stage
+    /// from it and the joint-mode forcing of its springs' linear subsystem; the base quaternion
+    /// is re-normalized at the end of the step. No heap allocation.
     fn step_explicit<const S: usize>(
         &mut self,
         state: &mut PlantState,
         input: &PlantInput,
         h: f64,
         tableau: &Tableau<S>,
-        modes: Option<&SpringModes>,
+        factored: Option<&FactoredInertia>,
     ) -> Result<()> {
         let x = state.0;
         let diverged = |e: Error| diverged(e, h);
@@ -521,10 +636,10 @@ impl Plant {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
-                self.derivative_into(state, input, &mut rest[0]).map_err(diverged)?;
-                if let Some(modes) = modes {
+                self.start_derivative_into(state, input, factored, &mut rest[0]).map_err(diverged)?;
+                if let Some(factored) = factored {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");
-                    forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
+                    forcing = Some(self.joint_mode_forcing(factored.spring_modes(), &rest[0], h));
                 }
                 continue;
             }
@@ -534,7 +649,8 @@ impl Plant {
                     xi.axpy(a * h, kj, 1.0);
                 }
             }
-            self.derivative_into(&PlantState(xi), input, &mut rest[0]).map_err(diverged)?;
+            // The first stage took any kept derivative: the others are evaluated.
+            self.evaluate(&PlantState(xi), input, &mut rest[0]).map_err(diverged)?;
             if let Some(g) = &forcing {
                 let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);
                 theta_rate += g[i].rate;

@@ -7,6 +7,7 @@ use crate::centroidal::momentum;
 use crate::crba::base_transpose_apply;
 use crate::error::{Error, Result};
 use crate::multibody::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
+use crate::spring_modes::SpringModes;
 
 /// Generalized inertia and Jacobian of the free-floating arm; the bias C* and the drift of eq. 4
 /// on request ([`ReducedDynamics::reduced_force`], [`ReducedDynamics::drift`]): the controllers
@@ -71,7 +72,39 @@ impl BaseFactor {
     }
 }
 
+/// The base's part of eliminating it from eq. 1: the factor of H_b and X = H_b⁻¹ H_bm. With the
+/// factor of H* it solves eq. 1 for ν̇ ([`BaseElimination::solve`]); both come out of
+/// [`reduced_dynamics`], which needs no Jacobian for them, so they are the same bits whether a
+/// controller or the plant computed them.
+#[derive(Clone, Copy, Debug)]
+pub struct BaseElimination {
+    factor: BaseFactor,
+    coupling: SMatrix<f64, 6, 7>,
+}
+
+impl BaseElimination {
+    /// `ν̇ = H⁻¹ r` for eq. 1's H = [[H_b, H_bm], [H_bmᵀ, H_m]] with H* = L Lᵀ in `h_star`:
+    /// H* q̈ = r_m − Xᵀ r_b, then ν̇_b = H_b⁻¹ r_b − X q̈ (the two rows of eq. 1 with the base
+    /// eliminated; O(n²) once H is factored).
+    pub fn solve(&self, h_star: &SpringModes, r: &Vector13) -> Vector13 {
+        let rb: Vector6<f64> = r.fixed_rows::<6>(0).into_owned();
+        let rm: Vector7 = r.fixed_rows::<7>(6).into_owned();
+        let q_ddot = h_star.solve(&(rm - self.coupling.tr_mul(&rb)));
+        let base = self.factor.solve::<1>(&rb) - self.coupling * q_ddot;
+        let mut nu_dot = Vector13::zeros();
+        nu_dot.fixed_rows_mut::<6>(0).copy_from(&base);
+        nu_dot.fixed_rows_mut::<7>(6).copy_from(&q_ddot);
+        nu_dot
+    }
+}
+
 impl ReducedDynamics {
+    /// The factor of H_b and X = H_b⁻¹ H_bm, which with H*'s factor solve eq. 1
+    /// ([`BaseElimination::solve`]).
+    pub fn base_elimination(&self) -> BaseElimination {
+        BaseElimination { factor: self.h_b_factor, coupling: self.base_coupling }
+    }
+
     /// The Cholesky factor of H*, which the operational space and the plant's joint-mode term
     /// ([`crate::spring_modes`]) share (an error if H* is not positive definite).
     pub fn h_star_factor(&self) -> Result<Cholesky<f64, U7>> {

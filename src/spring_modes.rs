@@ -50,7 +50,7 @@ impl SpringModes {
 
     /// M⁻¹ τ by forward and backward substitution with L.
     #[inline]
-    fn solve(&self, tau: &Vector7) -> Vector7 {
+    pub fn solve(&self, tau: &Vector7) -> Vector7 {
         let (l, r) = (&self.factor, &self.inverse_diagonal);
         let mut y = Vector7::zeros();
         for i in 0..7 {

@@ -47,10 +47,9 @@ use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
 use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
-use crate::plant::{BaseMode, Plant, PlantInput, PlantState};
+use crate::plant::{BaseMode, FactoredInertia, Plant, PlantInput, PlantState};
 use crate::reduced::reduced_dynamics;
 use crate::rnea::rnea;
-use crate::spring_modes::SpringModes;
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
 
 /// At most this many integration steps in one call to [`Servicer::advance`] (about 4 s of
@@ -532,12 +531,13 @@ impl Servicer {
         let jac = flange_jacobian(&plant.data);
         let reduced = reduced_dynamics(&h, &jac)?;
         // The next plant step starts from this configuration (free floating, the sampled state is
-        // the grid state): its joint-mode term takes H* from here rather than factor it again.
-        // On a prescribed base the plant's arm sees H_m there, not the controller's H*.
+        // the grid state): its joint-mode term and first stage take H factored here (H* and the
+        // base elimination) rather than factor it again. On a prescribed base the plant's arm
+        // sees H_m there, not the controller's H*.
         let h_star = reduced.h_star_factor()?;
         let os = OperationalSpace::from_factor(&reduced, h_star)?;
         if plant.uses_spring_modes() && self.params.base == BaseMode::FreeFloating {
-            plant.keep_spring_modes(&s, SpringModes::new(h_star));
+            plant.keep_factored_inertia(&s, FactoredInertia::free_floating(&reduced, h_star));
         }
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
