@@ -358,12 +358,22 @@ impl Plant {
     /// H factored at the configuration of `state`: the kept factor, or from the CRBA's H (H* and
     /// the base elimination free floating, H_m on a prescribed base), then kept.
     pub fn factored_inertia(&mut self, state: &PlantState) -> Result<FactoredInertia> {
+        Ok(*self.ensure_factored(state)?)
+    }
+
+    /// [`Plant::factored_inertia`] kept in the plant and borrowed from there (a step reads it in
+    /// place: a copy is ~1 kB).
+    fn ensure_factored(&mut self, state: &PlantState) -> Result<&FactoredInertia> {
         let key = configuration_key(state);
-        if let Some((k, factored)) = &self.factored {
-            if same_bits(k, &key) {
-                return Ok(*factored);
-            }
+        if !matches!(&self.factored, Some((k, _)) if same_bits(k, &key)) {
+            let factored = self.factor_inertia(state)?;
+            self.factored = Some((key, factored));
         }
+        kept_factor(&self.factored)
+    }
+
+    /// H factored at the configuration of `state` from the CRBA.
+    fn factor_inertia(&mut self, state: &PlantState) -> Result<FactoredInertia> {
         self.ensure_kinematics(state);
         let h = crate::crba::crba(&mut self.data);
         let factored = match self.base {
@@ -383,7 +393,6 @@ impl Plant {
                 }
             }
         };
-        self.factored = Some((key, factored));
         Ok(factored)
     }
 
@@ -423,15 +432,14 @@ impl Plant {
     /// Time derivative of the state: the first stage of a step from `state` (with the joint-mode
     /// term, from H factored there: [`Plant::uses_spring_modes`]).
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
-        let factored = if self.uses_spring_modes() { Some(self.factored_inertia(state)?) } else { None };
         let mut dx = StateVector::zeros();
-        self.start_derivative_into(state, input, factored.as_ref(), &mut dx)?;
+        self.start_derivative_into(state, input, self.uses_spring_modes(), &mut dx)?;
         Ok(dx)
     }
 
     /// The derivative at a step's start written into `dx` (every row), so that the first stage
     /// is filled in place rather than returned and copied: the kept derivative if it holds, else
-    /// from `factored` (the H that the joint-mode term uses, factored at `state`) or by the ABA.
+    /// with `factored` from H factored at `state` (what the joint-mode term uses), or by the ABA.
     /// Inlined into the step, with the rarely used [`Plant::take_kept`] kept out of line:
     /// together 760 instructions fewer per control period than returning the derivative
     /// (callgrind, `benches/profile.sh`).
@@ -440,15 +448,15 @@ impl Plant {
         &mut self,
         state: &PlantState,
         input: &PlantInput,
-        factored: Option<&FactoredInertia>,
+        factored: bool,
         dx: &mut StateVector,
     ) -> Result<()> {
         if self.kept.is_some() && self.take_kept(state, input, dx) {
             return Ok(());
         }
         match factored {
-            Some(factored) => self.evaluate_factored(state, input, factored, dx),
-            None => self.evaluate(state, input, dx),
+            true => self.evaluate_factored(state, input, dx),
+            false => self.evaluate(state, input, dx),
         }
     }
 
@@ -530,18 +538,13 @@ impl Plant {
     /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, 2.3k instructions fewer
     /// than the ABA when the factor is at hand.
     #[inline(never)]
-    fn evaluate_factored(
-        &mut self,
-        state: &PlantState,
-        input: &PlantInput,
-        factored: &FactoredInertia,
-        dx: &mut StateVector,
-    ) -> Result<()> {
+    fn evaluate_factored(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
         let nu = state.nu();
+        self.ensure_factored(state)?;
         self.ensure_kinematics(state);
         let (motor_torque, tau_joint) = self.drive_torques(state, input);
         let gravity = self.config.gravity;
-        let nu_dot = match factored {
+        let nu_dot = match kept_factor(&self.factored)? {
             FactoredInertia::FreeFloating { h_star, base } => {
                 let bias = rnea(&mut self.data, &nu, &Vector13::zeros(), &gravity, &input.flange_wrench);
                 let mut force = Vector13::zeros();
@@ -597,35 +600,36 @@ impl Plant {
     /// [`Plant::integrator`] says (the reference); the base quaternion is re-normalized at the end
     /// of the step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
-        self.step_explicit(state, input, h, &RK4, None)
+        self.step_explicit(state, input, h, &RK4, false)
     }
 
     /// One step of size `h` of the selected [`Integrator`], inputs held constant; the base
     /// quaternion is re-normalized at the end of the step. No heap allocation.
     pub fn step(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
         match self.integrator {
-            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, None),
-            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, None),
-            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, None),
+            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, false),
+            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, false),
+            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, false),
             Integrator::Rk4JointModes if self.uses_spring_modes() => {
-                let factored = self.factored_inertia(state).map_err(|e| diverged(e, h))?;
-                self.step_explicit(state, input, h, &RK4, Some(&factored))
+                self.ensure_factored(state).map_err(|e| diverged(e, h))?;
+                self.step_explicit(state, input, h, &RK4, true)
             }
-            Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, None),
+            Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, false),
         }
     }
 
     /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
-    /// with, if `factored` is given (RK4 only: [`Integrator::Rk4JointModes`]), the first stage
-    /// from it and the joint-mode forcing of its springs' linear subsystem; the base quaternion
-    /// is re-normalized at the end of the step. No heap allocation.
+    /// with, if `factored` (RK4 only: [`Integrator::Rk4JointModes`]; H factored at `state` is
+    /// kept in the plant), the first stage from that factor and the joint-mode forcing of its
+    /// springs' linear subsystem; the base quaternion is re-normalized at the end of the step. No
+    /// heap allocation.
     fn step_explicit<const S: usize>(
         &mut self,
         state: &mut PlantState,
         input: &PlantInput,
         h: f64,
         tableau: &Tableau<S>,
-        factored: Option<&FactoredInertia>,
+        factored: bool,
     ) -> Result<()> {
         let x = state.0;
         let diverged = |e: Error| diverged(e, h);
@@ -637,9 +641,11 @@ impl Plant {
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
                 self.start_derivative_into(state, input, factored, &mut rest[0]).map_err(diverged)?;
-                if let Some(factored) = factored {
+                if factored {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");
-                    forcing = Some(self.joint_mode_forcing(factored.spring_modes(), &rest[0], h));
+                    // `step` factored H at `state` (or it was kept): read in place.
+                    let modes = kept_factor(&self.factored).map_err(diverged)?.spring_modes();
+                    forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
                 }
                 continue;
             }
@@ -701,6 +707,15 @@ impl Plant {
 struct StageForcing {
     rate: Vector7,
     acceleration: Vector7,
+}
+
+/// The factor that [`Plant::ensure_factored`] keeps in `factored` (an error, not a panic, if
+/// there is none); a function of the field, so that the rest of the plant stays borrowable.
+fn kept_factor(factored: &Option<([f64; 14], FactoredInertia)>) -> Result<&FactoredInertia> {
+    match factored {
+        Some((_, factored)) => Ok(factored),
+        None => Err(Error::Numerical { context: "plant".into(), reason: "H was not factored".into() }),
+    }
 }
 
 /// The configuration (c, quaternion, q) of `state`: the first 14 entries of the flat vector.
