@@ -9,7 +9,7 @@
 //! H_b(x_b, q) ν_b + H_bm(x_b, q) q̇ = 0   ⇒   ν_b = M(x_b, q, q̇) = −H_b⁻¹ H_bm q̇,
 //!
 //! with H_b, H_bm the blocks of the mass matrix of the same URDF (CRBA). The base pose x_b = (c,
-//! R) follows from ċ = v_com, Ṙ = [ω_b]× R.
+//! R) follows from ċ = v_com, Ṙ = `[ω_b]×` R.
 //!
 //! **Sampling.** On the grid t_k = k·T (T = `samplePeriod`) the emulator samples q_k, q̇_k (the
 //! inputs that hold at t_k, as FreeFloatingServicer samples its inputs). Over [t_k, t_{k+1}] the

@@ -120,7 +120,7 @@ pub enum Integrator {
     /// step-halving criterion of the default closed loop with both impedance controllers
     /// (≤ 2e-10, the round-off of the run), where RK4 needs 0.5 ms (8 evaluations).
     Rk5,
-    /// A five-stage fourth-order method ([`RK4_FIVE_STAGE`]), 5 evaluations per step, whose
+    /// A five-stage fourth-order method (`RK4_FIVE_STAGE`), 5 evaluations per step, whose
     /// stability polynomial is the fifth-degree Taylor polynomial of eˣ — the same as
     /// [`Integrator::Rk5`]'s, so on the (nearly linear) joint modes it is as accurate as RK5 —
     /// with its other fifth-order error coefficients made small (`docs/model.md` §3).

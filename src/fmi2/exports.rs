@@ -1,5 +1,5 @@
 #![allow(non_snake_case)]
-//! The exported FMI 2.0 Co-Simulation functions: one line each, into [`super::guard`].
+//! The exported FMI 2.0 Co-Simulation functions: one line each, into `super::guard`.
 //!
 //! Names and types are those of the official headers (`fmi2Functions.h`, via `fmi-sys`);
 //! the `const` block at the end assigns every function to its official `fmi2XxxTYPE`, so a

@@ -4,10 +4,10 @@
 //! 1. [`exports`]: one-line `extern "C"` functions with the exact FMI 2.0 names and types
 //!    (from `fmi-sys`, i.e. bindgen of the official headers; a compile-time check assigns each
 //!    one to the official `fmi2XxxTYPE`).
-//! 2. [`guard`]: the one wrapper that catches panics, checks NULL pointers and turns
+//! 2. `guard`: the one wrapper that catches panics, checks NULL pointers and turns
 //!    `(pointer, length)` pairs into slices, then calls the safe
 //!    [`crate::fmu::instance::Instance`], and maps its `Result` to `fmi2Status` once.
-//! 3. [`callback`]: the importer's logger behind the safe `LogSink` trait (user text is always
+//! 3. `callback`: the importer's logger behind the safe `LogSink` trait (user text is always
 //!    passed as the argument of a `"%s"` format, never as the format).
 //!
 //! No global mutable state: everything lives in the instance the importer holds.

@@ -449,7 +449,7 @@ impl ServicerParameters {
     }
 
     /// The integration step actually used: `integrationStep`, or with 0 the automatic step of
-    /// the method (RK5: 1 ms; RK4: [`Self::rk4_step`]), never longer than the control period.
+    /// the method (RK5: 1 ms; RK4: `Self::rk4_step`), never longer than the control period.
     pub fn effective_integration_step(&self) -> f64 {
         if self.integration_step > 0.0 {
             return self.integration_step;
