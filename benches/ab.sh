@@ -6,9 +6,12 @@
 #
 # Builds REV in a temporary worktree (target directory target/ab-base), then alternates the two
 # `benches/kernels.rs` binaries ROUNDS times and the two FMUs' bare fmpy loop (the default 12 s
-# run, 10 ms steps, one output; benches/compare.py's Slave) 3 × ROUNDS times. Prints, per row,
-# the fastest time of each side and their ratio (fastest: the least disturbed run of each), and
-# the median ratio. Needs the bench venv (`bash benches/compare.sh --quick` sets it up).
+# run, 10 ms and 1 ms steps, one output; benches/compare.py's Slave) 3 × ROUNDS times. Prints,
+# per row, the fastest time of each side and their ratio (fastest: the least disturbed run of
+# each), and the median ratio. A revision older than benches/kernels.rs (e.g. 9bd9bf1, the start
+# of the performance work) is compared end to end and by the one period both trees' criterion
+# bench `benches/closed_loop.rs` times (Jacobian transpose, flexible). Needs the bench venv
+# (`bash benches/compare.sh --quick` sets it up).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rev=${1:?usage: bash benches/ab.sh REV [ROUNDS]}
@@ -18,15 +21,32 @@ tmp=$(mktemp -d)
 trap 'git worktree remove --force "$tmp/base" >/dev/null 2>&1 || true; rm -rf "$tmp"' EXIT
 git worktree add -q --detach "$tmp/base" "$rev"
 base_target=$PWD/target/ab-base
-(cd "$tmp/base" && CARGO_TARGET_DIR=$base_target cargo bench --bench kernels --no-run 2>/dev/null \
+kernels_too=$([ -f "$tmp/base/benches/kernels.rs" ] && echo 1 || echo 0)
+(cd "$tmp/base" && { [ "$kernels_too" = 0 ] || CARGO_TARGET_DIR=$base_target cargo bench --bench kernels --no-run 2>/dev/null; } \
   && CARGO_TARGET_DIR=$base_target cargo run -q --release -p fmu-build >/dev/null)
 cargo bench --bench kernels --no-run 2>/dev/null
 cargo run -q --release -p fmu-build >/dev/null
 newest() { ls -t "$1"/release/deps/kernels-* | grep -v '\.d$' | head -1; }
-kernels=("$(newest "$base_target")" "$(newest target)")
+[ "$kernels_too" = 1 ] && kernels=("$(newest "$base_target")" "$(newest target)")
+if [ "$kernels_too" = 0 ]; then
+  (cd "$tmp/base" && CARGO_TARGET_DIR=$base_target cargo bench --bench closed_loop --no-run 2>/dev/null)
+  cargo bench --bench closed_loop --no-run 2>/dev/null
+  newest_loop() { ls -t "$1"/release/deps/closed_loop-* | grep -v '\.d$' | head -1; }
+  loops=("$(newest_loop "$base_target")" "$(newest_loop "$PWD/target")")
+  dirs=("$tmp/base" "$PWD")
+  for _ in $(seq "$rounds"); do
+    for side in 0 1; do
+      # criterion's "time: [low estimate high]", the estimate in µs.
+      (cd "${dirs[$side]}" && "${loops[$side]}" --bench "control_period JacobianTranspose flexible" --noplot \
+        --measurement-time 2 --warm-up-time 1 2>/dev/null) | awk -v s="$side" '/time:/ {
+          v = $4; u = $5; if (u == "ns") v /= 1000; if (u == "ms") v *= 1000
+          print s, "criterion_period_jt_flexible", v }' >> "$tmp/times"
+    done
+  done
+fi
 fmus=("$base_target/fmu/FreeFloatingServicer.fmu" "target/fmu/FreeFloatingServicer.fmu")
 rows="forward_dynamics|period_jt_rigid|period_jt_flexible|period_id_flexible|do_step_1ms|run_default_10ms"
-for _ in $(seq "$rounds"); do
+for _ in $(seq "$((rounds * kernels_too))"); do
   for side in 0 1; do
     "${kernels[$side]}" 2>/dev/null | grep -E "^($rows) " | awk -v s="$side" '{print s, $1, $2}' >> "$tmp/times"
   done
@@ -39,8 +59,9 @@ sys.path.insert(0, "benches")
 import compare
 fmu, side = pathlib.Path(sys.argv[1]), sys.argv[2]
 for _ in range(3):
-    wall, _inside = compare.Slave(fmu=fmu, outputs="one").run(12.0, 1e-2)
-    print(side, "fmpy_loop_10ms_one_output", wall / 12.0 * 1e3)
+    for step, name in [(1e-2, "fmpy_loop_10ms_one_output"), (1e-3, "fmpy_loop_1ms_one_output")]:
+        wall, _inside = compare.Slave(fmu=fmu, outputs="one").run(12.0, step)
+        print(side, name, wall / 12.0 * 1e3)
 EOF
   done
 done

@@ -80,7 +80,7 @@ impl Outputs {
             ("reference.orientation", finite(&q(&self.reference_orientation))),
             // Finite and below 1e100 (so that J*J*ᵀ cannot overflow), its eigenvalues and σ_min
             // are finite; NaN fails the comparison.
-            ("singularity.sigmaMin", self.j_star.iter().fold(true, |ok, v| ok & (v.abs() < 1e100))),
+            ("singularity.sigmaMin", self.j_star.as_slice().iter().fold(true, |ok, v| ok & (v.abs() < 1e100))),
             ("baseWrench.force", finite(&self.base_wrench.as_slice()[..3])),
             ("baseWrench.torque", finite(&self.base_wrench.as_slice()[3..])),
         ];
