@@ -232,6 +232,21 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
     }
 }
 
+/// A state off every symmetry: base displaced and tilted, every velocity nonzero, springs
+/// deflected by 2 mrad with the motors moving.
+fn moving_state(p: &ServicerParameters) -> free_floating_servicer::plant::PlantState {
+    use free_floating_servicer::multibody::{Vector13, Vector7};
+    use nalgebra::Vector3;
+    let mut s = free_floating_servicer::plant::PlantState::at_rest(
+        Vector3::new(0.1, -0.2, 0.3),
+        UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3),
+        p.q0,
+    );
+    s.set_nu(&Vector13::from_fn(|i, _| 0.3 * ((i as f64) * 0.7).sin()));
+    s.set_theta(&(p.q0 + Vector7::repeat(2e-3)), &Vector7::repeat(0.1));
+    s
+}
+
 /// H* handed over by a controller (the servicer's Jacobian-transpose and inverse-dynamics laws
 /// factor it at the state the step starts from) gives the same bits as the plant's own CRBA and
 /// factorization: where the factor came from does not change the trajectory.
@@ -240,16 +255,12 @@ fn a_handed_over_h_star_changes_no_bit() {
     use free_floating_servicer::crba::crba;
     use free_floating_servicer::jacobian::flange_jacobian;
     use free_floating_servicer::kinematics::forward_kinematics;
-    use free_floating_servicer::multibody::{Data, Vector13, Vector7};
-    use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput, PlantState};
+    use free_floating_servicer::multibody::{Data, Vector7};
+    use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput};
     use free_floating_servicer::reduced::reduced_dynamics;
-    use nalgebra::Vector3;
 
     let p = ServicerParameters::default();
-    let mut s =
-        PlantState::at_rest(Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), p.q0);
-    s.set_nu(&Vector13::from_fn(|i, _| 0.3 * ((i as f64) * 0.7).sin()));
-    s.set_theta(&(p.q0 + Vector7::repeat(2e-3)), &Vector7::repeat(0.1));
+    let s = moving_state(&p);
     let input = PlantInput { motor_torque: Vector7::repeat(0.5), ..PlantInput::default() };
     let new_plant =
         || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
@@ -277,16 +288,13 @@ fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::jacobian::flange_jacobian;
     use free_floating_servicer::kinematics::forward_kinematics;
     use free_floating_servicer::multibody::{Data, Vector13, Vector7};
-    use free_floating_servicer::plant::{BaseMode, FactoredInertia, Integrator, Plant, PlantInput, PlantState};
+    use free_floating_servicer::plant::{BaseMode, FactoredInertia, Integrator, Plant, PlantInput};
     use free_floating_servicer::reduced::reduced_dynamics;
     use free_floating_servicer::rnea::rnea;
     use nalgebra::{Vector3, Vector6};
 
     let p = ServicerParameters::default();
-    let mut s =
-        PlantState::at_rest(Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), p.q0);
-    s.set_nu(&Vector13::from_fn(|i, _| 0.3 * ((i as f64) * 0.7).sin()));
-    s.set_theta(&(p.q0 + Vector7::repeat(2e-3)), &Vector7::repeat(0.1));
+    let s = moving_state(&p);
     let input = PlantInput {
         motor_torque: Vector7::from_fn(|i, _| 0.5 - 0.1 * i as f64),
         base_wrench: Vector6::new(3.0, -2.0, 1.0, 0.4, -0.3, 0.2),
