@@ -597,8 +597,9 @@ impl Plant {
     }
 
     /// One classical Runge–Kutta step of size `h` with inputs held constant, whatever
-    /// [`Plant::integrator`] says (the reference); the base quaternion is re-normalized at the end
-    /// of the step. No heap allocation.
+    /// [`Plant::integrator`] says (the reference; its first stage is the plant's derivative at
+    /// `state`, [`Plant::derivative`]); the base quaternion is re-normalized at the end of the
+    /// step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
         self.step_explicit(state, input, h, &RK4, false)
     }
@@ -619,17 +620,19 @@ impl Plant {
     }
 
     /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
-    /// with, if `factored` (RK4 only: [`Integrator::Rk4JointModes`]; H factored at `state` is
-    /// kept in the plant), the first stage from that factor and the joint-mode forcing of its
-    /// springs' linear subsystem; the base quaternion is re-normalized at the end of the step. No
-    /// heap allocation.
+    /// with, if `joint_mode_forcing` (RK4 only: [`Integrator::Rk4JointModes`]; H factored at
+    /// `state` is kept in the plant), the joint-mode forcing of its springs' linear subsystem; the
+    /// first stage is the plant's derivative at `state` ([`Plant::derivative`]: from H factored
+    /// there when the plant uses the joint-mode term, whatever `tableau` is, so that a kept
+    /// derivative is always that one). The base quaternion is re-normalized at the end of the
+    /// step. No heap allocation.
     fn step_explicit<const S: usize>(
         &mut self,
         state: &mut PlantState,
         input: &PlantInput,
         h: f64,
         tableau: &Tableau<S>,
-        factored: bool,
+        joint_mode_forcing: bool,
     ) -> Result<()> {
         let x = state.0;
         let diverged = |e: Error| diverged(e, h);
@@ -640,8 +643,9 @@ impl Plant {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
-                self.start_derivative_into(state, input, factored, &mut rest[0]).map_err(diverged)?;
-                if factored {
+                let from_factor = self.uses_spring_modes();
+                self.start_derivative_into(state, input, from_factor, &mut rest[0]).map_err(diverged)?;
+                if joint_mode_forcing {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");
                     // `step` factored H at `state` (or it was kept): read in place.
                     let modes = kept_factor(&self.factored).map_err(diverged)?.spring_modes();
