@@ -135,6 +135,19 @@ pub enum Integrator {
     Rk4JointModes,
 }
 
+/// How the derivative at a step's start (the first stage, and [`Plant::derivative`]) gets ν̇.
+/// With the joint-mode term it is always [`FirstStage::FromFactor`]: H is factored there anyway.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FirstStage {
+    /// The ABA: nothing needs H factored (5.4k instructions).
+    #[default]
+    Aba,
+    /// Eq. 1 solved with H factored at the state ([`FactoredInertia`]; `docs/model.md` §3, *The
+    /// first stage*): RNEA and substitutions (3.5k), cheaper when a controller hands the factor
+    /// over; otherwise the plant factors H itself (CRBA, reduced dynamics, Cholesky).
+    FromFactor,
+}
+
 /// Eq. 1's H factored at one configuration, what a step with the joint-mode term starts from:
 /// the link inertia M = L Lᵀ that the joint springs drive ([`SpringModes`]) and, with a
 /// free-floating base, the base's elimination. Its first stage solves eq. 1 with it
@@ -222,6 +235,8 @@ pub struct Plant {
     kept: Option<(StateVector, PlantInput, StateVector)>,
     /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
     integrator: Integrator,
+    /// How the first stage gets ν̇ (set with [`Plant::with_first_stage`]).
+    first_stage: FirstStage,
     /// H factored at the configuration (c, quaternion, q) it belongs to, for the joint-mode term
     /// and the first stage: computed by [`Plant::factored_inertia`] or handed over by
     /// [`Plant::keep_factored_inertia`] (the controllers factor H* at the state the next step
@@ -247,6 +262,7 @@ impl Plant {
             kinematics_of: None,
             kept: None,
             integrator: Integrator::Rk4,
+            first_stage: FirstStage::Aba,
             factored: None,
         })
     }
@@ -260,6 +276,21 @@ impl Plant {
     /// The method of [`Plant::step`].
     pub fn integrator(&self) -> Integrator {
         self.integrator
+    }
+
+    /// The same plant with its first stage computed as `first_stage` says (the joint-mode term
+    /// always starts from the factor).
+    pub fn with_first_stage(mut self, first_stage: FirstStage) -> Self {
+        self.first_stage = first_stage;
+        self.kept = None;
+        self
+    }
+
+    /// Whether the derivative at a step's start solves eq. 1 with H factored there
+    /// ([`FirstStage::FromFactor`], or the joint-mode term), so that a caller that factors H*
+    /// anyway may hand the factor over ([`Plant::keep_factored_inertia`]).
+    pub fn starts_from_factor(&self) -> bool {
+        self.uses_spring_modes() || self.first_stage == FirstStage::FromFactor
     }
 
     /// The plant with joint friction (validated).
@@ -338,9 +369,8 @@ impl Plant {
     }
 
     /// Whether [`Plant::step`] uses the joint springs' linear subsystem ([`Integrator::Rk4JointModes`]
-    /// with flexible joints), so that a caller that factors H* anyway may hand it over. Then the
-    /// derivative at a step's start, and [`Plant::derivative`], solve eq. 1 with H factored
-    /// ([`FactoredInertia`]) rather than run the ABA.
+    /// with flexible joints), which needs H factored at the step's start; then the first stage
+    /// starts from that factor too ([`Plant::starts_from_factor`]).
     pub fn uses_spring_modes(&self) -> bool {
         self.config.flexible && self.integrator == Integrator::Rk4JointModes
     }
@@ -429,11 +459,11 @@ impl Plant {
         ]
     }
 
-    /// Time derivative of the state: the first stage of a step from `state` (with the joint-mode
-    /// term, from H factored there: [`Plant::uses_spring_modes`]).
+    /// Time derivative of the state: the first stage of a step from `state` (from H factored
+    /// there if [`Plant::starts_from_factor`]).
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         let mut dx = StateVector::zeros();
-        self.start_derivative_into(state, input, self.uses_spring_modes(), &mut dx)?;
+        self.start_derivative_into(state, input, self.starts_from_factor(), &mut dx)?;
         Ok(dx)
     }
 
@@ -623,9 +653,9 @@ impl Plant {
     /// with, if `joint_mode_forcing` (RK4 only: [`Integrator::Rk4JointModes`]; H factored at
     /// `state` is kept in the plant), the joint-mode forcing of its springs' linear subsystem; the
     /// first stage is the plant's derivative at `state` ([`Plant::derivative`]: from H factored
-    /// there when the plant uses the joint-mode term, whatever `tableau` is, so that a kept
-    /// derivative is always that one). The base quaternion is re-normalized at the end of the
-    /// step. No heap allocation.
+    /// there if [`Plant::starts_from_factor`], whatever `tableau` is, so that a kept derivative is
+    /// always that one). The base quaternion is re-normalized at the end of the step. No heap
+    /// allocation.
     fn step_explicit<const S: usize>(
         &mut self,
         state: &mut PlantState,
@@ -643,7 +673,7 @@ impl Plant {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
-                let from_factor = self.uses_spring_modes();
+                let from_factor = self.starts_from_factor();
                 self.start_derivative_into(state, input, from_factor, &mut rest[0]).map_err(diverged)?;
                 if joint_mode_forcing {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");

@@ -276,11 +276,12 @@ fn a_handed_over_h_star_changes_no_bit() {
     assert_ne!(a.0, s.0);
 }
 
-/// With the joint-mode term the derivative at a step's start (and `Plant::derivative`) solves
-/// eq. 1 with H factored there (RNEA at zero joint acceleration, then the base elimination or
-/// H_m⁻¹) instead of running the ABA: the same derivative to round-off, in both base modes, with
-/// gravity, friction, a base wrench, a flange wrench and a moving prescribed base; and a
-/// controller's hand-over of the factor (H* and the base elimination) changes no bit of it.
+/// Starting from the factor (`FirstStage::FromFactor`, always with the joint-mode term), the
+/// derivative at a step's start (and `Plant::derivative`) solves eq. 1 with H factored there
+/// (RNEA at zero joint acceleration, then the base elimination or H_m⁻¹) instead of running the
+/// ABA: the same derivative to round-off, flexible and rigid, in both base modes, with gravity,
+/// friction, a base wrench, a flange wrench and a moving prescribed base; and a controller's
+/// hand-over of the factor (H* and the base elimination) changes no bit of it.
 #[test]
 fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::crba::crba;
@@ -288,7 +289,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::jacobian::flange_jacobian;
     use free_floating_servicer::kinematics::forward_kinematics;
     use free_floating_servicer::multibody::{Data, Vector13, Vector7};
-    use free_floating_servicer::plant::{BaseMode, FactoredInertia, Integrator, Plant, PlantInput};
+    use free_floating_servicer::plant::{BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput};
     use free_floating_servicer::reduced::reduced_dynamics;
     use free_floating_servicer::rnea::rnea;
     use nalgebra::{Vector3, Vector6};
@@ -301,66 +302,82 @@ fn the_first_stage_from_the_factor_is_the_aba() {
         flange_wrench: Vector6::new(-5.0, 4.0, 2.0, 0.3, 0.5, -0.7),
         base_acceleration: Vector6::new(0.02, -0.01, 0.03, 0.004, -0.002, 0.001),
     };
-    let mut config = p.plant_config();
-    config.gravity = Vector3::new(0.0, 0.0, -9.81);
     let friction =
         JointFriction { coulomb: Vector7::repeat(0.4), viscous: Vector7::repeat(0.2), smoothing_velocity: 1e-2 };
-    for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
-        let plant = |integrator| {
-            Plant::new(Model::servicer(), config)
-                .unwrap()
-                .with_integrator(integrator)
-                .with_friction(friction)
-                .unwrap()
-                .with_base(base)
-        };
-        let (mut aba, mut factored) = (plant(Integrator::Rk4), plant(Integrator::Rk4JointModes));
-        assert!(factored.uses_spring_modes() && !aba.uses_spring_modes());
-        let (a, b) = (aba.derivative(&s, &input).unwrap(), factored.derivative(&s, &input).unwrap());
-        let nu = |x: &nalgebra::SVector<f64, 41>| x.fixed_rows::<13>(21).into_owned();
-        let rel = (nu(&a) - nu(&b)).amax() / nu(&a).amax();
-        // Two O(n) recursions against CRBA, two Cholesky factors and substitutions: round-off of
-        // the largest acceleration (measured 1e-15 and 7e-16).
-        // Both solve eq. 1 to round-off: the normwise backward error η = ‖Q(ν̇) − Q‖ /
-        // (‖H‖‖ν̇‖ + ‖Q‖), with Q(ν̇) the RNEA's generalized force, is within the textbook bound
-        // of a stable solve, n·ε for n = 13 (measured 5e-18–6e-18 for the ABA, 3e-17 from the
-        // factor). They may then differ by what H's conditioning makes of that, κ(H)·ε (measured
-        // 6e-13 against the bound 5.6e-12, κ(H) = 2.5e4; on a prescribed base the solve is with
-        // H_m, whose κ is at most H's by eigenvalue interlacing).
-        let mut data = Data::default();
-        forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
-        let h = crba(&mut data);
-        let eig = h.symmetric_eigenvalues();
-        let kappa = eig.max() / eig.min();
-        let tau_joint = config.elasticity.joint_torque(&s.theta(), &s.q(), &s.theta_dot(), &s.q_dot());
-        let mut applied = Vector13::zeros();
-        applied.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
-        applied.fixed_rows_mut::<7>(6).copy_from(&tau_joint);
-        for (name, x) in [("ABA", &a), ("factor", &b)] {
-            let nu_dot = nu(x);
-            let force = rnea(&mut data, &s.nu(), &nu_dot, &config.gravity, &input.flange_wrench);
-            // On a prescribed base only the arm's rows hold (the base's wrench is what the
-            // facility applies).
-            let rows = if base == BaseMode::FreeFloating { 0 } else { 6 };
-            let residual = (force - applied).rows(rows, 13 - rows).amax();
-            let eta = residual / (h.abs().row_sum().amax() * nu_dot.amax() + applied.amax());
-            eprintln!("{base:?}, {name}: backward error {eta:.1e}");
-            assert!(eta < 13.0 * f64::EPSILON, "{base:?}, {name}: backward error {eta:e}");
-        }
-        let bound = kappa * f64::EPSILON;
-        eprintln!("{base:?}: ν̇ from the factor against the ABA: {rel:.1e}; κ(H) = {kappa:.2e}, bound {bound:.1e}");
-        assert!(rel < bound, "{base:?}: ν̇ from the factor differs from the ABA's by {rel:e}");
-        // The other rows (rates, motor accelerations) are the same code.
-        let mut other = a - b;
-        other.fixed_rows_mut::<13>(21).fill(0.0);
-        assert_eq!(other.amax(), 0.0, "{base:?}");
-        if base == BaseMode::FreeFloating {
-            let reduced = reduced_dynamics(&h, &flange_jacobian(&data)).unwrap();
-            let mut handed = plant(Integrator::Rk4JointModes);
-            handed
-                .keep_factored_inertia(&s, FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap()));
-            let c = handed.derivative(&s, &input).unwrap();
-            assert!(b.iter().zip(c.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{:?}", b - c);
+    for flexible in [true, false] {
+        let mut config = p.plant_config();
+        config.gravity = Vector3::new(0.0, 0.0, -9.81);
+        config.flexible = flexible;
+        for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
+            let case = format!("flexible {flexible}, {base:?}");
+            let plant = |integrator, first_stage| {
+                Plant::new(Model::servicer(), config)
+                    .unwrap()
+                    .with_integrator(integrator)
+                    .with_first_stage(first_stage)
+                    .with_friction(friction)
+                    .unwrap()
+                    .with_base(base)
+            };
+            let mut aba = plant(Integrator::Rk4, FirstStage::Aba);
+            let mut factored = plant(Integrator::Rk4, FirstStage::FromFactor);
+            assert!(factored.starts_from_factor() && !aba.starts_from_factor());
+            // The joint-mode term starts from the factor whatever the setting.
+            let joint_modes = plant(Integrator::Rk4JointModes, FirstStage::Aba);
+            assert_eq!(joint_modes.starts_from_factor(), flexible, "{case}");
+            let (a, b) = (aba.derivative(&s, &input).unwrap(), factored.derivative(&s, &input).unwrap());
+            let nu = |x: &nalgebra::SVector<f64, 41>| x.fixed_rows::<13>(21).into_owned();
+            let rel = (nu(&a) - nu(&b)).amax() / nu(&a).amax();
+            // Both solve eq. 1 to round-off: the normwise backward error η = ‖Q(ν̇) − Q‖ /
+            // (‖H‖‖ν̇‖ + ‖Q‖), with Q(ν̇) the RNEA's generalized force, is within the textbook
+            // bound of a stable solve, n·ε for n = 13 (measured 5e-18–1.3e-17 for the ABA,
+            // 2e-17–4e-17 from the factor). They may then differ by what H's conditioning makes of
+            // that, κ(H)·ε (measured 5e-13–6e-13 against the bound 5.6e-12, κ(H) = 2.5e4; on a
+            // prescribed base the solve is with H_m, whose κ is at most H's by interlacing).
+            let mut data = Data::default();
+            forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
+            let h = crba(&mut data);
+            let eig = h.symmetric_eigenvalues();
+            let kappa = eig.max() / eig.min();
+            // The link-side torque: the springs when flexible, the motor net of joint friction
+            // when rigid.
+            let tau_joint = match flexible {
+                true => config.elasticity.joint_torque(&s.theta(), &s.q(), &s.theta_dot(), &s.q_dot()),
+                false => input.motor_torque - aba.friction_torque(&s),
+            };
+            let mut applied = Vector13::zeros();
+            applied.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
+            applied.fixed_rows_mut::<7>(6).copy_from(&tau_joint);
+            for (name, x) in [("ABA", &a), ("factor", &b)] {
+                let nu_dot = nu(x);
+                let force = rnea(&mut data, &s.nu(), &nu_dot, &config.gravity, &input.flange_wrench);
+                // On a prescribed base only the arm's rows hold (the base's wrench is what the
+                // facility applies).
+                let rows = if base == BaseMode::FreeFloating { 0 } else { 6 };
+                let residual = (force - applied).rows(rows, 13 - rows).amax();
+                let eta = residual / (h.abs().row_sum().amax() * nu_dot.amax() + applied.amax());
+                eprintln!("{case}, {name}: backward error {eta:.1e}");
+                assert!(eta < 13.0 * f64::EPSILON, "{case}, {name}: backward error {eta:e}");
+            }
+            let bound = kappa * f64::EPSILON;
+            eprintln!("{case}: ν̇ from the factor against the ABA: {rel:.1e}; κ(H) = {kappa:.2e}, bound {bound:.1e}");
+            assert!(rel < bound, "{case}: ν̇ from the factor differs from the ABA's by {rel:e}");
+            // The other rows (rates, motor accelerations; rigid: the motor is the link) are the
+            // same code.
+            let rows = if flexible { [21, 13] } else { [14, 27] };
+            let mut other = a - b;
+            other.rows_mut(rows[0], rows[1]).fill(0.0);
+            assert_eq!(other.amax(), 0.0, "{case}");
+            if base == BaseMode::FreeFloating {
+                let reduced = reduced_dynamics(&h, &flange_jacobian(&data)).unwrap();
+                let mut handed = plant(Integrator::Rk4, FirstStage::FromFactor);
+                handed.keep_factored_inertia(
+                    &s,
+                    FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap()),
+                );
+                let c = handed.derivative(&s, &input).unwrap();
+                assert!(b.iter().zip(c.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{case}: {:?}", b - c);
+            }
         }
     }
 }

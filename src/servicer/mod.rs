@@ -47,7 +47,7 @@ use crate::error::{Error, Result};
 use crate::jacobian::flange_jacobian;
 use crate::kinematics::{flange_pose, flange_twist};
 use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
-use crate::plant::{BaseMode, FactoredInertia, Plant, PlantInput, PlantState};
+use crate::plant::{BaseMode, FactoredInertia, FirstStage, Plant, PlantInput, PlantState};
 use crate::reduced::reduced_dynamics;
 use crate::rnea::rnea;
 use crate::trajectory::{ReferenceTrajectory, TargetSample};
@@ -151,8 +151,20 @@ impl Servicer {
         params.validate()?;
         let (p0, r0) = initial_flange_pose(&model, &params.q0);
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
+        // The Cartesian laws factor H* at every control instant, free floating the plant's own
+        // (docs/model.md §3, *The first stage*): the first stage then starts from it. External
+        // torques factor nothing, and on a prescribed base the plant's H_m is not the
+        // controller's H*, so there the ABA is cheaper (flexible joints with the joint-mode term
+        // start from the factor anyway).
+        let first_stage = match (params.base, params.control_law()) {
+            (BaseMode::FreeFloating, ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_)) => {
+                FirstStage::FromFactor
+            }
+            (BaseMode::FreeFloating, ControlLaw::External) | (BaseMode::Prescribed, _) => FirstStage::Aba,
+        };
         let mut plant = Plant::new(model, params.plant_config())?
             .with_integrator(params.effective_integrator())
+            .with_first_stage(first_stage)
             .with_friction(params.friction)?
             .with_base(params.base);
         let target = TargetSample::at_rest(p0, r0);
@@ -531,12 +543,12 @@ impl Servicer {
         let jac = flange_jacobian(&plant.data);
         let reduced = reduced_dynamics(&h, &jac)?;
         // The next plant step starts from this configuration (free floating, the sampled state is
-        // the grid state): its joint-mode term and first stage take H factored here (H* and the
+        // the grid state): its first stage (and joint-mode term) take H factored here (H* and the
         // base elimination) rather than factor it again. On a prescribed base the plant's arm
         // sees H_m there, not the controller's H*.
         let h_star = reduced.h_star_factor()?;
         let os = OperationalSpace::from_factor(&reduced, h_star)?;
-        if plant.uses_spring_modes() && self.params.base == BaseMode::FreeFloating {
+        if plant.starts_from_factor() && self.params.base == BaseMode::FreeFloating {
             plant.keep_factored_inertia(&s, FactoredInertia::free_floating(&reduced, h_star));
         }
         if os.is_regularized() && !self.state.warned_singular {
