@@ -238,7 +238,7 @@ pub struct Plant {
     /// How the first stage gets ν̇ (set with [`Plant::with_first_stage`]).
     first_stage: FirstStage,
     /// H factored at the configuration (c, quaternion, q) it belongs to, for the joint-mode term
-    /// and the first stage: computed by [`Plant::factored_inertia`] or handed over by
+    /// and the first stage: computed by `Plant::ensure_factored` or handed over by
     /// [`Plant::keep_factored_inertia`] (the controllers factor H* at the state the next step
     /// starts from). A function of the configuration bits only, so where it came from does not
     /// change a bit of the step.
@@ -375,31 +375,33 @@ impl Plant {
         self.config.flexible && self.integrator == Integrator::Rk4JointModes
     }
 
-    /// Hands over H factored at the configuration of `state` (it must be what
-    /// [`Plant::factored_inertia`] computes there, bit for bit: a controller's reduced dynamics of
-    /// the same forward kinematics and CRBA); the next step from that configuration uses it. A
-    /// factor for the other base mode is ignored.
+    /// Hands over H factored at the configuration of `state` (it must be what the plant computes
+    /// there itself, bit for bit: a controller's reduced dynamics of the same forward kinematics
+    /// and CRBA); the next step from that configuration uses it. A factor for the other base mode
+    /// is ignored ([`Plant::takes_free_floating_factor`] says whether one is used).
     pub fn keep_factored_inertia(&mut self, state: &PlantState, factored: FactoredInertia) {
         if factored.base_mode() == self.base {
             self.factored = Some((configuration_key(state), factored));
         }
     }
 
-    /// H factored at the configuration of `state`: the kept factor, or from the CRBA's H (H* and
-    /// the base elimination free floating, H_m on a prescribed base), then kept.
-    pub fn factored_inertia(&mut self, state: &PlantState) -> Result<FactoredInertia> {
-        Ok(*self.ensure_factored(state)?)
+    /// Whether a free-floating factor handed over with [`Plant::keep_factored_inertia`] is used:
+    /// the plant starts from the factor and its base floats (on a prescribed base its arm sees
+    /// H_m, not a controller's H*).
+    pub fn takes_free_floating_factor(&self) -> bool {
+        self.starts_from_factor() && self.base == BaseMode::FreeFloating
     }
 
-    /// [`Plant::factored_inertia`] kept in the plant and borrowed from there (a step reads it in
-    /// place: a copy is ~1 kB).
-    fn ensure_factored(&mut self, state: &PlantState) -> Result<&FactoredInertia> {
+    /// Makes the plant keep H factored at the configuration of `state`: the kept factor, or from
+    /// the CRBA's H (H* and the base elimination free floating, H_m on a prescribed base). It is
+    /// read in place ([`kept_factor`]: a copy is ~1 kB).
+    fn ensure_factored(&mut self, state: &PlantState) -> Result<()> {
         let key = configuration_key(state);
         if !matches!(&self.factored, Some((k, _)) if same_bits(k, &key)) {
             let factored = self.factor_inertia(state)?;
             self.factored = Some((key, factored));
         }
-        kept_factor(&self.factored)
+        Ok(())
     }
 
     /// H factored at the configuration of `state` from the CRBA.
@@ -463,28 +465,22 @@ impl Plant {
     /// there if [`Plant::starts_from_factor`]).
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         let mut dx = StateVector::zeros();
-        self.start_derivative_into(state, input, self.starts_from_factor(), &mut dx)?;
+        self.start_derivative_into(state, input, &mut dx)?;
         Ok(dx)
     }
 
     /// The derivative at a step's start written into `dx` (every row), so that the first stage
     /// is filled in place rather than returned and copied: the kept derivative if it holds, else
-    /// with `factored` from H factored at `state` (what the joint-mode term uses), or by the ABA.
+    /// from H factored at `state` if [`Plant::starts_from_factor`], or by the ABA.
     /// Inlined into the step, with the rarely used [`Plant::take_kept`] kept out of line:
     /// together 760 instructions fewer per control period than returning the derivative
     /// (callgrind, `benches/profile.sh`).
     #[inline(always)]
-    fn start_derivative_into(
-        &mut self,
-        state: &PlantState,
-        input: &PlantInput,
-        factored: bool,
-        dx: &mut StateVector,
-    ) -> Result<()> {
+    fn start_derivative_into(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
         if self.kept.is_some() && self.take_kept(state, input, dx) {
             return Ok(());
         }
-        match factored {
+        match self.starts_from_factor() {
             true => self.evaluate_factored(state, input, dx),
             false => self.evaluate(state, input, dx),
         }
@@ -565,8 +561,8 @@ impl Plant {
     /// [`Plant::evaluate`] with ν̇ from eq. 1 solved with H factored at `state` (`docs/model.md`
     /// §3, *The first stage*): the RNEA's generalized force at zero joint acceleration
     /// (free floating: b(ν, g) − Jᵀ F_e; prescribed: with the given base acceleration), then
-    /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, 2.3k instructions fewer
-    /// than the ABA when the factor is at hand.
+    /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, 3.5k instructions where the
+    /// ABA takes 5.4k, when the factor is at hand.
     #[inline(never)]
     fn evaluate_factored(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
         let nu = state.nu();
@@ -673,8 +669,7 @@ impl Plant {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
-                let from_factor = self.starts_from_factor();
-                self.start_derivative_into(state, input, from_factor, &mut rest[0]).map_err(diverged)?;
+                self.start_derivative_into(state, input, &mut rest[0]).map_err(diverged)?;
                 if joint_mode_forcing {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");
                     // `step` factored H at `state` (or it was kept): read in place.

@@ -544,11 +544,10 @@ impl Servicer {
         let reduced = reduced_dynamics(&h, &jac)?;
         // The next plant step starts from this configuration (free floating, the sampled state is
         // the grid state): its first stage (and joint-mode term) take H factored here (H* and the
-        // base elimination) rather than factor it again. On a prescribed base the plant's arm
-        // sees H_m there, not the controller's H*.
+        // base elimination) rather than factor it again.
         let h_star = reduced.h_star_factor()?;
         let os = OperationalSpace::from_factor(&reduced, h_star)?;
-        if plant.starts_from_factor() && self.params.base == BaseMode::FreeFloating {
+        if plant.takes_free_floating_factor() {
             plant.keep_factored_inertia(&s, FactoredInertia::free_floating(&reduced, h_star));
         }
         if os.is_regularized() && !self.state.warned_singular {
