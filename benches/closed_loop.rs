@@ -4,7 +4,7 @@
 //! flexible).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use free_floating_servicer::multibody::Model;
+use free_floating_servicer::robot::Model;
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 
 fn control_period(c: &mut Criterion) {

@@ -2,14 +2,14 @@
 //! Forward dynamics is measured both ways (ABA; CRBA + RNEA + Cholesky) to justify the choice.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use free_floating_servicer::aba::aba;
-use free_floating_servicer::crba::crba;
-use free_floating_servicer::jacobian::flange_jacobian;
-use free_floating_servicer::kinematics::forward_kinematics;
-use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::crba::crba;
+use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+use free_floating_servicer::dynamics::reduced::reduced_dynamics;
+use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::reduced::reduced_dynamics;
-use free_floating_servicer::rnea::nonlinear_effects;
+use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 fn state() -> (Vector3<f64>, UnitQuaternion<f64>, Vector7, Vector13) {

@@ -12,15 +12,15 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use free_floating_servicer::aba::aba;
 use free_floating_servicer::control::OperationalSpace;
-use free_floating_servicer::crba::crba;
-use free_floating_servicer::jacobian::flange_jacobian;
-use free_floating_servicer::kinematics::{forward_kinematics, forward_velocities};
-use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::crba::crba;
+use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_velocities};
+use free_floating_servicer::dynamics::reduced::reduced_dynamics;
+use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::reduced::reduced_dynamics;
-use free_floating_servicer::rnea::nonlinear_effects;
+use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 

@@ -16,29 +16,16 @@
 //! [`models`] lists the exported models.
 #![deny(unsafe_code)]
 
-pub mod aba;
-pub mod base_emulator;
-pub mod centroidal;
 pub mod control;
-pub mod crba;
+pub mod dynamics;
 pub mod error;
-pub mod flexible_joint;
+pub mod facility;
 pub mod fmi2;
 pub mod fmu;
-pub mod friction;
-pub mod jacobian;
-pub mod kinematics;
 pub mod models;
-pub mod multibody;
 pub mod plant;
-pub mod prescribed_base;
-pub mod reduced;
-pub mod rnea;
+pub mod robot;
 pub mod servicer;
-pub mod spatial;
-pub mod spring_modes;
-pub mod trajectory;
-pub mod trig;
-pub mod tumbling_target;
+pub mod target;
 
 pub use error::{Error, Result};

@@ -2,17 +2,17 @@
 
 mod common;
 
-use free_floating_servicer::aba::aba;
+use free_floating_servicer::control::trajectory::{TargetInputs, TargetSample};
 use free_floating_servicer::control::OperationalSpace;
-use free_floating_servicer::crba::crba;
-use free_floating_servicer::jacobian::flange_jacobian;
-use free_floating_servicer::kinematics::flange_acceleration;
-use free_floating_servicer::multibody::{Model, Vector13, Vector7};
-use free_floating_servicer::reduced::reduced_dynamics;
+use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::crba::crba;
+use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+use free_floating_servicer::dynamics::kinematics::flange_acceleration;
+use free_floating_servicer::dynamics::reduced::reduced_dynamics;
+use free_floating_servicer::robot::{Model, Vector13, Vector7};
 use free_floating_servicer::servicer::{
     initial_flange_pose, ControllerKind, Servicer, ServicerParameters, TrajectoryMode,
 };
-use free_floating_servicer::trajectory::{TargetInputs, TargetSample};
 use free_floating_servicer::Error;
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
@@ -163,7 +163,7 @@ fn null_space_torque_produces_no_flange_acceleration() {
         checked += 1;
         let gamma = common::uniform::<7>(&mut r, 10.0);
         let tau0 = common::uniform::<7>(&mut r, 5.0);
-        let accel = |tau: &Vector7, data: &mut free_floating_servicer::multibody::Data| {
+        let accel = |tau: &Vector7, data: &mut free_floating_servicer::robot::Data| {
             let mut f = Vector13::zeros();
             f.fixed_rows_mut::<7>(6).copy_from(tau);
             let a = aba(data, &st.nu, &f, &Vector3::zeros(), &Vector6::zeros()).unwrap();
@@ -242,7 +242,7 @@ fn jacobian_transpose_regulates_and_conserves_momentum() {
 #[test]
 fn communication_step_does_not_change_the_trajectory() {
     let p = ServicerParameters {
-        maneuver: free_floating_servicer::trajectory::ManeuverParameters {
+        maneuver: free_floating_servicer::control::trajectory::ManeuverParameters {
             start: 0.1,
             duration: 1.5,
             ..ServicerParameters::default().maneuver

@@ -7,13 +7,13 @@
 mod common;
 
 use common::{rng, uniform};
-use free_floating_servicer::centroidal::momentum;
-use free_floating_servicer::crba::crba;
-use free_floating_servicer::flexible_joint::JointElasticity;
-use free_floating_servicer::kinematics::forward_kinematics;
-use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::dynamics::centroidal::momentum;
+use free_floating_servicer::dynamics::crba::crba;
+use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+use free_floating_servicer::dynamics::rnea::nonlinear_effects;
+use free_floating_servicer::plant::flexible_joint::JointElasticity;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::rnea::nonlinear_effects;
+use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 
 fn q0() -> Vector7 {

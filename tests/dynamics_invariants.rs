@@ -4,14 +4,14 @@
 mod common;
 
 use common::{kinematics_at, random_state, rel_err, rng, uniform};
-use free_floating_servicer::aba::aba;
-use free_floating_servicer::centroidal::{kinetic_energy, momentum};
-use free_floating_servicer::crba::crba;
-use free_floating_servicer::jacobian::flange_jacobian;
-use free_floating_servicer::kinematics::{flange_twist, forward_kinematics, forward_velocities};
-use free_floating_servicer::multibody::{Data, Matrix13, Model, Vector13, Vector7};
-use free_floating_servicer::reduced::{base_momentum, reduced_dynamics};
-use free_floating_servicer::rnea::{nonlinear_effects, rnea};
+use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::centroidal::{kinetic_energy, momentum};
+use free_floating_servicer::dynamics::crba::crba;
+use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+use free_floating_servicer::dynamics::kinematics::{flange_twist, forward_kinematics, forward_velocities};
+use free_floating_servicer::dynamics::reduced::{base_momentum, reduced_dynamics};
+use free_floating_servicer::dynamics::rnea::{nonlinear_effects, rnea};
+use free_floating_servicer::robot::{Data, Matrix13, Model, Vector13, Vector7};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 const STATES: u64 = 50;

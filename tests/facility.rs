@@ -4,16 +4,16 @@
 mod common;
 
 use common::{random_state, rng, uniform};
-use free_floating_servicer::aba::aba;
-use free_floating_servicer::base_emulator::{BaseEmulator, EmulatorParameters};
+use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+use free_floating_servicer::dynamics::spatial::{cross_force, spatial};
+use free_floating_servicer::facility::{BaseEmulator, EmulatorParameters};
 use free_floating_servicer::fmu::{StateReader, StateWriter};
-use free_floating_servicer::friction::JointFriction;
-use free_floating_servicer::kinematics::forward_kinematics;
-use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::plant::friction::JointFriction;
+use free_floating_servicer::plant::prescribed_base::{arm_forward_dynamics, force_on_arm, BaseMotion};
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::prescribed_base::{arm_forward_dynamics, force_on_arm, BaseMotion};
+use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::servicer::{Servicer, ServicerParameters, TrajectoryMode};
-use free_floating_servicer::spatial::{cross_force, spatial};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 fn earth() -> Vector3<f64> {
@@ -121,7 +121,7 @@ fn friction_only_dissipates() {
         s.set_nu(&nu);
         s.set_theta(&s.q(), &nu.fixed_rows::<7>(6).into_owned());
         plant.update_kinematics(&s);
-        let p0 = free_floating_servicer::centroidal::momentum(plant.data());
+        let p0 = free_floating_servicer::dynamics::centroidal::momentum(plant.data());
         let e0 = plant.energy(&s);
         let rate = |s: &PlantState| if flexible { s.theta_dot() } else { s.q_dot() };
         let power = |plant: &Plant, s: &PlantState| plant.friction_torque(s).dot(&rate(s));
@@ -139,7 +139,7 @@ fn friction_only_dissipates() {
             e = e_next;
         }
         plant.update_kinematics(&s);
-        let drift = (free_floating_servicer::centroidal::momentum(plant.data()) - p0).norm();
+        let drift = (free_floating_servicer::dynamics::centroidal::momentum(plant.data()) - p0).norm();
         eprintln!(
             "flexible {flexible}: E {e0:.4} J -> {e:.4} J, friction work {work:.4} J, balance {worst_balance:.2e} J, \
              largest rise in one step {worst_rise:.2e} J, momentum drift {drift:.2e}"
@@ -231,7 +231,7 @@ fn hold_still(flexible: bool, compensation: f64, attitude: UnitQuaternion<f64>) 
     // The target: the flange where it is on this base (the default target is for identity).
     let mut data = Data::default();
     forward_kinematics(s.model(), &mut data, &Vector3::zeros(), &attitude, &p.q0);
-    let pose = free_floating_servicer::kinematics::flange_pose(&data);
+    let pose = free_floating_servicer::dynamics::kinematics::flange_pose(&data);
     let t = pose.translation.vector;
     s.inputs_mut().target.position = [t.x, t.y, t.z];
     s.inputs_mut().target.orientation = [pose.rotation.w, pose.rotation.i, pose.rotation.j, pose.rotation.k];

@@ -5,7 +5,7 @@
 //!
 //! `cargo test --release --test integrators -- --nocapture` prints the table per output group.
 
-use free_floating_servicer::multibody::Model;
+use free_floating_servicer::robot::Model;
 use free_floating_servicer::servicer::{ControllerKind, IntegratorChoice, Outputs, Servicer, ServicerParameters};
 use nalgebra::UnitQuaternion;
 
@@ -155,11 +155,11 @@ fn the_automatic_choice() {
 /// defaults) the damping is proportional to the stiffness, so each mode has ζ = ω·D/(2K).
 #[test]
 fn joint_modes_of_the_default_arm() {
-    use free_floating_servicer::crba::crba;
-    use free_floating_servicer::jacobian::flange_jacobian;
-    use free_floating_servicer::kinematics::forward_kinematics;
-    use free_floating_servicer::multibody::Data;
-    use free_floating_servicer::reduced::reduced_dynamics;
+    use free_floating_servicer::dynamics::crba::crba;
+    use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+    use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+    use free_floating_servicer::dynamics::reduced::reduced_dynamics;
+    use free_floating_servicer::robot::Data;
     use nalgebra::{SMatrix, Vector3};
 
     let p = ServicerParameters::default();
@@ -203,8 +203,8 @@ fn joint_modes_of_the_default_arm() {
 /// error is ≥ 5× larger (its polynomial stops at z⁴/24; measured 14×).
 #[test]
 fn joint_mode_term_gives_the_five_stage_polynomial() {
-    use free_floating_servicer::multibody::Vector7;
     use free_floating_servicer::plant::{BaseMode, Integrator, Plant, PlantInput, PlantState};
+    use free_floating_servicer::robot::Vector7;
     use nalgebra::Vector3;
 
     let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::default() };
@@ -235,7 +235,7 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
 /// A state off every symmetry: base displaced and tilted, every velocity nonzero, springs
 /// deflected by 2 mrad with the motors moving.
 fn moving_state(p: &ServicerParameters) -> free_floating_servicer::plant::PlantState {
-    use free_floating_servicer::multibody::{Vector13, Vector7};
+    use free_floating_servicer::robot::{Vector13, Vector7};
     use nalgebra::Vector3;
     let mut s = free_floating_servicer::plant::PlantState::at_rest(
         Vector3::new(0.1, -0.2, 0.3),
@@ -252,12 +252,12 @@ fn moving_state(p: &ServicerParameters) -> free_floating_servicer::plant::PlantS
 /// factorization: where the factor came from does not change the trajectory.
 #[test]
 fn a_handed_over_h_star_changes_no_bit() {
-    use free_floating_servicer::crba::crba;
-    use free_floating_servicer::jacobian::flange_jacobian;
-    use free_floating_servicer::kinematics::forward_kinematics;
-    use free_floating_servicer::multibody::{Data, Vector7};
+    use free_floating_servicer::dynamics::crba::crba;
+    use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+    use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+    use free_floating_servicer::dynamics::reduced::reduced_dynamics;
     use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput};
-    use free_floating_servicer::reduced::reduced_dynamics;
+    use free_floating_servicer::robot::{Data, Vector7};
 
     let p = ServicerParameters::default();
     let s = moving_state(&p);
@@ -284,14 +284,14 @@ fn a_handed_over_h_star_changes_no_bit() {
 /// hand-over of the factor (H* and the base elimination) changes no bit of it.
 #[test]
 fn the_first_stage_from_the_factor_is_the_aba() {
-    use free_floating_servicer::crba::crba;
-    use free_floating_servicer::friction::JointFriction;
-    use free_floating_servicer::jacobian::flange_jacobian;
-    use free_floating_servicer::kinematics::forward_kinematics;
-    use free_floating_servicer::multibody::{Data, Vector13, Vector7};
+    use free_floating_servicer::dynamics::crba::crba;
+    use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+    use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+    use free_floating_servicer::dynamics::reduced::reduced_dynamics;
+    use free_floating_servicer::dynamics::rnea::rnea;
+    use free_floating_servicer::plant::friction::JointFriction;
     use free_floating_servicer::plant::{BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput};
-    use free_floating_servicer::reduced::reduced_dynamics;
-    use free_floating_servicer::rnea::rnea;
+    use free_floating_servicer::robot::{Data, Vector13, Vector7};
     use nalgebra::{Vector3, Vector6};
 
     let p = ServicerParameters::default();

@@ -5,9 +5,9 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 
-use free_floating_servicer::base_emulator::{BaseEmulator, EmulatorParameters};
-use free_floating_servicer::multibody::{Model, Vector7};
+use free_floating_servicer::facility::{BaseEmulator, EmulatorParameters};
 use free_floating_servicer::plant::{BaseMode, Integrator, Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::robot::{Model, Vector7};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3};
 

@@ -8,13 +8,13 @@
 mod common;
 
 use common::rel_err;
-use free_floating_servicer::aba::aba;
-use free_floating_servicer::centroidal::{center_of_mass, kinetic_energy, momentum};
-use free_floating_servicer::crba::crba;
-use free_floating_servicer::jacobian::flange_jacobian;
-use free_floating_servicer::kinematics::{forward_kinematics, forward_velocities};
-use free_floating_servicer::multibody::{Data, Matrix13, Matrix6x13, Model, Vector13, Vector7};
-use free_floating_servicer::rnea::nonlinear_effects;
+use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::centroidal::{center_of_mass, kinetic_energy, momentum};
+use free_floating_servicer::dynamics::crba::crba;
+use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_velocities};
+use free_floating_servicer::dynamics::rnea::nonlinear_effects;
+use free_floating_servicer::robot::{Data, Matrix13, Matrix6x13, Model, Vector13, Vector7};
 use nalgebra::{DVector, Quaternion, UnitQuaternion, Vector3, Vector6};
 use serde_json::Value;
 

@@ -1,7 +1,7 @@
 //! Test 10 of the dynamics core: every kind of unusable URDF gives an error that names the
 //! file, the element and the reason — never a panic. And what is usable loads.
 
-use free_floating_servicer::multibody::Model;
+use free_floating_servicer::robot::Model;
 use free_floating_servicer::Error;
 
 const GOOD: &str = include_str!("../resources/servicer.urdf");

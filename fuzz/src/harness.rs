@@ -679,7 +679,7 @@ pub fn urdf_text(data: &[u8]) {
     let path = env.urdf_file.clone();
     let direct = std::thread::Builder::new()
         .stack_size(URDF_STACK)
-        .spawn(move || free_floating_servicer::multibody::Model::from_urdf_file(&path).is_ok())
+        .spawn(move || free_floating_servicer::robot::Model::from_urdf_file(&path).is_ok())
         .expect("spawn")
         .join();
     let loads = match direct {

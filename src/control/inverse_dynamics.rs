@@ -4,11 +4,11 @@
 use nalgebra::{Vector3, Vector6};
 
 use super::law::ControlContext;
-use crate::aba::aba;
+use crate::dynamics::aba::aba;
+use crate::dynamics::kinematics::flange_acceleration;
+use crate::dynamics::reduced::ReducedDynamics;
 use crate::error::Result;
-use crate::kinematics::flange_acceleration;
-use crate::multibody::{Data, Vector13, Vector7};
-use crate::reduced::ReducedDynamics;
+use crate::robot::{Data, Vector13, Vector7};
 
 /// K_p, K_d and M of eq. 15 (diagonal). Start values (variable table): the paper's table
 /// values K_p = 40, K_d = 13, M = 1 (its "ξ = 0.7, f = 10 Hz" remark does not produce them).

@@ -4,7 +4,7 @@ use nalgebra::Vector6;
 
 use super::law::ControlContext;
 use super::operational_space::restoring_wrench;
-use crate::multibody::Vector7;
+use crate::robot::Vector7;
 
 /// Stiffness K_p and damping K_D of eq. 11 (diagonal); the start values are those of the
 /// variable table (paper §4, see `docs/model.md` §3).

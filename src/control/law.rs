@@ -6,7 +6,7 @@ use nalgebra::Vector6;
 use super::inverse_dynamics::InverseDynamicsGains;
 use super::jacobian_transpose::JacobianTransposeGains;
 use super::operational_space::OperationalSpace;
-use crate::multibody::Vector7;
+use crate::robot::Vector7;
 
 /// The torque law of the motors: one enum, matched exhaustively wherever modes differ.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -10,6 +10,7 @@ mod jacobian_transpose;
 mod law;
 mod operational_space;
 mod quaternion;
+pub mod trajectory;
 
 pub use inverse_dynamics::{drift_acceleration, inverse_dynamics_torque, wrench_acceleration, InverseDynamicsGains};
 pub use jacobian_transpose::{jacobian_transpose_torque, JacobianTransposeGains};

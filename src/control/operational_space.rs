@@ -4,9 +4,9 @@
 
 use nalgebra::{Cholesky, Matrix6, SMatrix, Vector6, U6, U7};
 
+use crate::dynamics::reduced::ReducedDynamics;
 use crate::error::{Error, Result};
-use crate::multibody::{Matrix6x7, Matrix7, Vector7};
-use crate::reduced::ReducedDynamics;
+use crate::robot::{Matrix6x7, Matrix7, Vector7};
 
 /// Singularity measure below which Λ⁻¹ is regularized: the square root of the smallest
 /// Cholesky pivot of J*J*ᵀ (≈ σ_min(J*), a continuous function of the state that costs one 6×6

@@ -1,5 +1,5 @@
 //! `BaseEmulator` as an FMU: its variable table and the `FmuModel` glue around
-//! [`crate::base_emulator`] (`docs/model.md` §9). Inputs `q`, `qd` wire 1:1 to the servicer's
+//! [`crate::facility`] (`docs/model.md` §9). Inputs `q`, `qd` wire 1:1 to the servicer's
 //! outputs of the same names; outputs `base.*` to its `baseMotion.*` inputs (`baseMode = 1`).
 
 use std::path::PathBuf;
@@ -7,13 +7,13 @@ use std::path::PathBuf;
 use nalgebra::UnitQuaternion;
 
 use super::servicer_fmu::{boundary_error, check_restored_time, err, load_robot, DEFAULT_URDF};
-use crate::base_emulator::{BaseEmulator, EmulatorParameters};
+use crate::facility::{BaseEmulator, EmulatorParameters};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::multibody::{Model, Vector7};
-use crate::prescribed_base::BaseMotion;
+use crate::plant::prescribed_base::BaseMotion;
+use crate::robot::{Model, Vector7};
 use crate::servicer::ServicerParameters;
 
 /// The FMU model: parameters as set, and the emulator (with its inputs).

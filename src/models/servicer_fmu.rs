@@ -15,7 +15,7 @@ use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::multibody::Model;
+use crate::robot::Model;
 use crate::servicer::{input_table, parameter_table, Outputs, Servicer, ServicerInputs, ServicerParameters};
 use crate::Error;
 
@@ -250,8 +250,8 @@ pub(crate) fn load_robot(
             log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
             return Ok(builtin.clone());
         }
-        // Which names may be opened: the one rule of crate::multibody::urdf (README "URDF files").
-        dir => crate::multibody::urdf::resolve_urdf_path(dir, urdf).map_err(err)?,
+        // Which names may be opened: the one rule of crate::robot::urdf (README "URDF files").
+        dir => crate::robot::urdf::resolve_urdf_path(dir, urdf).map_err(err)?,
     };
     if let Some((p, m)) = cache {
         if *p == path {

@@ -1,11 +1,11 @@
 //! `TumblingTarget` as an FMU: its variable table and the `FmuModel` glue around
-//! [`crate::tumbling_target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
+//! [`crate::target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
 
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::tumbling_target::{GraspState, TumbleParams};
+use crate::target::{GraspState, TumbleParams};
 
 /// The FMU model: parameters, current time and the grasp state at that time.
 #[derive(Debug, Clone, Default)]

@@ -4,13 +4,13 @@
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
+use crate::control::trajectory::{MotionInputs, TargetInputs, TargetSample};
 use crate::control::unit_quaternion_from_wxyz;
+use crate::dynamics::kinematics::{flange_pose, forward_kinematics};
 use crate::error::{Error, Result};
 use crate::fmu::variables::Var;
-use crate::kinematics::{flange_pose, forward_kinematics};
-use crate::multibody::{Data, Model, Vector7};
-use crate::prescribed_base::BaseMotion;
-use crate::trajectory::{MotionInputs, TargetInputs, TargetSample};
+use crate::plant::prescribed_base::BaseMotion;
+use crate::robot::{Data, Model, Vector7};
 
 /// Inputs of the closed loop, held between calls to [`super::Servicer::advance`].
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -38,19 +38,19 @@ pub use parameters::{
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
+use crate::control::trajectory::{ReferenceTrajectory, TargetSample};
 use crate::control::{
     drift_acceleration, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
     wrench_acceleration, ControlContext, ControlLaw, OperationalSpace,
 };
-use crate::crba::crba;
+use crate::dynamics::crba::crba;
+use crate::dynamics::jacobian::flange_jacobian;
+use crate::dynamics::kinematics::{flange_pose, flange_twist};
+use crate::dynamics::reduced::reduced_dynamics;
+use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
-use crate::jacobian::flange_jacobian;
-use crate::kinematics::{flange_pose, flange_twist};
-use crate::multibody::{Matrix6x7, Model, Vector13, Vector7};
 use crate::plant::{BaseMode, FactoredInertia, FirstStage, Plant, PlantInput, PlantState};
-use crate::reduced::reduced_dynamics;
-use crate::rnea::rnea;
-use crate::trajectory::{ReferenceTrajectory, TargetSample};
+use crate::robot::{Matrix6x7, Model, Vector13, Vector7};
 
 /// At most this many integration steps in one call to [`Servicer::advance`] (about 4 s of
 /// computation on this project's machines): the bound on the work of one `fmi2DoStep`.
@@ -99,8 +99,8 @@ struct LoopState {
 /// The step that resolves friction on rigid joints: [`parameters::FRICTION_STEP_FRACTION`] of
 /// m / (F_c/v_s + F_v)_max with m the smallest eigenvalue of H* at q0 (`docs/model.md` §7).
 fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
-    let mut data = crate::multibody::Data::default();
-    crate::kinematics::forward_kinematics(
+    let mut data = crate::robot::Data::default();
+    crate::dynamics::kinematics::forward_kinematics(
         plant.model(),
         &mut data,
         &Vector3::zeros(),

@@ -3,16 +3,16 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::{Servicer, TrajectoryMode};
-use crate::centroidal::momentum;
 use crate::control::{pose_error, sigma_min};
-use crate::crba::crba;
+use crate::dynamics::centroidal::momentum;
+use crate::dynamics::crba::crba;
+use crate::dynamics::jacobian::flange_jacobian;
+use crate::dynamics::kinematics::flange_pose;
+use crate::dynamics::reduced::reduced_dynamics;
 use crate::error::{Error, Result};
-use crate::jacobian::flange_jacobian;
-use crate::kinematics::flange_pose;
-use crate::multibody::{Matrix6x7, Vector7};
+use crate::plant::prescribed_base::plant_mount_wrench;
 use crate::plant::PlantInput;
-use crate::prescribed_base::plant_mount_wrench;
-use crate::reduced::reduced_dynamics;
+use crate::robot::{Matrix6x7, Vector7};
 
 /// Outputs at the current time.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,14 +6,14 @@
 
 use nalgebra::{Vector3, Vector6};
 
+use crate::control::trajectory::ManeuverParameters;
 use crate::control::{ControlLaw, InverseDynamicsGains, JacobianTransposeGains};
 use crate::error::{Error, Result};
-use crate::flexible_joint::JointElasticity;
 use crate::fmu::variables::{Value, Var, Variability};
-use crate::friction::JointFriction;
-use crate::multibody::Vector7;
+use crate::plant::flexible_joint::JointElasticity;
+use crate::plant::friction::JointFriction;
 use crate::plant::{BaseMode, Integrator, PlantConfig};
-use crate::trajectory::ManeuverParameters;
+use crate::robot::Vector7;
 
 /// Which torque reaches the motors (`controller` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

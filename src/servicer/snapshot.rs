@@ -8,12 +8,12 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use super::inputs::input_table;
 use super::parameters::parameter_table;
 use super::{ControlSample, LoopState, Servicer, ServicerParameters};
+use crate::control::trajectory::TargetSample;
 use crate::error::{Error, Result};
 use crate::fmu::state::{checksum, open, seal, StateReader, StateWriter};
 use crate::fmu::variables::Var;
-use crate::multibody::{Body, Model, Vector7};
 use crate::plant::{PlantState, StateVector};
-use crate::trajectory::TargetSample;
+use crate::robot::{Body, Model, Vector7};
 
 /// Tag of a standalone snapshot in the envelope of `crate::fmu::state` (in the place of an
 /// FMU's GUID: 38 bytes), so the same envelope, length and checksum guard both.

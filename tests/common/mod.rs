@@ -2,8 +2,8 @@
 //! log sink for FMU instances.
 #![allow(dead_code)]
 
-use free_floating_servicer::kinematics::forward_kinematics;
-use free_floating_servicer::multibody::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -9,8 +9,8 @@
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
-use free_floating_servicer::multibody::urdf::{MAX_ATTRIBUTE_BYTES, MAX_ELEMENTS, MAX_URDF_BYTES};
-use free_floating_servicer::multibody::Model;
+use free_floating_servicer::robot::urdf::{MAX_ATTRIBUTE_BYTES, MAX_ELEMENTS, MAX_URDF_BYTES};
+use free_floating_servicer::robot::Model;
 
 const GOOD: &str = include_str!("../../resources/servicer.urdf");
 

@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use std::sync::mpsc;
 use std::time::Duration;
 
-use free_floating_servicer::multibody::urdf::{resolve_urdf_path, MAX_DEPTH, MAX_SHOWN_CHARS};
-use free_floating_servicer::multibody::Model;
+use free_floating_servicer::robot::urdf::{resolve_urdf_path, MAX_DEPTH, MAX_SHOWN_CHARS};
+use free_floating_servicer::robot::Model;
 use free_floating_servicer::Error;
 
 const GOOD: &str = include_str!("../../resources/servicer.urdf");

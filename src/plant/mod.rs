@@ -2,18 +2,23 @@
 //! over the whole 13-dof system (eq. 1) — never the reduced one — so that the conservation of
 //! momentum is a test, not an assumption.
 
+pub mod flexible_joint;
+pub mod friction;
+pub mod prescribed_base;
+pub mod spring_modes;
+
 use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 
-use crate::aba::aba;
+use crate::dynamics::aba::aba;
+use crate::dynamics::kinematics::{forward_kinematics, forward_velocities};
+use crate::dynamics::reduced::BaseElimination;
+use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
-use crate::flexible_joint::JointElasticity;
-use crate::friction::JointFriction;
-use crate::kinematics::{forward_kinematics, forward_velocities};
-use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
-use crate::prescribed_base::arm_forward_dynamics;
-use crate::reduced::BaseElimination;
-use crate::rnea::rnea;
-use crate::spring_modes::SpringModes;
+use crate::plant::flexible_joint::JointElasticity;
+use crate::plant::friction::JointFriction;
+use crate::plant::prescribed_base::arm_forward_dynamics;
+use crate::plant::spring_modes::SpringModes;
+use crate::robot::{Data, Model, Vector13, Vector7, NJ};
 
 /// Length of the flat state vector.
 pub const NX: usize = 3 + 4 + NJ + NJ + 13 + NJ;
@@ -162,9 +167,9 @@ pub enum FactoredInertia {
 
 impl FactoredInertia {
     /// The free-floating factor from the reduced dynamics of eq. 2–4 and H*'s Cholesky factor
-    /// ([`crate::reduced::ReducedDynamics::h_star_factor`]).
+    /// ([`crate::dynamics::reduced::ReducedDynamics::h_star_factor`]).
     pub fn free_floating(
-        reduced: &crate::reduced::ReducedDynamics,
+        reduced: &crate::dynamics::reduced::ReducedDynamics,
         h_star: nalgebra::Cholesky<f64, nalgebra::U7>,
     ) -> Self {
         FactoredInertia::FreeFloating { h_star: SpringModes::new(h_star), base: reduced.base_elimination() }
@@ -407,16 +412,16 @@ impl Plant {
     /// H factored at the configuration of `state` from the CRBA.
     fn factor_inertia(&mut self, state: &PlantState) -> Result<FactoredInertia> {
         self.ensure_kinematics(state);
-        let h = crate::crba::crba(&mut self.data);
+        let h = crate::dynamics::crba::crba(&mut self.data);
         let factored = match self.base {
             // H* and the base elimination do not depend on the flange Jacobian: the reduced
             // dynamics with a zero one.
             BaseMode::FreeFloating => {
-                let reduced = crate::reduced::reduced_dynamics(&h, &crate::multibody::Matrix6x13::zeros())?;
+                let reduced = crate::dynamics::reduced::reduced_dynamics(&h, &crate::robot::Matrix6x13::zeros())?;
                 FactoredInertia::free_floating(&reduced, reduced.h_star_factor()?)
             }
             BaseMode::Prescribed => {
-                let h_m: crate::multibody::Matrix7 = crate::multibody::block(&h, 6, 6);
+                let h_m: crate::robot::Matrix7 = crate::robot::block(&h, 6, 6);
                 FactoredInertia::Prescribed {
                     h_m: SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
                         context: "joint modes".into(),
@@ -722,11 +727,11 @@ impl Plant {
     /// joints are flexible, plus the potential of uniform gravity (−m g·c_sys) (J).
     pub fn energy(&mut self, state: &PlantState) -> f64 {
         self.update_kinematics(state);
-        let mut e = crate::centroidal::kinetic_energy(&self.data);
+        let mut e = crate::dynamics::centroidal::kinetic_energy(&self.data);
         if self.config.flexible {
             e += self.config.elasticity.energy(&state.theta(), &state.q(), &state.theta_dot());
         }
-        e - self.model.total_mass() * self.config.gravity.dot(&crate::centroidal::center_of_mass(&self.data))
+        e - self.model.total_mass() * self.config.gravity.dot(&crate::dynamics::centroidal::center_of_mass(&self.data))
     }
 }
 

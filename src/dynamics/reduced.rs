@@ -3,11 +3,11 @@
 
 use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6, U7};
 
-use crate::centroidal::momentum;
-use crate::crba::base_transpose_apply;
+use crate::dynamics::centroidal::momentum;
+use crate::dynamics::crba::base_transpose_apply;
 use crate::error::{Error, Result};
-use crate::multibody::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
-use crate::spring_modes::SpringModes;
+use crate::plant::spring_modes::SpringModes;
+use crate::robot::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
 
 /// Generalized inertia and Jacobian of the free-floating arm; the bias C* and the drift of eq. 4
 /// on request ([`ReducedDynamics::reduced_force`], [`ReducedDynamics::drift`]): the controllers
@@ -106,7 +106,7 @@ impl ReducedDynamics {
     }
 
     /// The Cholesky factor of H*, which the operational space and the plant's joint-mode term
-    /// ([`crate::spring_modes`]) share (an error if H* is not positive definite).
+    /// ([`crate::plant::spring_modes`]) share (an error if H* is not positive definite).
     pub fn h_star_factor(&self) -> Result<Cholesky<f64, U7>> {
         self.h_star.cholesky().ok_or_else(|| Error::Numerical {
             context: "reduced dynamics".into(),
@@ -184,9 +184,9 @@ pub fn reduced_dynamics(h: &Matrix13, jacobian: &Matrix6x13) -> Result<ReducedDy
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::crba::crba;
-    use crate::kinematics::forward_kinematics;
-    use crate::multibody::Model;
+    use crate::dynamics::crba::crba;
+    use crate::dynamics::kinematics::forward_kinematics;
+    use crate::robot::Model;
     use nalgebra::{UnitQuaternion, Vector3};
 
     /// The structured solve equals a 6×6 Cholesky solve of the CRBA's H_b (a base offset from the

@@ -205,10 +205,10 @@ impl ReferenceTrajectory {
     }
 }
 
-/// `Rot_y(angle)` as a unit quaternion (w, 0, sin ½angle, 0), by the kernels of `crate::trig`
+/// `Rot_y(angle)` as a unit quaternion (w, 0, sin ½angle, 0), by the kernels of `crate::dynamics::trig`
 /// (the target is sampled every control period).
 fn rotation_about_y(angle: f64) -> UnitQuaternion<f64> {
-    let (sin, cos) = crate::trig::sin_cos(0.5 * angle);
+    let (sin, cos) = crate::dynamics::trig::sin_cos(0.5 * angle);
     UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(cos, 0.0, sin, 0.0))
 }
 

@@ -1,11 +1,11 @@
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 use super::model::NJ;
-use crate::spatial::SpatialInertia;
+use crate::dynamics::spatial::SpatialInertia;
 
 /// Preallocated workspace of the algorithms, all in inertial coordinates. Index 0 is the base,
-/// index i (1..=7) the link moved by joint i. Filled by [`crate::kinematics::forward_kinematics`]
-/// (poses, inertias, motion subspaces) and [`crate::kinematics::forward_velocities`] (twists).
+/// index i (1..=7) the link moved by joint i. Filled by [`crate::dynamics::kinematics::forward_kinematics`]
+/// (poses, inertias, motion subspaces) and [`crate::dynamics::kinematics::forward_velocities`] (twists).
 #[derive(Clone, Debug)]
 pub struct Data {
     /// Link frame orientations R_i (body → inertial).

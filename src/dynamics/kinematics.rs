@@ -3,8 +3,8 @@
 
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3, Vector6};
 
-use crate::multibody::{Body, Data, Model, Turn, Vector13, Vector7, NJ};
-use crate::spatial::{skew, spatial, SpatialInertia};
+use crate::dynamics::spatial::{skew, spatial, SpatialInertia};
+use crate::robot::{Body, Data, Model, Turn, Vector13, Vector7, NJ};
 
 /// Poses of all link frames and of the flange, body inertias about the origin and the motion
 /// subspaces, for base COM `base_position`, base attitude `base_orientation` and joints `q`.
@@ -62,7 +62,7 @@ pub fn forward_kinematics(
 /// joint frame (`turn`, decided once per joint) on two columns only.
 #[inline]
 fn rotate_about(r: &Matrix3<f64>, turn: Turn, axis: &Vector3<f64>, angle: f64, out: &mut Matrix3<f64>) {
-    let (sin, cos) = crate::trig::sin_cos(angle);
+    let (sin, cos) = crate::dynamics::trig::sin_cos(angle);
     match turn {
         Turn::Coordinate { k, others: (i, j), sign } => {
             // Rotation about e_k mixes the two other columns (i, j) cyclically after k.
@@ -126,14 +126,14 @@ pub fn flange_pose(data: &Data) -> Isometry3<f64> {
 
 /// Flange twist `[v_e; ω_e]` in the inertial frame (requires [`forward_velocities`]).
 pub fn flange_twist(data: &Data) -> Vector6<f64> {
-    crate::spatial::motion_at_point(&data.velocity[NJ], &data.flange_position)
+    crate::dynamics::spatial::motion_at_point(&data.velocity[NJ], &data.flange_position)
 }
 
 /// Classical acceleration of the flange `[a_e; α_e]` (linear acceleration of the flange origin,
 /// angular acceleration; inertial) for generalized acceleration `nu_dot`, i.e. `J ν̇ + J̇ ν`
 /// (requires [`forward_kinematics`]; fills the twists). Gravity plays no part: this is kinematics.
 pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) -> Vector6<f64> {
-    use crate::spatial::{angular, cross_motion, linear};
+    use crate::dynamics::spatial::{angular, cross_motion, linear};
     forward_velocities(data, nu);
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
     let v = Vector3::new(nu[0], nu[1], nu[2]);
@@ -154,7 +154,7 @@ pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) ->
 #[cfg(test)]
 mod tests {
     use super::rotate_about;
-    use crate::multibody::{Joint, Turn};
+    use crate::robot::{Joint, Turn};
     use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
     #[test]

@@ -2,7 +2,7 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::multibody::{Data, NJ};
+use crate::robot::{Data, NJ};
 
 /// Total momentum `[P; L]` (6): linear momentum and angular momentum about the inertial origin,
 /// inertial coordinates (requires forward velocities).

@@ -2,7 +2,7 @@
 //! `B θ̈ + τ_J = τ_m`, the link side receives `τ_J = K(θ − q) + D(θ̇ − q̇)`.
 
 use crate::error::{Error, Result};
-use crate::multibody::Vector7;
+use crate::robot::Vector7;
 
 /// Motor inertia B, joint stiffness K and joint damping D (diagonal, per joint). The defaults
 /// (assumed: the paper gives none) are the start values of the variable table, `docs/model.md` §1.

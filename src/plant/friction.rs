@@ -17,7 +17,7 @@
 //! rates of the manoeuvre.
 
 use crate::error::{Error, Result};
-use crate::multibody::Vector7;
+use crate::robot::Vector7;
 
 /// Coulomb and viscous coefficients per joint and the regularization velocity. Zero friction
 /// (the default of the variable table) gives a torque of exactly +0.0, so that every result

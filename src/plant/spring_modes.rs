@@ -13,8 +13,8 @@
 
 use nalgebra::{Cholesky, U7};
 
-use crate::flexible_joint::JointElasticity;
-use crate::multibody::{Matrix7, Vector7};
+use crate::plant::flexible_joint::JointElasticity;
+use crate::robot::{Matrix7, Vector7};
 
 /// The factored link inertia M = L Lᵀ that the joint springs drive.
 #[derive(Clone, Copy, Debug)]

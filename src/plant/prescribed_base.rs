@@ -6,17 +6,17 @@
 //! solved for q̈ in O(n) by the articulated-body algorithm with the base as a body of known
 //! acceleration (Featherstone §7.3, fixed-base form with a moving root), and the wrench the arm
 //! exerts on its base at the arm mount (what a force–torque sensor between the two measures).
-//! Same conventions as [`crate::aba`]: inertial coordinates, spatial quantities about the
+//! Same conventions as [`crate::dynamics::aba`]: inertial coordinates, spatial quantities about the
 //! inertial origin, ν = [v_com; ω_b; q̇], ν̇_b = [a_com; α_b].
 
 use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 
+use crate::dynamics::kinematics::{base_motion, forward_velocities};
+use crate::dynamics::rnea::base_bias;
+use crate::dynamics::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 use crate::error::{Error, Result};
-use crate::kinematics::{base_motion, forward_velocities};
-use crate::multibody::{Data, Model, Vector13, Vector7, NJ};
 use crate::plant::{Plant, PlantInput, PlantState};
-use crate::rnea::base_bias;
-use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
+use crate::robot::{Data, Model, Vector13, Vector7, NJ};
 
 /// Forward dynamics of the arm on a base moving with `base_acceleration` ν̇_b = [a_com; α_b]
 /// (inertial): returns ν̇ = [ν̇_b; q̈] with q̈ from the second row of eq. 1. `joint_torque` is the

@@ -1,0 +1,17 @@
+//! Rigid-body dynamics of the floating-base chain (Featherstone's algorithms in Pinocchio's
+//! model/data style): spatial algebra, kinematics, Jacobians, RNEA, CRBA, ABA, and the reduced
+//! (eq. 2–4) and centroidal quantities.
+//!
+//! Owns: the algorithms, as free functions of `(&Model, &mut Data, …)`. Uses: [`crate::robot`]
+//! (the model and its workspace) and [`crate::error`]; nothing of the plant, the controllers or
+//! the FMI layer.
+
+pub mod aba;
+pub mod centroidal;
+pub mod crba;
+pub mod jacobian;
+pub mod kinematics;
+pub mod reduced;
+pub mod rnea;
+pub mod spatial;
+pub mod trig;
