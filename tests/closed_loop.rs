@@ -2,6 +2,7 @@
 
 mod common;
 
+use free_floating_servicer::codec::{StateReader, StateWriter};
 use free_floating_servicer::control::trajectory::{TargetInputs, TargetSample};
 use free_floating_servicer::control::OperationalSpace;
 use free_floating_servicer::dynamics::aba::aba;
@@ -292,7 +293,9 @@ fn communication_step_does_not_change_the_trajectory() {
     }
 }
 
-/// Test 6: a restored state continues bit for bit — as a value and through bytes.
+/// Test 6: a restored state continues bit for bit — as a value and through the loop's saved
+/// part (`save_loop` / `load_loop`, what the FMU state holds beside the variables' values; the
+/// whole FMU state through bytes and other instances is `tests/servicer_instance.rs`).
 #[test]
 fn restored_state_continues_bit_for_bit() {
     let mut a = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
@@ -301,9 +304,14 @@ fn restored_state_continues_bit_for_bit() {
     }
     a.advance(3.3e-4).unwrap(); // between grid points
     let value = a.clone();
-    let bytes = a.to_bytes();
-    let mut from_bytes = Servicer::new(Model::servicer(), params(ControllerKind::InverseDynamics, false)).unwrap();
-    from_bytes.restore_bytes(&bytes).unwrap();
+    let mut w = StateWriter::new();
+    a.save_loop(&mut w);
+    let bytes = w.into_bytes();
+    let mut from_bytes = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    from_bytes.set_inputs(*a.inputs());
+    let mut r = StateReader::new(&bytes);
+    from_bytes.load_loop(&mut r).unwrap();
+    r.finish().unwrap();
     let mut from_value = value;
     for s in [&mut a, &mut from_value, &mut from_bytes] {
         for _ in 0..700 {
@@ -315,25 +323,26 @@ fn restored_state_continues_bit_for_bit() {
     let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&oa), bits(&ov), "restored value diverged");
     assert_eq!(bits(&oa), bits(&ob), "restored bytes diverged");
-    assert_eq!(from_bytes.parameters(), a.parameters(), "parameters travel with the state");
 }
 
-/// Test 6: corrupt, truncated or foreign bytes are rejected and change nothing.
+/// Test 6: a truncated loop part, one forged off the grid, or one saved with another robot is
+/// rejected and changes nothing.
 #[test]
 fn corrupted_snapshots_are_rejected() {
     let mut a = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
     a.advance(0.05).unwrap();
-    let bytes = a.to_bytes();
+    let mut w = StateWriter::new();
+    a.save_loop(&mut w);
+    let bytes = w.into_bytes();
     let before = a.outputs().unwrap().values();
-    let mut flipped = bytes.clone();
-    flipped[200] ^= 0x10;
-    for (name, b) in [
-        ("truncated", &bytes[..bytes.len() - 9]),
-        ("corrupted", &flipped[..]),
-        ("empty", &[][..]),
-        ("garbage", &[7u8; 64][..]),
-    ] {
-        let err = a.restore_bytes(b).unwrap_err();
+    // The time, the third field after the fingerprint and the grid state (u64, length, values):
+    // off the grid by half a step.
+    let time_at = 8 + 8 + 8 * free_floating_servicer::plant::NX + 8;
+    let mut off_grid = bytes.clone();
+    let t = f64::from_le_bytes(off_grid[time_at..time_at + 8].try_into().unwrap()) + 5e-4;
+    off_grid[time_at..time_at + 8].copy_from_slice(&t.to_le_bytes());
+    for (name, b) in [("truncated", &bytes[..bytes.len() - 9]), ("off the grid", &off_grid[..]), ("empty", &[][..])] {
+        let err = a.load_loop(&mut StateReader::new(b)).unwrap_err();
         assert!(matches!(err, Error::Snapshot(_)), "{name}: {err}");
         eprintln!("{name}: {err}");
     }
@@ -345,7 +354,8 @@ fn corrupted_snapshots_are_rejected() {
     )
     .unwrap();
     let mut b = Servicer::new(other, ServicerParameters::default()).unwrap();
-    assert!(b.restore_bytes(&bytes).unwrap_err().to_string().contains("different robot model"));
+    let err = b.load_loop(&mut StateReader::new(&bytes)).unwrap_err();
+    assert!(err.to_string().contains("different robot model"), "{err}");
 }
 
 /// Test 7: target q and −q give identical torques; a non-normalized target is normalized; a

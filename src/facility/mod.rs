@@ -36,6 +36,7 @@
 
 use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 
+use crate::codec::{StateReader, StateWriter};
 use crate::dynamics::crba::crba;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::spatial::{angular, linear, spatial};
@@ -567,7 +568,7 @@ impl BaseEmulator {
     }
 
     /// Appends the dynamic state.
-    pub fn save(&self, w: &mut crate::fmu::StateWriter) {
+    pub fn save(&self, w: &mut StateWriter) {
         let s = &self.state;
         w.u64(s.grid_index);
         w.f64(s.time);
@@ -584,7 +585,7 @@ impl BaseEmulator {
 
     /// Restores what [`BaseEmulator::save`] wrote into an emulator built with the same
     /// parameters. Everything is checked (the bytes may be forged); on error nothing changes.
-    pub fn load(&mut self, r: &mut crate::fmu::StateReader<'_>) -> Result<()> {
+    pub fn load(&mut self, r: &mut StateReader<'_>) -> Result<()> {
         let bad = |m: String| Error::Snapshot(m);
         let grid_index = r.u64().map_err(bad)?;
         let time = r.f64().map_err(bad)?;
@@ -656,7 +657,7 @@ fn filter_motion(x: &FilterState, r: &BaseMotion, omega: f64, zeta: f64) -> Base
     BaseMotion { position, orientation, velocity, angular_velocity, acceleration, angular_acceleration }
 }
 
-fn write_motion(w: &mut crate::fmu::StateWriter, m: &BaseMotion) {
+fn write_motion(w: &mut StateWriter, m: &BaseMotion) {
     let q = &m.orientation;
     w.f64s(m.position.as_slice());
     w.f64s(&[q.w, q.i, q.j, q.k]);
@@ -665,7 +666,7 @@ fn write_motion(w: &mut crate::fmu::StateWriter, m: &BaseMotion) {
     }
 }
 
-fn read_motion(r: &mut crate::fmu::StateReader<'_>) -> Result<BaseMotion> {
+fn read_motion(r: &mut StateReader<'_>) -> Result<BaseMotion> {
     let bad = |m: String| Error::Snapshot(m);
     let mut v = [Vector3::zeros(); 5];
     let mut q = [0.0; 4];

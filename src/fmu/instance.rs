@@ -737,7 +737,7 @@ impl Instance {
             if v.settable {
                 // A settable scalar always has a getter: `None` cannot happen for a valid table.
                 if let Some(value) = self.model.get(i) {
-                    w.value(&value);
+                    state::write_value(&mut w, &value);
                 }
             }
         }
@@ -779,7 +779,7 @@ impl Instance {
         let mut model = self.recreate(Some(&*self.model), &log)?;
         let meta = Arc::clone(&self.meta);
         for (i, v) in meta.variables.iter().enumerate().filter(|(_, v)| v.settable) {
-            let value = r.value(v.var_type).map_err(e)?;
+            let value = state::read_value(&mut r, v.var_type).map_err(e)?;
             v.check(&value).map_err(e)?;
             match model.set(i, &value) {
                 Some(Ok(())) => {}

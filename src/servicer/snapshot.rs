@@ -1,23 +1,16 @@
-//! Saving and restoring the closed loop, in the one state format of the FMI layer
-//! ([`StateWriter`] / [`StateReader`]): the loop's dynamic part alone (what the FMU saves beside
-//! the values of its variables), or a complete snapshot (parameters and inputs from their rows,
-//! then the loop) for users of the Rust API.
+//! Saving and restoring the closed loop's dynamic part, in the primitives of the one state
+//! format ([`crate::codec`]): what the parameters and inputs do not determine. A complete state
+//! (every parameter and input as set, then this part) is the FMU's (`fmi2GetFMUstate`,
+//! `fmi2SerializeFMUstate`), which Rust users get from the generic FMU instance.
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 
-use super::inputs::input_table;
-use super::parameters::parameter_table;
-use super::{ControlSample, LoopState, Servicer, ServicerParameters};
+use super::{ControlSample, LoopState, Servicer};
 use crate::control::trajectory::TargetSample;
 use crate::error::{Error, Result};
-use crate::fmu::state::{checksum, open, seal, StateReader, StateWriter};
-use crate::fmu::variables::Var;
+use crate::codec::{checksum, StateReader, StateWriter};
 use crate::plant::{PlantState, StateVector};
 use crate::robot::{Body, Model, Vector7};
-
-/// Tag of a standalone snapshot in the envelope of `crate::fmu::state` (in the place of an
-/// FMU's GUID: 38 bytes), so the same envelope, length and checksum guard both.
-const SNAPSHOT_TAG: &str = "{FreeFloatingServicer-closed-loop-v03}";
 
 fn bad(reason: impl Into<String>) -> Error {
     Error::Snapshot(reason.into())
@@ -75,25 +68,6 @@ fn read_vec3(r: &mut StateReader<'_>) -> Result<Vector3<f64>> {
     let mut v = Vector3::zeros();
     r.f64s_into(v.as_mut_slice()).map_err(bad)?;
     Ok(v)
-}
-
-/// Writes the values of every row (each in its type's layout).
-fn save_values<M: 'static>(rows: &[Var<M>], m: &M, w: &mut StateWriter) {
-    for var in rows {
-        (0..var.len()).for_each(|i| w.value(&var.value(m, i)));
-    }
-}
-
-/// Reads what [`save_values`] wrote, through each row's checks (type, finite, range).
-fn load_values<M: 'static>(rows: &[Var<M>], m: &mut M, r: &mut StateReader<'_>) -> Result<()> {
-    for var in rows {
-        for i in 0..var.len() {
-            let value = var.value(m, i);
-            let read = r.value(value.var_type()).map_err(bad)?;
-            var.set_value(m, i, &read).map_err(Error::Declaration)?;
-        }
-    }
-    Ok(())
 }
 
 impl Servicer {
@@ -192,54 +166,5 @@ impl Servicer {
             )));
         }
         Ok(())
-    }
-
-    /// Appends a complete snapshot: parameters and inputs (from their rows), then the loop.
-    pub fn save(&self, w: &mut StateWriter) {
-        save_values(&parameter_table(), &self.params, w);
-        save_values(&input_table(), &self.inputs, w);
-        self.save_loop(w);
-    }
-
-    /// A loop on `model` from a snapshot written by [`Servicer::save`] (possibly by another
-    /// process). Every value goes through the checks of its row; a truncated, corrupted or
-    /// foreign snapshot is rejected.
-    pub fn load(model: Model, r: &mut StateReader<'_>) -> Result<Servicer> {
-        let mut params = ServicerParameters::default();
-        load_values(&parameter_table(), &mut params, r)?;
-        let mut s = Servicer::new(model, params)?;
-        let mut inputs = s.inputs;
-        load_values(&input_table(), &mut inputs, r)?;
-        s.set_inputs(inputs);
-        s.load_loop(r)?;
-        Ok(s)
-    }
-
-    /// The complete snapshot as bytes, in the envelope of FMU states (length and checksum).
-    pub fn to_bytes(&self) -> Vec<u8> {
-        let mut w = StateWriter::new();
-        self.save(&mut w);
-        seal(SNAPSHOT_TAG, &w.into_bytes())
-    }
-
-    /// Restores a snapshot written by [`Servicer::to_bytes`] (possibly by another process) on
-    /// this loop's model. A truncated, corrupted or foreign byte string is rejected and nothing
-    /// changes.
-    pub fn restore_bytes(&mut self, bytes: &[u8]) -> Result<()> {
-        let payload = open(SNAPSHOT_TAG, bytes).map_err(bad)?;
-        let mut r = StateReader::new(payload);
-        let mut restored = Servicer::load(self.plant.model.clone(), &mut r)?;
-        r.finish().map_err(bad)?;
-        restored.messages = std::mem::take(&mut self.messages);
-        *self = restored;
-        Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn the_snapshot_tag_fills_the_guid_slot() {
-        assert_eq!(super::SNAPSHOT_TAG.len(), 38);
     }
 }
