@@ -84,7 +84,7 @@ impl Error {
         Error::Urdf { file: file.to_string(), element: element.into(), reason: reason.into() }
     }
 
-    pub(crate) fn invalid(name: impl Into<String>, value: impl core::fmt::Display, reason: impl Into<String>) -> Self {
+    pub fn invalid(name: impl Into<String>, value: impl core::fmt::Display, reason: impl Into<String>) -> Self {
         Error::InvalidValue { name: name.into(), value: value.to_string(), reason: reason.into() }
     }
 }

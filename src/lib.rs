@@ -27,6 +27,7 @@ pub mod models;
 pub mod plant;
 pub mod robot;
 pub mod servicer;
+pub mod spatial;
 pub mod target;
 
 pub use error::{Error, Result};

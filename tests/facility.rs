@@ -6,7 +6,6 @@ mod common;
 use common::{random_state, rng, uniform};
 use free_floating_servicer::dynamics::aba::aba;
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
-use free_floating_servicer::dynamics::spatial::{cross_force, spatial};
 use free_floating_servicer::facility::{BaseEmulator, EmulatorParameters};
 use free_floating_servicer::fmu::{StateReader, StateWriter};
 use free_floating_servicer::plant::friction::JointFriction;
@@ -14,6 +13,7 @@ use free_floating_servicer::plant::prescribed_base::{arm_forward_dynamics, force
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::servicer::{Servicer, ServicerParameters, TrajectoryMode};
+use free_floating_servicer::spatial::{cross_force, spatial};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 fn earth() -> Vector3<f64> {

@@ -4,9 +4,9 @@ use nalgebra::{Vector3, Vector6};
 
 use crate::dynamics::kinematics::forward_velocities;
 use crate::dynamics::rnea::base_bias;
-use crate::dynamics::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 use crate::error::{Error, Result};
 use crate::robot::{Data, Vector13, NJ};
+use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 
 /// Forward dynamics: ν̇ (13) from `H ν̇ + b(ν, g) = Q + Jᵀ F_e`, where `generalized_force`
 /// Q = [F_b; τ] (base wrench [force; torque about the base COM], joint torques) and

@@ -2,8 +2,8 @@
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::dynamics::spatial::{angular, linear, spatial};
 use crate::robot::{Data, Matrix13, NJ};
+use crate::spatial::{angular, linear, spatial};
 
 /// `S_bᵀ f = [f; n − c × f]` for a force `[f; n]` about the origin: the generalized base force,
 /// with the moment about the base COM `c`.

@@ -1,7 +1,7 @@
 //! Flange Jacobians of eq. 1: `[v_e; ω_e] = J_b ẋ_b + J_m q̇` in the inertial frame.
 
-use crate::dynamics::spatial::motion_at_point;
 use crate::robot::{Data, Matrix6x13, NJ};
+use crate::spatial::motion_at_point;
 
 /// The flange Jacobian `[J_b J_m]` (6×13) w.r.t. ν = [v_com; ω_b; q̇]: linear velocity of the
 /// flange origin and angular velocity, inertial coordinates (requires forward kinematics).

@@ -3,8 +3,8 @@
 
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3, Vector6};
 
-use crate::dynamics::spatial::{skew, spatial, SpatialInertia};
 use crate::robot::{Body, Data, Model, Turn, Vector13, Vector7, NJ};
+use crate::spatial::{skew, spatial, SpatialInertia};
 
 /// Poses of all link frames and of the flange, body inertias about the origin and the motion
 /// subspaces, for base COM `base_position`, base attitude `base_orientation` and joints `q`.
@@ -126,14 +126,14 @@ pub fn flange_pose(data: &Data) -> Isometry3<f64> {
 
 /// Flange twist `[v_e; ω_e]` in the inertial frame (requires [`forward_velocities`]).
 pub fn flange_twist(data: &Data) -> Vector6<f64> {
-    crate::dynamics::spatial::motion_at_point(&data.velocity[NJ], &data.flange_position)
+    crate::spatial::motion_at_point(&data.velocity[NJ], &data.flange_position)
 }
 
 /// Classical acceleration of the flange `[a_e; α_e]` (linear acceleration of the flange origin,
 /// angular acceleration; inertial) for generalized acceleration `nu_dot`, i.e. `J ν̇ + J̇ ν`
 /// (requires [`forward_kinematics`]; fills the twists). Gravity plays no part: this is kinematics.
 pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) -> Vector6<f64> {
-    use crate::dynamics::spatial::{angular, cross_motion, linear};
+    use crate::spatial::{angular, cross_motion, linear};
     forward_velocities(data, nu);
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
     let v = Vector3::new(nu[0], nu[1], nu[2]);

@@ -1,9 +1,9 @@
 //! Rigid-body dynamics of the floating-base chain (Featherstone's algorithms in Pinocchio's
-//! model/data style): spatial algebra, kinematics, Jacobians, RNEA, CRBA, ABA, and the reduced
+//! model/data style): kinematics, Jacobians, RNEA, CRBA, ABA, and the reduced
 //! (eq. 2–4) and centroidal quantities.
 //!
-//! Owns: the algorithms, as free functions of `(&Model, &mut Data, …)`. Uses: [`crate::robot`]
-//! (the model and its workspace) and [`crate::error`]; nothing of the plant, the controllers or
+//! Owns: the algorithms, as free functions of `(&Model, &mut Data, …)`. Uses: [`crate::spatial`],
+//! [`crate::robot`] (the model and its workspace) and [`crate::error`]; nothing of the plant, the controllers or
 //! the FMI layer.
 
 pub mod aba;
@@ -13,5 +13,10 @@ pub mod jacobian;
 pub mod kinematics;
 pub mod reduced;
 pub mod rnea;
-pub mod spatial;
 pub mod trig;
+
+/// M⁻¹ τ with a factored joint-space inertia M: what the base elimination needs of H*'s factor
+/// ([`reduced::BaseElimination::solve`]), whoever holds it (the plant's spring modes do).
+pub trait JointInertiaSolve {
+    fn solve(&self, tau: &crate::robot::Vector7) -> crate::robot::Vector7;
+}

@@ -5,8 +5,8 @@ use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6, U7};
 
 use crate::dynamics::centroidal::momentum;
 use crate::dynamics::crba::base_transpose_apply;
+use crate::dynamics::JointInertiaSolve;
 use crate::error::{Error, Result};
-use crate::plant::spring_modes::SpringModes;
 use crate::robot::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
 
 /// Generalized inertia and Jacobian of the free-floating arm; the bias C* and the drift of eq. 4
@@ -86,7 +86,7 @@ impl BaseElimination {
     /// `ν̇ = H⁻¹ r` for eq. 1's H = [[H_b, H_bm], [H_bmᵀ, H_m]] with H* = L Lᵀ in `h_star`:
     /// H* q̈ = r_m − Xᵀ r_b, then ν̇_b = H_b⁻¹ r_b − X q̈ (the two rows of eq. 1 with the base
     /// eliminated; O(n²) once H is factored).
-    pub fn solve(&self, h_star: &SpringModes, r: &Vector13) -> Vector13 {
+    pub fn solve(&self, h_star: &impl JointInertiaSolve, r: &Vector13) -> Vector13 {
         let rb: Vector6<f64> = r.fixed_rows::<6>(0).into_owned();
         let rm: Vector7 = r.fixed_rows::<7>(6).into_owned();
         let q_ddot = h_star.solve(&(rm - self.coupling.tr_mul(&rb)));
@@ -106,7 +106,7 @@ impl ReducedDynamics {
     }
 
     /// The Cholesky factor of H*, which the operational space and the plant's joint-mode term
-    /// ([`crate::plant::spring_modes`]) share (an error if H* is not positive definite).
+    /// (`crate::plant::spring_modes`) share (an error if H* is not positive definite).
     pub fn h_star_factor(&self) -> Result<Cholesky<f64, U7>> {
         self.h_star.cholesky().ok_or_else(|| Error::Numerical {
             context: "reduced dynamics".into(),

@@ -4,8 +4,8 @@ use nalgebra::{Vector3, Vector6};
 
 use crate::dynamics::crba::base_transpose_apply;
 use crate::dynamics::kinematics::{base_motion, forward_velocities};
-use crate::dynamics::spatial::{cross_force, cross_motion, force_from_point, spatial};
 use crate::robot::{Data, Vector13, NJ};
+use crate::spatial::{cross_force, cross_motion, force_from_point, spatial};
 
 /// Spatial acceleration bias of the base, `Ṡ_b ν_b = [v_com × ω; 0]`, minus the gravity field.
 pub(crate) fn base_bias(nu: &Vector13, gravity: &Vector3<f64>) -> Vector6<f64> {

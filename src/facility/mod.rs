@@ -39,10 +39,10 @@ use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use crate::codec::{StateReader, StateWriter};
 use crate::dynamics::crba::crba;
 use crate::dynamics::kinematics::forward_kinematics;
-use crate::dynamics::spatial::{angular, linear, spatial};
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::BaseMotion;
 use crate::robot::{Data, Model, Vector7};
+use crate::spatial::{angular, linear, spatial};
 
 /// At most this many periods of delay (1 s at the default 1 ms).
 pub const MAX_DELAY_SAMPLES: usize = 1000;

@@ -426,6 +426,12 @@ impl<M: 'static> Var<M> {
         self.start = values.iter().cloned().map(VarValue::into_value).collect();
         self
     }
+    /// Start values read from `m`, one per element: the model's own default is the one place a
+    /// start value is written.
+    pub fn starts_from(mut self, m: &M) -> Self {
+        self.start = (0..self.len()).map(|i| self.value(m, i)).collect();
+        self
+    }
     /// The SI unit (must be one of [`units::KNOWN_UNITS`]).
     pub fn unit(mut self, unit: &'static str) -> Self {
         self.unit = Some(unit);

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use nalgebra::UnitQuaternion;
 
-use super::servicer_fmu::{boundary_error, check_restored_time, err, load_robot, DEFAULT_URDF};
+use super::servicer::{boundary_error, check_restored_time, err, load_robot, DEFAULT_URDF};
 use crate::facility::{BaseEmulator, EmulatorParameters};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,

@@ -7,11 +7,11 @@
 use crate::fmu::ModelEntry;
 
 mod base_emulator_fmu;
-mod servicer_fmu;
+mod servicer;
 mod tumbling_target_fmu;
 
 pub use base_emulator_fmu::BaseEmulatorFmu;
-pub use servicer_fmu::ServicerFmu;
+pub use servicer::{input_table, parameter_table, ServicerFmu};
 pub use tumbling_target_fmu::TumblingTarget;
 
 /// Every exported model.

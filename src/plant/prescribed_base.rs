@@ -13,10 +13,10 @@ use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 
 use crate::dynamics::kinematics::{base_motion, forward_velocities};
 use crate::dynamics::rnea::base_bias;
-use crate::dynamics::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 use crate::error::{Error, Result};
 use crate::plant::{Plant, PlantInput, PlantState};
 use crate::robot::{Data, Model, Vector13, Vector7, NJ};
+use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 
 /// Forward dynamics of the arm on a base moving with `base_acceleration` ν̇_b = [a_com; α_b]
 /// (inertial): returns ν̇ = [ν̇_b; q̈] with q̈ from the second row of eq. 1. `joint_torque` is the

@@ -26,6 +26,13 @@ pub struct SpringModes {
     inverse_diagonal: Vector7,
 }
 
+impl crate::dynamics::JointInertiaSolve for SpringModes {
+    #[inline]
+    fn solve(&self, tau: &Vector7) -> Vector7 {
+        SpringModes::solve(self, tau)
+    }
+}
+
 /// Rows (q, θ, q̇, θ̇) of a vector of the subsystem.
 type Rows = (Vector7, Vector7, Vector7, Vector7);
 

@@ -1,7 +1,7 @@
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 use super::model::NJ;
-use crate::dynamics::spatial::SpatialInertia;
+use crate::spatial::SpatialInertia;
 
 /// Preallocated workspace of the algorithms, all in inertial coordinates. Index 0 is the base,
 /// index i (1..=7) the link moved by joint i. Filled by [`crate::dynamics::kinematics::forward_kinematics`]

@@ -3,8 +3,8 @@
 //!
 //! Small API, wrapped one-to-one by the FMU: [`Servicer::new`] from parameters →
 //! [`Servicer::set_inputs`] → [`Servicer::advance`] by any h ≥ 0 → [`Servicer::outputs`];
-//! [`Servicer::clone`] and [`Servicer::save`] / [`Servicer::load`] save and restore the complete
-//! state.
+//! [`Servicer::clone`] copies the complete state, [`Servicer::save_loop`] / [`Servicer::load_loop`]
+//! save and restore what the parameters and inputs do not determine.
 //!
 //! **Time grid.** The plant is integrated (RK4, RK5, the five-stage RK4 or RK4 with the joint-mode term, `docs/model.md` §3) on the grid t_j = j·h
 //! from the start (h the integration step, a divisor of the control period T). The controller samples state and
@@ -29,11 +29,11 @@ mod outputs;
 mod parameters;
 mod snapshot;
 
-pub use inputs::{initial_flange_pose, input_table, BaseMotionInputs, ServicerInputs};
+pub use inputs::{initial_flange_pose, BaseMotionInputs, ServicerInputs};
 pub use outputs::Outputs;
 pub use parameters::{
-    base_mode_from_index, parameter_table, ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode,
-    AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE, MAX_SUBSTEPS,
+    ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE,
+    MAX_SUBSTEPS,
 };
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -247,10 +247,9 @@ impl Servicer {
     /// Changes the tunable parameters (the gains) between steps; a difference in any other
     /// parameter is refused, naming it. Validated first; on error nothing changes.
     pub fn set_parameters(&mut self, params: &ServicerParameters) -> Result<()> {
-        let fixed = self.params.fixed_differences(params);
-        if !fixed.is_empty() {
+        if self.params.changes_fixed(params) {
             return Err(Error::invalid(
-                fixed.join(", "),
+                "parameters",
                 "a new value",
                 "fixed parameter: set before initialization only (only the gains are tunable)",
             ));

@@ -1,15 +1,15 @@
-//! The parameters of the closed loop, declared once: each is one row of [`parameter_table`]
-//! (name, start value, range, unit, tunability, description). The FMU's variable table lifts
-//! these rows as they are; [`ServicerParameters::default`] applies their start values and
-//! [`ServicerParameters::validate`] checks their ranges, so the FMI layer and a user of the Rust
-//! API enforce the same rules. Model and conventions: `docs/model.md`.
+//! The parameters of the closed loop: their values ([`ServicerParameters::default`] holds the
+//! defaults, the one place they are written), the integration step they imply, and the checks
+//! the model itself needs (finite, positive where the physics requires it, the step dividing the
+//! control period). Names, units, ranges and tunability at the FMI boundary are the rows of the
+//! FMU adapter (`crate::models`), whose start values are read from [`Default`]. Model and
+//! conventions: `docs/model.md`.
 
 use nalgebra::{Vector3, Vector6};
 
 use crate::control::trajectory::ManeuverParameters;
 use crate::control::{ControlLaw, InverseDynamicsGains, JacobianTransposeGains};
 use crate::error::{Error, Result};
-use crate::fmu::variables::{Value, Var, Variability};
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
 use crate::plant::{BaseMode, Integrator, PlantConfig};
@@ -26,21 +26,6 @@ pub enum ControllerKind {
     InverseDynamics = 2,
 }
 
-impl ControllerKind {
-    pub fn from_index(i: i64) -> Result<Self> {
-        match i {
-            0 => Ok(Self::External),
-            1 => Ok(Self::JacobianTranspose),
-            2 => Ok(Self::InverseDynamics),
-            other => Err(Error::invalid(
-                "controller",
-                other,
-                "expected 0 (external), 1 (Jacobian transpose) or 2 (inverse dynamics)",
-            )),
-        }
-    }
-}
-
 /// Where the target comes from (`trajectory` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TrajectoryMode {
@@ -48,16 +33,6 @@ pub enum TrajectoryMode {
     Inputs = 0,
     /// 1: the built-in quintic manoeuvre (`docs/model.md` §4).
     BuiltIn = 1,
-}
-
-impl TrajectoryMode {
-    pub fn from_index(i: i64) -> Result<Self> {
-        match i {
-            0 => Ok(Self::Inputs),
-            1 => Ok(Self::BuiltIn),
-            other => Err(Error::invalid("trajectory", other, "expected 0 (inputs) or 1 (built-in manoeuvre)")),
-        }
-    }
 }
 
 /// Which method integrates the plant (`integrator` parameter).
@@ -77,36 +52,7 @@ pub enum IntegratorChoice {
     Rk4JointModes = 4,
 }
 
-impl IntegratorChoice {
-    pub fn from_index(i: i64) -> Result<Self> {
-        match i {
-            0 => Ok(Self::Automatic),
-            1 => Ok(Self::Rk4),
-            2 => Ok(Self::Rk5),
-            3 => Ok(Self::Rk4FiveStage),
-            4 => Ok(Self::Rk4JointModes),
-            other => Err(Error::invalid(
-                "integrator",
-                other,
-                "expected 0 (automatic), 1 (RK4), 2 (RK5), 3 (five-stage RK4) or 4 (RK4 with the joint-mode term)",
-            )),
-        }
-    }
-}
-
-/// The `baseMode` parameter: 0 free-floating, 1 prescribed (`docs/model.md` §8).
-pub fn base_mode_from_index(i: i64) -> Result<BaseMode> {
-    match i {
-        0 => Ok(BaseMode::FreeFloating),
-        1 => Ok(BaseMode::Prescribed),
-        other => {
-            Err(Error::invalid("baseMode", other, "expected 0 (free-floating) or 1 (prescribed: baseMotion.* inputs)"))
-        }
-    }
-}
-
-/// Every parameter of the closed loop. The values of [`Default`] are the start values of
-/// [`parameter_table`]; nothing else holds them.
+/// Every parameter of the closed loop. The values of [`Default`] are the FMU's start values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ServicerParameters {
     pub controller: ControllerKind,
@@ -151,258 +97,39 @@ pub const FRICTION_STEP_FRACTION: f64 = 0.25;
 /// At most this many integration steps per control period (bounds the work of one period).
 pub const MAX_SUBSTEPS: u64 = 1000;
 
-type P = ServicerParameters;
-
-/// The one declaration of every parameter (the FMU lifts these rows into its variable table).
-/// Ranges are physical bounds, enforced when a value is set and when a state is restored.
-pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
-    let v6 = |a: [f64; 6]| a;
-    let v7 = |a: [f64; 7]| a;
-    vec![
-        Var::integer("controller", |p: &P, _| p.controller as i32)
-            .try_set_integer(|p, _, v| {
-                p.controller = ControllerKind::from_index(v.into()).map_err(|e| e.to_string())?;
-                Ok(())
-            })
-            .fixed()
-            .start(1)
-            .range(0.0, 2.0)
-            .describe("0: external torques tauCommand; 1: generalized Jacobian transpose (eq. 8-11); 2: inverse-dynamics linearization (eq. 12-16)"),
-        Var::boolean("flexibleJoints", |p: &P, _| p.flexible_joints)
-            .set_boolean(|p, _, v| p.flexible_joints = v)
-            .fixed()
-            .start(true)
-            .describe("Flexible joints (motor inertia, joint stiffness and damping) or rigid joints"),
-        Var::integer("trajectory", |p: &P, _| p.trajectory as i32)
-            .try_set_integer(|p, _, v| {
-                p.trajectory = TrajectoryMode::from_index(v.into()).map_err(|e| e.to_string())?;
-                Ok(())
-            })
-            .fixed()
-            .start(1)
-            .range(0.0, 1.0)
-            .describe("0: the target comes from the target.* inputs; 1: built-in quintic manoeuvre from the initial flange pose"),
-        Var::real("controlPeriod", |p: &P, _| p.control_period)
-            .set_real(|p, _, v| p.control_period = v)
-            .fixed()
-            .start(1e-3)
-            .range(1e-5, 1.0)
-            .unit("s")
-            .describe("Sampling period of the controller (zero-order hold between samples)"),
-        Var::real("jt.Kp", |p: &P, i| p.jt.kp[i])
-            .set_real(|p, i, v| p.jt.kp[i] = v)
-            .tunable()
-            .array(6)
-            .starts(&v6([1000.0, 1000.0, 1000.0, 200.0, 200.0, 200.0]))
-            .min(0.0)
-            .describe("Jacobian-transpose stiffness [N/m x3; N.m/rad x3] (eq. 11)"),
-        Var::real("jt.Kd", |p: &P, i| p.jt.kd[i])
-            .set_real(|p, i, v| p.jt.kd[i] = v)
-            .tunable()
-            .array(6)
-            .starts(&v6([25.0, 25.0, 25.0, 4.0, 4.0, 4.0]))
-            .min(0.0)
-            .describe("Jacobian-transpose damping [N.s/m x3; N.m.s/rad x3] (eq. 11)"),
-        Var::real("id.Kp", |p: &P, i| p.id.kp[i])
-            .set_real(|p, i, v| p.id.kp[i] = v)
-            .tunable()
-            .array(6)
-            .start(40.0)
-            .min(0.0)
-            .unit("1/s2")
-            .describe("Inverse-dynamics stiffness per unit mass (eq. 15; the paper's table value)"),
-        Var::real("id.Kd", |p: &P, i| p.id.kd[i])
-            .set_real(|p, i, v| p.id.kd[i] = v)
-            .tunable()
-            .array(6)
-            .start(13.0)
-            .min(0.0)
-            .unit("1/s")
-            .describe("Inverse-dynamics damping per unit mass (eq. 15; the paper's table value)"),
-        Var::real("id.M", |p: &P, i| p.id.m[i])
-            .set_real(|p, i, v| p.id.m[i] = v)
-            .tunable()
-            .array(6)
-            .start(1.0)
-            .min(0.0)
-            .describe("Inverse-dynamics target-acceleration weight M (eq. 15)"),
-        Var::real("nullSpaceDamping", |p: &P, _| p.null_space_damping)
-            .set_real(|p, _, v| p.null_space_damping = v)
-            .tunable()
-            .start(1.0)
-            .min(0.0)
-            .unit("N.m.s/rad")
-            .describe("D_n of the null-space damping torque Gamma = -D_n qd (eq. 8)"),
-        Var::real("joint.stiffness", |p: &P, i| p.elasticity.stiffness[i])
-            .set_real(|p, i, v| p.elasticity.stiffness[i] = v)
-            .fixed()
-            .array(7)
-            .starts(&v7([15000.0, 15000.0, 10000.0, 10000.0, 5000.0, 5000.0, 5000.0]))
-            .range(1.0, 1e10)
-            .unit("N.m/rad")
-            .describe("Joint stiffness K of the flexible joints (assumed values: the paper gives none)"),
-        Var::real("joint.damping", |p: &P, i| p.elasticity.damping[i])
-            .set_real(|p, i, v| p.elasticity.damping[i] = v)
-            .fixed()
-            .array(7)
-            .starts(&v7([15.0, 15.0, 10.0, 10.0, 5.0, 5.0, 5.0]))
-            .range(0.0, 1e6)
-            .unit("N.m.s/rad")
-            .describe("Joint damping D of the flexible joints (assumed values)"),
-        Var::real("motor.inertia", |p: &P, i| p.elasticity.motor_inertia[i])
-            .set_real(|p, i, v| p.elasticity.motor_inertia[i] = v)
-            .fixed()
-            .array(7)
-            .starts(&v7([0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.1]))
-            .range(1e-6, 1e3)
-            .unit("kg.m2")
-            .describe("Motor inertia B of the flexible joints, link side (assumed values)"),
-        Var::real("q0", |p: &P, i| p.q0[i])
-            .set_real(|p, i, v| p.q0[i] = v)
-            .fixed()
-            .array(7)
-            .starts(&v7([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]))
-            .range(-100.0, 100.0)
-            .unit("rad")
-            .describe("Initial joint angles (motors start at the same angles, everything at rest)"),
-        Var::real("gravity", |p: &P, i| p.gravity[i])
-            .set_real(|p, i, v| p.gravity[i] = v)
-            .fixed()
-            .array(3)
-            .start(0.0)
-            .range(-100.0, 100.0)
-            .unit("m/s2")
-            .describe("Uniform gravity in the inertial frame (0 in orbit)"),
-        Var::integer("integrator", |p: &P, _| p.integrator as i32)
-            .try_set_integer(|p, _, v| {
-                p.integrator = IntegratorChoice::from_index(v.into()).map_err(|e| e.to_string())?;
-                Ok(())
-            })
-            .fixed()
-            .start(0)
-            .range(0.0, 4.0)
-            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes (docs/model.md section 3)"),
-        Var::real("integrationStep", |p: &P, _| p.integration_step)
-            .set_real(|p, _, v| p.integration_step = v)
-            .fixed()
-            .start(0.0)
-            .range(0.0, 1.0)
-            .unit("s")
-            .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints; shorter with friction on flexible joints: docs/model.md section 7)"),
-        Var::real("maneuver.start", |p: &P, _| p.maneuver.start)
-            .set_real(|p, _, v| p.maneuver.start = v)
-            .fixed()
-            .start(1.0)
-            .range(0.0, 1e9)
-            .unit("s")
-            .describe("Start time of the built-in manoeuvre"),
-        Var::real("maneuver.duration", |p: &P, _| p.maneuver.duration)
-            .set_real(|p, _, v| p.maneuver.duration = v)
-            .fixed()
-            .start(8.0)
-            .range(1e-3, 1e9)
-            .unit("s")
-            .describe("Duration of the built-in rest-to-rest quintic manoeuvre"),
-        Var::real("maneuver.displacement", |p: &P, i| p.maneuver.displacement[i])
-            .set_real(|p, i, v| p.maneuver.displacement[i] = v)
-            .fixed()
-            .array(3)
-            .starts(&[0.15, 0.10, -0.10])
-            .range(-10.0, 10.0)
-            .unit("m")
-            .describe("Flange displacement of the built-in manoeuvre, inertial frame"),
-        Var::real("maneuver.rotation", |p: &P, _| p.maneuver.rotation)
-            .set_real(|p, _, v| p.maneuver.rotation = v)
-            .fixed()
-            .start(0.349)
-            .range(-2.0 * std::f64::consts::PI, 2.0 * std::f64::consts::PI)
-            .unit("rad")
-            .describe("Flange rotation of the built-in manoeuvre about the inertial y axis"),
-        Var::real("friction.coulomb", |p: &P, i| p.friction.coulomb[i])
-            .set_real(|p, i, v| p.friction.coulomb[i] = v)
-            .fixed()
-            .array(7)
-            .start(0.0)
-            .range(0.0, 1e3)
-            .unit("N.m")
-            .describe("Coulomb friction level F_c per joint, on the motor (flexible joints) or the joint (rigid), regularized by tanh(v/friction.smoothingVelocity) (docs/model.md section 7)"),
-        Var::real("friction.viscous", |p: &P, i| p.friction.viscous[i])
-            .set_real(|p, i, v| p.friction.viscous[i] = v)
-            .fixed()
-            .array(7)
-            .start(0.0)
-            .range(0.0, 1e4)
-            .unit("N.m.s/rad")
-            .describe("Viscous friction coefficient F_v per joint, on the motor (flexible joints) or the joint (rigid)"),
-        Var::real("friction.smoothingVelocity", |p: &P, _| p.friction.smoothing_velocity)
-            .set_real(|p, _, v| p.friction.smoothing_velocity = v)
-            .fixed()
-            .start(1e-3)
-            .range(1e-6, 10.0)
-            .unit("rad/s")
-            .describe("Rate v_s of the tanh regularization of Coulomb friction: F_c tanh(v/v_s); no effect while friction.coulomb = 0"),
-        Var::integer("baseMode", |p: &P, _| p.base as i32)
-            .try_set_integer(|p, _, v| {
-                p.base = base_mode_from_index(v.into()).map_err(|e| e.to_string())?;
-                Ok(())
-            })
-            .fixed()
-            .start(0)
-            .range(0.0, 1.0)
-            .describe("0: free-floating base (eq. 1); 1: prescribed base, moved by the baseMotion.* inputs (the ground facility's emulating robot, second row of eq. 1; docs/model.md section 8)"),
-        Var::real("gravityCompensation", |p: &P, _| p.gravity_compensation)
-            .set_real(|p, _, v| p.gravity_compensation = v)
-            .fixed()
-            .start(1.0)
-            .range(0.0, 2.0)
-            .describe("Scale of the gravity torque the Cartesian controllers add, computed by RNEA on the current base attitude: 1 = exact (g* free-floating, g(q) on a prescribed base)"),
-    ]
-}
-
 impl Default for ServicerParameters {
-    /// The start values of [`parameter_table`].
+    /// The paper's controller and gains (§4, its tables) on the shipped arm; joint stiffness,
+    /// damping and motor inertia are assumed values (the paper gives none, `docs/model.md` §1).
     fn default() -> Self {
-        let mut p = ServicerParameters::unset();
-        for var in parameter_table() {
-            for i in 0..var.len() {
-                // Start values satisfy their rows (checked by the table tests), so this applies all.
-                if let Some(start) = var.start_value(i).cloned() {
-                    let _ = var.set_value(&mut p, i, &start);
-                }
-            }
+        ServicerParameters {
+            controller: ControllerKind::JacobianTranspose,
+            flexible_joints: true,
+            trajectory: TrajectoryMode::BuiltIn,
+            control_period: 1e-3,
+            jt: JacobianTransposeGains {
+                kp: Vector6::new(1000.0, 1000.0, 1000.0, 200.0, 200.0, 200.0),
+                kd: Vector6::new(25.0, 25.0, 25.0, 4.0, 4.0, 4.0),
+            },
+            id: InverseDynamicsGains { kp: Vector6::repeat(40.0), kd: Vector6::repeat(13.0), m: Vector6::repeat(1.0) },
+            null_space_damping: 1.0,
+            elasticity: JointElasticity {
+                stiffness: Vector7::from_column_slice(&[15000.0, 15000.0, 10000.0, 10000.0, 5000.0, 5000.0, 5000.0]),
+                damping: Vector7::from_column_slice(&[15.0, 15.0, 10.0, 10.0, 5.0, 5.0, 5.0]),
+                motor_inertia: Vector7::from_column_slice(&[0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.1]),
+            },
+            q0: Vector7::from_column_slice(&[0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]),
+            gravity: Vector3::zeros(),
+            integrator: IntegratorChoice::Automatic,
+            integration_step: 0.0,
+            maneuver: ManeuverParameters::default(),
+            friction: JointFriction::default(),
+            base: BaseMode::FreeFloating,
+            gravity_compensation: 1.0,
         }
-        p
     }
 }
 
 impl ServicerParameters {
-    /// Every field at zero (or its first variant), before the start values are applied.
-    fn unset() -> Self {
-        let z6 = Vector6::zeros();
-        ServicerParameters {
-            controller: ControllerKind::External,
-            flexible_joints: false,
-            trajectory: TrajectoryMode::Inputs,
-            control_period: 0.0,
-            jt: JacobianTransposeGains { kp: z6, kd: z6 },
-            id: InverseDynamicsGains { kp: z6, kd: z6, m: z6 },
-            null_space_damping: 0.0,
-            elasticity: JointElasticity {
-                stiffness: Vector7::zeros(),
-                damping: Vector7::zeros(),
-                motor_inertia: Vector7::zeros(),
-            },
-            q0: Vector7::zeros(),
-            gravity: Vector3::zeros(),
-            integrator: IntegratorChoice::Automatic,
-            integration_step: 0.0,
-            maneuver: ManeuverParameters { start: 0.0, duration: 0.0, displacement: Vector3::zeros(), rotation: 0.0 },
-            friction: JointFriction { coulomb: Vector7::zeros(), viscous: Vector7::zeros(), smoothing_velocity: 0.0 },
-            base: BaseMode::FreeFloating,
-            gravity_compensation: 0.0,
-        }
-    }
-
     /// The plant these parameters describe (joints, elasticity, gravity).
     pub fn plant_config(&self) -> PlantConfig {
         PlantConfig { flexible: self.flexible_joints, elasticity: self.elasticity, gravity: self.gravity }
@@ -500,37 +227,48 @@ impl ServicerParameters {
         Ok(n as u64)
     }
 
-    /// Checks every value against its row of [`parameter_table`] (finite, in range) and the
-    /// relations between them; the error names the parameter as in the FMI interface.
+    /// Checks what the model needs: every value finite, the period and the step positive, the
+    /// gains non-negative, the joints', friction's and manoeuvre's own checks, and a step that
+    /// divides the period. The FMU's rows add their ranges at the boundary.
     pub fn validate(&self) -> Result<()> {
-        for var in parameter_table() {
-            var.check(self).map_err(Error::Declaration)?;
-        }
+        let at_least = |name: &'static str, values: &[f64], low: f64, strict: bool| -> Result<()> {
+            for (i, &v) in values.iter().enumerate() {
+                if !(v.is_finite() && (v > low || (!strict && v == low))) {
+                    let expected = if strict { "finite and > " } else { "finite and >= " };
+                    let name = if values.len() > 1 { format!("{name}[{}]", i + 1) } else { name.to_string() };
+                    return Err(Error::invalid(name, v, format!("must be {expected}{low}")));
+                }
+            }
+            Ok(())
+        };
+        at_least("control period", &[self.control_period], 0.0, true)?;
+        at_least("Jacobian-transpose stiffness", self.jt.kp.as_slice(), 0.0, false)?;
+        at_least("Jacobian-transpose damping", self.jt.kd.as_slice(), 0.0, false)?;
+        at_least("inverse-dynamics stiffness", self.id.kp.as_slice(), 0.0, false)?;
+        at_least("inverse-dynamics damping", self.id.kd.as_slice(), 0.0, false)?;
+        at_least("inverse-dynamics acceleration weight", self.id.m.as_slice(), 0.0, false)?;
+        at_least("null-space damping", &[self.null_space_damping], 0.0, false)?;
+        at_least("integration step", &[self.integration_step], 0.0, false)?;
+        at_least("gravity-compensation scale", &[self.gravity_compensation], 0.0, false)?;
+        let finite = |name: &'static str, values: &[f64]| at_least(name, values, f64::NEG_INFINITY, true);
+        finite("initial joint angles", self.q0.as_slice())?;
+        finite("gravity", self.gravity.as_slice())?;
+        self.elasticity.validate()?;
         self.maneuver.validate()?;
         self.friction.validate()?;
         self.substeps()?;
         Ok(())
     }
 
-    /// The parameters that differ between `self` and `other` and are not tunable (empty if
-    /// `other` only changes gains).
-    pub fn fixed_differences(&self, other: &Self) -> Vec<String> {
-        let mut out = Vec::new();
-        for var in parameter_table().iter().filter(|v| v.variability_of() != Variability::Tunable) {
-            for i in 0..var.len() {
-                if !same(&var.value(self, i), &var.value(other, i)) {
-                    out.push(var.element_name(i));
-                }
-            }
-        }
-        out
+    /// `other` with this loop's fixed parameters: equal to `other` when it changes only the
+    /// tunable ones (the gains of both laws and the null-space damping).
+    fn with_gains_of(&self, other: &Self) -> Self {
+        ServicerParameters { jt: other.jt, id: other.id, null_space_damping: other.null_space_damping, ..*self }
     }
-}
 
-/// Bit-for-bit equality of two values (so that −0.0 and 0.0 differ, as they may in results).
-fn same(a: &Value, b: &Value) -> bool {
-    match (a, b) {
-        (Value::Real(x), Value::Real(y)) => x.to_bits() == y.to_bits(),
-        _ => a == b,
+    /// Whether `other` differs from `self` in a parameter that is not tunable. Compared bit for
+    /// bit, so that −0.0 and 0.0 differ, as they may in results.
+    pub fn changes_fixed(&self, other: &Self) -> bool {
+        format!("{:?}", self.with_gains_of(other)) != format!("{other:?}")
     }
 }

@@ -6,9 +6,9 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 
 use super::{ControlSample, LoopState, Servicer};
+use crate::codec::{checksum, StateReader, StateWriter};
 use crate::control::trajectory::TargetSample;
 use crate::error::{Error, Result};
-use crate::codec::{checksum, StateReader, StateWriter};
 use crate::plant::{PlantState, StateVector};
 use crate::robot::{Body, Model, Vector7};
 

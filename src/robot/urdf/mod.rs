@@ -98,7 +98,7 @@ impl Lump {
     }
 
     fn add(&mut self, mass: f64, com: Vector3<f64>, inertia_com: Matrix3<f64>) {
-        let c = crate::dynamics::spatial::skew(&com);
+        let c = crate::spatial::skew(&com);
         self.mass += mass;
         self.first_moment += com * mass;
         self.rotational += inertia_com - c * c * mass;
@@ -107,7 +107,7 @@ impl Lump {
     fn into_body(self, name: String) -> Body {
         let (com, inertia) = if self.mass > 0.0 {
             let com = self.first_moment / self.mass;
-            let c = crate::dynamics::spatial::skew(&com);
+            let c = crate::spatial::skew(&com);
             (com, self.rotational + c * c * self.mass)
         } else {
             (Vector3::zeros(), Matrix3::zeros())

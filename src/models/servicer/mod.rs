@@ -2,8 +2,8 @@
 //! [`crate::servicer::Servicer`]. Names, causalities and start values are the contract of
 //! `docs/model.md` §5.
 //!
-//! The table is the servicer's own parameter and input rows ([`parameter_table`],
-//! [`input_table`]) lifted into this model as they are, the `urdf` parameter, and the outputs.
+//! The table is the parameter and input rows ([`parameter_table`], [`input_table`]) lifted
+//! into this model, the `urdf` parameter, and the outputs.
 //! One copy of every value: parameters live in [`ServicerFmu::params`] (as set, checked at
 //! initialization), inputs in the loop itself.
 
@@ -16,8 +16,14 @@ use crate::fmu::{
     StateWriter, Var, VariableTable,
 };
 use crate::robot::Model;
-use crate::servicer::{input_table, parameter_table, Outputs, Servicer, ServicerInputs, ServicerParameters};
+use crate::servicer::{Outputs, Servicer, ServicerInputs, ServicerParameters};
+
+mod inputs;
+mod parameters;
+
 use crate::Error;
+pub use inputs::input_table;
+pub use parameters::parameter_table;
 
 /// The default URDF's file name in `resources/`.
 pub const DEFAULT_URDF: &str = "servicer.urdf";
