@@ -164,6 +164,21 @@ class Scenario:
         self.state_at, self.state_len = state_at, state_len
 
 
+class Facility(Scenario):
+    """The facility twin (examples/facility.ssd): FreeFloatingServicer on a prescribed base in 1 g
+    and BaseEmulator, a Jacobi loop at 1 ms (q, qd to the emulator, base.* to baseMotion.*), the
+    outputs of both recorded (servicer's first)."""
+
+    LINKS = [(f"{g}[{i}]", f"{g}[{i}]") for g, n in (("q", 7), ("qd", 7)) for i in range(1, n + 1)]
+    BACK = [(f"base.{g}[{i}]", f"baseMotion.{g}[{i}]") for g, n in (("position", 3), ("orientation", 4),
+            ("velocity", 3), ("angularVelocity", 3), ("acceleration", 3), ("angularAcceleration", 3))
+            for i in range(1, n + 1)]
+
+    def __init__(self, name, servicer_params, emulator_params, h=1e-3, stop=2.0, inputs=no_inputs):
+        super().__init__(name, "facility", servicer_params, h, stop, inputs=inputs)
+        self.emulator_params = dict(emulator_params)
+
+
 def irregular_steps(total: float) -> list[float]:
     """Communication steps between and across the 1 ms control grid, a fixed pattern."""
     pattern = [1e-3, 3.7e-4, 2.5e-3, 6.3e-4, 1e-2, 1.37e-3, 5e-4, 7.77e-3, 1e-3, 2e-4]
@@ -235,6 +250,10 @@ SCENARIOS = [
     Scenario("emulator_delay_bandwidth_10ms", "BaseEmulator",
              {"samplePeriod": 0.002, "tracking.delay": 0.01, "tracking.bandwidth": 5.0, "tracking.damping": 0.4},
              1e-2, 3.0, inputs=joint_inputs),
+    # the facility twin: servicer on a prescribed base <-> emulator with delay and bandwidth
+    Facility("facility_twin_1ms", {**JT, **FLEX, "baseMode": 1, **GRAVITY, **SHORT_MANEUVER,
+             **{f"friction.coulomb[{i}]": 0.2 for i in range(1, 8)}, "friction.smoothingVelocity": 0.01},
+             {"tracking.delay": 0.002, "tracking.bandwidth": 30.0, "tracking.damping": 0.8}, 1e-3, 2.0, inputs=FE),
     # the tumbling target
     Scenario("tumbling_target_10ms", "TumblingTarget", {}, 1e-2, 5.0, state_at=200, state_len=100),
     Scenario("tumbling_target_spin_irregular", "TumblingTarget",
@@ -298,6 +317,8 @@ class Side:
         return s
 
     def run(self, sc: Scenario):
+        if isinstance(sc, Facility):
+            return self.run_facility(sc)
         d, md = self.models[sc.model]
         v = {x.name: x for x in md.modelVariables}
         outs = [x for x in md.modelVariables if x.causality == "output"]
@@ -403,6 +424,60 @@ class Side:
         return np.array(rows), labels, order, extra
 
 
+    def run_facility(self, sc: Facility):
+        slaves, vrs, outs = {}, {}, {}
+        for m, params in (("FreeFloatingServicer", sc.params), ("BaseEmulator", sc.emulator_params)):
+            md = self.models[m][1]
+            vars_ = {x.name: x for x in md.modelVariables}
+            s = self.slave(m, m)
+            s.setupExperiment(startTime=0.0)
+            for n, val in params.items():
+                x = vars_[n]
+                {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean}[x.type]([x.valueReference], [val])
+            slaves[m], vrs[m] = s, {n: x.valueReference for n, x in vars_.items()}
+            outs[m] = [x for x in md.modelVariables if x.causality == "output"]
+            assert all(x.type == "Real" for x in outs[m]), "the facility scenario reads Real outputs only"
+        srv, emu = slaves["FreeFloatingServicer"], slaves["BaseEmulator"]
+        fwd = ([vrs["FreeFloatingServicer"][a] for a, _ in sc.LINKS], [vrs["BaseEmulator"][b] for _, b in sc.LINKS])
+        back = ([vrs["BaseEmulator"][a] for a, _ in sc.BACK], [vrs["FreeFloatingServicer"][b] for _, b in sc.BACK])
+        out_vr = {m: [x.valueReference for x in outs[m]] for m in outs}
+        order = [f"servicer.{x.name}" for x in outs["FreeFloatingServicer"]] + [f"emulator.{x.name}" for x in outs["BaseEmulator"]]
+
+        def transfer(k, t):
+            qv = srv.getReal(fwd[0])
+            bv = emu.getReal(back[0])
+            emu.setReal(fwd[1], qv)
+            srv.setReal(back[1], bv)
+            extra = sc.inputs(k, t)
+            if extra:
+                srv.setReal([vrs["FreeFloatingServicer"][n] for n in extra], list(extra.values()))
+
+        def read():
+            return np.concatenate([np.array(slaves[m].getReal(out_vr[m]), dtype=np.float64).view(np.uint64)
+                                   for m in ("FreeFloatingServicer", "BaseEmulator")])
+
+        for s in (srv, emu):
+            s.enterInitializationMode()
+        transfer(0, 0.0)
+        for s in (srv, emu):
+            s.exitInitializationMode()
+        rows, labels = [read()], [("init", 0, 0.0)]
+        t = 0.0
+        for k, h in enumerate(sc.steps):
+            transfer(k, t)
+            rows.append(read())
+            labels.append(("run:inputs", k, t))
+            srv.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            emu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+            rows.append(read())
+            labels.append(("run:step", k, t))
+        for s in (srv, emu):
+            s.terminate()
+            s.freeInstance()
+        return np.array(rows), labels, order, {}
+
+
 def run_side(fmu_dir: str, only):
     """Runs every scenario on one build; returns {name: (rows, labels, order, extra, seconds)}."""
     work = pathlib.Path(tempfile.mkdtemp(prefix="bit-identity-"))
@@ -429,6 +504,23 @@ def run_side(fmu_dir: str, only):
 
 def as_float(bits: np.ndarray) -> np.ndarray:
     return bits.astype(np.uint64).view(np.float64)
+
+
+def compare_bits(ra: np.ndarray, rb: np.ndarray, typ):
+    """Two recordings (rows x outputs, uint64 bit patterns; typ: each column's FMI type) ->
+    (mask of differing values, their number, max |difference|: float difference for Reals, nan
+    if a NaN is involved; 0.0 with differing bits means signed zeros)."""
+    diff = ra != rb
+    ndiff = int(diff.sum())
+    maxd = 0.0
+    if ndiff:
+        real_cols = np.array([t == "Real" for t in typ])
+        with np.errstate(invalid="ignore", over="ignore"):
+            da = np.where(real_cols[None, :], np.abs(as_float(ra) - as_float(rb)),
+                          np.abs(ra.view(np.int64) - rb.view(np.int64)).astype(float))
+        da = da[diff]
+        maxd = float("nan") if np.isnan(da).any() else float(da.max())
+    return diff, ndiff, maxd
 
 
 def hexval(bits: int, typ: str) -> str:
@@ -506,6 +598,8 @@ def main(argv=None):
     for m in MODELS:
         sig, _ = model_description_signature(cur_dir / f"{m}.fmu")
         types[m] = {n: t for (n, _vr, t) in outputs_of(sig)}
+    types["facility"] = {**{f"servicer.{n}": t for n, t in types["FreeFloatingServicer"].items()},
+                         **{f"emulator.{n}": t for n, t in types["BaseEmulator"].items()}}
 
     print(f"{'scenario':50s} {'steps':>6s} {'outputs':>7s} {'values':>9s} {'max|diff|':>10s} {'differing':>9s}"
           f" {'state':>6s} {'s base':>6s} {'s cur':>6s}")
@@ -514,6 +608,7 @@ def main(argv=None):
         if sc.name not in base:
             continue
         ra, la, oa, ea, ta, erra = base[sc.name]
+        nsteps = sum(1 for lab in (la or []) if lab[0].endswith(":step"))  # fmi2DoStep calls
         rb, lb, ob, eb, tb, errb = cur[sc.name]
         notes = []
         if erra or errb:
@@ -531,17 +626,8 @@ def main(argv=None):
             print(f"  the recorded outputs differ in shape: base {ra.shape} current {rb.shape}")
             failed = True
             continue
-        diff = ra != rb
-        ndiff = int(diff.sum())
         typ = [types[sc.model][n] for n in ob]
-        real_cols = np.array([t == "Real" for t in typ])
-        fa_, fb_ = as_float(ra), as_float(rb)
-        maxd = 0.0
-        if ndiff:
-            with np.errstate(invalid="ignore", over="ignore"):
-                da = np.where(real_cols[None, :], np.abs(fa_ - fb_), np.abs(ra.view(np.int64) - rb.view(np.int64)).astype(float))
-            da = da[diff]
-            maxd = float("nan") if np.isnan(da).any() else float(da.max())
+        diff, ndiff, maxd = compare_bits(ra, rb, typ)
         state_col = "-"
         sa, sb = ea.get("serialized_state"), eb.get("serialized_state")
         if sa is not None or sb is not None:
@@ -558,7 +644,7 @@ def main(argv=None):
             if not eb.get("state_reproduces", True) or not same_blob:
                 failed = True
         total_values += diff.size
-        print(f"{sc.name:50s} {len(sc.steps):6d} {len(ob):7d} {diff.size:9d} {maxd:10.3g} {ndiff:9d} {state_col:>6s}"
+        print(f"{sc.name:50s} {nsteps:6d} {len(ob):7d} {diff.size:9d} {maxd:10.3g} {ndiff:9d} {state_col:>6s}"
               f" {ta:6.1f} {tb:6.1f}")
         for n in notes:
             print(f"  {n}")

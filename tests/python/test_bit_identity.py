@@ -1,0 +1,50 @@
+"""Every output bit of the three FMUs against a git revision (scripts/bit_identity.sh,
+docs/bit_identity.md). The revision's build takes minutes, so this runs only on request:
+
+    FFS_BIT_IDENTITY=1 bash scripts/test.sh            # against bec9f80
+    FFS_BIT_IDENTITY=1 FFS_BIT_IDENTITY_REV=REV ...    # against another revision
+"""
+
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.skipif(os.environ.get("FFS_BIT_IDENTITY") != "1",
+                    reason="set FFS_BIT_IDENTITY=1 to build the reference revision (minutes) and compare every "
+                           "output bit of the three FMUs with it (scripts/bit_identity.sh)")
+def test_every_output_bit_matches_the_reference_revision():
+    rev = os.environ.get("FFS_BIT_IDENTITY_REV", "bec9f80")
+    proc = subprocess.run(["bash", str(REPO / "scripts" / "bit_identity.sh"), rev, "--diffs", "5"],
+                          cwd=REPO, capture_output=True, text=True, timeout=3 * 3600)
+    print(proc.stdout)
+    assert proc.returncode == 0, f"bit identity against {rev} failed:\n{proc.stdout}\n{proc.stderr[-4000:]}"
+
+
+def test_the_comparison_sees_signed_zeros_nan_payloads_and_one_ulp():
+    """The comparison of scripts/bit_identity.py works on bit patterns (no build needed)."""
+    import struct
+    import sys
+
+    import numpy as np
+
+    sys.path.insert(0, str(REPO / "scripts"))
+    import bit_identity as bi
+
+    def bits(*xs):
+        return np.array([xs], dtype=np.float64).view(np.uint64)
+
+    nan2 = struct.unpack("<d", struct.pack("<Q", 0x7FF8000000000001))[0]
+    a = bits(0.0, float("nan"), 1.0, 2.5)
+    typ = ["Real"] * 4
+    assert bi.compare_bits(a, a.copy(), typ)[1] == 0
+    _, n, d = bi.compare_bits(a, bits(-0.0, float("nan"), 1.0, 2.5), typ)
+    assert (n, d) == (1, 0.0)
+    _, n, d = bi.compare_bits(a, bits(0.0, nan2, 1.0, 2.5), typ)
+    assert n == 1 and np.isnan(d)
+    _, n, d = bi.compare_bits(a, bits(0.0, float("nan"), np.nextafter(1.0, 2.0), 2.5), typ)
+    assert (n, d) == (1, 2.0**-52)
