@@ -229,7 +229,7 @@ SCENARIOS = [
     Scenario("servicer_prescribed_base_friction_1g_1ms", S, {**JT, **FLEX, "baseMode": 1, **GRAVITY, **FRICTION,
              **SHORT_MANEUVER}, 1e-3, 2.0, inputs=servicer_inputs(wrench_inputs, base_motion_inputs)),
     Scenario("servicer_prescribed_base_friction_1g_rigid_id_1ms", S, {**ID, **RIGID, "baseMode": 1, **GRAVITY,
-             **FRICTION, "friction.smoothingVelocity": 0.05, **SHORT_MANEUVER, "trajectory": 0}, 1e-3, 2.0,
+             **FRICTION, "friction.smoothingVelocity": 0.5, **SHORT_MANEUVER, "trajectory": 0}, 1e-3, 2.0,
              inputs=servicer_inputs(wrench_inputs, base_motion_inputs, target_inputs)),
     # communication points between and across grid points
     Scenario("servicer_jt_flexible_irregular_steps", S, {**JT, **FLEX, **SHORT_MANEUVER}, steps=irregular_steps(2.0),
@@ -299,6 +299,18 @@ class Side:
     def __init__(self, fmu_dir: pathlib.Path, work: pathlib.Path):
         from fmpy import extract, read_model_description
 
+        from fmpy.fmi1 import calloc, free
+        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                               fmi2CallbackLoggerTYPE)
+
+        # The models' log messages (e.g. the shipped URDF's link-4 warning) are not compared; an
+        # error still shows as the exception of the failing call. Kept alive with the side.
+        self.messages = []
+        self._logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: self.messages.append((status, msg)))
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         self.models = {}
         for m in MODELS:
             fmu = fmu_dir / f"{m}.fmu"
@@ -313,7 +325,7 @@ class Side:
         d, md = self.models[model]
         s = FMU2Slave(guid=md.guid, unzipDirectory=str(d), modelIdentifier=md.coSimulation.modelIdentifier,
                       instanceName=instance)
-        s.instantiate(loggingOn=False)
+        s.instantiate(callbacks=self.callbacks, loggingOn=False)
         return s
 
     def run(self, sc: Scenario):
