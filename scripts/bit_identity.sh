@@ -38,7 +38,18 @@ else
   git worktree add -q --force --detach "$src" "$sha"
 fi
 echo "bit_identity: building $rev ($(git -C "$src" log -1 --format='%h %s' | cut -c1-60)) in target/bit-identity-src" >&2
-(cd "$src" && env -u CARGO_TARGET_DIR CARGO_TARGET_DIR="$base_target" cargo run -q --release -p fmu-build)
+# `cargo run -p fmu-build` builds the library twice over: once for the fmu-build binary (LTO
+# bitcode) and once, from inside the binary, as the FMU's cdylib; each invalidates the other, so
+# every `cargo run` recompiles the crate. When REV's fmu-build binary is already there (stamp),
+# run it directly: only its inner `cargo build --lib` runs, a no-op when nothing changed.
+stamp=$base_target/bit-identity.rev
+if [ -x "$base_target/release/fmu-build" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$sha" ]; then
+  (cd "$src" && CARGO_TARGET_DIR="$base_target" "$base_target/release/fmu-build")
+else
+  rm -f "$stamp"
+  (cd "$src" && env -u CARGO_TARGET_DIR CARGO_TARGET_DIR="$base_target" cargo run -q --release -p fmu-build)
+  echo "$sha" > "$stamp"
+fi
 t1=$(now)
 echo "bit_identity: building this tree ($(git log -1 --format=%h)$(git diff --quiet HEAD -- . && echo '' || echo ', with uncommitted changes'))" >&2
 cargo run -q --release -p fmu-build
