@@ -67,6 +67,17 @@ pub enum Error {
         value: f64,
     },
 
+    /// An output that is not finite although the state was (an overflow, e.g. the mount wrench
+    /// of an enormous velocity): the state has diverged. `output` is what it is, in the model's
+    /// words; the FMU names its variable.
+    #[error("outputs: {output} is not finite at t = {time} s")]
+    NonFiniteOutput {
+        /// E.g. "the commanded motor torque".
+        output: &'static str,
+        /// Time of the outputs (s).
+        time: f64,
+    },
+
     /// A parameter outside its admissible range.
     #[error("parameter {name} = {value} is invalid: expected {expected}")]
     InvalidParameter {

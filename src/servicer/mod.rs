@@ -30,7 +30,7 @@ mod parameters;
 mod snapshot;
 
 pub use inputs::{initial_flange_pose, BaseMotionInputs, ServicerInputs};
-pub use outputs::Outputs;
+pub use outputs::{Output, Outputs};
 pub use parameters::{
     ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE,
     MAX_SUBSTEPS,

@@ -12,7 +12,7 @@ use crate::dynamics::reduced::reduced_dynamics;
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::plant_mount_wrench;
 use crate::plant::PlantInput;
-use crate::robot::{Matrix6x7, Vector7};
+use crate::robot::{Matrix6x7, Vector7, NJ};
 
 /// Outputs at the current time.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,71 +49,180 @@ pub struct Outputs {
     pub base_wrench: nalgebra::Vector6<f64>,
 }
 
+/// The loop's output quantities, in the order the FMU declares them. Each is declared here once:
+/// its length, its values ([`Outputs::get`]) and its finiteness check ([`Outputs::is_finite`])
+/// follow from the variant, and the FMU's row names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    MotorTorque,
+    JointTorque,
+    JointAngles,
+    JointRates,
+    BasePosition,
+    BaseOrientation,
+    BaseVelocity,
+    BaseAngularVelocity,
+    FlangePosition,
+    FlangeOrientation,
+    PositionError,
+    OrientationError,
+    LinearMomentum,
+    AngularMomentum,
+    ReferencePosition,
+    ReferenceOrientation,
+    SigmaMin,
+    MountForce,
+    MountTorque,
+}
+
+impl Output {
+    pub const ALL: [Output; 19] = [
+        Output::MotorTorque,
+        Output::JointTorque,
+        Output::JointAngles,
+        Output::JointRates,
+        Output::BasePosition,
+        Output::BaseOrientation,
+        Output::BaseVelocity,
+        Output::BaseAngularVelocity,
+        Output::FlangePosition,
+        Output::FlangeOrientation,
+        Output::PositionError,
+        Output::OrientationError,
+        Output::LinearMomentum,
+        Output::AngularMomentum,
+        Output::ReferencePosition,
+        Output::ReferenceOrientation,
+        Output::SigmaMin,
+        Output::MountForce,
+        Output::MountTorque,
+    ];
+
+    /// Number of elements (quaternions as w, x, y, z).
+    pub fn len(self) -> usize {
+        match self {
+            Output::MotorTorque | Output::JointTorque | Output::JointAngles | Output::JointRates => NJ,
+            Output::BaseOrientation | Output::FlangeOrientation | Output::ReferenceOrientation => 4,
+            Output::SigmaMin => 1,
+            Output::BasePosition
+            | Output::BaseVelocity
+            | Output::BaseAngularVelocity
+            | Output::FlangePosition
+            | Output::PositionError
+            | Output::OrientationError
+            | Output::LinearMomentum
+            | Output::AngularMomentum
+            | Output::ReferencePosition
+            | Output::MountForce
+            | Output::MountTorque => 3,
+        }
+    }
+
+    /// What it is, in the model's words (errors name it so; the FMU names its variable).
+    pub fn label(self) -> &'static str {
+        match self {
+            Output::MotorTorque => "the commanded motor torque",
+            Output::JointTorque => "the measured joint torque",
+            Output::JointAngles => "the joint angles",
+            Output::JointRates => "the joint rates",
+            Output::BasePosition => "the base position",
+            Output::BaseOrientation => "the base attitude",
+            Output::BaseVelocity => "the base velocity",
+            Output::BaseAngularVelocity => "the base angular velocity",
+            Output::FlangePosition => "the flange position",
+            Output::FlangeOrientation => "the flange orientation",
+            Output::PositionError => "the position error",
+            Output::OrientationError => "the orientation error",
+            Output::LinearMomentum => "the linear momentum",
+            Output::AngularMomentum => "the angular momentum",
+            Output::ReferencePosition => "the reference position",
+            Output::ReferenceOrientation => "the reference orientation",
+            Output::SigmaMin => "the smallest singular value of J*",
+            Output::MountForce => "the force at the arm mount",
+            Output::MountTorque => "the torque at the arm mount",
+        }
+    }
+}
+
+fn wxyz(r: &UnitQuaternion<f64>) -> [f64; 4] {
+    [r.w, r.i, r.j, r.k]
+}
+
 impl Outputs {
-    /// σ_min(J*), the output `singularity.sigmaMin`: the distance to a dynamic singularity.
+    /// σ_min(J*), the output [`Output::SigmaMin`]: the distance to a dynamic singularity.
     pub fn sigma_min(&self) -> f64 {
         sigma_min(&self.j_star)
     }
 
-    /// The name of the first output that is not finite, if any (no allocation: the loop's
-    /// outputs are checked every step, `docs/model.md` §6).
-    pub fn first_non_finite(&self) -> Option<&'static str> {
-        // Without short-circuit: a vectorized pass per group (they are all finite but once).
-        let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
-        let q = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
-        let named: [(&'static str, bool); 19] = [
-            ("tau", finite(self.tau.as_slice())),
-            ("tauJoint", finite(self.tau_joint.as_slice())),
-            ("q", finite(self.q.as_slice())),
-            ("qd", finite(self.qd.as_slice())),
-            ("base.position", finite(self.base_position.as_slice())),
-            ("base.orientation", finite(&q(&self.base_orientation))),
-            ("base.velocity", finite(self.base_velocity.as_slice())),
-            ("base.angularVelocity", finite(self.base_angular_velocity.as_slice())),
-            ("ee.position", finite(self.ee_position.as_slice())),
-            ("ee.orientation", finite(&q(&self.ee_orientation))),
-            ("error.position", finite(self.error_position.as_slice())),
-            ("error.orientation", finite(self.error_orientation.as_slice())),
-            ("momentum.linear", finite(self.momentum_linear.as_slice())),
-            ("momentum.angular", finite(self.momentum_angular.as_slice())),
-            ("reference.position", finite(self.reference_position.as_slice())),
-            ("reference.orientation", finite(&q(&self.reference_orientation))),
-            // Finite and below 1e100 (so that J*J*ᵀ cannot overflow), its eigenvalues and σ_min
-            // are finite; NaN fails the comparison.
-            ("singularity.sigmaMin", self.j_star.as_slice().iter().fold(true, |ok, v| ok & (v.abs() < 1e100))),
-            ("baseWrench.force", finite(&self.base_wrench.as_slice()[..3])),
-            ("baseWrench.torque", finite(&self.base_wrench.as_slice()[3..])),
-        ];
-        named.iter().find(|(_, ok)| !ok).map(|(name, _)| *name)
+    /// Element `i` of `output`.
+    pub fn get(&self, output: Output, i: usize) -> f64 {
+        match output {
+            Output::MotorTorque => self.tau[i],
+            Output::JointTorque => self.tau_joint[i],
+            Output::JointAngles => self.q[i],
+            Output::JointRates => self.qd[i],
+            Output::BasePosition => self.base_position[i],
+            Output::BaseOrientation => wxyz(&self.base_orientation)[i],
+            Output::BaseVelocity => self.base_velocity[i],
+            Output::BaseAngularVelocity => self.base_angular_velocity[i],
+            Output::FlangePosition => self.ee_position[i],
+            Output::FlangeOrientation => wxyz(&self.ee_orientation)[i],
+            Output::PositionError => self.error_position[i],
+            Output::OrientationError => self.error_orientation[i],
+            Output::LinearMomentum => self.momentum_linear[i],
+            Output::AngularMomentum => self.momentum_angular[i],
+            Output::ReferencePosition => self.reference_position[i],
+            Output::ReferenceOrientation => wxyz(&self.reference_orientation)[i],
+            Output::SigmaMin => self.sigma_min(),
+            Output::MountForce => self.base_wrench[i],
+            Output::MountTorque => self.base_wrench[3 + i],
+        }
     }
 
-    /// Every output as one vector in a fixed order (joint vectors, then 3-vectors, quaternions
-    /// as w, x, y, z, σ_min, the mount wrench): for comparisons in tests and tools, not the loop.
+    /// Whether every element of `output` is finite (no allocation, no short-circuit: a
+    /// vectorized pass per group, checked every step, `docs/model.md` §6).
+    pub fn is_finite(&self, output: Output) -> bool {
+        let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
+        match output {
+            Output::MotorTorque => finite(self.tau.as_slice()),
+            Output::JointTorque => finite(self.tau_joint.as_slice()),
+            Output::JointAngles => finite(self.q.as_slice()),
+            Output::JointRates => finite(self.qd.as_slice()),
+            Output::BasePosition => finite(self.base_position.as_slice()),
+            Output::BaseOrientation => finite(&wxyz(&self.base_orientation)),
+            Output::BaseVelocity => finite(self.base_velocity.as_slice()),
+            Output::BaseAngularVelocity => finite(self.base_angular_velocity.as_slice()),
+            Output::FlangePosition => finite(self.ee_position.as_slice()),
+            Output::FlangeOrientation => finite(&wxyz(&self.ee_orientation)),
+            Output::PositionError => finite(self.error_position.as_slice()),
+            Output::OrientationError => finite(self.error_orientation.as_slice()),
+            Output::LinearMomentum => finite(self.momentum_linear.as_slice()),
+            Output::AngularMomentum => finite(self.momentum_angular.as_slice()),
+            Output::ReferencePosition => finite(self.reference_position.as_slice()),
+            Output::ReferenceOrientation => finite(&wxyz(&self.reference_orientation)),
+            // J* finite and below 1e100 (so that J*J*ᵀ cannot overflow): its eigenvalues and
+            // σ_min are finite; NaN fails the comparison.
+            Output::SigmaMin => self.j_star.as_slice().iter().fold(true, |ok, v| ok & (v.abs() < 1e100)),
+            Output::MountForce => finite(&self.base_wrench.as_slice()[..3]),
+            Output::MountTorque => finite(&self.base_wrench.as_slice()[3..]),
+        }
+    }
+
+    /// The first output that is not finite, if any.
+    pub fn first_non_finite(&self) -> Option<Output> {
+        let finite = Output::ALL.map(|o| self.is_finite(o));
+        Output::ALL.into_iter().zip(finite).find(|(_, ok)| !ok).map(|(o, _)| o)
+    }
+
+    /// Every output as one vector, in the order of [`Output::ALL`]: for comparisons in tests
+    /// and tools, not the loop.
     pub fn values(&self) -> Vec<f64> {
-        let wxyz = |r: &UnitQuaternion<f64>| [r.w, r.i, r.j, r.k];
-        let mut v = Vec::with_capacity(72);
-        for x in [&self.tau, &self.tau_joint, &self.q, &self.qd] {
-            v.extend_from_slice(x.as_slice());
-        }
-        for x in [
-            &self.base_position,
-            &self.base_velocity,
-            &self.base_angular_velocity,
-            &self.ee_position,
-            &self.error_position,
-            &self.error_orientation,
-            &self.momentum_linear,
-            &self.momentum_angular,
-            &self.reference_position,
-        ] {
-            v.extend_from_slice(x.as_slice());
-        }
-        for r in [&self.base_orientation, &self.ee_orientation, &self.reference_orientation] {
-            v.extend_from_slice(&wxyz(r));
-        }
-        v.push(self.sigma_min());
-        v.extend_from_slice(self.base_wrench.as_slice());
-        v
+        let sigma_min = self.sigma_min();
+        Output::ALL
+            .iter()
+            .flat_map(|&o| (0..o.len()).map(move |i| (o, i)))
+            .map(|(o, i)| if o == Output::SigmaMin { sigma_min } else { self.get(o, i) })
+            .collect()
     }
 }
 
@@ -185,10 +294,7 @@ impl Servicer {
         // mount wrench of a forged, enormous velocity).
         match out.first_non_finite() {
             None => Ok(out),
-            Some(name) => Err(Error::Numerical {
-                context: "outputs".into(),
-                reason: format!("{name} is not finite at t = {t} s"),
-            }),
+            Some(output) => Err(Error::NonFiniteOutput { output: output.label(), time: t }),
         }
     }
 }

@@ -9,14 +9,12 @@
 
 use std::path::PathBuf;
 
-use nalgebra::UnitQuaternion;
-
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
 use crate::robot::Model;
-use crate::servicer::{Outputs, Servicer, ServicerInputs, ServicerParameters};
+use crate::servicer::{Output, Outputs, Servicer, ServicerInputs, ServicerParameters};
 
 mod inputs;
 mod parameters;
@@ -66,8 +64,156 @@ const ALL_INPUTS: &[&str] = &[
     "baseMotion.angularAcceleration",
 ];
 
-fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
-    [q.w, q.i, q.j, q.k][i]
+/// An output at the FMI boundary: the loop's quantity and its variable.
+struct OutputRow {
+    output: Output,
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    /// The inputs it depends on directly (`<ModelStructure>`).
+    depends_on: &'static [&'static str],
+}
+
+/// Every output, in value-reference order: the one declaration of each output's variable.
+const OUTPUTS: &[OutputRow] = &[
+    OutputRow {
+        output: Output::MotorTorque,
+        name: "tau",
+        unit: Some("N.m"),
+        description: "Commanded motor torque tau_m (held between control samples)",
+        depends_on: ALL_INPUTS,
+    },
+    OutputRow {
+        output: Output::JointTorque,
+        name: "tauJoint",
+        unit: Some("N.m"),
+        description: "Measured joint torque: spring torque K(theta - q), or tau_m with rigid joints",
+        depends_on: ALL_INPUTS,
+    },
+    OutputRow {
+        output: Output::JointAngles,
+        name: "q",
+        unit: Some("rad"),
+        description: "Joint angles (link side)",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::JointRates,
+        name: "qd",
+        unit: Some("rad/s"),
+        description: "Joint rates (link side)",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BasePosition,
+        name: "base.position",
+        unit: Some("m"),
+        description: "Base centre of mass, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseOrientation,
+        name: "base.orientation",
+        unit: None,
+        description: "Base attitude, quaternion (w, x, y, z), base to inertial",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseVelocity,
+        name: "base.velocity",
+        unit: Some("m/s"),
+        description: "Base centre-of-mass velocity, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseAngularVelocity,
+        name: "base.angularVelocity",
+        unit: Some("rad/s"),
+        description: "Base angular velocity, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::FlangePosition,
+        name: "ee.position",
+        unit: Some("m"),
+        description: "Flange position, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::FlangeOrientation,
+        name: "ee.orientation",
+        unit: None,
+        description: "Flange orientation, quaternion (w, x, y, z)",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::PositionError,
+        name: "error.position",
+        unit: Some("m"),
+        description: "Position error p_c - p_t (eq. 6)",
+        depends_on: &["target.position"],
+    },
+    OutputRow {
+        output: Output::OrientationError,
+        name: "error.orientation",
+        unit: Some("rad"),
+        description: "Orientation error -2 eta e of R_t R_c^T (eq. 5, restoring sign)",
+        depends_on: &["target.orientation"],
+    },
+    OutputRow {
+        output: Output::LinearMomentum,
+        name: "momentum.linear",
+        unit: Some("kg.m/s"),
+        description: "Total linear momentum (with a prescribed base: of the arm and a base of the URDF's mass moving as prescribed; zero for a faithful emulation)",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::AngularMomentum,
+        name: "momentum.angular",
+        unit: Some("kg.m2/s"),
+        description: "Total angular momentum about the inertial origin",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::ReferencePosition,
+        name: "reference.position",
+        unit: Some("m"),
+        description: "Target position actually tracked",
+        depends_on: &["target.position"],
+    },
+    OutputRow {
+        output: Output::ReferenceOrientation,
+        name: "reference.orientation",
+        unit: None,
+        description: "Target orientation actually tracked, quaternion (w, x, y, z)",
+        depends_on: &["target.orientation"],
+    },
+    OutputRow {
+        output: Output::SigmaMin,
+        name: "singularity.sigmaMin",
+        unit: None,
+        description: "Smallest singular value of the generalized Jacobian J*: distance to a dynamic singularity",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::MountForce,
+        name: "baseWrench.force",
+        unit: Some("N"),
+        description: "Force the arm exerts on its base at the arm mount, arm-mount frame (a force-torque sensor at the mount; docs/model.md section 8)",
+        depends_on: ALL_INPUTS,
+    },
+    OutputRow {
+        output: Output::MountTorque,
+        name: "baseWrench.torque",
+        unit: Some("N.m"),
+        description: "Torque the arm exerts on its base about the arm-mount origin, arm-mount frame",
+        depends_on: ALL_INPUTS,
+    },
+];
+
+/// The variable of a quantity named in the loop's own words (by [`Output::label`]).
+fn output_variable(label: &str) -> &'static str {
+    OUTPUTS.iter().find(|row| row.output.label() == label).map_or("an output", |row| row.name)
 }
 
 fn table() -> VariableTable<ServicerFmu> {
@@ -101,125 +247,16 @@ fn table() -> VariableTable<ServicerFmu> {
     vars.extend(
         input_table().into_iter().map(|v| v.lift(|m: &M| m.servicer.inputs(), |m: &mut M| m.servicer.inputs_mut())),
     );
-    let out = |v: Var<M>, deps: &[&'static str]| v.output().depends_on(deps);
-    vars.extend([
-        out(
-            Var::real("tau", |m: &M, i| m.out.tau[i])
-                .array(7)
-                .unit("N.m")
-                .describe("Commanded motor torque tau_m (held between control samples)"),
-            ALL_INPUTS,
-        ),
-        out(
-            Var::real("tauJoint", |m: &M, i| m.out.tau_joint[i])
-                .array(7)
-                .unit("N.m")
-                .describe("Measured joint torque: spring torque K(theta - q), or tau_m with rigid joints"),
-            ALL_INPUTS,
-        ),
-        out(Var::real("q", |m: &M, i| m.out.q[i]).array(7).unit("rad").describe("Joint angles (link side)"), &[]),
-        out(Var::real("qd", |m: &M, i| m.out.qd[i]).array(7).unit("rad/s").describe("Joint rates (link side)"), &[]),
-        out(
-            Var::real("base.position", |m: &M, i| m.out.base_position[i])
-                .array(3)
-                .unit("m")
-                .describe("Base centre of mass, inertial frame"),
-            &[],
-        ),
-        out(
-            Var::real("base.orientation", |m: &M, i| wxyz(&m.out.base_orientation, i))
-                .array(4)
-                .describe("Base attitude, quaternion (w, x, y, z), base to inertial"),
-            &[],
-        ),
-        out(
-            Var::real("base.velocity", |m: &M, i| m.out.base_velocity[i])
-                .array(3)
-                .unit("m/s")
-                .describe("Base centre-of-mass velocity, inertial frame"),
-            &[],
-        ),
-        out(
-            Var::real("base.angularVelocity", |m: &M, i| m.out.base_angular_velocity[i])
-                .array(3)
-                .unit("rad/s")
-                .describe("Base angular velocity, inertial frame"),
-            &[],
-        ),
-        out(
-            Var::real("ee.position", |m: &M, i| m.out.ee_position[i])
-                .array(3)
-                .unit("m")
-                .describe("Flange position, inertial frame"),
-            &[],
-        ),
-        out(
-            Var::real("ee.orientation", |m: &M, i| wxyz(&m.out.ee_orientation, i))
-                .array(4)
-                .describe("Flange orientation, quaternion (w, x, y, z)"),
-            &[],
-        ),
-        out(
-            Var::real("error.position", |m: &M, i| m.out.error_position[i])
-                .array(3)
-                .unit("m")
-                .describe("Position error p_c - p_t (eq. 6)"),
-            &["target.position"],
-        ),
-        out(
-            Var::real("error.orientation", |m: &M, i| m.out.error_orientation[i])
-                .array(3)
-                .unit("rad")
-                .describe("Orientation error -2 eta e of R_t R_c^T (eq. 5, restoring sign)"),
-            &["target.orientation"],
-        ),
-        out(
-            Var::real("momentum.linear", |m: &M, i| m.out.momentum_linear[i])
-                .array(3)
-                .unit("kg.m/s")
-                .describe("Total linear momentum (with a prescribed base: of the arm and a base of the URDF's mass moving as prescribed; zero for a faithful emulation)"),
-            &[],
-        ),
-        out(
-            Var::real("momentum.angular", |m: &M, i| m.out.momentum_angular[i])
-                .array(3)
-                .unit("kg.m2/s")
-                .describe("Total angular momentum about the inertial origin"),
-            &[],
-        ),
-        out(
-            Var::real("reference.position", |m: &M, i| m.out.reference_position[i])
-                .array(3)
-                .unit("m")
-                .describe("Target position actually tracked"),
-            &["target.position"],
-        ),
-        out(
-            Var::real("reference.orientation", |m: &M, i| wxyz(&m.out.reference_orientation, i))
-                .array(4)
-                .describe("Target orientation actually tracked, quaternion (w, x, y, z)"),
-            &["target.orientation"],
-        ),
-        out(
-            Var::real("singularity.sigmaMin", |m: &M, _| m.out.sigma_min())
-                .describe("Smallest singular value of the generalized Jacobian J*: distance to a dynamic singularity"),
-            &[],
-        ),
-        out(
-            Var::real("baseWrench.force", |m: &M, i| m.out.base_wrench[i])
-                .array(3)
-                .unit("N")
-                .describe("Force the arm exerts on its base at the arm mount, arm-mount frame (a force-torque sensor at the mount; docs/model.md section 8)"),
-            ALL_INPUTS,
-        ),
-        out(
-            Var::real("baseWrench.torque", |m: &M, i| m.out.base_wrench[3 + i])
-                .array(3)
-                .unit("N.m")
-                .describe("Torque the arm exerts on its base about the arm-mount origin, arm-mount frame"),
-            ALL_INPUTS,
-        ),
-    ]);
+    vars.extend(OUTPUTS.iter().map(|row| {
+        let output = row.output;
+        let var = Var::real(row.name, move |m: &M, i| m.out.get(output, i));
+        let var = if output.len() > 1 { var.array(output.len()) } else { var };
+        let var = match row.unit {
+            Some(unit) => var.unit(unit),
+            None => var,
+        };
+        var.describe(row.description).output().depends_on(row.depends_on)
+    }));
     let info = ModelInfo {
         name: "FreeFloatingServicer",
         description: "Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)",
@@ -232,6 +269,11 @@ fn table() -> VariableTable<ServicerFmu> {
 /// arguments were valid is a Discard (the loop is rolled back), anything else an Error.
 pub(crate) fn boundary_error(e: Error) -> ModelError {
     match e {
+        Error::NonFiniteOutput { output, time } => ModelError::Discard(format!(
+            "outputs: {} is not finite at t = {time} s: the state has diverged (the closed loop is unstable for \
+                 these gains and torques, or integrationStep is too coarse for the joints)",
+            output_variable(output)
+        )),
         Error::Numerical { .. } | Error::TooMuchWork(_) => ModelError::Discard(e.to_string()),
         _ => ModelError::Error(e.to_string()),
     }
