@@ -1,5 +1,5 @@
-//! sin and cos of one angle together, for the joint angles of forward kinematics (the libm call
-//! was 5 % of a control period, about 105 instructions an angle; these take about 50 fewer).
+//! sin and cos of one angle together, for the joint angles of forward kinematics: one argument
+//! reduction and two kernels instead of two libm calls (`docs/performance.md`).
 //!
 //! The polynomial kernels and the Cody–Waite reduction by π/2 are those of FreeBSD's msun and
 //! musl (`k_sin.c`, `k_cos.c`, `e_rem_pio2.c`), whose notice reads: "Copyright (C) 1993 by Sun

@@ -110,12 +110,11 @@ pub struct PlantConfig {
 
 /// Time integration of the plant (one step of size h, inputs held constant over it).
 ///
-/// Measured on the default 12 s closed loop (`tests/integrators.rs`; figures in the README's
-/// Speed section). The joint modes of the default arm at q0 lie at 32–141 Hz (ωh ≤ 0.9 at 1 ms):
+/// Measured on the default 12 s closed loop (`tests/integrators.rs`). The joint modes of the default arm at q0 lie at 32–141 Hz (ωh ≤ 0.9 at 1 ms):
 /// resolved, so the step is limited by accuracy, not stability. They are mostly link motion (the
 /// wrist links' effective inertias, 0.007–0.014 kg·m², are 7–13× below the motors' 0.1), which is
 /// why integrating the motor–spring subsystem apart does not help (a Lawson RK4 with the exact
-/// motor flow was 500× less accurate than RK4 at 1 ms and was dropped).
+/// motor flow is 500× less accurate than RK4 at 1 ms, `docs/model.md` §3).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Integrator {
     /// Classical fourth-order Runge–Kutta, 4 evaluations of the dynamics per step: the reference.
@@ -144,12 +143,12 @@ pub enum Integrator {
 /// With the joint-mode term it is always [`FirstStage::FromFactor`]: H is factored there anyway.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum FirstStage {
-    /// The ABA: nothing needs H factored (5.4k instructions).
+    /// The ABA: nothing needs H factored.
     #[default]
     Aba,
     /// Eq. 1 solved with H factored at the state ([`FactoredInertia`]; `docs/model.md` §3, *The
-    /// first stage*): RNEA and substitutions (3.5k), cheaper when a controller hands the factor
-    /// over; otherwise the plant factors H itself (CRBA, reduced dynamics, Cholesky).
+    /// first stage*): RNEA and substitutions, cheaper than the ABA when a controller hands the
+    /// factor over; otherwise the plant factors H itself (CRBA, reduced dynamics, Cholesky).
     FromFactor,
 }
 
@@ -477,9 +476,8 @@ impl Plant {
     /// The derivative at a step's start written into `dx` (every row), so that the first stage
     /// is filled in place rather than returned and copied: the kept derivative if it holds, else
     /// from H factored at `state` if [`Plant::starts_from_factor`], or by the ABA.
-    /// Inlined into the step, with the rarely used [`Plant::take_kept`] kept out of line:
-    /// together 760 instructions fewer per control period than returning the derivative
-    /// (callgrind, `benches/profile.sh`).
+    /// Inlined into the step, with the rarely used [`Plant::take_kept`] kept out of line: the
+    /// stage is not copied.
     #[inline(always)]
     fn start_derivative_into(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
         if self.kept.is_some() && self.take_kept(state, input, dx) {
@@ -566,8 +564,8 @@ impl Plant {
     /// [`Plant::evaluate`] with ν̇ from eq. 1 solved with H factored at `state` (`docs/model.md`
     /// §3, *The first stage*): the RNEA's generalized force at zero joint acceleration
     /// (free floating: b(ν, g) − Jᵀ F_e; prescribed: with the given base acceleration), then
-    /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, 3.5k instructions where the
-    /// ABA takes 5.4k, when the factor is at hand.
+    /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, and cheaper than the ABA
+    /// when the factor is at hand.
     #[inline(never)]
     fn evaluate_factored(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
         let nu = state.nu();
