@@ -458,14 +458,16 @@ fn automatic_integration_step_is_converged() {
     }
 }
 
-/// Parameter validation names the parameter.
+/// Parameter validation names the parameter (in the model's words; the FMU's rows check their
+/// ranges under the variables' names, `tests/python/test_servicer.py`).
 #[test]
 fn bad_parameters_are_named() {
     let bad = [
-        (ServicerParameters { control_period: 0.0, ..Default::default() }, "controlPeriod"),
+        (ServicerParameters { control_period: 0.0, ..Default::default() }, "control period"),
         (ServicerParameters { integration_step: 3e-4, ..Default::default() }, "integrationStep"),
-        (ServicerParameters { null_space_damping: f64::NAN, ..Default::default() }, "nullSpaceDamping"),
-        (ServicerParameters { q0: Vector7::repeat(f64::INFINITY), ..Default::default() }, "q0[1]"),
+        (ServicerParameters { null_space_damping: f64::NAN, ..Default::default() }, "null-space damping"),
+        (ServicerParameters { q0: Vector7::repeat(f64::INFINITY), ..Default::default() }, "initial joint angles[1]"),
+        (ServicerParameters { gravity_compensation: -1.0, ..Default::default() }, "gravity-compensation scale"),
     ];
     for (p, name) in bad {
         let e = Servicer::new(Model::servicer(), p).unwrap_err().to_string();
