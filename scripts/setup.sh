@@ -2,7 +2,7 @@
 # Installs what the project needs on a fresh machine (idempotent; run as root or with sudo):
 #  - libclang-dev (bindgen of fmi-sys), valgrind (C ABI memcheck), a C compiler
 #  - a Python venv in .venv with fmpy, pytest, numpy, matplotlib, dask, pyarrow from requirements.txt,
-#    and the campaign runner of campaign/ (ffs-campaign)
+#    and the Python package of python/ (modules ffs and ffs_campaign, command ffs-campaign)
 #  - the importers of the importer matrix: fmutool and ecospy (requirements-importers.txt, with
 #    Debian's libtbb12 for ecospy), and with FFS_FMI_SIM=1 fmi-sim 0.7.0 (cargo install into
 #    .tools/fmi-sim: 554 s of CPU time, 5-10 minutes on 2 idle cores)
@@ -38,7 +38,8 @@ chmod +x "$ecos_bin/ecos" "$ecos_bin/proxyfmu"
 if [ "${FFS_FMI_SIM:-0}" = 1 ] && [ ! -x .tools/fmi-sim/bin/fmi-sim ]; then
   cargo install --locked --root .tools/fmi-sim fmi-sim --version 0.7.0
 fi
-# the campaign runner (campaign/, console command .venv/bin/ffs-campaign), editable: no reinstall on edits
-if ! .venv/bin/python -c 'import ffs_campaign' 2>/dev/null || [ ! -x .venv/bin/ffs-campaign ]; then
-  .venv/bin/python -m pip install -q --no-deps -e campaign
+# the Python package (python/: ffs, ffs_campaign, console command .venv/bin/ffs-campaign), editable:
+# no reinstall on edits
+if ! .venv/bin/python -c 'import ffs.cosim, ffs_campaign' 2>/dev/null || [ ! -x .venv/bin/ffs-campaign ]; then
+  .venv/bin/python -m pip install -q --no-deps -e python
 fi

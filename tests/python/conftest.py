@@ -15,7 +15,7 @@ from fmpy.fmi2 import (
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
 )
-from fmpy.fmi1 import calloc, free
+from fmpy.fmi1 import FMICallException, calloc, free
 from fmpy.logging import addLoggerProxy
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -40,6 +40,19 @@ def fmu_path(name: str) -> pathlib.Path:
     if not p.is_file():
         pytest.fail(f"{p} does not exist: run `cargo run --release -p fmu-build` first")
     return p
+
+
+@pytest.fixture(scope="session")
+def fmu_dir() -> pathlib.Path:
+    """The folder of the three packaged FMUs (each one checked to be there)."""
+    for name in ("FreeFloatingServicer", "TumblingTarget", "BaseEmulator"):
+        fmu_path(name)
+    return FMU_DIR
+
+
+@pytest.fixture(scope="session")
+def servicer_fmu() -> pathlib.Path:
+    return fmu_path("FreeFloatingServicer")
 
 
 @pytest.fixture(scope="session")
@@ -85,29 +98,56 @@ class Unpacked:
         s.instantiate(callbacks=self.callbacks, loggingOn=logging_on)
         return s
 
+    def initializing(self, name="instance"):
+        """A new instance in initialization mode (fmi2SetupExperiment at t = 0 done)."""
+        s = self.slave(name)
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        return s
+
     def last_error(self) -> str:
         errs = [m for (st, _, m) in self.messages if st >= 3]
         return errs[-1] if errs else ""
 
 
-@pytest.fixture()
-def tumbling(tumbling_fmu):
-    d = tempfile.mkdtemp(prefix="tumbling target ")  # a space: percent-encoded resource URI
-    extract(str(tumbling_fmu), d)
-    u = Unpacked(tumbling_fmu, d)
-    yield u
+def init(s, reals=None, integers=None, booleans=None, vr=None, start=0.0):
+    """Setup at `start`, initialization mode with these start values (by name, through vr), exit."""
+    s.setupExperiment(startTime=start)
+    s.enterInitializationMode()
+    for name, value in (reals or {}).items():
+        s.setReal([vr[name]], [value])
+    for name, value in (integers or {}).items():
+        s.setInteger([vr[name]], [value])
+    for name, value in (booleans or {}).items():
+        s.setBoolean([vr[name]], [value])
+    s.exitInitializationMode()
+
+
+def expect_error(u, call, needle):
+    """`call()` fails with fmi2Error and the FMU's last error message contains `needle`."""
+    with pytest.raises(FMICallException) as e:
+        call()
+    assert e.value.status == 3, f"expected fmi2Error, got status {e.value.status}"
+    assert needle in u.last_error(), f"expected {needle!r} in the log, got {u.last_error()!r}"
+
+
+def _unpacked(fmu: pathlib.Path, prefix: str):
+    d = tempfile.mkdtemp(prefix=prefix)  # a space in it: percent-encoded resource URI
+    extract(str(fmu), d)
+    yield Unpacked(fmu, d)
     shutil.rmtree(d, ignore_errors=True)
 
 
-@pytest.fixture(scope="session")
-def servicer_fmu() -> pathlib.Path:
-    return fmu_path("FreeFloatingServicer")
+@pytest.fixture()
+def tumbling(tumbling_fmu):
+    yield from _unpacked(tumbling_fmu, "tumbling target ")
 
 
 @pytest.fixture()
 def servicer(servicer_fmu):
-    d = tempfile.mkdtemp(prefix="free floating servicer ")  # a space: percent-encoded resource URI
-    extract(str(servicer_fmu), d)
-    u = Unpacked(servicer_fmu, d)
-    yield u
-    shutil.rmtree(d, ignore_errors=True)
+    yield from _unpacked(servicer_fmu, "free floating servicer ")
+
+
+@pytest.fixture()
+def emulator(fmu_dir):
+    yield from _unpacked(fmu_dir / "BaseEmulator.fmu", "base emulator ")

@@ -3,13 +3,12 @@ fmi2DoStep(t_c, h) are the inputs at t_c, outputs that depend on them are direct
 a saved FMU state holds exactly what was set."""
 
 import json
-import math
 import pathlib
 
 import numpy as np
 import pytest
 
-from test_servicer import expect_error, init
+from conftest import init
 
 REFERENCE = pathlib.Path(__file__).resolve().parents[1] / "reference" / "held_torque_reference.json"
 
@@ -24,9 +23,7 @@ def arr(name, n):
 
 def held_torque_run(u, ref, H):
     """Controller 0, rigid joints, the reference's torques set before each fmi2DoStep(t_c, H)."""
-    s = u.slave()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
+    s = u.initializing()
     s.setInteger([u.vr["controller"]], [0])
     s.setBoolean([u.vr["flexibleJoints"]], [False])
     s.setReal([u.vr["integrationStep"]], [ref["rk4_step"]])
@@ -108,9 +105,7 @@ def test_an_input_set_at_tc_shows_in_tau_before_the_step(servicer):
 
 def test_the_first_period_uses_the_inputs_set_before_the_first_step(servicer):
     u = servicer
-    s = u.slave()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
+    s = u.initializing()
     s.setInteger([u.vr["controller"]], [0])
     s.setReal([u.vr["tauCommand[2]"]], [0.5])  # in initialization mode
     s.exitInitializationMode()
@@ -198,9 +193,7 @@ def test_a_state_saved_before_initialization_keeps_its_parameters(servicer):
     assert reals(s, u, ["q[2]"]) == [0.7]
     s.freeInstance()
     # ... and in initialization mode too
-    s = u.slave()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
+    s = u.initializing()
     s.setReal([u.vr["q0[4]"]], [-1.0])
     state = s.getFMUstate()
     s.setReal([u.vr["q0[4]"]], [-1.5])

@@ -1,4 +1,4 @@
-"""The campaign runner (campaign/ffs_campaign, command `ffs-campaign`) on the packaged FMUs.
+"""The campaign runner (python/ffs_campaign, command `ffs-campaign`) on the packaged FMUs.
 
 Every campaign here is short (1.5–3 s simulated, a few cases), so the whole file runs in about a
 minute on two cores. Tables are compared exactly (the FMU is deterministic and every case's inputs
@@ -20,13 +20,10 @@ import time
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "examples"))
+import ffs_campaign
+from ffs_campaign import simulate
 
-import ffs_campaign  # noqa: E402
-from ffs_campaign import simulate  # noqa: E402
-
-from conftest import FMU_DIR, fmu_path  # noqa: E402
+from conftest import FMU_DIR, REPO
 
 BIN = pathlib.Path(sys.executable).parent
 CLI = [str(BIN / "ffs-campaign")]
@@ -115,10 +112,8 @@ def env():
 
 
 @pytest.fixture(scope="module")
-def fmus():
-    fmu_path("FreeFloatingServicer")
-    fmu_path("TumblingTarget")
-    return FMU_DIR
+def fmus(fmu_dir):
+    return fmu_dir
 
 
 @pytest.fixture(scope="module")
@@ -181,7 +176,8 @@ def test_metrics_equal_an_independent_fmpy_run(reference, short_file, fmus):
     round-off; 1e-12 relative allows a different summation order in the norms."""
     from fmpy import simulate_fmu
 
-    import ffs_common as fc
+    from ffs import rotations as rot
+    from ffs.fmus import columns, names, quiet_logger
 
     out, _ = reference
     camp = ffs_campaign.load(short_file, fmu_dir=fmus)
@@ -190,13 +186,13 @@ def test_metrics_equal_an_independent_fmpy_run(reference, short_file, fmus):
     assert sv["jt.Kp[1]"] == row["kp_x"] and sv["joint.stiffness[4]"] == pytest.approx(10000 * row["stiffness"], rel=1e-15)
     r = simulate_fmu(
         str(fmus / "FreeFloatingServicer.fmu"), start_values=sv, stop_time=1.5, output_interval=0.01,
-        output=fc.names("error.position", 3) + fc.names("ee.orientation", 4) + fc.names("reference.orientation", 4) + ["q[2]", "tau[1]"],
-        logger=fc.quiet_logger,
+        output=names("error.position", 3) + names("ee.orientation", 4) + names("reference.orientation", 4) + ["q[2]", "tau[1]"],
+        logger=quiet_logger,
     )
     t = r["time"]
-    e = np.linalg.norm(fc.columns(r, "error.position", 3), axis=1)
+    e = np.linalg.norm(columns(r, "error.position", 3), axis=1)
     win = (t >= 0.1 - 1e-9) & (t <= 1.1 + 1e-9)
-    ang = fc.deg(fc.rotation_angle(fc.error_rotation(fc.columns(r, "ee.orientation", 4), fc.columns(r, "reference.orientation", 4))))
+    ang = rot.deg(rot.rotation_angle(rot.error_rotation(columns(r, "ee.orientation", 4), columns(r, "reference.orientation", 4))))
     assert row["pos_track_max"] == pytest.approx(e[win].max(), rel=1e-12)
     assert row["pos_rms"] == pytest.approx(np.sqrt(np.mean(e**2)), rel=1e-12)
     assert row["ang_max_deg"] == pytest.approx(ang.max(), rel=1e-9)  # matrix vs quaternion formula
@@ -453,7 +449,7 @@ def test_mission_case_equals_the_mission_cosim_fmpy_master(fmus):
     """The nominal system of examples/mission.ssd as one campaign case against the example's own
     fmpy master: same FMUs, same Jacobi order, same time arithmetic, so the approach error is the
     same to the bit (asserted to 1e-12 m, far below the mission's 1e-5 m scales)."""
-    import mission_cosim as mc
+    from ffs import mission as mc
 
     comps, _ = mc.read_ssd()
     camp = ffs_campaign.from_dict(
@@ -488,10 +484,10 @@ def test_the_example_campaigns_are_valid(fmus):
 
 
 def test_the_paper_sweep_campaign_equals_the_direct_sweep_run(fmus):
-    """examples/paper_scenarios.py's sweep point through the campaign engine's worker equals the
+    """ffs.paper's sweep point (examples/paper_scenarios.py) through the campaign engine's worker equals the
     same point through its own single-run function (fmpy.simulate_fmu): same start values, same
     window, so the same maximum (1e-12 relative; the angle 1e-9, matrix vs quaternion formula)."""
-    import paper_scenarios as ps
+    from ffs import paper as ps
 
     fmu = fmus / "FreeFloatingServicer.fmu"
     camp = ps.sweep_campaign(fmu, (3e4,), True, 0.01)
@@ -499,7 +495,7 @@ def test_the_paper_sweep_campaign_equals_the_direct_sweep_run(fmus):
     spec = camp.case_spec(3)  # ID, K = 3e4, T = 2 s
     assert camp.case_inputs(3) == dict(controller=2, K=3e4, b_scale=1.0, duration=2.0, substeps=2)
     row = simulate.run_case(spec, {"servicer": fmu.read_bytes()})
-    ps._init_worker(str(fmu))
+    ps.init_worker(str(fmu))
     direct = ps.sweep_task(2, 3e4, 2.0, 0.01)
     assert row["status"] == "ok"
     assert row["pos_track_max"] == pytest.approx(direct["pos_track_max"], rel=1e-12)

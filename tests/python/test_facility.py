@@ -1,9 +1,6 @@
-"""The facility twin through the packaged FMUs (examples/facility_cosim.py, system
+"""The facility twin through the packaged FMUs (ffs.facility, examples/facility_cosim.py, system
 examples/facility.ssd, docs/model.md §8–10): BaseEmulator.fmu on its own, and in the loop with
 FreeFloatingServicer.fmu on a prescribed base, in fmpy and in libcosim."""
-
-import pathlib
-import sys
 
 import numpy as np
 import pytest
@@ -11,19 +8,11 @@ from fmpy import read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "examples"))
-
-import facility_cosim as fac  # noqa: E402
-import ffs_common as fc  # noqa: E402
-
-from conftest import fmu_path  # noqa: E402
-
-
-@pytest.fixture(scope="module")
-def fmu_dir():
-    fmu_path("BaseEmulator")
-    return fmu_path("FreeFloatingServicer").parent
+from ffs import facility as fac
+from ffs.cosim import Fmu, callbacks
+from ffs.fmus import names
+from ffs.rotations import error_rotation, rotation_angle
+from ffs.ssp import read_ssd
 
 
 @pytest.fixture(scope="module")
@@ -49,9 +38,9 @@ def test_base_emulator_validates_and_declares_no_feedthrough(fmu_dir):
     md = read_model_description(str(fmu))
     assert md.coSimulation.modelIdentifier == "BaseEmulator"
     v = {x.name: x for x in md.modelVariables}
-    assert {n for n, x in v.items() if x.causality == "input"} == set(fc.names("q", 7) + fc.names("qd", 7))
+    assert {n for n, x in v.items() if x.causality == "input"} == set(names("q", 7) + names("qd", 7))
     for g, n in [("position", 3), ("orientation", 4), ("velocity", 3), ("angularVelocity", 3), ("acceleration", 3), ("angularAcceleration", 3)]:
-        for name in fc.names(f"base.{g}", n):
+        for name in names(f"base.{g}", n):
             assert v[name].causality == "output", name
     # the outputs depend on the state only: the loop with the servicer has no algebraic part
     assert all(u.dependencies == [] for u in md.outputs)
@@ -63,48 +52,22 @@ def test_base_emulator_validates_and_declares_no_feedthrough(fmu_dir):
     assert "baseMotion.acceleration[1]" in deps["tau[1]"] and "baseMotion.angularAcceleration[3]" in deps["baseWrench.torque[2]"]
 
 
-def test_bad_emulator_parameters_are_refused_by_name(fmu_dir):
+def test_bad_emulator_parameters_are_refused_by_name(emulator):
     """A delay that is not a whole number of sample periods, or a zero initial attitude, is an
     fmi2Error at initialization whose message names the parameter."""
     from fmpy.fmi1 import FMICallException
 
-    e = fc.Extracted(fmu_dir / "BaseEmulator.fmu")
-    messages = []
-
-    def log(env, name, status, category, message):
-        messages.append(message.decode())
-
-    from ctypes import byref
-    from fmpy.fmi1 import calloc, free
-    from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-    from fmpy.logging import addLoggerProxy
-
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(log)
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(cb))
-    try:
-        for name, value in [("tracking.delay", 0.0015), ("initial.orientation[1]", 0.0)]:
-            s = FMU2Slave(guid=e.md.guid, unzipDirectory=e.dir, modelIdentifier="BaseEmulator", instanceName="bad")
-            s.instantiate(callbacks=cb)
-            s.setupExperiment(startTime=0.0)
-            s.enterInitializationMode()
-            s.setReal([e.vr[name]], [value])
-            with pytest.raises(FMICallException):
-                s.exitInitializationMode()
-            assert any(name.split("[")[0] in m for m in messages), (name, messages[-3:])
-            s.freeInstance()
-    finally:
-        e.close()
-        _KEEP.append((cb, log))
-
-
-_KEEP = []  # fmpy's logger proxy keeps a pointer to the last logger: keep them alive
+    for name, value in [("tracking.delay", 0.0015), ("initial.orientation[1]", 0.0)]:
+        s = emulator.initializing("bad")
+        s.setReal([emulator.vr[name]], [value])
+        with pytest.raises(FMICallException):
+            s.exitInitializationMode()
+        assert any(name.split("[")[0] in m for _, _, m in emulator.messages), (name, emulator.messages[-3:])
+        s.freeInstance()
 
 
 def test_the_ssd_closes_the_loop(fmu_dir):
-    comps, conns = fac.mc.read_ssd(fac.SSD)
+    comps, conns = read_ssd(fac.SSD)
     assert set(comps) == {"servicer", "emulator"}
     assert comps["servicer"][1]["baseMode"] == 1 and comps["servicer"][1]["gravity[3]"] == -9.81
     emu = read_model_description(str(fmu_dir / "BaseEmulator.fmu"))
@@ -112,7 +75,7 @@ def test_the_ssd_closes_the_loop(fmu_dir):
     base_out = {v.name for v in emu.modelVariables if v.causality == "output" and v.name.startswith("base.")}
     wires = {(c[0], c[1], c[2], c[3]) for c in conns}
     assert {("emulator", o, "servicer", "baseMotion." + o[len("base."):]) for o in base_out} <= wires
-    assert {("servicer", n, "emulator", n) for n in fc.names("q", 7) + fc.names("qd", 7)} <= wires
+    assert {("servicer", n, "emulator", n) for n in names("q", 7) + names("qd", 7)} <= wires
     assert len(wires) == len(base_out) + 14
     srv_inputs = {v.name for v in srv.modelVariables if v.causality == "input" and v.name.startswith("baseMotion.")}
     assert {c[3] for c in conns if c[2] == "servicer"} == srv_inputs
@@ -162,11 +125,11 @@ def test_the_comparison_can_tell_a_delayed_emulation(masters, free_floating):
 def test_the_emulator_fmu_follows_a_free_floating_run(fmu_dir):
     """BaseEmulator.fmu fed with FreeFloatingServicer.fmu's joints (free floating, 1 ms) gives that
     run's base pose to 2e-9 m and 1e-8 rad (the Rust test's tolerance: second-order hold)."""
-    ex = {n: fc.Extracted(fmu_dir / f"{n}.fmu") for n in ("FreeFloatingServicer", "BaseEmulator")}
-    cbs = [fc.callbacks(), fc.callbacks()]
+    ex = {n: Fmu.extract(fmu_dir / f"{n}.fmu") for n in ("FreeFloatingServicer", "BaseEmulator")}
+    cb = callbacks()
     try:
         s = {}
-        for (n, e), cb in zip(ex.items(), cbs):
+        for n, e in ex.items():
             s[n] = FMU2Slave(guid=e.md.guid, unzipDirectory=e.dir, modelIdentifier=e.md.coSimulation.modelIdentifier, instanceName=n)
             s[n].instantiate(callbacks=cb)
             s[n].setupExperiment(startTime=0.0)
@@ -174,10 +137,10 @@ def test_the_emulator_fmu_follows_a_free_floating_run(fmu_dir):
             s[n].exitInitializationMode()
         srv, emu = s["FreeFloatingServicer"], s["BaseEmulator"]
         vs, ve = ex["FreeFloatingServicer"].vr, ex["BaseEmulator"].vr
-        joints = [vs[n] for n in fc.names("q", 7) + fc.names("qd", 7)]
-        ff_pose = [vs[n] for n in fc.names("base.position", 3) + fc.names("base.orientation", 4)]
-        emu_in = [ve[n] for n in fc.names("q", 7) + fc.names("qd", 7)]
-        emu_pose = [ve[n] for n in fc.names("command.position", 3) + fc.names("command.orientation", 4)]
+        joints = [vs[n] for n in names("q", 7) + names("qd", 7)]
+        ff_pose = [vs[n] for n in names("base.position", 3) + names("base.orientation", 4)]
+        emu_in = [ve[n] for n in names("q", 7) + names("qd", 7)]
+        emu_pose = [ve[n] for n in names("command.position", 3) + names("command.orientation", 4)]
         dp = da = 0.0
         for k in range(12000):
             emu.setReal(emu_in, srv.getReal(joints))
@@ -186,7 +149,7 @@ def test_the_emulator_fmu_follows_a_free_floating_run(fmu_dir):
             emu.doStep(t, h)
             a, b = np.array(srv.getReal(ff_pose)), np.array(emu.getReal(emu_pose))
             dp = max(dp, float(np.linalg.norm(a[:3] - b[:3])))
-            da = max(da, float(fc.rotation_angle(fc.error_rotation(b[None, 3:], a[None, 3:]))[0]))
+            da = max(da, float(rotation_angle(error_rotation(b[None, 3:], a[None, 3:]))[0]))
         assert dp < 2e-9 and da < 1e-8, (dp, da)
         # the FMU state of the emulator restores its future bit for bit
         st = emu.getFMUstate()

@@ -24,9 +24,7 @@ results = {}
 
 def run():
     for name in cases:
-        s = u.slave("hostile")
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
+        s = u.initializing("hostile")
         s.setString([u.vr["urdf"]], [name])
         try:
             s.exitInitializationMode()

@@ -1,27 +1,13 @@
-"""Mission-level co-simulation (examples/mission_cosim.py, system examples/mission.ssd):
+"""Mission-level co-simulation (ffs.mission, examples/mission_cosim.py, system examples/mission.ssd):
 TumblingTarget.fmu drives FreeFloatingServicer.fmu (trajectory = 0) at a 10 ms communication step,
 once with fmpy as the master and once in libcosim (libcosimpy) from an SSP archive."""
-
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "examples"))
-
-import mission_cosim as mc  # noqa: E402
-
-from conftest import fmu_path  # noqa: E402
+from ffs import mission as mc
 
 STOP, STEP = 12.0, 0.01
-
-
-@pytest.fixture(scope="module")
-def fmu_dir():
-    fmu_path("TumblingTarget")
-    return fmu_path("FreeFloatingServicer").parent
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""The paper's simulation study (§4), run by examples/paper_scenarios.py through the packaged FMU.
+"""The paper's simulation study (§4), run by ffs.paper (examples/paper_scenarios.py) through the packaged FMU.
 
 The results-table numbers are produced here, in the test run, by the example's own code (quick
 mode: 1e-2 s output interval, five sweep points), and the tests check the paper's ranking on them.
@@ -8,24 +8,12 @@ justified where it is used.
 
 import csv
 import math
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "examples"))
-
-import ffs_common as fc  # noqa: E402
-import paper_scenarios as ps  # noqa: E402
-
-from conftest import fmu_path  # noqa: E402
-
-
-@pytest.fixture(scope="module")
-def servicer_fmu():
-    return fmu_path("FreeFloatingServicer")
+from ffs import paper as ps
+from ffs import rotations as rot
 
 
 @pytest.fixture(scope="module")
@@ -121,8 +109,8 @@ def test_stiffness_sweep_soft_joints_lose_tracking_and_stiff_ones_do_not(main_jo
 def test_sweep_step_rule_is_accurate_at_the_stiffest_point(servicer_fmu):
     """The sweep's integration-step rule (n substeps per ms) against 2n at K = 1e6 N·m/rad: the max
     error changes by < 1e-9 m, i.e. < 1e-6 of the error itself (≈ 4e-3 m at T = 2 s)."""
-    ps._init_worker(str(servicer_fmu))
-    msg, diffs = ps._step_check(1e6, ps.sweep_settings(1e6)[1], 1e-2)
+    ps.init_worker(str(servicer_fmu))
+    msg, diffs = ps.step_check(1e6, ps.sweep_settings(1e6)[1], 1e-2)
     assert all(math.isfinite(d) and d < 1e-9 for d in diffs), msg
 
 
@@ -136,16 +124,16 @@ def test_euler321_and_error_rotation_against_a_known_rotation():
         psi, th, phi = rng.uniform(-1.2, 1.2, 3)
         qt = rng.normal(size=4)
         qt /= np.linalg.norm(qt)
-        Rt = fc.quat_to_matrix(qt[None])[0]
+        Rt = rot.quat_to_matrix(qt[None])[0]
         c, s = np.cos, np.sin
         Rz = np.array([[c(psi), -s(psi), 0], [s(psi), c(psi), 0], [0, 0, 1]])
         Ry = np.array([[c(th), 0, s(th)], [0, 1, 0], [-s(th), 0, c(th)]])
         Rx = np.array([[1, 0, 0], [0, c(phi), -s(phi)], [0, s(phi), c(phi)]])
         Rc = Rz @ Ry @ Rx @ Rt
         qc = _matrix_to_quat(Rc)
-        Re = fc.error_rotation(qc[None], -qt[None])[0]  # hemisphere: -q is the same rotation
-        np.testing.assert_allclose(fc.euler321(Re[None])[0], [psi, th, phi], atol=1e-12)
-        ang = fc.rotation_angle(Re[None])[0]
+        Re = rot.error_rotation(qc[None], -qt[None])[0]  # hemisphere: -q is the same rotation
+        np.testing.assert_allclose(rot.euler321(Re[None])[0], [psi, th, phi], atol=1e-12)
+        ang = rot.rotation_angle(Re[None])[0]
         assert ang == pytest.approx(np.arccos((np.trace(Rz @ Ry @ Rx) - 1) / 2), abs=1e-9)
 
 
@@ -154,7 +142,7 @@ def test_reconstructed_orientation_error_matches_the_fmu_delta_phi(servicer_fmu)
     FMU's own `error.orientation` Δφ = −2ηê, whose norm is 2 cos(a/2) sin(a/2) = sin(a): equal to
     round-off (1e-9 rad allowed; a sign or frame mix-up in either would show at the 0.67° of ID with
     flexible joints, i.e. 1e-2 rad)."""
-    ps._init_worker(str(servicer_fmu))
+    ps.init_worker(str(servicer_fmu))
     r = ps.scenario_task("id_flexible", 8.0, 1e-2, None)
     assert r["failed"] == "" and r["ang_track_max"] > 0.1
     assert r["dphi_vs_angle"] < 1e-9

@@ -4,7 +4,6 @@ call sequences and bad input, communication-step independence."""
 
 import json
 import math
-import os
 import pathlib
 import subprocess
 import sys
@@ -13,8 +12,9 @@ import threading
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
+
+from conftest import expect_error, init
 
 OUTPUTS = (
     [f"tau[{i}]" for i in range(1, 8)]
@@ -27,25 +27,6 @@ OUTPUTS = (
     + [f"{g}[{i}]" for g in ("base.orientation", "ee.orientation", "reference.orientation") for i in range(1, 5)]
     + ["singularity.sigmaMin"]
 )
-
-
-def init(s, reals=None, integers=None, booleans=None, vr=None):
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    for name, value in (reals or {}).items():
-        s.setReal([vr[name]], [value])
-    for name, value in (integers or {}).items():
-        s.setInteger([vr[name]], [value])
-    for name, value in (booleans or {}).items():
-        s.setBoolean([vr[name]], [value])
-    s.exitInitializationMode()
-
-
-def expect_error(u, call, needle):
-    with pytest.raises(FMICallException) as e:
-        call()
-    assert e.value.status == 3, f"expected fmi2Error, got status {e.value.status}"
-    assert needle in u.last_error(), f"expected {needle!r} in the log, got {u.last_error()!r}"
 
 
 def norm3(r, group):
@@ -308,15 +289,11 @@ def test_invalid_parameters_are_named(servicer):
         (lambda s: s.setReal([u.vr["maneuver.duration"]], [0.0]), "`maneuver.duration` must be in [0.001, 1000000000], received 0"),
         (lambda s: s.setReal([u.vr["maneuver.displacement[1]"]], [1e308]), "`maneuver.displacement[1]` must be in [-10, 10]"),
     ]:
-        s = u.slave()
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
+        s = u.initializing()
         expect_error(u, lambda: setter(s), needle)
         s.freeInstance()
     # In range, but inconsistent with another parameter: refused at initialization.
-    s = u.slave()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
+    s = u.initializing()
     s.setReal([u.vr["integrationStep"]], [3e-4])
     expect_error(u, s.exitInitializationMode, "integrationStep")
     assert "must divide controlPeriod" in u.last_error()
@@ -335,18 +312,14 @@ def test_invalid_parameters_are_named(servicer):
 
 def test_missing_and_malformed_urdf(servicer):
     u = servicer
-    s = u.slave()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
+    s = u.initializing()
     s.setString([u.vr["urdf"]], ["no_such_robot.urdf"])
     expect_error(u, s.exitInitializationMode, "no_such_robot.urdf")
     assert "cannot be read" in u.last_error()
     s.freeInstance()
     broken = pathlib.Path(u.dir) / "resources" / "broken.urdf"
     broken.write_text("<robot name='x'><link name='a'>")
-    s = u.slave()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
+    s = u.initializing()
     s.setString([u.vr["urdf"]], ["broken.urdf"])
     expect_error(u, s.exitInitializationMode, "malformed URDF")
     s.freeInstance()
@@ -365,9 +338,7 @@ def test_urdf_warning_reaches_the_log(servicer):
     text = (res / "servicer.urdf").read_text()
     assert 'mass value="4.1"' in text
     (res / "mine.urdf").write_text(text.replace('mass value="4.1"', 'mass value="4.2"'))
-    s = servicer.slave()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
+    s = servicer.initializing()
     s.setString([servicer.vr["urdf"]], ["mine.urdf"])
     s.exitInitializationMode()
     warnings = [m for (st, _, m) in servicer.messages if st == 1 and "triangle" in m]

@@ -7,9 +7,10 @@ import threading
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
+from fmpy.fmi2 import fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
+
+from conftest import expect_error, init
 
 GRASP = ["position", "orientation", "velocity", "angularVelocity", "acceleration", "angularAcceleration"]
 
@@ -88,19 +89,6 @@ def test_communication_step_does_not_change_outputs(tumbling_fmu):
     np.testing.assert_allclose(fine["time"][idx], coarse["time"], atol=1e-9)
     for g, n in zip(GRASP, [3, 4, 3, 3, 3, 3]):
         np.testing.assert_allclose(columns(fine, g, n)[idx], columns(coarse, g, n), rtol=0, atol=1e-12)
-
-
-def init(s, start=0.0):
-    s.setupExperiment(startTime=start)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-
-
-def expect_error(tumbling, call, needle):
-    with pytest.raises(FMICallException) as e:
-        call()
-    assert e.value.status == 3, f"expected fmi2Error, got status {e.value.status}"
-    assert needle in tumbling.last_error(), f"expected {needle!r} in the log, got {tumbling.last_error()!r}"
 
 
 def test_do_step_before_initialization_is_an_error(tumbling):

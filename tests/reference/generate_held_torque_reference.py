@@ -23,6 +23,7 @@ import os
 
 import numpy as np
 import pinocchio as pin
+from quaternion import quat_mul, quat_to_R
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -45,26 +46,6 @@ model.gravity = pin.Motion(np.zeros(3), np.zeros(3))
 
 def tau_command(t):
     return AMPLITUDE * np.sin(2 * np.pi * FREQUENCY * t + PHASE)
-
-
-def quat_to_R(qw):
-    w, x, y, z = qw / np.linalg.norm(qw)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
-
-
-def quat_mul(a, b):  # wxyz Hamilton product
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return np.array([
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ])
 
 
 def nu_dot(c, qw, q, nu, tau):

@@ -29,6 +29,7 @@ import sys
 
 import numpy as np
 import pinocchio as pin
+from quaternion import quat_mul, quat_to_R
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -67,15 +68,6 @@ def skew(a):
     return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
 
 
-def quat_to_R(qw):
-    w, x, y, z = qw / np.linalg.norm(qw)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
-
-
 def R_to_quat_wxyz(R):
     c = pin.Quaternion(R).coeffs()  # x, y, z, w
     qw = np.array([c[3], c[0], c[1], c[2]])
@@ -83,17 +75,6 @@ def R_to_quat_wxyz(R):
     if qw[0] < 0.0:  # hemisphere convention of the reference data: w >= 0
         qw = -qw
     return qw
-
-
-def quat_mul(a, b):  # wxyz Hamilton product
-    aw, ax, ay, az = a
-    bw, bx, by, bz = b
-    return np.array([
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ])
 
 
 def to_pin_q(c, qw, q):
@@ -181,6 +162,18 @@ def kinetic_energy_pin(c, qw, q, nu):
 def potential_energy_pin(c, qw, q, g):
     set_gravity(g)
     return pin.computePotentialEnergy(model, data, to_pin_q(c, qw, q))
+
+
+def rk4_free(rhs, x, g, Fb, tau, dt, nsteps):
+    """nsteps classical RK4 steps of x' = rhs(x, g, Fb, tau), the base quaternion x[3:7] renormalized after each."""
+    for _ in range(nsteps):
+        k1 = rhs(x, g, Fb, tau)
+        k2 = rhs(x + 0.5 * dt * k1, g, Fb, tau)
+        k3 = rhs(x + 0.5 * dt * k2, g, Fb, tau)
+        k4 = rhs(x + dt * k3, g, Fb, tau)
+        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        x[3:7] /= np.linalg.norm(x[3:7])
+    return x
 
 
 def relerr(a, b):
@@ -433,13 +426,7 @@ def rk4_conservation_check():
     mom0, _ = momentum_world_origin(c, qw, q, nu)
     T0 = kinetic_energy_pin(c, qw, q, nu)
     dt, nsteps = 1e-3, 1000
-    for _ in range(nsteps):
-        k1 = rhs(x, g0, z6, z7)
-        k2 = rhs(x + 0.5 * dt * k1, g0, z6, z7)
-        k3 = rhs(x + 0.5 * dt * k2, g0, z6, z7)
-        k4 = rhs(x + dt * k3, g0, z6, z7)
-        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        x[3:7] /= np.linalg.norm(x[3:7])
+    x = rk4_free(rhs, x, g0, z6, z7, dt, nsteps)
     c, qw, q, nu = x[0:3], x[3:7], x[7:14], x[14:27]
     mom1, _ = momentum_world_origin(c, qw, q, nu)
     T1 = kinetic_energy_pin(c, qw, q, nu)
@@ -453,13 +440,7 @@ def rk4_conservation_check():
     x = np.concatenate([c, qw, q, nu])
     E0 = kinetic_energy_pin(c, qw, q, nu) + potential_energy_pin(c, qw, q, g)
     mom0, _ = momentum_world_origin(c, qw, q, nu)
-    for _ in range(nsteps):
-        k1 = rhs(x, g, z6, z7)
-        k2 = rhs(x + 0.5 * dt * k1, g, z6, z7)
-        k3 = rhs(x + 0.5 * dt * k2, g, z6, z7)
-        k4 = rhs(x + dt * k3, g, z6, z7)
-        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        x[3:7] /= np.linalg.norm(x[3:7])
+    x = rk4_free(rhs, x, g, z6, z7, dt, nsteps)
     c, qw, q, nu = x[0:3], x[3:7], x[7:14], x[14:27]
     E1 = kinetic_energy_pin(c, qw, q, nu) + potential_energy_pin(c, qw, q, g)
     mom1, _ = momentum_world_origin(c, qw, q, nu)

@@ -190,7 +190,7 @@ def _param_text(p) -> str:
 
 
 def _fold(names):
-    from .spec import fold_names
+    from .fmu import fold_names
 
     return fold_names(names)
 
@@ -223,6 +223,13 @@ def _safe(name: str) -> str:
     return re.sub(r"[^\w.+-]+", "_", name)
 
 
+def _save(plt, fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
 def write_plots(campaign, outcome, folder):
     plt = _plt()
     folder.mkdir(exist_ok=True)
@@ -253,11 +260,7 @@ def write_plots(campaign, outcome, folder):
         ax.set_xlabel(f"{m.name}: {metric_definition(m)}", fontsize=8)
         ax.set_ylabel("cases")
         ax.set_title(f"{campaign.name}: {m.name} ({len(allv)} ok cases, {len(rows) - len(ok)} failed)", fontsize=9)
-        fig.tight_layout()
-        p = folder / f"hist_{_safe(m.name)}.png"
-        fig.savefig(p, dpi=100)
-        plt.close(fig)
-        written.append(p)
+        written.append(_save(plt, fig, folder / f"hist_{_safe(m.name)}.png"))
 
         if varied:
             fig, axes = plt.subplots(1, len(varied), figsize=(4.6 * len(varied), 3.9), squeeze=False)
@@ -281,11 +284,7 @@ def write_plots(campaign, outcome, folder):
                 ax.grid(True, alpha=0.3, which="both")
                 ax.legend(fontsize=7)
             fig.suptitle(f"{campaign.name}: {m.name} = {metric_definition(m)}", fontsize=9)
-            fig.tight_layout()
-            p = folder / f"{_safe(m.name)}_vs_inputs.png"
-            fig.savefig(p, dpi=100)
-            plt.close(fig)
-            written.append(p)
+            written.append(_save(plt, fig, folder / f"{_safe(m.name)}_vs_inputs.png"))
 
     if varied:
         fig, axes = plt.subplots(1, len(varied), figsize=(4.6 * len(varied), 3.6), squeeze=False)
@@ -312,11 +311,7 @@ def write_plots(campaign, outcome, folder):
             ax.set_ylabel("failed cases (%)")
             ax.grid(True, axis="y", alpha=0.3)
         fig.suptitle(f"{campaign.name}: failure rate ({sum(r['status'] != 'ok' for r in rows)} of {len(rows)} cases failed)", fontsize=9)
-        fig.tight_layout()
-        p = folder / "failure_rate.png"
-        fig.savefig(p, dpi=100)
-        plt.close(fig)
-        written.append(p)
+        written.append(_save(plt, fig, folder / "failure_rate.png"))
     return written
 
 

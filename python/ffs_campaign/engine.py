@@ -29,7 +29,8 @@ import time
 from . import report
 from .progress import Progress
 from .simulate import run_case
-from .spec import Campaign, CampaignError
+from .campaign import Campaign
+from .common import CampaignError
 
 JOURNAL = "journal.jsonl"
 

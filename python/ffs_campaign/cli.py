@@ -16,7 +16,8 @@ import pathlib
 import sys
 
 from . import engine, report
-from .spec import CampaignError, load
+from .common import CampaignError
+from .validate import load
 
 
 def _parser():

@@ -14,6 +14,8 @@ other tasks.
 """
 
 from .engine import JournalMismatch, Outcome, cluster, run
-from .spec import Campaign, CampaignError, from_dict, load
+from .campaign import Campaign
+from .common import CampaignError
+from .validate import from_dict, load
 
 __all__ = ["Campaign", "CampaignError", "JournalMismatch", "Outcome", "cluster", "from_dict", "load", "run"]

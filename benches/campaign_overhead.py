@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""What a campaign case costs against a bare fmpy loop over the same FMU, in the same run.
+
+    .venv/bin/python benches/campaign_overhead.py [--campaign FILE] [--case 0] [--repeat 15] [--profile]
+
+A case of `examples/campaigns/stiffness_dispersion.toml` (8 s at a 2 ms step: 4000 steps) is run
+through the campaign's worker function (`ffs_campaign.simulate.run_case`: instantiate, start
+values, the master loop, the metrics) and, alternately, through two bare loops on the same
+unzipped FMU with the same start values:
+
+  bare (same signals)  fmpy's own FMU2Slave calls: doStep(k·h, h), then getReal(the vrs the
+                       case records) once per step, kept in a list; instantiate … freeInstance
+                       included
+  bare (one output)    the same with getReal of one output (the issue's yardstick)
+
+Reported: the median wall time of each over --repeat alternating repeats, and the ratio of the
+case to each bare loop. --profile prints the cProfile of one more case (the top functions by
+internal time), which says where the Python time of the master goes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import io
+import pathlib
+import pstats
+import statistics
+import time
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+
+
+def bare_loop(ld, spec, signals):
+    """A hand-written fmpy loop: the FMU2Slave API as a user of fmpy writes it."""
+    from fmpy.fmi2 import FMU2Slave
+
+    from ffs_campaign import simulate
+
+    s = FMU2Slave(guid=ld.md.guid, unzipDirectory=ld.dir, modelIdentifier=ld.md.coSimulation.modelIdentifier, instanceName="bare")
+    s.instantiate(callbacks=_callbacks(simulate), loggingOn=False)
+    s.setupExperiment(startTime=0.0)
+    for name, typ, value in spec["start"]["servicer"]:
+        setter = {"Real": s.setReal, "Integer": s.setInteger, "Enumeration": s.setInteger, "Boolean": s.setBoolean, "String": s.setString}[typ]
+        setter([ld.vr[name]], [value])
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    vrs = [ld.vr[n] for n in signals]
+    h = spec["step"]
+    n = int(round(spec["stop_time"] / h))
+    rows = [s.getReal(vrs)]
+    for k in range(n):
+        s.doStep(k * h, h)
+        rows.append(s.getReal(vrs))
+    s.terminate()
+    s.freeInstance()
+    return rows
+
+
+def _callbacks(simulate):
+    cb = getattr(simulate, "_callbacks", None)
+    return cb() if cb else None
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--campaign", default=str(REPO / "examples" / "campaigns" / "stiffness_dispersion.toml"))
+    ap.add_argument("--case", type=int, default=0)
+    ap.add_argument("--repeat", type=int, default=15)
+    ap.add_argument("--profile", action="store_true")
+    a = ap.parse_args(argv)
+
+    import ffs_campaign
+    from ffs_campaign import simulate
+
+    camp = ffs_campaign.load(a.campaign, runs=1)
+    assert 0 <= a.case < camp.n_cases, f"--case: the first draw has cases 0..{camp.n_cases - 1}"
+    spec = camp.case_spec(a.case)
+    assert list(spec["fmus"]) == ["servicer"], "one-FMU campaigns only"
+    data = {k: f.path.read_bytes() for k, f in camp.fmus.items()}
+    signals = spec["record"]["servicer"]
+    nsteps = int(round(spec["stop_time"] / spec["step"]))
+    row = simulate.run_case(spec, data)  # warm-up: unzips the FMU, loads its library
+    assert row["status"] == "ok", row
+    ld = simulate.loaded(spec["fmus"]["servicer"]["sha256"], data["servicer"])
+    one = [signals[0]]
+    bare_loop(ld, spec, signals)
+
+    t_case, t_bare, t_one = [], [], []
+    for _ in range(a.repeat):
+        t = time.perf_counter()
+        simulate.run_case(spec, data)
+        t_case.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        bare_loop(ld, spec, signals)
+        t_bare.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        bare_loop(ld, spec, one)
+        t_one.append(time.perf_counter() - t)
+    mc, mb, mo = (statistics.median(x) for x in (t_case, t_bare, t_one))
+    print(f"{camp.name} case {a.case}: {spec['stop_time']:g} s at a {spec['step']:g} s step ({nsteps} steps), "
+          f"{len(signals)} recorded signals, {len(camp.metrics)} metrics; medians of {a.repeat} alternating repeats")
+    print(f"  campaign case (run_case)        {mc * 1e3:8.1f} ms")
+    print(f"  bare fmpy loop, same signals    {mb * 1e3:8.1f} ms   case / bare = {mc / mb:.2f}x")
+    print(f"  bare fmpy loop, one output      {mo * 1e3:8.1f} ms   case / bare = {mc / mo:.2f}x")
+    if a.profile:
+        pr = cProfile.Profile()
+        pr.enable()
+        simulate.run_case(spec, data)
+        pr.disable()
+        buf = io.StringIO()
+        pstats.Stats(pr, stream=buf).sort_stats("tottime").print_stats(14)
+        print(buf.getvalue())
+    return dict(case=mc, bare=mb, one=mo)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,313 @@
+"""A fixed-step co-simulation master over fmpy FMU2Slave instances.
+
+    from ffs.cosim import Fmu, simulate
+    fmus = {"target": Fmu.extract("target/fmu/TumblingTarget.fmu"),
+            "servicer": Fmu.extract("target/fmu/FreeFloatingServicer.fmu")}
+    times, traces = simulate(
+        fmus, stop=12.0, step=0.01,
+        start={"servicer": {"trajectory": 0}, "target": {"tumble.rate": 0.0349}},
+        connections=[("target", "grasp.position[1]", "servicer", "target.position[1]"), ...],
+        record={"servicer": ["error.position[1]", "tau[1]"]},
+    )
+    traces["servicer"]  # (N + 1, 2) array: the recorded outputs at t_0 … t_N
+
+The scheme is libcosim's fixed-step algorithm (Jacobi): the connected outputs at t_k are read,
+the inputs set, then every FMU steps t_k → t_k+1; the connected inputs are also set in
+initialization mode. Time points are integer nanoseconds, t_k = k·ns / 1e9, and each step is
+passed as t_k+1 − t_k, so that this master and libcosim hand bit-identical values to the FMUs.
+
+The loop itself calls the FMI functions of the shared library directly (ctypes, with preallocated
+value-reference and value arrays): one fmi2DoStep per FMU and step, one fmi2GetReal per source FMU
+for the connections and one per recorded FMU, written straight into the rows of the result arrays,
+one fmi2SetReal per destination. Instantiation and start values go through fmpy's FMU2Slave. Every
+FMI status above fmi2Warning raises `CosimError` with the FMU's own messages and the time reached.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import pathlib
+import shutil
+import tempfile
+import threading
+from ctypes import byref, c_double, c_int, c_size_t, c_uint, c_void_p
+
+import numpy as np
+
+_TLS = threading.local()
+_KEEP_ALIVE = []  # ctypes callbacks handed to FMUs must outlive every instance
+
+
+class CosimError(Exception):
+    """An FMI call failed: `str(e)` says which (and the FMU's messages), `t_end` the time reached."""
+
+    def __init__(self, message: str, t_end: float):
+        super().__init__(message)
+        self.t_end = t_end
+
+
+class Fmu:
+    """An unzipped FMU: its folder, model description and value references. The shared library is
+    loaded once per thread (`slave()`); every run makes a fresh instance of it."""
+
+    def __init__(self, directory, md=None, cleanup: bool = False):
+        from fmpy import read_model_description
+
+        self.dir = str(directory)
+        self.md = md or read_model_description(self.dir)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
+        self._cleanup = cleanup
+        self._slaves = threading.local()
+
+    @classmethod
+    def extract(cls, fmu, directory=None) -> "Fmu":
+        """Unzip `fmu` into `directory` (default: a new temporary folder, removed by close())."""
+        from fmpy import extract
+
+        fmu = pathlib.Path(fmu)
+        d = directory or tempfile.mkdtemp(prefix=f"{fmu.stem}-")
+        extract(str(fmu), d)
+        ex = cls(d, cleanup=directory is None)
+        ex.fmu = fmu
+        return ex
+
+    def slave(self):
+        """This thread's FMU2Slave of the FMU (library loaded and functions looked up once)."""
+        s = getattr(self._slaves, "slave", None)
+        if s is None:
+            from fmpy.fmi2 import FMU2Slave
+
+            s = self._slaves.slave = FMU2Slave(
+                guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="ffs",
+            )
+            s.raw = _raw_functions(s.dll)
+        return s
+
+    def close(self):
+        if self._cleanup:
+            shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def _raw_functions(dll):
+    """The FMI functions of the loop, with pointer arguments taken as plain addresses."""
+    out = {}
+    for name, args in (
+        ("fmi2DoStep", [c_void_p, c_double, c_double, c_int]),
+        ("fmi2GetReal", [c_void_p, c_void_p, c_size_t, c_void_p]),
+        ("fmi2SetReal", [c_void_p, c_void_p, c_size_t, c_void_p]),
+    ):
+        f = dll[name]  # a new function object: fmpy's own (typed) one is left as it is
+        f.argtypes, f.restype = args, c_int
+        out[name] = f
+    return out
+
+
+# ----------------------------------------------------------------------------- FMU messages
+
+
+def _logger(env, name, status, category, message):
+    """Keeps the reasons of a failure (discard, error, fatal) for CosimError; prints warnings and
+    errors when the run asked for it."""
+    if status >= 2:
+        buf = getattr(_TLS, "messages", None)
+        if buf is not None:
+            buf.append(message.decode(errors="replace") if isinstance(message, bytes) else str(message))
+    if status >= 1 and getattr(_TLS, "echo", False):
+        text = message.decode(errors="replace") if isinstance(message, bytes) else str(message)
+        print(f"[{name.decode() if isinstance(name, bytes) else name}] {text}")
+
+
+def callbacks():
+    """This thread's fmi2CallbackFunctions, made the current target of fmpy's logger proxy.
+
+    fmpy's native logger proxy keeps one process-wide pointer to the logger last given to
+    addLoggerProxy, and every instance logs through it; another fmpy user in the process (a
+    `simulate_fmu` call) leaves it pointing at a logger that may be freed by now. So it is
+    registered again before every run."""
+    from fmpy.logging import addLoggerProxy
+
+    cb = getattr(_TLS, "callbacks", None)
+    if cb is None:
+        from fmpy.fmi1 import calloc, free
+        from fmpy.fmi2 import fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+        cb = fmi2CallbackFunctions()
+        pylogger = fmi2CallbackLoggerTYPE(_logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        _KEEP_ALIVE.append((cb, pylogger))
+        _TLS.callbacks, _TLS.pylogger = cb, pylogger
+    # addLoggerProxy takes cb.logger as the proxy's target and puts the proxy in its place
+    cb.logger = _TLS.pylogger
+    addLoggerProxy(byref(cb))  # formats the FMU's "%s" messages in C, as a real importer does
+    return cb
+
+
+def _reason(exc: Exception) -> str:
+    msgs = getattr(_TLS, "messages", None) or []
+    if msgs:
+        seen = []
+        for m in msgs:
+            if m not in seen:
+                seen.append(m)
+        return " | ".join(seen[-3:])
+    return f"{type(exc).__name__}: {exc}"
+
+
+def _failure(what: str, exc: Exception, t: float) -> CosimError:
+    reason = _reason(exc)
+    func = what.rsplit(": ", 1)[-1]
+    if func.startswith("fmi2") and reason.startswith(func + ":"):
+        what = what.rsplit(": ", 1)[0]  # the FMU's message names the function already
+    return CosimError(f"{what}: {reason}", t)
+
+
+def _status(function: str, status: int) -> Exception:
+    from fmpy.fmi1 import FMICallException
+
+    return FMICallException(function=function, status=status)
+
+
+# ----------------------------------------------------------------------------- the master
+
+
+def time_points(stop: float, step: float) -> np.ndarray:
+    """t_k = k·ns / 1e9 for k = 0 … N, ns the step in integer nanoseconds (libcosim's arithmetic)."""
+    ns = int(round(step * 1e9))
+    n = int(round(stop / step))
+    return (np.arange(n + 1, dtype=np.int64) * ns) / 1e9
+
+
+class _Block:
+    """A set of Real variables of one instance, read or written with one FMI call."""
+
+    def __init__(self, vrs, buf=None):
+        self.n = len(vrs)
+        self.vrs = (c_uint * max(1, self.n))(*vrs)
+        self.vr_addr = ctypes.addressof(self.vrs)
+        self.buf = np.empty(self.n) if buf is None else buf
+
+
+def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), record=None, names=None, echo=False):
+    """Run the system once. Returns (times, {instance: array (N + 1, len(record[instance]))}).
+
+    fmus: {instance: Fmu}, stepped in this order; start: {instance: {name: value} or [(name,
+    value)]}, set one by one in that order after fmi2SetupExperiment (types from the model
+    description); connections: [(source instance, output, destination instance, input)], Real;
+    record: {instance: [Real variable names]}; names: {instance: FMI instance name} (default:
+    the instance's key); echo: print the FMUs' warnings and errors. Raises CosimError."""
+    start = start or {}
+    record = {k: v for k, v in (record or {}).items() if v}
+    names = names or {}
+    times = time_points(stop, step)
+    tl = times.tolist()
+    nsteps = len(tl) - 1
+    _TLS.messages = msgs = []
+    _TLS.echo = echo
+    cb = callbacks()
+    slaves = {}
+    t_now = 0.0
+
+    def call(what, fn, *args, **kw):
+        msgs.clear()
+        try:
+            return fn(*args, **kw)
+        except Exception as e:
+            raise _failure(what, e, t_now) from None
+
+    try:
+        for inst, f in fmus.items():
+            s = f.slave()
+            s.instanceName = names.get(inst, inst)
+            call(f"{inst}: fmi2Instantiate", s.instantiate, callbacks=cb, loggingOn=False)
+            slaves[inst] = s
+            call(f"{inst}: fmi2SetupExperiment", s.setupExperiment, startTime=0.0)
+            sv = start.get(inst, {})
+            for name, value in (sv.items() if isinstance(sv, dict) else sv):
+                typ = f.types[name]
+                setter = {"Real": s.setReal, "Integer": s.setInteger, "Enumeration": s.setInteger, "Boolean": s.setBoolean, "String": s.setString}[typ]
+                call(f"{inst}: setting {name} = {value!r}", setter, [f.vr[name]], [value])
+
+        # connections: one value buffer, grouped by destination (in the order of first appearance)
+        dst_order = list(dict.fromkeys(b for _, _, b, _ in connections))
+        links = sorted(connections, key=lambda c: dst_order.index(c[2]))  # stable: link order kept per destination
+        values = np.empty(len(links))
+        sets, pos = [], 0
+        for b in dst_order:
+            mine = [c for c in links if c[2] == b]
+            blk = _Block([fmus[b].vr[c[3]] for c in mine], values[pos:pos + len(mine)])
+            sets.append((slaves[b].raw["fmi2SetReal"], slaves[b].component, blk, b))
+            pos += len(mine)
+        gets = []  # (function, component, block, positions in `values` or None when read in place)
+        for a in dict.fromkeys(c[0] for c in connections):
+            idx = [j for j, c in enumerate(links) if c[0] == a]
+            contiguous = idx == list(range(idx[0], idx[0] + len(idx)))
+            blk = _Block([fmus[a].vr[links[j][1]] for j in idx], values[idx[0]:idx[0] + len(idx)] if contiguous else None)
+            gets.append((slaves[a].raw["fmi2GetReal"], slaves[a].component, blk, None if contiguous else np.array(idx), a))
+        for _, _, blk, *_ in gets + sets:
+            blk.addr = blk.buf.ctypes.data
+
+        def transfer():
+            for get, comp, blk, idx, a in gets:
+                if msgs:
+                    msgs.clear()
+                st = get(comp, blk.vr_addr, blk.n, blk.addr)
+                if st > 1:
+                    raise _failure(f"{a}: fmi2GetReal", _status("fmi2GetReal", st), t_now)
+                if idx is not None:
+                    values[idx] = blk.buf
+            for set_, comp, blk, b in sets:
+                if msgs:
+                    msgs.clear()
+                st = set_(comp, blk.vr_addr, blk.n, blk.addr)
+                if st > 1:
+                    raise _failure(f"{b}: fmi2SetReal (connected inputs)", _status("fmi2SetReal", st), t_now)
+
+        for inst, s in slaves.items():
+            call(f"{inst}: fmi2EnterInitializationMode", s.enterInitializationMode)
+        transfer()
+        for inst, s in slaves.items():
+            call(f"{inst}: fmi2ExitInitializationMode", s.exitInitializationMode)
+
+        traces = {inst: np.empty((nsteps + 1, len(vs))) for inst, vs in record.items()}
+        reads = []  # (function, component, address of the vrs, n, address of row 0, row stride, instance, block)
+        for inst, vs in record.items():
+            blk = _Block([fmus[inst].vr[v] for v in vs])
+            arr = traces[inst]
+            reads.append((slaves[inst].raw["fmi2GetReal"], slaves[inst].component, blk.vr_addr, blk.n, arr.ctypes.data, arr.strides[0], inst, blk))
+        steps = [(s.raw["fmi2DoStep"], s.component, inst) for inst, s in slaves.items()]
+
+        def sample(k):
+            for get, comp, vrs, n, base, stride, inst, _ in reads:
+                if msgs:
+                    msgs.clear()
+                st = get(comp, vrs, n, base + k * stride)
+                if st > 1:
+                    raise _failure(f"{inst}: fmi2GetReal", _status("fmi2GetReal", st), t_now)
+
+        sample(0)
+        for k in range(nsteps):
+            if gets:
+                transfer()
+            t, h = tl[k], tl[k + 1] - tl[k]
+            t_now = t
+            for do, comp, inst in steps:
+                if msgs:
+                    msgs.clear()
+                st = do(comp, t, h, 1)
+                if st > 1:
+                    raise _failure(f"t = {t:.6g} s, {inst}", _status("fmi2DoStep", st), t)
+            t_now = tl[k + 1]
+            sample(k + 1)
+        for inst, s in slaves.items():
+            call(f"{inst}: fmi2Terminate", s.terminate)
+        return times, traces
+    finally:
+        for s in slaves.values():
+            try:
+                s.fmi2FreeInstance(s.component)  # the library stays loaded for the next run
+            except Exception:
+                pass
+        _TLS.messages = None
+        _TLS.echo = False

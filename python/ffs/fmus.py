@@ -1,0 +1,94 @@
+"""The packaged FMUs (`target/fmu/*.fmu`, built by `cargo run --release -p fmu-build`): where they
+are, their defaults from modelDescription.xml, and single-FMU runs through `fmpy.simulate_fmu`."""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+
+import numpy as np
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+def fmu_dir() -> pathlib.Path:
+    """`$CARGO_TARGET_DIR/fmu` (relative paths taken from the repo root), else `target/fmu`."""
+    d = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target")) / "fmu"
+    return d if d.is_absolute() else REPO / d
+
+
+def fmu_path(name: str, directory: pathlib.Path | None = None) -> pathlib.Path:
+    p = pathlib.Path(directory or fmu_dir()) / f"{name}.fmu"
+    if not p.is_file():
+        raise SystemExit(f"{p} does not exist: run `cargo run --release -p fmu-build` first")
+    return p
+
+
+def start_values(md) -> dict:
+    """Start value of every variable that has one, from the FMU's modelDescription.xml (nothing
+    here copies a default by hand), as Python numbers / bools / strings."""
+    out = {}
+    for v in md.modelVariables:
+        if v.start is None:
+            continue
+        if v.type == "Real":
+            out[v.name] = float(v.start)
+        elif v.type == "Integer":
+            out[v.name] = int(v.start)
+        elif v.type == "Boolean":
+            out[v.name] = v.start in (True, "true", "1", 1)
+        else:
+            out[v.name] = v.start
+    return out
+
+
+def servicer_description():
+    """The checked-in modelDescription.xml of FreeFloatingServicer (generated from the variable
+    table; the packaging refuses an FMU whose copy differs), read without building anything."""
+    from fmpy import read_model_description
+
+    return read_model_description(str(REPO / "modelDescription" / "modelDescription.xml"))
+
+
+def default_experiment(md) -> tuple[float, float]:
+    """(stop time, step size) of the FMU's <DefaultExperiment>."""
+    d = md.defaultExperiment
+    return float(d.stopTime), float(d.stepSize)
+
+
+def quiet_logger(env, name, status, category, message):
+    """Prints warnings and errors, drops events."""
+    text = message.decode(errors="replace") if isinstance(message, bytes) else str(message)
+    if status >= 1:
+        print(f"[{name.decode() if isinstance(name, bytes) else name}] {text}")
+
+
+def simulate(fmu, start_values: dict, outputs: list[str], stop_time=12.0, output_interval=1e-3, **kw):
+    """fmpy.simulate_fmu with the quiet logger; `fmu` is a path or an unzipped `ffs.cosim.Fmu`."""
+    from fmpy import simulate_fmu
+
+    unzipped = hasattr(fmu, "md")
+    return simulate_fmu(
+        fmu.dir if unzipped else str(fmu),
+        model_description=fmu.md if unzipped else None,
+        stop_time=stop_time,
+        output_interval=output_interval,
+        start_values=start_values,
+        output=list(outputs),
+        logger=quiet_logger,
+        **kw,
+    )
+
+
+def names(prefix: str, n: int) -> list[str]:
+    return [f"{prefix}[{i}]" for i in range(1, n + 1)]
+
+
+def columns(result, prefix: str, n: int) -> np.ndarray:
+    """(N, n) array of `prefix[1..n]` from a structured result (simulate_fmu's)."""
+    return np.stack([np.asarray(result[c], float) for c in names(prefix, n)], axis=1)
+
+
+def fmt(x: float) -> str:
+    return "nan" if not math.isfinite(x) else f"{x:.3g}"
