@@ -9,8 +9,9 @@ values, the master loop, the metrics) and, alternately, through two bare loops o
 unzipped FMU with the same start values:
 
   bare (same signals)  fmpy's own FMU2Slave calls: doStep(k·h, h), then getReal(the vrs the
-                       case records) once per step, kept in a list; instantiate … freeInstance
-                       included
+                       case records) once per step, kept in a list; fmi2Instantiate …
+                       fmi2FreeInstance included (the FMU2Slave, i.e. the loaded library, is
+                       made once, as the campaign's worker keeps its own)
   bare (one output)    the same with getReal of one output (the issue's yardstick)
 
 Reported: the median wall time of each over --repeat alternating repeats, and the ratio of the
@@ -31,14 +32,16 @@ import time
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
 
-def bare_loop(ld, spec, signals):
-    """A hand-written fmpy loop: the FMU2Slave API as a user of fmpy writes it."""
+def bare_slave(ld):
+    """One FMU2Slave for every bare run (library loaded once, as the campaign's worker does)."""
     from fmpy.fmi2 import FMU2Slave
 
-    from ffs_campaign import simulate
+    return FMU2Slave(guid=ld.md.guid, unzipDirectory=ld.dir, modelIdentifier=ld.md.coSimulation.modelIdentifier, instanceName="bare")
 
-    s = FMU2Slave(guid=ld.md.guid, unzipDirectory=ld.dir, modelIdentifier=ld.md.coSimulation.modelIdentifier, instanceName="bare")
-    s.instantiate(callbacks=_callbacks(simulate), loggingOn=False)
+
+def bare_loop(s, ld, spec, signals):
+    """A hand-written fmpy loop: the FMU2Slave API as a user of fmpy writes it."""
+    s.instantiate(loggingOn=False)  # fmpy's default callbacks
     s.setupExperiment(startTime=0.0)
     for name, typ, value in spec["start"]["servicer"]:
         setter = {"Real": s.setReal, "Integer": s.setInteger, "Enumeration": s.setInteger, "Boolean": s.setBoolean, "String": s.setString}[typ]
@@ -53,13 +56,8 @@ def bare_loop(ld, spec, signals):
         s.doStep(k * h, h)
         rows.append(s.getReal(vrs))
     s.terminate()
-    s.freeInstance()
+    s.fmi2FreeInstance(s.component)  # the library stays loaded, as in the campaign
     return rows
-
-
-def _callbacks(simulate):
-    cb = getattr(simulate, "_callbacks", None)
-    return cb() if cb else None
 
 
 def main(argv=None):
@@ -84,7 +82,8 @@ def main(argv=None):
     assert row["status"] == "ok", row
     ld = simulate.loaded(spec["fmus"]["servicer"]["sha256"], data["servicer"])
     one = [signals[0]]
-    bare_loop(ld, spec, signals)
+    s = bare_slave(ld)
+    bare_loop(s, ld, spec, signals)
 
     t_case, t_bare, t_one = [], [], []
     for _ in range(a.repeat):
@@ -92,10 +91,10 @@ def main(argv=None):
         simulate.run_case(spec, data)
         t_case.append(time.perf_counter() - t)
         t = time.perf_counter()
-        bare_loop(ld, spec, signals)
+        bare_loop(s, ld, spec, signals)
         t_bare.append(time.perf_counter() - t)
         t = time.perf_counter()
-        bare_loop(ld, spec, one)
+        bare_loop(s, ld, spec, one)
         t_one.append(time.perf_counter() - t)
     mc, mb, mo = (statistics.median(x) for x in (t_case, t_bare, t_one))
     print(f"{camp.name} case {a.case}: {spec['stop_time']:g} s at a {spec['step']:g} s step ({nsteps} steps), "

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Entry point of `ffs.mission` (python/ffs/mission): see `python examples/mission_cosim.py --help`."""
+"""Entry point of `ffs.mission` (python/ffs/mission.py): see `python examples/mission_cosim.py --help`."""
 
 import sys
 

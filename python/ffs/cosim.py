@@ -85,6 +85,11 @@ class Fmu:
         return s
 
     def close(self):
+        """Unload this thread's copy of the library and remove a temporary folder."""
+        s = getattr(self._slaves, "slave", None)
+        if s is not None:
+            self._slaves.slave = None
+            s.freeLibrary()
         if self._cleanup:
             shutil.rmtree(self.dir, ignore_errors=True)
 

@@ -8,7 +8,7 @@ From Python:
     c = ffs_campaign.load("examples/campaigns/stiffness_dispersion.toml", runs=4)
     outcome = ffs_campaign.run(c, "out/campaigns/stiffness_dispersion")
 
-`from_dict` builds a campaign from the same structure as the TOML file (examples/paper_scenarios.py
+`from_dict` builds a campaign from the same structure as the TOML file (ffs.paper.sweep
 does that for its stiffness sweep); `cluster()` gives a Dask client to share between campaigns and
 other tasks.
 """

@@ -59,19 +59,18 @@ def parse_expression(text: str):
             return ("neg", atom())
         raise ValueError(f"expected a number or a name in {text!r}")
 
-    def term():
-        e = atom()
-        while peek()[1] in ("*", "/"):
+    def left_assoc(operand, ops):
+        e = operand()
+        while peek()[1] in ops:
             op = take()[1]
-            e = (op, e, atom())
+            e = (op, e, operand())
         return e
 
+    def term():
+        return left_assoc(atom, ("*", "/"))
+
     def expr():
-        e = term()
-        while peek()[1] in ("+", "-"):
-            op = take()[1]
-            e = (op, e, term())
-        return e
+        return left_assoc(term, ("+", "-"))
 
     tree = expr()
     if i != len(toks):

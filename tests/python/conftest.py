@@ -105,6 +105,17 @@ class Unpacked:
         s.enterInitializationMode()
         return s
 
+    def expect_bad_states_refused(self, s, data: bytes, byte: int, mask: int, cut: int, fresh="fresh"):
+        """A serialized FMU state with one byte flipped (`data[byte] ^= mask`) is refused by `s` as
+        corrupted, and one cut short by `cut` bytes by a new instance as of the wrong length, both
+        with fmi2Error. Returns the new instance (to be freed)."""
+        bad = bytearray(data)
+        bad[byte] ^= mask
+        expect_error(self, lambda: s.deSerializeFMUstate(bytes(bad)), "corrupted")
+        other = self.slave(fresh)
+        expect_error(self, lambda: other.deSerializeFMUstate(data[:-cut]), "length")
+        return other
+
     def last_error(self) -> str:
         errs = [m for (st, _, m) in self.messages if st >= 3]
         return errs[-1] if errs else ""

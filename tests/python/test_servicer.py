@@ -227,11 +227,7 @@ def test_fmu_state_round_trip_bit_for_bit_also_in_another_process(servicer, tmp_
     other = [[float.fromhex(x) for x in row] for row in json.loads(proc.stdout.strip().splitlines()[-1])]
     assert other == ref, "a state loaded by another process continues bit for bit"
     # Corrupted and truncated buffers are rejected with fmi2Error.
-    bad = bytearray(data)
-    bad[len(bad) // 3] ^= 0x01
-    expect_error(servicer, lambda: s.deSerializeFMUstate(bytes(bad)), "corrupted")
-    fresh = servicer.slave("fresh")
-    expect_error(servicer, lambda: fresh.deSerializeFMUstate(data[:-3]), "length")
+    fresh = servicer.expect_bad_states_refused(s, data, len(data) // 3, 0x01, 3)
     s.freeFMUstate(state)
     s.freeInstance()
     fresh.freeInstance()

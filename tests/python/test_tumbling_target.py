@@ -168,11 +168,7 @@ def test_fmu_state_round_trip_continues_bit_for_bit(tumbling):
         t += h
         assert other.getReal(vrs) == want
     # corrupted and truncated buffers are rejected
-    bad = bytearray(data)
-    bad[len(bad) // 2] ^= 0xFF
-    expect_error(tumbling, lambda: other.deSerializeFMUstate(bytes(bad)), "corrupted")
-    third = tumbling.slave("third")
-    expect_error(tumbling, lambda: third.deSerializeFMUstate(data[:-5]), "length")
+    third = tumbling.expect_bad_states_refused(other, data, len(data) // 2, 0xFF, 5, fresh="third")
     s.freeFMUstate(state)
     for x in (s, other, third):
         x.freeInstance()
