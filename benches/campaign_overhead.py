@@ -14,8 +14,9 @@ unzipped FMU with the same start values:
                        made once, as the campaign's worker keeps its own)
   bare (one output)    the same with getReal of one output (the issue's yardstick)
 
-Reported: the median wall time of each over --repeat alternating repeats, and the ratio of the
-case to each bare loop. --profile prints the cProfile of one more case (the top functions by
+Reported: the median wall time and process CPU time of each over --repeat alternating repeats,
+and the ratios of the case to each bare loop (on a shared machine the CPU time is the steadier
+figure). --profile prints the cProfile of one more case (the top functions by
 internal time), which says where the Python time of the master goes.
 """
 
@@ -85,23 +86,23 @@ def main(argv=None):
     s = bare_slave(ld)
     bare_loop(s, ld, spec, signals)
 
-    t_case, t_bare, t_one = [], [], []
+    wall = {k: [] for k in ("case", "bare", "one")}
+    cpu = {k: [] for k in wall}
+    runs = dict(case=lambda: simulate.run_case(spec, data), bare=lambda: bare_loop(s, ld, spec, signals), one=lambda: bare_loop(s, ld, spec, one))
     for _ in range(a.repeat):
-        t = time.perf_counter()
-        simulate.run_case(spec, data)
-        t_case.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        bare_loop(s, ld, spec, signals)
-        t_bare.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        bare_loop(s, ld, spec, one)
-        t_one.append(time.perf_counter() - t)
-    mc, mb, mo = (statistics.median(x) for x in (t_case, t_bare, t_one))
+        for k, f in runs.items():
+            t, c = time.perf_counter(), time.process_time()
+            f()
+            wall[k].append(time.perf_counter() - t)
+            cpu[k].append(time.process_time() - c)
     print(f"{camp.name} case {a.case}: {spec['stop_time']:g} s at a {spec['step']:g} s step ({nsteps} steps), "
           f"{len(signals)} recorded signals, {len(camp.metrics)} metrics; medians of {a.repeat} alternating repeats")
-    print(f"  campaign case (run_case)        {mc * 1e3:8.1f} ms")
-    print(f"  bare fmpy loop, same signals    {mb * 1e3:8.1f} ms   case / bare = {mc / mb:.2f}x")
-    print(f"  bare fmpy loop, one output      {mo * 1e3:8.1f} ms   case / bare = {mc / mo:.2f}x")
+    print(f"  {'':32}{'wall':>10}{'CPU':>10}{'case / bare (wall, CPU)':>28}")
+    med = {k: (statistics.median(wall[k]), statistics.median(cpu[k])) for k in wall}
+    for k, label in (("case", "campaign case (run_case)"), ("bare", "bare fmpy loop, same signals"), ("one", "bare fmpy loop, one output")):
+        w, c = med[k]
+        ratio = "" if k == "case" else f"{med['case'][0] / w:14.2f}x {med['case'][1] / c:9.2f}x"
+        print(f"  {label:<32}{w * 1e3:8.1f}ms{c * 1e3:8.1f}ms{ratio}")
     if a.profile:
         pr = cProfile.Profile()
         pr.enable()
@@ -110,7 +111,7 @@ def main(argv=None):
         buf = io.StringIO()
         pstats.Stats(pr, stream=buf).sort_stats("tottime").print_stats(14)
         print(buf.getvalue())
-    return dict(case=mc, bare=mb, one=mo)
+    return med
 
 
 if __name__ == "__main__":
