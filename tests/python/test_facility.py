@@ -182,3 +182,19 @@ def test_the_example_writes_its_figures_and_table(fmu_dir, tmp_path):
     cs = sorted([r for r in rows if r["kind"] == "coulomb" and not r["failed"]], key=lambda r: r["value"])
     assert all(b["pos_track"] > a["pos_track"] for a, b in zip(cs, cs[1:]))
     assert len(rows) == len(fac.COULOMB_QUICK) + 2 * len(fac.DELAYS_QUICK)
+
+
+def test_the_master_routes_one_output_to_two_fmus(masters):
+    """ffs.cosim with a source that feeds two FMUs, so that its links sit apart in the master's
+    value buffer (read into their own buffer, then scattered): the servicer's q[1] drives the
+    emulator's q[1] (the SSD) and, added here, its own tauCommand[1] (not used by the JT
+    controller). Read back after step k, each of the two inputs holds q[1] at t_k, bit for bit."""
+    from ffs.cosim import simulate
+
+    conns = masters.connections + [("servicer", "q[1]", "servicer", "tauCommand[1]")]
+    record = {"servicer": ["q[1]", "tauCommand[1]"], "emulator": ["q[1]"]}
+    _, tr = simulate(masters.fmus, 1.5, 1e-3, start=masters.params, connections=conns, record=record)
+    q = tr["servicer"][:, 0]
+    assert np.ptp(q) > 1e-5  # the joint moves: a wrong route would not go unnoticed
+    assert np.array_equal(tr["servicer"][1:, 1], q[:-1])
+    assert np.array_equal(tr["emulator"][1:, 0], q[:-1])
