@@ -7,9 +7,10 @@ import threading
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime
+from fmpy.fmi2 import fmi2LastSuccessfulTime
 from fmpy.validation import validate_fmu
+
+from conftest import expect_error, init
 
 GRASP = ["position", "orientation", "velocity", "angularVelocity", "acceleration", "angularAcceleration"]
 
@@ -90,19 +91,6 @@ def test_communication_step_does_not_change_outputs(tumbling_fmu):
         np.testing.assert_allclose(columns(fine, g, n)[idx], columns(coarse, g, n), rtol=0, atol=1e-12)
 
 
-def init(s, start=0.0):
-    s.setupExperiment(startTime=start)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-
-
-def expect_error(tumbling, call, needle):
-    with pytest.raises(FMICallException) as e:
-        call()
-    assert e.value.status == 3, f"expected fmi2Error, got status {e.value.status}"
-    assert needle in tumbling.last_error(), f"expected {needle!r} in the log, got {tumbling.last_error()!r}"
-
-
 def test_do_step_before_initialization_is_an_error(tumbling):
     s = tumbling.slave()
     expect_error(tumbling, lambda: s.doStep(0.0, 0.1), "fmi2DoStep: not allowed in state instantiated")
@@ -180,11 +168,7 @@ def test_fmu_state_round_trip_continues_bit_for_bit(tumbling):
         t += h
         assert other.getReal(vrs) == want
     # corrupted and truncated buffers are rejected
-    bad = bytearray(data)
-    bad[len(bad) // 2] ^= 0xFF
-    expect_error(tumbling, lambda: other.deSerializeFMUstate(bytes(bad)), "corrupted")
-    third = tumbling.slave("third")
-    expect_error(tumbling, lambda: third.deSerializeFMUstate(data[:-5]), "length")
+    third = tumbling.expect_bad_states_refused(other, data, len(data) // 2, 0xFF, 5, fresh="third")
     s.freeFMUstate(state)
     for x in (s, other, third):
         x.freeInstance()
