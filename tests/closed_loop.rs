@@ -444,15 +444,7 @@ fn automatic_integration_step_is_converged() {
     ] {
         let base = params(controller, flexible);
         let fine = ServicerParameters { integration_step: base.effective_integration_step() / 2.0, ..base };
-        let mut a = Servicer::new(Model::servicer(), base).unwrap();
-        let mut b = Servicer::new(Model::servicer(), fine).unwrap();
-        let mut worst = 0.0f64;
-        for _ in 0..1200 {
-            a.advance(1e-2).unwrap();
-            b.advance(1e-2).unwrap();
-            let (oa, ob) = (a.outputs().unwrap().values(), b.outputs().unwrap().values());
-            worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
-        }
+        let worst = common::largest_output_difference(base, fine, 1200, 1e-2);
         eprintln!("{controller:?}, flexible {flexible}: halving the step changes outputs by {worst:.3e}");
         assert!(worst < 1e-8, "{controller:?} flexible={flexible}: {worst:e}");
     }

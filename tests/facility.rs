@@ -84,15 +84,7 @@ fn vanishing_friction_is_continuous_with_none() {
     let mut tiny = p;
     tiny.friction.coulomb = Vector7::repeat(1e-12);
     assert!(tiny.friction.is_active());
-    let (mut a, mut b) =
-        (Servicer::new(Model::servicer(), p).unwrap(), Servicer::new(Model::servicer(), tiny).unwrap());
-    let mut worst = 0.0f64;
-    for _ in 0..300 {
-        a.advance(1e-2).unwrap();
-        b.advance(1e-2).unwrap();
-        let (oa, ob) = (a.outputs().unwrap().values(), b.outputs().unwrap().values());
-        worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
-    }
+    let worst = common::largest_output_difference(p, tiny, 300, 1e-2);
     assert!(worst > 0.0 && worst < 1e-9, "1e-12 N·m of friction changes the outputs by {worst:e}");
 }
 
@@ -165,15 +157,7 @@ fn automatic_step_with_friction_is_converged() {
         let h = p.effective_integration_step();
         assert!((h - expected_step).abs() < 1e-15, "automatic step {h} for F_c = {coulomb}, v_s = {vs}");
         let fine = ServicerParameters { integration_step: h / 2.0, ..p };
-        let (mut a, mut b) =
-            (Servicer::new(Model::servicer(), p).unwrap(), Servicer::new(Model::servicer(), fine).unwrap());
-        let mut worst = 0.0f64;
-        for _ in 0..1200 {
-            a.advance(1e-2).unwrap();
-            b.advance(1e-2).unwrap();
-            let (oa, ob) = (a.outputs().unwrap().values(), b.outputs().unwrap().values());
-            worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
-        }
+        let worst = common::largest_output_difference(p, fine, 1200, 1e-2);
         eprintln!(
             "F_c = {coulomb} N·m, v_s = {vs} rad/s: automatic step {h:e} s, halving it changes outputs by {worst:.3e}"
         );

@@ -1,9 +1,10 @@
-//! Shared helpers of the integration tests: seeded random states of the default model, and a
-//! log sink for FMU instances.
+//! Shared helpers of the integration tests: seeded random states of the default model, two
+//! loops run side by side, and a log sink for FMU instances.
 #![allow(dead_code)]
 
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::servicer::{Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -78,4 +79,19 @@ impl Collect {
     pub fn last(&self) -> String {
         self.0.lock().unwrap().last().cloned().unwrap_or_default()
     }
+}
+
+/// Runs a loop with `a` and one with `b` on the default model side by side, `steps` steps of
+/// `dt` each, and returns the largest difference of any output after any step.
+pub fn largest_output_difference(a: ServicerParameters, b: ServicerParameters, steps: usize, dt: f64) -> f64 {
+    let mut a = Servicer::new(Model::servicer(), a).unwrap();
+    let mut b = Servicer::new(Model::servicer(), b).unwrap();
+    let mut worst = 0.0f64;
+    for _ in 0..steps {
+        a.advance(dt).unwrap();
+        b.advance(dt).unwrap();
+        let (oa, ob) = (a.outputs().unwrap().values(), b.outputs().unwrap().values());
+        worst = oa.iter().zip(&ob).fold(worst, |m, (x, y)| m.max((x - y).abs()));
+    }
+    worst
 }
