@@ -12,10 +12,20 @@
 # of the performance work) is compared end to end and by the one period both trees' criterion
 # bench `benches/closed_loop.rs` times (Jacobian transpose, flexible). Needs the bench venv
 # (`bash benches/compare.sh --quick` sets it up).
+#
+# The table is also written to benches/results/<UTC date>-<base>-vs-<this tree>.md (this tree:
+# the short rev of HEAD, or `worktree` when tracked files have uncommitted changes), with the
+# command line, nproc and the load average, so measurements are kept as data
+# (benches/results/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rev=${1:?usage: bash benches/ab.sh REV [ROUNDS]}
 rounds=${2:-10}
+cmdline="bash benches/ab.sh $*"
+base_short=$(git rev-parse --short "$rev^{commit}")
+if [ -z "$(git status --porcelain --untracked-files=no)" ]; then head_short=$(git rev-parse --short HEAD); else head_short=worktree; fi
+load_start=$(cut -d' ' -f1-3 /proc/loadavg)
+started=$(date -u '+%Y-%m-%d %H:%M')
 [ -x .venv-bench/bin/python ] || { echo "run bash benches/compare.sh --quick first (it sets up .venv-bench)" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'git worktree remove --force "$tmp/base" >/dev/null 2>&1 || true; rm -rf "$tmp"' EXIT
@@ -65,14 +75,32 @@ for _ in range(3):
 EOF
   done
 done
-python3 - "$tmp/times" "$rev" <<'EOF'
+mkdir -p benches/results
+result=benches/results/$(date -u +%Y-%m-%d)-$base_short-vs-$head_short.md
+n=2
+while [ -e "$result" ]; do result=benches/results/$(date -u +%Y-%m-%d)-$base_short-vs-$head_short-$n.md; n=$((n + 1)); done
+python3 - "$tmp/times" "$result" "$base_short" "$head_short" "$cmdline" "$(nproc)" "$load_start" \
+  "$(cut -d' ' -f1-3 /proc/loadavg)" "$started" "$rounds" <<'EOF'
 import collections, statistics, sys
+times_file, result, base, head, cmdline, nproc, load_start, load_end, started, rounds = sys.argv[1:]
 times = collections.defaultdict(lambda: ([], []))
-for line in open(sys.argv[1]):
+for line in open(times_file):
     side, name, us = line.split()
     times[name][int(side)].append(float(us))
-print(f"{'µs (per simulated ms for the runs)':38s} {sys.argv[2][:12]:>12s} {'this tree':>10s} {'ratio':>7s} {'median ratio':>13s}")
-for name, (before, after) in times.items():
-    print(f"{name:38s} {min(before):12.3f} {min(after):10.3f} {min(after) / min(before):7.3f} "
-          f"{statistics.median(after) / statistics.median(before):13.3f}")
+rows = [(name, min(b), min(a), min(a) / min(b), statistics.median(a) / statistics.median(b))
+        for name, (b, a) in times.items()]
+print(f"{'µs (per simulated ms for the runs)':38s} {base:>12s} {'this tree':>10s} {'ratio':>7s} {'median ratio':>13s}")
+for name, before, after, ratio, median in rows:
+    print(f"{name:38s} {before:12.3f} {after:10.3f} {ratio:7.3f} {median:13.3f}")
+this = "uncommitted changes (worktree)" if head == "worktree" else head
+with open(result, "w") as f:
+    f.write(f"# {base} vs {head}\n\n")
+    f.write(f"- started: {started} UTC\n- command: `{cmdline}`\n- base: {base}; this tree: {this}\n")
+    f.write(f"- machine: nproc {nproc}; load average (1, 5, 15 min) {load_start} at the start, {load_end} at the end\n")
+    f.write(f"- fastest of {rounds} kernel runs and of {3 * int(rounds)} fmpy runs per side, "
+            "and the ratio of the medians\n\n")
+    f.write(f"| µs (per simulated ms for the runs) | {base} | {head} | ratio | median ratio |\n|---|---|---|---|---|\n")
+    for name, before, after, ratio, median in rows:
+        f.write(f"| {name} | {before:.3f} | {after:.3f} | {ratio:.3f} | {median:.3f} |\n")
+print(f"written to {result}")
 EOF
