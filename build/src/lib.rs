@@ -11,6 +11,8 @@ use free_floating_servicer::fmu::ModelEntry;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+pub mod interface;
+
 /// One file of an FMU: its path inside the zip, its bytes, whether it is executable.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Entry {

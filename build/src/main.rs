@@ -3,12 +3,13 @@
 //! Builds the release shared library (`cargo build --release --lib` of the root package) and
 //! writes, for every model of `free_floating_servicer::models::MODELS`,
 //! `target/fmu/<modelIdentifier>.fmu`, plus `target/fmu/include/fmi2_exports.h` (cbindgen).
-//! `--regenerate` first rewrites the checked-in modelDescription.xml files from the tables.
+//! `--regenerate` first rewrites the checked-in modelDescription.xml files and
+//! `docs/interface.md` from the tables.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use fmu_build::{c_header, stage, write_atomically, zip_bytes};
+use fmu_build::{c_header, interface, stage, write_atomically, zip_bytes};
 use free_floating_servicer::models::MODELS;
 
 fn repo_root() -> PathBuf {
@@ -43,6 +44,9 @@ fn run() -> Result<(), String> {
             write_atomically(&p, (m.meta)().model_description.as_bytes())?;
             eprintln!("fmu-build: wrote {}", p.display());
         }
+        let p = repo.join(interface::INTERFACE_DOC);
+        write_atomically(&p, interface::markdown(MODELS).as_bytes())?;
+        eprintln!("fmu-build: wrote {}", p.display());
     }
 
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
