@@ -8,9 +8,9 @@
 # `benches/kernels.rs` binaries ROUNDS times and the two FMUs' bare fmpy loop (the default 12 s
 # run, 10 ms and 1 ms steps, one output; benches/compare.py's Slave) 3 × ROUNDS times. Prints,
 # per row, the fastest time of each side and their ratio (fastest: the least disturbed run of
-# each), and the median ratio. A revision older than benches/kernels.rs (e.g. 9bd9bf1, the start
-# of the performance work) is compared end to end and by the one period both trees' criterion
-# bench `benches/closed_loop.rs` times (Jacobian transpose, flexible). Needs the bench venv
+# each), and the median ratio. A revision older than benches/kernels.rs has no kernel binary to
+# run, so it is compared end to end and by the one period both trees' criterion bench
+# `benches/closed_loop.rs` times (Jacobian transpose, flexible). Needs the bench venv
 # (`bash benches/compare.sh --quick` sets it up).
 #
 # The table is also written to benches/results/<UTC date>-<base>-vs-<this tree>.md (this tree:
