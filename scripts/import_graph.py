@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The import graph of the crate's layers, and the rules it must keep (docs/structure in README).
 
-    python3 scripts/import_graph.py [--dot]
+    python3 scripts/import_graph.py [--dot] [--src DIR]
 
 A layer is a top-level module of src/ (a folder or a single file). Every `crate::X` path in a
 layer's files (in `use` items, paths and doc links alike) is an edge to layer X. The rules:
@@ -16,6 +16,8 @@ import re
 import sys
 
 SRC = pathlib.Path(__file__).resolve().parent.parent / "src"
+if "--src" in sys.argv:
+    SRC = pathlib.Path(sys.argv[sys.argv.index("--src") + 1]).resolve()
 FMI_SIDE = {"fmu", "fmi2", "models"}
 PATH = re.compile(r"\bcrate::([a-z_0-9]+)(?:::([a-z_0-9]+))?(?:::([a-z_0-9]+))?")
 
@@ -87,8 +89,10 @@ def main() -> int:
             for b in sorted(layer_edges[a]):
                 print(f'  "{a}" -> "{b}";')
         print("}")
-    for b in broken:
+    sys.stdout.flush()
+    for b in sorted(set(broken)):
         print(b, file=sys.stderr)
+    sys.stderr.flush()
     print(f"{len(files)} files, {len(layer_edges)} layers with imports: "
           + ("no rule broken" if not broken else f"{len(broken)} broken"))
     return 1 if broken else 0
