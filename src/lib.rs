@@ -25,6 +25,7 @@ pub mod fmu;
 pub mod models;
 pub mod plant;
 pub mod robot;
+pub mod sampling;
 pub mod servicer;
 pub mod target;
 

@@ -42,6 +42,7 @@ use crate::dynamics::spatial::{angular, linear, spatial};
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::BaseMotion;
 use crate::robot::{Data, Model, Vector7};
+use crate::sampling::{self, Clock, ClockState, SampledSystem};
 
 /// At most this many periods of delay (1 s at the default 1 ms).
 pub const MAX_DELAY_SAMPLES: usize = 1000;
@@ -216,12 +217,9 @@ impl JointHold {
 
 /// The emulator's dynamic state (a plain value: cheap to save and restore).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct EmulatorState {
-    grid_index: u64,
-    /// Time since the start (≥ grid time by less than one period).
-    time: f64,
-    /// Grid index of the last sample taken (`u64::MAX` before the first).
-    sampled_index: u64,
+pub(crate) struct EmulatorState {
+    /// The grid of sample periods, the current time and the sample taken.
+    clock: Clock,
     /// The joint positions and rates of the last sample.
     sampled_q: Vector7,
     sampled_q_dot: Vector7,
@@ -272,9 +270,7 @@ impl BaseEmulator {
             q: q0,
             q_dot: Vector7::zeros(),
             state: EmulatorState {
-                grid_index: 0,
-                time: 0.0,
-                sampled_index: u64::MAX,
+                clock: Clock::new(params.sample_period, 1, "sample period"),
                 sampled_q: q0,
                 sampled_q_dot: Vector7::zeros(),
                 previous_q_dot: Vector7::zeros(),
@@ -296,7 +292,7 @@ impl BaseEmulator {
         &self.model
     }
     pub fn time(&self) -> f64 {
-        self.state.time
+        self.state.clock.time()
     }
 
     /// Sets the measured joint positions and rates (checked when sampled).
@@ -318,10 +314,6 @@ impl BaseEmulator {
     /// The sample period T (s).
     pub fn sample_period(&self) -> f64 {
         self.params.sample_period
-    }
-
-    fn tol(&self) -> f64 {
-        1e-6 * self.params.sample_period
     }
 
     /// ν_b = M(x_b, q, q̇) = −H_b⁻¹ H_bm q̇ (zero momentum).
@@ -354,68 +346,10 @@ impl BaseEmulator {
         Ok(Pose::from_column_slice(&[v.x, v.y, v.z, dq[0], dq[1], dq[2], dq[3]]))
     }
 
-    /// Advances by `step ≥ 0` s. On error nothing has changed.
+    /// Advances by `step ≥ 0` s (the sampling rule of docs/model.md §5). On error nothing has
+    /// changed.
     pub fn advance(&mut self, step: f64) -> Result<()> {
-        if !(step.is_finite() && step >= 0.0) {
-            return Err(Error::invalid("communication step size", step, "must be finite and >= 0"));
-        }
-        let t = self.params.sample_period;
-        let periods = ((self.state.time + step + self.tol()) / t).floor() - self.state.grid_index as f64;
-        if periods > crate::servicer::MAX_STEPS_PER_CALL as f64 {
-            return Err(Error::TooMuchWork(format!(
-                "a step of {step} s is {periods:.3e} sample periods, more than the {} one call may do; split it",
-                crate::servicer::MAX_STEPS_PER_CALL
-            )));
-        }
-        for (name, v) in [("q", &self.q), ("qd", &self.q_dot)] {
-            for (i, &value) in v.iter().enumerate() {
-                if !value.is_finite() {
-                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
-                }
-            }
-        }
-        let saved = self.state;
-        self.undo_head = self.state.head;
-        self.undo_count = 0;
-        let result = self.advance_unchecked(step).and_then(|()| self.check_outputs());
-        if result.is_err() {
-            self.state = saved;
-            let n = self.delay_line.len();
-            for i in 0..self.undo_count {
-                let slot = (self.undo_head + i) % n;
-                self.delay_line[slot] = self.undo[slot];
-            }
-        }
-        result
-    }
-
-    fn advance_unchecked(&mut self, step: f64) -> Result<()> {
-        let t_end = self.state.time + step;
-        let (t, tol) = (self.params.sample_period, self.tol());
-        while (self.state.grid_index + 1) as f64 * t <= t_end + tol {
-            if self.sample_pending() {
-                self.take_sample();
-            }
-            self.period()?;
-        }
-        // A grid point strictly inside this step's interval is sampled with this step's inputs;
-        // one at its end waits for the next step's (the sampling rule of docs/model.md §5).
-        if self.sample_pending() && (self.state.grid_index as f64 * t) < t_end - tol {
-            self.take_sample();
-        }
-        self.state.time = t_end;
-        Ok(())
-    }
-
-    fn sample_pending(&self) -> bool {
-        self.state.sampled_index != self.state.grid_index
-    }
-
-    fn take_sample(&mut self) {
-        self.state.previous_q_dot = self.state.sampled_q_dot;
-        self.state.sampled_q = self.q;
-        self.state.sampled_q_dot = self.q_dot;
-        self.state.sampled_index = self.state.grid_index;
+        sampling::advance(self, step)
     }
 
     /// Writes `command` into the slot at `head` (kept for the rollback) and moves `head` on.
@@ -483,7 +417,6 @@ impl BaseEmulator {
             }
         };
         self.state.command = command;
-        self.state.grid_index += 1;
         Ok(())
     }
 
@@ -526,20 +459,10 @@ impl BaseEmulator {
         Ok(x)
     }
 
-    /// Time since the last grid point (0 within the grid tolerance).
-    fn since_grid(&self) -> f64 {
-        let tau = self.state.time - self.state.grid_index as f64 * self.params.sample_period;
-        if tau > self.tol() {
-            tau
-        } else {
-            0.0
-        }
-    }
-
     /// The emulating robot's motion at the current time: its motion at the last grid point
     /// extrapolated with its acceleration.
     pub fn motion(&self) -> BaseMotion {
-        extrapolate(&self.state.robot, self.since_grid())
+        extrapolate(&self.state.robot, self.state.clock.since_grid())
     }
 
     /// Checks that the outputs at the current time are finite: a finite but enormous state (a
@@ -554,7 +477,7 @@ impl BaseEmulator {
             if !finite {
                 return Err(Error::Numerical {
                     context: "base emulator".into(),
-                    reason: format!("the {name} outputs are not finite at t = {} s", self.state.time),
+                    reason: format!("the {name} outputs are not finite at t = {} s", self.time()),
                 });
             }
         }
@@ -563,15 +486,16 @@ impl BaseEmulator {
 
     /// The free-floating command at the current time (before the robot's delay and tracking).
     pub fn command(&self) -> BaseMotion {
-        extrapolate(&self.state.command, self.since_grid())
+        extrapolate(&self.state.command, self.state.clock.since_grid())
     }
 
     /// Appends the dynamic state.
     pub fn save(&self, w: &mut crate::fmu::StateWriter) {
         let s = &self.state;
-        w.u64(s.grid_index);
-        w.f64(s.time);
-        w.u64(s.sampled_index);
+        let ClockState { grid_index, time, sampled_index } = s.clock.saved();
+        w.u64(grid_index);
+        w.f64(time);
+        w.u64(sampled_index);
         w.f64s(s.sampled_q.as_slice());
         w.f64s(s.sampled_q_dot.as_slice());
         w.f64s(s.previous_q_dot.as_slice());
@@ -611,32 +535,8 @@ impl BaseEmulator {
         for m in line.iter_mut() {
             *m = read_motion(r)?;
         }
-        let t = self.params.sample_period;
-        let t_grid = grid_index as f64 * t;
-        let tol = self.tol();
-        if !(time.is_finite() && t_grid - tol <= time && time < t_grid + t - tol) {
-            return Err(bad(format!("time {time} s does not lie on sample period {grid_index} of {t} s")));
-        }
-        // The sample of the current grid point is taken (strictly inside a step) or pending (the
-        // time is the grid point itself).
-        let previous = if grid_index == 0 { u64::MAX } else { grid_index - 1 };
-        let pending_ok = sampled_index == previous && (time - t_grid).abs() <= tol;
-        if !(sampled_index == grid_index || pending_ok) {
-            return Err(bad(format!(
-                "sample index {sampled_index} does not fit grid index {grid_index} at time {time} s"
-            )));
-        }
-        self.state = EmulatorState {
-            grid_index,
-            time,
-            sampled_index,
-            sampled_q,
-            sampled_q_dot,
-            previous_q_dot,
-            command,
-            robot,
-            head,
-        };
+        let clock = self.state.clock.restored(ClockState { grid_index, time, sampled_index })?;
+        self.state = EmulatorState { clock, sampled_q, sampled_q_dot, previous_q_dot, command, robot, head };
         self.delay_line.copy_from_slice(&line);
         Ok(())
     }
@@ -692,4 +592,52 @@ fn read_motion(r: &mut crate::fmu::StateReader<'_>) -> Result<BaseMotion> {
 /// `[v; ω]` of a motion (for tests and analysis).
 pub fn twist_of(m: &BaseMotion) -> Vector6<f64> {
     spatial(m.velocity, m.angular_velocity)
+}
+
+/// The emulator on its clock: a sample takes the measured joints, a step is one period.
+impl SampledSystem for BaseEmulator {
+    type Checkpoint = EmulatorState;
+
+    fn clock(&mut self) -> &mut Clock {
+        &mut self.state.clock
+    }
+
+    fn begin(&mut self) -> Result<EmulatorState> {
+        for (name, v) in [("q", &self.q), ("qd", &self.q_dot)] {
+            for (i, &value) in v.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
+                }
+            }
+        }
+        self.undo_head = self.state.head;
+        self.undo_count = 0;
+        Ok(self.state)
+    }
+
+    /// The state, and the slots of the delay line that the call overwrote.
+    fn roll_back(&mut self, checkpoint: EmulatorState) {
+        self.state = checkpoint;
+        let n = self.delay_line.len();
+        for i in 0..self.undo_count {
+            let slot = (self.undo_head + i) % n;
+            self.delay_line[slot] = self.undo[slot];
+        }
+    }
+
+    fn sample(&mut self, _index: u64, _is_control_instant: bool) -> Result<()> {
+        self.state.previous_q_dot = self.state.sampled_q_dot;
+        self.state.sampled_q = self.q;
+        self.state.sampled_q_dot = self.q_dot;
+        Ok(())
+    }
+
+    /// One period; its length is the clock's step, the sample period.
+    fn step(&mut self, _h: f64) -> Result<()> {
+        self.period()
+    }
+
+    fn end(&mut self) -> Result<()> {
+        self.check_outputs()
+    }
 }

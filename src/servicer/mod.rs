@@ -51,10 +51,8 @@ use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
 use crate::plant::{BaseMode, FactoredInertia, FirstStage, Plant, PlantInput, PlantState};
 use crate::robot::{Matrix6x7, Model, Vector13, Vector7};
-
-/// At most this many integration steps in one call to [`Servicer::advance`] (about 4 s of
-/// computation on this project's machines): the bound on the work of one `fmi2DoStep`.
-pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
+pub use crate::sampling::MAX_STEPS_PER_CALL;
+use crate::sampling::{self, Clock, SampledSystem};
 
 /// What the controller computed at one control instant, held until the next.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,19 +77,14 @@ struct Provisional {
 
 /// Everything that changes while the loop runs (a plain value: cheap to save and restore).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct LoopState {
-    /// Plant state at t = grid_index·h.
+pub(crate) struct LoopState {
+    /// Plant state at the clock's grid point.
     grid: PlantState,
-    grid_index: u64,
-    /// Current time (≥ the grid time, by less than one step; within `tol` of it when a sample
-    /// is pending).
-    time: f64,
+    /// The integration grid, the current time and the sample taken.
+    clock: Clock,
     /// The last control sample and the flange wrench sampled at the last grid point.
     held: ControlSample,
     held_fe: Vector6<f64>,
-    /// Grid index of the last sample taken (`u64::MAX` before the first): the sample at
-    /// `grid_index` is pending while this differs.
-    sampled_index: u64,
     /// Whether the singularity warning was given.
     warned_singular: bool,
 }
@@ -132,8 +125,6 @@ pub struct Servicer {
     params: ServicerParameters,
     plant: Plant,
     trajectory: ReferenceTrajectory,
-    h: f64,
-    substeps: u64,
     inputs: ServicerInputs,
     state: LoopState,
     /// The pending control sample with the current inputs, once computed (derived data: cleared
@@ -180,11 +171,9 @@ impl Servicer {
         }
         let state = LoopState {
             grid,
-            grid_index: 0,
-            time: 0.0,
+            clock: Clock::new(params.effective_integration_step(), params.substeps()?, "integration step"),
             held: ControlSample { torque: Vector7::zeros(), target, base_acceleration: Vector6::zeros() },
             held_fe: Vector6::zeros(),
-            sampled_index: u64::MAX,
             warned_singular: false,
         };
         let mut messages = Vec::new();
@@ -199,8 +188,6 @@ impl Servicer {
             ));
         }
         Ok(Self {
-            h: params.effective_integration_step(),
-            substeps: params.substeps()?,
             params,
             plant,
             trajectory,
@@ -218,11 +205,11 @@ impl Servicer {
         &self.plant.model
     }
     pub fn time(&self) -> f64 {
-        self.state.time
+        self.state.clock.time()
     }
     /// The integration step h (s).
     pub fn integration_step(&self) -> f64 {
-        self.h
+        self.state.clock.h()
     }
     pub fn inputs(&self) -> &ServicerInputs {
         &self.inputs
@@ -261,34 +248,11 @@ impl Servicer {
         Ok(())
     }
 
-    /// Tolerance for "this time is that grid point".
-    fn tol(&self) -> f64 {
-        1e-6 * self.h
-    }
-
     /// Advances the loop by `step ≥ 0` seconds. On error nothing has changed. Errors:
     /// [`Error::Numerical`] when the integration diverges, [`Error::TooMuchWork`] for a step of
     /// more than [`MAX_STEPS_PER_CALL`] integration steps, others for bad inputs.
     pub fn advance(&mut self, step: f64) -> Result<()> {
-        if !(step.is_finite() && step >= 0.0) {
-            return Err(Error::invalid("communication step size", step, "must be finite and >= 0"));
-        }
-        let steps = ((self.state.time + step + self.tol()) / self.h).floor() - self.state.grid_index as f64;
-        if steps > MAX_STEPS_PER_CALL as f64 {
-            return Err(Error::TooMuchWork(format!(
-                "a step of {step} s needs {steps:.3e} integration steps of {} s, more than the {MAX_STEPS_PER_CALL} one \
-                 call may do; split it into steps of at most {} s",
-                self.h,
-                MAX_STEPS_PER_CALL as f64 * self.h
-            )));
-        }
-        self.check_inputs()?;
-        let saved = self.state;
-        let result = self.advance_unchecked(step);
-        if result.is_err() {
-            self.state = saved;
-        }
-        result
+        sampling::advance(self, step)
     }
 
     /// [`Servicer::advance`], then the outputs at the new time, as one operation: if the outputs
@@ -307,26 +271,6 @@ impl Servicer {
         }
     }
 
-    fn advance_unchecked(&mut self, step: f64) -> Result<()> {
-        let t_end = self.state.time + step;
-        let tol = self.tol();
-        while (self.state.grid_index + 1) as f64 * self.h <= t_end + tol {
-            if self.sample_pending() {
-                self.take_sample().map_err(|e| self.diverged(e))?;
-            }
-            let input = self.held_input();
-            self.plant.step(&mut self.state.grid, &input, self.h)?;
-            self.state.grid_index += 1;
-        }
-        // A grid point strictly inside this step's interval is sampled with this step's inputs;
-        // one at its end waits for the next step's.
-        if self.sample_pending() && self.grid_time() < t_end - tol {
-            self.take_sample().map_err(|e| self.diverged(e))?;
-        }
-        self.state.time = t_end;
-        Ok(())
-    }
-
     /// A numerical failure of the controller during a step means that the integrated state has
     /// diverged (the initial state is sound): say so, with the remedies.
     fn diverged(&self, e: Error) -> Error {
@@ -337,7 +281,7 @@ impl Servicer {
                     "{context}: {reason}. The state has diverged: either the closed loop is unstable for these gains, \
                      joint parameters and torques, or the integration step {:e} s is too coarse for the joint \
                      stiffness/damping (reduce integrationStep)",
-                    self.h
+                    self.state.clock.h()
                 ),
             },
             other => other,
@@ -345,16 +289,16 @@ impl Servicer {
     }
 
     fn grid_time(&self) -> f64 {
-        self.state.grid_index as f64 * self.h
+        self.state.clock.grid_time()
     }
 
     /// The sample of the current grid point has not been taken.
     fn sample_pending(&self) -> bool {
-        self.state.sampled_index != self.state.grid_index
+        self.state.clock.sample_pending()
     }
 
     fn is_control_instant(&self) -> bool {
-        self.state.grid_index.is_multiple_of(self.substeps)
+        self.state.clock.is_control_instant()
     }
 
     /// What the plant integrates over the next step: the held torque, flange wrench and base
@@ -368,12 +312,11 @@ impl Servicer {
         }
     }
 
-    /// Takes the sample of the current grid point with the current inputs: the flange wrench,
-    /// and at a control instant the controller's torque and target and, with a prescribed base,
-    /// the base motion (the base state is set to the sampled pose and twist).
-    fn take_sample(&mut self) -> Result<()> {
-        let j = self.state.grid_index;
-        if self.is_control_instant() {
+    /// Takes the sample of grid point `j` (the current one) with the current inputs: the flange
+    /// wrench, and at a control instant the controller's torque and target and, with a
+    /// prescribed base, the base motion (the base state is set to the sampled pose and twist).
+    fn take_sample(&mut self, j: u64, is_control_instant: bool) -> Result<()> {
+        if is_control_instant {
             // The provisional sample is looked at before it is taken: taking moves the whole
             // option, present or not.
             let provisional = if self.provisional.is_some() { self.provisional.take() } else { None };
@@ -392,7 +335,6 @@ impl Servicer {
             self.state.held = sample;
         }
         self.state.held_fe = self.inputs.fe;
-        self.state.sampled_index = j;
         Ok(())
     }
 
@@ -400,7 +342,7 @@ impl Servicer {
     /// kept until the inputs or gains change (used by the outputs), with J* of the state if the
     /// law computed it.
     fn provisional_sample(&mut self) -> Result<(ControlSample, Option<Matrix6x7>)> {
-        let index = self.state.grid_index;
+        let index = self.state.clock.grid_index();
         match self.provisional {
             Some(p) if p.index == index => Ok((p.sample, p.j_star)),
             _ => {
@@ -449,7 +391,7 @@ impl Servicer {
                 let m = self.inputs.base_motion.to_motion()?;
                 let mut out = *s;
                 out.set_base(&m.position, &m.orientation, &m.twist());
-                if self.state.grid_index == 0 && self.params.flexible_joints {
+                if self.state.clock.grid_index() == 0 && self.params.flexible_joints {
                     let load = self.arm_gravity(&out);
                     let theta = out.q() + load.component_div(&self.params.elasticity.stiffness);
                     out.set_theta(&theta, &out.q_dot());
@@ -554,7 +496,7 @@ impl Servicer {
             self.state.warned_singular = true;
             self.messages.push(format!(
                 "near a dynamic singularity at t = {:.6} s: the operational-space inertia is regularized (Tikhonov {:.3e}); tracking degrades, torques stay finite",
-                self.state.grid_index as f64 * self.h,
+                self.state.clock.grid_time(),
                 os.regularization
             ));
         }
@@ -599,9 +541,9 @@ impl Servicer {
     /// Plant state at the current time: the grid state, or a partial integration step from it
     /// with the held torque and wrench.
     pub fn current_state(&mut self) -> Result<PlantState> {
-        let dt = self.state.time - self.grid_time();
+        let dt = self.state.clock.since_grid();
         let mut s = self.state.grid;
-        if dt > self.tol() {
+        if dt > 0.0 {
             let input = self.held_input();
             self.plant.step(&mut s, &input, dt)?;
         }
@@ -611,5 +553,33 @@ impl Servicer {
     /// Warnings produced since the last call (e.g. the singularity warning, given once).
     pub fn take_messages(&mut self) -> Vec<String> {
         std::mem::take(&mut self.messages)
+    }
+}
+
+/// The loop on its clock: a sample takes the controller (and the flange wrench), a step
+/// integrates the plant with what is held.
+impl SampledSystem for Servicer {
+    type Checkpoint = LoopState;
+
+    fn clock(&mut self) -> &mut Clock {
+        &mut self.state.clock
+    }
+
+    fn begin(&mut self) -> Result<LoopState> {
+        self.check_inputs()?;
+        Ok(self.state)
+    }
+
+    fn roll_back(&mut self, checkpoint: LoopState) {
+        self.state = checkpoint;
+    }
+
+    fn sample(&mut self, index: u64, is_control_instant: bool) -> Result<()> {
+        self.take_sample(index, is_control_instant).map_err(|e| self.diverged(e))
+    }
+
+    fn step(&mut self, h: f64) -> Result<()> {
+        let input = self.held_input();
+        self.plant.step(&mut self.state.grid, &input, h)
     }
 }

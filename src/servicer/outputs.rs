@@ -122,7 +122,7 @@ impl Servicer {
     /// step), `tau`, `error.*` and `reference.*` show the sample that the current inputs give:
     /// the torque that will be applied from now on.
     pub fn outputs(&mut self) -> Result<Outputs> {
-        let t = self.state.time;
+        let t = self.time();
         let (held, j_star) = if self.sample_pending() && self.is_control_instant() {
             self.provisional_sample()?
         } else {

@@ -14,6 +14,7 @@ use crate::fmu::state::{checksum, open, seal, StateReader, StateWriter};
 use crate::fmu::variables::Var;
 use crate::plant::{PlantState, StateVector};
 use crate::robot::{Body, Model, Vector7};
+use crate::sampling::{Clock, ClockState};
 
 /// Tag of a standalone snapshot in the envelope of `crate::fmu::state` (in the place of an
 /// FMU's GUID: 38 bytes), so the same envelope, length and checksum guard both.
@@ -101,22 +102,21 @@ impl Servicer {
     pub fn save_loop(&self, w: &mut StateWriter) {
         let LoopState {
             grid,
-            grid_index,
-            time,
+            clock,
             held: ControlSample { torque, target, base_acceleration },
             held_fe,
-            sampled_index,
             warned_singular,
         } = &self.state;
+        let ClockState { grid_index, time, sampled_index } = clock.saved();
         w.u64(model_fingerprint(&self.plant.model));
         w.f64s(grid.0.as_slice());
-        w.u64(*grid_index);
-        w.f64(*time);
+        w.u64(grid_index);
+        w.f64(time);
         w.f64s(torque.as_slice());
         write_target(w, target);
         w.f64s(base_acceleration.as_slice());
         w.f64s(held_fe.as_slice());
-        w.u64(*sampled_index);
+        w.u64(sampled_index);
         w.bool(*warned_singular);
     }
 
@@ -140,58 +140,36 @@ impl Servicer {
         r.f64s_into(held_fe.as_mut_slice()).map_err(bad)?;
         let sampled_index = r.u64().map_err(bad)?;
         let warned_singular = r.bool().map_err(bad)?;
-        let state = LoopState {
-            grid,
-            grid_index,
-            time,
-            held: ControlSample { torque, target, base_acceleration },
-            held_fe,
-            sampled_index,
-            warned_singular,
-        };
-        self.check_loop_state(&state)?;
-        self.state = state;
+        let held = ControlSample { torque, target, base_acceleration };
+        let clock = self.check_loop_state(&grid, &held, &held_fe, ClockState { grid_index, time, sampled_index })?;
+        self.state = LoopState { grid, clock, held, held_fe, warned_singular };
         self.provisional = None;
         Ok(())
     }
 
-    fn check_loop_state(&self, s: &LoopState) -> Result<()> {
-        let finite = s
-            .grid
+    /// The loop's clock at the restored numbers `saved`, once the restored values are checked.
+    fn check_loop_state(
+        &self,
+        grid: &PlantState,
+        held: &ControlSample,
+        held_fe: &Vector6<f64>,
+        saved: ClockState,
+    ) -> Result<Clock> {
+        let finite = grid
             .0
             .iter()
-            .chain(s.held.torque.iter())
-            .chain(s.held_fe.iter())
-            .chain(s.held.base_acceleration.iter())
+            .chain(held.torque.iter())
+            .chain(held_fe.iter())
+            .chain(held.base_acceleration.iter())
             .all(|v| v.is_finite());
-        if !finite || !s.time.is_finite() {
+        if !finite || !saved.time.is_finite() {
             return Err(bad("state values are not finite"));
         }
-        let q = s.grid.0.fixed_rows::<4>(3);
+        let q = grid.0.fixed_rows::<4>(3);
         if (q.norm() - 1.0).abs() > 1e-9 {
             return Err(bad(format!("the base attitude is not a unit quaternion (norm {})", q.norm())));
         }
-        let (h, tol) = (self.h, self.tol());
-        let t_grid = s.grid_index as f64 * h;
-        if !(t_grid - tol <= s.time && s.time < t_grid + h - tol) {
-            return Err(bad(format!(
-                "time {} s does not lie on grid step {} of {h} s (expected [{}, {}) s)",
-                s.time,
-                s.grid_index,
-                t_grid - tol,
-                t_grid + h - tol
-            )));
-        }
-        let pending = s.sampled_index != s.grid_index;
-        let pending_ok = (s.grid_index == 0 && s.sampled_index == u64::MAX)
-            || (s.grid_index > 0 && s.sampled_index == s.grid_index - 1);
-        if pending && !(pending_ok && (s.time - t_grid).abs() <= tol) {
-            return Err(bad(format!(
-                "sample index {} does not fit grid index {} at time {} s",
-                s.sampled_index, s.grid_index, s.time
-            )));
-        }
-        Ok(())
+        self.state.clock.restored(saved)
     }
 
     /// Appends a complete snapshot: parameters and inputs (from their rows), then the loop.
