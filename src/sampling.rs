@@ -4,18 +4,18 @@
 //! of one call with its sampling rule and its rollback, and the checks of a restored clock.
 //!
 //! It owns time only: what a sample reads and what a step integrates stay with the system
-//! ([`SampledSystem`]), so that the clock needs nothing but `crate::error` and any layer may use
-//! it. Saving is the system's: a state format places the clock's numbers ([`ClockState`]) where
-//! its compatibility requires.
+//! (`SampledSystem`). It may use `crate::error` and nothing else of the crate (no FMU layer, no
+//! model, no physics), so that any layer may use it. The bytes are the system's too: a state
+//! format places the clock's numbers ([`ClockState`]) where its compatibility requires.
 //!
 //! **Sampling rule.** The sample at a grid point uses the inputs that hold there: those of the
-//! call to [`advance`] whose interval `[t, t + step)` contains it. A grid point that is the end
+//! call to `advance` whose interval `[t, t + step)` contains it. A grid point that is the end
 //! of a step is therefore *not* sampled by that step: its sample waits for the inputs of the next
 //! step (in FMI terms: the values set before `fmi2DoStep(t_c, h)` are the inputs at t_c).
 
 use crate::error::{Error, Result};
 
-/// At most this many grid steps in one call to [`advance`] (about 4 s of computation on this
+/// At most this many grid steps in one call to `advance` (about 4 s of computation on this
 /// project's machines): the bound on the work of one `fmi2DoStep`.
 pub const MAX_STEPS_PER_CALL: u64 = 1_000_000;
 
