@@ -26,6 +26,7 @@ pub mod fmu;
 pub mod models;
 pub mod plant;
 pub mod robot;
+pub mod sampling;
 pub mod servicer;
 pub mod spatial;
 pub mod target;
