@@ -3,16 +3,16 @@
 mod common;
 
 use free_floating_servicer::codec::{StateReader, StateWriter};
-use free_floating_servicer::control::trajectory::{TargetInputs, TargetSample};
 use free_floating_servicer::control::OperationalSpace;
 use free_floating_servicer::dynamics::aba::aba;
 use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::flange_acceleration;
+use free_floating_servicer::dynamics::motion::Motion;
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
 use free_floating_servicer::robot::{Model, Vector13, Vector7};
 use free_floating_servicer::servicer::{
-    initial_flange_pose, ControllerKind, Servicer, ServicerParameters, TrajectoryMode,
+    initial_flange_pose, ControllerKind, MotionInputs, Servicer, ServicerParameters, TrajectoryMode,
 };
 use free_floating_servicer::Error;
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -99,11 +99,7 @@ fn paper_ranking_and_inverse_dynamics_steady_state() {
     assert!(id_flex.max_orientation > id_rigid.max_orientation);
 }
 
-fn regulation(
-    controller: ControllerKind,
-    offset: Vector3<f64>,
-    rotation: UnitQuaternion<f64>,
-) -> (Servicer, TargetSample) {
+fn regulation(controller: ControllerKind, offset: Vector3<f64>, rotation: UnitQuaternion<f64>) -> (Servicer, Motion) {
     let p = ServicerParameters {
         controller,
         flexible_joints: false,
@@ -112,9 +108,9 @@ fn regulation(
     };
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
     let (p0, r0) = initial_flange_pose(s.model(), &p.q0);
-    let target = TargetSample::at_rest(p0 + offset, rotation * r0);
+    let target = Motion::at_rest(p0 + offset, rotation * r0);
     let mut inputs = *s.inputs();
-    inputs.target = TargetInputs::from_sample(&target);
+    inputs.target = MotionInputs::from_motion(&target);
     s.set_inputs(inputs);
     (s, target)
 }
@@ -389,9 +385,10 @@ fn target_quaternion_handling() {
     i.target.orientation = [0.0; 4];
     s.set_inputs(i);
     let err = s.advance(1e-3).unwrap_err();
-    assert!(matches!(err, Error::InvalidQuaternion { .. }), "{err}");
+    let named = |e: &Error| matches!(e, Error::InvalidValue { name, .. } if name == "target.orientation");
+    assert!(named(&err) && err.to_string().contains("quaternion"), "{err}");
     // The pending sample reads the inputs now set (direct feedthrough): the outputs refuse them too.
-    assert!(matches!(s.outputs().unwrap_err(), Error::InvalidQuaternion { .. }));
+    assert!(named(&s.outputs().unwrap_err()));
     s.set_inputs(good);
     assert_eq!((s.time(), s.outputs().unwrap().values()), before, "a rejected step changes nothing");
     i.target.orientation = [f64::NAN, 0.0, 0.0, 1.0];

@@ -6,10 +6,11 @@ mod common;
 use common::{random_state, rng, uniform};
 use free_floating_servicer::dynamics::aba::aba;
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
+use free_floating_servicer::dynamics::motion::Motion;
 use free_floating_servicer::facility::{BaseEmulator, EmulatorParameters};
 use free_floating_servicer::fmu::{StateReader, StateWriter};
 use free_floating_servicer::plant::friction::JointFriction;
-use free_floating_servicer::plant::prescribed_base::{arm_forward_dynamics, force_on_arm, BaseMotion};
+use free_floating_servicer::plant::prescribed_base::{arm_forward_dynamics, force_on_arm};
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
 use free_floating_servicer::servicer::{Servicer, ServicerParameters, TrajectoryMode};
@@ -273,13 +274,13 @@ fn prescribed_base_holds_the_arm_still_under_gravity() {
 // ----------------------------------------------------------------------------- base emulator (§9)
 
 /// The free-floating run of the default manoeuvre, recorded every `t`: (q, q̇, base pose).
-fn free_floating_run(t: f64) -> (Vec<(Vector7, Vector7)>, Vec<BaseMotion>) {
+fn free_floating_run(t: f64) -> (Vec<(Vector7, Vector7)>, Vec<Motion>) {
     let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
     let (mut joints, mut base) = (Vec::new(), Vec::new());
     for _ in 0..=(12.0 / t).round() as usize {
         let o = s.outputs().unwrap();
         joints.push((o.q, o.qd));
-        let mut m = BaseMotion::at_rest(o.base_position, o.base_orientation);
+        let mut m = Motion::at_rest(o.base_position, o.base_orientation);
         m.velocity = o.base_velocity;
         m.angular_velocity = o.base_angular_velocity;
         base.push(m);
@@ -345,7 +346,7 @@ fn the_emulating_robot_is_delayed_and_filtered_as_declared() {
     for k in 20..delayed.len() {
         assert_eq!(delayed[k].1, ideal[k - 20].0, "robot at step {k} = command 20 ms before");
     }
-    assert!(delayed[..19].iter().all(|(_, m)| *m == BaseMotion::at_rest(Vector3::zeros(), UnitQuaternion::identity())));
+    assert!(delayed[..19].iter().all(|(_, m)| *m == Motion::at_rest(Vector3::zeros(), UnitQuaternion::identity())));
     // 10 Hz, ζ = 1: during the quasi-steady middle of the manoeuvre the robot lags the command
     // by 2ζ/ω_n = 31.8 ms in position (to 10 %: the command's acceleration adds a small term).
     let filtered = run(EmulatorParameters { bandwidth: 10.0, damping: 1.0, ..Default::default() });

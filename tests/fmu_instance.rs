@@ -162,10 +162,10 @@ fn outputs_follow_the_closed_form() {
         &mut got,
     )
     .unwrap();
-    assert_eq!(got, s.orientation);
+    assert_eq!(got, s.wxyz());
     let mut p = [0.0; 3];
     i.get_real(&[vr("grasp.position[1]"), vr("grasp.position[2]"), vr("grasp.position[3]")], &mut p).unwrap();
-    assert_eq!(p, s.position);
+    assert_eq!(p, <[f64; 3]>::from(s.position));
 }
 
 #[test]

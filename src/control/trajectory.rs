@@ -1,11 +1,13 @@
-//! Target of the Cartesian controllers (docs/model.md §4): the built-in rest-to-rest quintic
-//! manoeuvre (`trajectory = 1`) or a target held from the inputs (`trajectory = 0`).
+//! The built-in target of the Cartesian controllers (docs/model.md §4, `trajectory = 1`): the
+//! rest-to-rest quintic manoeuvre. With `trajectory = 0` the target is the `target.*` inputs
+//! (`crate::servicer`).
 //!
-//! Everything is in the inertial frame I; quaternions are scalar-first at the input boundary.
+//! Everything is in the inertial frame I.
 
-use nalgebra::{UnitQuaternion, Vector3, Vector6};
+use nalgebra::{UnitQuaternion, Vector3};
 
 use crate::control::unit_quaternion_from_wxyz;
+use crate::dynamics::motion::Motion;
 use crate::error::{Error, Result};
 
 /// Parameters of the built-in manoeuvre (`maneuver.*` of docs/model.md §5).
@@ -100,51 +102,6 @@ fn quintic_half(tau: f64) -> [f64; 3] {
     [tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau)), 30.0 * tau * tau * u * u, 60.0 * tau * u * (1.0 - 2.0 * tau)]
 }
 
-/// A target sample: pose, twist and its derivative, all in I.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TargetSample {
-    /// p_t, m.
-    pub position: Vector3<f64>,
-    /// R_t as a unit quaternion.
-    pub orientation: UnitQuaternion<f64>,
-    /// ṗ_t, m/s.
-    pub velocity: Vector3<f64>,
-    /// ω_t, rad/s.
-    pub angular_velocity: Vector3<f64>,
-    /// p̈_t, m/s².
-    pub acceleration: Vector3<f64>,
-    /// ω̇_t, rad/s².
-    pub angular_acceleration: Vector3<f64>,
-}
-
-impl TargetSample {
-    /// A target at rest at the given pose.
-    pub fn at_rest(position: Vector3<f64>, orientation: UnitQuaternion<f64>) -> Self {
-        TargetSample {
-            position,
-            orientation,
-            velocity: Vector3::zeros(),
-            angular_velocity: Vector3::zeros(),
-            acceleration: Vector3::zeros(),
-            angular_acceleration: Vector3::zeros(),
-        }
-    }
-
-    /// Target twist ẋ_t = [ṗ_t; ω_t].
-    pub fn twist(&self) -> Vector6<f64> {
-        stack(&self.velocity, &self.angular_velocity)
-    }
-
-    /// Target acceleration ẍ_t = [p̈_t; ω̇_t] (eq. 15).
-    pub fn twist_rate(&self) -> Vector6<f64> {
-        stack(&self.acceleration, &self.angular_acceleration)
-    }
-}
-
-fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
-    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
-}
-
 /// The built-in manoeuvre of docs/model.md §4 from the initial flange pose (p0, R0):
 /// p(t) = p0 + s·d, R(t) = Rot_y(s·θ) R0 (about the inertial y axis), s = quintic((t − start)/T);
 /// ṗ = ṡ d, ω = ṡ θ ŷ, p̈ = s̈ d, ω̇ = s̈ θ ŷ; at rest before start and after start + T.
@@ -185,7 +142,7 @@ impl ReferenceTrajectory {
     }
 
     /// The target at time t (s). Errors with [`Error::NonFiniteInput`] for a non-finite t.
-    pub fn sample(&self, t: f64) -> Result<TargetSample> {
+    pub fn sample(&self, t: f64) -> Result<Motion> {
         if !t.is_finite() {
             return Err(Error::NonFiniteInput { name: "time", index: 1, value: t });
         }
@@ -202,7 +159,7 @@ impl ReferenceTrajectory {
         let [s, ds, dds] = quintic(tau);
         let (s_dot, s_ddot) = (ds * inv_t, dds * inv_t * inv_t);
         let y = Vector3::y();
-        Ok(TargetSample {
+        Ok(Motion {
             position: self.initial_position + s * p.displacement,
             orientation: rotation_about_y(s * p.rotation) * self.initial_orientation,
             velocity: s_dot * p.displacement,
@@ -220,103 +177,6 @@ fn rotation_about_y(angle: f64) -> UnitQuaternion<f64> {
     UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(cos, 0.0, sin, 0.0))
 }
 
-/// Raw pose, twist and acceleration inputs as an importer sets them (`target.*` and
-/// `baseMotion.*` of docs/model.md §5); the orientation is scalar-first (w, x, y, z) and need not
-/// be normalized.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MotionInputs {
-    /// Position, m.
-    pub position: [f64; 3],
-    /// Orientation (w, x, y, z).
-    pub orientation: [f64; 4],
-    /// Velocity, m/s.
-    pub velocity: [f64; 3],
-    /// Angular velocity, rad/s.
-    pub angular_velocity: [f64; 3],
-    /// Acceleration, m/s².
-    pub acceleration: [f64; 3],
-    /// Angular acceleration, rad/s².
-    pub angular_acceleration: [f64; 3],
-}
-
-/// The `target.*` inputs.
-pub type TargetInputs = MotionInputs;
-
-impl Default for MotionInputs {
-    /// At rest at the origin with identity orientation (1, 0, 0, 0).
-    fn default() -> Self {
-        MotionInputs {
-            position: [0.0; 3],
-            orientation: [1.0, 0.0, 0.0, 0.0],
-            velocity: [0.0; 3],
-            angular_velocity: [0.0; 3],
-            acceleration: [0.0; 3],
-            angular_acceleration: [0.0; 3],
-        }
-    }
-}
-
-impl MotionInputs {
-    /// The inputs that reproduce a sample (e.g. start values from the initial flange pose).
-    pub fn from_sample(sample: &TargetSample) -> Self {
-        let a = |v: &Vector3<f64>| [v.x, v.y, v.z];
-        let q = &sample.orientation;
-        TargetInputs {
-            position: a(&sample.position),
-            orientation: [q.w, q.i, q.j, q.k],
-            velocity: a(&sample.velocity),
-            angular_velocity: a(&sample.angular_velocity),
-            acceleration: a(&sample.acceleration),
-            angular_acceleration: a(&sample.angular_acceleration),
-        }
-    }
-
-    /// Validates (all finite; orientation normalizable) and converts to a sample with a
-    /// normalized orientation.
-    pub fn to_sample(&self) -> Result<TargetSample> {
-        let v = |name: &'static str, c: &[f64; 3]| -> Result<Vector3<f64>> {
-            for (i, &value) in c.iter().enumerate() {
-                if !value.is_finite() {
-                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
-                }
-            }
-            Ok(Vector3::new(c[0], c[1], c[2]))
-        };
-        Ok(TargetSample {
-            position: v("target.position", &self.position)?,
-            orientation: unit_quaternion_from_wxyz(self.orientation)?,
-            velocity: v("target.velocity", &self.velocity)?,
-            angular_velocity: v("target.angularVelocity", &self.angular_velocity)?,
-            acceleration: v("target.acceleration", &self.acceleration)?,
-            angular_acceleration: v("target.angularAcceleration", &self.angular_acceleration)?,
-        })
-    }
-}
-
-/// Target from the inputs (`trajectory = 0`): holds the last successfully sampled inputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExternalTarget {
-    held: TargetSample,
-}
-
-impl ExternalTarget {
-    /// Starts holding `inputs` (validated and normalized).
-    pub fn new(inputs: &TargetInputs) -> Result<Self> {
-        Ok(ExternalTarget { held: inputs.to_sample()? })
-    }
-
-    /// Samples the inputs (at a control instant). On error the held target is unchanged.
-    pub fn sample_inputs(&mut self, inputs: &TargetInputs) -> Result<&TargetSample> {
-        self.held = inputs.to_sample()?;
-        Ok(&self.held)
-    }
-
-    /// The held target.
-    pub fn target(&self) -> &TargetSample {
-        &self.held
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -326,7 +186,7 @@ mod tests {
         ManeuverParameters::default()
     }
     use crate::control::rotation_angle;
-    use nalgebra::Rotation3;
+    use nalgebra::{Rotation3, Vector6};
 
     const EPS: f64 = f64::EPSILON;
 
@@ -439,7 +299,7 @@ mod tests {
         let tr = ReferenceTrajectory::new(paper(), p0(), r0()).unwrap();
         for t in [-5.0, 0.0, 0.5, 1.0] {
             let s = tr.sample(t).unwrap();
-            assert_eq!(s, TargetSample::at_rest(p0(), tr.initial_orientation), "t = {t}");
+            assert_eq!(s, Motion::at_rest(p0(), tr.initial_orientation), "t = {t}");
             assert!((s.orientation.coords - r0().coords).norm() < 1e-15);
         }
     }
@@ -586,60 +446,5 @@ mod tests {
                 );
             }
         }
-    }
-
-    #[test]
-    fn external_target_normalizes_and_holds() {
-        let mut inputs = TargetInputs {
-            position: [0.1, 0.2, 0.3],
-            orientation: [0.0, 0.0, 2.0, 0.0],
-            velocity: [1.0, 2.0, 3.0],
-            angular_velocity: [4.0, 5.0, 6.0],
-            acceleration: [7.0, 8.0, 9.0],
-            angular_acceleration: [10.0, 11.0, 12.0],
-        };
-        let mut ext = ExternalTarget::new(&inputs).unwrap();
-        let s = *ext.target();
-        assert_eq!(s.orientation.coords, nalgebra::Vector4::new(0.0, 1.0, 0.0, 0.0)); // [i j k w]
-        assert_eq!(s.position, Vector3::new(0.1, 0.2, 0.3));
-        assert_eq!(s.twist(), Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0));
-        assert_eq!(s.twist_rate(), Vector6::new(7.0, 8.0, 9.0, 10.0, 11.0, 12.0));
-
-        // A zero quaternion is rejected and the held target is kept.
-        inputs.orientation = [0.0; 4];
-        inputs.position = [9.0; 3];
-        assert!(matches!(ext.sample_inputs(&inputs), Err(Error::InvalidQuaternion { norm, .. }) if norm == 0.0));
-        assert_eq!(*ext.target(), s);
-        // A non-finite component is rejected by name and 1-based index.
-        inputs.orientation = [1.0, 0.0, 0.0, 0.0];
-        inputs.angular_acceleration[1] = f64::NAN;
-        match ext.sample_inputs(&inputs) {
-            Err(Error::NonFiniteInput { name, index, value }) => {
-                assert_eq!((name, index), ("target.angularAcceleration", 2));
-                assert!(value.is_nan());
-            }
-            other => panic!("{other:?}"),
-        }
-        assert_eq!(*ext.target(), s);
-        // Valid again: held value is replaced; q and −q are the same rotation.
-        inputs.angular_acceleration[1] = 0.0;
-        inputs.orientation = [-3.0, 0.0, 0.0, -4.0];
-        let got = *ext.sample_inputs(&inputs).unwrap();
-        assert_eq!(got.position, Vector3::new(9.0, 9.0, 9.0));
-        assert!((got.orientation.w + 0.6).abs() < 1e-15 && (got.orientation.k + 0.8).abs() < 1e-15);
-        assert_eq!(*ext.target(), got);
-    }
-
-    #[test]
-    fn inputs_round_trip_through_samples() {
-        let tr = ReferenceTrajectory::new(short(), p0(), r0()).unwrap();
-        let s = tr.sample(1.1).unwrap();
-        let back = TargetInputs::from_sample(&s).to_sample().unwrap();
-        assert!((back.position - s.position).norm() == 0.0);
-        assert!((back.orientation.coords - s.orientation.coords).norm() < 1e-15);
-        assert_eq!(back.twist(), s.twist());
-        assert_eq!(back.twist_rate(), s.twist_rate());
-        let def = TargetInputs::default().to_sample().unwrap();
-        assert_eq!(def, TargetSample::at_rest(Vector3::zeros(), UnitQuaternion::identity()));
     }
 }

@@ -39,10 +39,10 @@ use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use crate::codec::{StateReader, StateWriter};
 use crate::dynamics::crba::crba;
 use crate::dynamics::kinematics::forward_kinematics;
+use crate::dynamics::motion::{read_motion, write_motion, Motion};
 use crate::error::{Error, Result};
-use crate::plant::prescribed_base::BaseMotion;
 use crate::robot::{Data, Model, Vector7};
-use crate::spatial::{angular, linear, spatial};
+use crate::spatial::{angular, linear};
 
 /// At most this many periods of delay (1 s at the default 1 ms).
 pub const MAX_DELAY_SAMPLES: usize = 1000;
@@ -182,12 +182,12 @@ fn quaternion_rate(q: &[f64], w: &Vector3<f64>) -> [f64; 4] {
 
 /// The motion at `tau` after `m`, with its acceleration held: what the servicer's prescribed
 /// base does over a period (position and attitude to second order).
-pub fn extrapolate(m: &BaseMotion, tau: f64) -> BaseMotion {
+pub fn extrapolate(m: &Motion, tau: f64) -> Motion {
     if tau == 0.0 {
         return *m;
     }
     let rotation = m.angular_velocity * tau + m.angular_acceleration * (0.5 * tau * tau);
-    BaseMotion {
+    Motion {
         position: m.position + m.velocity * tau + m.acceleration * (0.5 * tau * tau),
         orientation: UnitQuaternion::from_scaled_axis(rotation) * m.orientation,
         velocity: m.velocity + m.acceleration * tau,
@@ -229,9 +229,9 @@ struct EmulatorState {
     /// The joint rates of the sample before (zero before the first: at rest).
     previous_q_dot: Vector7,
     /// The free-floating command at the grid point (pose, twist ν̂, acceleration â).
-    command: BaseMotion,
+    command: Motion,
     /// The emulating robot's motion at the grid point.
-    robot: BaseMotion,
+    robot: Motion,
     /// Next slot of the delay line.
     head: usize,
 }
@@ -249,10 +249,10 @@ pub struct BaseEmulator {
     state: EmulatorState,
     /// The last n_d + 1 commands (ring buffer, allocated once): `delay_line[head]` is the
     /// oldest, the one the robot follows.
-    delay_line: Vec<BaseMotion>,
+    delay_line: Vec<Motion>,
     /// Slots of the delay line as they were before the current call (for the rollback of a
     /// failed call without allocating): `undo_count` slots from `undo_head`.
-    undo: Vec<BaseMotion>,
+    undo: Vec<Motion>,
     undo_head: usize,
     undo_count: usize,
 }
@@ -263,7 +263,7 @@ impl BaseEmulator {
     pub fn new(model: Model, params: EmulatorParameters, q0: Vector7) -> Result<Self> {
         params.validate()?;
         let r0 = crate::control::unit_quaternion_from_wxyz(params.initial_orientation)?;
-        let rest = BaseMotion::at_rest(params.initial_position, r0);
+        let rest = Motion::at_rest(params.initial_position, r0);
         let n_d = params.delay_samples()?;
         Ok(BaseEmulator {
             tracking: params.tracking()?,
@@ -420,7 +420,7 @@ impl BaseEmulator {
     }
 
     /// Writes `command` into the slot at `head` (kept for the rollback) and moves `head` on.
-    fn push(&mut self, command: BaseMotion) {
+    fn push(&mut self, command: Motion) {
         let n = self.delay_line.len();
         let slot = self.state.head;
         if self.undo_count < n {
@@ -454,7 +454,7 @@ impl BaseEmulator {
         // with the servicer diverges (docs/model.md §9).
         let twist = self.base_twist(&position, &orientation, &joints.at(t).0, &joints.q_dot)?;
         let rate = (twist - c.twist()) / t;
-        let command = BaseMotion {
+        let command = Motion {
             position,
             orientation,
             velocity: linear(&twist),
@@ -489,7 +489,7 @@ impl BaseEmulator {
     }
 
     /// The robot's filter over one period with the reference `r` extrapolated.
-    fn filter(&self, r: &BaseMotion, omega: f64, zeta: f64) -> Result<FilterState> {
+    fn filter(&self, r: &Motion, omega: f64, zeta: f64) -> Result<FilterState> {
         let t = self.params.sample_period;
         let n = filter_substeps(omega, t);
         let h = t / n as f64;
@@ -539,7 +539,7 @@ impl BaseEmulator {
 
     /// The emulating robot's motion at the current time: its motion at the last grid point
     /// extrapolated with its acceleration.
-    pub fn motion(&self) -> BaseMotion {
+    pub fn motion(&self) -> Motion {
         extrapolate(&self.state.robot, self.since_grid())
     }
 
@@ -547,12 +547,7 @@ impl BaseEmulator {
     /// forged one, say) can still overflow them, and NaN must not leave unnoticed.
     pub fn check_outputs(&self) -> Result<()> {
         for (name, m) in [("motion", self.motion()), ("command", self.command())] {
-            let o = m.orientation;
-            let finite = [m.position, m.velocity, m.angular_velocity, m.acceleration, m.angular_acceleration]
-                .iter()
-                .all(|v| v.iter().all(|x| x.is_finite()))
-                && [o.w, o.i, o.j, o.k].iter().all(|x| x.is_finite());
-            if !finite {
+            if m.first_non_finite().is_some() {
                 return Err(Error::Numerical {
                     context: "base emulator".into(),
                     reason: format!("the {name} outputs are not finite at t = {} s", self.state.time),
@@ -563,7 +558,7 @@ impl BaseEmulator {
     }
 
     /// The free-floating command at the current time (before the robot's delay and tracking).
-    pub fn command(&self) -> BaseMotion {
+    pub fn command(&self) -> Motion {
         extrapolate(&self.state.command, self.since_grid())
     }
 
@@ -645,7 +640,7 @@ impl BaseEmulator {
 
 /// The robot's motion from the filter state `x` and the reference `r` at the same time:
 /// pose and twist from the state, acceleration from the filter equation.
-fn filter_motion(x: &FilterState, r: &BaseMotion, omega: f64, zeta: f64) -> BaseMotion {
+fn filter_motion(x: &FilterState, r: &Motion, omega: f64, zeta: f64) -> Motion {
     let position = Vector3::new(x[0], x[1], x[2]);
     let orientation = quaternion_of(&x.as_slice()[3..7]);
     let velocity: Vector3<f64> = x.fixed_rows::<3>(7).into_owned();
@@ -654,43 +649,5 @@ fn filter_motion(x: &FilterState, r: &BaseMotion, omega: f64, zeta: f64) -> Base
     let acceleration = (r.position - position) * w2 - velocity * (2.0 * zeta * omega);
     let angular_acceleration =
         rotation_vector(&r.orientation, &orientation) * w2 - angular_velocity * (2.0 * zeta * omega);
-    BaseMotion { position, orientation, velocity, angular_velocity, acceleration, angular_acceleration }
-}
-
-fn write_motion(w: &mut StateWriter, m: &BaseMotion) {
-    let q = &m.orientation;
-    w.f64s(m.position.as_slice());
-    w.f64s(&[q.w, q.i, q.j, q.k]);
-    for v in [&m.velocity, &m.angular_velocity, &m.acceleration, &m.angular_acceleration] {
-        w.f64s(v.as_slice());
-    }
-}
-
-fn read_motion(r: &mut StateReader<'_>) -> Result<BaseMotion> {
-    let bad = |m: String| Error::Snapshot(m);
-    let mut v = [Vector3::zeros(); 5];
-    let mut q = [0.0; 4];
-    r.f64s_into(v[0].as_mut_slice()).map_err(bad)?;
-    r.f64s_into(&mut q).map_err(bad)?;
-    for x in v.iter_mut().skip(1) {
-        r.f64s_into(x.as_mut_slice()).map_err(bad)?;
-    }
-    let quaternion = Quaternion::new(q[0], q[1], q[2], q[3]);
-    if !v.iter().flat_map(|x| x.iter()).chain(q.iter()).all(|x| x.is_finite()) || (quaternion.norm() - 1.0).abs() > 1e-9
-    {
-        return Err(bad("a saved base motion is not finite or its attitude is not a unit quaternion".into()));
-    }
-    Ok(BaseMotion {
-        position: v[0],
-        orientation: UnitQuaternion::new_unchecked(quaternion),
-        velocity: v[1],
-        angular_velocity: v[2],
-        acceleration: v[3],
-        angular_acceleration: v[4],
-    })
-}
-
-/// `[v; ω]` of a motion (for tests and analysis).
-pub fn twist_of(m: &BaseMotion) -> Vector6<f64> {
-    spatial(m.velocity, m.angular_velocity)
+    Motion { position, orientation, velocity, angular_velocity, acceleration, angular_acceleration }
 }

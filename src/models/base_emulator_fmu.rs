@@ -4,15 +4,13 @@
 
 use std::path::PathBuf;
 
-use nalgebra::UnitQuaternion;
-
 use super::servicer::{boundary_error, check_restored_time, err, load_robot, DEFAULT_URDF};
+use crate::dynamics::motion::Motion;
 use crate::facility::{BaseEmulator, EmulatorParameters};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::plant::prescribed_base::BaseMotion;
 use crate::robot::{Model, Vector7};
 use crate::servicer::ServicerParameters;
 
@@ -25,16 +23,12 @@ pub struct BaseEmulatorFmu {
     resource_dir: Option<PathBuf>,
     emulator: BaseEmulator,
     /// The emulating robot's motion and the free-floating command at the current time.
-    motion: BaseMotion,
-    command: BaseMotion,
+    motion: Motion,
+    command: Motion,
     initialized: bool,
     /// The built-in copy of the shipped URDF, and the last URDF file read (by path).
     builtin: Model,
     loaded: Option<(PathBuf, Model)>,
-}
-
-fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
-    [q.w, q.i, q.j, q.k][i]
 }
 
 fn table() -> VariableTable<BaseEmulatorFmu> {
@@ -129,7 +123,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .array(3)
             .unit("m")
             .describe("Base centre of mass imposed by the emulating robot, inertial frame")),
-        out(Var::real("base.orientation", |m: &M, i| wxyz(&m.motion.orientation, i))
+        out(Var::real("base.orientation", |m: &M, i| m.motion.wxyz()[i])
             .array(4)
             .describe("Base attitude imposed by the emulating robot, quaternion (w, x, y, z), base to inertial")),
         out(Var::real("base.velocity", |m: &M, i| m.motion.velocity[i])
@@ -152,7 +146,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .array(3)
             .unit("m")
             .describe("Free-floating base centre of mass integrated from the joints (the command, before the robot's delay and tracking)")),
-        out(Var::real("command.orientation", |m: &M, i| wxyz(&m.command.orientation, i))
+        out(Var::real("command.orientation", |m: &M, i| m.command.wxyz()[i])
             .array(4)
             .describe("Free-floating base attitude integrated from the joints, quaternion (w, x, y, z)")),
     ];

@@ -1,17 +1,18 @@
 //! `TumblingTarget` as an FMU: its variable table and the `FmuModel` glue around
 //! [`crate::target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
 
+use crate::dynamics::motion::Motion;
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::target::{GraspState, TumbleParams};
+use crate::target::TumbleParams;
 
 /// The FMU model: parameters, current time and the grasp state at that time.
 #[derive(Debug, Clone, Default)]
 pub struct TumblingTarget {
     params: TumbleParams,
-    out: GraspState,
+    out: Motion,
 }
 
 fn table() -> VariableTable<TumblingTarget> {
@@ -62,7 +63,7 @@ fn table() -> VariableTable<TumblingTarget> {
             .unit("m")
             .depends_on(&[])
             .describe("Grasp point position in the inertial frame"),
-        Var::real("grasp.orientation", |m: &M, i| m.out.orientation[i])
+        Var::real("grasp.orientation", |m: &M, i| m.out.wxyz()[i])
             .output()
             .array(4)
             .depends_on(&[])

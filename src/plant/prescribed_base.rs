@@ -9,7 +9,7 @@
 //! Same conventions as [`crate::dynamics::aba`]: inertial coordinates, spatial quantities about the
 //! inertial origin, ν = [v_com; ω_b; q̇], ν̇_b = [a_com; α_b].
 
-use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
 use crate::dynamics::kinematics::{base_motion, forward_velocities};
 use crate::dynamics::rnea::base_bias;
@@ -132,34 +132,4 @@ pub fn plant_mount_wrench(plant: &mut Plant, state: &PlantState, input: &PlantIn
     let gravity = plant.config.gravity;
     let f = force_on_arm(&mut plant.data, &state.nu(), &nu_dot, &gravity, &input.flange_wrench);
     Ok(mount_wrench(&plant.model, &plant.data, &f))
-}
-
-/// Pose, twist and acceleration of the base centre of mass, all inertial: the motion the
-/// facility's emulating robot imposes on the arm's base (`docs/model.md` §8).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BaseMotion {
-    pub position: Vector3<f64>,
-    pub orientation: UnitQuaternion<f64>,
-    pub velocity: Vector3<f64>,
-    pub angular_velocity: Vector3<f64>,
-    pub acceleration: Vector3<f64>,
-    pub angular_acceleration: Vector3<f64>,
-}
-
-impl BaseMotion {
-    /// At rest at `position` with attitude `orientation`.
-    pub fn at_rest(position: Vector3<f64>, orientation: UnitQuaternion<f64>) -> Self {
-        let z = Vector3::zeros();
-        BaseMotion { position, orientation, velocity: z, angular_velocity: z, acceleration: z, angular_acceleration: z }
-    }
-
-    /// ν_b = [v_com; ω_b].
-    pub fn twist(&self) -> Vector6<f64> {
-        spatial(self.velocity, self.angular_velocity)
-    }
-
-    /// ν̇_b = [a_com; α_b].
-    pub fn twist_rate(&self) -> Vector6<f64> {
-        spatial(self.acceleration, self.angular_acceleration)
-    }
 }

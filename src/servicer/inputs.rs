@@ -4,33 +4,94 @@
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
-use crate::control::trajectory::{MotionInputs, TargetInputs, TargetSample};
 use crate::control::unit_quaternion_from_wxyz;
 use crate::dynamics::kinematics::{flange_pose, forward_kinematics};
+use crate::dynamics::motion::Motion;
 use crate::error::{Error, Result};
-use crate::plant::prescribed_base::BaseMotion;
 use crate::robot::{Data, Model, Vector7};
 
 /// Inputs of the closed loop, held between calls to [`super::Servicer::advance`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ServicerInputs {
-    pub target: TargetInputs,
+    /// `target.*`: the target with `trajectory = 0`.
+    pub target: MotionInputs,
     /// `tauCommand` (N·m), used by controller 0.
     pub tau_command: Vector7,
     /// `Fe` = [force; torque about the flange origin] applied to the flange (inertial).
     pub fe: Vector6<f64>,
     /// `baseMotion.*`: the base motion with a prescribed base (`baseMode = 1`, `docs/model.md` §8).
-    pub base_motion: BaseMotionInputs,
+    pub base_motion: MotionInputs,
 }
 
-/// The `baseMotion.*` inputs as set (components as the importer gave them; default: at rest at
-/// the origin with identity attitude, the initial base of the free-floating model).
-pub type BaseMotionInputs = MotionInputs;
+/// A pose, twist and acceleration as the importer set it, component by component (`target.*`,
+/// `baseMotion.*` of docs/model.md §5): kept as set, because an importer may set a quaternion
+/// one component at a time and a saved FMU state holds exactly what was set. The orientation is
+/// (w, x, y, z) and need not be normalized; [`MotionInputs::to_motion`] checks and converts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotionInputs {
+    /// Position, m.
+    pub position: [f64; 3],
+    /// Orientation (w, x, y, z).
+    pub orientation: [f64; 4],
+    /// Velocity, m/s.
+    pub velocity: [f64; 3],
+    /// Angular velocity, rad/s.
+    pub angular_velocity: [f64; 3],
+    /// Acceleration, m/s².
+    pub acceleration: [f64; 3],
+    /// Angular acceleration, rad/s².
+    pub angular_acceleration: [f64; 3],
+}
+
+/// The FMI names of one group of motion inputs, in the order of the fields: the errors of
+/// [`MotionInputs::to_motion`] name the offending input.
+pub type InputNames = [&'static str; 6];
+
+/// The names of the `target.*` inputs.
+pub const TARGET_NAMES: InputNames = [
+    "target.position",
+    "target.orientation",
+    "target.velocity",
+    "target.angularVelocity",
+    "target.acceleration",
+    "target.angularAcceleration",
+];
+
+/// The names of the `baseMotion.*` inputs.
+pub const BASE_MOTION_NAMES: InputNames = [
+    "baseMotion.position",
+    "baseMotion.orientation",
+    "baseMotion.velocity",
+    "baseMotion.angularVelocity",
+    "baseMotion.acceleration",
+    "baseMotion.angularAcceleration",
+];
+
+impl Default for MotionInputs {
+    /// At rest at the origin with identity orientation (1, 0, 0, 0): for `baseMotion.*`, the
+    /// initial base of the free-floating model.
+    fn default() -> Self {
+        MotionInputs::from_motion(&Motion::default())
+    }
+}
 
 impl MotionInputs {
-    /// As the `baseMotion.*` inputs: validates (finite; orientation normalizable) and converts,
-    /// naming the offending input.
-    pub fn to_motion(&self) -> Result<BaseMotion> {
+    /// The inputs that reproduce `m` (e.g. start values from the initial flange pose).
+    pub fn from_motion(m: &Motion) -> Self {
+        let a = |v: &Vector3<f64>| [v.x, v.y, v.z];
+        MotionInputs {
+            position: a(&m.position),
+            orientation: m.wxyz(),
+            velocity: a(&m.velocity),
+            angular_velocity: a(&m.angular_velocity),
+            acceleration: a(&m.acceleration),
+            angular_acceleration: a(&m.angular_acceleration),
+        }
+    }
+
+    /// Validates (all finite; orientation normalizable) and converts, with a normalized
+    /// orientation; an error names the offending input of `names`.
+    pub fn to_motion(&self, names: &InputNames) -> Result<Motion> {
         let v = |name: &'static str, c: &[f64; 3]| -> Result<Vector3<f64>> {
             for (i, &value) in c.iter().enumerate() {
                 if !value.is_finite() {
@@ -41,14 +102,14 @@ impl MotionInputs {
         };
         let [w, x, y, z] = self.orientation;
         let orientation = unit_quaternion_from_wxyz(self.orientation)
-            .map_err(|e| Error::invalid("baseMotion.orientation", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
-        Ok(BaseMotion {
-            position: v("baseMotion.position", &self.position)?,
+            .map_err(|e| Error::invalid(names[1], format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+        Ok(Motion {
+            position: v(names[0], &self.position)?,
             orientation,
-            velocity: v("baseMotion.velocity", &self.velocity)?,
-            angular_velocity: v("baseMotion.angularVelocity", &self.angular_velocity)?,
-            acceleration: v("baseMotion.acceleration", &self.acceleration)?,
-            angular_acceleration: v("baseMotion.angularAcceleration", &self.angular_acceleration)?,
+            velocity: v(names[2], &self.velocity)?,
+            angular_velocity: v(names[3], &self.angular_velocity)?,
+            acceleration: v(names[4], &self.acceleration)?,
+            angular_acceleration: v(names[5], &self.angular_acceleration)?,
         })
     }
 }
@@ -57,10 +118,10 @@ impl ServicerInputs {
     /// The start values: a target at rest at `pose`, zero torque and wrench.
     pub fn at_rest(position: Vector3<f64>, orientation: UnitQuaternion<f64>) -> Self {
         ServicerInputs {
-            target: TargetInputs::from_sample(&TargetSample::at_rest(position, orientation)),
+            target: MotionInputs::from_motion(&Motion::at_rest(position, orientation)),
             tau_command: Vector7::zeros(),
             fe: Vector6::zeros(),
-            base_motion: BaseMotionInputs::default(),
+            base_motion: MotionInputs::default(),
         }
     }
 }
@@ -71,4 +132,72 @@ pub fn initial_flange_pose(model: &Model, q0: &Vector7) -> (Vector3<f64>, UnitQu
     forward_kinematics(model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), q0);
     let pose = flange_pose(&data);
     (pose.translation.vector, pose.rotation)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector4;
+
+    fn inputs() -> MotionInputs {
+        MotionInputs {
+            position: [0.1, 0.2, 0.3],
+            orientation: [0.0, 0.0, 2.0, 0.0],
+            velocity: [1.0, 2.0, 3.0],
+            angular_velocity: [4.0, 5.0, 6.0],
+            acceleration: [7.0, 8.0, 9.0],
+            angular_acceleration: [10.0, 11.0, 12.0],
+        }
+    }
+
+    #[test]
+    fn to_motion_normalizes_and_keeps_the_rest() {
+        let m = inputs().to_motion(&TARGET_NAMES).unwrap();
+        assert_eq!(m.orientation.coords, Vector4::new(0.0, 1.0, 0.0, 0.0)); // [i j k w]
+        assert_eq!(m.position, Vector3::new(0.1, 0.2, 0.3));
+        assert_eq!(m.twist(), Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0));
+        assert_eq!(m.twist_rate(), Vector6::new(7.0, 8.0, 9.0, 10.0, 11.0, 12.0));
+        // q and −q are the same rotation.
+        let m = MotionInputs { orientation: [-3.0, 0.0, 0.0, -4.0], ..inputs() }.to_motion(&TARGET_NAMES).unwrap();
+        assert!((m.orientation.w + 0.6).abs() < 1e-15 && (m.orientation.k + 0.8).abs() < 1e-15);
+    }
+
+    #[test]
+    fn to_motion_names_the_offending_input() {
+        let mut i = inputs();
+        i.angular_acceleration[1] = f64::NAN;
+        for names in [&TARGET_NAMES, &BASE_MOTION_NAMES] {
+            match i.to_motion(names) {
+                Err(Error::NonFiniteInput { name, index, value }) => {
+                    assert_eq!((name, index), (names[5], 2));
+                    assert!(value.is_nan());
+                }
+                other => panic!("{other:?}"),
+            }
+        }
+        assert_eq!(BASE_MOTION_NAMES[5], "baseMotion.angularAcceleration");
+        let zero = MotionInputs { orientation: [0.0; 4], ..inputs() };
+        for names in [&TARGET_NAMES, &BASE_MOTION_NAMES] {
+            let e = zero.to_motion(names).unwrap_err();
+            assert!(matches!(&e, Error::InvalidValue { name, .. } if name == names[1]), "{e}");
+            assert!(e.to_string().contains("quaternion"), "{e}");
+        }
+    }
+
+    #[test]
+    fn inputs_round_trip_through_motions() {
+        let m = Motion {
+            position: Vector3::new(0.3, -0.1, 1.6),
+            orientation: UnitQuaternion::from_euler_angles(0.7, -0.4, 1.2),
+            velocity: Vector3::new(0.01, 0.02, -0.03),
+            angular_velocity: Vector3::new(0.0, -0.2, 0.0),
+            acceleration: Vector3::new(0.1, 0.0, 0.2),
+            angular_acceleration: Vector3::new(0.0, 0.05, 0.0),
+        };
+        let back = MotionInputs::from_motion(&m).to_motion(&BASE_MOTION_NAMES).unwrap();
+        assert_eq!(back.position, m.position);
+        assert!((back.orientation.coords - m.orientation.coords).norm() < 1e-15);
+        assert_eq!((back.twist(), back.twist_rate()), (m.twist(), m.twist_rate()));
+        assert_eq!(MotionInputs::default().to_motion(&TARGET_NAMES).unwrap(), Motion::default());
+    }
 }

@@ -29,7 +29,7 @@ mod outputs;
 mod parameters;
 mod snapshot;
 
-pub use inputs::{initial_flange_pose, BaseMotionInputs, ServicerInputs};
+pub use inputs::{initial_flange_pose, InputNames, MotionInputs, ServicerInputs, BASE_MOTION_NAMES, TARGET_NAMES};
 pub use outputs::Outputs;
 pub use parameters::{
     ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE,
@@ -38,7 +38,7 @@ pub use parameters::{
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
-use crate::control::trajectory::{ReferenceTrajectory, TargetSample};
+use crate::control::trajectory::ReferenceTrajectory;
 use crate::control::{
     drift_acceleration, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
     wrench_acceleration, ControlContext, ControlLaw, OperationalSpace,
@@ -46,6 +46,7 @@ use crate::control::{
 use crate::dynamics::crba::crba;
 use crate::dynamics::jacobian::flange_jacobian;
 use crate::dynamics::kinematics::{flange_pose, flange_twist};
+use crate::dynamics::motion::Motion;
 use crate::dynamics::reduced::reduced_dynamics;
 use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
@@ -62,7 +63,7 @@ struct ControlSample {
     /// Motor torque τ_m.
     torque: Vector7,
     /// The target it tracked.
-    target: TargetSample,
+    target: Motion,
     /// The base acceleration ν̇_b sampled with a prescribed base (zero when free floating),
     /// held like the torque (`docs/model.md` §8).
     base_acceleration: Vector6<f64>,
@@ -167,7 +168,7 @@ impl Servicer {
             .with_first_stage(first_stage)
             .with_friction(params.friction)?
             .with_base(params.base);
-        let target = TargetSample::at_rest(p0, r0);
+        let target = Motion::at_rest(p0, r0);
         let mut grid = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0);
         match (params.base, params.flexible_joints) {
             // docs/model.md §8: on a held base the arm starts at rest in 1 g, its springs carrying
@@ -427,11 +428,11 @@ impl Servicer {
             ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => {}
         }
         match self.params.trajectory {
-            TrajectoryMode::Inputs => self.inputs.target.to_sample().map(|_| ())?,
+            TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_NAMES).map(|_| ())?,
             TrajectoryMode::BuiltIn => {}
         }
         match self.params.base {
-            BaseMode::Prescribed => self.inputs.base_motion.to_motion().map(|_| ())?,
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_NAMES).map(|_| ())?,
             BaseMode::FreeFloating => {}
         }
         Ok(())
@@ -445,7 +446,7 @@ impl Servicer {
         match self.params.base {
             BaseMode::FreeFloating => Ok(*s),
             BaseMode::Prescribed => {
-                let m = self.inputs.base_motion.to_motion()?;
+                let m = self.inputs.base_motion.to_motion(&BASE_MOTION_NAMES)?;
                 let mut out = *s;
                 out.set_base(&m.position, &m.orientation, &m.twist());
                 if self.state.grid_index == 0 && self.params.flexible_joints {
@@ -464,10 +465,10 @@ impl Servicer {
     }
 
     /// The target at time t: the built-in manoeuvre, or the inputs.
-    fn target_at(&self, t: f64) -> Result<TargetSample> {
+    fn target_at(&self, t: f64) -> Result<Motion> {
         match self.params.trajectory {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t),
-            TrajectoryMode::Inputs => self.inputs.target.to_sample(),
+            TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_NAMES),
         }
     }
 
@@ -480,7 +481,7 @@ impl Servicer {
         let s = self.sampled_state(&grid)?;
         let base_acceleration = match self.params.base {
             BaseMode::FreeFloating => Vector6::zeros(),
-            BaseMode::Prescribed => self.inputs.base_motion.to_motion()?.twist_rate(),
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_NAMES)?.twist_rate(),
         };
         // docs/model.md §8: on a prescribed base the Cartesian laws add g(q) for the arm on the
         // current base attitude (RNEA), scaled by gravityCompensation.
@@ -526,7 +527,7 @@ impl Servicer {
     fn with_control_context(
         &mut self,
         s: &PlantState,
-        target: &TargetSample,
+        target: &Motion,
         feedforward: bool,
         law: impl FnOnce(&ControlContext<'_>) -> Vector7,
     ) -> Result<(Vector7, Matrix6x7)> {

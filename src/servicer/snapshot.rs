@@ -3,11 +3,11 @@
 //! (every parameter and input as set, then this part) is the FMU's (`fmi2GetFMUstate`,
 //! `fmi2SerializeFMUstate`), which Rust users get from the generic FMU instance.
 
-use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
+use nalgebra::Vector6;
 
 use super::{ControlSample, LoopState, Servicer};
 use crate::codec::{checksum, StateReader, StateWriter};
-use crate::control::trajectory::TargetSample;
+use crate::dynamics::motion::{read_motion, write_motion};
 use crate::error::{Error, Result};
 use crate::plant::{PlantState, StateVector};
 use crate::robot::{Body, Model, Vector7};
@@ -32,44 +32,6 @@ fn model_fingerprint(model: &Model) -> u64 {
     checksum(&w.into_bytes())
 }
 
-fn write_target(w: &mut StateWriter, t: &TargetSample) {
-    let TargetSample { position, orientation, velocity, angular_velocity, acceleration, angular_acceleration } = t;
-    w.f64s(position.as_slice());
-    w.f64s(&[orientation.w, orientation.i, orientation.j, orientation.k]);
-    for v in [velocity, angular_velocity, acceleration, angular_acceleration] {
-        w.f64s(v.as_slice());
-    }
-}
-
-fn read_target(r: &mut StateReader<'_>) -> Result<TargetSample> {
-    let position = read_vec3(r)?;
-    let mut q = [0.0; 4];
-    r.f64s_into(&mut q).map_err(bad)?;
-    let (velocity, angular_velocity) = (read_vec3(r)?, read_vec3(r)?);
-    let (acceleration, angular_acceleration) = (read_vec3(r)?, read_vec3(r)?);
-    let quaternion = Quaternion::new(q[0], q[1], q[2], q[3]);
-    let all = position.iter().chain(&q).chain(velocity.iter()).chain(angular_velocity.iter());
-    if !all.chain(acceleration.iter()).chain(angular_acceleration.iter()).all(|v| v.is_finite())
-        || (quaternion.norm() - 1.0).abs() > 1e-9
-    {
-        return Err(bad("the held target is not finite or its orientation is not a unit quaternion"));
-    }
-    Ok(TargetSample {
-        position,
-        orientation: UnitQuaternion::new_unchecked(quaternion),
-        velocity,
-        angular_velocity,
-        acceleration,
-        angular_acceleration,
-    })
-}
-
-fn read_vec3(r: &mut StateReader<'_>) -> Result<Vector3<f64>> {
-    let mut v = Vector3::zeros();
-    r.f64s_into(v.as_mut_slice()).map_err(bad)?;
-    Ok(v)
-}
-
 impl Servicer {
     /// Appends the loop's dynamic part: what the parameters and inputs do not determine.
     pub fn save_loop(&self, w: &mut StateWriter) {
@@ -87,7 +49,7 @@ impl Servicer {
         w.u64(*grid_index);
         w.f64(*time);
         w.f64s(torque.as_slice());
-        write_target(w, target);
+        write_motion(w, target);
         w.f64s(base_acceleration.as_slice());
         w.f64s(held_fe.as_slice());
         w.u64(*sampled_index);
@@ -107,7 +69,7 @@ impl Servicer {
         let time = r.f64().map_err(bad)?;
         let mut torque = Vector7::zeros();
         r.f64s_into(torque.as_mut_slice()).map_err(bad)?;
-        let target = read_target(r)?;
+        let target = read_motion(r)?;
         let mut base_acceleration = Vector6::zeros();
         r.f64s_into(base_acceleration.as_mut_slice()).map_err(bad)?;
         let mut held_fe = Vector6::zeros();

@@ -16,6 +16,8 @@
 
 use nalgebra::{Unit, UnitQuaternion, Vector3};
 
+use crate::dynamics::motion::Motion;
+
 /// Parameters of the tumbling target.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TumbleParams {
@@ -31,18 +33,6 @@ pub struct TumbleParams {
     pub center: [f64; 3],
     /// Grasp point in the target body frame, from the centre (m).
     pub grasp_offset: [f64; 3],
-}
-
-/// Pose, twist and acceleration of the grasp point, all in the inertial frame.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct GraspState {
-    pub position: [f64; 3],
-    /// Scalar first (w, x, y, z).
-    pub orientation: [f64; 4],
-    pub velocity: [f64; 3],
-    pub angular_velocity: [f64; 3],
-    pub acceleration: [f64; 3],
-    pub angular_acceleration: [f64; 3],
 }
 
 /// Why the parameters do not define a motion.
@@ -72,8 +62,8 @@ impl TumbleParams {
         Ok(())
     }
 
-    /// The grasp point's state at time `t` (s).
-    pub fn grasp_state(&self, t: f64) -> Result<GraspState, TumbleError> {
+    /// The grasp point's pose, twist and acceleration at time `t` (s), all inertial.
+    pub fn grasp_state(&self, t: f64) -> Result<Motion, TumbleError> {
         self.validate()?;
         let a_t = unit_axis(self.tumble_axis).ok_or(TumbleError::ZeroTumbleAxis(self.tumble_axis))?;
         let q_t = UnitQuaternion::from_axis_angle(&a_t, self.tumble_rate * t);
@@ -89,26 +79,17 @@ impl TumbleParams {
         let p = Vector3::from(self.center) + r;
         let v = w.cross(&r);
         let acc = alpha.cross(&r) + w.cross(&v);
-        let c = q.quaternion().coords; // [x, y, z, w]
-        let state = GraspState {
-            position: p.into(),
-            orientation: [c[3], c[0], c[1], c[2]],
-            velocity: v.into(),
-            angular_velocity: w.into(),
-            acceleration: acc.into(),
-            angular_acceleration: alpha.into(),
+        let state = Motion {
+            position: p,
+            orientation: q,
+            velocity: v,
+            angular_velocity: w,
+            acceleration: acc,
+            angular_acceleration: alpha,
         };
         // Values in range can still overflow (ω² r): NaN and ±inf never leave unnoticed.
-        let fields: [(&'static str, &[f64]); 6] = [
-            ("position", &state.position),
-            ("orientation", &state.orientation),
-            ("velocity", &state.velocity),
-            ("angular velocity", &state.angular_velocity),
-            ("acceleration", &state.acceleration),
-            ("angular acceleration", &state.angular_acceleration),
-        ];
-        match fields.iter().find(|(_, v)| !v.iter().all(|x| x.is_finite())) {
-            Some((name, _)) => Err(TumbleError::NonFiniteOutput(name, t)),
+        match state.first_non_finite() {
+            Some(name) => Err(TumbleError::NonFiniteOutput(name, t)),
             None => Ok(state),
         }
     }
@@ -176,7 +157,7 @@ mod tests {
                     s.angular_acceleration[i]
                 );
             }
-            let w = omega_from_quaternions(m.orientation, pl.orientation, h);
+            let w = omega_from_quaternions(m.wxyz(), pl.wxyz(), h);
             for i in 0..3 {
                 assert!(
                     (w[i] - s.angular_velocity[i]).abs() < 1e-8,
@@ -185,7 +166,7 @@ mod tests {
                     s.angular_velocity[i]
                 );
             }
-            let n: f64 = s.orientation.iter().map(|x| x * x).sum();
+            let n: f64 = s.wxyz().iter().map(|x| x * x).sum();
             assert!((n - 1.0).abs() < 1e-14);
         }
         // the spin makes the angular acceleration non-zero, so the test above is not vacuous
@@ -197,18 +178,19 @@ mod tests {
     fn default_tumbles_at_two_degrees_per_second_about_its_axis() {
         let p = TumbleParams::default();
         let s0 = p.grasp_state(0.0).unwrap();
-        assert_eq!(s0.orientation, [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(s0.wxyz(), [1.0, 0.0, 0.0, 0.0]);
         for i in 0..3 {
             assert!((s0.position[i] - [0.1, 0.0, 1.6][i]).abs() < 1e-15);
         }
         let s = p.grasp_state(90.0).unwrap(); // 180°
-        assert!(s.orientation[0].abs() < 1e-15, "w after 180°: {}", s.orientation[0]);
-        assert!((s.orientation[2] - 0.6).abs() < 1e-15 && (s.orientation[3] - 0.8).abs() < 1e-15);
+        let [qw, _, qy, qz] = s.wxyz();
+        assert!(qw.abs() < 1e-15, "w after 180°: {qw}");
+        assert!((qy - 0.6).abs() < 1e-15 && (qz - 0.8).abs() < 1e-15);
         let w = (s.angular_velocity.iter().map(|x| x * x).sum::<f64>()).sqrt();
         assert!((w - 2.0_f64.to_radians()).abs() < 1e-16);
-        assert_eq!(s.angular_acceleration, [0.0; 3]);
+        assert_eq!(s.angular_acceleration, Vector3::zeros());
         // distance from the centre is preserved
-        let d = |g: &GraspState| ((0..3).map(|i| (g.position[i] - p.center[i]).powi(2)).sum::<f64>()).sqrt();
+        let d = |g: &Motion| ((0..3).map(|i| (g.position[i] - p.center[i]).powi(2)).sum::<f64>()).sqrt();
         assert!((d(&s) - d(&s0)).abs() < 1e-15);
     }
 
