@@ -16,7 +16,7 @@ use crate::fmu::{
     StateWriter, Var, VariableTable,
 };
 use crate::robot::Model;
-use crate::servicer::{Outputs, Servicer, ServicerInputs, ServicerParameters};
+use crate::servicer::{Outputs, Servicer, ServicerInputs, ServicerParameters, BASE_MOTION_NAMES, TARGET_NAMES};
 
 mod inputs;
 mod parameters;
@@ -49,22 +49,10 @@ pub struct ServicerFmu {
 /// union over the modes: `tau` reads the targets with controllers 1 and 2, `tauCommand` with
 /// controller 0, `Fe` with controller 2, the base motion with a prescribed base; `tauJoint` is
 /// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration).
-const ALL_INPUTS: &[&str] = &[
-    "target.position",
-    "target.orientation",
-    "target.velocity",
-    "target.angularVelocity",
-    "target.acceleration",
-    "target.angularAcceleration",
-    "tauCommand",
-    "Fe",
-    "baseMotion.position",
-    "baseMotion.orientation",
-    "baseMotion.velocity",
-    "baseMotion.angularVelocity",
-    "baseMotion.acceleration",
-    "baseMotion.angularAcceleration",
-];
+const ALL_INPUTS: &[&str] = &{
+    let (t, b) = (TARGET_NAMES, BASE_MOTION_NAMES);
+    [t[0], t[1], t[2], t[3], t[4], t[5], "tauCommand", "Fe", b[0], b[1], b[2], b[3], b[4], b[5]]
+};
 
 fn wxyz(q: &UnitQuaternion<f64>, i: usize) -> f64 {
     [q.w, q.i, q.j, q.k][i]
