@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Linker of the win64 FMU binary (set by fmu-build as CARGO_TARGET_<triple>_LINKER).
+# rustc hands the MinGW linker a module-definition file (`*.def`) that exports every #[no_mangle]
+# symbol of the crate graph, fmi-sys' `callback_log` included; GNU ld has no version scripts for PE
+# and its --exclude-symbols only applies to automatic exports. So this keeps, in a copy of that
+# file, the EXPORTS header and the fmi2* names only (the same rule as exports.map on Linux), then
+# links with the mingw-w64 gcc. libgcc and winpthread are linked statically (-static-libgcc and
+# the crt-static target feature set by fmu-build), so the DLL needs only system DLLs.
+set -euo pipefail
+args=()
+for a in "$@"; do
+  if [[ "$a" == *.def && -f "$a" ]]; then
+    filtered="${a%.def}.fmi2-only.def"
+    awk 'toupper($1) == "EXPORTS" || $1 ~ /^fmi2/ || /^[ \t]*;/ || NF == 0 || toupper($1) == "LIBRARY"' "$a" > "$filtered"
+    if ! grep -q '^[[:space:]]*fmi2' "$filtered"; then
+      echo "win64 linker: no fmi2* export left in $a" >&2; exit 1
+    fi
+    args+=("$filtered")
+  else
+    args+=("$a")
+  fi
+done
+exec x86_64-w64-mingw32-gcc -static-libgcc "${args[@]}"
