@@ -8,3 +8,9 @@ if compgen -G "tests/python/test_*.py" >/dev/null; then
   cargo run --release -p fmu-build
   .venv/bin/python -m pytest -q -rs tests/python  # -rs: every skipped test says why
 fi
+# The three-platform FMU (docs/platforms.md): win64 under Wine, linux-aarch64 under QEMU, each
+# compared with linux64. Only on request: the cross builds take many minutes.
+if [ "${FFS_PLATFORMS:-0}" = 1 ]; then
+  bash scripts/setup-platforms.sh
+  cargo test --release -p fmu-build --test platforms -- --ignored --nocapture --test-threads 1
+fi

@@ -1,5 +1,7 @@
 //! Packaging of the FMUs: one `.fmu` (a zip) per model of `free_floating_servicer::models::MODELS`,
-//! all holding the same shared library under `binaries/linux64/<modelIdentifier>.so`.
+//! all holding the same shared library under `binaries/linux64/<modelIdentifier>.so`, and with
+//! `--platforms` the win64 DLL and the linux-aarch64 library beside it ([`Platform`],
+//! docs/platforms.md).
 //!
 //! Reproducible: entries sorted by name, a fixed timestamp (1980-01-01 00:00), fixed
 //! permissions and compression level, no extra fields. The same inputs give the same bytes.
@@ -19,12 +21,108 @@ pub struct Entry {
     pub executable: bool,
 }
 
-/// The platform folder of `binaries/` for this build.
+/// The platform folder of `binaries/` for the default build.
 pub const PLATFORM: &str = "linux64";
 
+/// A platform the FMU can carry a binary for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Platform {
+    /// x86_64 Linux, built by the default (rustup) toolchain.
+    Linux64,
+    /// x86_64 Windows, cross-built with Debian's rustc-web and mingw-w64.
+    Win64,
+    /// aarch64 Linux, cross-built with Debian's rustc-web and gcc-aarch64-linux-gnu.
+    LinuxAarch64,
+}
+
+impl Platform {
+    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::LinuxAarch64];
+
+    /// The name on the command line (`--platforms linux64,win64,linux-aarch64`).
+    pub fn cli_name(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+            Platform::LinuxAarch64 => "linux-aarch64",
+        }
+    }
+
+    /// The folder under `binaries/`: the FMI 2.0 names `linux64` and `win64`; FMI 2.0 names no
+    /// aarch64 platform, so that one is the FMI 3.0 platform tuple `aarch64-linux`, which FMI 2.0.4
+    /// importers accept (docs/platforms.md says which importer looks where).
+    pub fn folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+            Platform::LinuxAarch64 => "aarch64-linux",
+        }
+    }
+
+    /// The file name ending of the shared library.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Platform::Win64 => "dll",
+            Platform::Linux64 | Platform::LinuxAarch64 => "so",
+        }
+    }
+
+    /// The Rust target the binary is built for. win64 is `x86_64-win7-windows-gnu`: its std draws
+    /// random numbers through advapi32's RtlGenRandom, which every Windows since 7 and stock Wine
+    /// have, where `x86_64-pc-windows-gnu`'s std imports `ProcessPrng` from bcryptprimitives.dll
+    /// (Windows 10 and later; Wine 8.0 cannot load the DLL). So the DLL that is shipped is the one
+    /// tested here.
+    pub fn rust_target(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-unknown-linux-gnu",
+            Platform::Win64 => "x86_64-win7-windows-gnu",
+            Platform::LinuxAarch64 => "aarch64-unknown-linux-gnu",
+        }
+    }
+
+    /// The file cargo writes for the cdylib of this crate on this platform.
+    pub fn built_file_name(self) -> &'static str {
+        match self {
+            Platform::Win64 => "free_floating_servicer.dll",
+            Platform::Linux64 | Platform::LinuxAarch64 => "libfree_floating_servicer.so",
+        }
+    }
+
+    /// `binaries/<folder>/<modelIdentifier>.<ext>`
+    pub fn binary_path(self, model_identifier: &str) -> String {
+        format!("binaries/{}/{model_identifier}.{}", self.folder(), self.extension())
+    }
+}
+
+/// `linux64,win64,linux-aarch64` → the platforms, sorted, each once. linux64 must be among them
+/// (the FMU's tests and the main job run it).
+pub fn parse_platforms(list: &str) -> Result<Vec<Platform>, String> {
+    let mut out = Vec::new();
+    for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        let p = Platform::ALL.into_iter().find(|p| p.cli_name() == name || p.folder() == name).ok_or_else(|| {
+            format!(
+                "unknown platform {name:?}; expected a comma-separated list of {}",
+                Platform::ALL.map(Platform::cli_name).join(", ")
+            )
+        })?;
+        if !out.contains(&p) {
+            out.push(p);
+        }
+    }
+    if !out.contains(&Platform::Linux64) {
+        return Err(format!("--platforms {list:?} must include linux64"));
+    }
+    out.sort();
+    Ok(out)
+}
+
 /// Everything that goes into the .fmu of `model`: modelDescription.xml (the checked-in file,
-/// which must equal what the table generates), the binary, and the model's resources.
+/// which must equal what the table generates), the linux64 binary, and the model's resources.
 pub fn stage(model: &ModelEntry, repo: &Path, shared_library: &[u8]) -> Result<Vec<Entry>, String> {
+    stage_platforms(model, repo, &[(Platform::Linux64, shared_library)])
+}
+
+/// As [`stage`], with one binary per platform.
+pub fn stage_platforms(model: &ModelEntry, repo: &Path, binaries: &[(Platform, &[u8])]) -> Result<Vec<Entry>, String> {
     let meta = (model.meta)();
     let id = meta.info.name;
     let md_path = repo.join(model.model_description_path);
@@ -35,10 +133,10 @@ pub fn stage(model: &ModelEntry, repo: &Path, shared_library: &[u8]) -> Result<V
             md_path.display()
         ));
     }
-    let mut entries = vec![
-        Entry { path: "modelDescription.xml".into(), bytes: md.into_bytes(), executable: false },
-        Entry { path: format!("binaries/{PLATFORM}/{id}.so"), bytes: shared_library.to_vec(), executable: true },
-    ];
+    let mut entries = vec![Entry { path: "modelDescription.xml".into(), bytes: md.into_bytes(), executable: false }];
+    for (platform, bytes) in binaries {
+        entries.push(Entry { path: platform.binary_path(id), bytes: bytes.to_vec(), executable: true });
+    }
     for r in model.resources {
         let p = repo.join("resources").join(r);
         let bytes = std::fs::read(&p).map_err(|e| format!("resource of {id}: {}: {e}", p.display()))?;
@@ -182,6 +280,28 @@ mod tests {
         std::fs::create_dir_all(&tmp).unwrap();
         let e = stage(&free_floating_servicer::models::MODELS[0], &tmp, b"").unwrap_err();
         assert!(e.contains("modelDescription.xml"), "{e}");
+    }
+
+    #[test]
+    fn platforms_parse_and_name_their_folders() {
+        assert_eq!(parse_platforms("linux64"), Ok(vec![Platform::Linux64]));
+        assert_eq!(parse_platforms("linux-aarch64, win64,linux64,win64"), Ok(Platform::ALL.to_vec()));
+        assert_eq!(parse_platforms("aarch64-linux,linux64"), Ok(vec![Platform::Linux64, Platform::LinuxAarch64]));
+        assert!(parse_platforms("win64").unwrap_err().contains("must include linux64"));
+        assert!(parse_platforms("linux64,darwin64").unwrap_err().contains("unknown platform \"darwin64\""));
+        let paths: Vec<String> = Platform::ALL.iter().map(|p| p.binary_path("M")).collect();
+        assert_eq!(paths, ["binaries/linux64/M.so", "binaries/win64/M.dll", "binaries/aarch64-linux/M.so"]);
+        let repo = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let m = &free_floating_servicer::models::MODELS[0];
+        let bins: Vec<(Platform, &[u8])> = Platform::ALL.iter().map(|&p| (p, &b"bin"[..])).collect();
+        let entries = stage_platforms(m, repo, &bins).unwrap();
+        let one = stage(m, repo, b"bin").unwrap();
+        // the same modelDescription.xml and resources, two more binaries
+        assert_eq!(entries.len(), one.len() + 2);
+        assert_eq!(entries[0], one[0]);
+        for p in Platform::ALL {
+            assert!(entries.iter().any(|e| e.path == p.binary_path(m.name()) && e.executable), "{p:?}");
+        }
     }
 
     #[test]

@@ -14,10 +14,34 @@
  * error), and several instances alive at once, interleaved and freed out of order; frees
  * everything and dlcloses. Meant to run under valgrind memcheck. Exit code 0 if every check
  * passed.
+ *
+ * Platform trace (docs/platforms.md): abi_check --trace LIB PLAN [STATE_IN]
+ * runs every model of PLAN (written by build/tests/platforms.rs) through instantiate →
+ * initialize → steps with inputs → get/set FMU state → serialize / deserialize → reset → free,
+ * and prints every status and every output as the hex of its bits, so that the traces of the
+ * linux64, win64 (Wine) and linux-aarch64 (QEMU) builds of this same file can be compared byte
+ * for byte. With STATE_IN (the serialized states another platform printed) it also restores
+ * those and continues from them. The same source compiles with gcc, x86_64-w64-mingw32-gcc and
+ * aarch64-linux-gnu-gcc (LoadLibrary/GetProcAddress on Windows).
  */
+#ifdef _WIN32
+#include <windows.h>
+typedef HMODULE LibHandle;
+#define LIB_OPEN(path) LoadLibraryA(path)
+#define LIB_SYM(lib, name) ((void *)GetProcAddress((lib), (name)))
+#define LIB_CLOSE(lib) FreeLibrary(lib)
+#define LIB_ERROR() "LoadLibrary failed"
+#else
 #include <dlfcn.h>
+typedef void *LibHandle;
+#define LIB_OPEN(path) dlopen((path), RTLD_NOW | RTLD_LOCAL)
+#define LIB_SYM(lib, name) dlsym((lib), (name))
+#define LIB_CLOSE(lib) dlclose(lib)
+#define LIB_ERROR() dlerror()
+#endif
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -106,7 +130,7 @@ typedef struct {
     fmi2GetStringStatusTYPE *GetStringStatus;
 } Api;
 
-static int failures = 0, checks = 0, errors_logged = 0;
+static int failures = 0, checks = 0, errors_logged = 0, warnings_logged = 0, quiet_logger = 0;
 
 #define CHECK(cond, ...)                                   \
     do {                                                   \
@@ -128,11 +152,13 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     vsnprintf(buf, sizeof buf, message, ap);
     va_end(ap);
     if (status >= fmi2Error) errors_logged++;
+    if (status == fmi2Warning) warnings_logged++;
+    if (quiet_logger && status < fmi2Warning) return;
     fprintf(stderr, "  [%s %s %d] %s\n", name ? name : "?", category ? category : "?", (int)status, buf);
 }
 
-static void *load(void *lib, const char *name) {
-    void *p = dlsym(lib, name);
+static void *load(LibHandle lib, const char *name) {
+    void *p = LIB_SYM(lib, name);
     CHECK(p != NULL, "dlsym(%s) failed", name);
     return p;
 }
@@ -251,7 +277,23 @@ static void lifecycle_loops(const Api *api, const Model *m, fmi2CallbackFunction
     }
 }
 
+static void load_api(LibHandle lib, Api *out) {
+    Api api;
+    LOAD(GetTypesPlatform); LOAD(GetVersion); LOAD(SetDebugLogging); LOAD(Instantiate); LOAD(FreeInstance);
+    LOAD(SetupExperiment); LOAD(EnterInitializationMode); LOAD(ExitInitializationMode); LOAD(Terminate);
+    LOAD(Reset); LOAD(GetReal); LOAD(GetInteger); LOAD(GetBoolean); LOAD(GetString); LOAD(SetReal);
+    LOAD(SetInteger); LOAD(SetBoolean); LOAD(SetString); LOAD(GetFMUstate); LOAD(SetFMUstate);
+    LOAD(FreeFMUstate); LOAD(SerializedFMUstateSize); LOAD(SerializeFMUstate); LOAD(DeSerializeFMUstate);
+    LOAD(GetDirectionalDerivative); LOAD(SetRealInputDerivatives); LOAD(GetRealOutputDerivatives);
+    LOAD(DoStep); LOAD(CancelStep); LOAD(GetStatus); LOAD(GetRealStatus); LOAD(GetIntegerStatus);
+    LOAD(GetBooleanStatus); LOAD(GetStringStatus);
+    *out = api;
+}
+
+#include "platform_trace.h"
+
 int main(int argc, char **argv) {
+    if (argc >= 4 && strcmp(argv[1], "--trace") == 0) return platform_trace(argc - 2, argv + 2);
     if (argc != 6 && argc != 11) {
         fprintf(stderr,
                 "usage: %s LIB.so GUID RESOURCE_URI VR_POSITION1 VR_FIXED_PARAM "
@@ -263,20 +305,13 @@ int main(int argc, char **argv) {
     fmi2ValueReference vr_pos = (fmi2ValueReference)strtoul(argv[4], NULL, 10);
     fmi2ValueReference vr_fixed = (fmi2ValueReference)strtoul(argv[5], NULL, 10);
 
-    void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    LibHandle lib = LIB_OPEN(argv[1]);
     if (!lib) {
-        fprintf(stderr, "dlopen(%s): %s\n", argv[1], dlerror());
+        fprintf(stderr, "dlopen(%s): %s\n", argv[1], LIB_ERROR());
         return 1;
     }
     Api api;
-    LOAD(GetTypesPlatform); LOAD(GetVersion); LOAD(SetDebugLogging); LOAD(Instantiate); LOAD(FreeInstance);
-    LOAD(SetupExperiment); LOAD(EnterInitializationMode); LOAD(ExitInitializationMode); LOAD(Terminate);
-    LOAD(Reset); LOAD(GetReal); LOAD(GetInteger); LOAD(GetBoolean); LOAD(GetString); LOAD(SetReal);
-    LOAD(SetInteger); LOAD(SetBoolean); LOAD(SetString); LOAD(GetFMUstate); LOAD(SetFMUstate);
-    LOAD(FreeFMUstate); LOAD(SerializedFMUstateSize); LOAD(SerializeFMUstate); LOAD(DeSerializeFMUstate);
-    LOAD(GetDirectionalDerivative); LOAD(SetRealInputDerivatives); LOAD(GetRealOutputDerivatives);
-    LOAD(DoStep); LOAD(CancelStep); LOAD(GetStatus); LOAD(GetRealStatus); LOAD(GetIntegerStatus);
-    LOAD(GetBooleanStatus); LOAD(GetStringStatus);
+    load_api(lib, &api);
     if (failures) return 1;
 
     CHECK(strcmp(api.GetVersion(), fmi2Version) == 0, "version %s", api.GetVersion());
@@ -403,7 +438,7 @@ int main(int argc, char **argv) {
     }
     printf("abi_check: lifecycle loops on %d models\n", argc == 11 ? 2 : 1);
 
-    dlclose(lib);
+    LIB_CLOSE(lib);
     printf("abi_check: %d checks, %d failed\n", checks, failures);
     return failures ? 1 : 0;
 }
