@@ -7,15 +7,19 @@
 # links with the mingw-w64 gcc. libgcc and winpthread are linked statically (-static-libgcc and
 # the crt-static target feature set by fmu-build), so the DLL needs only system DLLs.
 set -euo pipefail
+# rustc passes the file as `-Wl,<dir>/list.def` (or, with other linker flavors, as a plain path).
 args=()
 for a in "$@"; do
-  if [[ "$a" == *.def && -f "$a" ]]; then
-    filtered="${a%.def}.fmi2-only.def"
-    awk 'toupper($1) == "EXPORTS" || $1 ~ /^fmi2/ || /^[ \t]*;/ || NF == 0 || toupper($1) == "LIBRARY"' "$a" > "$filtered"
-    if ! grep -q '^[[:space:]]*fmi2' "$filtered"; then
-      echo "win64 linker: no fmi2* export left in $a" >&2; exit 1
+  prefix=""; file="$a"
+  if [[ "$a" == -Wl,* ]]; then prefix="-Wl,"; file="${a#-Wl,}"; fi
+  if [[ "$file" == *.def && "$file" != *,* && -f "$file" ]]; then
+    filtered="${file%.def}.fmi2-only.def"
+    # names may be quoted ("fmi2DoStep"); keep the EXPORTS / LIBRARY lines and fmi2* names
+    awk '{ n = $1; gsub(/"/, "", n) } toupper(n) == "EXPORTS" || toupper(n) == "LIBRARY" || n ~ /^fmi2/' "$file" > "$filtered"
+    if ! grep -q '^[[:space:]]*"\{0,1\}fmi2' "$filtered"; then
+      echo "win64 linker: no fmi2* export left in $file, which reads:" >&2; head -20 "$file" >&2; exit 1
     fi
-    args+=("$filtered")
+    args+=("$prefix$filtered")
   else
     args+=("$a")
   fi

@@ -268,9 +268,10 @@ fn trace(p: Platform, model: &str, state_in: Option<&Path>) -> String {
 }
 
 /// The lines of a trace that must be the same on every platform, by kind: everything but the
-/// platform-specific resource URIs and the restoring of foreign states.
+/// platform-specific resource URIs, the restoring of foreign states and the count of checks
+/// (which both change).
 fn common_lines(t: &str) -> Vec<&str> {
-    t.lines().filter(|l| !l.contains(" uri ") && !l.contains(" foreign ")).collect()
+    t.lines().filter(|l| !l.contains(" uri ") && !l.contains(" foreign ") && !l.starts_with("trace: ")).collect()
 }
 
 /// Output rows `tag` of a trace: step index → (status, values).
@@ -463,4 +464,26 @@ fn pe_exports(objdump: &str) -> Vec<String> {
 
 fn pe_imports(objdump: &str) -> Vec<String> {
     objdump.lines().filter_map(|l| l.trim().strip_prefix("DLL Name:").map(|n| n.trim().to_string())).collect()
+}
+
+/// src/fmu/resource.rs's unit tests (both path styles) compiled by Debian's rustc for aarch64 and
+/// run under QEMU: the file has no dependencies, so `rustc --test` of it alone is enough. (For
+/// win64 there is no libtest: Debian ships no Windows std, and the DLL's build-std builds std
+/// only; under Wine the URI handling is exercised through fmi2Instantiate by the trace above.)
+#[test]
+#[ignore = "needs the cross toolchains: FFS_PLATFORMS=1 bash scripts/test.sh"]
+fn resource_unit_tests_under_qemu() {
+    let exe = target_dir().join("platforms").join("resource_tests_aarch64");
+    std::fs::create_dir_all(exe.parent().unwrap()).unwrap();
+    let built = run(Command::new("/usr/bin/rustc")
+        .args(["--test", "--edition", "2021", "-O", "--target", "aarch64-unknown-linux-gnu", "-C"])
+        .arg(format!("linker={}", repo().join("build/linkers/aarch64-linux-gnu.sh").display()))
+        .arg(repo().join("src/fmu/resource.rs"))
+        .arg("-o")
+        .arg(&exe));
+    assert!(built.status.success(), "{}", String::from_utf8_lossy(&built.stderr));
+    let out = run(runner(Platform::LinuxAarch64, &exe).arg("--test-threads=1"));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success() && stdout.contains("4 passed; 0 failed"), "{stdout}");
+    println!("resource.rs unit tests on linux-aarch64 (QEMU): {}", stdout.lines().find(|l| l.contains("passed")).unwrap());
 }
