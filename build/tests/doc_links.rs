@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 /// Files linked from here that another branch adds; missing they are accepted, present they
 /// are checked like any other. Remove an entry once its file is on this branch.
-const ADDED_ELSEWHERE: &[&str] = &["docs/platforms.md"];
+const ADDED_ELSEWHERE: &[&str] = &[];
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
