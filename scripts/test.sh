@@ -12,5 +12,5 @@ fi
 # compared with linux64. Only on request: the cross builds take many minutes.
 if [ "${FFS_PLATFORMS:-0}" = 1 ]; then
   bash scripts/setup-platforms.sh
-  cargo test --release -p fmu-build --test platforms -- --ignored --nocapture --test-threads 1
+  cargo test --release -p fmu-build --test platforms
 fi

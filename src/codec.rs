@@ -2,7 +2,7 @@
 //! and read back, with a bounds check on every read, by [`StateReader`], and the FNV-1a checksum.
 //!
 //! Owns: the primitives only. Every saved state is made of them: the FMU layer's envelope and
-//! variable values (`crate::fmu::state`) and the models' own parts (the servicer's loop, the
+//! variable values, and the models' own parts (the servicer's loop, the
 //! emulator's filter and delay line). Uses nothing of the crate, so the physics can save itself
 //! without knowing the FMI layer.
 

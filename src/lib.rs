@@ -29,6 +29,6 @@ pub mod robot;
 pub mod sampling;
 pub mod servicer;
 pub mod spatial;
-pub mod target;
+pub mod tumbling_target;
 
 pub use error::{Error, Result};

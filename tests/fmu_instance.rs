@@ -10,7 +10,7 @@ use free_floating_servicer::fmu::instance::{FmiState, Instance};
 use free_floating_servicer::fmu::ModelEntry;
 use free_floating_servicer::fmu::ModelError;
 use free_floating_servicer::models::MODELS;
-use free_floating_servicer::target::TumbleParams;
+use free_floating_servicer::tumbling_target::TumbleParams;
 
 fn entry() -> &'static ModelEntry {
     MODELS.iter().find(|m| m.name() == "TumblingTarget").expect("TumblingTarget is exported")

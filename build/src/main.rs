@@ -43,7 +43,8 @@ fn run() -> Result<(), String> {
         if a == "--regenerate" {
             regenerate = true;
         } else if a == "--platforms" {
-            platforms = parse_platforms(it.next().ok_or("--platforms needs a list, e.g. linux64,win64,linux-aarch64")?)?;
+            platforms =
+                parse_platforms(it.next().ok_or("--platforms needs a list, e.g. linux64,win64,linux-aarch64")?)?;
         } else if let Some(list) = a.strip_prefix("--platforms=") {
             platforms = parse_platforms(list)?;
         } else {
@@ -154,7 +155,8 @@ fn cross_build(repo: &Path, target: &Path, platform: Platform) -> Result<Vec<u8>
         }
     }
     eprintln!("fmu-build: /usr/bin/cargo build --release --lib --target {triple} (into {})", cross_dir.display());
-    let status = cmd.status().map_err(|e| format!("running /usr/bin/cargo (scripts/setup-platforms.sh installs it): {e}"))?;
+    let status =
+        cmd.status().map_err(|e| format!("running /usr/bin/cargo (scripts/setup-platforms.sh installs it): {e}"))?;
     if !status.success() {
         return Err(format!("cross build for {} ({triple}) failed: {status}", platform.cli_name()));
     }

@@ -3,9 +3,10 @@
 //! (tests/c/abi_check.c with tests/c/platform_trace.h), compiled natively, with mingw-w64 and for
 //! aarch64. Each platform's trace (every status, every output's bits, the serialized states) is
 //! compared with linux64's. These tests build the cross toolchain's binaries (minutes) and need the
-//! packages of scripts/setup-platforms.sh, so they are ignored by default and run with
-//! `FFS_PLATFORMS=1 bash scripts/test.sh` or
-//! `cargo test --release -p fmu-build --test platforms -- --ignored --nocapture --test-threads 1`.
+//! packages of scripts/setup-platforms.sh, so they run only with `FFS_PLATFORMS=1`
+//! (`FFS_PLATFORMS=1 bash scripts/test.sh`, or
+//! `FFS_PLATFORMS=1 cargo test --release -p fmu-build --test platforms`); without it this
+//! binary says so and checks nothing. Any failed check panics, so the run fails.
 
 use std::collections::BTreeMap;
 use std::io::Read;
@@ -86,7 +87,9 @@ fn harness(p: Platform) -> PathBuf {
         Platform::Linux64 => ("gcc", work().join("abi_check_linux64"), &["-ldl", "-lm"]),
         Platform::LinuxAarch64 => ("aarch64-linux-gnu-gcc", work().join("abi_check_aarch64"), &["-ldl", "-lm"]),
         // -static: the harness itself needs no MinGW runtime DLL under Wine either
-        Platform::Win64 => ("x86_64-w64-mingw32-gcc", work().join("abi_check.exe"), &["-static", "-D__USE_MINGW_ANSI_STDIO=1"]),
+        Platform::Win64 => {
+            ("x86_64-w64-mingw32-gcc", work().join("abi_check.exe"), &["-static", "-D__USE_MINGW_ANSI_STDIO=1"])
+        }
     };
     if out.is_file() {
         return out;
@@ -160,7 +163,10 @@ fn uri_cases(p: Platform, dir: &Path) -> Vec<(u8, String)> {
             (0, format!("file:/Z:{d}/")),
             (0, format!("file://localhost/z:{d}")),
             (0, format!("file:///Z|{d}")),
-            (0, format!("file:///Z:{}", percent_encode(&dir.to_str().unwrap().replace('/', "\\")).replace("%5C", "\\"))),
+            (
+                0,
+                format!("file:///Z:{}", percent_encode(&dir.to_str().unwrap().replace('/', "\\")).replace("%5C", "\\")),
+            ),
             // a Unix path is no Windows path: no drive letter, no server
             (1, format!("file://{d}")),
         ],
@@ -207,7 +213,8 @@ fn plan(p: Platform, model: &str) -> String {
             .collect();
         s += &format!("{tag} {} {}\n", vrs.len(), vrs.join(" "));
     }
-    let inputs: Vec<_> = meta.variables.iter().filter(|v| v.var_type == VarType::Real && v.causality == Causality::Input).collect();
+    let inputs: Vec<_> =
+        meta.variables.iter().filter(|v| v.var_type == VarType::Real && v.causality == Causality::Input).collect();
     s += "phases 4\n";
     for phase in 0..4 {
         let row: Vec<String> = inputs
@@ -262,8 +269,11 @@ fn trace(p: Platform, model: &str, state_in: Option<&Path>) -> String {
         out.status,
         stdout.lines().filter(|l| !l.contains(" step ") && !l.starts_with("state ")).collect::<Vec<_>>().join("\n")
     );
-    std::fs::write(dir.join(format!("{model}.{}{}.trace", p.cli_name(), if state_in.is_some() { ".restored" } else { "" })), &stdout)
-        .unwrap();
+    std::fs::write(
+        dir.join(format!("{model}.{}{}.trace", p.cli_name(), if state_in.is_some() { ".restored" } else { "" })),
+        &stdout,
+    )
+    .unwrap();
     stdout
 }
 
@@ -312,8 +322,6 @@ fn max_diff(a: &BTreeMap<u32, (i32, Vec<f64>)>, b: &BTreeMap<u32, (i32, Vec<f64>
     m
 }
 
-#[test]
-#[ignore = "needs the cross toolchains: FFS_PLATFORMS=1 bash scripts/test.sh"]
 fn every_model_on_every_platform_matches_linux64() {
     for m in MODELS {
         let model = m.name();
@@ -361,8 +369,6 @@ fn every_model_on_every_platform_matches_linux64() {
 
 /// The ABI check's own run (illegal calls, lifecycle loops, several instances) on the foreign
 /// binaries too, with the resource URIs of that platform.
-#[test]
-#[ignore = "needs the cross toolchains: FFS_PLATFORMS=1 bash scripts/test.sh"]
 fn abi_check_passes_under_wine_and_qemu() {
     let tumbling = MODELS.iter().find(|m| m.name() == "TumblingTarget").unwrap();
     let servicer = MODELS.iter().find(|m| m.name() == "FreeFloatingServicer").unwrap();
@@ -394,8 +400,6 @@ fn abi_check_passes_under_wine_and_qemu() {
 
 /// Only the 34 fmi2* functions are exported from each binary, and the binaries need nothing that
 /// the platform does not have: on Windows only system DLLs (no libgcc, libwinpthread, libstdc++).
-#[test]
-#[ignore = "needs the cross toolchains: FFS_PLATFORMS=1 bash scripts/test.sh"]
 fn exports_and_imports_per_platform() {
     for p in Platform::ALL {
         let bin = binary(p, "FreeFloatingServicer");
@@ -429,13 +433,30 @@ fn exports_and_imports_per_platform() {
         assert_eq!(exports.len(), 34, "{}: {exports:?}", p.cli_name());
         match p {
             Platform::Win64 => {
-                let system = ["kernel32.dll", "ntdll.dll", "advapi32.dll", "msvcrt.dll", "ws2_32.dll", "userenv.dll", "bcrypt.dll"];
-                let other: Vec<&String> = needed.iter().filter(|d| !system.contains(&d.to_ascii_lowercase().as_str())).collect();
+                let system = [
+                    "kernel32.dll",
+                    "ntdll.dll",
+                    "advapi32.dll",
+                    "msvcrt.dll",
+                    "ws2_32.dll",
+                    "userenv.dll",
+                    "bcrypt.dll",
+                ];
+                let other: Vec<&String> =
+                    needed.iter().filter(|d| !system.contains(&d.to_ascii_lowercase().as_str())).collect();
                 assert!(other.is_empty(), "win64 needs DLLs that Windows does not ship: {other:?} (of {needed:?})");
                 assert!(!needed.iter().any(|d| d.eq_ignore_ascii_case("bcryptprimitives.dll")), "{needed:?}");
             }
             _ => {
-                let allowed = ["libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-aarch64.so.1", "ld-linux-x86-64.so.2", "libdl.so.2", "libpthread.so.0"];
+                let allowed = [
+                    "libc.so.6",
+                    "libm.so.6",
+                    "libgcc_s.so.1",
+                    "ld-linux-aarch64.so.1",
+                    "ld-linux-x86-64.so.2",
+                    "libdl.so.2",
+                    "libpthread.so.0",
+                ];
                 let other: Vec<&String> = needed.iter().filter(|d| !allowed.contains(&d.as_str())).collect();
                 assert!(other.is_empty(), "{} needs {other:?}", p.cli_name());
             }
@@ -470,8 +491,6 @@ fn pe_imports(objdump: &str) -> Vec<String> {
 /// run under QEMU: the file has no dependencies, so `rustc --test` of it alone is enough. (For
 /// win64 there is no libtest: Debian ships no Windows std, and the DLL's build-std builds std
 /// only; under Wine the URI handling is exercised through fmi2Instantiate by the trace above.)
-#[test]
-#[ignore = "needs the cross toolchains: FFS_PLATFORMS=1 bash scripts/test.sh"]
 fn resource_unit_tests_under_qemu() {
     let exe = target_dir().join("platforms").join("resource_tests_aarch64");
     std::fs::create_dir_all(exe.parent().unwrap()).unwrap();
@@ -485,5 +504,25 @@ fn resource_unit_tests_under_qemu() {
     let out = run(runner(Platform::LinuxAarch64, &exe).arg("--test-threads=1"));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success() && stdout.contains("4 passed; 0 failed"), "{stdout}");
-    println!("resource.rs unit tests on linux-aarch64 (QEMU): {}", stdout.lines().find(|l| l.contains("passed")).unwrap());
+    println!(
+        "resource.rs unit tests on linux-aarch64 (QEMU): {}",
+        stdout.lines().find(|l| l.contains("passed")).unwrap()
+    );
+}
+
+/// The checks in order (one at a time: they share the cross builds in `work()`).
+fn main() {
+    if std::env::var("FFS_PLATFORMS").as_deref() != Ok("1") {
+        eprintln!("platforms: not run, set FFS_PLATFORMS=1 (needs scripts/setup-platforms.sh; docs/platforms.md)");
+        return;
+    }
+    eprintln!("platforms: every_model_on_every_platform_matches_linux64");
+    every_model_on_every_platform_matches_linux64();
+    eprintln!("platforms: abi_check_passes_under_wine_and_qemu");
+    abi_check_passes_under_wine_and_qemu();
+    eprintln!("platforms: exports_and_imports_per_platform");
+    exports_and_imports_per_platform();
+    eprintln!("platforms: resource_unit_tests_under_qemu");
+    resource_unit_tests_under_qemu();
+    eprintln!("platforms: 4 checks passed");
 }

@@ -1,12 +1,12 @@
 //! `TumblingTarget` as an FMU: its variable table and the `FmuModel` glue around
-//! [`crate::target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
+//! [`crate::tumbling_target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
 
 use crate::dynamics::motion::Motion;
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::target::TumbleParams;
+use crate::tumbling_target::TumbleParams;
 
 /// The FMU model: parameters, current time and the grasp state at that time.
 #[derive(Debug, Clone, Default)]

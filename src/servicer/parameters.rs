@@ -2,7 +2,7 @@
 //! defaults, the one place they are written), the integration step they imply, and the checks
 //! the model itself needs (finite, positive where the physics requires it, the step dividing the
 //! control period). Names, units, ranges and tunability at the FMI boundary are the rows of the
-//! FMU adapter (`crate::models`), whose start values are read from [`Default`]. Model and
+//! FMU adapter (`src/models/`), whose start values are read from [`Default`]. Model and
 //! conventions: `docs/model.md`.
 
 use nalgebra::{Vector3, Vector6};

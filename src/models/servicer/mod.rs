@@ -14,9 +14,7 @@ use crate::fmu::{
     StateWriter, Var, VariableTable,
 };
 use crate::robot::Model;
-use crate::servicer::{
-    Output, Outputs, Servicer, ServicerInputs, ServicerParameters, BASE_MOTION_NAMES, TARGET_NAMES,
-};
+use crate::servicer::{Output, Outputs, Servicer, ServicerInputs, ServicerParameters, BASE_MOTION_NAMES, TARGET_NAMES};
 
 mod inputs;
 mod parameters;
