@@ -93,19 +93,25 @@ impl Clock {
     /// (the message says how to split a longer one).
     pub fn check_step(&self, step: f64) -> Result<()> {
         if !(step.is_finite() && step >= 0.0) {
-            return Err(Error::invalid("communication step size", step, "must be finite and >= 0"));
+            return Err(bad_step(step));
         }
-        let h = self.h;
-        let steps = ((self.time + step + self.tol()) / h).floor() - self.grid_index as f64;
+        let steps = ((self.time + step + self.tol()) / self.h).floor() - self.grid_index as f64;
         if steps > MAX_STEPS_PER_CALL as f64 {
-            return Err(Error::TooMuchWork(format!(
-                "a step of {step} s needs {steps:.3e} {}s of {h} s, more than the {MAX_STEPS_PER_CALL} one call may \
-                 do; split it into steps of at most {} s",
-                self.unit,
-                MAX_STEPS_PER_CALL as f64 * h
-            )));
+            return Err(self.too_much_work(step, steps));
         }
         Ok(())
+    }
+
+    /// Out of line, so that the check of every call stays small enough to inline.
+    #[cold]
+    fn too_much_work(&self, step: f64, steps: f64) -> Error {
+        let h = self.h;
+        Error::TooMuchWork(format!(
+            "a step of {step} s needs {steps:.3e} {}s of {h} s, more than the {MAX_STEPS_PER_CALL} one call may do; \
+             split it into steps of at most {} s",
+            self.unit,
+            MAX_STEPS_PER_CALL as f64 * h
+        ))
     }
 
     /// The numbers to save.
@@ -139,6 +145,11 @@ impl Clock {
     }
 }
 
+#[cold]
+fn bad_step(step: f64) -> Error {
+    Error::invalid("communication step size", step, "must be finite and >= 0")
+}
+
 /// What the clock drives: the system samples its inputs at grid points and integrates between
 /// them. Its methods are called by [`advance`] only (they do not move the clock themselves).
 pub(crate) trait SampledSystem {
@@ -146,9 +157,10 @@ pub(crate) trait SampledSystem {
     type Checkpoint;
     /// The system's clock.
     fn clock(&mut self) -> &mut Clock;
-    /// Checks what the call's samples will use, before anything changes, and returns what
-    /// restores the system if the call fails.
-    fn begin(&mut self) -> Result<Self::Checkpoint>;
+    /// Checks what the call's samples will use, before anything changes.
+    fn check_inputs(&self) -> Result<()>;
+    /// What restores the system if the call fails (taken after the checks).
+    fn checkpoint(&mut self) -> Self::Checkpoint;
     /// Restores the system from `checkpoint` (the clock is restored by [`advance`]).
     fn roll_back(&mut self, checkpoint: Self::Checkpoint);
     /// Takes the sample of grid point `index` (the current one) with the current inputs.
@@ -168,7 +180,8 @@ pub(crate) trait SampledSystem {
 /// Errors: the step's ([`Clock::check_step`]), then the system's.
 pub(crate) fn advance<S: SampledSystem>(system: &mut S, step: f64) -> Result<()> {
     system.clock().check_step(step)?;
-    let checkpoint = system.begin()?;
+    system.check_inputs()?;
+    let checkpoint = system.checkpoint();
     let clock = *system.clock();
     let result = run(system, step).and_then(|()| system.end());
     if result.is_err() {
@@ -250,11 +263,14 @@ mod tests {
         fn clock(&mut self) -> &mut Clock {
             &mut self.clock
         }
-        fn begin(&mut self) -> Result<(f64, f64)> {
+        fn check_inputs(&self) -> Result<()> {
             if !self.input.is_finite() {
                 return Err(Error::NonFiniteInput { name: "input", index: 1, value: self.input });
             }
-            Ok((self.held, self.x))
+            Ok(())
+        }
+        fn checkpoint(&mut self) -> (f64, f64) {
+            (self.held, self.x)
         }
         fn roll_back(&mut self, (held, x): (f64, f64)) {
             (self.held, self.x) = (held, x);

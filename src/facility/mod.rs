@@ -602,7 +602,7 @@ impl SampledSystem for BaseEmulator {
         &mut self.state.clock
     }
 
-    fn begin(&mut self) -> Result<EmulatorState> {
+    fn check_inputs(&self) -> Result<()> {
         for (name, v) in [("q", &self.q), ("qd", &self.q_dot)] {
             for (i, &value) in v.iter().enumerate() {
                 if !value.is_finite() {
@@ -610,9 +610,14 @@ impl SampledSystem for BaseEmulator {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// The state, and the start of the record of the delay line's overwritten slots.
+    fn checkpoint(&mut self) -> EmulatorState {
         self.undo_head = self.state.head;
         self.undo_count = 0;
-        Ok(self.state)
+        self.state
     }
 
     /// The state, and the slots of the delay line that the call overwrote.

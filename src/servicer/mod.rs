@@ -565,9 +565,12 @@ impl SampledSystem for Servicer {
         &mut self.state.clock
     }
 
-    fn begin(&mut self) -> Result<LoopState> {
-        self.check_inputs()?;
-        Ok(self.state)
+    fn check_inputs(&self) -> Result<()> {
+        Servicer::check_inputs(self)
+    }
+
+    fn checkpoint(&mut self) -> LoopState {
+        self.state
     }
 
     fn roll_back(&mut self, checkpoint: LoopState) {
