@@ -2,7 +2,7 @@
 //! Forward dynamics is measured both ways (ABA; CRBA + RNEA + Cholesky) to justify the choice.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::aba::{aba, FloatingBase};
 use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
@@ -31,10 +31,11 @@ fn kernels(c: &mut Criterion) {
         b.iter(|| forward_kinematics(&model, &mut data, black_box(&pos), &rot, black_box(&q)))
     });
     forward_kinematics(&model, &mut data, &pos, &rot, &q);
+    let (root, tau) = FloatingBase::split(&force);
     c.bench_function("forward_dynamics_aba (FK + ABA)", |b| {
         b.iter(|| {
             forward_kinematics(&model, &mut data, black_box(&pos), &rot, black_box(&q));
-            aba(&mut data, black_box(&nu), &force, &g, &Vector6::zeros()).unwrap()
+            aba(&mut data, black_box(&nu), &root, &tau, &g, &Vector6::zeros()).unwrap()
         })
     });
     c.bench_function("forward_dynamics_crba (FK + CRBA + RNEA + Cholesky)", |b| {

@@ -13,7 +13,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use free_floating_servicer::control::OperationalSpace;
-use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::aba::{aba, FloatingBase};
 use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_velocities};
@@ -54,8 +54,7 @@ fn kinematics_data(model: &Model) -> Data {
 fn workload(name: &str) -> Option<(&'static str, Work)> {
     let model = Model::servicer();
     let (pos, rot, q, nu) = state();
-    let mut force = Vector13::zeros();
-    force.fixed_rows_mut::<7>(6).copy_from(&Vector7::repeat(1.0));
+    let tau = Vector7::repeat(1.0);
     let g = Vector3::zeros();
     let mut d = kinematics_data(&model);
     let plant_1ms = |integrator: Integrator, n: usize| -> Work {
@@ -114,13 +113,13 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             "forward dynamics: FK + ABA",
             Box::new(move || {
                 forward_kinematics(&model, &mut d, black_box(&pos), &rot, black_box(&q));
-                black_box(aba(&mut d, black_box(&nu), &force, &g, &Vector6::zeros()).ok());
+                black_box(aba(&mut d, black_box(&nu), &FloatingBase::default(), &tau, &g, &Vector6::zeros()).ok());
             }),
         ),
         "aba" => (
             "ABA alone (twists + 3 passes; FK given)",
             Box::new(move || {
-                black_box(aba(&mut d, black_box(&nu), &force, &g, &Vector6::zeros()).ok());
+                black_box(aba(&mut d, black_box(&nu), &FloatingBase::default(), &tau, &g, &Vector6::zeros()).ok());
             }),
         ),
         "crba" => (

@@ -513,6 +513,38 @@ def run_side(fmu_dir: str, only):
 
 # ------------------------------------------------------------------------------ comparison
 
+# Differences that a fix made on purpose, against a base built before it: (scenario, row phase,
+# step index, output-name prefix, why). Only those values are excused, each is reported, and
+# --strict excuses none. A base built after the fix simply shows none of them.
+FIXED = [
+    # Setting the same inputs again at a pending control instant on a prescribed base made the
+    # mount wrench combine the derivative kept by the plant with the workspace's kinematics of
+    # the sampled base (that of the inputs) instead of the integrated one: 4e-5 relative, in
+    # the read after fmi2SetReal at t = 0 only. Now the read gives the exitInitializationMode
+    # values, as a fresh instance does.
+    ("servicer_prescribed_base_friction_1g_1ms", "run:inputs", 0, "baseWrench.",
+     "the mount wrench no longer reads the kinematics of the sampled base (explicit data flow)"),
+    ("servicer_prescribed_base_friction_1g_rigid_id_1ms", "run:inputs", 0, "baseWrench.",
+     "the mount wrench no longer reads the kinematics of the sampled base (explicit data flow)"),
+]
+
+
+def excuse_fixed(name, diff, labels, order, strict):
+    """Clears from `diff` the values that FIXED excuses for scenario `name`; returns the notes."""
+    notes = []
+    if strict:
+        return notes
+    for scenario, phase, step, prefix, why in FIXED:
+        if scenario != name:
+            continue
+        rows = [r for r, lab in enumerate(labels) if lab[0] == phase and lab[1] == step]
+        cols = [c for c, n in enumerate(order) if n.startswith(prefix)]
+        sub = np.ix_(rows, cols)
+        n = int(diff[sub].sum())
+        diff[sub] = False
+        notes.append(f"excused {n} differing values of {prefix}* at {phase} {step}: {why}")
+    return notes
+
 
 def as_float(bits: np.ndarray) -> np.ndarray:
     return bits.astype(np.uint64).view(np.float64)
@@ -577,6 +609,7 @@ def main(argv=None):
     ap.add_argument("--diffs", type=int, default=1, help="differences printed per failing scenario (default 1)")
     ap.add_argument("--only", nargs="*", default=None, help="run only these scenarios")
     ap.add_argument("--list", action="store_true", help="list the scenarios and exit")
+    ap.add_argument("--strict", action="store_true", help="excuse none of the FIXED differences")
     args = ap.parse_args(argv)
     if args.list:
         for sc in SCENARIOS:
@@ -616,6 +649,7 @@ def main(argv=None):
     print(f"{'scenario':50s} {'steps':>6s} {'outputs':>7s} {'values':>9s} {'max|diff|':>10s} {'differing':>9s}"
           f" {'state':>6s} {'s base':>6s} {'s cur':>6s}")
     total_values = 0
+    total_excused = 0
     for sc in SCENARIOS:
         if sc.name not in base:
             continue
@@ -640,6 +674,12 @@ def main(argv=None):
             continue
         typ = [types[sc.model][n] for n in ob]
         diff, ndiff, maxd = compare_bits(ra, rb, typ)
+        excused = excuse_fixed(sc.name, diff, la, ob, args.strict)
+        total_excused += ndiff - int(diff.sum())
+        if excused:
+            ndiff = int(diff.sum())
+            maxd = compare_bits(np.where(diff, ra, 0), np.where(diff, rb, 0), typ)[2]
+            notes.extend(excused)
         state_col = "-"
         sa, sb = ea.get("serialized_state"), eb.get("serialized_state")
         if sa is not None or sb is not None:
@@ -670,7 +710,8 @@ def main(argv=None):
             bad = sorted({ob[c] for c in cols_})
             print(f"  differing outputs ({len(bad)}): {', '.join(bad[:12])}{' ...' if len(bad) > 12 else ''}")
     print(f"compared {total_values} values in {wall:.1f} s (both sides at once): "
-          f"{'DIFFERENCES FOUND' if failed else 'all bit-identical'}")
+          f"{'DIFFERENCES FOUND' if failed else 'all bit-identical'}"
+          + (f" but for {total_excused} values excused by FIXED (--strict to count them)" if total_excused else ""))
     return 1 if failed else 0
 
 

@@ -4,13 +4,13 @@ mod common;
 
 use free_floating_servicer::codec::{StateReader, StateWriter};
 use free_floating_servicer::control::OperationalSpace;
-use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::aba::{aba, FloatingBase};
 use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::flange_acceleration;
 use free_floating_servicer::dynamics::motion::Motion;
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
-use free_floating_servicer::robot::{Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Model, Vector7};
 use free_floating_servicer::servicer::{
     initial_flange_pose, ControllerKind, MotionInputs, Servicer, ServicerParameters, TrajectoryMode,
 };
@@ -161,9 +161,7 @@ fn null_space_torque_produces_no_flange_acceleration() {
         let gamma = common::uniform::<7>(&mut r, 10.0);
         let tau0 = common::uniform::<7>(&mut r, 5.0);
         let accel = |tau: &Vector7, data: &mut free_floating_servicer::robot::Data| {
-            let mut f = Vector13::zeros();
-            f.fixed_rows_mut::<7>(6).copy_from(tau);
-            let a = aba(data, &st.nu, &f, &Vector3::zeros(), &Vector6::zeros()).unwrap();
+            let a = aba(data, &st.nu, &FloatingBase::default(), tau, &Vector3::zeros(), &Vector6::zeros()).unwrap();
             (flange_acceleration(data, &st.nu, &a), a)
         };
         let (a0, _) = accel(&tau0, &mut data);

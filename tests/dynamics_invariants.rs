@@ -4,7 +4,7 @@
 mod common;
 
 use common::{kinematics_at, random_state, rel_err, rng, uniform};
-use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::aba::{aba, FloatingBase};
 use free_floating_servicer::dynamics::centroidal::{kinetic_energy, momentum};
 use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::jacobian::flange_jacobian;
@@ -66,7 +66,8 @@ fn crba_rnea_aba_and_energy_agree() {
         let ke = kinetic_energy(&data);
         assert!((0.5 * s.nu.dot(&(h * s.nu)) - ke).abs() < 1e-12 * ke.max(1.0));
         let force = uniform::<13>(&mut r, 20.0);
-        let a = aba(&mut data, &s.nu, &force, &g, &fe).unwrap();
+        let (root, tau) = FloatingBase::split(&force);
+        let a = aba(&mut data, &s.nu, &root, &tau, &g, &fe).unwrap();
         // rnea(a) must give back the applied generalized force.
         let back = rnea(&mut data, &s.nu, &a, &g, &fe);
         assert!(rel_err(&back, &force) < 1e-11, "rnea(aba(Q)) vs Q: {:e}", rel_err(&back, &force));
@@ -151,7 +152,7 @@ fn reduced_dynamics_reproduce_full_forward_dynamics() {
         let red = reduced_dynamics(&h, &jac).unwrap();
         let mut force = Vector13::zeros();
         force.fixed_rows_mut::<7>(6).copy_from(&tau);
-        let a = aba(&mut data, &s.nu, &force, &g, &fe).unwrap();
+        let a = aba(&mut data, &s.nu, &FloatingBase::default(), &tau, &g, &fe).unwrap();
         let qdd: Vector7 = a.fixed_rows::<7>(6).into_owned();
         let lhs = red.h_star * qdd + red.reduced_force(&b);
         let rhs = tau + red.j_star.transpose() * fe;

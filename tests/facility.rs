@@ -4,16 +4,16 @@
 mod common;
 
 use common::{random_state, rng, uniform};
-use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::aba::{aba, FloatingBase, PrescribedBase};
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::dynamics::motion::Motion;
 use free_floating_servicer::facility::{BaseEmulator, EmulatorParameters};
 use free_floating_servicer::fmu::{StateReader, StateWriter};
 use free_floating_servicer::plant::friction::JointFriction;
-use free_floating_servicer::plant::prescribed_base::{arm_forward_dynamics, force_on_arm};
+use free_floating_servicer::plant::prescribed_base::force_on_arm;
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
-use free_floating_servicer::servicer::{Servicer, ServicerParameters, TrajectoryMode};
+use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters, TrajectoryMode};
 use free_floating_servicer::spatial::{cross_force, spatial};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
@@ -185,11 +185,9 @@ fn prescribed_base_dynamics_is_the_second_row_of_eq_1() {
         let tau: Vector7 = uniform(&mut r, 3.0);
         let fe: Vector6<f64> = uniform(&mut r, 2.0);
         let g: Vector3<f64> = uniform(&mut r, 10.0);
-        let mut force = Vector13::zeros();
-        force.fixed_rows_mut::<7>(6).copy_from(&tau);
-        let free = aba(&mut data, &rs.nu, &force, &g, &fe).unwrap();
+        let free = aba(&mut data, &rs.nu, &FloatingBase::default(), &tau, &g, &fe).unwrap();
         let base_acc: Vector6<f64> = free.fixed_rows::<6>(0).into_owned();
-        let given = arm_forward_dynamics(&mut data, &rs.nu, &base_acc, &tau, &g, &fe).unwrap();
+        let given = aba(&mut data, &rs.nu, &PrescribedBase { acceleration: base_acc }, &tau, &g, &fe).unwrap();
         let scale = free.amax().max(1.0);
         assert!((given - free).amax() < 1e-9 * scale, "q̈ differs by {:e}", (given - free).amax());
         let f = force_on_arm(&mut data, &rs.nu, &free, &g, &fe);
@@ -253,6 +251,45 @@ fn prescribed_base_holds_the_arm_still_under_gravity() {
     }
     let (dq, ep, _) = hold_still(true, 0.0, UnitQuaternion::identity());
     assert!(dq > 0.1 && ep > 0.05, "without g(q) the arm must sag: {dq} rad, {ep} m");
+}
+
+/// The outputs are a function of the state and the inputs: setting the same inputs again at a
+/// pending control instant on a prescribed base gives the same bits (rigid and flexible joints,
+/// both laws, friction, 1 g, a base pose away from the integrated one). Before the plant's caches
+/// were replaced by explicit data flow, the second read combined the derivative kept for the
+/// next step with the workspace's kinematics of the sampled base, and the mount wrench moved by
+/// 4e-5 relative.
+#[test]
+fn outputs_do_not_change_when_the_same_inputs_are_set_again() {
+    for flexible in [false, true] {
+        for law in [ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
+            let p = ServicerParameters {
+                base: BaseMode::Prescribed,
+                gravity: earth(),
+                flexible_joints: flexible,
+                controller: law,
+                friction: JointFriction { coulomb: Vector7::repeat(0.5), viscous: Vector7::repeat(0.2), smoothing_velocity: 0.5 },
+                ..Default::default()
+            };
+            let mut s = Servicer::new(Model::servicer(), p).unwrap();
+            let set = |s: &mut Servicer| {
+                let b = &mut s.inputs_mut().base_motion;
+                b.position = [0.01, -0.02, 0.03];
+                b.velocity = [0.001, 0.0, -0.002];
+                b.angular_velocity = [0.0, 0.003, 0.001];
+                b.acceleration = [0.01, 0.02, 0.0];
+            };
+            for step in 0..3 {
+                set(&mut s);
+                let first = s.outputs().unwrap().values();
+                set(&mut s);
+                let again = s.outputs().unwrap().values();
+                let same = first.iter().zip(&again).all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same, "flexible {flexible}, {law:?}, step {step}: {first:?} vs {again:?}");
+                s.advance(1e-3).unwrap();
+            }
+        }
+    }
 }
 
 // ----------------------------------------------------------------------------- base emulator (§9)

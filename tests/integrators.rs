@@ -256,7 +256,7 @@ fn a_handed_over_h_star_changes_no_bit() {
     use free_floating_servicer::dynamics::jacobian::flange_jacobian;
     use free_floating_servicer::dynamics::kinematics::forward_kinematics;
     use free_floating_servicer::dynamics::reduced::reduced_dynamics;
-    use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput};
+    use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput, StepStart};
     use free_floating_servicer::robot::{Data, Vector7};
 
     let p = ServicerParameters::default();
@@ -268,10 +268,11 @@ fn a_handed_over_h_star_changes_no_bit() {
     let mut data = Data::default();
     forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
     let reduced = reduced_dynamics(&crba(&mut data), &flange_jacobian(&data)).unwrap();
-    handed.keep_factored_inertia(&s, FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap()));
+    let factored = FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap());
     let (mut a, mut b) = (s, s);
     own.step(&mut a, &input, 1e-3).unwrap();
-    handed.step(&mut b, &input, 1e-3).unwrap();
+    let start = StepStart { factored: Some(&factored), ..StepStart::default() };
+    handed.step_from(&mut b, &input, 1e-3, &start).unwrap();
     assert!(a.0.iter().zip(b.0.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{:?}", a.0 - b.0);
     assert_ne!(a.0, s.0);
 }
@@ -290,7 +291,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::dynamics::reduced::reduced_dynamics;
     use free_floating_servicer::dynamics::rnea::rnea;
     use free_floating_servicer::plant::friction::JointFriction;
-    use free_floating_servicer::plant::{BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput};
+    use free_floating_servicer::plant::{BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput, StepStart};
     use free_floating_servicer::robot::{Data, Vector13, Vector7};
     use nalgebra::{Vector3, Vector6};
 
@@ -371,11 +372,9 @@ fn the_first_stage_from_the_factor_is_the_aba() {
             if base == BaseMode::FreeFloating {
                 let reduced = reduced_dynamics(&h, &flange_jacobian(&data)).unwrap();
                 let mut handed = plant(Integrator::Rk4, FirstStage::FromFactor);
-                handed.keep_factored_inertia(
-                    &s,
-                    FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap()),
-                );
-                let c = handed.derivative(&s, &input).unwrap();
+                let factored = FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap());
+                let start = StepStart { factored: Some(&factored), ..StepStart::default() };
+                let c = handed.derivative_from(&s, &input, &start).unwrap();
                 assert!(b.iter().zip(c.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{case}: {:?}", b - c);
             }
         }

@@ -8,7 +8,7 @@
 mod common;
 
 use common::rel_err;
-use free_floating_servicer::dynamics::aba::aba;
+use free_floating_servicer::dynamics::aba::{aba, FloatingBase};
 use free_floating_servicer::dynamics::centroidal::{center_of_mass, kinetic_energy, momentum};
 use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::jacobian::flange_jacobian;
@@ -60,7 +60,7 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
         let mut force = Vector13::zeros();
         force.fixed_rows_mut::<6>(0).copy_from(&wrench);
         force.fixed_rows_mut::<7>(6).copy_from(&tau);
-        let nu_dot = aba(&mut data, &nu, &force, &g, &Vector6::zeros()).unwrap();
+        let nu_dot = aba(&mut data, &nu, &FloatingBase { wrench }, &tau, &g, &Vector6::zeros()).unwrap();
         let nu_dot_crba = h.cholesky().unwrap().solve(&(force - b));
         let jac = flange_jacobian(&data);
         forward_velocities(&mut data, &nu);

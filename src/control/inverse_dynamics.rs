@@ -4,7 +4,7 @@
 use nalgebra::{Vector3, Vector6};
 
 use super::law::ControlContext;
-use crate::dynamics::aba::aba;
+use crate::dynamics::aba::{aba, FloatingBase};
 use crate::dynamics::kinematics::flange_acceleration;
 use crate::dynamics::reduced::ReducedDynamics;
 use crate::error::Result;
@@ -33,7 +33,7 @@ pub fn inverse_dynamics_torque(gains: &InverseDynamicsGains, k: &ControlContext<
 /// external wrench (gravity included), from the floating-base ABA. `data` holds the forward
 /// kinematics of the state; `nu` is its generalized velocity.
 pub fn drift_acceleration(data: &mut Data, nu: &Vector13, gravity: &Vector3<f64>) -> Result<Vector6<f64>> {
-    let free = aba(data, nu, &Vector13::zeros(), gravity, &Vector6::zeros())?;
+    let free = aba(data, nu, &FloatingBase::default(), &Vector7::zeros(), gravity, &Vector6::zeros())?;
     Ok(flange_acceleration(data, nu, &free))
 }
 

@@ -9,14 +9,13 @@ pub mod spring_modes;
 
 use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 
-use crate::dynamics::aba::aba;
+use crate::dynamics::aba::{aba, FloatingBase, PrescribedBase};
 use crate::dynamics::kinematics::{forward_kinematics, forward_velocities};
 use crate::dynamics::reduced::BaseElimination;
 use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
-use crate::plant::prescribed_base::arm_forward_dynamics;
 use crate::plant::spring_modes::SpringModes;
 use crate::robot::{Data, Model, Vector13, Vector7, NJ};
 
@@ -230,23 +229,35 @@ pub struct Plant {
     friction_active: bool,
     /// Free-floating or prescribed base (`docs/model.md` §8; set with [`Plant::with_base`]).
     base: BaseMode,
-    /// Configuration (c, quaternion, q) whose forward kinematics `data` holds.
-    kinematics_of: Option<[f64; 14]>,
-    /// A derivative kept by [`Plant::derivative_kept`] with its state and inputs: the next
-    /// [`Plant::derivative`] call takes it, and returns it if its state and inputs are the same
-    /// bits (the outputs' mount wrench at a communication point is the first stage of the next
-    /// step). Dropped when friction or base mode change; `config` is fixed for a plant's life.
-    kept: Option<(StateVector, PlantInput, StateVector)>,
     /// The method of [`Plant::step`] ([`Plant::step_rk4`] is always RK4).
     integrator: Integrator,
     /// How the first stage gets ν̇ (set with [`Plant::with_first_stage`]).
     first_stage: FirstStage,
-    /// H factored at the configuration (c, quaternion, q) it belongs to, for the joint-mode term
-    /// and the first stage: computed by `Plant::ensure_factored` or handed over by
-    /// [`Plant::keep_factored_inertia`] (the controllers factor H* at the state the next step
-    /// starts from). A function of the configuration bits only, so where it came from does not
-    /// change a bit of the step.
-    factored: Option<([f64; 14], FactoredInertia)>,
+}
+
+/// What a caller already computed at the state that a step (or a derivative) starts from, handed
+/// to [`Plant::step_from`] and [`Plant::derivative_from`]: the plant keeps nothing between calls
+/// (`docs/model.md` §3, *The first stage*). The default is nothing: the plant computes it all.
+/// Each part must be what the plant computes there itself, bit for bit, so that where it came
+/// from does not change a bit of the step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct StepStart<'a> {
+    /// The workspace ([`Plant::data`]) holds the forward kinematics of the state's configuration:
+    /// the caller computed them through the plant just before (a controller sampling this state).
+    pub kinematics: bool,
+    /// H factored at the state (a controller's H* free floating, from the same kinematics and
+    /// CRBA; [`Plant::factor_inertia`]): used by the first stage and the joint-mode term.
+    pub factored: Option<&'a FactoredInertia>,
+    /// The derivative at the state and the input it was computed for ([`Plant::derivative_from`]):
+    /// the first stage, if it holds for the step's input ([`Plant::step_from`]).
+    pub derivative: Option<&'a Derivative>,
+}
+
+/// A derivative of the state with the input it was computed for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Derivative {
+    pub input: PlantInput,
+    pub value: StateVector,
 }
 
 impl Plant {
@@ -263,11 +274,8 @@ impl Plant {
             friction: JointFriction::none(),
             friction_active: false,
             base: BaseMode::FreeFloating,
-            kinematics_of: None,
-            kept: None,
             integrator: Integrator::Rk4,
             first_stage: FirstStage::Aba,
-            factored: None,
         })
     }
 
@@ -286,13 +294,12 @@ impl Plant {
     /// always starts from the factor).
     pub fn with_first_stage(mut self, first_stage: FirstStage) -> Self {
         self.first_stage = first_stage;
-        self.kept = None;
         self
     }
 
     /// Whether the derivative at a step's start solves eq. 1 with H factored there
     /// ([`FirstStage::FromFactor`], or the joint-mode term), so that a caller that factors H*
-    /// anyway may hand the factor over ([`Plant::keep_factored_inertia`]).
+    /// anyway may hand the factor over ([`StepStart::factored`]).
     pub fn starts_from_factor(&self) -> bool {
         self.uses_spring_modes() || self.first_stage == FirstStage::FromFactor
     }
@@ -302,15 +309,12 @@ impl Plant {
         friction.validate()?;
         self.friction = friction;
         self.friction_active = friction.is_active();
-        self.kept = None;
         Ok(self)
     }
 
     /// The plant with a free-floating or prescribed base.
     pub fn with_base(mut self, base: BaseMode) -> Self {
         self.base = base;
-        self.kept = None;
-        self.factored = None;
         self
     }
 
@@ -331,8 +335,19 @@ impl Plant {
 
     /// Forward kinematics and twists of `state` into the workspace ([`Plant::data`]).
     pub fn update_kinematics(&mut self, state: &PlantState) {
-        self.ensure_kinematics(state);
+        self.forward_kinematics(state);
         forward_velocities(&mut self.data, &state.nu());
+    }
+
+    /// The twists of `state` into the workspace, which holds the forward kinematics of its
+    /// configuration: the caller computed them through the plant just before.
+    pub fn update_velocities(&mut self, state: &PlantState) {
+        forward_velocities(&mut self.data, &state.nu());
+    }
+
+    /// Forward kinematics of the configuration of `state` into the workspace.
+    pub fn forward_kinematics(&mut self, state: &PlantState) {
+        forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
     }
 
     /// The robot model.
@@ -356,22 +371,6 @@ impl Plant {
         }
     }
 
-    /// Forward kinematics of the configuration of `state` into the workspace, unless it already
-    /// holds them (e.g. a controller sampled this state just before the integrator's first stage).
-    fn ensure_kinematics(&mut self, state: &PlantState) {
-        let key = configuration_key(state);
-        if self.kinematics_of != Some(key) {
-            forward_kinematics(
-                &self.model,
-                &mut self.data,
-                &state.base_position(),
-                &state.base_orientation(),
-                &state.q(),
-            );
-            self.kinematics_of = Some(key);
-        }
-    }
-
     /// Whether [`Plant::step`] uses the joint springs' linear subsystem ([`Integrator::Rk4JointModes`]
     /// with flexible joints), which needs H factored at the step's start; then the first stage
     /// starts from that factor too ([`Plant::starts_from_factor`]).
@@ -379,38 +378,20 @@ impl Plant {
         self.config.flexible && self.integrator == Integrator::Rk4JointModes
     }
 
-    /// Hands over H factored at the configuration of `state` (it must be what the plant computes
-    /// there itself, bit for bit: a controller's reduced dynamics of the same forward kinematics
-    /// and CRBA); the next step from that configuration uses it. A factor for the other base mode
-    /// is ignored ([`Plant::takes_free_floating_factor`] says whether one is used).
-    pub fn keep_factored_inertia(&mut self, state: &PlantState, factored: FactoredInertia) {
-        if factored.base_mode() == self.base {
-            self.factored = Some((configuration_key(state), factored));
-        }
-    }
-
-    /// Whether a free-floating factor handed over with [`Plant::keep_factored_inertia`] is used:
+    /// Whether a free-floating factor handed over as [`StepStart::factored`] is used:
     /// the plant starts from the factor and its base floats (on a prescribed base its arm sees
     /// H_m, not a controller's H*).
     pub fn takes_free_floating_factor(&self) -> bool {
         self.starts_from_factor() && self.base == BaseMode::FreeFloating
     }
 
-    /// Makes the plant keep H factored at the configuration of `state`: the kept factor, or from
-    /// the CRBA's H (H* and the base elimination free floating, H_m on a prescribed base). It is
-    /// read in place ([`kept_factor`]: a copy is ~1 kB).
-    fn ensure_factored(&mut self, state: &PlantState) -> Result<()> {
-        let key = configuration_key(state);
-        if !matches!(&self.factored, Some((k, _)) if same_bits(k, &key)) {
-            let factored = self.factor_inertia(state)?;
-            self.factored = Some((key, factored));
+    /// H factored at the configuration of `state` from the CRBA (H* and the base elimination
+    /// free floating, H_m on a prescribed base), with the forward kinematics computed unless
+    /// `kinematics` says the workspace holds them.
+    pub fn factor_inertia(&mut self, state: &PlantState, kinematics: bool) -> Result<FactoredInertia> {
+        if !kinematics {
+            self.forward_kinematics(state);
         }
-        Ok(())
-    }
-
-    /// H factored at the configuration of `state` from the CRBA.
-    fn factor_inertia(&mut self, state: &PlantState) -> Result<FactoredInertia> {
-        self.ensure_kinematics(state);
         let h = crate::dynamics::crba::crba(&mut self.data);
         let factored = match self.base {
             // H* and the base elimination do not depend on the flange Jacobian: the reduced
@@ -439,7 +420,7 @@ impl Plant {
     /// (h/6)(g₁ + 2g₂ + 2g₃ + g₄) + (h²/6) A(g₁ + g₂ + g₃) + (h³/12) A²(g₁ + g₂) + (h⁴/24) A³g₁ on the
     /// linear subsystem, so g₁ = 0, g₂ = 12 Q w₂/h³, g₃ = 6 Q w₁/h² − g₂ and
     /// g₄ = 6 (Q w₀ + P u₀)/h − 12 Q w₁/h². The first stage stays the derivative at the state (the
-    /// kept derivative of the outputs).
+    /// one handed over as [`StepStart::derivative`], if any).
     fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [StageForcing; 4] {
         let part = |at: usize| -> Vector7 { k1.fixed_rows::<NJ>(at).into_owned() };
         let theta_dot = part(THETA);
@@ -466,53 +447,81 @@ impl Plant {
     }
 
     /// Time derivative of the state: the first stage of a step from `state` (from H factored
-    /// there if [`Plant::starts_from_factor`]).
+    /// there if [`Plant::starts_from_factor`]), everything computed here.
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
+        self.derivative_from(state, input, &StepStart::default())
+    }
+
+    /// [`Plant::derivative`] with what the caller computed at `state` ([`StepStart`]): the first
+    /// stage of a step from `state` with `start`. Unless it took `start.derivative`, it leaves
+    /// the forward kinematics of `state` in the workspace.
+    pub fn derivative_from(&mut self, state: &PlantState, input: &PlantInput, start: &StepStart) -> Result<StateVector> {
         let mut dx = StateVector::zeros();
-        self.start_derivative_into(state, input, &mut dx)?;
+        self.start_derivative_into(state, input, start, &mut None, &mut dx)?;
         Ok(dx)
     }
 
     /// The derivative at a step's start written into `dx` (every row), so that the first stage
-    /// is filled in place rather than returned and copied: the kept derivative if it holds, else
-    /// from H factored at `state` if [`Plant::starts_from_factor`], or by the ABA.
-    /// Inlined into the step, with the rarely used [`Plant::take_kept`] kept out of line: the
-    /// stage is not copied.
+    /// is filled in place rather than returned and copied: `start.derivative` if it holds, else
+    /// from H factored at `state` if [`Plant::starts_from_factor`] (`start.factored`, or factored
+    /// here into `own`), or by the ABA. Inlined into the step, with the rarely used
+    /// [`Plant::first_stage_from`] kept out of line: the stage is not copied.
     #[inline(always)]
-    fn start_derivative_into(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
-        if self.kept.is_some() && self.take_kept(state, input, dx) {
-            return Ok(());
+    fn start_derivative_into(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        start: &StepStart,
+        own: &mut Option<FactoredInertia>,
+        dx: &mut StateVector,
+    ) -> Result<()> {
+        if let Some(derivative) = start.derivative {
+            if self.first_stage_from(state, input, derivative, dx) {
+                return Ok(());
+            }
         }
-        match self.starts_from_factor() {
-            true => self.evaluate_factored(state, input, dx),
-            false => self.evaluate(state, input, dx),
+        match (self.starts_from_factor(), self.factor_of_this_base(start)) {
+            (true, Some(factored)) => self.evaluate_factored(state, input, start.kinematics, factored, dx),
+            (true, None) => {
+                let factored = own.insert(self.factor_inertia(state, start.kinematics)?);
+                self.evaluate_factored(state, input, true, factored, dx)
+            }
+            (false, _) => self.evaluate(state, input, start.kinematics, dx),
         }
     }
 
-    /// Writes the kept derivative (which is dropped either way) into `dx` and returns true if it
-    /// holds for `state` and `input`: kept at the same state bits with the same inputs, or, with
-    /// flexible joints, with only another motor torque. The links feel the springs, not the motor
-    /// torque, so a new motor torque (the next control sample) changes only the motor
-    /// accelerations, recomputed by the same code as in a full evaluation (so the result has the
-    /// same bits).
+    /// The factor handed over in `start`, if it is of this plant's base mode (a controller's H*
+    /// is not the H_m of an arm on a prescribed base).
+    #[inline(always)]
+    fn factor_of_this_base<'a>(&self, start: &StepStart<'a>) -> Option<&'a FactoredInertia> {
+        start.factored.filter(|f| f.base_mode() == self.base)
+    }
+
+    /// Writes `derivative` (computed at `state`) into `dx` and returns true if it holds for
+    /// `input`: computed with the same input bits, or, with flexible joints, with only another
+    /// motor torque. The links feel the springs, not the motor torque, so a new motor torque
+    /// (the next control sample) changes only the motor accelerations, recomputed by the same
+    /// code as in a full evaluation (so the result has the same bits).
     #[inline(never)]
-    fn take_kept(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> bool {
-        let Some((x, u, kept)) = self.kept.as_ref() else {
-            return false;
-        };
+    fn first_stage_from(
+        &self,
+        state: &PlantState,
+        input: &PlantInput,
+        derivative: &Derivative,
+        dx: &mut StateVector,
+    ) -> bool {
+        let u = &derivative.input;
         let same = same_input(u, input);
-        let usable = same_bits(x.as_slice(), state.0.as_slice())
-            && (same
-                || (self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..*u }, input)));
+        let usable = same
+            || (self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..*u }, input));
         if usable {
-            dx.copy_from(kept);
+            dx.copy_from(&derivative.value);
             if !same {
                 let (motor_torque, tau_joint) = self.drive_torques(state, input);
                 let theta_ddot = self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint);
                 dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
             }
         }
-        self.kept = None;
         usable
     }
 
@@ -525,55 +534,52 @@ impl Plant {
         (motor_torque, tau_joint)
     }
 
-    /// [`Plant::derivative`], kept for the next call (which returns it without evaluating if it
-    /// is at the same state with the same inputs).
-    pub fn derivative_kept(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
-        let dx = self.derivative(state, input)?;
-        self.kept = Some((state.0, *input, dx));
-        Ok(dx)
-    }
-
-    /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA.
+    /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA; the
+    /// forward kinematics are computed unless `kinematics` says the workspace holds them.
     #[inline(always)]
-    fn evaluate(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
+    fn evaluate(&mut self, state: &PlantState, input: &PlantInput, kinematics: bool, dx: &mut StateVector) -> Result<()> {
         let nu = state.nu();
-        self.ensure_kinematics(state);
+        if !kinematics {
+            self.forward_kinematics(state);
+        }
         let (motor_torque, tau_joint) = self.drive_torques(state, input);
+        let (gravity, fe) = (&self.config.gravity, &input.flange_wrench);
         let nu_dot = match self.base {
             BaseMode::FreeFloating => {
-                let mut force = Vector13::zeros();
-                force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
-                force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
-                aba(&mut self.data, &nu, &force, &self.config.gravity, &input.flange_wrench)?
+                aba(&mut self.data, &nu, &FloatingBase { wrench: input.base_wrench }, &tau_joint, gravity, fe)?
             }
             // docs/model.md §8: the base moves with the held acceleration, the arm follows the
             // second row of eq. 1.
-            BaseMode::Prescribed => arm_forward_dynamics(
-                &mut self.data,
-                &nu,
-                &input.base_acceleration,
-                &tau_joint,
-                &self.config.gravity,
-                &input.flange_wrench,
-            )?,
+            BaseMode::Prescribed => {
+                let root = PrescribedBase { acceleration: input.base_acceleration };
+                aba(&mut self.data, &nu, &root, &tau_joint, gravity, fe)?
+            }
         };
         self.assemble(state, &nu_dot, &motor_torque, &tau_joint, dx);
         Ok(())
     }
 
-    /// [`Plant::evaluate`] with ν̇ from eq. 1 solved with H factored at `state` (`docs/model.md`
+    /// [`Plant::evaluate`] with ν̇ from eq. 1 solved with H `factored` at `state` (`docs/model.md`
     /// §3, *The first stage*): the RNEA's generalized force at zero joint acceleration
     /// (free floating: b(ν, g) − Jᵀ F_e; prescribed: with the given base acceleration), then
     /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, and cheaper than the ABA
     /// when the factor is at hand.
     #[inline(never)]
-    fn evaluate_factored(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
+    fn evaluate_factored(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        kinematics: bool,
+        factored: &FactoredInertia,
+        dx: &mut StateVector,
+    ) -> Result<()> {
         let nu = state.nu();
-        self.ensure_factored(state)?;
-        self.ensure_kinematics(state);
+        if !kinematics {
+            self.forward_kinematics(state);
+        }
         let (motor_torque, tau_joint) = self.drive_torques(state, input);
         let gravity = self.config.gravity;
-        let nu_dot = match kept_factor(&self.factored)? {
+        let nu_dot = match factored {
             FactoredInertia::FreeFloating { h_star, base } => {
                 let bias = rnea(&mut self.data, &nu, &Vector13::zeros(), &gravity, &input.flange_wrench);
                 let mut force = Vector13::zeros();
@@ -630,31 +636,35 @@ impl Plant {
     /// `state`, [`Plant::derivative`]); the base quaternion is re-normalized at the end of the
     /// step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
-        self.step_explicit(state, input, h, &RK4, false)
+        self.step_explicit(state, input, h, &RK4, false, &StepStart::default())
     }
 
     /// One step of size `h` of the selected [`Integrator`], inputs held constant; the base
     /// quaternion is re-normalized at the end of the step. No heap allocation.
     pub fn step(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
+        self.step_from(state, input, h, &StepStart::default())
+    }
+
+    /// [`Plant::step`] with what the caller computed at `state` ([`StepStart`]).
+    pub fn step_from(&mut self, state: &mut PlantState, input: &PlantInput, h: f64, start: &StepStart) -> Result<()> {
         match self.integrator {
-            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, false),
-            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, false),
-            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, false),
+            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, false, start),
+            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, false, start),
+            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, false, start),
             Integrator::Rk4JointModes if self.uses_spring_modes() => {
-                self.ensure_factored(state).map_err(|e| diverged(e, h))?;
-                self.step_explicit(state, input, h, &RK4, true)
+                self.step_explicit(state, input, h, &RK4, true, start)
             }
-            Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, false),
+            Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, false, start),
         }
     }
 
     /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
-    /// with, if `joint_mode_forcing` (RK4 only: [`Integrator::Rk4JointModes`]; H factored at
-    /// `state` is kept in the plant), the joint-mode forcing of its springs' linear subsystem; the
-    /// first stage is the plant's derivative at `state` ([`Plant::derivative`]: from H factored
-    /// there if [`Plant::starts_from_factor`], whatever `tableau` is, so that a kept derivative is
-    /// always that one). The base quaternion is re-normalized at the end of the step. No heap
-    /// allocation.
+    /// with, if `joint_mode_forcing` (RK4 only: [`Integrator::Rk4JointModes`]), the joint-mode
+    /// forcing of its springs' linear subsystem from H factored at `state` (`start.factored`, or
+    /// factored here); the first stage is the plant's derivative at `state`
+    /// ([`Plant::derivative_from`]: from H factored there if [`Plant::starts_from_factor`],
+    /// whatever `tableau` is, so that a derivative handed over is always that one). The base
+    /// quaternion is re-normalized at the end of the step. No heap allocation.
     fn step_explicit<const S: usize>(
         &mut self,
         state: &mut PlantState,
@@ -662,9 +672,20 @@ impl Plant {
         h: f64,
         tableau: &Tableau<S>,
         joint_mode_forcing: bool,
+        start: &StepStart,
     ) -> Result<()> {
         let x = state.0;
         let diverged = |e: Error| diverged(e, h);
+        // The joint-mode term needs H factored at the start even when the first stage is handed
+        // over: factored here (into a local, read in place: a copy is ~1 kB) unless it was.
+        let mut own = None;
+        let start = match (joint_mode_forcing, self.factor_of_this_base(start)) {
+            (true, None) => {
+                let factored: &FactoredInertia = own.insert(self.factor_inertia(state, start.kinematics).map_err(diverged)?);
+                StepStart { kinematics: true, factored: Some(factored), derivative: start.derivative }
+            }
+            (true, Some(_)) | (false, _) => *start,
+        };
         let mut k = [StateVector::zeros(); S];
         // The stages' motor-angle forcing of the joint-mode term (RK4's stages only).
         let mut forcing: Option<[StageForcing; 4]> = None;
@@ -672,11 +693,10 @@ impl Plant {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
-                self.start_derivative_into(state, input, &mut rest[0]).map_err(diverged)?;
+                self.start_derivative_into(state, input, &start, &mut None, &mut rest[0]).map_err(diverged)?;
                 if joint_mode_forcing {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");
-                    // `step` factored H at `state` (or it was kept): read in place.
-                    let modes = kept_factor(&self.factored).map_err(diverged)?.spring_modes();
+                    let modes = start.factored.ok_or_else(|| diverged(not_factored()))?.spring_modes();
                     forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
                 }
                 continue;
@@ -687,8 +707,7 @@ impl Plant {
                     xi.axpy(a * h, kj, 1.0);
                 }
             }
-            // The first stage took any kept derivative: the others are evaluated.
-            self.evaluate(&PlantState(xi), input, &mut rest[0]).map_err(diverged)?;
+            self.evaluate(&PlantState(xi), input, false, &mut rest[0]).map_err(diverged)?;
             if let Some(g) = &forcing {
                 let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);
                 theta_rate += g[i].rate;
@@ -741,20 +760,10 @@ struct StageForcing {
     acceleration: Vector7,
 }
 
-/// The factor that [`Plant::ensure_factored`] keeps in `factored` (an error, not a panic, if
-/// there is none); a function of the field, so that the rest of the plant stays borrowable.
-fn kept_factor(factored: &Option<([f64; 14], FactoredInertia)>) -> Result<&FactoredInertia> {
-    match factored {
-        Some((_, factored)) => Ok(factored),
-        None => Err(Error::Numerical { context: "plant".into(), reason: "H was not factored".into() }),
-    }
-}
-
-/// The configuration (c, quaternion, q) of `state`: the first 14 entries of the flat vector.
-fn configuration_key(state: &PlantState) -> [f64; 14] {
-    let mut key = [0.0; 14];
-    key.copy_from_slice(&state.0.as_slice()[..14]);
-    key
+/// The error of a joint-mode step without H factored at its start (not reached: the step factors
+/// it when it is not handed over).
+fn not_factored() -> Error {
+    Error::Numerical { context: "plant".into(), reason: "H was not factored".into() }
 }
 
 /// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself).

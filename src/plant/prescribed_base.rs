@@ -1,85 +1,18 @@
-//! The arm on a base whose motion is given (the ground facility, `docs/model.md` §8): the
-//! second row of eq. 1 with the base acceleration known,
-//!
-//! H_bmᵀ ν̇_b + H_m q̈ + c_m(ν, g) = τ_J + J_mᵀ F_e,
-//!
-//! solved for q̈ in O(n) by the articulated-body algorithm with the base as a body of known
-//! acceleration (Featherstone §7.3, fixed-base form with a moving root), and the wrench the arm
-//! exerts on its base at the arm mount (what a force–torque sensor between the two measures).
-//! Same conventions as [`crate::dynamics::aba`]: inertial coordinates, spatial quantities about the
+//! The arm on a base whose motion is given (the ground facility, `docs/model.md` §8): its
+//! forward dynamics is [`crate::dynamics::aba::aba`] on a
+//! [`PrescribedBase`](crate::dynamics::aba::PrescribedBase) root (the second row of eq. 1 with the
+//! base acceleration known, H_bmᵀ ν̇_b + H_m q̈ + c_m(ν, g) = τ_J + J_mᵀ F_e); this module gives the
+//! wrench the arm exerts on its base at the arm mount (what a force–torque sensor between the two
+//! measures). Same conventions as the ABA: inertial coordinates, spatial quantities about the
 //! inertial origin, ν = [v_com; ω_b; q̇], ν̇_b = [a_com; α_b].
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, Vector3, Vector6};
 
 use crate::dynamics::kinematics::{base_motion, forward_velocities};
 use crate::dynamics::rnea::base_bias;
-use crate::error::{Error, Result};
-use crate::plant::{Plant, PlantInput, PlantState};
-use crate::robot::{Data, Model, Vector13, Vector7, NJ};
+use crate::plant::{Plant, PlantInput, PlantState, StateVector};
+use crate::robot::{Data, Model, Vector13, NJ};
 use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
-
-/// Forward dynamics of the arm on a base moving with `base_acceleration` ν̇_b = [a_com; α_b]
-/// (inertial): returns ν̇ = [ν̇_b; q̈] with q̈ from the second row of eq. 1. `joint_torque` is the
-/// link-side τ_J, `flange_wrench` = [f; n about the flange origin]. Requires forward kinematics.
-pub fn arm_forward_dynamics(
-    data: &mut Data,
-    nu: &Vector13,
-    base_acceleration: &Vector6<f64>,
-    joint_torque: &Vector7,
-    gravity: &Vector3<f64>,
-    flange_wrench: &Vector6<f64>,
-) -> Result<Vector13> {
-    forward_velocities(data, nu);
-    // Pass 1: velocity-product accelerations c_k and bias forces p_k of the links.
-    let mut c = [Vector6::zeros(); NJ + 1];
-    let mut ia = [Matrix6::zeros(); NJ + 1];
-    let mut pa = [Vector6::zeros(); NJ + 1];
-    for k in 1..=NJ {
-        let inertia = &data.inertia[k];
-        c[k] = cross_motion(&data.velocity[k], &data.joint_subspace[k - 1]) * nu[6 + k - 1];
-        ia[k] = inertia.matrix();
-        pa[k] = cross_force(&data.velocity[k], &inertia.apply(&data.velocity[k]));
-    }
-    pa[NJ] -= force_from_point(flange_wrench, &data.flange_position);
-    // Pass 2: articulated inertias from the tip to link 1 (the base is not articulated: its
-    // acceleration is given).
-    let mut u_vec = [Vector6::zeros(); NJ];
-    let mut d_inv = [0.0; NJ];
-    let mut u_force = [0.0; NJ];
-    for k in (1..=NJ).rev() {
-        let s = data.joint_subspace[k - 1];
-        let u = ia[k] * s;
-        let d = s.dot(&u);
-        if !(d > 0.0) {
-            return Err(Error::Numerical {
-                context: "arm dynamics on a prescribed base".into(),
-                reason: format!("articulated inertia of joint {k} is {d}, not positive"),
-            });
-        }
-        let uf = joint_torque[k - 1] - s.dot(&pa[k]);
-        if k > 1 {
-            let ia_child = ia[k] - u * u.transpose() / d;
-            let pa_child = pa[k] + ia_child * c[k] + u * (uf / d);
-            ia[k - 1] += ia_child;
-            pa[k - 1] += pa_child;
-        }
-        u_vec[k - 1] = u;
-        d_inv[k - 1] = 1.0 / d;
-        u_force[k - 1] = uf;
-    }
-    // Pass 3: the base's spatial acceleration at the origin, a_0 = S_b ν̇_b + [v × ω − g; 0]
-    // (gravity as a fictitious upward acceleration, as in `aba`), then the joints outwards.
-    let mut out = Vector13::zeros();
-    out.fixed_rows_mut::<6>(0).copy_from(base_acceleration);
-    let mut a = base_motion(data, base_acceleration) + base_bias(nu, gravity);
-    for k in 1..=NJ {
-        let ap = a + c[k];
-        let qdd = (u_force[k - 1] - u_vec[k - 1].dot(&ap)) * d_inv[k - 1];
-        out[6 + k - 1] = qdd;
-        a = ap + data.joint_subspace[k - 1] * qdd;
-    }
-    Ok(out)
-}
 
 /// Spatial force (about the inertial origin, inertial coordinates) that the base exerts on the
 /// arm across joint 1 for the motion ν, ν̇ of the whole system under `gravity` and
@@ -124,12 +57,12 @@ pub fn mount_wrench(model: &Model, data: &Data, force_on_arm: &Vector6<f64>) -> 
 
 /// The wrench [force; torque about the mount origin] that the arm exerts on its base, in the
 /// arm-mount frame (a force–torque sensor at the mount), at `state` of `plant` under `input`:
-/// [`mount_wrench`] of [`force_on_arm`] with ν̇ from the plant's own dynamics (either base mode).
-pub fn plant_mount_wrench(plant: &mut Plant, state: &PlantState, input: &PlantInput) -> Result<Vector6<f64>> {
-    // The derivative's generalized-velocity rows are ν̇; kept, because at a communication point
-    // it is also the next step's first stage.
-    let nu_dot = PlantState(plant.derivative_kept(state, input)?).nu();
+/// [`mount_wrench`] of [`force_on_arm`] with ν̇ from `derivative`, the plant's own derivative
+/// there (either base mode). Requires the forward kinematics of `state` in the plant's workspace
+/// ([`Plant::derivative_from`] leaves them there).
+pub fn plant_mount_wrench(plant: &mut Plant, state: &PlantState, input: &PlantInput, derivative: &StateVector) -> Vector6<f64> {
+    let nu_dot = PlantState(*derivative).nu();
     let gravity = plant.config.gravity;
     let f = force_on_arm(&mut plant.data, &state.nu(), &nu_dot, &gravity, &input.flange_wrench);
-    Ok(mount_wrench(&plant.model, &plant.data, &f))
+    mount_wrench(&plant.model, &plant.data, &f)
 }

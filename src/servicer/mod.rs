@@ -50,7 +50,7 @@ use crate::dynamics::motion::Motion;
 use crate::dynamics::reduced::reduced_dynamics;
 use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
-use crate::plant::{BaseMode, FactoredInertia, FirstStage, Plant, PlantInput, PlantState};
+use crate::plant::{BaseMode, Derivative, FactoredInertia, FirstStage, Plant, PlantInput, PlantState, StepStart};
 use crate::robot::{Matrix6x7, Model, Vector13, Vector7};
 pub use crate::sampling::MAX_STEPS_PER_CALL;
 use crate::sampling::{self, Clock, SampledSystem};
@@ -74,6 +74,40 @@ struct Provisional {
     index: u64,
     sample: ControlSample,
     j_star: Option<Matrix6x7>,
+}
+
+/// What was computed at grid point `index` for the plant step that starts there, handed to the
+/// plant as a [`StepStart`] (derived data: never saved, dropped when the loop state is rolled
+/// back or loaded). The control sample's H* factor, and the derivative that the outputs
+/// computed there (the mount wrench), would otherwise be computed again by the step
+/// (`docs/model.md` §3, *The first stage*).
+#[derive(Clone, Copy, Debug)]
+struct GridStart {
+    index: u64,
+    /// The plant's workspace holds the forward kinematics of the grid state: a control sample
+    /// ran them at this grid point and nothing has used the workspace since (the outputs and
+    /// [`Servicer::current_state`] clear it).
+    kinematics: bool,
+    factored: Option<FactoredInertia>,
+    derivative: Option<Derivative>,
+}
+
+impl GridStart {
+    /// The one of grid point `index` in `kept`, a new one if what is kept is of another point.
+    fn at(kept: &mut Option<GridStart>, index: u64) -> &mut GridStart {
+        if !matches!(kept, Some(start) if start.index == index) {
+            *kept = None;
+        }
+        kept.get_or_insert_with(|| GridStart::new(index))
+    }
+
+    fn new(index: u64) -> Self {
+        GridStart { index, kinematics: false, factored: None, derivative: None }
+    }
+
+    fn step_start(&self) -> StepStart<'_> {
+        StepStart { kinematics: self.kinematics, factored: self.factored.as_ref(), derivative: self.derivative.as_ref() }
+    }
 }
 
 /// Everything that changes while the loop runs (a plain value: cheap to save and restore).
@@ -131,6 +165,9 @@ pub struct Servicer {
     /// The pending control sample with the current inputs, once computed (derived data: cleared
     /// when inputs or gains change, never saved).
     provisional: Option<Provisional>,
+    /// What the step from the current grid point can take over (derived data, like
+    /// `provisional`).
+    start: Option<GridStart>,
     /// Messages for the importer's log (warnings), drained by [`Servicer::take_messages`].
     messages: Vec<String>,
 }
@@ -195,6 +232,7 @@ impl Servicer {
             inputs: ServicerInputs::at_rest(p0, r0),
             state,
             provisional: None,
+            start: None,
             messages,
         })
     }
@@ -266,6 +304,7 @@ impl Servicer {
             Err(e) => {
                 self.state = saved;
                 self.provisional = None;
+                self.start = None;
                 Err(self.diverged(e))
             }
         }
@@ -320,16 +359,26 @@ impl Servicer {
             // The provisional sample is looked at before it is taken: taking moves the whole
             // option, present or not.
             let provisional = if self.provisional.is_some() { self.provisional.take() } else { None };
-            let sample = match provisional {
-                Some(p) if p.index == j => p.sample,
-                _ => self.control_sample()?.0,
+            let (sample, fresh) = match provisional {
+                Some(p) if p.index == j => (p.sample, false),
+                _ => (self.control_sample()?.0, true),
             };
+            // A Cartesian law sampled just now ran the forward kinematics of the sampled state,
+            // which the step starts from.
+            let kinematics = fresh
+                && match self.params.control_law() {
+                    ControlLaw::External => false,
+                    ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => true,
+                };
             match self.params.base {
                 // The sampled state is the grid state (no copy of it).
-                BaseMode::FreeFloating => {}
+                BaseMode::FreeFloating => GridStart::at(&mut self.start, j).kinematics = kinematics,
                 BaseMode::Prescribed => {
                     let grid = self.state.grid;
                     self.state.grid = self.sampled_state(&grid)?;
+                    // The base was set to the inputs: what was computed at the grid state before
+                    // does not hold.
+                    self.start = Some(GridStart { kinematics, ..GridStart::new(j) });
                 }
             }
             self.state.held = sample;
@@ -490,7 +539,8 @@ impl Servicer {
         let h_star = reduced.h_star_factor()?;
         let os = OperationalSpace::from_factor(&reduced, h_star)?;
         if plant.takes_free_floating_factor() {
-            plant.keep_factored_inertia(&s, FactoredInertia::free_floating(&reduced, h_star));
+            let index = self.state.clock.grid_index();
+            GridStart::at(&mut self.start, index).factored = Some(FactoredInertia::free_floating(&reduced, h_star));
         }
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
@@ -541,6 +591,7 @@ impl Servicer {
     /// Plant state at the current time: the grid state, or a partial integration step from it
     /// with the held torque and wrench.
     pub fn current_state(&mut self) -> Result<PlantState> {
+        self.workspace_used();
         let dt = self.state.clock.since_grid();
         let mut s = self.state.grid;
         if dt > 0.0 {
@@ -548,6 +599,14 @@ impl Servicer {
             self.plant.step(&mut s, &input, dt)?;
         }
         Ok(s)
+    }
+
+    /// Notes that the plant's workspace is about to be used for something other than the next
+    /// step: it will not hold the kinematics of the grid state.
+    fn workspace_used(&mut self) {
+        if let Some(start) = &mut self.start {
+            start.kinematics = false;
+        }
     }
 
     /// Warnings produced since the last call (e.g. the singularity warning, given once).
@@ -575,6 +634,7 @@ impl SampledSystem for Servicer {
 
     fn roll_back(&mut self, checkpoint: LoopState) {
         self.state = checkpoint;
+        self.start = None;
     }
 
     fn sample(&mut self, index: u64, is_control_instant: bool) -> Result<()> {
@@ -583,6 +643,11 @@ impl SampledSystem for Servicer {
 
     fn step(&mut self, h: f64) -> Result<()> {
         let input = self.held_input();
-        self.plant.step(&mut self.state.grid, &input, h)
+        let index = self.state.clock.grid_index();
+        let start = match &self.start {
+            Some(start) if start.index == index => start.step_start(),
+            _ => StepStart::default(),
+        };
+        self.plant.step_from(&mut self.state.grid, &input, h, &start)
     }
 }

@@ -1,8 +1,8 @@
 //! The outputs of the closed loop at the current time (`docs/model.md` §5).
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
-use super::{Servicer, TrajectoryMode};
+use super::{GridStart, Servicer, TrajectoryMode};
 use crate::control::{pose_error, sigma_min};
 use crate::dynamics::centroidal::momentum;
 use crate::dynamics::crba::crba;
@@ -11,7 +11,7 @@ use crate::dynamics::kinematics::flange_pose;
 use crate::dynamics::reduced::reduced_dynamics;
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::plant_mount_wrench;
-use crate::plant::PlantInput;
+use crate::plant::{BaseMode, Derivative, PlantInput, PlantState, StepStart};
 use crate::robot::{Matrix6x7, Vector7, NJ};
 
 /// Outputs at the current time.
@@ -227,16 +227,55 @@ impl Outputs {
 }
 
 impl Servicer {
+    /// The mount wrench at the current state `s` under `input` ([`plant_mount_wrench`]), from the
+    /// plant's derivative there; `kinematics`: the workspace holds those of `s`. At a grid point
+    /// the derivative (and H factored for it) is also the first stage of the next step: it is
+    /// kept for that step ([`GridStart`]), which takes it if its input is the same.
+    fn mount_wrench(&mut self, s: &PlantState, input: &PlantInput, kinematics: bool) -> Result<Vector6<f64>> {
+        let derivative = if self.state.clock.since_grid() == 0.0 {
+            let index = self.state.clock.grid_index();
+            let plant = &mut self.plant;
+            let start = GridStart::at(&mut self.start, index);
+            let mut kinematics = kinematics;
+            if plant.starts_from_factor() && start.factored.is_none() {
+                start.factored = Some(plant.factor_inertia(s, kinematics)?);
+                kinematics = true;
+            }
+            let value = plant.derivative_from(
+                s,
+                input,
+                &StepStart { kinematics, factored: start.factored.as_ref(), derivative: None },
+            )?;
+            start.derivative = Some(Derivative { input: *input, value });
+            value
+        } else {
+            self.plant.derivative_from(s, input, &StepStart { kinematics, ..StepStart::default() })?
+        };
+        Ok(plant_mount_wrench(&mut self.plant, s, input, &derivative))
+    }
+
     /// The outputs at the current time. At a grid point whose sample is pending (the end of a
     /// step), `tau`, `error.*` and `reference.*` show the sample that the current inputs give:
     /// the torque that will be applied from now on.
     pub fn outputs(&mut self) -> Result<Outputs> {
         let t = self.time();
+        self.workspace_used();
+        // Whether a control sample computed here leaves the kinematics of the grid state (where
+        // a pending sample is) in the plant's workspace.
+        let fresh = !matches!(self.provisional, Some(p) if p.index == self.state.clock.grid_index());
         let (held, j_star) = if self.sample_pending() && self.is_control_instant() {
             self.provisional_sample()?
         } else {
             (self.state.held, None)
         };
+        // (Free floating: on a prescribed base the sample sees the base of the inputs.)
+        let kinematics = fresh
+            && j_star.is_some()
+            && self.state.clock.since_grid() == 0.0
+            && match self.params.base {
+                BaseMode::FreeFloating => true,
+                BaseMode::Prescribed => false,
+            };
         // The plant state at t (with a prescribed base, the base as integrated with the held
         // acceleration: the sample at a pending control instant sets it to the inputs only when
         // it is taken, docs/model.md §8; the outputs depend on the state, not on those inputs).
@@ -244,13 +283,14 @@ impl Servicer {
         let s = self.current_state()?;
         let input =
             PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
-        let base_wrench = plant_mount_wrench(&mut self.plant, &s, &input)?;
+        let base_wrench = self.mount_wrench(&s, &input, kinematics)?;
         let reference = match self.params.trajectory {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t)?,
             TrajectoryMode::Inputs => held.target,
         };
         let plant = &mut self.plant;
-        plant.update_kinematics(&s);
+        // The mount wrench's derivative left the kinematics of `s` in the workspace.
+        plant.update_velocities(&s);
         let h = momentum(&plant.data);
         let pose = flange_pose(&plant.data);
         let (p, r) = (pose.translation.vector, pose.rotation);

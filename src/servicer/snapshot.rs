@@ -80,6 +80,7 @@ impl Servicer {
         let clock = self.check_loop_state(&grid, &held, &held_fe, ClockState { grid_index, time, sampled_index })?;
         self.state = LoopState { grid, clock, held, held_fe, warned_singular };
         self.provisional = None;
+        self.start = None;
         Ok(())
     }
 
