@@ -255,10 +255,9 @@ fn prescribed_base_holds_the_arm_still_under_gravity() {
 
 /// The outputs are a function of the state and the inputs: setting the same inputs again at a
 /// pending control instant on a prescribed base gives the same bits (rigid and flexible joints,
-/// both laws, friction, 1 g, a base pose away from the integrated one). Before the plant's caches
-/// were replaced by explicit data flow, the second read combined the derivative kept for the
-/// next step with the workspace's kinematics of the sampled base, and the mount wrench moved by
-/// 4e-5 relative.
+/// both laws, friction, 1 g, a base pose away from the integrated one). The second read must not
+/// combine the derivative kept for the next step with the kinematics of the sampled base, which
+/// the control sample leaves in the workspace (it would move the mount wrench by ~4e-5).
 #[test]
 fn outputs_do_not_change_when_the_same_inputs_are_set_again() {
     for flexible in [false, true] {
