@@ -15,6 +15,22 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 
 pub mod interface;
 
+/// The repository: the folder above this crate's `build/`.
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("build/ has a parent").to_path_buf()
+}
+
+/// Cargo's target folder for the builds run from the repository: `CARGO_TARGET_DIR` (a relative
+/// one from the repository), or `target/`.
+pub fn target_dir() -> PathBuf {
+    let repo = repo();
+    match std::env::var_os("CARGO_TARGET_DIR") {
+        Some(d) if Path::new(&d).is_absolute() => PathBuf::from(d),
+        Some(d) => repo.join(d),
+        None => repo.join("target"),
+    }
+}
+
 /// One file of an FMU: its path inside the zip, its bytes, whether it is executable.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Entry {
@@ -270,7 +286,7 @@ mod tests {
 
     #[test]
     fn staging_checks_the_checked_in_model_description() {
-        let repo = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let repo = &repo();
         for m in free_floating_servicer::models::MODELS {
             let entries = stage(m, repo, b"ELF").unwrap();
             let id = m.name();
@@ -293,7 +309,7 @@ mod tests {
         assert!(parse_platforms("linux64,darwin64").unwrap_err().contains("unknown platform \"darwin64\""));
         let paths: Vec<String> = Platform::ALL.iter().map(|p| p.binary_path("M")).collect();
         assert_eq!(paths, ["binaries/linux64/M.so", "binaries/win64/M.dll", "binaries/aarch64-linux/M.so"]);
-        let repo = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let repo = &repo();
         let m = &free_floating_servicer::models::MODELS[0];
         let bins: Vec<(Platform, &[u8])> = Platform::ALL.iter().map(|&p| (p, &b"bin"[..])).collect();
         let entries = stage_platforms(m, repo, &bins).unwrap();
@@ -308,7 +324,7 @@ mod tests {
 
     #[test]
     fn header_declares_every_export() {
-        let repo = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let repo = &repo();
         let h = c_header(repo).unwrap();
         for f in ["fmi2Instantiate", "fmi2DoStep", "fmi2GetReal", "fmi2SerializeFMUstate", "fmi2GetStringStatus"] {
             assert!(h.contains(&format!("{f}(")), "{f} missing from the header");

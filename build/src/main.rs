@@ -9,32 +9,16 @@
 //! `scripts/setup-platforms.sh` (Debian packages), then Debian's cargo/rustc-web for each foreign
 //! target into `target/cross/` (docs/platforms.md).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-use fmu_build::{c_header, interface, parse_platforms, stage_platforms, write_atomically, zip_bytes, Platform};
+use fmu_build::{
+    c_header, interface, parse_platforms, repo, stage_platforms, target_dir, write_atomically, zip_bytes, Platform,
+};
 use free_floating_servicer::models::MODELS;
 
-fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("build/ has a parent").to_path_buf()
-}
-
-fn target_dir(repo: &Path) -> PathBuf {
-    match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(d) => {
-            let d = PathBuf::from(d);
-            if d.is_absolute() {
-                d
-            } else {
-                repo.join(d)
-            }
-        }
-        None => repo.join("target"),
-    }
-}
-
 fn run() -> Result<(), String> {
-    let repo = repo_root();
+    let repo = repo();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut regenerate = false;
     let mut platforms = vec![Platform::Linux64];
@@ -74,7 +58,7 @@ fn run() -> Result<(), String> {
     if !status.success() {
         return Err(format!("cargo build of the shared library failed: {status}"));
     }
-    let target = target_dir(&repo);
+    let target = target_dir();
     let so_path = target.join("release").join("libfree_floating_servicer.so");
     let so = std::fs::read(&so_path).map_err(|e| format!("{}: {e}", so_path.display()))?;
 

@@ -8,23 +8,11 @@
 //! URDF from its packaged resources/, through the same library.
 
 use std::io::Read;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-use fmu_build::{c_header, stage, zip_bytes};
+use fmu_build::{c_header, repo, stage, target_dir, zip_bytes};
 use free_floating_servicer::models::MODELS;
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
-
-fn target_dir() -> PathBuf {
-    match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(d) if Path::new(&d).is_absolute() => PathBuf::from(d),
-        Some(d) => repo().join(d),
-        None => repo().join("target"),
-    }
-}
 
 /// The release cdylib, built now (a no-op when it is fresh).
 fn shared_library() -> Vec<u8> {

@@ -6,13 +6,11 @@
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
+use fmu_build::repo;
+
 /// Files linked from here that another branch adds; missing they are accepted, present they
 /// are checked like any other. Remove an entry once its file is on this branch.
 const ADDED_ELSEWHERE: &[&str] = &[];
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
 
 /// The markdown files whose links are checked.
 fn documents(repo: &Path) -> Vec<PathBuf> {

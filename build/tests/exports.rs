@@ -1,12 +1,9 @@
 //! The FMU binary exports the FMI 2.0 functions and nothing else (no symbol of a dependency
 //! such as fmi-sys' `callback_log` that an importer could bind to by accident).
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
+use fmu_build::{repo, target_dir};
 
 #[test]
 fn only_fmi2_functions_are_exported() {
@@ -16,12 +13,7 @@ fn only_fmi2_functions_are_exported() {
         .status()
         .expect("run cargo");
     assert!(status.success());
-    let target = match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(d) if Path::new(&d).is_absolute() => PathBuf::from(d),
-        Some(d) => repo().join(d),
-        None => repo().join("target"),
-    };
-    let so = target.join("release/libfree_floating_servicer.so");
+    let so = target_dir().join("release/libfree_floating_servicer.so");
     let out = Command::new("nm").args(["-D", "--defined-only"]).arg(&so).output().expect("run nm");
     assert!(out.status.success(), "nm failed: {}", String::from_utf8_lossy(&out.stderr));
     let symbols: Vec<String> = String::from_utf8_lossy(&out.stdout)

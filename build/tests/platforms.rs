@@ -14,21 +14,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-use fmu_build::{c_header, Platform};
+use fmu_build::{c_header, repo, target_dir, Platform};
 use free_floating_servicer::fmu::variables::{Causality, Value, VarType};
 use free_floating_servicer::models::MODELS;
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
-}
-
-fn target_dir() -> PathBuf {
-    match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(d) if Path::new(&d).is_absolute() => PathBuf::from(d),
-        Some(d) => repo().join(d),
-        None => repo().join("target"),
-    }
-}
 
 const WINE: &str = "/usr/lib/wine/wine64";
 
