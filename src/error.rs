@@ -11,7 +11,8 @@ pub enum Error {
     #[error("URDF '{file}': {element}: {reason}")]
     Urdf { file: String, element: String, reason: String },
 
-    /// A value outside its domain, for names built at run time (e.g. `joint.stiffness[3]`).
+    /// A value outside its domain, for names built at run time (e.g. `joint stiffness[3]`): the
+    /// quantity in the model's words (the FMU names its variable).
     #[error("invalid value for {name}: {reason} (got {value})")]
     InvalidValue { name: String, value: String, reason: String },
 
@@ -56,10 +57,10 @@ pub enum Error {
     },
 
     /// A non-finite (NaN or infinite) value of a named input; `index` is 1-based, as in the FMI
-    /// variable name `name[index]` (1 for a scalar).
+    /// variable's element `name[index]` (1 for a scalar).
     #[error("input {name}[{index}] = {value} is not finite: expected a finite number")]
     NonFiniteInput {
-        /// Variable name, e.g. `target.velocity`.
+        /// What it is, in the model's words, e.g. `target velocity` (the FMU names its variable).
         name: &'static str,
         /// 1-based component index.
         index: usize,
@@ -81,7 +82,7 @@ pub enum Error {
     /// A parameter outside its admissible range.
     #[error("parameter {name} = {value} is invalid: expected {expected}")]
     InvalidParameter {
-        /// Parameter name, e.g. `maneuver.duration`.
+        /// Parameter, in the model's words, e.g. `manoeuvre duration`.
         name: &'static str,
         /// The value received.
         value: f64,
@@ -109,11 +110,11 @@ mod tests {
 
     #[test]
     fn messages_name_expected_and_received_values() {
-        let e = Error::InvalidParameter { name: "maneuver.duration", value: -2.0, expected: "a finite number > 0" };
+        let e = Error::InvalidParameter { name: "manoeuvre duration", value: -2.0, expected: "a finite number > 0" };
         let m = e.to_string();
-        assert!(m.contains("maneuver.duration") && m.contains("-2") && m.contains("> 0"), "{m}");
+        assert!(m.contains("manoeuvre duration") && m.contains("-2") && m.contains("> 0"), "{m}");
 
-        let e = Error::NonFiniteInput { name: "target.velocity", index: 2, value: f64::NAN };
-        assert_eq!(e.to_string(), "input target.velocity[2] = NaN is not finite: expected a finite number");
+        let e = Error::NonFiniteInput { name: "target velocity", index: 2, value: f64::NAN };
+        assert_eq!(e.to_string(), "input target velocity[2] = NaN is not finite: expected a finite number");
     }
 }

@@ -385,7 +385,7 @@ fn target_quaternion_handling() {
     i.target.orientation = [0.0; 4];
     s.set_inputs(i);
     let err = s.advance(1e-3).unwrap_err();
-    let named = |e: &Error| matches!(e, Error::InvalidValue { name, .. } if name == "target.orientation");
+    let named = |e: &Error| matches!(e, Error::InvalidValue { name, .. } if name == "target orientation");
     assert!(named(&err) && err.to_string().contains("quaternion"), "{err}");
     // The pending sample reads the inputs now set (direct feedthrough): the outputs refuse them too.
     assert!(named(&s.outputs().unwrap_err()));
@@ -453,7 +453,7 @@ fn automatic_integration_step_is_converged() {
 fn bad_parameters_are_named() {
     let bad = [
         (ServicerParameters { control_period: 0.0, ..Default::default() }, "control period"),
-        (ServicerParameters { integration_step: 3e-4, ..Default::default() }, "integrationStep"),
+        (ServicerParameters { integration_step: 3e-4, ..Default::default() }, "integration step"),
         (ServicerParameters { null_space_damping: f64::NAN, ..Default::default() }, "null-space damping"),
         (ServicerParameters { q0: Vector7::repeat(f64::INFINITY), ..Default::default() }, "initial joint angles[1]"),
         (ServicerParameters { gravity_compensation: -1.0, ..Default::default() }, "gravity-compensation scale"),
@@ -464,10 +464,10 @@ fn bad_parameters_are_named() {
     }
     let mut p = ServicerParameters::default();
     p.maneuver.duration = -1.0;
-    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("maneuver.duration"));
+    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("manoeuvre duration"));
     p = ServicerParameters::default();
     p.elasticity.stiffness[4] = 0.0;
-    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("joint.stiffness[5]"));
+    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("joint stiffness[5]"));
 }
 
 /// Controller 0 passes tauCommand through (sampled and held) and a NaN command is rejected.
@@ -489,7 +489,7 @@ fn external_torque_is_sampled_and_held() {
     i.tau_command[3] = f64::NAN;
     s.set_inputs(i);
     let e = s.advance(1e-3).unwrap_err().to_string();
-    assert!(e.contains("tauCommand[4]"), "{e}");
+    assert!(e.contains("motor torque command[4]"), "{e}");
 }
 
 /// A step too large for the joint stiffness diverges: the error says so and nothing changes.
@@ -502,7 +502,7 @@ fn unstable_integration_step_is_reported() {
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
     let before = s.time();
     let e = s.advance(2.0).unwrap_err().to_string();
-    assert!(e.contains("reduce integrationStep"), "{e}");
+    assert!(e.contains("the integration step (1e-3 s) is too coarse"), "{e}");
     assert_eq!(s.time(), before, "a failed step changes nothing");
 }
 

@@ -42,31 +42,31 @@ impl ManeuverParameters {
                 Err(Error::InvalidParameter { name, value, expected: "a finite number" })
             }
         };
-        finite("maneuver.start", self.start)?;
-        finite("maneuver.displacement[1]", self.displacement.x)?;
-        finite("maneuver.displacement[2]", self.displacement.y)?;
-        finite("maneuver.displacement[3]", self.displacement.z)?;
-        finite("maneuver.rotation", self.rotation)?;
+        finite("manoeuvre start", self.start)?;
+        finite("manoeuvre displacement[1]", self.displacement.x)?;
+        finite("manoeuvre displacement[2]", self.displacement.y)?;
+        finite("manoeuvre displacement[3]", self.displacement.z)?;
+        finite("manoeuvre rotation", self.rotation)?;
         let t = self.duration;
         // `!(t > 0)` also catches NaN.
         if !(t > 0.0 && t.is_finite()) {
             return Err(Error::InvalidParameter {
-                name: "maneuver.duration",
+                name: "manoeuvre duration",
                 value: t,
                 expected: "a finite number > 0",
             });
         }
         if !(self.start + t).is_finite() {
             return Err(Error::InvalidParameter {
-                name: "maneuver.duration",
+                name: "manoeuvre duration",
                 value: t,
-                expected: "maneuver.start + maneuver.duration finite",
+                expected: "start + duration finite",
             });
         }
         let peak = QUINTIC_PEAK_ACCELERATION / (t * t);
         if !(peak * self.displacement.norm()).is_finite() || !(peak * self.rotation).is_finite() {
             return Err(Error::InvalidParameter {
-                name: "maneuver.duration",
+                name: "manoeuvre duration",
                 value: t,
                 expected: "a duration long enough for finite accelerations (∝ 1/T²)",
             });
@@ -260,24 +260,24 @@ mod tests {
             }
             assert!(ReferenceTrajectory::new(p, p0(), r0()).is_err());
         };
-        bad(|p| p.duration = 0.0, "maneuver.duration");
-        bad(|p| p.duration = -1.0, "maneuver.duration");
-        bad(|p| p.duration = f64::NAN, "maneuver.duration");
-        bad(|p| p.duration = f64::INFINITY, "maneuver.duration");
-        bad(|p| p.duration = 1e-200, "maneuver.duration");
+        bad(|p| p.duration = 0.0, "manoeuvre duration");
+        bad(|p| p.duration = -1.0, "manoeuvre duration");
+        bad(|p| p.duration = f64::NAN, "manoeuvre duration");
+        bad(|p| p.duration = f64::INFINITY, "manoeuvre duration");
+        bad(|p| p.duration = 1e-200, "manoeuvre duration");
         bad(
             |p| {
                 p.start = 1e308;
                 p.duration = 1e308
             },
-            "maneuver.duration",
+            "manoeuvre duration",
         );
-        bad(|p| p.start = f64::NAN, "maneuver.start");
-        bad(|p| p.start = f64::NEG_INFINITY, "maneuver.start");
-        bad(|p| p.displacement.y = f64::NAN, "maneuver.displacement[2]");
-        bad(|p| p.rotation = f64::INFINITY, "maneuver.rotation");
+        bad(|p| p.start = f64::NAN, "manoeuvre start");
+        bad(|p| p.start = f64::NEG_INFINITY, "manoeuvre start");
+        bad(|p| p.displacement.y = f64::NAN, "manoeuvre displacement[2]");
+        bad(|p| p.rotation = f64::INFINITY, "manoeuvre rotation");
         let e = ManeuverParameters { duration: -2.0, ..paper() }.validate().unwrap_err();
-        assert!(e.to_string().contains("maneuver.duration = -2"), "{e}");
+        assert!(e.to_string().contains("manoeuvre duration = -2"), "{e}");
         let e = ManeuverParameters { duration: 0.0, ..paper() }.validate().unwrap_err();
         assert!(matches!(e, Error::InvalidParameter { expected: "a finite number > 0", .. }), "{e}");
         // Non-finite initial pose.

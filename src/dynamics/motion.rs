@@ -8,6 +8,33 @@ use crate::codec::{StateReader, StateWriter};
 use crate::error::{Error, Result};
 use crate::spatial::spatial;
 
+/// One field of a [`Motion`], for the outputs that are motions (the grasp point's, the emulated
+/// base's): its length and its values follow from it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Field {
+    Position,
+    Orientation,
+    Velocity,
+    AngularVelocity,
+    Acceleration,
+    AngularAcceleration,
+}
+
+impl Field {
+    /// Number of elements (the orientation as w, x, y, z).
+    #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
+    pub fn len(self) -> usize {
+        match self {
+            Field::Orientation => 4,
+            Field::Position
+            | Field::Velocity
+            | Field::AngularVelocity
+            | Field::Acceleration
+            | Field::AngularAcceleration => 3,
+        }
+    }
+}
+
 /// Pose, twist [v; ω] and its derivative [a; α] of a frame, inertial.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion {
@@ -55,19 +82,30 @@ impl Motion {
         [q.w, q.i, q.j, q.k]
     }
 
-    /// The first field that is not finite, in words ("angular velocity"), if any: a finite
-    /// input can still overflow a motion derived from it.
-    pub fn first_non_finite(&self) -> Option<&'static str> {
-        let q = self.wxyz();
-        let fields: [(&'static str, &[f64]); 6] = [
-            ("position", self.position.as_slice()),
-            ("orientation", &q),
-            ("velocity", self.velocity.as_slice()),
-            ("angular velocity", self.angular_velocity.as_slice()),
-            ("acceleration", self.acceleration.as_slice()),
-            ("angular acceleration", self.angular_acceleration.as_slice()),
-        ];
-        fields.iter().find(|(_, v)| !v.iter().all(|x| x.is_finite())).map(|(name, _)| *name)
+    /// Element `i` of `field` (the orientation as w, x, y, z).
+    pub fn get(&self, field: Field, i: usize) -> f64 {
+        match field {
+            Field::Position => self.position[i],
+            Field::Orientation => self.wxyz()[i],
+            Field::Velocity => self.velocity[i],
+            Field::AngularVelocity => self.angular_velocity[i],
+            Field::Acceleration => self.acceleration[i],
+            Field::AngularAcceleration => self.angular_acceleration[i],
+        }
+    }
+
+    /// Whether every element of `field` is finite: a finite input can still overflow a motion
+    /// derived from it (no short-circuit: outputs are checked every step).
+    pub fn is_finite(&self, field: Field) -> bool {
+        let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
+        match field {
+            Field::Position => finite(self.position.as_slice()),
+            Field::Orientation => finite(&self.wxyz()),
+            Field::Velocity => finite(self.velocity.as_slice()),
+            Field::AngularVelocity => finite(self.angular_velocity.as_slice()),
+            Field::Acceleration => finite(self.acceleration.as_slice()),
+            Field::AngularAcceleration => finite(self.angular_acceleration.as_slice()),
+        }
     }
 }
 
@@ -133,13 +171,24 @@ mod tests {
     }
 
     #[test]
-    fn names_the_first_non_finite_field() {
+    fn fields_read_and_check_their_elements() {
         let mut m = sample();
-        assert_eq!(m.first_non_finite(), None);
+        assert_eq!(m.get(Field::Orientation, 0), m.orientation.w);
+        assert_eq!(m.get(Field::AngularAcceleration, 2), 12.0);
+        let fields = [
+            Field::Position,
+            Field::Orientation,
+            Field::Velocity,
+            Field::AngularVelocity,
+            Field::Acceleration,
+            Field::AngularAcceleration,
+        ];
+        assert_eq!(fields.map(Field::len).iter().sum::<usize>(), 19);
+        assert!(fields.iter().all(|&f| m.is_finite(f)));
         m.acceleration.y = f64::INFINITY;
-        assert_eq!(m.first_non_finite(), Some("acceleration"));
         m.angular_velocity.x = f64::NAN;
-        assert_eq!(m.first_non_finite(), Some("angular velocity"));
+        let bad: Vec<Field> = fields.into_iter().filter(|&f| !m.is_finite(f)).collect();
+        assert_eq!(bad, [Field::AngularVelocity, Field::Acceleration]);
     }
 
     #[test]

@@ -39,7 +39,7 @@ use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 use crate::codec::{StateReader, StateWriter};
 use crate::dynamics::crba::crba;
 use crate::dynamics::kinematics::forward_kinematics;
-use crate::dynamics::motion::{read_motion, write_motion, Motion};
+use crate::dynamics::motion::{read_motion, write_motion, Field, Motion};
 use crate::error::{Error, Result};
 use crate::robot::{Data, Model, Vector7};
 use crate::sampling::{self, Clock, ClockState, SampledSystem};
@@ -95,19 +95,20 @@ impl Default for EmulatorParameters {
 }
 
 impl EmulatorParameters {
-    /// Checks the values and the relations between them; names the FMI parameter.
+    /// Checks the values and the relations between them; names the parameter in the model's
+    /// words (the FMU names its variable).
     pub fn validate(&self) -> Result<()> {
         let t = self.sample_period;
         if !(t.is_finite() && t > 0.0) {
-            return Err(Error::invalid("samplePeriod", t, "must be finite and > 0"));
+            return Err(Error::invalid("sample period", t, "must be finite and > 0"));
         }
         self.delay_samples()?;
         self.tracking()?;
         let [w, x, y, z] = self.initial_orientation;
         crate::control::unit_quaternion_from_wxyz(self.initial_orientation)
-            .map_err(|e| Error::invalid("initial.orientation", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+            .map_err(|e| Error::invalid("initial base attitude", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
         if !self.initial_position.iter().all(|v| v.is_finite()) {
-            return Err(Error::invalid("initial.position", self.initial_position.norm(), "must be finite"));
+            return Err(Error::invalid("initial base position", self.initial_position.norm(), "must be finite"));
         }
         Ok(())
     }
@@ -119,14 +120,14 @@ impl EmulatorParameters {
             || (n * self.sample_period - self.delay).abs() > 1e-9 * self.sample_period.max(self.delay)
         {
             return Err(Error::invalid(
-                "tracking.delay",
+                "the emulating robot's delay",
                 self.delay,
-                format!("must be >= 0 and a whole number of samplePeriod = {} s", self.sample_period),
+                format!("must be >= 0 and a whole multiple of the sample period = {} s", self.sample_period),
             ));
         }
         if n > MAX_DELAY_SAMPLES as f64 {
             return Err(Error::invalid(
-                "tracking.delay",
+                "the emulating robot's delay",
                 self.delay,
                 format!("is {n} sample periods, more than the {MAX_DELAY_SAMPLES} allowed"),
             ));
@@ -134,14 +135,14 @@ impl EmulatorParameters {
         Ok(n as usize)
     }
 
-    /// The tracking model of `tracking.bandwidth` and `tracking.damping`.
+    /// The tracking model of the bandwidth and the damping ratio.
     pub fn tracking(&self) -> Result<Tracking> {
         let (f, zeta) = (self.bandwidth, self.damping);
         if !(f.is_finite() && f >= 0.0) {
-            return Err(Error::invalid("tracking.bandwidth", f, "must be finite and >= 0 (0 = ideal)"));
+            return Err(Error::invalid("the emulating robot's bandwidth", f, "must be finite and >= 0 (0 = ideal)"));
         }
         if !(zeta.is_finite() && zeta > 0.0) {
-            return Err(Error::invalid("tracking.damping", zeta, "must be finite and > 0"));
+            return Err(Error::invalid("the emulating robot's damping ratio", zeta, "must be finite and > 0"));
         }
         if f == 0.0 {
             return Ok(Tracking::Ideal);
@@ -149,9 +150,9 @@ impl EmulatorParameters {
         let omega = 2.0 * std::f64::consts::PI * f;
         if filter_substeps(omega, self.sample_period) > MAX_FILTER_SUBSTEPS {
             return Err(Error::invalid(
-                "tracking.bandwidth",
+                "the emulating robot's bandwidth",
                 f,
-                format!("needs more than {MAX_FILTER_SUBSTEPS} filter steps per samplePeriod"),
+                format!("needs more than {MAX_FILTER_SUBSTEPS} filter steps per sample period"),
             ));
         }
         Ok(Tracking::SecondOrder { omega, zeta })
@@ -160,6 +161,111 @@ impl EmulatorParameters {
 
 fn filter_substeps(omega: f64, period: f64) -> usize {
     ((omega * period / FILTER_STEP).ceil() as usize).max(1)
+}
+
+/// The emulator's output quantities, in the order the FMU declares them: the base motion that the
+/// emulating robot imposes, and the free-floating command it follows. Each is declared here once:
+/// its length, its values ([`Outputs::get`]) and its finiteness check ([`Outputs::is_finite`])
+/// follow from the variant, and the FMU's row names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    BasePosition,
+    BaseOrientation,
+    BaseVelocity,
+    BaseAngularVelocity,
+    BaseAcceleration,
+    BaseAngularAcceleration,
+    CommandPosition,
+    CommandOrientation,
+}
+
+impl Output {
+    pub const ALL: [Output; 8] = [
+        Output::BasePosition,
+        Output::BaseOrientation,
+        Output::BaseVelocity,
+        Output::BaseAngularVelocity,
+        Output::BaseAcceleration,
+        Output::BaseAngularAcceleration,
+        Output::CommandPosition,
+        Output::CommandOrientation,
+    ];
+
+    /// Which motion ([`Outputs::command`] or not) and which field of it.
+    fn field(self) -> (bool, Field) {
+        match self {
+            Output::BasePosition => (false, Field::Position),
+            Output::BaseOrientation => (false, Field::Orientation),
+            Output::BaseVelocity => (false, Field::Velocity),
+            Output::BaseAngularVelocity => (false, Field::AngularVelocity),
+            Output::BaseAcceleration => (false, Field::Acceleration),
+            Output::BaseAngularAcceleration => (false, Field::AngularAcceleration),
+            Output::CommandPosition => (true, Field::Position),
+            Output::CommandOrientation => (true, Field::Orientation),
+        }
+    }
+
+    /// Number of elements (attitudes as w, x, y, z).
+    #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
+    pub fn len(self) -> usize {
+        self.field().1.len()
+    }
+
+    /// What it is, in the model's words (errors name it so; the FMU names its variable).
+    pub fn label(self) -> &'static str {
+        match self {
+            Output::BasePosition => "the base position",
+            Output::BaseOrientation => "the base attitude",
+            Output::BaseVelocity => "the base velocity",
+            Output::BaseAngularVelocity => "the base angular velocity",
+            Output::BaseAcceleration => "the base acceleration",
+            Output::BaseAngularAcceleration => "the base angular acceleration",
+            Output::CommandPosition => "the commanded base position",
+            Output::CommandOrientation => "the commanded base attitude",
+        }
+    }
+}
+
+/// The emulator's outputs at one time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// The emulating robot's motion: the base motion it imposes.
+    pub motion: Motion,
+    /// The free-floating command (before the robot's delay and tracking).
+    pub command: Motion,
+}
+
+impl Outputs {
+    fn motion_of(&self, output: Output) -> (&Motion, Field) {
+        match output.field() {
+            (true, field) => (&self.command, field),
+            (false, field) => (&self.motion, field),
+        }
+    }
+
+    /// Element `i` of `output`.
+    pub fn get(&self, output: Output, i: usize) -> f64 {
+        let (m, field) = self.motion_of(output);
+        m.get(field, i)
+    }
+
+    /// Whether every element of `output` is finite.
+    pub fn is_finite(&self, output: Output) -> bool {
+        let (m, field) = self.motion_of(output);
+        m.is_finite(field)
+    }
+
+    /// The first output that is not finite, if any.
+    pub fn first_non_finite(&self) -> Option<Output> {
+        let finite = Output::ALL.map(|o| self.is_finite(o));
+        Output::ALL.into_iter().zip(finite).find(|(_, ok)| !ok).map(|(o, _)| o)
+    }
+
+    /// Every output as one vector, in the order of [`Output::ALL`]: for comparisons in tests
+    /// and tools.
+    pub fn values(&self) -> Vec<f64> {
+        Output::ALL.iter().flat_map(|&o| (0..o.len()).map(move |i| self.get(o, i))).collect()
+    }
 }
 
 /// Pose vector [c (3), quaternion w, x, y, z (4)].
@@ -466,18 +572,18 @@ impl BaseEmulator {
         extrapolate(&self.state.robot, self.state.clock.since_grid())
     }
 
+    /// The outputs at the current time: the robot's motion and the command.
+    pub fn outputs(&self) -> Outputs {
+        Outputs { motion: self.motion(), command: self.command() }
+    }
+
     /// Checks that the outputs at the current time are finite: a finite but enormous state (a
     /// forged one, say) can still overflow them, and NaN must not leave unnoticed.
     pub fn check_outputs(&self) -> Result<()> {
-        for (name, m) in [("motion", self.motion()), ("command", self.command())] {
-            if m.first_non_finite().is_some() {
-                return Err(Error::Numerical {
-                    context: "base emulator".into(),
-                    reason: format!("the {name} outputs are not finite at t = {} s", self.time()),
-                });
-            }
+        match self.outputs().first_non_finite() {
+            None => Ok(()),
+            Some(output) => Err(Error::NonFiniteOutput { output: output.label(), time: self.time() }),
         }
-        Ok(())
     }
 
     /// The free-floating command at the current time (before the robot's delay and tracking).
@@ -523,7 +629,7 @@ impl BaseEmulator {
         let n = r.u64().map_err(bad)? as usize;
         if n != self.delay_line.len() || head >= n {
             return Err(bad(format!(
-                "delay line of {n} samples (head {head}) does not match tracking.delay ({} samples)",
+                "delay line of {n} samples (head {head}) does not match the emulating robot's delay ({} samples)",
                 self.delay_line.len()
             )));
         }
@@ -561,7 +667,7 @@ impl SampledSystem for BaseEmulator {
     }
 
     fn check_inputs(&self) -> Result<()> {
-        for (name, v) in [("q", &self.q), ("qd", &self.q_dot)] {
+        for (name, v) in [("measured joint angles", &self.q), ("measured joint rates", &self.q_dot)] {
             for (i, &value) in v.iter().enumerate() {
                 if !value.is_finite() {
                     return Err(Error::NonFiniteInput { name, index: i + 1, value });

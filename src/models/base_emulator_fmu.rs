@@ -4,15 +4,17 @@
 
 use std::path::PathBuf;
 
-use super::servicer::{boundary_error, check_restored_time, err, load_robot, DEFAULT_URDF};
-use crate::dynamics::motion::Motion;
-use crate::facility::{BaseEmulator, EmulatorParameters};
+use super::names::Names;
+use super::outputs::{output_names, output_variables, OutputRow};
+use super::servicer::{check_restored_time, err, load_robot, DEFAULT_URDF};
+use crate::facility::{BaseEmulator, EmulatorParameters, Output, Outputs};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
 use crate::robot::{Model, Vector7};
 use crate::servicer::ServicerParameters;
+use crate::Error;
 
 /// The FMU model: parameters as set, and the emulator (with its inputs).
 pub struct BaseEmulatorFmu {
@@ -23,20 +25,110 @@ pub struct BaseEmulatorFmu {
     resource_dir: Option<PathBuf>,
     emulator: BaseEmulator,
     /// The emulating robot's motion and the free-floating command at the current time.
-    motion: Motion,
-    command: Motion,
+    out: Outputs,
     initialized: bool,
     /// The built-in copy of the shipped URDF, and the last URDF file read (by path).
     builtin: Model,
     loaded: Option<(PathBuf, Model)>,
 }
 
+/// Every output, in value-reference order: the one declaration of each output's variable.
+const OUTPUTS: &[OutputRow<Output>] = &[
+    OutputRow {
+        output: Output::BasePosition,
+        name: "base.position",
+        unit: Some("m"),
+        description: "Base centre of mass imposed by the emulating robot, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseOrientation,
+        name: "base.orientation",
+        unit: None,
+        description: "Base attitude imposed by the emulating robot, quaternion (w, x, y, z), base to inertial",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseVelocity,
+        name: "base.velocity",
+        unit: Some("m/s"),
+        description: "Base centre-of-mass velocity, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseAngularVelocity,
+        name: "base.angularVelocity",
+        unit: Some("rad/s"),
+        description: "Base angular velocity, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseAcceleration,
+        name: "base.acceleration",
+        unit: Some("m/s2"),
+        description: "Base centre-of-mass acceleration, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::BaseAngularAcceleration,
+        name: "base.angularAcceleration",
+        unit: Some("rad/s2"),
+        description: "Base angular acceleration, inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::CommandPosition,
+        name: "command.position",
+        unit: Some("m"),
+        description: "Free-floating base centre of mass integrated from the joints (the command, before the robot's delay and tracking)",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::CommandOrientation,
+        name: "command.orientation",
+        unit: None,
+        description: "Free-floating base attitude integrated from the joints, quaternion (w, x, y, z)",
+        depends_on: &[],
+    },
+];
+
+/// The emulator's quantities by their variables: the parameters and inputs as
+/// `crate::facility` names them, and the outputs.
+fn names() -> Names {
+    let parameters = [
+        ("sample period", "samplePeriod"),
+        ("initial base position", "initial.position"),
+        ("initial base attitude", "initial.orientation"),
+        ("the emulating robot's delay", "tracking.delay"),
+        ("the emulating robot's bandwidth", "tracking.bandwidth"),
+        ("the emulating robot's damping ratio", "tracking.damping"),
+        ("measured joint angles", "q"),
+        ("measured joint rates", "qd"),
+    ];
+    Names::new(parameters.into_iter().chain(output_names(OUTPUTS)))
+}
+
+/// An error of the emulator where the user sees it, naming the variables: a step that could not
+/// be completed although its arguments were valid is a Discard (the emulator is rolled back).
+fn boundary_error(e: Error) -> ModelError {
+    match e {
+        Error::NonFiniteOutput { .. } | Error::Numerical { .. } | Error::TooMuchWork(_) => {
+            ModelError::Discard(names().message(&e))
+        }
+        _ => ModelError::Error(names().message(&e)),
+    }
+}
+
+/// An error of the emulator's construction or restore, naming the variables.
+fn fail(e: Error) -> ModelError {
+    ModelError::error(names().message(&e))
+}
+
 fn table() -> VariableTable<BaseEmulatorFmu> {
     type M = BaseEmulatorFmu;
     let d = EmulatorParameters::default();
     let q0 = ServicerParameters::default().q0;
-    let out = |v: Var<M>| v.output().depends_on(&[]);
-    let vars = vec![
+    let mut vars = vec![
         Var::string("urdf", |m: &M, _| m.urdf.clone())
             .set_string(|m, _, v| {
                 m.urdf = v.to_string();
@@ -119,37 +211,8 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .start(0.0)
             .unit("rad/s")
             .describe("Measured joint rates of the arm (link side), sampled every samplePeriod"),
-        out(Var::real("base.position", |m: &M, i| m.motion.position[i])
-            .array(3)
-            .unit("m")
-            .describe("Base centre of mass imposed by the emulating robot, inertial frame")),
-        out(Var::real("base.orientation", |m: &M, i| m.motion.wxyz()[i])
-            .array(4)
-            .describe("Base attitude imposed by the emulating robot, quaternion (w, x, y, z), base to inertial")),
-        out(Var::real("base.velocity", |m: &M, i| m.motion.velocity[i])
-            .array(3)
-            .unit("m/s")
-            .describe("Base centre-of-mass velocity, inertial frame")),
-        out(Var::real("base.angularVelocity", |m: &M, i| m.motion.angular_velocity[i])
-            .array(3)
-            .unit("rad/s")
-            .describe("Base angular velocity, inertial frame")),
-        out(Var::real("base.acceleration", |m: &M, i| m.motion.acceleration[i])
-            .array(3)
-            .unit("m/s2")
-            .describe("Base centre-of-mass acceleration, inertial frame")),
-        out(Var::real("base.angularAcceleration", |m: &M, i| m.motion.angular_acceleration[i])
-            .array(3)
-            .unit("rad/s2")
-            .describe("Base angular acceleration, inertial frame")),
-        out(Var::real("command.position", |m: &M, i| m.command.position[i])
-            .array(3)
-            .unit("m")
-            .describe("Free-floating base centre of mass integrated from the joints (the command, before the robot's delay and tracking)")),
-        out(Var::real("command.orientation", |m: &M, i| m.command.wxyz()[i])
-            .array(4)
-            .describe("Free-floating base attitude integrated from the joints, quaternion (w, x, y, z)")),
     ];
+    vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
     let info = ModelInfo {
         name: "BaseEmulator",
         description: "Base emulator of the ground facility (De Stefano et al., Fig. 8): integrates the free-floating base motion of the servicer from its measured joint positions and rates (momentum conservation, same URDF) and models the emulating robot's delay and tracking bandwidth",
@@ -163,7 +226,7 @@ impl BaseEmulatorFmu {
     fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
         let model = load_robot(self.resource_dir.as_deref(), &self.urdf, &self.builtin, &mut self.loaded, log)?;
         let (q, qd) = self.emulator.joints();
-        let mut e = BaseEmulator::new(model, self.params, q).map_err(err)?;
+        let mut e = BaseEmulator::new(model, self.params, q).map_err(fail)?;
         e.set_joints(&q, &qd);
         self.emulator = e;
         self.params_changed = false;
@@ -171,8 +234,7 @@ impl BaseEmulatorFmu {
     }
 
     fn refresh_outputs(&mut self) {
-        self.motion = self.emulator.motion();
-        self.command = self.emulator.command();
+        self.out = self.emulator.outputs();
     }
 }
 
@@ -185,16 +247,15 @@ impl FmuModel for BaseEmulatorFmu {
         let params = EmulatorParameters::default();
         let q0: Vector7 = ServicerParameters::default().q0;
         let builtin = Model::servicer();
-        let emulator = BaseEmulator::new(builtin.clone(), params, q0).map_err(err)?;
-        let (motion, command) = (emulator.motion(), emulator.command());
+        let emulator = BaseEmulator::new(builtin.clone(), params, q0).map_err(fail)?;
+        let out = emulator.outputs();
         Ok(BaseEmulatorFmu {
             params,
             params_changed: false,
             urdf: DEFAULT_URDF.to_string(),
             resource_dir: ctx.resource_dir.map(PathBuf::from),
             emulator,
-            motion,
-            command,
+            out,
             initialized: false,
             builtin,
             loaded: None,
@@ -248,8 +309,49 @@ impl FmuModel for BaseEmulatorFmu {
         self.initialized = true;
         self.emulator.load(input).map_err(err)?;
         check_restored_time("the emulator's", self.emulator.time(), self.emulator.sample_period(), ctx)?;
-        self.emulator.check_outputs().map_err(err)?;
+        self.emulator.check_outputs().map_err(fail)?;
         self.refresh_outputs();
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector3;
+
+    /// One row per output, in the physics' order; the errors of the physics name the variables.
+    #[test]
+    fn rows_follow_the_outputs_and_errors_name_the_variables() {
+        assert_eq!(OUTPUTS.iter().map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
+        super::super::names::assert_declared(&table().meta, &names());
+        let d = EmulatorParameters::default();
+        let message = |p: EmulatorParameters| names().message(&p.validate().unwrap_err());
+        let cases = [
+            (EmulatorParameters { sample_period: f64::NAN, ..d }, "invalid value for samplePeriod: must be finite"),
+            (
+                EmulatorParameters { delay: 1.5e-3, ..d },
+                "invalid value for tracking.delay: must be >= 0 and a whole multiple of samplePeriod = 0.001 s",
+            ),
+            (EmulatorParameters { delay: 1.0, sample_period: 1e-5, ..d }, "tracking.delay: is 100000 sample periods"),
+            (EmulatorParameters { bandwidth: -1.0, ..d }, "invalid value for tracking.bandwidth: must be finite"),
+            (
+                EmulatorParameters { bandwidth: 1e4, sample_period: 1.0, ..d },
+                "tracking.bandwidth: needs more than 1000 filter steps per samplePeriod",
+            ),
+            (EmulatorParameters { damping: 0.0, ..d }, "invalid value for tracking.damping:"),
+            (
+                EmulatorParameters { initial_orientation: [0.0; 4], ..d },
+                "invalid value for initial.orientation: quaternion",
+            ),
+            (EmulatorParameters { initial_position: Vector3::new(f64::NAN, 0.0, 0.0), ..d }, "for initial.position:"),
+        ];
+        for (p, needle) in cases {
+            assert!(message(p).starts_with(needle) || message(p).contains(needle), "{}: {needle}", message(p));
+        }
+        let e = Error::NonFiniteInput { name: "measured joint rates", index: 3, value: f64::NAN };
+        assert_eq!(names().message(&e), "input qd[3] = NaN is not finite: expected a finite number");
+        let e = Error::NonFiniteOutput { output: Output::CommandOrientation.label(), time: 1.5 };
+        assert_eq!(names().message(&e), "outputs: command.orientation is not finite at t = 1.5 s");
     }
 }

@@ -7,6 +7,8 @@
 use crate::fmu::ModelEntry;
 
 mod base_emulator_fmu;
+mod names;
+mod outputs;
 mod servicer;
 mod tumbling_target_fmu;
 

@@ -1,24 +1,83 @@
 //! `TumblingTarget` as an FMU: its variable table and the `FmuModel` glue around
 //! [`crate::tumbling_target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
 
-use crate::dynamics::motion::Motion;
+use super::names::Names;
+use super::outputs::{output_names, output_variables, OutputRow};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::tumbling_target::TumbleParams;
+use crate::tumbling_target::{Output, Outputs, TumbleParams};
 
-/// The FMU model: parameters, current time and the grasp state at that time.
+/// The FMU model: parameters, and the outputs at the current time.
 #[derive(Debug, Clone, Default)]
 pub struct TumblingTarget {
     params: TumbleParams,
-    out: Motion,
+    out: Outputs,
+}
+
+/// Every output, in value-reference order: the one declaration of each output's variable.
+const OUTPUTS: &[OutputRow<Output>] = &[
+    OutputRow {
+        output: Output::GraspPosition,
+        name: "grasp.position",
+        unit: Some("m"),
+        description: "Grasp point position in the inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::GraspOrientation,
+        name: "grasp.orientation",
+        unit: None,
+        description: "Grasp frame attitude, unit quaternion (w, x, y, z), inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::GraspVelocity,
+        name: "grasp.velocity",
+        unit: Some("m/s"),
+        description: "Grasp point linear velocity in the inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::GraspAngularVelocity,
+        name: "grasp.angularVelocity",
+        unit: Some("rad/s"),
+        description: "Grasp frame angular velocity in the inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::GraspAcceleration,
+        name: "grasp.acceleration",
+        unit: Some("m/s2"),
+        description: "Grasp point linear acceleration in the inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::GraspAngularAcceleration,
+        name: "grasp.angularAcceleration",
+        unit: Some("rad/s2"),
+        description: "Grasp frame angular acceleration in the inertial frame",
+        depends_on: &[],
+    },
+];
+
+/// The target's quantities by their variables: the parameters as `crate::tumbling_target`
+/// names them, and the outputs.
+fn names() -> Names {
+    let parameters = [
+        ("tumble axis", "tumble.axis"),
+        ("tumble rate", "tumble.rate"),
+        ("spin axis", "spin.axis"),
+        ("spin rate", "spin.rate"),
+    ];
+    Names::new(parameters.into_iter().chain(output_names(OUTPUTS)))
 }
 
 fn table() -> VariableTable<TumblingTarget> {
     let d = TumbleParams::default();
     type M = TumblingTarget;
-    let vars = vec![
+    let mut vars = vec![
         Var::real("tumble.axis", |m: &M, i| m.params.tumble_axis[i])
             .set_real(|m, i, x| m.params.tumble_axis[i] = x)
             .fixed()
@@ -57,42 +116,8 @@ fn table() -> VariableTable<TumblingTarget> {
             .starts(&d.grasp_offset)
             .unit("m")
             .describe("Grasp point from the centre, in the target body frame"),
-        Var::real("grasp.position", |m: &M, i| m.out.position[i])
-            .output()
-            .array(3)
-            .unit("m")
-            .depends_on(&[])
-            .describe("Grasp point position in the inertial frame"),
-        Var::real("grasp.orientation", |m: &M, i| m.out.wxyz()[i])
-            .output()
-            .array(4)
-            .depends_on(&[])
-            .describe("Grasp frame attitude, unit quaternion (w, x, y, z), inertial frame"),
-        Var::real("grasp.velocity", |m: &M, i| m.out.velocity[i])
-            .output()
-            .array(3)
-            .unit("m/s")
-            .depends_on(&[])
-            .describe("Grasp point linear velocity in the inertial frame"),
-        Var::real("grasp.angularVelocity", |m: &M, i| m.out.angular_velocity[i])
-            .output()
-            .array(3)
-            .unit("rad/s")
-            .depends_on(&[])
-            .describe("Grasp frame angular velocity in the inertial frame"),
-        Var::real("grasp.acceleration", |m: &M, i| m.out.acceleration[i])
-            .output()
-            .array(3)
-            .unit("m/s2")
-            .depends_on(&[])
-            .describe("Grasp point linear acceleration in the inertial frame"),
-        Var::real("grasp.angularAcceleration", |m: &M, i| m.out.angular_acceleration[i])
-            .output()
-            .array(3)
-            .unit("rad/s2")
-            .depends_on(&[])
-            .describe("Grasp frame angular acceleration in the inertial frame"),
     ];
+    vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
     let info = ModelInfo {
         name: "TumblingTarget",
         description: "Target satellite tumbling at constant rate (optionally spinning); closed-form pose, twist and acceleration of its grasp point",
@@ -103,7 +128,7 @@ fn table() -> VariableTable<TumblingTarget> {
 
 impl TumblingTarget {
     fn compute(&mut self, time: f64) -> Result<(), ModelError> {
-        self.out = self.params.grasp_state(time).map_err(|e| ModelError::error(e.to_string()))?;
+        self.out = self.params.outputs(time).map_err(|e| ModelError::error(names().rename(&e.to_string())))?;
         Ok(())
     }
 }
@@ -135,5 +160,26 @@ impl FmuModel for TumblingTarget {
 
     fn load_state(&mut self, _input: &mut StateReader<'_>, _ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One row per output, in the physics' order; the errors of the physics name the variables.
+    #[test]
+    fn rows_follow_the_outputs_and_errors_name_the_variables() {
+        assert_eq!(OUTPUTS.iter().map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
+        super::super::names::assert_declared(&table().meta, &names());
+        let p = TumbleParams { tumble_axis: [0.0; 3], ..TumbleParams::default() };
+        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
+        assert_eq!(e, "tumble.axis must be a non-zero vector, received [0.0, 0.0, 0.0]");
+        let p = TumbleParams { spin_axis: [0.0; 3], spin_rate: 0.1, ..TumbleParams::default() };
+        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
+        assert_eq!(e, "spin.axis must be a non-zero vector when spin.rate = 0.1 != 0, received [0.0, 0.0, 0.0]");
+        let p = TumbleParams { tumble_rate: 1e200, spin_rate: 1.0, ..TumbleParams::default() };
+        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
+        assert!(e.starts_with("grasp.acceleration is not finite at t = 0 s"), "{e}");
     }
 }

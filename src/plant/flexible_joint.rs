@@ -22,13 +22,13 @@ impl JointElasticity {
         for i in 0..7 {
             let (k, d, b) = (self.stiffness[i], self.damping[i], self.motor_inertia[i]);
             if !(k.is_finite() && k > 0.0) {
-                return Err(Error::invalid(format!("joint.stiffness[{}]", i + 1), k, "must be finite and > 0"));
+                return Err(Error::invalid(format!("joint stiffness[{}]", i + 1), k, "must be finite and > 0"));
             }
             if !(d.is_finite() && d >= 0.0) {
-                return Err(Error::invalid(format!("joint.damping[{}]", i + 1), d, "must be finite and >= 0"));
+                return Err(Error::invalid(format!("joint damping[{}]", i + 1), d, "must be finite and >= 0"));
             }
             if !(b.is_finite() && b > 0.0) {
-                return Err(Error::invalid(format!("motor.inertia[{}]", i + 1), b, "must be finite and > 0"));
+                return Err(Error::invalid(format!("motor inertia[{}]", i + 1), b, "must be finite and > 0"));
             }
         }
         Ok(())

@@ -43,15 +43,15 @@ impl JointFriction {
         for i in 0..7 {
             let (c, v) = (self.coulomb[i], self.viscous[i]);
             if !(c.is_finite() && c >= 0.0) {
-                return Err(Error::invalid(format!("friction.coulomb[{}]", i + 1), c, "must be finite and >= 0"));
+                return Err(Error::invalid(format!("Coulomb friction[{}]", i + 1), c, "must be finite and >= 0"));
             }
             if !(v.is_finite() && v >= 0.0) {
-                return Err(Error::invalid(format!("friction.viscous[{}]", i + 1), v, "must be finite and >= 0"));
+                return Err(Error::invalid(format!("viscous friction[{}]", i + 1), v, "must be finite and >= 0"));
             }
         }
         let vs = self.smoothing_velocity;
         if !(vs.is_finite() && vs > 0.0) {
-            return Err(Error::invalid("friction.smoothingVelocity", vs, "must be finite and > 0"));
+            return Err(Error::invalid("friction smoothing velocity", vs, "must be finite and > 0"));
         }
         Ok(())
     }
@@ -168,12 +168,12 @@ mod tests {
     fn bad_coefficients_are_named() {
         let mut f = some();
         f.coulomb[2] = -1.0;
-        assert!(f.validate().unwrap_err().to_string().contains("friction.coulomb[3]"));
+        assert!(f.validate().unwrap_err().to_string().contains("Coulomb friction[3]"));
         f = some();
         f.viscous[6] = f64::NAN;
-        assert!(f.validate().unwrap_err().to_string().contains("friction.viscous[7]"));
+        assert!(f.validate().unwrap_err().to_string().contains("viscous friction[7]"));
         f = some();
         f.smoothing_velocity = 0.0;
-        assert!(f.validate().unwrap_err().to_string().contains("friction.smoothingVelocity"));
+        assert!(f.validate().unwrap_err().to_string().contains("friction smoothing velocity"));
     }
 }

@@ -817,7 +817,7 @@ fn diverged(e: Error, h: f64) -> Error {
         context: "plant step".into(),
         reason: format!(
             "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
-             and torques, or the integration step {h:e} s is too coarse for the joint stiffness/damping (reduce integrationStep)"
+             and torques, or the integration step ({h:e} s) is too coarse for the joint stiffness/damping (reduce it)"
         ),
     }
 }

@@ -43,28 +43,108 @@ pub struct MotionInputs {
     pub angular_acceleration: [f64; 3],
 }
 
-/// The FMI names of one group of motion inputs, in the order of the fields: the errors of
-/// [`MotionInputs::to_motion`] name the offending input.
-pub type InputNames = [&'static str; 6];
+/// The loop's input quantities, in the order the FMU declares them. Each is declared here once
+/// with its length and its label; errors name an input by its label, and the FMU's row names
+/// its variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    TargetPosition,
+    TargetOrientation,
+    TargetVelocity,
+    TargetAngularVelocity,
+    TargetAcceleration,
+    TargetAngularAcceleration,
+    MotorTorqueCommand,
+    FlangeWrench,
+    BasePosition,
+    BaseOrientation,
+    BaseVelocity,
+    BaseAngularVelocity,
+    BaseAcceleration,
+    BaseAngularAcceleration,
+}
 
-/// The names of the `target.*` inputs.
-pub const TARGET_NAMES: InputNames = [
-    "target.position",
-    "target.orientation",
-    "target.velocity",
-    "target.angularVelocity",
-    "target.acceleration",
-    "target.angularAcceleration",
+impl Input {
+    pub const ALL: [Input; 14] = [
+        Input::TargetPosition,
+        Input::TargetOrientation,
+        Input::TargetVelocity,
+        Input::TargetAngularVelocity,
+        Input::TargetAcceleration,
+        Input::TargetAngularAcceleration,
+        Input::MotorTorqueCommand,
+        Input::FlangeWrench,
+        Input::BasePosition,
+        Input::BaseOrientation,
+        Input::BaseVelocity,
+        Input::BaseAngularVelocity,
+        Input::BaseAcceleration,
+        Input::BaseAngularAcceleration,
+    ];
+
+    /// Number of elements (quaternions as w, x, y, z).
+    #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
+    pub fn len(self) -> usize {
+        match self {
+            Input::TargetOrientation | Input::BaseOrientation => 4,
+            Input::MotorTorqueCommand => crate::robot::NJ,
+            Input::FlangeWrench => 6,
+            Input::TargetPosition
+            | Input::TargetVelocity
+            | Input::TargetAngularVelocity
+            | Input::TargetAcceleration
+            | Input::TargetAngularAcceleration
+            | Input::BasePosition
+            | Input::BaseVelocity
+            | Input::BaseAngularVelocity
+            | Input::BaseAcceleration
+            | Input::BaseAngularAcceleration => 3,
+        }
+    }
+
+    /// What it is, in the model's words (errors name it so; the FMU names its variable).
+    pub fn label(self) -> &'static str {
+        match self {
+            Input::TargetPosition => "target position",
+            Input::TargetOrientation => "target orientation",
+            Input::TargetVelocity => "target velocity",
+            Input::TargetAngularVelocity => "target angular velocity",
+            Input::TargetAcceleration => "target acceleration",
+            Input::TargetAngularAcceleration => "target angular acceleration",
+            Input::MotorTorqueCommand => "motor torque command",
+            Input::FlangeWrench => "flange wrench",
+            Input::BasePosition => "prescribed base position",
+            Input::BaseOrientation => "prescribed base attitude",
+            Input::BaseVelocity => "prescribed base velocity",
+            Input::BaseAngularVelocity => "prescribed base angular velocity",
+            Input::BaseAcceleration => "prescribed base acceleration",
+            Input::BaseAngularAcceleration => "prescribed base angular acceleration",
+        }
+    }
+}
+
+/// One group of motion inputs, in the order of the fields of [`MotionInputs`]: the errors of
+/// [`MotionInputs::to_motion`] name the offending input.
+pub type InputGroup = [Input; 6];
+
+/// The target (`trajectory = 0`).
+pub const TARGET_NAMES: InputGroup = [
+    Input::TargetPosition,
+    Input::TargetOrientation,
+    Input::TargetVelocity,
+    Input::TargetAngularVelocity,
+    Input::TargetAcceleration,
+    Input::TargetAngularAcceleration,
 ];
 
-/// The names of the `baseMotion.*` inputs.
-pub const BASE_MOTION_NAMES: InputNames = [
-    "baseMotion.position",
-    "baseMotion.orientation",
-    "baseMotion.velocity",
-    "baseMotion.angularVelocity",
-    "baseMotion.acceleration",
-    "baseMotion.angularAcceleration",
+/// The prescribed base motion (`baseMode = 1`).
+pub const BASE_MOTION_NAMES: InputGroup = [
+    Input::BasePosition,
+    Input::BaseOrientation,
+    Input::BaseVelocity,
+    Input::BaseAngularVelocity,
+    Input::BaseAcceleration,
+    Input::BaseAngularAcceleration,
 ];
 
 impl Default for MotionInputs {
@@ -90,19 +170,19 @@ impl MotionInputs {
     }
 
     /// Validates (all finite; orientation normalizable) and converts, with a normalized
-    /// orientation; an error names the offending input of `names`.
-    pub fn to_motion(&self, names: &InputNames) -> Result<Motion> {
-        let v = |name: &'static str, c: &[f64; 3]| -> Result<Vector3<f64>> {
+    /// orientation; an error names the offending input of `names` by its label.
+    pub fn to_motion(&self, names: &InputGroup) -> Result<Motion> {
+        let v = |input: Input, c: &[f64; 3]| -> Result<Vector3<f64>> {
             for (i, &value) in c.iter().enumerate() {
                 if !value.is_finite() {
-                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
+                    return Err(Error::NonFiniteInput { name: input.label(), index: i + 1, value });
                 }
             }
             Ok(Vector3::new(c[0], c[1], c[2]))
         };
         let [w, x, y, z] = self.orientation;
         let orientation = unit_quaternion_from_wxyz(self.orientation)
-            .map_err(|e| Error::invalid(names[1], format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+            .map_err(|e| Error::invalid(names[1].label(), format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
         Ok(Motion {
             position: v(names[0], &self.position)?,
             orientation,
@@ -169,17 +249,17 @@ mod tests {
         for names in [&TARGET_NAMES, &BASE_MOTION_NAMES] {
             match i.to_motion(names) {
                 Err(Error::NonFiniteInput { name, index, value }) => {
-                    assert_eq!((name, index), (names[5], 2));
+                    assert_eq!((name, index), (names[5].label(), 2));
                     assert!(value.is_nan());
                 }
                 other => panic!("{other:?}"),
             }
         }
-        assert_eq!(BASE_MOTION_NAMES[5], "baseMotion.angularAcceleration");
+        assert_eq!(BASE_MOTION_NAMES[5].label(), "prescribed base angular acceleration");
         let zero = MotionInputs { orientation: [0.0; 4], ..inputs() };
         for names in [&TARGET_NAMES, &BASE_MOTION_NAMES] {
             let e = zero.to_motion(names).unwrap_err();
-            assert!(matches!(&e, Error::InvalidValue { name, .. } if name == names[1]), "{e}");
+            assert!(matches!(&e, Error::InvalidValue { name, .. } if name == names[1].label()), "{e}");
             assert!(e.to_string().contains("quaternion"), "{e}");
         }
     }

@@ -29,7 +29,9 @@ mod outputs;
 mod parameters;
 mod snapshot;
 
-pub use inputs::{initial_flange_pose, InputNames, MotionInputs, ServicerInputs, BASE_MOTION_NAMES, TARGET_NAMES};
+pub use inputs::{
+    initial_flange_pose, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_NAMES, TARGET_NAMES,
+};
 pub use outputs::{Output, Outputs};
 pub use parameters::{
     ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE,
@@ -279,8 +281,8 @@ impl Servicer {
                 context: format!("controller at t = {} s", self.grid_time()),
                 reason: format!(
                     "{context}: {reason}. The state has diverged: either the closed loop is unstable for these gains, \
-                     joint parameters and torques, or the integration step {:e} s is too coarse for the joint \
-                     stiffness/damping (reduce integrationStep)",
+                     joint parameters and torques, or the integration step ({:e} s) is too coarse for the joint \
+                     stiffness/damping (reduce it)",
                     self.state.clock.h()
                 ),
             },
@@ -355,18 +357,18 @@ impl Servicer {
 
     /// Checks the inputs that the next samples will use.
     fn check_inputs(&self) -> Result<()> {
-        let finite = |name: &'static str, v: &[f64]| {
+        let finite = |input: Input, v: &[f64]| {
             v.iter().enumerate().try_for_each(|(i, &value)| {
                 if value.is_finite() {
                     Ok(())
                 } else {
-                    Err(Error::NonFiniteInput { name, index: i + 1, value })
+                    Err(Error::NonFiniteInput { name: input.label(), index: i + 1, value })
                 }
             })
         };
-        finite("Fe", self.inputs.fe.as_slice())?;
+        finite(Input::FlangeWrench, self.inputs.fe.as_slice())?;
         match self.params.control_law() {
-            ControlLaw::External => finite("tauCommand", self.inputs.tau_command.as_slice())?,
+            ControlLaw::External => finite(Input::MotorTorqueCommand, self.inputs.tau_command.as_slice())?,
             ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => {}
         }
         match self.params.trajectory {

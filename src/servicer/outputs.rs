@@ -99,6 +99,7 @@ impl Output {
     ];
 
     /// Number of elements (quaternions as w, x, y, z).
+    #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
     pub fn len(self) -> usize {
         match self {
             Output::MotorTorque | Output::JointTorque | Output::JointAngles | Output::JointRates => NJ,

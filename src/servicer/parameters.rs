@@ -209,17 +209,17 @@ impl ServicerParameters {
         let n = (self.control_period / h).round();
         if !(n >= 1.0) || ((n * h - self.control_period).abs() > 1e-9 * self.control_period) {
             return Err(Error::invalid(
-                "integrationStep",
+                "integration step",
                 h,
-                format!("must divide controlPeriod = {} s into a whole number of steps", self.control_period),
+                format!("must divide the control period = {} s into a whole number of steps", self.control_period),
             ));
         }
         if n > MAX_SUBSTEPS as f64 {
             return Err(Error::invalid(
-                "integrationStep",
+                "integration step",
                 h,
                 format!(
-                    "divides controlPeriod = {} s into {n} steps, more than the {MAX_SUBSTEPS} allowed (bounded work per period)",
+                    "divides the control period = {} s into {n} steps, more than the {MAX_SUBSTEPS} allowed (bounded work per period)",
                     self.control_period
                 ),
             ));

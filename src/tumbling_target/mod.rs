@@ -16,7 +16,7 @@
 
 use nalgebra::{Unit, UnitQuaternion, Vector3};
 
-use crate::dynamics::motion::Motion;
+use crate::dynamics::motion::{Field, Motion};
 
 /// Parameters of the tumbling target.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,15 +35,101 @@ pub struct TumbleParams {
     pub grasp_offset: [f64; 3],
 }
 
-/// Why the parameters do not define a motion.
+/// Why the parameters do not define a motion, in the model's words (the FMU names its
+/// variables).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TumbleError {
-    #[error("tumble.axis must be a non-zero vector, received {0:?}")]
+    #[error("the tumble axis must be a non-zero vector, received {0:?}")]
     ZeroTumbleAxis([f64; 3]),
-    #[error("spin.axis must be a non-zero vector when spin.rate = {rate} != 0, received {axis:?}")]
+    #[error("the spin axis must be a non-zero vector when the spin rate = {rate} != 0, received {axis:?}")]
     ZeroSpinAxis { axis: [f64; 3], rate: f64 },
-    #[error("the grasp point's {0} is not finite at t = {1} s (parameters or time too large)")]
-    NonFiniteOutput(&'static str, f64),
+    #[error("{label} is not finite at t = {time} s (parameters or time too large)", label = .0.label(), time = .1)]
+    NonFiniteOutput(Output, f64),
+}
+
+/// The target's output quantities, in the order the FMU declares them: its grasp point's
+/// motion. Each is declared here once: its length, its values ([`Outputs::get`]) and its
+/// finiteness check ([`Outputs::is_finite`]) follow from the variant, and the FMU's row names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    GraspPosition,
+    GraspOrientation,
+    GraspVelocity,
+    GraspAngularVelocity,
+    GraspAcceleration,
+    GraspAngularAcceleration,
+}
+
+impl Output {
+    pub const ALL: [Output; 6] = [
+        Output::GraspPosition,
+        Output::GraspOrientation,
+        Output::GraspVelocity,
+        Output::GraspAngularVelocity,
+        Output::GraspAcceleration,
+        Output::GraspAngularAcceleration,
+    ];
+
+    /// The field of the grasp point's motion.
+    fn field(self) -> Field {
+        match self {
+            Output::GraspPosition => Field::Position,
+            Output::GraspOrientation => Field::Orientation,
+            Output::GraspVelocity => Field::Velocity,
+            Output::GraspAngularVelocity => Field::AngularVelocity,
+            Output::GraspAcceleration => Field::Acceleration,
+            Output::GraspAngularAcceleration => Field::AngularAcceleration,
+        }
+    }
+
+    /// Number of elements (the attitude as w, x, y, z).
+    #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
+    pub fn len(self) -> usize {
+        self.field().len()
+    }
+
+    /// What it is, in the model's words (errors name it so; the FMU names its variable).
+    pub fn label(self) -> &'static str {
+        match self {
+            Output::GraspPosition => "the grasp point's position",
+            Output::GraspOrientation => "the grasp frame's attitude",
+            Output::GraspVelocity => "the grasp point's velocity",
+            Output::GraspAngularVelocity => "the grasp frame's angular velocity",
+            Output::GraspAcceleration => "the grasp point's acceleration",
+            Output::GraspAngularAcceleration => "the grasp frame's angular acceleration",
+        }
+    }
+}
+
+/// The target's outputs at one time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// The grasp point's pose, twist and acceleration, inertial.
+    pub grasp: Motion,
+}
+
+impl Outputs {
+    /// Element `i` of `output`.
+    pub fn get(&self, output: Output, i: usize) -> f64 {
+        self.grasp.get(output.field(), i)
+    }
+
+    /// Whether every element of `output` is finite.
+    pub fn is_finite(&self, output: Output) -> bool {
+        self.grasp.is_finite(output.field())
+    }
+
+    /// The first output that is not finite, if any.
+    pub fn first_non_finite(&self) -> Option<Output> {
+        let finite = Output::ALL.map(|o| self.is_finite(o));
+        Output::ALL.into_iter().zip(finite).find(|(_, ok)| !ok).map(|(o, _)| o)
+    }
+
+    /// Every output as one vector, in the order of [`Output::ALL`]: for comparisons in tests
+    /// and tools.
+    pub fn values(&self) -> Vec<f64> {
+        Output::ALL.iter().flat_map(|&o| (0..o.len()).map(move |i| self.get(o, i))).collect()
+    }
 }
 
 fn unit_axis(a: [f64; 3]) -> Option<Unit<Vector3<f64>>> {
@@ -64,6 +150,21 @@ impl TumbleParams {
 
     /// The grasp point's pose, twist and acceleration at time `t` (s), all inertial.
     pub fn grasp_state(&self, t: f64) -> Result<Motion, TumbleError> {
+        self.outputs(t).map(|out| out.grasp)
+    }
+
+    /// The outputs at time `t` (s), checked to be finite.
+    pub fn outputs(&self, t: f64) -> Result<Outputs, TumbleError> {
+        let out = Outputs { grasp: self.motion(t)? };
+        // Values in range can still overflow (ω² r): NaN and ±inf never leave unnoticed.
+        match out.first_non_finite() {
+            Some(output) => Err(TumbleError::NonFiniteOutput(output, t)),
+            None => Ok(out),
+        }
+    }
+
+    /// The grasp point's motion at `t`, not yet checked to be finite.
+    fn motion(&self, t: f64) -> Result<Motion, TumbleError> {
         self.validate()?;
         let a_t = unit_axis(self.tumble_axis).ok_or(TumbleError::ZeroTumbleAxis(self.tumble_axis))?;
         let q_t = UnitQuaternion::from_axis_angle(&a_t, self.tumble_rate * t);
@@ -79,19 +180,14 @@ impl TumbleParams {
         let p = Vector3::from(self.center) + r;
         let v = w.cross(&r);
         let acc = alpha.cross(&r) + w.cross(&v);
-        let state = Motion {
+        Ok(Motion {
             position: p,
             orientation: q,
             velocity: v,
             angular_velocity: w,
             acceleration: acc,
             angular_acceleration: alpha,
-        };
-        // Values in range can still overflow (ω² r): NaN and ±inf never leave unnoticed.
-        match state.first_non_finite() {
-            Some(name) => Err(TumbleError::NonFiniteOutput(name, t)),
-            None => Ok(state),
-        }
+        })
     }
 }
 
@@ -203,5 +299,22 @@ mod tests {
         assert!(p.grasp_state(0.0).is_ok(), "a zero spin axis is fine without spin");
         p.spin_rate = 0.1;
         assert!(matches!(p.grasp_state(0.0), Err(TumbleError::ZeroSpinAxis { .. })));
+        // In the model's words (the FMU names tumble.axis and spin.axis).
+        let e = TumbleError::ZeroSpinAxis { axis: [0.0; 3], rate: 0.1 }.to_string();
+        assert!(e.starts_with("the spin axis must be a non-zero vector when the spin rate = 0.1"), "{e}");
+    }
+
+    #[test]
+    fn outputs_are_the_grasp_motion_and_overflow_is_named() {
+        let p = spinning();
+        let out = p.outputs(2.0).unwrap();
+        assert_eq!(out.grasp, p.grasp_state(2.0).unwrap());
+        assert_eq!(out.values().len(), Output::ALL.map(Output::len).iter().sum::<usize>());
+        assert_eq!(out.get(Output::GraspOrientation, 0), out.grasp.orientation.w);
+        // ω² r overflows the acceleration first.
+        let fast = TumbleParams { tumble_rate: 1e200, ..p };
+        assert_eq!(fast.outputs(0.0), Err(TumbleError::NonFiniteOutput(Output::GraspAcceleration, 0.0)));
+        let e = fast.outputs(0.0).unwrap_err().to_string();
+        assert!(e.starts_with("the grasp point's acceleration is not finite at t = 0 s"), "{e}");
     }
 }

@@ -9,19 +9,23 @@
 
 use std::path::PathBuf;
 
+use super::names::Names;
+use super::outputs::{output_names, output_variables, OutputRow};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
 use crate::robot::Model;
-use crate::servicer::{Output, Outputs, Servicer, ServicerInputs, ServicerParameters, BASE_MOTION_NAMES, TARGET_NAMES};
+use crate::servicer::{Output, Outputs, Servicer, ServicerInputs, ServicerParameters};
 
 mod inputs;
 mod parameters;
 
 use crate::Error;
 pub use inputs::input_table;
+use inputs::INPUTS;
 pub use parameters::parameter_table;
+use parameters::PARAMETER_NAMES;
 
 /// The default URDF's file name in `resources/`.
 pub const DEFAULT_URDF: &str = "servicer.urdf";
@@ -48,22 +52,17 @@ pub struct ServicerFmu {
 /// controller 0, `Fe` with controller 2, the base motion with a prescribed base; `tauJoint` is
 /// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration).
 const ALL_INPUTS: &[&str] = &{
-    let (t, b) = (TARGET_NAMES, BASE_MOTION_NAMES);
-    [t[0], t[1], t[2], t[3], t[4], t[5], "tauCommand", "Fe", b[0], b[1], b[2], b[3], b[4], b[5]]
+    let mut names = [""; INPUTS.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = INPUTS[i].1;
+        i += 1;
+    }
+    names
 };
 
-/// An output at the FMI boundary: the loop's quantity and its variable.
-struct OutputRow {
-    output: Output,
-    name: &'static str,
-    unit: Option<&'static str>,
-    description: &'static str,
-    /// The inputs it depends on directly (`<ModelStructure>`).
-    depends_on: &'static [&'static str],
-}
-
 /// Every output, in value-reference order: the one declaration of each output's variable.
-const OUTPUTS: &[OutputRow] = &[
+const OUTPUTS: &[OutputRow<Output>] = &[
     OutputRow {
         output: Output::MotorTorque,
         name: "tau",
@@ -199,9 +198,11 @@ const OUTPUTS: &[OutputRow] = &[
     },
 ];
 
-/// The variable of a quantity named in the loop's own words (by [`Output::label`]).
-fn output_variable(label: &str) -> &'static str {
-    OUTPUTS.iter().find(|row| row.output.label() == label).map_or("an output", |row| row.name)
+/// The loop's quantities by their variables: the parameters and inputs as the physics names
+/// them, and the outputs.
+fn names() -> Names {
+    let inputs = INPUTS.iter().map(|&(input, name)| (input.label(), name));
+    Names::new(PARAMETER_NAMES.into_iter().chain(inputs).chain(output_names(OUTPUTS)))
 }
 
 fn table() -> VariableTable<ServicerFmu> {
@@ -235,16 +236,7 @@ fn table() -> VariableTable<ServicerFmu> {
     vars.extend(
         input_table().into_iter().map(|v| v.lift(|m: &M| m.servicer.inputs(), |m: &mut M| m.servicer.inputs_mut())),
     );
-    vars.extend(OUTPUTS.iter().map(|row| {
-        let output = row.output;
-        let var = Var::real(row.name, move |m: &M, i| m.out.get(output, i));
-        let var = if output.len() > 1 { var.array(output.len()) } else { var };
-        let var = match row.unit {
-            Some(unit) => var.unit(unit),
-            None => var,
-        };
-        var.describe(row.description).output().depends_on(row.depends_on)
-    }));
+    vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
     let info = ModelInfo {
         name: "FreeFloatingServicer",
         description: "Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)",
@@ -253,18 +245,28 @@ fn table() -> VariableTable<ServicerFmu> {
     VariableTable::new(info, vars).expect("the FreeFloatingServicer table is valid (tested)")
 }
 
-/// A failure of the loop at the boundary: a step that could not be completed although its
-/// arguments were valid is a Discard (the loop is rolled back), anything else an Error.
-pub(crate) fn boundary_error(e: Error) -> ModelError {
+/// A failure of the loop at the boundary, naming the variables: a step that could not be
+/// completed although its arguments were valid is a Discard (the loop is rolled back), anything
+/// else an Error.
+fn boundary_error(e: Error) -> ModelError {
     match e {
         Error::NonFiniteOutput { output, time } => ModelError::Discard(format!(
             "outputs: {} is not finite at t = {time} s: the state has diverged (the closed loop is unstable for \
                  these gains and torques, or integrationStep is too coarse for the joints)",
-            output_variable(output)
+            names().variable(output).unwrap_or("an output")
         )),
-        Error::Numerical { .. } | Error::TooMuchWork(_) => ModelError::Discard(e.to_string()),
-        _ => ModelError::Error(e.to_string()),
+        // A divergence's remedy names the integration step; its other words stay words.
+        Error::Numerical { .. } => {
+            ModelError::Discard(Names::new([("integration step", "integrationStep")]).rename(&e.to_string()))
+        }
+        Error::TooMuchWork(_) => ModelError::Discard(e.to_string()),
+        _ => ModelError::Error(names().message(&e)),
     }
+}
+
+/// An error of the loop's construction or of a parameter change, naming the variables.
+fn fail(e: Error) -> ModelError {
+    ModelError::error(names().message(&e))
 }
 
 pub(crate) fn err(e: impl std::fmt::Display) -> ModelError {
@@ -337,7 +339,7 @@ impl ServicerFmu {
     /// Builds the loop from the parameters as set (at t = 0), keeping the inputs.
     fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
         let model = self.model(log)?;
-        let mut s = Servicer::new(model, self.params).map_err(err)?;
+        let mut s = Servicer::new(model, self.params).map_err(fail)?;
         let inputs: ServicerInputs = *self.servicer.inputs();
         s.set_inputs(inputs);
         self.servicer = s;
@@ -352,7 +354,7 @@ impl ServicerFmu {
             return Ok(());
         }
         if self.initialized {
-            self.servicer.set_parameters(&self.params).map_err(err)?;
+            self.servicer.set_parameters(&self.params).map_err(fail)?;
             self.params_changed = false;
             Ok(())
         } else {
@@ -381,8 +383,8 @@ impl ServicerFmu {
         loaded: Option<(PathBuf, Model)>,
     ) -> Result<Self, ModelError> {
         let params = ServicerParameters::default();
-        let mut servicer = Servicer::new(builtin.clone(), params).map_err(err)?;
-        let out = servicer.outputs().map_err(err)?;
+        let mut servicer = Servicer::new(builtin.clone(), params).map_err(fail)?;
+        let out = servicer.outputs().map_err(fail)?;
         Ok(ServicerFmu {
             params,
             params_changed: false,
@@ -447,5 +449,58 @@ impl FmuModel for ServicerFmu {
         self.initialized = true;
         self.servicer.load_loop(input).map_err(err)?;
         check_restored_time("the loop's", self.servicer.time(), self.servicer.integration_step(), ctx)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::servicer::{MotionInputs, TARGET_NAMES};
+
+    /// Every label the loop's physics uses has a variable, and the errors a user can meet name it.
+    #[test]
+    fn errors_name_the_variables() {
+        assert_eq!(OUTPUTS.iter().map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
+        super::super::names::assert_declared(&table().meta, &names());
+        let p = ServicerParameters { integration_step: 3e-4, ..ServicerParameters::default() };
+        assert_eq!(
+            names().message(&p.validate().unwrap_err()),
+            "invalid value for integrationStep: must divide controlPeriod = 0.001 s into a whole number of steps \
+             (got 0.0003)"
+        );
+        let mut p = ServicerParameters::default();
+        p.elasticity.stiffness[4] = 0.0;
+        p.friction.smoothing_velocity = 0.0;
+        assert!(names().message(&p.validate().unwrap_err()).starts_with("invalid value for joint.stiffness[5]:"));
+        p.elasticity = ServicerParameters::default().elasticity;
+        assert!(names()
+            .message(&p.validate().unwrap_err())
+            .starts_with("invalid value for friction.smoothingVelocity:"));
+        let zero = MotionInputs { orientation: [0.0; 4], ..MotionInputs::default() };
+        let e = names().message(&zero.to_motion(&TARGET_NAMES).unwrap_err());
+        assert!(e.starts_with("invalid value for target.orientation: quaternion"), "{e}");
+        let e = Error::NonFiniteInput {
+            name: crate::servicer::Input::MotorTorqueCommand.label(),
+            index: 4,
+            value: f64::INFINITY,
+        };
+        assert_eq!(names().message(&e), "input tauCommand[4] = inf is not finite: expected a finite number");
+        let e = Error::Numerical {
+            context: "plant step".into(),
+            reason: "or the integration step (1e-3 s) is too coarse for the joint stiffness/damping (reduce it)".into(),
+        };
+        match boundary_error(e) {
+            ModelError::Discard(m) => assert!(
+                m.ends_with("or integrationStep (1e-3 s) is too coarse for the joint stiffness/damping (reduce it)"),
+                "{m}"
+            ),
+            other => panic!("{other:?}"),
+        }
+        match boundary_error(Error::NonFiniteOutput { output: Output::MountTorque.label(), time: 2.0 }) {
+            ModelError::Discard(m) => {
+                assert!(m.starts_with("outputs: baseWrench.torque is not finite at t = 2 s"), "{m}")
+            }
+            other => panic!("{other:?}"),
+        }
     }
 }

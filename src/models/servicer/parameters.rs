@@ -9,6 +9,31 @@ use crate::servicer::{ControllerKind, IntegratorChoice, ServicerParameters, Traj
 
 type P = ServicerParameters;
 
+/// The parameters as the physics names them ([`ServicerParameters::validate`], the joints', the
+/// friction's and the manoeuvre's checks), each with its variable.
+pub(super) const PARAMETER_NAMES: [(&str, &str); 20] = [
+    ("control period", "controlPeriod"),
+    ("Jacobian-transpose stiffness", "jt.Kp"),
+    ("Jacobian-transpose damping", "jt.Kd"),
+    ("inverse-dynamics stiffness", "id.Kp"),
+    ("inverse-dynamics damping", "id.Kd"),
+    ("inverse-dynamics acceleration weight", "id.M"),
+    ("null-space damping", "nullSpaceDamping"),
+    ("joint stiffness", "joint.stiffness"),
+    ("joint damping", "joint.damping"),
+    ("motor inertia", "motor.inertia"),
+    ("initial joint angles", "q0"),
+    ("integration step", "integrationStep"),
+    ("manoeuvre start", "maneuver.start"),
+    ("manoeuvre duration", "maneuver.duration"),
+    ("manoeuvre displacement", "maneuver.displacement"),
+    ("manoeuvre rotation", "maneuver.rotation"),
+    ("Coulomb friction", "friction.coulomb"),
+    ("viscous friction", "friction.viscous"),
+    ("friction smoothing velocity", "friction.smoothingVelocity"),
+    ("gravity-compensation scale", "gravityCompensation"),
+];
+
 fn invalid(name: &str, value: i32, reason: &str) -> String {
     crate::Error::invalid(name, value, reason).to_string()
 }

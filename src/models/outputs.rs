@@ -1,0 +1,75 @@
+//! The outputs at the FMI boundary, the same way for every model: the physics declares each
+//! output once, as a variant of its model's output enum (length, values, finiteness check, label),
+//! and the adapter has one [`OutputRow`] per variant (name, unit, description, direct
+//! dependencies), from which the variables come.
+
+use crate::fmu::Var;
+
+/// A model's output quantity, as its physics declares it.
+pub(crate) trait Quantity: Copy + Send + Sync + 'static {
+    /// Number of elements (quaternions as w, x, y, z).
+    fn len(self) -> usize;
+    /// What it is, in the model's words (errors name it so).
+    fn label(self) -> &'static str;
+}
+
+impl Quantity for crate::servicer::Output {
+    fn len(self) -> usize {
+        self.len()
+    }
+    fn label(self) -> &'static str {
+        self.label()
+    }
+}
+
+impl Quantity for crate::facility::Output {
+    fn len(self) -> usize {
+        self.len()
+    }
+    fn label(self) -> &'static str {
+        self.label()
+    }
+}
+
+impl Quantity for crate::tumbling_target::Output {
+    fn len(self) -> usize {
+        self.len()
+    }
+    fn label(self) -> &'static str {
+        self.label()
+    }
+}
+
+/// An output at the FMI boundary: the model's quantity and its variable.
+pub(crate) struct OutputRow<O> {
+    pub(crate) output: O,
+    pub(crate) name: &'static str,
+    pub(crate) unit: Option<&'static str>,
+    pub(crate) description: &'static str,
+    /// The inputs it depends on directly (`<ModelStructure>`).
+    pub(crate) depends_on: &'static [&'static str],
+}
+
+/// The variables of `rows`, in their order, element `i` of an output read by `get(model, output, i)`.
+pub(crate) fn output_variables<M: 'static, O: Quantity>(
+    rows: &'static [OutputRow<O>],
+    get: fn(&M, O, usize) -> f64,
+) -> impl Iterator<Item = Var<M>> {
+    rows.iter().map(move |row| {
+        let output = row.output;
+        let var = Var::real(row.name, move |m: &M, i| get(m, output, i));
+        let var = if output.len() > 1 { var.array(output.len()) } else { var };
+        let var = match row.unit {
+            Some(unit) => var.unit(unit),
+            None => var,
+        };
+        var.describe(row.description).output().depends_on(row.depends_on)
+    })
+}
+
+/// The (label, variable) pairs of `rows`, for [`super::names::Names`].
+pub(crate) fn output_names<O: Quantity>(
+    rows: &'static [OutputRow<O>],
+) -> impl Iterator<Item = (&'static str, &'static str)> {
+    rows.iter().map(|row| (row.output.label(), row.name))
+}
