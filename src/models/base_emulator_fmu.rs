@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use super::names::Names;
 use super::outputs::{output_names, output_variables, OutputRow};
-use super::servicer::{check_restored_time, err, load_robot, DEFAULT_URDF};
+use super::servicer::{load_robot, restore_loop, LoopModel, DEFAULT_URDF};
 use crate::facility::{BaseEmulator, EmulatorParameters, Output, Outputs};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
@@ -222,17 +222,6 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
 }
 
 impl BaseEmulatorFmu {
-    /// Builds the emulator from the parameters as set (at t = 0), keeping the inputs.
-    fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
-        let model = load_robot(self.resource_dir.as_deref(), &self.urdf, &self.builtin, &mut self.loaded, log)?;
-        let (q, qd) = self.emulator.joints();
-        let mut e = BaseEmulator::new(model, self.params, q).map_err(fail)?;
-        e.set_joints(&q, &qd);
-        self.emulator = e;
-        self.params_changed = false;
-        Ok(())
-    }
-
     fn refresh_outputs(&mut self) {
         self.out = self.emulator.outputs();
     }
@@ -302,16 +291,35 @@ impl FmuModel for BaseEmulatorFmu {
     }
 
     fn load_state(&mut self, input: &mut StateReader<'_>, ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
-        if !ctx.initialized {
-            return Ok(());
+        if restore_loop(self, input, ctx)? {
+            self.emulator.check_outputs().map_err(fail)?;
+            self.refresh_outputs();
         }
-        self.rebuild(ctx.log)?;
-        self.initialized = true;
-        self.emulator.load(input).map_err(err)?;
-        check_restored_time("the emulator's", self.emulator.time(), self.emulator.sample_period(), ctx)?;
-        self.emulator.check_outputs().map_err(fail)?;
-        self.refresh_outputs();
         Ok(())
+    }
+}
+
+impl LoopModel for BaseEmulatorFmu {
+    const CLOCK: &'static str = "the emulator's";
+
+    /// Builds the emulator from the parameters as set (at t = 0), keeping the inputs.
+    fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
+        let model = load_robot(self.resource_dir.as_deref(), &self.urdf, &self.builtin, &mut self.loaded, log)?;
+        let (q, qd) = self.emulator.joints();
+        let mut e = BaseEmulator::new(model, self.params, q).map_err(fail)?;
+        e.set_joints(&q, &qd);
+        self.emulator = e;
+        self.params_changed = false;
+        Ok(())
+    }
+
+    fn set_initialized(&mut self) {
+        self.initialized = true;
+    }
+
+    fn read_loop(&mut self, input: &mut StateReader<'_>) -> crate::Result<(f64, f64)> {
+        self.emulator.load(input)?;
+        Ok((self.emulator.time(), self.emulator.sample_period()))
     }
 }
 

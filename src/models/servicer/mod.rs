@@ -312,14 +312,41 @@ pub(crate) fn load_robot(
     Ok(model)
 }
 
+/// A model around a loop that it builds from its parameters (the servicer's closed loop, the
+/// base emulator). The FMI layer saves and restores the parameters and inputs; the loop saves
+/// what they do not determine, and [`restore_loop`] restores it.
+pub(crate) trait LoopModel {
+    /// Whose clock a mismatch names, e.g. "the loop's".
+    const CLOCK: &'static str;
+    /// Builds the loop from the parameters as set (at t = 0), keeping the inputs.
+    fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError>;
+    /// The loop runs from now on (initialization ended, or an initialized state is restored).
+    fn set_initialized(&mut self);
+    /// Reads what the loop saved; returns its clock: the time since the start and the grid step.
+    fn read_loop(&mut self, input: &mut StateReader<'_>) -> crate::Result<(f64, f64)>;
+}
+
+/// The `FmuModel::load_state` of a [`LoopModel`]: nothing before initialization; after,
+/// the loop rebuilt, its saved state read and its clock checked against the FMI state's.
+/// Returns whether the loop was restored.
+pub(crate) fn restore_loop<M: LoopModel>(
+    m: &mut M,
+    input: &mut StateReader<'_>,
+    ctx: &RestoreContext<'_>,
+) -> Result<bool, ModelError> {
+    if !ctx.initialized {
+        return Ok(false);
+    }
+    m.rebuild(ctx.log)?;
+    m.set_initialized();
+    let (time, step) = m.read_loop(input).map_err(err)?;
+    check_restored_time(M::CLOCK, time, step, ctx)?;
+    Ok(true)
+}
+
 /// A restored model's own clock (time since the start, `model_time`) must match the FMI
 /// state's, to the communication-point tolerance of the grid `step`.
-pub(crate) fn check_restored_time(
-    what: &str,
-    model_time: f64,
-    step: f64,
-    ctx: &RestoreContext<'_>,
-) -> Result<(), ModelError> {
+fn check_restored_time(what: &str, model_time: f64, step: f64, ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
     let expected = ctx.time - ctx.start_time;
     let tol = 1e-6 * step + 16.0 * f64::EPSILON * ctx.time.abs().max(1.0);
     if (model_time - expected).abs() > tol {
@@ -334,17 +361,6 @@ impl ServicerFmu {
     /// The robot model named by `urdf` in the resources folder (cached by path).
     fn model(&mut self, log: &dyn ModelLog) -> Result<Model, ModelError> {
         load_robot(self.resource_dir.as_deref(), &self.urdf, &self.builtin, &mut self.loaded, log)
-    }
-
-    /// Builds the loop from the parameters as set (at t = 0), keeping the inputs.
-    fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
-        let model = self.model(log)?;
-        let mut s = Servicer::new(model, self.params).map_err(fail)?;
-        let inputs: ServicerInputs = *self.servicer.inputs();
-        s.set_inputs(inputs);
-        self.servicer = s;
-        self.params_changed = false;
-        Ok(())
     }
 
     /// Hands parameters set since the last call to the loop: all of them before
@@ -442,13 +458,30 @@ impl FmuModel for ServicerFmu {
     }
 
     fn load_state(&mut self, input: &mut StateReader<'_>, ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
-        if !ctx.initialized {
-            return Ok(());
-        }
-        self.rebuild(ctx.log)?;
+        restore_loop(self, input, ctx).map(|_| ())
+    }
+}
+
+impl LoopModel for ServicerFmu {
+    const CLOCK: &'static str = "the loop's";
+
+    fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError> {
+        let model = self.model(log)?;
+        let mut s = Servicer::new(model, self.params).map_err(fail)?;
+        let inputs: ServicerInputs = *self.servicer.inputs();
+        s.set_inputs(inputs);
+        self.servicer = s;
+        self.params_changed = false;
+        Ok(())
+    }
+
+    fn set_initialized(&mut self) {
         self.initialized = true;
-        self.servicer.load_loop(input).map_err(err)?;
-        check_restored_time("the loop's", self.servicer.time(), self.servicer.integration_step(), ctx)
+    }
+
+    fn read_loop(&mut self, input: &mut StateReader<'_>) -> crate::Result<(f64, f64)> {
+        self.servicer.load_loop(input)?;
+        Ok((self.servicer.time(), self.servicer.integration_step()))
     }
 }
 
