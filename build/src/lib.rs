@@ -8,6 +8,7 @@
 
 use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
+use std::process::Command;
 
 use free_floating_servicer::fmu::ModelEntry;
 use zip::write::SimpleFileOptions;
@@ -109,6 +110,83 @@ impl Platform {
     pub fn binary_path(self, model_identifier: &str) -> String {
         format!("binaries/{}/{model_identifier}.{}", self.folder(), self.extension())
     }
+}
+
+/// What [`cross_build`] builds of the main crate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CrossArtifact<'a> {
+    /// The FMU's shared library.
+    Library,
+    /// Program `bin` of workspace package `package` (the corpus replay: `fuzz-replay`,
+    /// `fuzz_replay`), which depends on the library as built for the FMU.
+    Program { package: &'a str, bin: &'a str },
+}
+
+/// `artifact` cross-built for `platform` with Debian's cargo and rustc-web (1.96, /usr/bin) into
+/// `<target>/cross/` (the rustup toolchain stays the one of every other build); returns the path
+/// of the built file.
+pub fn cross_build(repo: &Path, target: &Path, platform: Platform, artifact: CrossArtifact) -> Result<PathBuf, String> {
+    let triple = platform.rust_target();
+    let env_triple = triple.replace('-', "_");
+    let upper = env_triple.to_uppercase();
+    let cross_dir = target.join("cross");
+    let mut cmd = Command::new("/usr/bin/cargo");
+    cmd.current_dir(repo)
+        .env_remove("RUSTUP_TOOLCHAIN")
+        .env_remove("CARGO")
+        .env("RUSTC", "/usr/bin/rustc")
+        .env("RUSTDOC", "/usr/bin/rustdoc")
+        .env("CARGO_TARGET_DIR", &cross_dir)
+        .args(["build", "--release", "--target", triple]);
+    let file = match artifact {
+        CrossArtifact::Library => {
+            cmd.args(["-p", "free-floating-servicer", "--lib"]);
+            platform.built_file_name().to_string()
+        }
+        CrossArtifact::Program { package, bin } => {
+            cmd.args(["-p", package, "--bin", bin]);
+            match platform {
+                Platform::Win64 => format!("{bin}.exe"),
+                Platform::Linux64 | Platform::LinuxAarch64 => bin.to_string(),
+            }
+        }
+    };
+    match platform {
+        Platform::Linux64 => return Err("linux64 is built by the default toolchain".into()),
+        Platform::LinuxAarch64 => {
+            // (the cc crate picks aarch64-linux-gnu-gcc for fmi-sys' C part by itself)
+            cmd.env(format!("CARGO_TARGET_{upper}_LINKER"), repo.join("build/linkers/aarch64-linux-gnu.sh"))
+                .env(format!("BINDGEN_EXTRA_CLANG_ARGS_{env_triple}"), "--sysroot=/usr/aarch64-linux-gnu");
+        }
+        Platform::Win64 => {
+            // clang (bindgen) does not find GCC's intrinsics headers (mm_malloc.h) for MinGW by
+            // itself: hand it the ones of the mingw-w64 gcc that compiles the C part.
+            let gcc_include = Command::new("x86_64-w64-mingw32-gcc")
+                .arg("-print-file-name=include")
+                .output()
+                .map_err(|e| format!("x86_64-w64-mingw32-gcc: {e}"))?;
+            let gcc_include = String::from_utf8_lossy(&gcc_include.stdout).trim().to_string();
+            // No rust-std for this target in Debian: build std from rust-web-src (-Zbuild-std, which
+            // needs RUSTC_BOOTSTRAP on a release rustc). crt-static links libgcc and winpthread in.
+            cmd.env("RUSTC_BOOTSTRAP", "1")
+                .env(format!("CARGO_TARGET_{upper}_LINKER"), repo.join("build/linkers/x86_64-w64-mingw32.sh"))
+                .env(format!("CARGO_TARGET_{upper}_RUSTFLAGS"), "-C target-feature=+crt-static")
+                .env(format!("CC_{env_triple}"), "x86_64-w64-mingw32-gcc")
+                .env(format!("AR_{env_triple}"), "x86_64-w64-mingw32-ar")
+                .env(
+                    format!("BINDGEN_EXTRA_CLANG_ARGS_{env_triple}"),
+                    format!("--target=x86_64-w64-mingw32 -isystem {gcc_include}"),
+                )
+                .arg("-Zbuild-std=std,panic_abort");
+        }
+    }
+    eprintln!("fmu-build: /usr/bin/cargo build --release {artifact:?} --target {triple} (into {})", cross_dir.display());
+    let status =
+        cmd.status().map_err(|e| format!("running /usr/bin/cargo (scripts/setup-platforms.sh installs it): {e}"))?;
+    if !status.success() {
+        return Err(format!("cross build for {} ({triple}) failed: {status}", platform.cli_name()));
+    }
+    Ok(cross_dir.join(triple).join("release").join(file))
 }
 
 /// `linux64,win64,linux-aarch64` → the platforms, sorted, each once. linux64 must be among them

@@ -13,7 +13,8 @@ use std::path::Path;
 use std::process::Command;
 
 use fmu_build::{
-    c_header, interface, parse_platforms, repo, stage_platforms, target_dir, write_atomically, zip_bytes, Platform,
+    c_header, cross_build, interface, parse_platforms, repo, stage_platforms, target_dir, write_atomically, zip_bytes,
+    CrossArtifact, Platform,
 };
 use free_floating_servicer::models::MODELS;
 
@@ -76,7 +77,7 @@ fn run() -> Result<(), String> {
         }
     }
     for p in foreign {
-        binaries.push((p, cross_build(&repo, &target, p)?));
+        binaries.push((p, read(&cross_build(&repo, &target, p, CrossArtifact::Library)?)?));
     }
 
     let out = target.join("fmu");
@@ -94,58 +95,8 @@ fn run() -> Result<(), String> {
     Ok(())
 }
 
-/// The cross-built library of `platform`, with Debian's cargo and rustc-web (1.96, /usr/bin) into
-/// `<target>/cross/`: the rustup toolchain stays the one of every other build.
-fn cross_build(repo: &Path, target: &Path, platform: Platform) -> Result<Vec<u8>, String> {
-    let triple = platform.rust_target();
-    let env_triple = triple.replace('-', "_");
-    let upper = env_triple.to_uppercase();
-    let cross_dir = target.join("cross");
-    let mut cmd = Command::new("/usr/bin/cargo");
-    cmd.current_dir(repo)
-        .env_remove("RUSTUP_TOOLCHAIN")
-        .env_remove("CARGO")
-        .env("RUSTC", "/usr/bin/rustc")
-        .env("RUSTDOC", "/usr/bin/rustdoc")
-        .env("CARGO_TARGET_DIR", &cross_dir)
-        .args(["build", "--release", "--lib", "-p", "free-floating-servicer", "--target", triple]);
-    match platform {
-        Platform::Linux64 => return Err("linux64 is built by the default toolchain".into()),
-        Platform::LinuxAarch64 => {
-            // (the cc crate picks aarch64-linux-gnu-gcc for fmi-sys' C part by itself)
-            cmd.env(format!("CARGO_TARGET_{upper}_LINKER"), repo.join("build/linkers/aarch64-linux-gnu.sh"))
-                .env(format!("BINDGEN_EXTRA_CLANG_ARGS_{env_triple}"), "--sysroot=/usr/aarch64-linux-gnu");
-        }
-        Platform::Win64 => {
-            // clang (bindgen) does not find GCC's intrinsics headers (mm_malloc.h) for MinGW by
-            // itself: hand it the ones of the mingw-w64 gcc that compiles the C part.
-            let gcc_include = Command::new("x86_64-w64-mingw32-gcc")
-                .arg("-print-file-name=include")
-                .output()
-                .map_err(|e| format!("x86_64-w64-mingw32-gcc: {e}"))?;
-            let gcc_include = String::from_utf8_lossy(&gcc_include.stdout).trim().to_string();
-            // No rust-std for this target in Debian: build std from rust-web-src (-Zbuild-std, which
-            // needs RUSTC_BOOTSTRAP on a release rustc). crt-static links libgcc and winpthread in.
-            cmd.env("RUSTC_BOOTSTRAP", "1")
-                .env(format!("CARGO_TARGET_{upper}_LINKER"), repo.join("build/linkers/x86_64-w64-mingw32.sh"))
-                .env(format!("CARGO_TARGET_{upper}_RUSTFLAGS"), "-C target-feature=+crt-static")
-                .env(format!("CC_{env_triple}"), "x86_64-w64-mingw32-gcc")
-                .env(format!("AR_{env_triple}"), "x86_64-w64-mingw32-ar")
-                .env(
-                    format!("BINDGEN_EXTRA_CLANG_ARGS_{env_triple}"),
-                    format!("--target=x86_64-w64-mingw32 -isystem {gcc_include}"),
-                )
-                .arg("-Zbuild-std=std,panic_abort");
-        }
-    }
-    eprintln!("fmu-build: /usr/bin/cargo build --release --lib --target {triple} (into {})", cross_dir.display());
-    let status =
-        cmd.status().map_err(|e| format!("running /usr/bin/cargo (scripts/setup-platforms.sh installs it): {e}"))?;
-    if !status.success() {
-        return Err(format!("cross build for {} ({triple}) failed: {status}", platform.cli_name()));
-    }
-    let p = cross_dir.join(triple).join("release").join(platform.built_file_name());
-    std::fs::read(&p).map_err(|e| format!("{}: {e}", p.display()))
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 fn main() {

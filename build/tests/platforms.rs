@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-use fmu_build::{c_header, repo, target_dir, Platform};
+use fmu_build::{c_header, cross_build, repo, target_dir, CrossArtifact, Platform};
 use free_floating_servicer::fmu::variables::{Causality, Value, VarType};
 use free_floating_servicer::models::MODELS;
 
@@ -61,9 +61,24 @@ fn binary(p: Platform, model: &str) -> PathBuf {
     work().join(model).join(p.binary_path(model))
 }
 
+/// Runs `cmd` to its end, or kills it after 20 minutes and fails: an emulator that hangs (QEMU
+/// user mode spins forever on some programs) must not hang the test run.
 fn run(cmd: &mut Command) -> Output {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
-    out
+    let child = cmd
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
+    let pid = child.id();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || tx.send(child.wait_with_output()));
+    match rx.recv_timeout(std::time::Duration::from_secs(20 * 60)) {
+        Ok(out) => out.unwrap_or_else(|e| panic!("{cmd:?}: {e}")),
+        Err(_) => {
+            let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();
+            panic!("{cmd:?}: no result after 20 minutes (killed)")
+        }
+    }
 }
 
 /// The harness for `p`: compiled by gcc, x86_64-w64-mingw32-gcc or aarch64-linux-gnu-gcc from the
@@ -272,12 +287,14 @@ fn common_lines(t: &str) -> Vec<&str> {
     t.lines().filter(|l| !l.contains(" uri ") && !l.contains(" foreign ") && !l.starts_with("trace: ")).collect()
 }
 
-/// Output rows `tag` of a trace: step index → (status, values).
+/// Output rows `tag` of a trace: step index → (status, values). The line that reports the size of
+/// a foreign state (`<model> foreign <bytes> <status> same-bytes|other-bytes`) is not a row.
 fn rows<'a>(t: &'a str, tag: &str) -> BTreeMap<u32, (i32, Vec<f64>)> {
     let mut m = BTreeMap::new();
     for l in t.lines() {
         let w: Vec<&str> = l.split(' ').collect();
-        if w.len() >= 4 && w[1] == tag {
+        let state_size = w.len() == 5 && w[1] == "foreign" && w[4].ends_with("-bytes");
+        if w.len() >= 4 && w[1] == tag && !state_size {
             let vals = w[4..].iter().map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap())).collect();
             m.insert(w[2].parse().unwrap(), (w[3].parse().unwrap(), vals));
         }
@@ -482,14 +499,16 @@ fn pe_imports(objdump: &str) -> Vec<String> {
 fn resource_unit_tests_under_qemu() {
     let exe = target_dir().join("platforms").join("resource_tests_aarch64");
     std::fs::create_dir_all(exe.parent().unwrap()).unwrap();
+    // On the main thread (build/tests/qemu/resource_tests.rs says why).
     let built = run(Command::new("/usr/bin/rustc")
+        .env("RUSTC_BOOTSTRAP", "1")
         .args(["--test", "--edition", "2021", "-O", "--target", "aarch64-unknown-linux-gnu", "-C"])
         .arg(format!("linker={}", repo().join("build/linkers/aarch64-linux-gnu.sh").display()))
-        .arg(repo().join("src/fmu/resource.rs"))
+        .arg(repo().join("build/tests/qemu/resource_tests.rs"))
         .arg("-o")
         .arg(&exe));
     assert!(built.status.success(), "{}", String::from_utf8_lossy(&built.stderr));
-    let out = run(runner(Platform::LinuxAarch64, &exe).arg("--test-threads=1"));
+    let out = run(&mut runner(Platform::LinuxAarch64, &exe));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success() && stdout.contains("4 passed; 0 failed"), "{stdout}");
     println!(
@@ -499,6 +518,29 @@ fn resource_unit_tests_under_qemu() {
 }
 
 /// The checks in order (one at a time: they share the cross builds in `work()`).
+/// The committed fuzz corpus (seeds, minimized corpus, known findings: docs/fuzzing.md) replayed
+/// through the fuzz harness on win64, under Wine: `build/fuzz-replay` cross-built with the
+/// DLL's toolchain (no libtest for that target here, so a program rather than the test). Every
+/// invariant must hold, as in the native replay of `cargo test`.
+fn fuzz_corpus_replays_under_wine() {
+    let exe = cross_build(
+        &repo(),
+        &target_dir(),
+        Platform::Win64,
+        CrossArtifact::Program { package: "fuzz-replay", bin: "fuzz_replay" },
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let out = run(runner(Platform::Win64, &exe).arg(native_path(Platform::Win64, &repo())));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && stdout.contains("every invariant held"),
+        "fuzz_replay under Wine: {}\n{stdout}\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    println!("fuzz replay on win64: {}", stdout.trim().replace('\n', "; "));
+}
+
 fn main() {
     if std::env::var("FFS_PLATFORMS").as_deref() != Ok("1") {
         eprintln!("platforms: not run, set FFS_PLATFORMS=1 (needs scripts/setup-platforms.sh; docs/platforms.md)");
@@ -512,5 +554,7 @@ fn main() {
     exports_and_imports_per_platform();
     eprintln!("platforms: resource_unit_tests_under_qemu");
     resource_unit_tests_under_qemu();
-    eprintln!("platforms: 4 checks passed");
+    eprintln!("platforms: fuzz_corpus_replays_under_wine");
+    fuzz_corpus_replays_under_wine();
+    eprintln!("platforms: 5 checks passed");
 }

@@ -64,7 +64,10 @@ thread_local! {
 /// The FMU always calls the logger as `logger(env, name, status, category, "%s", message)`.
 /// A C-variadic function cannot be written in stable Rust; on x86-64 System V a variadic
 /// call with six integer/pointer arguments passes them in the same registers as a call of a
-/// six-argument function, so this function, cast to the variadic type, receives them.
+/// six-argument function, so this function, cast to the variadic type, receives them. The
+/// Microsoft x64 convention (win64) passes integer and pointer arguments of a variadic call
+/// exactly as those of a prototyped one too (four registers, then the stack; only floating-point
+/// values are also copied to integer registers), so the same holds there.
 unsafe extern "C" fn logger(
     _env: sys::fmi2ComponentEnvironment,
     _name: sys::fmi2String,
@@ -76,8 +79,8 @@ unsafe extern "C" fn logger(
     LOG.with(|l| l.borrow_mut().push(status));
 }
 
-#[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
-compile_error!("the fuzz harness's logger relies on the x86-64 System V calling convention");
+#[cfg(not(all(target_arch = "x86_64", any(target_os = "linux", target_os = "windows"))))]
+compile_error!("the fuzz harness's logger relies on the x86-64 System V or Microsoft x64 calling convention");
 
 fn callbacks() -> sys::fmi2CallbackFunctions {
     type Six = unsafe extern "C" fn(
@@ -89,7 +92,8 @@ fn callbacks() -> sys::fmi2CallbackFunctions {
         sys::fmi2String,
     );
     let six: Six = logger;
-    // SAFETY: see `logger`: same registers on x86-64 System V (checked at compile time above).
+    // SAFETY: see `logger`: same registers and stack slots on x86-64 System V and Microsoft x64
+    // (checked at compile time above).
     let variadic = unsafe { std::mem::transmute::<Six, unsafe extern "C" fn(_, _, _, _, _, ...)>(six) };
     sys::fmi2CallbackFunctions {
         logger: Some(variadic),
@@ -187,7 +191,7 @@ fn env() -> &'static Env {
         std::fs::create_dir_all(&resources).expect("temp dir");
         std::fs::write(resources.join("servicer.urdf"), include_str!("../../resources/servicer.urdf"))
             .expect("write servicer.urdf");
-        let uri = CString::new(format!("file://{}", percent_encode(&resources.to_string_lossy()))).expect("URI");
+        let uri = CString::new(file_uri(&resources)).expect("URI");
         let models = [Model::of("FreeFloatingServicer"), Model::of("TumblingTarget")];
         let mut env = Env {
             urdf_file: resources.join("fuzz.urdf"),
@@ -201,10 +205,18 @@ fn env() -> &'static Env {
     })
 }
 
+/// The `file:` URI of a local folder as importers send it: `file:///tmp/…` on Linux,
+/// `file:///C:/…` on Windows (backslashes as slashes, the drive letter's colon kept).
+fn file_uri(path: &std::path::Path) -> String {
+    let p = path.to_string_lossy().replace('\\', "/");
+    let p = if p.starts_with('/') { p } else { format!("/{p}") };
+    format!("file://{}", percent_encode(&p))
+}
+
 fn percent_encode(path: &str) -> String {
     let mut s = String::new();
     for b in path.bytes() {
-        if b.is_ascii_alphanumeric() || b"/-_.~".contains(&b) {
+        if b.is_ascii_alphanumeric() || b"/-_.~:".contains(&b) {
             s.push(b as char);
         } else {
             s.push_str(&format!("%{b:02X}"));
@@ -865,6 +877,40 @@ unsafe fn kept_instance(env: &Env, m: usize) -> sys::fmi2Component {
 }
 
 /// Which target a corpus folder belongs to.
+/// The inputs of `target` in the folders `sets` under `root` (each with a `<target>/` folder;
+/// a missing one holds none), sorted by name.
+pub fn corpus_files(root: &std::path::Path, target: &str, sets: &[&str]) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    for set in sets {
+        let dir = root.join(set).join(target);
+        if !dir.is_dir() {
+            continue;
+        }
+        let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        files.extend(entries.map(|e| e.unwrap_or_else(|e| panic!("{}: {e}", dir.display())).path()));
+    }
+    files.sort();
+    files
+}
+
+/// Replays `files` through [`run`] (the corpus replay of `cargo test` and of the foreign-platform
+/// check, docs/fuzzing.md): a violated invariant panics, naming the file, and so does an input
+/// that runs longer than fuzz/run.sh's `-timeout` of 10 s. Returns the number replayed.
+pub fn replay_files(target: &str, files: &[PathBuf]) -> usize {
+    let t = std::time::Instant::now();
+    for f in files {
+        let data = std::fs::read(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        let start = std::time::Instant::now();
+        if let Err(p) = std::panic::catch_unwind(|| run(target, &data)) {
+            panic!("{}: {}", f.display(), p.downcast_ref::<String>().map_or("panic", |s| s.as_str()));
+        }
+        let took = start.elapsed();
+        assert!(took < std::time::Duration::from_secs(10), "{}: {took:?}", f.display());
+    }
+    println!("{target}: {} inputs replayed in {:.2} s", files.len(), t.elapsed().as_secs_f64());
+    files.len()
+}
+
 pub fn run(target: &str, data: &[u8]) {
     match target {
         "call_sequence" => call_sequence(data),

@@ -8,7 +8,6 @@
 mod harness;
 
 use std::path::Path;
-use std::time::{Duration, Instant};
 
 /// Replays the hand-made seeds (`fuzz/seeds/`) and the corpus the fuzzer grew from them.
 fn replay(target: &str) -> usize {
@@ -16,29 +15,7 @@ fn replay(target: &str) -> usize {
 }
 
 fn replay_sets(target: &str, sets: &[&str]) -> usize {
-    let mut files = Vec::new();
-    for set in sets {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(set).join(target);
-        if !dir.is_dir() {
-            continue;
-        }
-        files.extend(
-            std::fs::read_dir(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())).map(|e| e.unwrap().path()),
-        );
-    }
-    files.sort();
-    let t = Instant::now();
-    for f in &files {
-        let data = std::fs::read(f).unwrap();
-        let start = Instant::now();
-        if let Err(p) = std::panic::catch_unwind(|| harness::run(target, &data)) {
-            panic!("{}: {}", f.display(), p.downcast_ref::<String>().map_or("panic", |s| s.as_str()));
-        }
-        // The bound of fuzz/run.sh's -timeout, for one input.
-        assert!(start.elapsed() < Duration::from_secs(10), "{}: {:?}", f.display(), start.elapsed());
-    }
-    println!("{target}: {} inputs replayed in {:.2} s", files.len(), t.elapsed().as_secs_f64());
-    files.len()
+    harness::replay_files(target, &harness::corpus_files(Path::new(env!("CARGO_MANIFEST_DIR")), target, sets))
 }
 
 #[test]
