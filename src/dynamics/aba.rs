@@ -21,10 +21,10 @@ pub trait Root {
     /// The name of the algorithm in errors.
     const CONTEXT: &'static str;
 
-    /// Adds link k's articulated inertia I^a_k, from its `articulated` I^A_k (u = I^A_k s,
-    /// d = sᵀu), to `parent` = the parent's rigid inertia `rigid` (I^A_{k−1} = I_{k−1} + I^a_k),
-    /// and returns p^a_k + … the bias it passes on, p^a_k = p^A_k + I^a_k c_k + u (τ_k − sᵀp^A_k)/d
-    /// (`uf` = τ_k − sᵀp^A_k).
+    /// Writes into `parent` the parent's rigid inertia `rigid` plus link k's articulated inertia
+    /// I^a_k, from its `articulated` I^A_k (u = I^A_k s, d = sᵀu): I^A_{k−1} = I_{k−1} + I^a_k.
+    /// Returns the bias link k passes on, p^a_k = p^A_k + I^a_k c_k + u (τ_k − sᵀp^A_k)/d, with
+    /// `bias` = p^A_k and `uf` = τ_k − sᵀp^A_k.
     #[allow(clippy::too_many_arguments)]
     fn articulate(
         parent: &mut Matrix6<f64>,
