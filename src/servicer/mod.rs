@@ -151,7 +151,13 @@ fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
 /// g(q): the joint torques that hold the arm still against `gravity` with its base held, at the
 /// base attitude of `s` (joint rows of RNEA at zero velocity and acceleration, `docs/model.md` §8).
 fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> Vector7 {
-    plant.update_kinematics(s);
+    plant.forward_kinematics(s);
+    arm_gravity_at_kinematics(plant, gravity)
+}
+
+/// [`arm_gravity_torque`] at the configuration whose forward kinematics the plant's workspace
+/// holds (the RNEA sets its own, zero, velocities).
+fn arm_gravity_at_kinematics(plant: &mut Plant, gravity: &Vector3<f64>) -> Vector7 {
     let g = rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), gravity, &Vector6::zeros());
     g.fixed_rows::<7>(6).into_owned()
 }
@@ -476,26 +482,16 @@ impl Servicer {
             BaseMode::FreeFloating => Vector6::zeros(),
             BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_NAMES)?.twist_rate(),
         };
-        // docs/model.md §8: on a prescribed base the Cartesian laws add g(q) for the arm on the
-        // current base attitude (RNEA), scaled by gravityCompensation.
-        let compensation = match self.params.base {
-            BaseMode::FreeFloating => None,
-            BaseMode::Prescribed => Some(self.arm_gravity(&s) * self.params.gravity_compensation),
-        };
-        let with_compensation = |tau: Vector7| match compensation {
-            None => tau,
-            Some(g) => tau + g,
-        };
         let (torque, j_star) = match self.params.control_law() {
             ControlLaw::External => (self.inputs.tau_command, None),
             ControlLaw::JacobianTranspose(gains) => {
                 let (tau, j) =
                     self.with_control_context(&s, &target, false, |k| jacobian_transpose_torque(&gains, k))?;
-                (with_compensation(tau), Some(j))
+                (self.with_gravity_compensation(tau), Some(j))
             }
             ControlLaw::InverseDynamics(gains) => {
                 let (tau, j) = self.with_control_context(&s, &target, true, |k| inverse_dynamics_torque(&gains, k))?;
-                (with_compensation(tau), Some(j))
+                (self.with_gravity_compensation(tau), Some(j))
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -505,6 +501,18 @@ impl Servicer {
             });
         }
         Ok((ControlSample { torque, target, base_acceleration }, j_star))
+    }
+
+    /// A Cartesian law's torque `tau` with, on a prescribed base, g(q) for the arm on the current
+    /// base attitude (RNEA) scaled by gravityCompensation (`docs/model.md` §8). Called right after
+    /// [`Servicer::with_control_context`], whose forward kinematics of the sampled state it uses.
+    fn with_gravity_compensation(&mut self, tau: Vector7) -> Vector7 {
+        match self.params.base {
+            BaseMode::FreeFloating => tau,
+            BaseMode::Prescribed => {
+                tau + arm_gravity_at_kinematics(&mut self.plant, &self.params.gravity) * self.params.gravity_compensation
+            }
+        }
     }
 
     /// Builds what a Cartesian law sees at the sampled state `s` (reduced dynamics of eq. 2–4,
