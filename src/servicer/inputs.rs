@@ -128,7 +128,7 @@ impl Input {
 pub type InputGroup = [Input; 6];
 
 /// The target (`trajectory = 0`).
-pub const TARGET_NAMES: InputGroup = [
+pub const TARGET_INPUTS: InputGroup = [
     Input::TargetPosition,
     Input::TargetOrientation,
     Input::TargetVelocity,
@@ -138,7 +138,7 @@ pub const TARGET_NAMES: InputGroup = [
 ];
 
 /// The prescribed base motion (`baseMode = 1`).
-pub const BASE_MOTION_NAMES: InputGroup = [
+pub const BASE_MOTION_INPUTS: InputGroup = [
     Input::BasePosition,
     Input::BaseOrientation,
     Input::BaseVelocity,
@@ -232,13 +232,13 @@ mod tests {
 
     #[test]
     fn to_motion_normalizes_and_keeps_the_rest() {
-        let m = inputs().to_motion(&TARGET_NAMES).unwrap();
+        let m = inputs().to_motion(&TARGET_INPUTS).unwrap();
         assert_eq!(m.orientation.coords, Vector4::new(0.0, 1.0, 0.0, 0.0)); // [i j k w]
         assert_eq!(m.position, Vector3::new(0.1, 0.2, 0.3));
         assert_eq!(m.twist(), Vector6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0));
         assert_eq!(m.twist_rate(), Vector6::new(7.0, 8.0, 9.0, 10.0, 11.0, 12.0));
         // q and −q are the same rotation.
-        let m = MotionInputs { orientation: [-3.0, 0.0, 0.0, -4.0], ..inputs() }.to_motion(&TARGET_NAMES).unwrap();
+        let m = MotionInputs { orientation: [-3.0, 0.0, 0.0, -4.0], ..inputs() }.to_motion(&TARGET_INPUTS).unwrap();
         assert!((m.orientation.w + 0.6).abs() < 1e-15 && (m.orientation.k + 0.8).abs() < 1e-15);
     }
 
@@ -246,7 +246,7 @@ mod tests {
     fn to_motion_names_the_offending_input() {
         let mut i = inputs();
         i.angular_acceleration[1] = f64::NAN;
-        for names in [&TARGET_NAMES, &BASE_MOTION_NAMES] {
+        for names in [&TARGET_INPUTS, &BASE_MOTION_INPUTS] {
             match i.to_motion(names) {
                 Err(Error::NonFiniteInput { name, index, value }) => {
                     assert_eq!((name, index), (names[5].label(), 2));
@@ -255,9 +255,9 @@ mod tests {
                 other => panic!("{other:?}"),
             }
         }
-        assert_eq!(BASE_MOTION_NAMES[5].label(), "prescribed base angular acceleration");
+        assert_eq!(BASE_MOTION_INPUTS[5].label(), "prescribed base angular acceleration");
         let zero = MotionInputs { orientation: [0.0; 4], ..inputs() };
-        for names in [&TARGET_NAMES, &BASE_MOTION_NAMES] {
+        for names in [&TARGET_INPUTS, &BASE_MOTION_INPUTS] {
             let e = zero.to_motion(names).unwrap_err();
             assert!(matches!(&e, Error::InvalidValue { name, .. } if name == names[1].label()), "{e}");
             assert!(e.to_string().contains("quaternion"), "{e}");
@@ -274,10 +274,10 @@ mod tests {
             acceleration: Vector3::new(0.1, 0.0, 0.2),
             angular_acceleration: Vector3::new(0.0, 0.05, 0.0),
         };
-        let back = MotionInputs::from_motion(&m).to_motion(&BASE_MOTION_NAMES).unwrap();
+        let back = MotionInputs::from_motion(&m).to_motion(&BASE_MOTION_INPUTS).unwrap();
         assert_eq!(back.position, m.position);
         assert!((back.orientation.coords - m.orientation.coords).norm() < 1e-15);
         assert_eq!((back.twist(), back.twist_rate()), (m.twist(), m.twist_rate()));
-        assert_eq!(MotionInputs::default().to_motion(&TARGET_NAMES).unwrap(), Motion::default());
+        assert_eq!(MotionInputs::default().to_motion(&TARGET_INPUTS).unwrap(), Motion::default());
     }
 }

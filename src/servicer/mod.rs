@@ -30,7 +30,7 @@ mod parameters;
 mod snapshot;
 
 pub use inputs::{
-    initial_flange_pose, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_NAMES, TARGET_NAMES,
+    initial_flange_pose, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_INPUTS, TARGET_INPUTS,
 };
 pub use outputs::{Output, Outputs};
 pub use parameters::{
@@ -427,11 +427,11 @@ impl Servicer {
             ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => {}
         }
         match self.params.trajectory {
-            TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_NAMES).map(|_| ())?,
+            TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_INPUTS).map(|_| ())?,
             TrajectoryMode::BuiltIn => {}
         }
         match self.params.base {
-            BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_NAMES).map(|_| ())?,
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS).map(|_| ())?,
             BaseMode::FreeFloating => {}
         }
         Ok(())
@@ -445,7 +445,7 @@ impl Servicer {
         match self.params.base {
             BaseMode::FreeFloating => Ok(*s),
             BaseMode::Prescribed => {
-                let m = self.inputs.base_motion.to_motion(&BASE_MOTION_NAMES)?;
+                let m = self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS)?;
                 let mut out = *s;
                 out.set_base(&m.position, &m.orientation, &m.twist());
                 if self.state.clock.grid_index() == 0 && self.params.flexible_joints {
@@ -467,7 +467,7 @@ impl Servicer {
     fn target_at(&self, t: f64) -> Result<Motion> {
         match self.params.trajectory {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t),
-            TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_NAMES),
+            TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_INPUTS),
         }
     }
 
@@ -480,7 +480,7 @@ impl Servicer {
         let s = self.sampled_state(&grid)?;
         let base_acceleration = match self.params.base {
             BaseMode::FreeFloating => Vector6::zeros(),
-            BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_NAMES)?.twist_rate(),
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS)?.twist_rate(),
         };
         let (torque, j_star) = match self.params.control_law() {
             ControlLaw::External => (self.inputs.tau_command, None),

@@ -488,7 +488,7 @@ impl LoopModel for ServicerFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::servicer::{MotionInputs, TARGET_NAMES};
+    use crate::servicer::{MotionInputs, TARGET_INPUTS};
 
     /// Every label the loop's physics uses has a variable, and the errors a user can meet name it.
     #[test]
@@ -510,7 +510,7 @@ mod tests {
             .message(&p.validate().unwrap_err())
             .starts_with("invalid value for friction.smoothingVelocity:"));
         let zero = MotionInputs { orientation: [0.0; 4], ..MotionInputs::default() };
-        let e = names().message(&zero.to_motion(&TARGET_NAMES).unwrap_err());
+        let e = names().message(&zero.to_motion(&TARGET_INPUTS).unwrap_err());
         assert!(e.starts_with("invalid value for target.orientation: quaternion"), "{e}");
         let e = Error::NonFiniteInput {
             name: crate::servicer::Input::MotorTorqueCommand.label(),
