@@ -30,6 +30,18 @@ started=$(date -u '+%Y-%m-%d %H:%M')
 tmp=$(mktemp -d)
 trap 'git worktree remove --force "$tmp/base" >/dev/null 2>&1 || true; rm -rf "$tmp"' EXIT
 git worktree add -q --detach "$tmp/base" "$rev"
+# A fix of the benchmark harness made after REV (benches/base-patches/REV.patch, which may change
+# benches/ only) is applied to REV's copy, so that both sides time the same work.
+base_patch=benches/base-patches/$base_short.patch
+patched=""
+if [ -f "$base_patch" ]; then
+  if grep -E '^\+\+\+ ' "$base_patch" | grep -qvE '^\+\+\+ b/benches/'; then
+    echo "$base_patch may change benches/ only" >&2
+    exit 1
+  fi
+  git -C "$tmp/base" apply "$PWD/$base_patch"
+  patched=" (its benches/ patched with $base_patch)"
+fi
 base_target=$PWD/target/ab-base
 kernels_too=$([ -f "$tmp/base/benches/kernels.rs" ] && echo 1 || echo 0)
 (cd "$tmp/base" && { [ "$kernels_too" = 0 ] || CARGO_TARGET_DIR=$base_target cargo bench --bench kernels --no-run 2>/dev/null; } \
@@ -80,9 +92,9 @@ result=benches/results/$(date -u +%Y-%m-%d)-$base_short-vs-$head_short.md
 n=2
 while [ -e "$result" ]; do result=benches/results/$(date -u +%Y-%m-%d)-$base_short-vs-$head_short-$n.md; n=$((n + 1)); done
 python3 - "$tmp/times" "$result" "$base_short" "$head_short" "$cmdline" "$(nproc)" "$load_start" \
-  "$(cut -d' ' -f1-3 /proc/loadavg)" "$started" "$rounds" <<'EOF'
+  "$(cut -d' ' -f1-3 /proc/loadavg)" "$started" "$rounds" "$patched" <<'EOF'
 import collections, statistics, sys
-times_file, result, base, head, cmdline, nproc, load_start, load_end, started, rounds = sys.argv[1:]
+times_file, result, base, head, cmdline, nproc, load_start, load_end, started, rounds, patched = sys.argv[1:]
 times = collections.defaultdict(lambda: ([], []))
 for line in open(times_file):
     side, name, us = line.split()
@@ -95,7 +107,7 @@ for name, before, after, ratio, median in rows:
 this = "uncommitted changes (worktree)" if head == "worktree" else head
 with open(result, "w") as f:
     f.write(f"# {base} vs {head}\n\n")
-    f.write(f"- started: {started} UTC\n- command: `{cmdline}`\n- base: {base}; this tree: {this}\n")
+    f.write(f"- started: {started} UTC\n- command: `{cmdline}`\n- base: {base}{patched}; this tree: {this}\n")
     f.write(f"- machine: nproc {nproc}; load average (1, 5, 15 min) {load_start} at the start, {load_end} at the end\n")
     f.write(f"- fastest of {rounds} kernel runs and of {3 * int(rounds)} fmpy runs per side, "
             "and the ratio of the medians\n\n")

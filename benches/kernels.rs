@@ -50,6 +50,29 @@ fn kinematics_data(model: &Model) -> Data {
     d
 }
 
+/// The 1 ms periods of the default manoeuvre, which runs from t = 1 s to 9 s.
+const MANEUVER_PERIODS: u32 = 8000;
+
+/// A workload of 1 ms periods of `s` (at t = 1 s, the manoeuvre's start): `period(s, k)` runs
+/// period k = 1, 2, …, and after [`MANEUVER_PERIODS`] the loop starts over from a copy of `s`,
+/// so that every timed period is one of a moving arm. A timing takes tens of thousands of
+/// periods; past the manoeuvre the Cartesian laws bring the arm to rest until its state stops
+/// changing (the velocities underflow to zero), and a period that finds every stage at the
+/// configuration of the last one costs less than any real one.
+fn through_maneuver(s: Servicer, mut period: impl FnMut(&mut Servicer, u32) + 'static) -> Work {
+    let start = s.clone();
+    let mut s = s;
+    let mut k = 0u32;
+    Box::new(move || {
+        if k == MANEUVER_PERIODS {
+            s = start.clone();
+            k = 0;
+        }
+        k += 1;
+        period(&mut s, k);
+    })
+}
+
 /// The workload `name`, with its label, or None if there is none of that name.
 fn workload(name: &str) -> Option<(&'static str, Work)> {
     let model = Model::servicer();
@@ -89,16 +112,12 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
     let period = |controller: ControllerKind, flexible: bool| -> Work {
         let p = ServicerParameters { controller, flexible_joints: flexible, ..Default::default() };
         let mut s = Servicer::new(Model::servicer(), p).unwrap();
-        // The loop runs on through the manoeuvre: the cost of a period does not depend on where
-        // the arm is.
         s.advance(1.0).unwrap();
         // External torques: a slow, small sinusoidal command (as `do_step_1ms_new_torque`), so
         // that the arm moves; at rest under zero torque every stage would find the kinematics and
         // the joint modes of the last one and the period would cost less than any real one.
-        let mut k = 0u32;
-        Box::new(move || {
+        through_maneuver(s, move |s, k| {
             if controller == ControllerKind::External {
-                k += 1;
                 s.inputs_mut().tau_command = torque_command(k);
             }
             s.advance(1e-3).unwrap()
@@ -207,7 +226,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             s.advance(1.0).unwrap();
             (
                 "one 1 ms fmi2DoStep of the default loop: the period and every output (Servicer::advance_to_outputs)",
-                Box::new(move || {
+                through_maneuver(s, |s, _| {
                     black_box(s.advance_to_outputs(1e-3).ok());
                 }),
             )
@@ -219,11 +238,9 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             let p = ServicerParameters { controller: ControllerKind::External, ..Default::default() };
             let mut s = Servicer::new(Model::servicer(), p).unwrap();
             s.advance(1.0).unwrap();
-            let mut k = 0u32;
             (
                 "one 1 ms fmi2DoStep, external torques, flexible, a new tauCommand set after each read",
-                Box::new(move || {
-                    k += 1;
+                through_maneuver(s, |s, k| {
                     s.inputs_mut().tau_command = torque_command(k);
                     black_box(s.advance_to_outputs(1e-3).ok());
                 }),
