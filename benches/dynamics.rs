@@ -22,7 +22,7 @@ fn state() -> (Vector3<f64>, UnitQuaternion<f64>, Vector7, Vector13) {
 fn kernels(c: &mut Criterion) {
     let model = Model::servicer();
     let (pos, rot, q, nu) = state();
-    let mut data = Data::default();
+    let mut data: Data = Data::default();
     let g = Vector3::zeros();
     let mut force = Vector13::zeros();
     force.fixed_rows_mut::<7>(6).copy_from(&Vector7::repeat(1.0));

@@ -44,7 +44,7 @@ type Work = Box<dyn FnMut()>;
 /// Forward kinematics and twists of the benchmark state in a fresh workspace.
 fn kinematics_data(model: &Model) -> Data {
     let (pos, rot, q, nu) = state();
-    let mut d = Data::default();
+    let mut d: Data = Data::default();
     forward_kinematics(model, &mut d, &pos, &rot, &q);
     forward_velocities(&mut d, &nu);
     d

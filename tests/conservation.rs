@@ -213,7 +213,7 @@ fn rigid_limit_step(
     h: f64,
 ) {
     let f = |c: &Vector3<f64>, rot: &Quaternion<f64>, q: &Vector7, nu: &Vector13| {
-        let mut d = Data::default();
+        let mut d: Data = Data::default();
         forward_kinematics(model, &mut d, c, &UnitQuaternion::from_quaternion(*rot), q);
         let mut hm = crba(&mut d);
         for i in 0..7 {

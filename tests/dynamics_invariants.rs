@@ -174,7 +174,7 @@ fn flange_jacobian_matches_finite_differences() {
         let data = kinematics_at(&model, &s);
         let jac = flange_jacobian(&data);
         let pose = |c: &Vector3<f64>, rot: &UnitQuaternion<f64>, q: &Vector7| {
-            let mut d = Data::default();
+            let mut d: Data = Data::default();
             forward_kinematics(&model, &mut d, c, rot, q);
             (d.flange_position, UnitQuaternion::from_matrix(&d.flange_rotation))
         };
@@ -214,7 +214,7 @@ fn flange_jacobian_matches_finite_differences() {
 #[test]
 fn initial_flange_pose_is_the_design_value() {
     let model = Model::servicer();
-    let mut d = Data::default();
+    let mut d: Data = Data::default();
     let q0 = Vector7::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
     forward_kinematics(&model, &mut d, &Vector3::zeros(), &UnitQuaternion::identity(), &q0);
     // Closed form: joints 2, 4, 6 bend by 0.6, −1.2, 0.6 about y, so the upper arm (0.2 + 0.2 m

@@ -180,7 +180,7 @@ fn prescribed_base_dynamics_is_the_second_row_of_eq_1() {
     let mut r = rng(7);
     for _ in 0..32 {
         let rs = random_state(&mut r);
-        let mut data = Data::default();
+        let mut data: Data = Data::default();
         forward_kinematics(&model, &mut data, &rs.base_position, &rs.base_orientation, &rs.q);
         let tau: Vector7 = uniform(&mut r, 3.0);
         let fe: Vector6<f64> = uniform(&mut r, 2.0);
@@ -212,7 +212,7 @@ fn hold_still(flexible: bool, compensation: f64, attitude: UnitQuaternion<f64>) 
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
     s.inputs_mut().base_motion.orientation = [attitude.w, attitude.i, attitude.j, attitude.k];
     // The target: the flange where it is on this base (the default target is for identity).
-    let mut data = Data::default();
+    let mut data: Data = Data::default();
     forward_kinematics(s.model(), &mut data, &Vector3::zeros(), &attitude, &p.q0);
     let pose = free_floating_servicer::dynamics::kinematics::flange_pose(&data);
     let t = pose.translation.vector;
@@ -267,7 +267,11 @@ fn outputs_do_not_change_when_the_same_inputs_are_set_again() {
                 gravity: earth(),
                 flexible_joints: flexible,
                 controller: law,
-                friction: JointFriction { coulomb: Vector7::repeat(0.5), viscous: Vector7::repeat(0.2), smoothing_velocity: 0.5 },
+                friction: JointFriction {
+                    coulomb: Vector7::repeat(0.5),
+                    viscous: Vector7::repeat(0.2),
+                    smoothing_velocity: 0.5,
+                },
                 ..Default::default()
             };
             let mut s = Servicer::new(Model::servicer(), p).unwrap();

@@ -164,7 +164,7 @@ fn joint_modes_of_the_default_arm() {
 
     let p = ServicerParameters::default();
     let model = Model::servicer();
-    let mut data = Data::default();
+    let mut data: Data = Data::default();
     forward_kinematics(&model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), &p.q0);
     let h = crba(&mut data);
     let h_star = reduced_dynamics(&h, &flange_jacobian(&data)).unwrap().h_star;
@@ -265,7 +265,7 @@ fn a_handed_over_h_star_changes_no_bit() {
     let new_plant =
         || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
     let (mut own, mut handed) = (new_plant(), new_plant());
-    let mut data = Data::default();
+    let mut data: Data = Data::default();
     forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
     let reduced = reduced_dynamics(&crba(&mut data), &flange_jacobian(&data)).unwrap();
     let factored = FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap());
@@ -291,7 +291,9 @@ fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::dynamics::reduced::reduced_dynamics;
     use free_floating_servicer::dynamics::rnea::rnea;
     use free_floating_servicer::plant::friction::JointFriction;
-    use free_floating_servicer::plant::{BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput, StepStart};
+    use free_floating_servicer::plant::{
+        BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput, StepStart,
+    };
     use free_floating_servicer::robot::{Data, Vector13, Vector7};
     use nalgebra::{Vector3, Vector6};
 
@@ -335,7 +337,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
             // 2e-17–4e-17 from the factor). They may then differ by what H's conditioning makes of
             // that, κ(H)·ε (measured 5e-13–6e-13 against the bound 5.6e-12, κ(H) = 2.5e4; on a
             // prescribed base the solve is with H_m, whose κ is at most H's by interlacing).
-            let mut data = Data::default();
+            let mut data: Data = Data::default();
             forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
             let h = crba(&mut data);
             let eig = h.symmetric_eigenvalues();

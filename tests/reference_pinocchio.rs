@@ -53,7 +53,7 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
         let wrench = Vector6::from_column_slice(vec(&s["base_wrench"]).as_slice());
         let g = Vector3::from_column_slice(vec(&s["gravity"]).as_slice());
 
-        let mut data = Data::default();
+        let mut data: Data = Data::default();
         forward_kinematics(&model, &mut data, &c, &rot, &q);
         let h = crba(&mut data);
         let b = nonlinear_effects(&mut data, &nu, &g);

@@ -36,7 +36,7 @@ fn the_default_urdf_loads_with_the_triangle_inequality_warning() {
 
 #[test]
 fn a_missing_file_is_named() {
-    let err = Model::from_urdf_file(std::path::Path::new("/nonexistent/robot.urdf")).unwrap_err();
+    let err = Model::<7>::from_urdf_file(std::path::Path::new("/nonexistent/robot.urdf")).unwrap_err();
     assert!(err.to_string().contains("/nonexistent/robot.urdf") && err.to_string().contains("cannot be read"), "{err}");
 }
 
@@ -59,11 +59,6 @@ fn a_missing_link_is_named() {
 
 #[test]
 fn unsupported_joint_types_are_named() {
-    expect_error(
-        &GOOD.replace("name=\"joint5\" type=\"revolute\"", "name=\"joint5\" type=\"prismatic\""),
-        "joint 'joint5'",
-        "Prismatic is not supported",
-    );
     expect_error(
         &GOOD.replace("name=\"joint2\" type=\"revolute\"", "name=\"joint2\" type=\"floating\""),
         "joint 'joint2'",
@@ -129,7 +124,7 @@ fn wrong_number_of_joints_and_zero_axis() {
     expect_error(
         &GOOD.replace("name=\"joint7\" type=\"revolute\"", "name=\"joint7\" type=\"fixed\""),
         "robot",
-        "expected a chain of 7 revolute joints, found 6",
+        "expected a chain of 7 movable joints (the size this model is built for), found 6",
     );
     expect_error(&GOOD.replacen("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>", 1), "joint 'joint2'", "axis is zero");
 }

@@ -38,6 +38,7 @@ use free_floating_servicer::fmi2::exports as x;
 use free_floating_servicer::fmu::state;
 use free_floating_servicer::fmu::variables::{Causality, VarType, Variability};
 use free_floating_servicer::models::MODELS;
+use free_floating_servicer::robot::NJ;
 
 const OK: sys::fmi2Status = sys::fmi2Status_fmi2OK;
 const WARNING: sys::fmi2Status = sys::fmi2Status_fmi2Warning;
@@ -691,7 +692,7 @@ pub fn urdf_text(data: &[u8]) {
     let path = env.urdf_file.clone();
     let direct = std::thread::Builder::new()
         .stack_size(URDF_STACK)
-        .spawn(move || free_floating_servicer::robot::Model::from_urdf_file(&path).is_ok())
+        .spawn(move || free_floating_servicer::robot::Model::<NJ>::from_urdf_file(&path).is_ok())
         .expect("spawn")
         .join();
     let loads = match direct {

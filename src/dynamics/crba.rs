@@ -1,8 +1,8 @@
 //! Composite-rigid-body algorithm (Featherstone §6.2) for the floating chain.
 
-use nalgebra::{Vector3, Vector6};
+use nalgebra::{SMatrix, Vector3, Vector6};
 
-use crate::robot::{Data, Matrix13, NJ};
+use crate::robot::Data;
 use crate::spatial::{angular, linear, spatial};
 
 /// `S_bᵀ f = [f; n − c × f]` for a force `[f; n]` about the origin: the generalized base force,
@@ -13,15 +13,15 @@ pub(crate) fn base_transpose_apply(c: &Vector3<f64>, f: &Vector6<f64>) -> Vector
     spatial(fl, n - c.cross(&fl))
 }
 
-/// Joint-space mass matrix H (13×13) of eq. 1, `[[H_b, H_bm], [H_bmᵀ, H_m]]`, for
+/// Joint-space mass matrix H (V×V, V = N + 6) of eq. 1, `[[H_b, H_bm], [H_bmᵀ, H_m]]`, for
 /// ν = [v_com; ω_b; q̇] (requires forward kinematics). Uses `H_ij = S_iᵀ I^c_{max(i,j)} S_j`
 /// with the composite inertias I^c of the subtrees, all about the inertial origin.
-pub fn crba(data: &mut Data) -> Matrix13 {
-    data.composite[NJ] = data.inertia[NJ];
-    for k in (0..NJ).rev() {
+pub fn crba<const N: usize, const V: usize>(data: &mut Data<N, V>) -> SMatrix<f64, V, V> {
+    data.composite[N] = data.inertia[N];
+    for k in (0..N).rev() {
         data.composite[k] = data.inertia[k] + data.composite[k + 1];
     }
-    let mut h = Matrix13::zeros();
+    let mut h = SMatrix::<f64, V, V>::zeros();
     // H_b = S_bᵀ I^c_0 S_b, one column at a time: S_bᵀ I^c_0 (S_b e_k).
     let c = data.base_com;
     for k in 0..6 {
@@ -29,7 +29,7 @@ pub fn crba(data: &mut Data) -> Matrix13 {
         let f = data.composite[0].apply(&col);
         h.fixed_view_mut::<6, 1>(0, k).copy_from(&base_transpose_apply(&c, &f));
     }
-    for j in 0..NJ {
+    for j in 0..N {
         // Force needed to move the subtree of joint j at unit rate.
         let f = data.composite[j + 1].apply(&data.joint_subspace[j]);
         h[(6 + j, 6 + j)] = data.joint_subspace[j].dot(&f);

@@ -1,19 +1,19 @@
 //! Forward kinematics of the floating chain: poses, inertias and motion subspaces in the
 //! inertial frame, then body twists.
 
-use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Isometry3, Matrix3, SVector, Translation3, UnitQuaternion, Vector3, Vector6};
 
-use crate::robot::{Body, Data, Model, Turn, Vector13, Vector7, NJ};
+use crate::robot::{Body, Data, JointKind, Model, Turn};
 use crate::spatial::{skew, spatial, SpatialInertia};
 
 /// Poses of all link frames and of the flange, body inertias about the origin and the motion
 /// subspaces, for base COM `base_position`, base attitude `base_orientation` and joints `q`.
-pub fn forward_kinematics(
-    model: &Model,
-    data: &mut Data,
+pub fn forward_kinematics<const N: usize, const V: usize>(
+    model: &Model<N>,
+    data: &mut Data<N, V>,
     base_position: &Vector3<f64>,
     base_orientation: &UnitQuaternion<f64>,
-    q: &Vector7,
+    q: &SVector<f64, N>,
 ) {
     let r0 = base_orientation.to_rotation_matrix().into_inner();
     data.base_com = *base_position;
@@ -25,14 +25,14 @@ pub fn forward_kinematics(
     s.fixed_view_mut::<3, 3>(0, 3).copy_from(&skew(base_position));
     data.base_subspace = s;
 
-    for i in 0..NJ {
+    for i in 0..N {
         let joint = &model.joints[i];
         let link = &model.links[i];
         // The parent frame is read and the child's written in place (no 3×3 copies).
         let (parents, children) = data.rotation.split_at_mut(i + 1);
         let rp = &parents[i];
         let pp = data.position[i];
-        let position = pp + rp * joint.origin_translation;
+        let origin = pp + rp * joint.origin_translation;
         let turned;
         let r_joint = if joint.origin_is_identity() {
             rp
@@ -46,14 +46,25 @@ pub fn forward_kinematics(
             Turn::General => r_joint * axis,
         };
         let rotation = &mut children[0];
-        rotate_about(r_joint, joint.turn(), &axis, q[i], rotation);
+        let position = match joint.kind {
+            JointKind::Revolute => {
+                rotate_about(r_joint, joint.turn(), &axis, q[i], rotation);
+                data.joint_subspace[i] = spatial(origin.cross(&axis_parent), axis_parent);
+                origin
+            }
+            JointKind::Prismatic => {
+                // The child frame slides along the axis, turned as the joint frame.
+                *rotation = *r_joint;
+                data.joint_subspace[i] = spatial(axis_parent, Vector3::zeros());
+                origin + axis_parent * q[i]
+            }
+        };
         data.position[i + 1] = position;
-        data.joint_subspace[i] = spatial(position.cross(&axis_parent), axis_parent);
         let com = position + *rotation * link.com;
         data.inertia[i + 1] =
             SpatialInertia::from_com(link.mass, &com, &(turn_inertia(rotation, link) * rotation.transpose()));
     }
-    let (rl, pl) = (data.rotation[NJ], data.position[NJ]);
+    let (rl, pl) = (data.rotation[N], data.position[N]);
     data.flange_position = pl + rl * model.flange_translation;
     data.flange_rotation = rl * model.flange_rotation;
 }
@@ -101,45 +112,49 @@ fn turn_inertia(r: &Matrix3<f64>, body: &Body) -> Matrix3<f64> {
 /// `S_b = [1, [c]×; 0, 1]` (kept in `data.base_subspace` for its columns; its transpose is
 /// `crba::base_transpose_apply`).
 #[inline]
-pub fn base_motion(data: &Data, x: &Vector6<f64>) -> Vector6<f64> {
+pub fn base_motion<const N: usize, const V: usize>(data: &Data<N, V>, x: &Vector6<f64>) -> Vector6<f64> {
     let (v, w) = (Vector3::new(x[0], x[1], x[2]), Vector3::new(x[3], x[4], x[5]));
     spatial(v + data.base_com.cross(&w), w)
 }
 
 /// Body twists at the origin for generalized velocity ν (requires [`forward_kinematics`]):
 /// `V_0 = S_b ν_b`, `V_i = V_{i−1} + S_i q̇_i`.
-pub fn forward_velocities(data: &mut Data, nu: &Vector13) {
+pub fn forward_velocities<const N: usize, const V: usize>(data: &mut Data<N, V>, nu: &SVector<f64, V>) {
     // The twist is carried in a local and each body's stored once.
     let mut twist = base_motion(data, &nu.fixed_rows::<6>(0).into_owned());
     data.velocity[0] = twist;
-    for i in 0..NJ {
+    for i in 0..N {
         twist += data.joint_subspace[i] * nu[6 + i];
         data.velocity[i + 1] = twist;
     }
 }
 
 /// Flange pose in the inertial frame (requires [`forward_kinematics`]).
-pub fn flange_pose(data: &Data) -> Isometry3<f64> {
+pub fn flange_pose<const N: usize, const V: usize>(data: &Data<N, V>) -> Isometry3<f64> {
     let rot = nalgebra::Rotation3::from_matrix_unchecked(data.flange_rotation);
     Isometry3::from_parts(Translation3::from(data.flange_position), UnitQuaternion::from_rotation_matrix(&rot))
 }
 
 /// Flange twist `[v_e; ω_e]` in the inertial frame (requires [`forward_velocities`]).
-pub fn flange_twist(data: &Data) -> Vector6<f64> {
-    crate::spatial::motion_at_point(&data.velocity[NJ], &data.flange_position)
+pub fn flange_twist<const N: usize, const V: usize>(data: &Data<N, V>) -> Vector6<f64> {
+    crate::spatial::motion_at_point(&data.velocity[N], &data.flange_position)
 }
 
 /// Classical acceleration of the flange `[a_e; α_e]` (linear acceleration of the flange origin,
 /// angular acceleration; inertial) for generalized acceleration `nu_dot`, i.e. `J ν̇ + J̇ ν`
 /// (requires [`forward_kinematics`]; fills the twists). Gravity plays no part: this is kinematics.
-pub fn flange_acceleration(data: &mut Data, nu: &Vector13, nu_dot: &Vector13) -> Vector6<f64> {
+pub fn flange_acceleration<const N: usize, const V: usize>(
+    data: &mut Data<N, V>,
+    nu: &SVector<f64, V>,
+    nu_dot: &SVector<f64, V>,
+) -> Vector6<f64> {
     use crate::spatial::{angular, cross_motion, linear};
     forward_velocities(data, nu);
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
     let v = Vector3::new(nu[0], nu[1], nu[2]);
     let w = Vector3::new(nu[3], nu[4], nu[5]);
     let mut a = base_motion(data, &nu_dot_b) + spatial(v.cross(&w), Vector3::zeros());
-    for i in 0..NJ {
+    for i in 0..N {
         let s = data.joint_subspace[i];
         a += s * nu_dot[6 + i] + cross_motion(&data.velocity[i + 1], &s) * nu[6 + i];
     }

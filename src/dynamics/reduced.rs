@@ -194,7 +194,7 @@ mod tests {
     /// back to the general factor.
     #[test]
     fn the_structured_base_solve_is_the_cholesky_solve() {
-        let mut data = Data::default();
+        let mut data: Data = Data::default();
         let q = Vector7::from([0.3, -0.7, 1.1, -1.4, 0.5, 0.9, -0.2]);
         let attitude = UnitQuaternion::from_euler_angles(0.4, -0.3, 1.2);
         forward_kinematics(&Model::servicer(), &mut data, &Vector3::new(0.7, -1.2, 2.0), &attitude, &q);

@@ -455,7 +455,12 @@ impl Plant {
     /// [`Plant::derivative`] with what the caller computed at `state` ([`StepStart`]): the first
     /// stage of a step from `state` with `start`. Unless it took `start.derivative`, it leaves
     /// the forward kinematics of `state` in the workspace.
-    pub fn derivative_from(&mut self, state: &PlantState, input: &PlantInput, start: &StepStart) -> Result<StateVector> {
+    pub fn derivative_from(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        start: &StepStart,
+    ) -> Result<StateVector> {
         let mut dx = StateVector::zeros();
         self.start_derivative_into(state, input, start, &mut None, &mut dx)?;
         Ok(dx)
@@ -512,8 +517,8 @@ impl Plant {
     ) -> bool {
         let u = &derivative.input;
         let same = same_input(u, input);
-        let usable = same
-            || (self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..*u }, input));
+        let usable =
+            same || (self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..*u }, input));
         if usable {
             dx.copy_from(&derivative.value);
             if !same {
@@ -537,7 +542,13 @@ impl Plant {
     /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA; the
     /// forward kinematics are computed unless `kinematics` says the workspace holds them.
     #[inline(always)]
-    fn evaluate(&mut self, state: &PlantState, input: &PlantInput, kinematics: bool, dx: &mut StateVector) -> Result<()> {
+    fn evaluate(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        kinematics: bool,
+        dx: &mut StateVector,
+    ) -> Result<()> {
         let nu = state.nu();
         if !kinematics {
             self.forward_kinematics(state);
@@ -681,7 +692,8 @@ impl Plant {
         let mut own = None;
         let start = match (joint_mode_forcing, self.factor_of_this_base(start)) {
             (true, None) => {
-                let factored: &FactoredInertia = own.insert(self.factor_inertia(state, start.kinematics).map_err(diverged)?);
+                let factored: &FactoredInertia =
+                    own.insert(self.factor_inertia(state, start.kinematics).map_err(diverged)?);
                 StepStart { kinematics: true, factored: Some(factored), derivative: start.derivative }
             }
             (true, Some(_)) | (false, _) => *start,

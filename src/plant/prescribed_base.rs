@@ -60,7 +60,12 @@ pub fn mount_wrench(model: &Model, data: &Data, force_on_arm: &Vector6<f64>) -> 
 /// [`mount_wrench`] of [`force_on_arm`] with ν̇ from `derivative`, the plant's own derivative
 /// there (either base mode). Requires the forward kinematics of `state` in the plant's workspace
 /// ([`Plant::derivative_from`] leaves them there).
-pub fn plant_mount_wrench(plant: &mut Plant, state: &PlantState, input: &PlantInput, derivative: &StateVector) -> Vector6<f64> {
+pub fn plant_mount_wrench(
+    plant: &mut Plant,
+    state: &PlantState,
+    input: &PlantInput,
+    derivative: &StateVector,
+) -> Vector6<f64> {
     let nu_dot = PlantState(*derivative).nu();
     let gravity = plant.config.gravity;
     let f = force_on_arm(&mut plant.data, &state.nu(), &nu_dot, &gravity, &input.flange_wrench);

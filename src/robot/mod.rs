@@ -4,15 +4,15 @@
 //! that the algorithms fill.
 
 mod data;
-mod model;
+pub(crate) mod model;
 pub mod urdf;
 
 pub use data::Data;
-pub use model::{Body, Joint, Model, Turn, NJ, NV};
+pub use model::{Body, Joint, JointKind, Model, Turn, NJ, NV};
 
 use nalgebra::{SMatrix, SVector};
 
-/// Joint-space vector (7).
+/// Joint-space vector of the shipped arm (7).
 pub type Vector7 = SVector<f64, NJ>;
 /// Generalized velocity / force vector (13 = 6 base + 7 joints).
 pub type Vector13 = SVector<f64, NV>;

@@ -2,10 +2,10 @@ use nalgebra::{Matrix3, Unit, Vector3};
 
 use crate::error::Result;
 
-/// Number of arm joints. The state, the controllers and the FMI interface are sized for a 7-dof
-/// arm; a URDF with another number of movable joints is rejected by the loader.
+/// Number of joints of the shipped arm. The dynamics take any N ([`Model`]); the plant, the
+/// controllers and the FMI interface are sized for this one.
 pub const NJ: usize = 7;
-/// Number of generalized velocities: 6 of the floating base, then the joints.
+/// Number of generalized velocities of the shipped arm: 6 of the floating base, then the joints.
 pub const NV: usize = 6 + NJ;
 
 /// Rigid-body inertial parameters in the body's own frame. The rotational inertia is read through
@@ -41,23 +41,33 @@ impl Body {
     }
 }
 
-/// A revolute joint of the serial chain. The frame and the axis are read through accessors: the
-/// joint keeps, next to them, what forward kinematics derives from them once (whether the
-/// origin rotation is the identity, whether the axis is a coordinate axis), and that must not go
-/// stale.
+/// How a joint moves its child: turning about its axis (URDF `revolute` and `continuous`) or
+/// sliding along it (`prismatic`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    Revolute,
+    Prismatic,
+}
+
+/// A joint of the serial chain. The frame and the axis are read through accessors: the joint
+/// keeps, next to them, what forward kinematics derives from them once (whether the origin
+/// rotation is the identity, whether the axis is a coordinate axis), and that must not go stale.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
     pub name: String,
+    /// Revolute (q in rad, τ in N·m) or prismatic (q in m, τ in N).
+    pub kind: JointKind,
     /// Orientation of the joint frame (= child link frame at q = 0) in the parent link frame.
     origin_rotation: Matrix3<f64>,
     /// Origin of the joint frame in the parent link frame (m).
     pub origin_translation: Vector3<f64>,
-    /// Rotation axis in the joint frame.
+    /// Rotation or translation axis in the joint frame.
     axis: Unit<Vector3<f64>>,
-    /// Position limits (rad); reported, never enforced by the dynamics.
+    /// Position limits (rad or m); reported, never enforced by the dynamics.
     pub lower: f64,
     pub upper: f64,
-    /// Effort limit (N·m) and velocity limit (rad/s) as written in the URDF (0 = not given).
+    /// Effort limit (N·m or N) and velocity limit (rad/s or m/s) as written in the URDF (0 = not
+    /// given).
     pub effort: f64,
     pub velocity: f64,
     /// Derived from `origin_rotation` and `axis` by [`Joint::new`].
@@ -79,8 +89,8 @@ pub enum Turn {
 }
 
 impl Joint {
-    /// A joint with origin `origin_rotation`, `origin_translation` in the parent link frame and
-    /// rotation axis `axis` in the joint frame.
+    /// A revolute joint with origin `origin_rotation`, `origin_translation` in the parent link
+    /// frame and rotation axis `axis` in the joint frame.
     pub fn new(
         name: String,
         origin_rotation: Matrix3<f64>,
@@ -95,6 +105,7 @@ impl Joint {
             .map_or(Turn::General, |k| Turn::Coordinate { k, others: ((k + 1) % 3, (k + 2) % 3), sign: a[k] });
         Self {
             name,
+            kind: JointKind::Revolute,
             origin_is_identity: origin_rotation == Matrix3::identity(),
             origin_rotation,
             origin_translation,
@@ -107,6 +118,11 @@ impl Joint {
         }
     }
 
+    /// The same joint sliding along its axis instead.
+    pub fn prismatic(self) -> Self {
+        Self { kind: JointKind::Prismatic, ..self }
+    }
+
     /// Orientation of the joint frame (= child link frame at q = 0) in the parent link frame.
     pub fn origin_rotation(&self) -> &Matrix3<f64> {
         &self.origin_rotation
@@ -117,7 +133,7 @@ impl Joint {
         self.origin_is_identity
     }
 
-    /// Rotation axis in the joint frame.
+    /// Rotation or translation axis in the joint frame.
     pub fn axis(&self) -> &Unit<Vector3<f64>> {
         &self.axis
     }
@@ -128,19 +144,20 @@ impl Joint {
     }
 }
 
-/// A free-floating base carrying a serial chain of [`NJ`] revolute joints, ending in a flange.
+/// A free-floating base carrying a serial chain of N revolute or prismatic joints, ending in a
+/// flange.
 ///
 /// The base frame b is the root link's frame moved to its centre of mass: the base position of
 /// the state is the base COM, the base attitude is that of the root link.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Model {
+pub struct Model<const N: usize = NJ> {
     pub name: String,
     /// Root link, with every link fixed to it lumped in. `com` is its COM in the root link frame.
     pub base: Body,
     /// Arm joints from the base outwards.
-    pub joints: [Joint; NJ],
+    pub joints: [Joint; N],
     /// Arm links (child of joint i), with fixed children lumped in.
-    pub links: [Body; NJ],
+    pub links: [Body; N],
     /// Flange frame orientation and origin in the frame of the last link.
     pub flange_rotation: Matrix3<f64>,
     pub flange_translation: Vector3<f64>,
@@ -150,7 +167,7 @@ pub struct Model {
     pub warnings: Vec<String>,
 }
 
-impl Model {
+impl<const N: usize> Model<N> {
     /// Loads a model from a URDF file. See [`Model::from_urdf_str`] for what is accepted.
     ///
     /// Only a regular file is read, without blocking and up to
@@ -168,24 +185,27 @@ impl Model {
     /// and attribute counts: [`super::urdf`]), so no input can exhaust the stack or take
     /// seconds and gigabytes.
     ///
-    /// Accepted: a tree whose movable joints form one serial chain of [`NJ`] revolute (or
-    /// continuous) joints from a floating root link; fixed joints anywhere (their child links
-    /// are lumped into the parent body); every movable body with positive mass and a symmetric
+    /// Accepted: a tree whose movable joints form one serial chain of N revolute, continuous
+    /// or prismatic joints from a floating root link ([`super::urdf::Chain`] reads any number;
+    /// this checks that there are N); fixed joints anywhere (their child links are lumped into
+    /// the parent body); every movable body with positive mass and a symmetric
     /// positive-definite inertia. The flange is the link named `flange` if there is one in the
     /// last body, else the single leaf link fixed to the last link, else the last link frame.
     pub fn from_urdf_str(text: &str, file: &str) -> Result<Self> {
-        super::urdf::build(text, file)
-    }
-
-    /// The default model of docs/model.md §1, embedded at compile time from `resources/servicer.urdf`.
-    pub fn servicer() -> Self {
-        // The file is part of the crate and covered by tests: it always loads.
-        Self::from_urdf_str(DEFAULT_URDF, "resources/servicer.urdf").expect("the shipped servicer.urdf loads")
+        super::urdf::Chain::from_urdf_str(text, file)?.into_model(file)
     }
 
     /// Total mass of the system (kg).
     pub fn total_mass(&self) -> f64 {
         self.base.mass + self.links.iter().map(|l| l.mass).sum::<f64>()
+    }
+}
+
+impl Model {
+    /// The default model of docs/model.md §1, embedded at compile time from `resources/servicer.urdf`.
+    pub fn servicer() -> Self {
+        // The file is part of the crate and covered by tests: it always loads.
+        Self::from_urdf_str(DEFAULT_URDF, "resources/servicer.urdf").expect("the shipped servicer.urdf loads")
     }
 }
 

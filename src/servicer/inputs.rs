@@ -208,7 +208,7 @@ impl ServicerInputs {
 
 /// Initial flange pose of `model` at joint angles `q0` with the base at the origin (identity).
 pub fn initial_flange_pose(model: &Model, q0: &Vector7) -> (Vector3<f64>, UnitQuaternion<f64>) {
-    let mut data = Data::default();
+    let mut data: Data = Data::default();
     forward_kinematics(model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), q0);
     let pose = flange_pose(&data);
     (pose.translation.vector, pose.rotation)

@@ -108,7 +108,11 @@ impl GridStart {
     }
 
     fn step_start(&self) -> StepStart<'_> {
-        StepStart { kinematics: self.kinematics, factored: self.factored.as_ref(), derivative: self.derivative.as_ref() }
+        StepStart {
+            kinematics: self.kinematics,
+            factored: self.factored.as_ref(),
+            derivative: self.derivative.as_ref(),
+        }
     }
 }
 
@@ -129,7 +133,7 @@ pub(crate) struct LoopState {
 /// The step that resolves friction on rigid joints: [`parameters::FRICTION_STEP_FRACTION`] of
 /// m / (F_c/v_s + F_v)_max with m the smallest eigenvalue of H* at q0 (`docs/model.md` §7).
 fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
-    let mut data = crate::robot::Data::default();
+    let mut data: crate::robot::Data = crate::robot::Data::default();
     crate::dynamics::kinematics::forward_kinematics(
         plant.model(),
         &mut data,
@@ -510,7 +514,8 @@ impl Servicer {
         match self.params.base {
             BaseMode::FreeFloating => tau,
             BaseMode::Prescribed => {
-                tau + arm_gravity_at_kinematics(&mut self.plant, &self.params.gravity) * self.params.gravity_compensation
+                tau + arm_gravity_at_kinematics(&mut self.plant, &self.params.gravity)
+                    * self.params.gravity_compensation
             }
         }
     }

@@ -41,7 +41,7 @@ pub fn random_state(rng: &mut ChaCha8Rng) -> RandomState {
 }
 
 pub fn kinematics_at(model: &Model, s: &RandomState) -> Data {
-    let mut data = Data::default();
+    let mut data: Data = Data::default();
     forward_kinematics(model, &mut data, &s.base_position, &s.base_orientation, &s.q);
     data
 }

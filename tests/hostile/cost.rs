@@ -82,7 +82,7 @@ fn child(path: &str) {
     let mut result = None;
     for _ in 0..3 {
         let t = Instant::now();
-        let r = Model::from_urdf_file(std::path::Path::new(path));
+        let r = Model::<7>::from_urdf_file(std::path::Path::new(path));
         best = best.min(t.elapsed().as_secs_f64());
         result = Some(r);
     }

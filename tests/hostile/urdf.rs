@@ -63,7 +63,7 @@ fn twenty_thousand_levels_give_an_error_on_a_256_kb_thread() {
     // Item 1 as found: 20,000 nested elements (140 KB, 7 valid joints) overflowed the stack.
     let text = nested(20_000);
     assert!(text.len() > 140_000);
-    let m = on_small_thread(30, move || urdf_error(Model::from_urdf_str(&text, "deep.urdf")));
+    let m = on_small_thread(30, move || urdf_error(Model::<7>::from_urdf_str(&text, "deep.urdf")));
     assert!(m.contains(&format!("nested deeper than {MAX_DEPTH} levels")), "{m}");
 }
 
@@ -73,7 +73,7 @@ fn five_hundred_levels_give_an_error_on_a_256_kb_thread_also_from_a_file() {
     let path = dir.0.join("deep.urdf");
     std::fs::write(&path, nested(500)).unwrap();
     let p = path.clone();
-    let m = on_small_thread(30, move || urdf_error(Model::from_urdf_file(&p)));
+    let m = on_small_thread(30, move || urdf_error(Model::<7>::from_urdf_file(&p)));
     assert!(m.contains("nested deeper than 32 levels") && m.contains("deep.urdf"), "{m}");
 }
 
@@ -82,14 +82,14 @@ fn the_deepest_accepted_file_loads_on_a_256_kb_thread() {
     // robot > link > 30 nested elements: depth 32, the limit. urdf-rs's recursion at the
     // limit must fit a 256 KB stack with room to spare, or the limit is too high.
     let text = nested(MAX_DEPTH - 2);
-    let model = on_small_thread(30, move || Model::from_urdf_str(&text, "deep.urdf").map(|m| m.joints.len()));
+    let model = on_small_thread(30, move || Model::<7>::from_urdf_str(&text, "deep.urdf").map(|m| m.joints.len()));
     assert_eq!(model, Ok(7));
     let text = nested(MAX_DEPTH - 1);
-    let m = on_small_thread(30, move || urdf_error(Model::from_urdf_str(&text, "deep.urdf")));
+    let m = on_small_thread(30, move || urdf_error(Model::<7>::from_urdf_str(&text, "deep.urdf")));
     assert!(m.contains("nested deeper"), "{m}");
     // And the default robot, of course.
     assert_eq!(
-        on_small_thread(30, || Model::from_urdf_str(GOOD, "servicer.urdf").map(|m| m.total_mass())),
+        on_small_thread(30, || Model::<7>::from_urdf_str(GOOD, "servicer.urdf").map(|m| m.total_mass())),
         Ok(Model::servicer().total_mass())
     );
 }
@@ -112,7 +112,7 @@ fn nesting_hidden_where_parsers_disagree_is_still_bounded() {
         ),
     ];
     for (i, text) in cases.into_iter().enumerate() {
-        let r = on_small_thread(30, move || Model::from_urdf_str(&text, "smuggled.urdf").map(|m| m.joints.len()));
+        let r = on_small_thread(30, move || Model::<7>::from_urdf_str(&text, "smuggled.urdf").map(|m| m.joints.len()));
         match (i, r) {
             (0, Err(e)) => assert!(e.to_string().contains("DOCTYPE"), "{e}"),
             (1..=4, Ok(7)) => {} // comments, CDATA, processing instructions and escaped text are not elements
@@ -146,7 +146,7 @@ fn special_files_are_refused_without_blocking_or_reading() {
     for (path, needle) in cases {
         let p = path.clone();
         let t = std::time::Instant::now();
-        let m = on_small_thread(10, move || urdf_error(Model::from_urdf_file(&p)));
+        let m = on_small_thread(10, move || urdf_error(Model::<7>::from_urdf_file(&p)));
         assert!(m.contains(needle), "{}: {m}", path.display());
         assert!(t.elapsed() < Duration::from_secs(1), "{}: {:?}", path.display(), t.elapsed());
         // The same through the path rule (absolute names must be regular files).
@@ -184,11 +184,11 @@ fn the_path_rule() {
     for name in ["servicer.urdf", "./servicer.urdf", "robots/arm.urdf", "robots/./arm.urdf"] {
         let p = resolve_urdf_path(res, name).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(p.starts_with(&canon), "{name}: {}", p.display());
-        assert_eq!(Model::from_urdf_file(&p).unwrap().joints.len(), 7, "{name}");
+        assert_eq!(Model::<7>::from_urdf_file(&p).unwrap().joints.len(), 7, "{name}");
     }
     // An absolute regular file is allowed, anywhere.
     let p = resolve_urdf_path(res, outside.to_str().unwrap()).unwrap();
-    assert_eq!(Model::from_urdf_file(&p).unwrap().joints.len(), 7);
+    assert_eq!(Model::<7>::from_urdf_file(&p).unwrap().joints.len(), 7);
     assert!(resolve_urdf_path(None, outside.to_str().unwrap()).is_ok(), "absolute names need no resources/");
 
     // '..' anywhere in a relative name is refused, even if it would end up inside.
@@ -238,19 +238,19 @@ fn errors_do_not_echo_the_file() {
     {
         let path = dir.0.join(format!("f{i}"));
         std::fs::write(&path, text).unwrap();
-        for m in [urdf_error(Model::from_urdf_file(&path)), urdf_error(Model::from_urdf_str(text, "f"))] {
+        for m in [urdf_error(Model::<7>::from_urdf_file(&path)), urdf_error(Model::<7>::from_urdf_str(text, "f"))] {
             assert!(m.contains("not a URDF"), "{m}");
             assert!(!m.contains("secret") && !m.contains("shadow") && !m.contains("root:"), "{m}");
         }
     }
     std::fs::write(dir.0.join("bin"), [0xffu8, 0xfe, b's', b'e', b'c']).unwrap();
-    let m = urdf_error(Model::from_urdf_file(&dir.0.join("bin")));
+    let m = urdf_error(Model::<7>::from_urdf_file(&dir.0.join("bin")));
     assert!(m.contains("not a URDF: not UTF-8"), "{m}");
 
     // Names quoted in URDF errors are sanitized and capped.
     let evil = format!("evil\nFATAL: forged log line\u{202e}{}", "x".repeat(3000));
     let text = GOOD.replace("<parent link=\"link3\"/>", &format!("<parent link=\"{}\"/>", evil.replace('\n', "&#10;")));
-    let m = urdf_error(Model::from_urdf_str(&text, "t.urdf"));
+    let m = urdf_error(Model::<7>::from_urdf_str(&text, "t.urdf"));
     assert!(m.contains("is not defined"), "{m}");
     assert!(!m.contains('\n') && !m.contains('\u{202e}'), "control characters are escaped: {m}");
     assert!(m.contains("\\u{a}") && m.contains('…'), "{m}");

@@ -15,7 +15,7 @@ use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::robot::Model;
+use crate::robot::{JointKind, Model};
 use crate::servicer::{Output, Outputs, Servicer, ServicerInputs, ServicerParameters};
 
 mod inputs;
@@ -297,6 +297,14 @@ pub(crate) fn load_robot(
         }
     }
     let model = Model::from_urdf_file(&path).map_err(err)?;
+    // The variable table declares q in rad and τ in N·m for every joint.
+    if let Some(j) = model.joints.iter().find(|j| j.kind == JointKind::Prismatic) {
+        return Err(err(Error::urdf(
+            &crate::robot::urdf::shown_path(&path.to_string_lossy()),
+            format!("joint '{}'", crate::robot::urdf::shown(&j.name)),
+            "is prismatic: this FMU declares every joint revolute (q in rad, τ in N·m); an arm with prismatic joints needs an FMU made for it",
+        )));
+    }
     let is_shipped = model.joints == builtin.joints
         && model.links == builtin.links
         && model.base == builtin.base
@@ -535,5 +543,26 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+    }
+
+    /// The FMU's variables say rad and N·m for every joint: a 7-joint URDF with a prismatic joint
+    /// is refused by name, which the model reader alone accepts.
+    #[test]
+    fn a_prismatic_joint_is_refused_by_this_fmu() {
+        let dir = std::env::temp_dir().join(format!("ffs-prismatic-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let text = crate::robot::model::DEFAULT_URDF.replacen(
+            "name=\"joint3\" type=\"revolute\"",
+            "name=\"joint3\" type=\"prismatic\"",
+            1,
+        );
+        assert_ne!(text, crate::robot::model::DEFAULT_URDF);
+        std::fs::write(dir.join("rail.urdf"), &text).unwrap();
+        assert!(Model::<7>::from_urdf_str(&text, "rail.urdf").is_ok());
+        let e =
+            load_robot(Some(&dir), "rail.urdf", &Model::servicer(), &mut None, &crate::fmu::log::NullLog).unwrap_err();
+        std::fs::remove_dir_all(&dir).ok();
+        let m = format!("{e:?}");
+        assert!(m.contains("joint 'joint3'") && m.contains("is prismatic"), "{m}");
     }
 }

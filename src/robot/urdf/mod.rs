@@ -1,4 +1,6 @@
-//! URDF → [`Model`]: one serial chain of revolute joints on a floating root, fixed links lumped.
+//! URDF → [`Chain`] → [`Model`]: one serial chain of revolute and prismatic joints on a floating
+//! root, fixed links lumped. A [`Chain`] has as many joints as the file; [`Chain::into_model`]
+//! checks that they are as many as the model is sized for.
 //!
 //! Reading is bounded before any recursive code runs: [`resolve_urdf_path`] decides which file
 //! a `urdf` name may open, [`read_urdf_file`] reads only regular files without blocking and up
@@ -13,7 +15,7 @@ use std::collections::HashMap;
 
 use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 
-use super::model::{Body, Joint, Model, NJ};
+use super::model::{Body, Joint, Model};
 use crate::error::{Error, Result};
 
 pub use file::{read_urdf_file, resolve_urdf_path, MAX_NAME_BYTES};
@@ -155,7 +157,63 @@ fn check_body(file: &str, body: &Body) -> Result<Option<String>> {
     Ok(None)
 }
 
-pub(super) fn build(text: &str, file: &str) -> Result<Model> {
+/// The floating base and the serial chain read from a URDF, of any length: what
+/// [`Chain::into_model`] turns into a [`Model`] of a given size.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chain {
+    pub name: String,
+    /// Root link, with every link fixed to it lumped in.
+    pub base: Body,
+    /// Movable joints from the base outwards.
+    pub joints: Vec<Joint>,
+    /// The link of each joint, with its fixed children lumped in.
+    pub links: Vec<Body>,
+    /// Flange frame orientation and origin in the frame of the last link, and its URDF name.
+    pub flange_rotation: Matrix3<f64>,
+    pub flange_translation: Vector3<f64>,
+    pub flange_name: String,
+    /// Non-fatal findings (e.g. an inertia violating the triangle inequality).
+    pub warnings: Vec<String>,
+}
+
+impl Chain {
+    /// Reads the chain of URDF text (what is accepted: [`Model::from_urdf_str`]); `file` names
+    /// the source in error messages.
+    pub fn from_urdf_str(text: &str, file: &str) -> Result<Self> {
+        build(text, file)
+    }
+
+    /// Number of movable joints.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The model of this chain, if it has N joints.
+    pub fn into_model<const N: usize>(self, file: &str) -> Result<Model<N>> {
+        let found = self.joints.len();
+        let wrong = || {
+            Error::urdf(
+                file,
+                "robot",
+                format!("expected a chain of {N} movable joints (the size this model is built for), found {found}"),
+            )
+        };
+        let joints: [Joint; N] = self.joints.try_into().map_err(|_| wrong())?;
+        let links: [Body; N] = self.links.try_into().map_err(|_| wrong())?;
+        Ok(Model {
+            name: self.name,
+            base: self.base,
+            joints,
+            links,
+            flange_rotation: self.flange_rotation,
+            flange_translation: self.flange_translation,
+            flange_name: self.flange_name,
+            warnings: self.warnings,
+        })
+    }
+}
+
+fn build(text: &str, file: &str) -> Result<Chain> {
     let canonical = xml::canonical(text, file)?;
     let robot = urdf_rs::read_from_string(&canonical)
         .map_err(|e| Error::urdf(file, "XML", format!("malformed URDF: {}", cut(&e.to_string(), 200))))?;
@@ -251,14 +309,16 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
                 )?;
                 match j.joint_type {
                     urdf_rs::JointType::Fixed => stack.push((j.child.link.as_str(), pose_in_body * pose(&j.origin))),
-                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous | urdf_rs::JointType::Prismatic => {
                         movable.push((j, pose_in_body * pose(&j.origin)))
                     }
                     ref other => {
                         return Err(Error::urdf(
                             file,
                             element,
-                            format!("joint type {other:?} is not supported (only revolute, continuous and fixed)"),
+                            format!(
+                                "joint type {other:?} is not supported (only revolute, continuous, prismatic and fixed)"
+                            ),
                         ))
                     }
                 }
@@ -281,14 +341,18 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             } else {
                 (j.limit.lower, j.limit.upper)
             };
-            joints.push(Joint::new(
+            let revolute = Joint::new(
                 j.name.clone(),
                 origin.rotation.to_rotation_matrix().into_inner(),
                 origin.translation.vector,
                 axis,
                 (lower, upper),
                 (j.limit.effort, j.limit.velocity),
-            ));
+            );
+            joints.push(match j.joint_type {
+                urdf_rs::JointType::Prismatic => revolute.prismatic(),
+                _ => revolute,
+            });
         }
         match movable.as_slice() {
             [] => {
@@ -341,21 +405,12 @@ pub(super) fn build(text: &str, file: &str) -> Result<Model> {
             ),
         ));
     }
-    if joints.len() != NJ {
-        return Err(Error::urdf(
-            file,
-            "robot",
-            format!("expected a chain of {NJ} revolute joints, found {}", joints.len()),
-        ));
-    }
     let base = bodies.remove(0);
-    let links: [Body; NJ] = bodies.try_into().map_err(|_| Error::urdf(file, "robot", "internal: body count"))?;
-    let joints: [Joint; NJ] = joints.try_into().map_err(|_| Error::urdf(file, "robot", "internal: joint count"))?;
-    Ok(Model {
+    Ok(Chain {
         name: robot.name.clone(),
         base,
         joints,
-        links,
+        links: bodies,
         flange_rotation: flange.0.rotation.to_rotation_matrix().into_inner(),
         flange_translation: flange.0.translation.vector,
         flange_name: flange.1,
