@@ -147,3 +147,40 @@ fn arbitrary_garbage_never_panics() {
         let _ = load(&GOOD[..cut]);
     }
 }
+
+/// A chain to a named end effector: movable joints off it (a second arm here) are held at zero
+/// and lumped, each named in a warning; the end effector's frame is the flange.
+#[test]
+fn a_branching_tree_gives_the_chain_to_a_named_end_effector() {
+    use free_floating_servicer::robot::urdf::Chain;
+    let branch = GOOD.replace(
+        "</robot>",
+        r#"<link name="extra"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="extra_joint" type="revolute"><parent link="link3"/><child link="extra"/><origin xyz="0 0.1 0"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>"#,
+    );
+    let chain = Chain::to_end_effector(&branch, "two.urdf", "flange").unwrap();
+    assert_eq!(chain.dof(), 7);
+    assert!((chain.links[2].mass - 3.54).abs() < 1e-12, "the second arm's link lumped into link 3");
+    assert!(
+        chain.warnings.iter().any(|w| w.contains("'extra_joint'") && w.contains("held at q = 0")),
+        "{:?}",
+        chain.warnings
+    );
+    // The same flange as the tree without the branch.
+    let plain = Chain::from_urdf_str(GOOD, "one.urdf").unwrap();
+    assert_eq!((chain.flange_translation, chain.flange_rotation), (plain.flange_translation, plain.flange_rotation));
+
+    // A shorter chain: to link 5, whose frame is the flange; joints 6 and 7 are held.
+    let short = Chain::to_end_effector(GOOD, "five.urdf", "link5").unwrap();
+    assert_eq!(short.dof(), 5);
+    assert_eq!(short.flange_name, "link5");
+    assert_eq!(short.flange_translation, nalgebra::Vector3::zeros());
+    assert_eq!(short.warnings.iter().filter(|w| w.contains("held at q = 0")).count(), 2);
+    let model = short.into_model::<5>("five.urdf").unwrap();
+    let lumped: f64 = model.links[4].mass;
+    assert!((lumped - (1.3 + 1.57 + 4.1)).abs() < 1e-12, "links 5, 6 and 7 in one body: {lumped}");
+
+    let e = Chain::to_end_effector(GOOD, "x.urdf", "nope").unwrap_err().to_string();
+    assert!(e.contains("end-effector link 'nope' is not defined"), "{e}");
+}

@@ -180,7 +180,10 @@ pub fn cross_build(repo: &Path, target: &Path, platform: Platform, artifact: Cro
                 .arg("-Zbuild-std=std,panic_abort");
         }
     }
-    eprintln!("fmu-build: /usr/bin/cargo build --release {artifact:?} --target {triple} (into {})", cross_dir.display());
+    eprintln!(
+        "fmu-build: /usr/bin/cargo build --release {artifact:?} --target {triple} (into {})",
+        cross_dir.display()
+    );
     let status =
         cmd.status().map_err(|e| format!("running /usr/bin/cargo (scripts/setup-platforms.sh installs it): {e}"))?;
     if !status.success() {

@@ -180,7 +180,15 @@ impl Chain {
     /// Reads the chain of URDF text (what is accepted: [`Model::from_urdf_str`]); `file` names
     /// the source in error messages.
     pub fn from_urdf_str(text: &str, file: &str) -> Result<Self> {
-        build(text, file)
+        build(text, file, None)
+    }
+
+    /// Reads the chain from the root link to the link `end_effector`, whose frame is the flange.
+    /// Movable joints off that path (a gripper's fingers, a second arm) are held at q = 0 and
+    /// lumped into the body they hang from, each with a warning, so a tree that branches can
+    /// give one of its chains.
+    pub fn to_end_effector(text: &str, file: &str, end_effector: &str) -> Result<Self> {
+        build(text, file, Some(end_effector))
     }
 
     /// Number of movable joints.
@@ -213,7 +221,7 @@ impl Chain {
     }
 }
 
-fn build(text: &str, file: &str) -> Result<Chain> {
+fn build(text: &str, file: &str, end_effector: Option<&str>) -> Result<Chain> {
     let canonical = xml::canonical(text, file)?;
     let robot = urdf_rs::read_from_string(&canonical)
         .map_err(|e| Error::urdf(file, "XML", format!("malformed URDF: {}", cut(&e.to_string(), 200))))?;
@@ -253,6 +261,32 @@ fn build(text: &str, file: &str) -> Result<Chain> {
         }
     };
 
+    // The links from the end effector up to the root, if one is named: the chain to follow.
+    let path: Option<std::collections::HashSet<&str>> = match end_effector {
+        None => None,
+        Some(e) => {
+            let Some((&e, _)) = links.get_key_value(e) else {
+                return Err(Error::urdf(file, "robot", format!("end-effector {} is not defined", link(e))));
+            };
+            let mut path = std::collections::HashSet::from([e]);
+            let mut at = e;
+            while let Some(j) = parent_of.get(at) {
+                at = j.parent.link.as_str();
+                if !path.insert(at) {
+                    return Err(Error::urdf(file, link(e), "the joints above the end effector form a cycle"));
+                }
+            }
+            if at != root {
+                return Err(Error::urdf(
+                    file,
+                    link(e),
+                    format!("the end effector is not below the root '{}'", shown(root)),
+                ));
+            }
+            Some(path)
+        }
+    };
+
     // Walk the chain body by body. A body is a link plus everything fixed to it.
     let mut bodies: Vec<Body> = Vec::new();
     let mut joints: Vec<Joint> = Vec::new();
@@ -260,6 +294,7 @@ fn build(text: &str, file: &str) -> Result<Chain> {
     let mut body_link = root;
     let mut incoming: Option<(&urdf_rs::Joint, Isometry3<f64>)> = None;
     let flange: (Isometry3<f64>, String);
+    let mut end_effector_pose: Option<Isometry3<f64>> = None;
     let mut visited = 0usize;
     loop {
         // Collect the fixed subtree of `body_link`: (link name, pose in body frame).
@@ -293,6 +328,9 @@ fn build(text: &str, file: &str) -> Result<Chain> {
             if name != body_link && kids.is_empty() {
                 leaves.push((name.to_string(), pose_in_body));
             }
+            if Some(name) == end_effector {
+                end_effector_pose = Some(pose_in_body);
+            }
             for j in kids {
                 let element = joint(&j.name);
                 check_finite(
@@ -307,8 +345,19 @@ fn build(text: &str, file: &str) -> Result<Chain> {
                         j.origin.rpy[2],
                     ],
                 )?;
+                let off_path = path.as_ref().is_some_and(|p| !p.contains(j.child.link.as_str()));
                 match j.joint_type {
                     urdf_rs::JointType::Fixed => stack.push((j.child.link.as_str(), pose_in_body * pose(&j.origin))),
+                    urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous | urdf_rs::JointType::Prismatic
+                        if off_path =>
+                    {
+                        warnings.push(format!(
+                            "{} is off the chain to the end effector: held at q = 0 and lumped into {}",
+                            joint(&j.name),
+                            link(body_link)
+                        ));
+                        stack.push((j.child.link.as_str(), pose_in_body * pose(&j.origin)))
+                    }
                     urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous | urdf_rs::JointType::Prismatic => {
                         movable.push((j, pose_in_body * pose(&j.origin)))
                     }
@@ -356,7 +405,9 @@ fn build(text: &str, file: &str) -> Result<Chain> {
         }
         match movable.as_slice() {
             [] => {
-                flange = if let Some((_, p)) = leaves.iter().find(|(n, _)| n == "flange") {
+                flange = if let (Some(e), Some(p)) = (end_effector, end_effector_pose) {
+                    (p, e.to_string())
+                } else if let Some((_, p)) = leaves.iter().find(|(n, _)| n == "flange") {
                     (*p, "flange".to_string())
                 } else {
                     match leaves.as_slice() {
