@@ -4,7 +4,7 @@
 //! hold for any rigid chain: H symmetric positive definite, RNEA = H ν̇ + b, ½ νᵀHν = Σ ½ VᵀIV,
 //! the base rows of Hν are the momentum, J against finite differences of the flange pose, and
 //! the momentum of the torque-free chain conserved along a motion. The ABA is still written for
-//! the shipped arm's 7 joints (a generic one cost the control period 5 %, `docs/model.md` §1):
+//! the shipped arm's 7 joints (a generic one slows the control period, `docs/model.md` §1):
 //! it is checked against RNEA on a random 7-joint arm with prismatic joints.
 
 mod common;

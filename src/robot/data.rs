@@ -11,9 +11,9 @@ use crate::spatial::SpatialInertia;
 ///
 /// Stable Rust cannot size an array N + 1 from a const parameter N, so the per-body arrays have
 /// V = N + 6 slots, of which the algorithms use the first N + 1 (the last five are never read):
-/// one array per quantity keeps a parent and its child at fixed offsets of it, which the
-/// recursions are compiled for (the base in a field of its own made the ABA 12 % slower). V is
-/// a parameter of its own for the same reason; a workspace with V ≠ N + 6 does not compile.
+/// one array per quantity keeps a parent and its child at fixed offsets of it, the layout the
+/// recursions are fastest with (a base kept in a field of its own slows the ABA). V is a
+/// parameter of its own for the same reason; a workspace with V ≠ N + 6 does not compile.
 #[derive(Clone, Debug)]
 pub struct Data<const N: usize = NJ, const V: usize = NV> {
     /// Link frame orientations R_i (body → inertial).
