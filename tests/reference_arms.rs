@@ -10,7 +10,7 @@
 
 mod common;
 
-use common::rel_err;
+use common::{json_fixed, json_matrix, json_vector, rel_err};
 use free_floating_servicer::dynamics::aba::{aba, FloatingBase};
 use free_floating_servicer::dynamics::centroidal::{kinetic_energy, momentum};
 use free_floating_servicer::dynamics::crba::crba;
@@ -19,29 +19,18 @@ use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_v
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::robot::urdf::Chain;
 use free_floating_servicer::robot::{Data, JointKind, Model};
-use nalgebra::{DVector, Quaternion, SMatrix, SVector, UnitQuaternion, Vector6};
+use nalgebra::{Quaternion, UnitQuaternion, Vector6};
 use serde_json::Value;
 
 const TOL: f64 = 1e-12;
 
-fn reference() -> Value {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/arms/reference.json");
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn vector(v: &Value) -> DVector<f64> {
-    let a = v.as_array().unwrap();
-    DVector::from_iterator(a.len(), a.iter().map(|x| x.as_f64().unwrap()))
-}
-
-fn matrix<const R: usize, const C: usize>(v: &Value) -> SMatrix<f64, R, C> {
-    let rows = v.as_array().unwrap();
-    assert_eq!(rows.len(), R);
-    SMatrix::from_fn(|r, c| rows[r][c].as_f64().unwrap())
-}
-
-fn fixed<const N: usize>(v: &Value) -> SVector<f64, N> {
-    SVector::from_column_slice(vector(v).as_slice())
+/// The reference file, parsed once for all the tests of this file.
+fn reference() -> &'static Value {
+    static REFERENCE: std::sync::OnceLock<Value> = std::sync::OnceLock::new();
+    REFERENCE.get_or_init(|| {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/arms/reference.json");
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    })
 }
 
 fn model<const N: usize>(name: &str) -> Model<N> {
@@ -58,17 +47,17 @@ fn compare<const N: usize, const V: usize>(name: &str) -> [f64; 6] {
     let model = model::<N>(name);
     let mut worst = [0.0f64; 6];
     for s in arm["samples"].as_array().unwrap() {
-        let c = fixed::<3>(&s["base_position"]);
-        let w = vector(&s["base_orientation_wxyz"]);
+        let c = json_fixed::<3>(&s["base_position"]);
+        let w = json_vector(&s["base_orientation_wxyz"]);
         let rot = UnitQuaternion::from_quaternion(Quaternion::new(w[0], w[1], w[2], w[3]));
-        let q = fixed::<N>(&s["q"]);
-        let nu = fixed::<V>(&s["nu"]);
-        let g = fixed::<3>(&s["gravity"]);
+        let q = json_fixed::<N>(&s["q"]);
+        let nu = json_fixed::<V>(&s["nu"]);
+        let g = json_fixed::<3>(&s["gravity"]);
         let mut d = Data::<N, V>::default();
         forward_kinematics(&model, &mut d, &c, &rot, &q);
-        let fw = vector(&s["flange_orientation_wxyz"]);
+        let fw = json_vector(&s["flange_orientation_wxyz"]);
         let flange_rot = UnitQuaternion::from_quaternion(Quaternion::new(fw[0], fw[1], fw[2], fw[3]));
-        let pose = rel_err(&d.flange_position, &fixed::<3>(&s["flange_position"]))
+        let pose = rel_err(&d.flange_position, &json_fixed::<3>(&s["flange_position"]))
             .max(rel_err(&d.flange_rotation, flange_rot.to_rotation_matrix().matrix()));
         let h = crba(&mut d);
         let b = nonlinear_effects(&mut d, &nu, &g);
@@ -76,10 +65,10 @@ fn compare<const N: usize, const V: usize>(name: &str) -> [f64; 6] {
         forward_velocities(&mut d, &nu);
         let errors = [
             pose,
-            rel_err(&h, &matrix::<V, V>(&s["mass_matrix"])),
-            rel_err(&b, &fixed::<V>(&s["bias"])),
-            rel_err(&jac, &matrix::<6, V>(&s["flange_jacobian"])),
-            rel_err(&momentum(&d), &fixed::<6>(&s["momentum"])),
+            rel_err(&h, &json_matrix::<V, V>(&s["mass_matrix"])),
+            rel_err(&b, &json_fixed::<V>(&s["bias"])),
+            rel_err(&jac, &json_matrix::<6, V>(&s["flange_jacobian"])),
+            rel_err(&momentum(&d), &json_fixed::<6>(&s["momentum"])),
             (kinetic_energy(&d) - s["kinetic_energy"].as_f64().unwrap()).abs()
                 / s["kinetic_energy"].as_f64().unwrap().max(1.0),
         ];
@@ -101,21 +90,21 @@ fn compare_aba(name: &str) -> f64 {
     let model = model::<7>(name);
     let mut worst = 0.0f64;
     for s in json["arms"][name]["samples"].as_array().unwrap() {
-        let w = vector(&s["base_orientation_wxyz"]);
+        let w = json_vector(&s["base_orientation_wxyz"]);
         let rot = UnitQuaternion::from_quaternion(Quaternion::new(w[0], w[1], w[2], w[3]));
         let mut d: Data = Data::default();
-        forward_kinematics(&model, &mut d, &fixed::<3>(&s["base_position"]), &rot, &fixed::<7>(&s["q"]));
-        let root = FloatingBase { wrench: fixed::<6>(&s["base_wrench"]) };
+        forward_kinematics(&model, &mut d, &json_fixed::<3>(&s["base_position"]), &rot, &json_fixed::<7>(&s["q"]));
+        let root = FloatingBase { wrench: json_fixed::<6>(&s["base_wrench"]) };
         let nu_dot = aba(
             &mut d,
-            &fixed::<13>(&s["nu"]),
+            &json_fixed::<13>(&s["nu"]),
             &root,
-            &fixed::<7>(&s["tau"]),
-            &fixed::<3>(&s["gravity"]),
+            &json_fixed::<7>(&s["tau"]),
+            &json_fixed::<3>(&s["gravity"]),
             &Vector6::zeros(),
         )
         .unwrap();
-        worst = worst.max(rel_err(&nu_dot, &fixed::<13>(&s["nu_dot"])));
+        worst = worst.max(rel_err(&nu_dot, &json_fixed::<13>(&s["nu_dot"])));
     }
     assert!(worst < TOL, "{name}: ABA ν̇ differs from Pinocchio by {worst:e} of its scale");
     worst

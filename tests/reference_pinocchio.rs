@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::rel_err;
+use common::{json_matrix, json_vector, rel_err};
 use free_floating_servicer::dynamics::aba::{aba, FloatingBase};
 use free_floating_servicer::dynamics::centroidal::{center_of_mass, kinetic_energy, momentum};
 use free_floating_servicer::dynamics::crba::crba;
@@ -15,20 +15,10 @@ use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_velocities};
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::robot::{Data, Matrix13, Matrix6x13, Model, Vector13, Vector7};
-use nalgebra::{DVector, Quaternion, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use serde_json::Value;
 
 const TOL: f64 = 1e-9;
-
-fn vec(v: &Value) -> DVector<f64> {
-    DVector::from_iterator(v.as_array().unwrap().len(), v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
-}
-
-fn rows<const R: usize, const C: usize>(v: &Value) -> nalgebra::SMatrix<f64, R, C> {
-    let rows = v.as_array().unwrap();
-    assert_eq!(rows.len(), R);
-    nalgebra::SMatrix::<f64, R, C>::from_fn(|r, c| rows[r][c].as_f64().unwrap())
-}
 
 #[test]
 fn dynamics_match_pinocchio_on_the_same_urdf() {
@@ -44,14 +34,14 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
     let mut worst = [0.0f64; 8];
     for s in samples {
         let idx = s["index"].as_i64().unwrap();
-        let c = Vector3::from_column_slice(vec(&s["base_position"]).as_slice());
-        let qw = vec(&s["base_orientation_wxyz"]);
+        let c = Vector3::from_column_slice(json_vector(&s["base_position"]).as_slice());
+        let qw = json_vector(&s["base_orientation_wxyz"]);
         let rot = UnitQuaternion::from_quaternion(Quaternion::new(qw[0], qw[1], qw[2], qw[3]));
-        let q = Vector7::from_column_slice(vec(&s["q"]).as_slice());
-        let nu = Vector13::from_column_slice(vec(&s["nu"]).as_slice());
-        let tau = Vector7::from_column_slice(vec(&s["tau"]).as_slice());
-        let wrench = Vector6::from_column_slice(vec(&s["base_wrench"]).as_slice());
-        let g = Vector3::from_column_slice(vec(&s["gravity"]).as_slice());
+        let q = Vector7::from_column_slice(json_vector(&s["q"]).as_slice());
+        let nu = Vector13::from_column_slice(json_vector(&s["nu"]).as_slice());
+        let tau = Vector7::from_column_slice(json_vector(&s["tau"]).as_slice());
+        let wrench = Vector6::from_column_slice(json_vector(&s["base_wrench"]).as_slice());
+        let g = Vector3::from_column_slice(json_vector(&s["gravity"]).as_slice());
 
         let mut data: Data = Data::default();
         forward_kinematics(&model, &mut data, &c, &rot, &q);
@@ -65,15 +55,15 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
         let jac = flange_jacobian(&data);
         forward_velocities(&mut data, &nu);
 
-        let h_ref: Matrix13 = rows::<13, 13>(&s["mass_matrix"]);
-        let j_ref: Matrix6x13 = rows::<6, 13>(&s["flange_jacobian"]);
-        let b_ref = Vector13::from_column_slice(vec(&s["bias"]).as_slice());
-        let a_ref = Vector13::from_column_slice(vec(&s["nu_dot"]).as_slice());
-        let p_ref = Vector3::from_column_slice(vec(&s["flange_position"]).as_slice());
-        let fq = vec(&s["flange_orientation_wxyz"]);
+        let h_ref: Matrix13 = json_matrix::<13, 13>(&s["mass_matrix"]);
+        let j_ref: Matrix6x13 = json_matrix::<6, 13>(&s["flange_jacobian"]);
+        let b_ref = Vector13::from_column_slice(json_vector(&s["bias"]).as_slice());
+        let a_ref = Vector13::from_column_slice(json_vector(&s["nu_dot"]).as_slice());
+        let p_ref = Vector3::from_column_slice(json_vector(&s["flange_position"]).as_slice());
+        let fq = json_vector(&s["flange_orientation_wxyz"]);
         let r_ref = UnitQuaternion::from_quaternion(Quaternion::new(fq[0], fq[1], fq[2], fq[3]));
-        let m_ref = Vector6::from_column_slice(vec(&s["momentum"]).as_slice());
-        let com_ref = Vector3::from_column_slice(vec(&s["com"]).as_slice());
+        let m_ref = Vector6::from_column_slice(json_vector(&s["momentum"]).as_slice());
+        let com_ref = Vector3::from_column_slice(json_vector(&s["com"]).as_slice());
         let ke_ref = s["kinetic_energy"].as_f64().unwrap();
         let r_ours = UnitQuaternion::from_matrix(&data.flange_rotation);
 

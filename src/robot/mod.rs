@@ -4,10 +4,12 @@
 //! that the algorithms fill.
 
 mod data;
-pub(crate) mod model;
+mod model;
 pub mod urdf;
 
 pub use data::Data;
+#[cfg(test)]
+pub(crate) use model::DEFAULT_URDF;
 pub use model::{Body, Joint, JointKind, Model, Turn, NJ, NV};
 
 use nalgebra::{SMatrix, SVector};

@@ -59,6 +59,24 @@ where
     ours.iter().zip(reference.iter()).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / scale
 }
 
+/// A JSON array of numbers (reference data files) as a vector.
+pub fn json_vector(v: &serde_json::Value) -> nalgebra::DVector<f64> {
+    let a = v.as_array().unwrap();
+    nalgebra::DVector::from_iterator(a.len(), a.iter().map(|x| x.as_f64().unwrap()))
+}
+
+/// A JSON array of N numbers as a fixed-size vector.
+pub fn json_fixed<const N: usize>(v: &serde_json::Value) -> nalgebra::SVector<f64, N> {
+    nalgebra::SVector::from_column_slice(json_vector(v).as_slice())
+}
+
+/// A JSON list of R rows of C numbers as a matrix.
+pub fn json_matrix<const R: usize, const C: usize>(v: &serde_json::Value) -> nalgebra::SMatrix<f64, R, C> {
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), R);
+    nalgebra::SMatrix::from_fn(|r, c| rows[r][c].as_f64().unwrap())
+}
+
 /// A log sink that keeps every message as "[category] text" (for the FMU-instance tests).
 #[derive(Clone, Default)]
 pub struct Collect(pub std::sync::Arc<std::sync::Mutex<Vec<String>>>);

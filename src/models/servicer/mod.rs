@@ -551,12 +551,12 @@ mod tests {
     fn a_prismatic_joint_is_refused_by_this_fmu() {
         let dir = std::env::temp_dir().join(format!("ffs-prismatic-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        let text = crate::robot::model::DEFAULT_URDF.replacen(
+        let text = crate::robot::DEFAULT_URDF.replacen(
             "name=\"joint3\" type=\"revolute\"",
             "name=\"joint3\" type=\"prismatic\"",
             1,
         );
-        assert_ne!(text, crate::robot::model::DEFAULT_URDF);
+        assert_ne!(text, crate::robot::DEFAULT_URDF);
         std::fs::write(dir.join("rail.urdf"), &text).unwrap();
         assert!(Model::<7>::from_urdf_str(&text, "rail.urdf").is_ok());
         let e =
