@@ -9,13 +9,12 @@ use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
-fn state() -> (Vector3<f64>, UnitQuaternion<f64>, Vector7, Vector13) {
-    let q = Vector7::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
-    let nu =
-        Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
+fn state() -> (Vector3<f64>, UnitQuaternion<f64>, VectorJ, VectorV) {
+    let q = VectorJ::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
+    let nu = VectorV::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
     (Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q, nu)
 }
 
@@ -24,8 +23,8 @@ fn kernels(c: &mut Criterion) {
     let (pos, rot, q, nu) = state();
     let mut data: Data = Data::default();
     let g = Vector3::zeros();
-    let mut force = Vector13::zeros();
-    force.fixed_rows_mut::<7>(6).copy_from(&Vector7::repeat(1.0));
+    let mut force = VectorV::zeros();
+    force.fixed_rows_mut::<7>(6).copy_from(&VectorJ::repeat(1.0));
 
     c.bench_function("forward_kinematics", |b| {
         b.iter(|| forward_kinematics(&model, &mut data, black_box(&pos), &rot, black_box(&q)))
@@ -67,7 +66,7 @@ fn kernels(c: &mut Criterion) {
             Plant::new(model.clone(), PlantConfig { flexible, elasticity, gravity: Vector3::zeros() }).unwrap();
         let mut s = PlantState::at_rest(pos, rot, q);
         s.set_nu(&nu);
-        let input = PlantInput { motor_torque: Vector7::repeat(0.01), ..Default::default() };
+        let input = PlantInput { motor_torque: VectorJ::repeat(0.01), ..Default::default() };
         let name = if flexible { "plant_rk4_step (flexible)" } else { "plant_rk4_step (rigid)" };
         let start = s;
         c.bench_function(name, |b| {

@@ -20,22 +20,21 @@ use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_v
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 /// A moving state of the default arm (the dynamics benches' state).
-fn state() -> (Vector3<f64>, UnitQuaternion<f64>, Vector7, Vector13) {
-    let q = Vector7::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
-    let nu =
-        Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
+fn state() -> (Vector3<f64>, UnitQuaternion<f64>, VectorJ, VectorV) {
+    let q = VectorJ::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
+    let nu = VectorV::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
     (Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q, nu)
 }
 
 /// The external torque command of period `k` in the external-torque workloads: small and slow
 /// (0.05 N·m, 1.1 Hz), so that the arm moves without running away.
-fn torque_command(k: u32) -> Vector7 {
-    Vector7::repeat(0.05 * (f64::from(k) * 7e-3).sin())
+fn torque_command(k: u32) -> VectorJ {
+    VectorJ::repeat(0.05 * (f64::from(k) * 7e-3).sin())
 }
 
 /// One workload: a closure doing one unit of work (one call, one step, one period).
@@ -77,7 +76,7 @@ fn through_maneuver(s: Servicer, mut period: impl FnMut(&mut Servicer, u32) + 's
 fn workload(name: &str) -> Option<(&'static str, Work)> {
     let model = Model::servicer();
     let (pos, rot, q, nu) = state();
-    let tau = Vector7::repeat(1.0);
+    let tau = VectorJ::repeat(1.0);
     let g = Vector3::zeros();
     let mut d = kinematics_data(&model);
     let plant_1ms = |integrator: Integrator, n: usize| -> Work {
@@ -86,7 +85,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             .with_integrator(integrator);
         let mut start = PlantState::at_rest(pos, rot, q);
         start.set_nu(&nu);
-        let input = PlantInput { motor_torque: Vector7::repeat(0.01), ..Default::default() };
+        let input = PlantInput { motor_torque: VectorJ::repeat(0.01), ..Default::default() };
         let h = 1e-3 / n as f64;
         Box::new(move || {
             let mut s = start;
@@ -102,7 +101,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
                 .unwrap();
         let mut start = PlantState::at_rest(pos, rot, q);
         start.set_nu(&nu);
-        let input = PlantInput { motor_torque: Vector7::repeat(0.01), ..Default::default() };
+        let input = PlantInput { motor_torque: VectorJ::repeat(0.01), ..Default::default() };
         Box::new(move || {
             let mut s = start;
             plant.step(&mut s, black_box(&input), 2.5e-4).ok();

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FreeFloatingServicer"
-  guid="{c57b96c6-78c2-b29b-c06a-bb4cee695ff4}"
+  guid="{4ddd92bc-cd0e-a5a6-50a0-6ffe7ddd1d93}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"

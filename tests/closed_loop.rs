@@ -10,7 +10,7 @@ use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::flange_acceleration;
 use free_floating_servicer::dynamics::motion::Motion;
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
-use free_floating_servicer::robot::{Model, Vector7};
+use free_floating_servicer::robot::{Model, VectorJ};
 use free_floating_servicer::servicer::{
     initial_flange_pose, ControllerKind, MotionInputs, Servicer, ServicerParameters, TrajectoryMode,
 };
@@ -160,7 +160,7 @@ fn null_space_torque_produces_no_flange_acceleration() {
         checked += 1;
         let gamma = common::uniform::<7>(&mut r, 10.0);
         let tau0 = common::uniform::<7>(&mut r, 5.0);
-        let accel = |tau: &Vector7, data: &mut free_floating_servicer::robot::Data| {
+        let accel = |tau: &VectorJ, data: &mut free_floating_servicer::robot::Data| {
             let a = aba(data, &st.nu, &FloatingBase::default(), tau, &Vector3::zeros(), &Vector6::zeros()).unwrap();
             (flange_acceleration(data, &st.nu, &a), a)
         };
@@ -403,7 +403,7 @@ fn singular_configuration_gives_finite_torques() {
             controller,
             flexible_joints: false,
             trajectory: TrajectoryMode::Inputs,
-            q0: Vector7::zeros(),
+            q0: VectorJ::zeros(),
             ..ServicerParameters::default()
         };
         let mut s = Servicer::new(Model::servicer(), p).unwrap();
@@ -453,7 +453,7 @@ fn bad_parameters_are_named() {
         (ServicerParameters { control_period: 0.0, ..Default::default() }, "control period"),
         (ServicerParameters { integration_step: 3e-4, ..Default::default() }, "integration step"),
         (ServicerParameters { null_space_damping: f64::NAN, ..Default::default() }, "null-space damping"),
-        (ServicerParameters { q0: Vector7::repeat(f64::INFINITY), ..Default::default() }, "initial joint angles[1]"),
+        (ServicerParameters { q0: VectorJ::repeat(f64::INFINITY), ..Default::default() }, "initial joint angles[1]"),
         (ServicerParameters { gravity_compensation: -1.0, ..Default::default() }, "gravity-compensation scale"),
     ];
     for (p, name) in bad {
@@ -474,7 +474,7 @@ fn external_torque_is_sampled_and_held() {
     let p = ServicerParameters { controller: ControllerKind::External, flexible_joints: false, ..Default::default() };
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
     let mut i = *s.inputs();
-    i.tau_command = Vector7::from([0.5, -0.2, 0.1, 0.3, 0.0, 0.01, -0.01]);
+    i.tau_command = VectorJ::from([0.5, -0.2, 0.1, 0.3, 0.0, 0.01, -0.01]);
     s.set_inputs(i);
     s.advance(1.5e-3).unwrap();
     // The command set before the first step is the torque from t = 0 on (held at 1.5 ms).
@@ -494,7 +494,7 @@ fn external_torque_is_sampled_and_held() {
 #[test]
 fn unstable_integration_step_is_reported() {
     let mut p = ServicerParameters::default();
-    p.elasticity.stiffness = Vector7::repeat(1e8);
+    p.elasticity.stiffness = VectorJ::repeat(1e8);
     p.maneuver.start = 0.0;
     p.maneuver.duration = 0.5;
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
@@ -537,7 +537,7 @@ fn reading_outputs_leaves_the_trajectory_unchanged() {
                     // Inputs of the next step, set after the read.
                     let t = k as f64 * 1e-3;
                     let inputs = s.inputs_mut();
-                    inputs.tau_command = Vector7::repeat(0.05 * (7.0 * t).sin());
+                    inputs.tau_command = VectorJ::repeat(0.05 * (7.0 * t).sin());
                     if only_torque {
                         inputs.fe = Vector6::new(0.2, 0.0, 0.1, 0.0, 0.01, 0.0);
                     } else {

@@ -13,11 +13,11 @@ use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::flexible_joint::JointElasticity;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 
-fn q0() -> Vector7 {
-    Vector7::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0])
+fn q0() -> VectorJ {
+    VectorJ::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0])
 }
 
 /// The default plant: the parameter table's joint values, zero gravity.
@@ -39,9 +39,9 @@ fn moving_state() -> PlantState {
     let mut s =
         PlantState::at_rest(Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q0());
     let nu =
-        Vector13::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
+        VectorV::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
     s.set_nu(&nu);
-    let qd: Vector7 = nu.fixed_rows::<7>(6).into_owned();
+    let qd: VectorJ = nu.fixed_rows::<7>(6).into_owned();
     s.set_theta(&s.q(), &qd);
     s
 }
@@ -59,15 +59,15 @@ fn rel(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
 /// inertia each joint moves (the wrist is ~100× lighter than the shoulder), so that joint rates
 /// stay of order 1 rad/s.
 struct SmoothTorque {
-    amp: [Vector7; 3],
+    amp: [VectorJ; 3],
     freq: [f64; 3],
-    phase: [Vector7; 3],
+    phase: [VectorJ; 3],
 }
 
 impl SmoothTorque {
     fn new(seed: u64, amplitude: f64) -> Self {
         let mut r = rng(seed);
-        let scale = Vector7::from([1.0, 1.0, 0.5, 0.5, 0.02, 0.02, 0.005]) * amplitude;
+        let scale = VectorJ::from([1.0, 1.0, 0.5, 0.5, 0.02, 0.02, 0.005]) * amplitude;
         let mut a = || uniform::<7>(&mut r, 1.0).component_mul(&scale);
         let amp = [a(), a(), a()];
         Self {
@@ -76,7 +76,7 @@ impl SmoothTorque {
             phase: [uniform::<7>(&mut r, 3.0), uniform::<7>(&mut r, 3.0), uniform::<7>(&mut r, 3.0)],
         }
     }
-    fn at(&self, t: f64) -> Vector7 {
+    fn at(&self, t: f64) -> VectorJ {
         (0..3).map(|k| self.amp[k].component_mul(&self.phase[k].map(|p| (self.freq[k] * t + p).sin()))).sum()
     }
 }
@@ -167,7 +167,7 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
         (true, Integrator::Rk4FiveStage, 2.5e-4),
         (true, Integrator::Rk4JointModes, 2.5e-4),
     ] {
-        let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
+        let elasticity = JointElasticity { damping: VectorJ::zeros(), ..default_elasticity() };
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
         let mut plant = Plant::new(Model::servicer(), config).unwrap().with_integrator(integrator);
         let torque = SmoothTorque::new(7, 0.3);
@@ -204,15 +204,15 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
 /// inertia adds to the joint axes: (H + diag(0, B)) ν̇ + b = [0; τ_m]. Own RK4, only crba/rnea.
 fn rigid_limit_step(
     model: &Model,
-    b_motor: &Vector7,
+    b_motor: &VectorJ,
     c: &mut Vector3<f64>,
     rot: &mut Quaternion<f64>,
-    q: &mut Vector7,
-    nu: &mut Vector13,
-    tau: &Vector7,
+    q: &mut VectorJ,
+    nu: &mut VectorV,
+    tau: &VectorJ,
     h: f64,
 ) {
-    let f = |c: &Vector3<f64>, rot: &Quaternion<f64>, q: &Vector7, nu: &Vector13| {
+    let f = |c: &Vector3<f64>, rot: &Quaternion<f64>, q: &VectorJ, nu: &VectorV| {
         let mut d: Data = Data::default();
         forward_kinematics(model, &mut d, c, &UnitQuaternion::from_quaternion(*rot), q);
         let mut hm = crba(&mut d);
@@ -220,7 +220,7 @@ fn rigid_limit_step(
             hm[(6 + i, 6 + i)] += b_motor[i];
         }
         let bias = nonlinear_effects(&mut d, nu, &Vector3::zeros());
-        let mut force = Vector13::zeros();
+        let mut force = VectorV::zeros();
         force.fixed_rows_mut::<7>(6).copy_from(tau);
         let a = hm.cholesky().unwrap().solve(&(force - bias));
         let v = Vector3::new(nu[0], nu[1], nu[2]);
@@ -258,7 +258,7 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
     for &stiffness in &[1e6, 1e8] {
         // Critically damped springs: D = 2 sqrt(K B) damps the fast mode without biasing the slow one.
         let elasticity = JointElasticity {
-            stiffness: Vector7::repeat(stiffness),
+            stiffness: VectorJ::repeat(stiffness),
             damping: b_motor.map(|b| 0.2 * (stiffness * b).sqrt()),
             motor_inertia: b_motor,
         };
@@ -291,7 +291,7 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
 /// at the same step).
 #[test]
 fn undamped_flexible_joints_conserve_energy() {
-    let elasticity = JointElasticity { damping: Vector7::zeros(), ..default_elasticity() };
+    let elasticity = JointElasticity { damping: VectorJ::zeros(), ..default_elasticity() };
     for (integrator, steps) in [
         (Integrator::Rk4, [2.5e-4f64, 1.25e-4]),
         (Integrator::Rk5, [5e-4, 2.5e-4]),
@@ -306,7 +306,7 @@ fn undamped_flexible_joints_conserve_energy() {
                     .with_integrator(integrator);
             // A small preload (1 mrad) puts energy into the joint modes.
             let mut s = moving_state();
-            let theta = s.q() + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-3;
+            let theta = s.q() + VectorJ::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-3;
             s.set_theta(&theta, &s.q_dot());
             let e0 = plant.energy(&s);
             let mut worst = 0.0f64;

@@ -11,7 +11,7 @@ use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::{flange_twist, forward_kinematics, forward_velocities};
 use free_floating_servicer::dynamics::reduced::{base_momentum, reduced_dynamics};
 use free_floating_servicer::dynamics::rnea::{nonlinear_effects, rnea};
-use free_floating_servicer::robot::{Data, Matrix13, Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Data, MatrixV, Model, VectorJ, VectorV};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 const STATES: u64 = 50;
@@ -55,10 +55,10 @@ fn crba_rnea_aba_and_energy_agree() {
         let fe = uniform::<6>(&mut r, 20.0);
         let mut data = kinematics_at(&model, &s);
         let h = crba(&mut data);
-        let b0 = rnea(&mut data, &s.nu, &Vector13::zeros(), &g, &fe);
-        let mut h_rnea = Matrix13::zeros();
+        let b0 = rnea(&mut data, &s.nu, &VectorV::zeros(), &g, &fe);
+        let mut h_rnea = MatrixV::zeros();
         for i in 0..13 {
-            let col = rnea(&mut data, &s.nu, &Vector13::ith(i, 1.0), &g, &fe) - b0;
+            let col = rnea(&mut data, &s.nu, &VectorV::ith(i, 1.0), &g, &fe) - b0;
             h_rnea.set_column(i, &col);
         }
         assert!(rel_err(&h_rnea, &h) < 1e-12, "CRBA vs RNEA columns: {:e}", rel_err(&h_rnea, &h));
@@ -109,7 +109,7 @@ fn generalized_jacobian_gives_the_flange_twist() {
         let mut data = kinematics_at(&model, &s);
         let h = crba(&mut data);
         let jac = flange_jacobian(&data);
-        let qd: Vector7 = s.nu.fixed_rows::<7>(6).into_owned();
+        let qd: VectorJ = s.nu.fixed_rows::<7>(6).into_owned();
         if case % 2 == 0 {
             // Zero momentum: ν_b = −H_b⁻¹ H_bm q̇.
             let hb = h.fixed_view::<6, 6>(0, 0).into_owned();
@@ -150,10 +150,10 @@ fn reduced_dynamics_reproduce_full_forward_dynamics() {
         let jac = flange_jacobian(&data);
         let b = nonlinear_effects(&mut data, &s.nu, &g);
         let red = reduced_dynamics(&h, &jac).unwrap();
-        let mut force = Vector13::zeros();
+        let mut force = VectorV::zeros();
         force.fixed_rows_mut::<7>(6).copy_from(&tau);
         let a = aba(&mut data, &s.nu, &FloatingBase::default(), &tau, &g, &fe).unwrap();
-        let qdd: Vector7 = a.fixed_rows::<7>(6).into_owned();
+        let qdd: VectorJ = a.fixed_rows::<7>(6).into_owned();
         let lhs = red.h_star * qdd + red.reduced_force(&b);
         let rhs = tau + red.j_star.transpose() * fe;
         let scale = rhs.amax().max(1.0);
@@ -173,7 +173,7 @@ fn flange_jacobian_matches_finite_differences() {
         let s = random_state(&mut r);
         let data = kinematics_at(&model, &s);
         let jac = flange_jacobian(&data);
-        let pose = |c: &Vector3<f64>, rot: &UnitQuaternion<f64>, q: &Vector7| {
+        let pose = |c: &Vector3<f64>, rot: &UnitQuaternion<f64>, q: &VectorJ| {
             let mut d: Data = Data::default();
             forward_kinematics(&model, &mut d, c, rot, q);
             (d.flange_position, UnitQuaternion::from_matrix(&d.flange_rotation))
@@ -215,7 +215,7 @@ fn flange_jacobian_matches_finite_differences() {
 fn initial_flange_pose_is_the_design_value() {
     let model = Model::servicer();
     let mut d: Data = Data::default();
-    let q0 = Vector7::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
+    let q0 = VectorJ::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
     forward_kinematics(&model, &mut d, &Vector3::zeros(), &UnitQuaternion::identity(), &q0);
     // Closed form: joints 2, 4, 6 bend by 0.6, −1.2, 0.6 about y, so the upper arm (0.2 + 0.2 m
     // from joint 2 to 4) leans by 0.6 rad, the forearm (0.2 + 0.19 m) by −0.6 rad and the

@@ -12,7 +12,7 @@ use free_floating_servicer::fmu::{StateReader, StateWriter};
 use free_floating_servicer::plant::friction::JointFriction;
 use free_floating_servicer::plant::prescribed_base::force_on_arm;
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters, TrajectoryMode};
 use free_floating_servicer::spatial::{cross_force, spatial};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -30,8 +30,8 @@ fn earth() -> Vector3<f64> {
 #[test]
 fn zero_friction_changes_nothing_bit_for_bit() {
     let p = ServicerParameters::default();
-    assert_eq!(p.friction.coulomb, Vector7::zeros());
-    assert_eq!(p.friction.viscous, Vector7::zeros());
+    assert_eq!(p.friction.coulomb, VectorJ::zeros());
+    assert_eq!(p.friction.viscous, VectorJ::zeros());
     assert_eq!(p.base, BaseMode::FreeFloating);
     assert_eq!(p.gravity_compensation, 1.0);
     assert_eq!(p.effective_integration_step(), 1e-3);
@@ -48,10 +48,10 @@ fn zero_friction_changes_nothing_bit_for_bit() {
             let rs = random_state(&mut r);
             let mut s = PlantState::at_rest(rs.base_position, rs.base_orientation, rs.q);
             s.set_nu(&rs.nu);
-            let mut theta_dot: Vector7 = uniform(&mut r, 1.0);
+            let mut theta_dot: VectorJ = uniform(&mut r, 1.0);
             theta_dot[k % 7] = if k % 2 == 0 { -0.0 } else { 0.0 };
             s.set_theta(&(rs.q + uniform::<7>(&mut r, 1e-3)), &theta_dot);
-            let mut tau: Vector7 = uniform(&mut r, 5.0);
+            let mut tau: VectorJ = uniform(&mut r, 5.0);
             tau[(k + 3) % 7] = -0.0;
             let input = PlantInput { motor_torque: tau, flange_wrench: uniform(&mut r, 2.0), ..Default::default() };
             let (a, b) = (plain.derivative(&s, &input).unwrap(), with_rows.derivative(&s, &input).unwrap());
@@ -66,7 +66,7 @@ fn zero_friction_changes_nothing_bit_for_bit() {
 #[test]
 fn rigid_joints_with_friction_warn_about_the_step() {
     let mut p = ServicerParameters { flexible_joints: false, ..Default::default() };
-    p.friction.coulomb = Vector7::repeat(0.5);
+    p.friction.coulomb = VectorJ::repeat(0.5);
     let mut s = Servicer::new(Model::servicer(), p).unwrap();
     let m = s.take_messages();
     assert!(m.len() == 1 && m[0].contains("set integrationStep"), "{m:?}");
@@ -83,7 +83,7 @@ fn rigid_joints_with_friction_warn_about_the_step() {
 fn vanishing_friction_is_continuous_with_none() {
     let p = ServicerParameters::default();
     let mut tiny = p;
-    tiny.friction.coulomb = Vector7::repeat(1e-12);
+    tiny.friction.coulomb = VectorJ::repeat(1e-12);
     assert!(tiny.friction.is_active());
     let worst = common::largest_output_difference(p, tiny, 300, 1e-2);
     assert!(worst > 0.0 && worst < 1e-9, "1e-12 N·m of friction changes the outputs by {worst:e}");
@@ -100,17 +100,17 @@ fn vanishing_friction_is_continuous_with_none() {
 #[test]
 fn friction_only_dissipates() {
     let friction = JointFriction {
-        coulomb: Vector7::from([0.5, 0.5, 0.4, 0.4, 0.2, 0.2, 0.2]),
-        viscous: Vector7::repeat(0.05),
+        coulomb: VectorJ::from([0.5, 0.5, 0.4, 0.4, 0.2, 0.2, 0.2]),
+        viscous: VectorJ::repeat(0.05),
         smoothing_velocity: 1e-3,
     };
     for (flexible, h, t_end) in [(true, 5e-5, 4.0_f64), (false, 1e-5, 2.0)] {
         let mut elasticity = ServicerParameters::default().elasticity;
-        elasticity.damping = Vector7::zeros();
+        elasticity.damping = VectorJ::zeros();
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
         let mut plant = Plant::new(Model::servicer(), config).unwrap().with_friction(friction).unwrap();
         let mut s = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), ServicerParameters::default().q0);
-        let nu = Vector13::from_column_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
+        let nu = VectorV::from_column_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
         s.set_nu(&nu);
         s.set_theta(&s.q(), &nu.fixed_rows::<7>(6).into_owned());
         plant.update_kinematics(&s);
@@ -153,7 +153,7 @@ fn friction_only_dissipates() {
 fn automatic_step_with_friction_is_converged() {
     for (coulomb, vs, expected_step) in [(0.5, 1e-3, 5e-5), (1.0, 1e-3, 2.5e-5), (1.0, 0.01, 2.5e-4)] {
         let mut p = ServicerParameters::default();
-        p.friction.coulomb = Vector7::repeat(coulomb);
+        p.friction.coulomb = VectorJ::repeat(coulomb);
         p.friction.smoothing_velocity = vs;
         let h = p.effective_integration_step();
         assert!((h - expected_step).abs() < 1e-15, "automatic step {h} for F_c = {coulomb}, v_s = {vs}");
@@ -182,7 +182,7 @@ fn prescribed_base_dynamics_is_the_second_row_of_eq_1() {
         let rs = random_state(&mut r);
         let mut data: Data = Data::default();
         forward_kinematics(&model, &mut data, &rs.base_position, &rs.base_orientation, &rs.q);
-        let tau: Vector7 = uniform(&mut r, 3.0);
+        let tau: VectorJ = uniform(&mut r, 3.0);
         let fe: Vector6<f64> = uniform(&mut r, 2.0);
         let g: Vector3<f64> = uniform(&mut r, 10.0);
         let free = aba(&mut data, &rs.nu, &FloatingBase::default(), &tau, &g, &fe).unwrap();
@@ -268,8 +268,8 @@ fn outputs_do_not_change_when_the_same_inputs_are_set_again() {
                 flexible_joints: flexible,
                 controller: law,
                 friction: JointFriction {
-                    coulomb: Vector7::repeat(0.5),
-                    viscous: Vector7::repeat(0.2),
+                    coulomb: VectorJ::repeat(0.5),
+                    viscous: VectorJ::repeat(0.2),
                     smoothing_velocity: 0.5,
                 },
                 ..Default::default()
@@ -298,7 +298,7 @@ fn outputs_do_not_change_when_the_same_inputs_are_set_again() {
 // ----------------------------------------------------------------------------- base emulator (§9)
 
 /// The free-floating run of the default manoeuvre, recorded every `t`: (q, q̇, base pose).
-fn free_floating_run(t: f64) -> (Vec<(Vector7, Vector7)>, Vec<Motion>) {
+fn free_floating_run(t: f64) -> (Vec<(VectorJ, VectorJ)>, Vec<Motion>) {
     let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
     let (mut joints, mut base) = (Vec::new(), Vec::new());
     for _ in 0..=(12.0 / t).round() as usize {

@@ -204,13 +204,13 @@ fn joint_modes_of_the_default_arm() {
 #[test]
 fn joint_mode_term_gives_the_five_stage_polynomial() {
     use free_floating_servicer::plant::{BaseMode, Integrator, Plant, PlantInput, PlantState};
-    use free_floating_servicer::robot::Vector7;
+    use free_floating_servicer::robot::VectorJ;
     use nalgebra::Vector3;
 
     let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::default() };
     let mut s0 = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), p.q0);
-    let theta = p.q0 + Vector7::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-5;
-    s0.set_theta(&theta, &Vector7::zeros());
+    let theta = p.q0 + VectorJ::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-5;
+    s0.set_theta(&theta, &VectorJ::zeros());
     let input = PlantInput::default();
     for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
         let step = |integrator: Integrator, h: f64, n: usize| {
@@ -235,15 +235,15 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
 /// A state off every symmetry: base displaced and tilted, every velocity nonzero, springs
 /// deflected by 2 mrad with the motors moving.
 fn moving_state(p: &ServicerParameters) -> free_floating_servicer::plant::PlantState {
-    use free_floating_servicer::robot::{Vector13, Vector7};
+    use free_floating_servicer::robot::{VectorJ, VectorV};
     use nalgebra::Vector3;
     let mut s = free_floating_servicer::plant::PlantState::at_rest(
         Vector3::new(0.1, -0.2, 0.3),
         UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3),
         p.q0,
     );
-    s.set_nu(&Vector13::from_fn(|i, _| 0.3 * ((i as f64) * 0.7).sin()));
-    s.set_theta(&(p.q0 + Vector7::repeat(2e-3)), &Vector7::repeat(0.1));
+    s.set_nu(&VectorV::from_fn(|i, _| 0.3 * ((i as f64) * 0.7).sin()));
+    s.set_theta(&(p.q0 + VectorJ::repeat(2e-3)), &VectorJ::repeat(0.1));
     s
 }
 
@@ -257,11 +257,11 @@ fn a_handed_over_h_star_changes_no_bit() {
     use free_floating_servicer::dynamics::kinematics::forward_kinematics;
     use free_floating_servicer::dynamics::reduced::reduced_dynamics;
     use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput, StepStart};
-    use free_floating_servicer::robot::{Data, Vector7};
+    use free_floating_servicer::robot::{Data, VectorJ};
 
     let p = ServicerParameters::default();
     let s = moving_state(&p);
-    let input = PlantInput { motor_torque: Vector7::repeat(0.5), ..PlantInput::default() };
+    let input = PlantInput { motor_torque: VectorJ::repeat(0.5), ..PlantInput::default() };
     let new_plant =
         || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
     let (mut own, mut handed) = (new_plant(), new_plant());
@@ -294,19 +294,19 @@ fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::plant::{
         BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput, StepStart,
     };
-    use free_floating_servicer::robot::{Data, Vector13, Vector7};
+    use free_floating_servicer::robot::{Data, VectorJ, VectorV};
     use nalgebra::{Vector3, Vector6};
 
     let p = ServicerParameters::default();
     let s = moving_state(&p);
     let input = PlantInput {
-        motor_torque: Vector7::from_fn(|i, _| 0.5 - 0.1 * i as f64),
+        motor_torque: VectorJ::from_fn(|i, _| 0.5 - 0.1 * i as f64),
         base_wrench: Vector6::new(3.0, -2.0, 1.0, 0.4, -0.3, 0.2),
         flange_wrench: Vector6::new(-5.0, 4.0, 2.0, 0.3, 0.5, -0.7),
         base_acceleration: Vector6::new(0.02, -0.01, 0.03, 0.004, -0.002, 0.001),
     };
     let friction =
-        JointFriction { coulomb: Vector7::repeat(0.4), viscous: Vector7::repeat(0.2), smoothing_velocity: 1e-2 };
+        JointFriction { coulomb: VectorJ::repeat(0.4), viscous: VectorJ::repeat(0.2), smoothing_velocity: 1e-2 };
     for flexible in [true, false] {
         let mut config = p.plant_config();
         config.gravity = Vector3::new(0.0, 0.0, -9.81);
@@ -348,7 +348,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
                 true => config.elasticity.joint_torque(&s.theta(), &s.q(), &s.theta_dot(), &s.q_dot()),
                 false => input.motor_torque - aba.friction_torque(&s),
             };
-            let mut applied = Vector13::zeros();
+            let mut applied = VectorV::zeros();
             applied.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
             applied.fixed_rows_mut::<7>(6).copy_from(&tau_joint);
             for (name, x) in [("ABA", &a), ("factor", &b)] {

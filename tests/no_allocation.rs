@@ -7,7 +7,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 
 use free_floating_servicer::facility::{BaseEmulator, EmulatorParameters};
 use free_floating_servicer::plant::{BaseMode, Integrator, Plant, PlantConfig, PlantInput, PlantState};
-use free_floating_servicer::robot::{Model, Vector7};
+use free_floating_servicer::robot::{Model, VectorJ};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -44,7 +44,7 @@ fn advancing_and_reading_outputs_does_not_allocate() {
                 let mut p = ServicerParameters { controller, flexible_joints: flexible, base, ..Default::default() };
                 if base == BaseMode::Prescribed {
                     p.gravity = Vector3::new(0.0, 0.0, -9.81);
-                    p.friction.coulomb = Vector7::repeat(0.05);
+                    p.friction.coulomb = VectorJ::repeat(0.05);
                     p.integration_step = 1e-4;
                 }
                 let mut s = Servicer::new(Model::servicer(), p).unwrap();
@@ -74,9 +74,9 @@ fn plant_steps_do_not_allocate_with_any_integrator() {
         for flexible in [false, true] {
             let config = PlantConfig { flexible, ..ServicerParameters::default().plant_config() };
             let mut plant = Plant::new(Model::servicer(), config).unwrap().with_integrator(integrator);
-            let q0 = Vector7::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
+            let q0 = VectorJ::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
             let mut s = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), q0);
-            let input = PlantInput { motor_torque: Vector7::repeat(0.1), ..PlantInput::default() };
+            let input = PlantInput { motor_torque: VectorJ::repeat(0.1), ..PlantInput::default() };
             plant.step(&mut s, &input, 1e-3).unwrap();
             let before = thread_allocations();
             for _ in 0..500 {
@@ -99,8 +99,8 @@ fn advancing_the_base_emulator_does_not_allocate() {
         e.advance(0.1).unwrap();
         let before = thread_allocations();
         for k in 0..500 {
-            let q = q0 + Vector7::repeat(1e-4 * k as f64);
-            e.set_joints(&q, &Vector7::repeat(0.1));
+            let q = q0 + VectorJ::repeat(1e-4 * k as f64);
+            e.set_joints(&q, &VectorJ::repeat(0.1));
             e.advance(3.7e-3).unwrap();
             assert!(e.motion().position.x.is_finite());
         }

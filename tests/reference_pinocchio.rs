@@ -14,7 +14,7 @@ use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_velocities};
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
-use free_floating_servicer::robot::{Data, Matrix13, Matrix6x13, Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Data, Matrix6xV, MatrixV, Model, VectorJ, VectorV};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 use serde_json::Value;
 
@@ -37,9 +37,9 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
         let c = Vector3::from_column_slice(json_vector(&s["base_position"]).as_slice());
         let qw = json_vector(&s["base_orientation_wxyz"]);
         let rot = UnitQuaternion::from_quaternion(Quaternion::new(qw[0], qw[1], qw[2], qw[3]));
-        let q = Vector7::from_column_slice(json_vector(&s["q"]).as_slice());
-        let nu = Vector13::from_column_slice(json_vector(&s["nu"]).as_slice());
-        let tau = Vector7::from_column_slice(json_vector(&s["tau"]).as_slice());
+        let q = VectorJ::from_column_slice(json_vector(&s["q"]).as_slice());
+        let nu = VectorV::from_column_slice(json_vector(&s["nu"]).as_slice());
+        let tau = VectorJ::from_column_slice(json_vector(&s["tau"]).as_slice());
         let wrench = Vector6::from_column_slice(json_vector(&s["base_wrench"]).as_slice());
         let g = Vector3::from_column_slice(json_vector(&s["gravity"]).as_slice());
 
@@ -47,7 +47,7 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
         forward_kinematics(&model, &mut data, &c, &rot, &q);
         let h = crba(&mut data);
         let b = nonlinear_effects(&mut data, &nu, &g);
-        let mut force = Vector13::zeros();
+        let mut force = VectorV::zeros();
         force.fixed_rows_mut::<6>(0).copy_from(&wrench);
         force.fixed_rows_mut::<7>(6).copy_from(&tau);
         let nu_dot = aba(&mut data, &nu, &FloatingBase { wrench }, &tau, &g, &Vector6::zeros()).unwrap();
@@ -55,10 +55,10 @@ fn dynamics_match_pinocchio_on_the_same_urdf() {
         let jac = flange_jacobian(&data);
         forward_velocities(&mut data, &nu);
 
-        let h_ref: Matrix13 = json_matrix::<13, 13>(&s["mass_matrix"]);
-        let j_ref: Matrix6x13 = json_matrix::<6, 13>(&s["flange_jacobian"]);
-        let b_ref = Vector13::from_column_slice(json_vector(&s["bias"]).as_slice());
-        let a_ref = Vector13::from_column_slice(json_vector(&s["nu_dot"]).as_slice());
+        let h_ref: MatrixV = json_matrix::<13, 13>(&s["mass_matrix"]);
+        let j_ref: Matrix6xV = json_matrix::<6, 13>(&s["flange_jacobian"]);
+        let b_ref = VectorV::from_column_slice(json_vector(&s["bias"]).as_slice());
+        let a_ref = VectorV::from_column_slice(json_vector(&s["nu_dot"]).as_slice());
         let p_ref = Vector3::from_column_slice(json_vector(&s["flange_position"]).as_slice());
         let fq = json_vector(&s["flange_orientation_wxyz"]);
         let r_ref = UnitQuaternion::from_quaternion(Quaternion::new(fq[0], fq[1], fq[2], fq[3]));

@@ -14,6 +14,7 @@ use free_floating_servicer::fmu::ModelEntry;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
+pub mod arm;
 pub mod interface;
 
 /// The repository: the folder above this crate's `build/`.
@@ -242,6 +243,28 @@ pub fn stage_platforms(model: &ModelEntry, repo: &Path, binaries: &[(Platform, &
         entries.push(Entry { path: format!("resources/{r}"), bytes, executable: false });
     }
     Ok(entries)
+}
+
+/// Everything that goes into the .fmu of an arm's servicer (`fmu-build --urdf`, docs/arms.md):
+/// the modelDescription.xml its table generates (there is no checked-in copy), the binaries,
+/// and the URDF the library embeds, under the name the `urdf` parameter starts with.
+pub fn stage_arm(model: &ModelEntry, binaries: &[(Platform, &[u8])]) -> Vec<Entry> {
+    let meta = (model.meta)();
+    let arm = &free_floating_servicer::robot::arm::ARM;
+    let mut entries = vec![Entry {
+        path: "modelDescription.xml".into(),
+        bytes: meta.model_description.clone().into_bytes(),
+        executable: false,
+    }];
+    for (platform, bytes) in binaries {
+        entries.push(Entry { path: platform.binary_path(meta.info.name), bytes: bytes.to_vec(), executable: true });
+    }
+    entries.push(Entry {
+        path: format!("resources/{}", arm.urdf_file),
+        bytes: arm.urdf.as_bytes().to_vec(),
+        executable: false,
+    });
+    entries
 }
 
 /// A reproducible zip of `entries` (with the directory entries they imply).

@@ -1,5 +1,9 @@
 //! `cargo run --release -p fmu-build [-- [--regenerate] [--platforms linux64,win64,linux-aarch64]]`
 //!
+//! `cargo run --release -p fmu-build -- --urdf arm.urdf --name MyServicer [--base LINK]
+//! [--end-effector LINK] [--parameters arm.toml]` writes `target/fmu/MyServicer.fmu`, the
+//! servicer of that arm (docs/arms.md): see [`fmu_build::arm`].
+//!
 //! Builds the release shared library (`cargo build --release --lib` of the root package) and
 //! writes, for every model of `free_floating_servicer::models::MODELS`,
 //! `target/fmu/<modelIdentifier>.fmu`, plus `target/fmu/include/fmi2_exports.h` (cbindgen).
@@ -13,14 +17,83 @@ use std::path::Path;
 use std::process::Command;
 
 use fmu_build::{
-    c_header, cross_build, interface, parse_platforms, repo, stage_platforms, target_dir, write_atomically, zip_bytes,
-    CrossArtifact, Platform,
+    arm, c_header, cross_build, interface, parse_platforms, repo, stage_arm, stage_platforms, target_dir,
+    write_atomically, zip_bytes, CrossArtifact, Platform,
 };
 use free_floating_servicer::models::MODELS;
+
+/// The outer run of `--urdf`: checks the arm and writes its arm file, then runs fmu-build again,
+/// compiled for that arm (`FFS_ARM`, in a target folder of the arms' own so that the shipped
+/// build is not rebuilt), to package it.
+fn build_arm(args: &[String]) -> Result<(), String> {
+    let request = arm::parse_request(args)?;
+    let target = target_dir();
+    let dir = target.join("arms").join(&request.name);
+    let prepared = arm::prepare(&request, &dir)?;
+    for line in &prepared.report {
+        eprintln!("fmu-build: {line}");
+    }
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let out = target.join("fmu");
+    eprintln!("fmu-build: building for this arm (FFS_ARM={})", prepared.arm_file.display());
+    let status = Command::new(&cargo)
+        .args(["run", "--quiet", "-p", "fmu-build", "--", "--package-arm"])
+        .arg(&out)
+        .env("FFS_ARM", &prepared.arm_file)
+        .env("CARGO_TARGET_DIR", target.join("arms").join("target"))
+        .current_dir(repo())
+        .status()
+        .map_err(|e| format!("running {cargo}: {e}"))?;
+    if !status.success() {
+        return Err(format!("the build for {} failed ({status}); no FMU written", request.name));
+    }
+    Ok(())
+}
+
+/// The inner run of `--urdf` (this fmu-build is compiled for the arm): checks that the arm's
+/// defaults make a loop, builds the shared library for the arm and writes `out/<name>.fmu`.
+fn package_arm(out: &Path) -> Result<(), String> {
+    use free_floating_servicer::robot::Model;
+    use free_floating_servicer::servicer::{Servicer, ServicerParameters};
+    let model = &MODELS[0];
+    let name = model.name();
+    Servicer::new(Model::servicer(), ServicerParameters::default())
+        .map_err(|e| format!("the arm's default parameters do not make a loop: {e}; no FMU written"))?;
+    let so = build_library()?;
+    let entries = stage_arm(model, &[(Platform::Linux64, so.as_slice())]);
+    let bytes = zip_bytes(&entries)?;
+    let path = out.join(format!("{name}.fmu"));
+    write_atomically(&path, &bytes)?;
+    eprintln!("fmu-build: wrote {} ({} bytes)", path.display(), bytes.len());
+    Ok(())
+}
+
+/// `cargo build --release --lib` of the library; its bytes.
+fn build_library() -> Result<Vec<u8>, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    eprintln!("fmu-build: cargo build --release --lib -p free-floating-servicer");
+    let status = Command::new(&cargo)
+        .args(["build", "--release", "--lib", "-p", "free-floating-servicer"])
+        .current_dir(repo())
+        .status()
+        .map_err(|e| format!("running {cargo}: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build of the shared library failed: {status}"));
+    }
+    read(&target_dir().join("release").join("libfree_floating_servicer.so"))
+}
 
 fn run() -> Result<(), String> {
     let repo = repo();
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--urdf" || a.starts_with("--urdf=")) {
+        return build_arm(&args);
+    }
+    if let [flag, out] = args.as_slice() {
+        if flag == "--package-arm" {
+            return package_arm(Path::new(out));
+        }
+    }
     let mut regenerate = false;
     let mut platforms = vec![Platform::Linux64];
     let mut it = args.iter();
@@ -49,19 +122,8 @@ fn run() -> Result<(), String> {
         eprintln!("fmu-build: wrote {}", p.display());
     }
 
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    eprintln!("fmu-build: cargo build --release --lib -p free-floating-servicer");
-    let status = Command::new(&cargo)
-        .args(["build", "--release", "--lib", "-p", "free-floating-servicer"])
-        .current_dir(&repo)
-        .status()
-        .map_err(|e| format!("running {cargo}: {e}"))?;
-    if !status.success() {
-        return Err(format!("cargo build of the shared library failed: {status}"));
-    }
+    let so = build_library()?;
     let target = target_dir();
-    let so_path = target.join("release").join("libfree_floating_servicer.so");
-    let so = std::fs::read(&so_path).map_err(|e| format!("{}: {e}", so_path.display()))?;
 
     let mut binaries: Vec<(Platform, Vec<u8>)> = vec![(Platform::Linux64, so)];
     let foreign: Vec<Platform> = platforms.iter().copied().filter(|&p| p != Platform::Linux64).collect();

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="BaseEmulator"
-  guid="{dd7abf50-557d-17de-6840-7252ad583cea}"
+  guid="{281e38db-473d-faf4-9cd6-7ac7b3f03c21}"
   description="Base emulator of the ground facility (De Stefano et al., Fig. 8): integrates the free-floating base motion of the servicer from its measured joint positions and rates (momentum conservation, same URDF) and models the emulating robot&apos;s delay and tracking bandwidth"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"

@@ -8,7 +8,7 @@ use crate::dynamics::aba::{aba, FloatingBase};
 use crate::dynamics::kinematics::flange_acceleration;
 use crate::dynamics::reduced::ReducedDynamics;
 use crate::error::Result;
-use crate::robot::{Data, Vector13, Vector7};
+use crate::robot::{Data, VectorJ, VectorV};
 
 /// K_p, K_d and M of eq. 15 (diagonal). Start values (variable table): the paper's table
 /// values K_p = 40, K_d = 13, M = 1 (its "ξ = 0.7, f = 10 Hz" remark does not produce them).
@@ -21,7 +21,7 @@ pub struct InverseDynamicsGains {
 
 /// `τ = J*ᵀ Λ (u − μ − (Λ⁻¹ + Λ_b⁻¹) F_e) + (I − J*ᵀ J̄*ᵀ) Γ` (eq. 13, using H* J̄* = J*ᵀ Λ),
 /// `u = M ẍ_t − K_p Δx − K_d Δẋ` (eq. 15).
-pub fn inverse_dynamics_torque(gains: &InverseDynamicsGains, k: &ControlContext<'_>) -> Vector7 {
+pub fn inverse_dynamics_torque(gains: &InverseDynamicsGains, k: &ControlContext<'_>) -> VectorJ {
     let u = gains.m.component_mul(&k.target_acceleration)
         - gains.kp.component_mul(&k.pose_error)
         - gains.kd.component_mul(&k.twist_error);
@@ -32,8 +32,8 @@ pub fn inverse_dynamics_torque(gains: &InverseDynamicsGains, k: &ControlContext<
 /// μ of eq. 12: the flange acceleration of the current state with zero joint torque and zero
 /// external wrench (gravity included), from the floating-base ABA. `data` holds the forward
 /// kinematics of the state; `nu` is its generalized velocity.
-pub fn drift_acceleration(data: &mut Data, nu: &Vector13, gravity: &Vector3<f64>) -> Result<Vector6<f64>> {
-    let free = aba(data, nu, &FloatingBase::default(), &Vector7::zeros(), gravity, &Vector6::zeros())?;
+pub fn drift_acceleration(data: &mut Data, nu: &VectorV, gravity: &Vector3<f64>) -> Result<Vector6<f64>> {
+    let free = aba(data, nu, &FloatingBase::default(), &VectorJ::zeros(), gravity, &Vector6::zeros())?;
     Ok(flange_acceleration(data, nu, &free))
 }
 

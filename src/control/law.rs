@@ -6,7 +6,7 @@ use nalgebra::Vector6;
 use super::inverse_dynamics::InverseDynamicsGains;
 use super::jacobian_transpose::JacobianTransposeGains;
 use super::operational_space::OperationalSpace;
-use crate::robot::Vector7;
+use crate::robot::VectorJ;
 
 /// The torque law of the motors: one enum, matched exhaustively wherever modes differ.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,11 +31,11 @@ pub struct ControlContext<'a> {
     /// ẍ_t (eq. 15).
     pub target_acceleration: Vector6<f64>,
     /// Link-side joint rates q̇ (for Γ = −D_n q̇).
-    pub q_dot: Vector7,
+    pub q_dot: VectorJ,
     /// D_n of the null-space damping Γ = −D_n q̇ (eq. 8).
     pub null_space_damping: f64,
     /// The reduced gravity torque g* (zero in orbit), which the Jacobian transpose adds (§5).
-    pub gravity_torque: Vector7,
+    pub gravity_torque: VectorJ,
     /// μ: flange acceleration of the current state at τ = 0, gravity included (eq. 12).
     pub drift_acceleration: Vector6<f64>,
     /// (Λ⁻¹ + Λ_b⁻¹) F_e: flange acceleration caused by the external wrench (eq. 12).
@@ -44,7 +44,7 @@ pub struct ControlContext<'a> {
 
 impl ControlContext<'_> {
     /// `(I − J*ᵀ J̄*ᵀ) Γ` with `Γ = −D_n q̇` (eq. 8–9): damping that produces no flange acceleration.
-    pub fn null_space_damping_torque(&self) -> Vector7 {
+    pub fn null_space_damping_torque(&self) -> VectorJ {
         self.os.null_space_torque(&(-self.q_dot * self.null_space_damping))
     }
 }

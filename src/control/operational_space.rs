@@ -2,11 +2,11 @@
 //! Λ (eq. 10, regularized near singularities), the dynamically consistent null-space
 //! projection of eq. 8–9, and σ_min(J*).
 
-use nalgebra::{Cholesky, Matrix6, SMatrix, Vector6, U6, U7};
+use nalgebra::{Cholesky, Const, Matrix6, SMatrix, Vector6, U6};
 
 use crate::dynamics::reduced::ReducedDynamics;
 use crate::error::{Error, Result};
-use crate::robot::{Matrix6x7, Matrix7, Vector7};
+use crate::robot::{Matrix6xJ, MatrixJ, VectorJ, NJ};
 
 /// Singularity measure below which Λ⁻¹ is regularized: the square root of the smallest
 /// Cholesky pivot of J*J*ᵀ (≈ σ_min(J*), a continuous function of the state that costs one 6×6
@@ -18,7 +18,7 @@ pub const SINGULARITY_THRESHOLD: f64 = 0.02;
 pub const MAX_REGULARIZATION: f64 = 1e-3;
 
 /// Smooth singularity measure of J* (see [`SINGULARITY_THRESHOLD`]).
-pub fn singularity_measure(j_star: &Matrix6x7) -> f64 {
+pub fn singularity_measure(j_star: &Matrix6xJ) -> f64 {
     let jjt = gram(&j_star.transpose());
     match jjt.cholesky() {
         Some(c) => c.l_dirty().diagonal().min().max(0.0),
@@ -28,7 +28,7 @@ pub fn singularity_measure(j_star: &Matrix6x7) -> f64 {
 
 /// `AᵀA` (6×6) of a 7×6 matrix: the lower triangle by dot products of columns, mirrored, so the
 /// result is exactly symmetric and costs 21 dot products instead of 36.
-fn gram(a: &SMatrix<f64, 7, 6>) -> Matrix6<f64> {
+fn gram(a: &SMatrix<f64, NJ, 6>) -> Matrix6<f64> {
     let mut g = Matrix6::zeros();
     for j in 0..6 {
         for i in j..6 {
@@ -43,9 +43,9 @@ fn gram(a: &SMatrix<f64, 7, 6>) -> Matrix6<f64> {
 /// Λ, Λ⁻¹, J*, H*⁻¹ J*ᵀ for one state.
 #[derive(Clone, Copy, Debug)]
 pub struct OperationalSpace {
-    pub j_star: Matrix6x7,
+    pub j_star: Matrix6xJ,
     /// `H*⁻¹ J*ᵀ` (7×6).
-    pub h_inv_jt: SMatrix<f64, 7, 6>,
+    pub h_inv_jt: SMatrix<f64, NJ, 6>,
     /// `Λ⁻¹ = J* H*⁻¹ J*ᵀ`.
     pub lambda_inv: Matrix6<f64>,
     /// Cholesky factor of `Λ⁻¹` (+ the regularization): `Λ x` is a solve, never an inverse.
@@ -64,7 +64,7 @@ impl OperationalSpace {
     /// that a caller that needs the factor too (the plant's joint-mode term) factors H* once.
     /// Inlined into [`OperationalSpace::new`], which then keeps the factor in a local.
     #[inline(always)]
-    pub fn from_factor(reduced: &ReducedDynamics, chol_h: Cholesky<f64, U7>) -> Result<Self> {
+    pub fn from_factor(reduced: &ReducedDynamics, chol_h: Cholesky<f64, Const<NJ>>) -> Result<Self> {
         // With H* = L Lᵀ and Y = L⁻¹ J*ᵀ: Λ⁻¹ = YᵀY (exactly symmetric) and H*⁻¹ J*ᵀ = L⁻ᵀ Y.
         let l = chol_h.l_dirty();
         let mut y = reduced.j_star.transpose();
@@ -101,13 +101,13 @@ impl OperationalSpace {
 
     /// `(I − J*ᵀ J̄*ᵀ) Γ` with `J̄* = H*⁻¹ J*ᵀ Λ` (eq. 8–9): torque that produces no flange
     /// acceleration.
-    pub fn null_space_torque(&self, gamma: &Vector7) -> Vector7 {
+    pub fn null_space_torque(&self, gamma: &VectorJ) -> VectorJ {
         gamma - self.j_star.transpose() * self.lambda_apply(&(self.h_inv_jt.transpose() * gamma))
     }
 
     /// The null-space projector `I − J*ᵀ J̄*ᵀ` (7×7), for tests and analysis.
-    pub fn null_space_projector(&self) -> Matrix7 {
-        Matrix7::identity() - self.j_star.transpose() * self.lambda() * self.h_inv_jt.transpose()
+    pub fn null_space_projector(&self) -> MatrixJ {
+        MatrixJ::identity() - self.j_star.transpose() * self.lambda() * self.h_inv_jt.transpose()
     }
 
     /// Whether Λ was regularized.
@@ -117,7 +117,7 @@ impl OperationalSpace {
 }
 
 /// Smallest singular value of J* (6×7): the distance to a dynamic singularity.
-pub fn sigma_min(j_star: &Matrix6x7) -> f64 {
+pub fn sigma_min(j_star: &Matrix6xJ) -> f64 {
     let jjt: Matrix6<f64> = j_star * j_star.transpose();
     jjt.symmetric_eigenvalues().min().max(0.0).sqrt()
 }

@@ -23,14 +23,6 @@ pub struct ManeuverParameters {
     pub rotation: f64,
 }
 
-impl Default for ManeuverParameters {
-    /// The built-in manoeuvre of `docs/model.md` §4: after 1 s at rest, 8 s to move the flange by
-    /// (0.15, 0.10, −0.10) m and turn it by 0.349 rad (20°) about the inertial y axis.
-    fn default() -> Self {
-        ManeuverParameters { start: 1.0, duration: 8.0, displacement: Vector3::new(0.15, 0.10, -0.10), rotation: 0.349 }
-    }
-}
-
 impl ManeuverParameters {
     /// Checks that every value is finite, duration > 0, start + duration is finite and the
     /// peak accelerations (∝ 1/T²) are finite.
@@ -181,9 +173,10 @@ fn rotation_about_y(angle: f64) -> UnitQuaternion<f64> {
 mod tests {
     use super::*;
 
-    /// The default manoeuvre (`docs/model.md` §4).
+    /// The paper's manoeuvre (`docs/model.md` §4): after 1 s at rest, 8 s to move the flange
+    /// by (0.15, 0.10, −0.10) m and turn it by 0.349 rad (20°) about the inertial y axis.
     fn paper() -> ManeuverParameters {
-        ManeuverParameters::default()
+        ManeuverParameters { start: 1.0, duration: 8.0, displacement: Vector3::new(0.15, 0.10, -0.10), rotation: 0.349 }
     }
     use crate::control::rotation_angle;
     use nalgebra::{Rotation3, Vector6};

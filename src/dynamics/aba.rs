@@ -10,7 +10,7 @@ use nalgebra::{Matrix6, Vector3, Vector6};
 use crate::dynamics::kinematics::{base_motion, forward_velocities};
 use crate::dynamics::rnea::base_bias;
 use crate::error::{Error, Result};
-use crate::robot::{Data, Vector13, Vector7, NJ};
+use crate::robot::{Data, VectorJ, VectorV, NJ};
 use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 
 /// The root of the chain in [`aba`]: what moves the base.
@@ -58,7 +58,7 @@ pub struct FloatingBase {
 
 impl FloatingBase {
     /// The root and the joint torques of a generalized force Q = [F_b; τ].
-    pub fn split(generalized_force: &Vector13) -> (Self, Vector7) {
+    pub fn split(generalized_force: &VectorV) -> (Self, VectorJ) {
         (
             FloatingBase { wrench: generalized_force.fixed_rows::<6>(0).into_owned() },
             generalized_force.fixed_rows::<NJ>(6).into_owned(),
@@ -168,12 +168,12 @@ impl Root for PrescribedBase {
 /// second row. O(n); requires forward kinematics.
 pub fn aba<R: Root>(
     data: &mut Data,
-    nu: &Vector13,
+    nu: &VectorV,
     root: &R,
-    joint_torque: &Vector7,
+    joint_torque: &VectorJ,
     gravity: &Vector3<f64>,
     flange_wrench: &Vector6<f64>,
-) -> Result<Vector13> {
+) -> Result<VectorV> {
     forward_velocities(data, nu);
     // Pass 1: velocity-product accelerations c_k and bias forces p_k (arrays built in place: no
     // zero-filled scratch), and the rigid inertias that start the articulated ones, written into
@@ -226,7 +226,7 @@ pub fn aba<R: Root>(
     }
     // Pass 3: the base, then the joints outwards.
     let (nu_dot_b, a0) = root.base_acceleration(data, &c[0], &data.articulated[0], &pa[0])?;
-    let mut out = Vector13::zeros();
+    let mut out = VectorV::zeros();
     out.fixed_rows_mut::<6>(0).copy_from(&nu_dot_b);
     let mut a = a0;
     for k in 1..=NJ {

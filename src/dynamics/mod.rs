@@ -20,5 +20,5 @@ pub mod trig;
 /// M⁻¹ τ with a factored joint-space inertia M: what the base elimination needs of H*'s factor
 /// ([`reduced::BaseElimination::solve`]), whoever holds it (the plant's spring modes do).
 pub trait JointInertiaSolve {
-    fn solve(&self, tau: &crate::robot::Vector7) -> crate::robot::Vector7;
+    fn solve(&self, tau: &crate::robot::VectorJ) -> crate::robot::VectorJ;
 }

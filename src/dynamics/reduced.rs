@@ -1,13 +1,13 @@
 //! Reduced (fixed-momentum) quantities of eq. 2–4, after Umetani–Yoshida: the base is
 //! eliminated from eq. 1 using the conservation of momentum.
 
-use nalgebra::{Cholesky, Matrix3, Matrix6, SMatrix, Vector6, U3, U6, U7};
+use nalgebra::{Cholesky, Const, Matrix3, Matrix6, SMatrix, Vector6, U3, U6};
 
 use crate::dynamics::centroidal::momentum;
 use crate::dynamics::crba::base_transpose_apply;
 use crate::dynamics::JointInertiaSolve;
 use crate::error::{Error, Result};
-use crate::robot::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector13, Vector7};
+use crate::robot::{block, Data, Matrix6xJ, Matrix6xV, MatrixJ, MatrixV, VectorJ, VectorV, NJ};
 
 /// Generalized inertia and Jacobian of the free-floating arm; the bias C* and the drift of eq. 4
 /// on request ([`ReducedDynamics::reduced_force`], [`ReducedDynamics::drift`]): the controllers
@@ -16,13 +16,13 @@ use crate::robot::{block, Data, Matrix13, Matrix6x13, Matrix6x7, Matrix7, Vector
 #[derive(Clone, Copy, Debug)]
 pub struct ReducedDynamics {
     /// `H* = H_m − H_bmᵀ H_b⁻¹ H_bm` (7×7, eq. 2).
-    pub h_star: Matrix7,
+    pub h_star: MatrixJ,
     /// Generalized Jacobian `J* = J_m − J_b H_b⁻¹ H_bm` (6×7, eq. 3).
-    pub j_star: Matrix6x7,
+    pub j_star: Matrix6xJ,
     /// `H_b⁻¹ H_bm` (6×7): base velocity produced per joint rate at zero momentum (negated).
-    pub base_coupling: SMatrix<f64, 6, 7>,
+    pub base_coupling: SMatrix<f64, 6, NJ>,
     /// `H_bm` (6×7) and the factorization of `H_b`, kept for the quantities below.
-    h_bm: SMatrix<f64, 6, 7>,
+    h_bm: SMatrix<f64, 6, NJ>,
     h_b_factor: BaseFactor,
     /// Base columns of the flange Jacobian, `J_b` (6×6).
     j_b: Matrix6<f64>,
@@ -79,21 +79,21 @@ impl BaseFactor {
 #[derive(Clone, Copy, Debug)]
 pub struct BaseElimination {
     factor: BaseFactor,
-    coupling: SMatrix<f64, 6, 7>,
+    coupling: SMatrix<f64, 6, NJ>,
 }
 
 impl BaseElimination {
     /// `ν̇ = H⁻¹ r` for eq. 1's H = [[H_b, H_bm], [H_bmᵀ, H_m]] with H* = L Lᵀ in `h_star`:
     /// H* q̈ = r_m − Xᵀ r_b, then ν̇_b = H_b⁻¹ r_b − X q̈ (the two rows of eq. 1 with the base
     /// eliminated; O(n²) once H is factored).
-    pub fn solve(&self, h_star: &impl JointInertiaSolve, r: &Vector13) -> Vector13 {
+    pub fn solve(&self, h_star: &impl JointInertiaSolve, r: &VectorV) -> VectorV {
         let rb: Vector6<f64> = r.fixed_rows::<6>(0).into_owned();
-        let rm: Vector7 = r.fixed_rows::<7>(6).into_owned();
+        let rm: VectorJ = r.fixed_rows::<NJ>(6).into_owned();
         let q_ddot = h_star.solve(&(rm - self.coupling.tr_mul(&rb)));
         let base = self.factor.solve::<1>(&rb) - self.coupling * q_ddot;
-        let mut nu_dot = Vector13::zeros();
+        let mut nu_dot = VectorV::zeros();
         nu_dot.fixed_rows_mut::<6>(0).copy_from(&base);
-        nu_dot.fixed_rows_mut::<7>(6).copy_from(&q_ddot);
+        nu_dot.fixed_rows_mut::<NJ>(6).copy_from(&q_ddot);
         nu_dot
     }
 }
@@ -107,7 +107,7 @@ impl ReducedDynamics {
 
     /// The Cholesky factor of H*, which the operational space and the plant's joint-mode term
     /// (`crate::plant::spring_modes`) share (an error if H* is not positive definite).
-    pub fn h_star_factor(&self) -> Result<Cholesky<f64, U7>> {
+    pub fn h_star_factor(&self) -> Result<Cholesky<f64, Const<NJ>>> {
         self.h_star.cholesky().ok_or_else(|| Error::Numerical {
             context: "reduced dynamics".into(),
             reason: "H* is not positive definite".into(),
@@ -121,9 +121,9 @@ impl ReducedDynamics {
     /// torque g* that the controllers compensate on ground (paper §5); for a free-floating robot
     /// in a uniform field it vanishes (the whole system falls together), which this computes
     /// rather than assumes.
-    pub fn reduced_force(&self, g: &Vector13) -> Vector7 {
+    pub fn reduced_force(&self, g: &VectorV) -> VectorJ {
         let gb: Vector6<f64> = g.fixed_rows::<6>(0).into_owned();
-        let gm: Vector7 = g.fixed_rows::<7>(6).into_owned();
+        let gm: VectorJ = g.fixed_rows::<NJ>(6).into_owned();
         gm - self.h_bm.transpose() * self.h_b_factor.solve::<1>(&gb)
     }
 
@@ -148,22 +148,22 @@ pub fn base_momentum(data: &Data) -> Vector6<f64> {
 }
 
 /// Eliminates the base from eq. 1 given the mass matrix `h` and the flange Jacobian `jacobian`.
-pub fn reduced_dynamics(h: &Matrix13, jacobian: &Matrix6x13) -> Result<ReducedDynamics> {
+pub fn reduced_dynamics(h: &MatrixV, jacobian: &Matrix6xV) -> Result<ReducedDynamics> {
     let hb: Matrix6<f64> = block(h, 0, 0);
-    let hbm: SMatrix<f64, 6, 7> = block(h, 0, 6);
-    let hm: Matrix7 = block(h, 6, 6);
+    let hbm: SMatrix<f64, 6, NJ> = block(h, 0, 6);
+    let hm: MatrixJ = block(h, 6, 6);
     let chol = BaseFactor::new(&hb).ok_or_else(|| Error::Numerical {
         context: "reduced dynamics".into(),
         reason: "base inertia H_b is not positive definite".into(),
     })?;
-    let coupling = chol.solve::<7>(&hbm);
+    let coupling = chol.solve::<NJ>(&hbm);
     let jb: Matrix6<f64> = block(jacobian, 0, 0);
-    let jm: Matrix6x7 = block(jacobian, 0, 6);
+    let jm: Matrix6xJ = block(jacobian, 0, 6);
     // H* = H_m − H_bmᵀ (H_b⁻¹ H_bm), its lower triangle by dot products of columns, mirrored:
     // exactly symmetric for Cholesky and eigen-solvers.
     let mut h_star = hm;
-    for j in 0..7 {
-        for i in j..7 {
+    for j in 0..NJ {
+        for i in j..NJ {
             let (a, b) = (hbm.column(i), coupling.column(j));
             let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] + a[4] * b[4] + a[5] * b[5];
             let v = 0.5 * ((hm[(i, j)] - dot) + (hm[(j, i)] - dot));
@@ -195,15 +195,15 @@ mod tests {
     #[test]
     fn the_structured_base_solve_is_the_cholesky_solve() {
         let mut data: Data = Data::default();
-        let q = Vector7::from([0.3, -0.7, 1.1, -1.4, 0.5, 0.9, -0.2]);
+        let q = VectorJ::from([0.3, -0.7, 1.1, -1.4, 0.5, 0.9, -0.2]);
         let attitude = UnitQuaternion::from_euler_angles(0.4, -0.3, 1.2);
         forward_kinematics(&Model::servicer(), &mut data, &Vector3::new(0.7, -1.2, 2.0), &attitude, &q);
         let hb = crba(&mut data).fixed_view::<6, 6>(0, 0).into_owned();
         let f = BaseFactor::new(&hb).unwrap();
         assert!(matches!(f, BaseFactor::Structured { .. }), "the CRBA's H_b has the structure");
-        let y = SMatrix::<f64, 6, 7>::from_fn(|i, j| (i as f64 + 1.0) * 0.3 - j as f64 * 0.7);
+        let y = SMatrix::<f64, 6, NJ>::from_fn(|i, j| (i as f64 + 1.0) * 0.3 - j as f64 * 0.7);
         let exact = hb.cholesky().unwrap().solve(&y);
-        let rel = (f.solve::<7>(&y) - exact).amax() / exact.amax();
+        let rel = (f.solve::<NJ>(&y) - exact).amax() / exact.amax();
         assert!(rel < 1e-13, "structured vs Cholesky: {rel:e}");
         let mut other = hb;
         other[(0, 1)] += 1e-3;

@@ -41,7 +41,7 @@ use crate::dynamics::crba::crba;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::motion::{read_motion, write_motion, Field, Motion};
 use crate::error::{Error, Result};
-use crate::robot::{Data, Model, Vector7};
+use crate::robot::{Data, Model, VectorJ, NJ};
 use crate::sampling::{self, Clock, ClockState, SampledSystem};
 use crate::spatial::{angular, linear};
 
@@ -311,13 +311,13 @@ fn rotation_vector(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> Vector3<
 /// The joints over a period from sample k: q(τ) = q_k + τ q̇_k + ½ τ² q̈_k, q̇(τ) = q̇_k + τ q̈_k,
 /// with q̈_k = (q̇_k − q̇_{k−1})/T (second-order hold from the last two samples).
 struct JointHold {
-    q: Vector7,
-    q_dot: Vector7,
-    q_ddot: Vector7,
+    q: VectorJ,
+    q_dot: VectorJ,
+    q_ddot: VectorJ,
 }
 
 impl JointHold {
-    fn at(&self, tau: f64) -> (Vector7, Vector7) {
+    fn at(&self, tau: f64) -> (VectorJ, VectorJ) {
         (self.q + self.q_dot * tau + self.q_ddot * (0.5 * tau * tau), self.q_dot + self.q_ddot * tau)
     }
 }
@@ -328,10 +328,10 @@ pub(crate) struct EmulatorState {
     /// The grid of sample periods, the current time and the sample taken.
     clock: Clock,
     /// The joint positions and rates of the last sample.
-    sampled_q: Vector7,
-    sampled_q_dot: Vector7,
+    sampled_q: VectorJ,
+    sampled_q_dot: VectorJ,
     /// The joint rates of the sample before (zero before the first: at rest).
-    previous_q_dot: Vector7,
+    previous_q_dot: VectorJ,
     /// The free-floating command at the grid point (pose, twist ν̂, acceleration â).
     command: Motion,
     /// The emulating robot's motion at the grid point.
@@ -348,8 +348,8 @@ pub struct BaseEmulator {
     data: Data,
     tracking: Tracking,
     /// Inputs: measured joint positions and rates.
-    q: Vector7,
-    q_dot: Vector7,
+    q: VectorJ,
+    q_dot: VectorJ,
     state: EmulatorState,
     /// The last n_d + 1 commands (ring buffer, allocated once): `delay_line[head]` is the
     /// oldest, the one the robot follows.
@@ -364,7 +364,7 @@ pub struct BaseEmulator {
 impl BaseEmulator {
     /// The emulator at t = 0: the base at its initial pose at rest (the emulated system starts at
     /// rest with zero momentum), joints at `q0` at rest.
-    pub fn new(model: Model, params: EmulatorParameters, q0: Vector7) -> Result<Self> {
+    pub fn new(model: Model, params: EmulatorParameters, q0: VectorJ) -> Result<Self> {
         params.validate()?;
         let r0 = crate::control::unit_quaternion_from_wxyz(params.initial_orientation)?;
         let rest = Motion::at_rest(params.initial_position, r0);
@@ -375,12 +375,12 @@ impl BaseEmulator {
             model,
             data: Data::default(),
             q: q0,
-            q_dot: Vector7::zeros(),
+            q_dot: VectorJ::zeros(),
             state: EmulatorState {
                 clock: Clock::new(params.sample_period, 1, "sample period"),
                 sampled_q: q0,
-                sampled_q_dot: Vector7::zeros(),
-                previous_q_dot: Vector7::zeros(),
+                sampled_q_dot: VectorJ::zeros(),
+                previous_q_dot: VectorJ::zeros(),
                 command: rest,
                 robot: rest,
                 head: 0,
@@ -403,19 +403,19 @@ impl BaseEmulator {
     }
 
     /// Sets the measured joint positions and rates (checked when sampled).
-    pub fn set_joints(&mut self, q: &Vector7, q_dot: &Vector7) {
+    pub fn set_joints(&mut self, q: &VectorJ, q_dot: &VectorJ) {
         self.q = *q;
         self.q_dot = *q_dot;
     }
-    pub fn joints(&self) -> (Vector7, Vector7) {
+    pub fn joints(&self) -> (VectorJ, VectorJ) {
         (self.q, self.q_dot)
     }
     /// The measured joint positions, for setting some of them.
-    pub fn q_mut(&mut self) -> &mut Vector7 {
+    pub fn q_mut(&mut self) -> &mut VectorJ {
         &mut self.q
     }
     /// The measured joint rates, for setting some of them.
-    pub fn q_dot_mut(&mut self) -> &mut Vector7 {
+    pub fn q_dot_mut(&mut self) -> &mut VectorJ {
         &mut self.q_dot
     }
     /// The sample period T (s).
@@ -428,13 +428,13 @@ impl BaseEmulator {
         &mut self,
         position: &Vector3<f64>,
         orientation: &UnitQuaternion<f64>,
-        q: &Vector7,
-        q_dot: &Vector7,
+        q: &VectorJ,
+        q_dot: &VectorJ,
     ) -> Result<Vector6<f64>> {
         forward_kinematics(&self.model, &mut self.data, position, orientation, q);
         let h = crba(&mut self.data);
         let hb = h.fixed_view::<6, 6>(0, 0).into_owned();
-        let hbm = h.fixed_view::<6, 7>(0, 6).into_owned();
+        let hbm = h.fixed_view::<6, NJ>(0, 6).into_owned();
         let chol = hb.cholesky().ok_or_else(|| Error::Numerical {
             context: "base emulator".into(),
             reason: "base inertia H_b is not positive definite".into(),
@@ -616,7 +616,7 @@ impl BaseEmulator {
         let time = r.f64().map_err(bad)?;
         let sampled_index = r.u64().map_err(bad)?;
         let (mut sampled_q, mut sampled_q_dot, mut previous_q_dot) =
-            (Vector7::zeros(), Vector7::zeros(), Vector7::zeros());
+            (VectorJ::zeros(), VectorJ::zeros(), VectorJ::zeros());
         r.f64s_into(sampled_q.as_mut_slice()).map_err(bad)?;
         r.f64s_into(sampled_q_dot.as_mut_slice()).map_err(bad)?;
         r.f64s_into(previous_q_dot.as_mut_slice()).map_err(bad)?;

@@ -57,6 +57,9 @@ pub struct ModelInfo {
     pub name: &'static str,
     pub description: &'static str,
     pub default_experiment: DefaultExperiment,
+    /// Data the model carries that the document does not show (the servicer's embedded URDF),
+    /// hashed into the GUID with the document: a binary built for another arm has another GUID.
+    pub embedded: &'static str,
 }
 
 /// What a model gets at instantiation.

@@ -19,8 +19,9 @@ const GENERATION_TOOL: &str = concat!("free-floating-servicer ", env!("CARGO_PKG
 
 /// The XML text and the GUID it contains.
 pub fn generate(info: &ModelInfo, vars: &[ScalarVariable]) -> (String, String) {
-    let draft = write(info, vars, "");
-    let guid = guid_of(draft.as_bytes());
+    let mut draft = write(info, vars, "").into_bytes();
+    draft.extend_from_slice(info.embedded.as_bytes());
+    let guid = guid_of(&draft);
     (write(info, vars, &guid), guid)
 }
 

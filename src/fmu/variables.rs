@@ -839,6 +839,7 @@ mod tests {
             name: "Test",
             description: "test model",
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
+            embedded: "",
         }
     }
 

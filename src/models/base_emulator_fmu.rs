@@ -12,7 +12,8 @@ use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::robot::{Model, Vector7};
+use crate::robot::NJ;
+use crate::robot::{Model, VectorJ};
 use crate::servicer::ServicerParameters;
 use crate::Error;
 
@@ -200,14 +201,14 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
         Var::real("q", |m: &M, i| m.emulator.joints().0[i])
             .set_real(|m, i, v| m.emulator.q_mut()[i] = v)
             .input()
-            .array(7)
+            .array(NJ)
             .starts(q0.as_slice())
             .unit("rad")
             .describe("Measured joint angles of the arm (link side), sampled every samplePeriod"),
         Var::real("qd", |m: &M, i| m.emulator.joints().1[i])
             .set_real(|m, i, v| m.emulator.q_dot_mut()[i] = v)
             .input()
-            .array(7)
+            .array(NJ)
             .start(0.0)
             .unit("rad/s")
             .describe("Measured joint rates of the arm (link side), sampled every samplePeriod"),
@@ -217,6 +218,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
         name: "BaseEmulator",
         description: "Base emulator of the ground facility (De Stefano et al., Fig. 8): integrates the free-floating base motion of the servicer from its measured joint positions and rates (momentum conservation, same URDF) and models the emulating robot's delay and tracking bandwidth",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 12.0, step_size: 1e-3 },
+        embedded: crate::robot::arm::ARM.urdf,
     };
     VariableTable::new(info, vars).expect("the BaseEmulator table is valid (tested)")
 }
@@ -234,7 +236,7 @@ impl FmuModel for BaseEmulatorFmu {
 
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
         let params = EmulatorParameters::default();
-        let q0: Vector7 = ServicerParameters::default().q0;
+        let q0: VectorJ = ServicerParameters::default().q0;
         let builtin = Model::servicer();
         let emulator = BaseEmulator::new(builtin.clone(), params, q0).map_err(fail)?;
         let out = emulator.outputs();

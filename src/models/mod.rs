@@ -5,6 +5,7 @@
 //! Adding a model is one line here (plus the model's own file implementing `FmuModel`).
 
 use crate::fmu::ModelEntry;
+use crate::robot::arm::ARM;
 
 mod base_emulator_fmu;
 mod names;
@@ -18,11 +19,11 @@ pub use tumbling_target_fmu::TumblingTarget;
 
 /// Every exported model.
 pub static MODELS: &[ModelEntry] = &[
-    ModelEntry::of::<ServicerFmu>("FreeFloatingServicer", &["servicer.urdf"], "modelDescription/modelDescription.xml"),
+    ModelEntry::of::<ServicerFmu>(ARM.model_name, &[ARM.urdf_file], "modelDescription/modelDescription.xml"),
     ModelEntry::of::<TumblingTarget>("TumblingTarget", &[], "modelDescription/TumblingTarget/modelDescription.xml"),
     ModelEntry::of::<BaseEmulatorFmu>(
         "BaseEmulator",
-        &["servicer.urdf"],
+        &[ARM.urdf_file],
         "modelDescription/BaseEmulator/modelDescription.xml",
     ),
 ];

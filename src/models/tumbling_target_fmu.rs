@@ -122,6 +122,7 @@ fn table() -> VariableTable<TumblingTarget> {
         name: "TumblingTarget",
         description: "Target satellite tumbling at constant rate (optionally spinning); closed-form pose, twist and acceleration of its grasp point",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 12.0, step_size: 0.01 },
+        embedded: "",
     };
     VariableTable::new(info, vars).expect("the TumblingTarget table is valid (tested)")
 }

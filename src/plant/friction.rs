@@ -17,7 +17,7 @@
 //! rates of the manoeuvre.
 
 use crate::error::{Error, Result};
-use crate::robot::Vector7;
+use crate::robot::VectorJ;
 
 /// Coulomb and viscous coefficients per joint and the regularization velocity. Zero friction
 /// (the default of the variable table) gives a torque of exactly +0.0, so that every result
@@ -25,9 +25,9 @@ use crate::robot::Vector7;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointFriction {
     /// F_c (N·m), ≥ 0.
-    pub coulomb: Vector7,
+    pub coulomb: VectorJ,
     /// F_v (N·m·s/rad), ≥ 0.
-    pub viscous: Vector7,
+    pub viscous: VectorJ,
     /// v_s (rad/s), > 0: the rate at which the Coulomb term reaches tanh(1) = 76 % of F_c.
     pub smoothing_velocity: f64,
 }
@@ -35,12 +35,12 @@ pub struct JointFriction {
 impl JointFriction {
     /// No friction (v_s = 1e-3 rad/s, the table's start value, for when coefficients are set).
     pub fn none() -> Self {
-        JointFriction { coulomb: Vector7::zeros(), viscous: Vector7::zeros(), smoothing_velocity: 1e-3 }
+        JointFriction { coulomb: VectorJ::zeros(), viscous: VectorJ::zeros(), smoothing_velocity: 1e-3 }
     }
 
     /// Checks F_c ≥ 0, F_v ≥ 0, v_s > 0, all finite.
     pub fn validate(&self) -> Result<()> {
-        for i in 0..7 {
+        for i in 0..crate::robot::NJ {
             let (c, v) = (self.coulomb[i], self.viscous[i]);
             if !(c.is_finite() && c >= 0.0) {
                 return Err(Error::invalid(format!("Coulomb friction[{}]", i + 1), c, "must be finite and >= 0"));
@@ -66,19 +66,19 @@ impl JointFriction {
     /// Friction torque τ_f(v) = F_c tanh(v/v_s) + F_v v (N·m) at rates `rate`, to be subtracted
     /// from the torque that drives the friction surface. Exactly +0.0 when inactive.
     #[inline]
-    pub fn torque(&self, rate: &Vector7) -> Vector7 {
+    pub fn torque(&self, rate: &VectorJ) -> VectorJ {
         if !self.is_active() {
-            return Vector7::zeros();
+            return VectorJ::zeros();
         }
         let inv_vs = 1.0 / self.smoothing_velocity;
-        Vector7::from_fn(|i, _| self.coulomb[i] * (rate[i] * inv_vs).tanh() + self.viscous[i] * rate[i])
+        VectorJ::from_fn(|i, _| self.coulomb[i] * (rate[i] * inv_vs).tanh() + self.viscous[i] * rate[i])
     }
 
     /// Slope dτ_f/dv = F_c (1 − tanh²(v/v_s))/v_s + F_v (N·m·s/rad) at rates `rate`: the damping
     /// the friction adds to the rate dynamics there (`docs/model.md` §3, the joint-mode term).
-    pub fn slope(&self, rate: &Vector7) -> Vector7 {
+    pub fn slope(&self, rate: &VectorJ) -> VectorJ {
         let inv_vs = 1.0 / self.smoothing_velocity;
-        Vector7::from_fn(|i, _| {
+        VectorJ::from_fn(|i, _| {
             let t = (rate[i] * inv_vs).tanh();
             self.coulomb[i] * (1.0 - t * t) * inv_vs + self.viscous[i]
         })
@@ -86,8 +86,8 @@ impl JointFriction {
 
     /// Largest slope dτ_f/dv at v = 0 over the joints, F_c/v_s + F_v (N·m·s/rad): the stiffness
     /// the regularization adds to the rate dynamics of a joint.
-    pub fn max_slope(&self) -> Vector7 {
-        Vector7::from_fn(|i, _| self.coulomb[i] / self.smoothing_velocity + self.viscous[i])
+    pub fn max_slope(&self) -> VectorJ {
+        VectorJ::from_fn(|i, _| self.coulomb[i] / self.smoothing_velocity + self.viscous[i])
     }
 }
 
@@ -103,8 +103,8 @@ mod tests {
 
     fn some() -> JointFriction {
         JointFriction {
-            coulomb: Vector7::from([1.0, 0.8, 0.6, 0.5, 0.3, 0.2, 0.1]),
-            viscous: Vector7::from([0.2, 0.0, 0.1, 0.0, 0.05, 0.0, 0.01]),
+            coulomb: VectorJ::from([1.0, 0.8, 0.6, 0.5, 0.3, 0.2, 0.1]),
+            viscous: VectorJ::from([0.2, 0.0, 0.1, 0.0, 0.05, 0.0, 0.01]),
             smoothing_velocity: 0.01,
         }
     }
@@ -117,7 +117,7 @@ mod tests {
     fn slope_is_the_derivative_of_the_torque() {
         let f = some();
         for v in [-0.05, -0.003, 0.0, 0.004, 0.02, 1.5] {
-            let rate = Vector7::repeat(v);
+            let rate = VectorJ::repeat(v);
             let e = 1e-6 * f.smoothing_velocity;
             let fd = (f.torque(&rate.add_scalar(e)) - f.torque(&rate.add_scalar(-e))) / (2.0 * e);
             let slope = f.slope(&rate);
@@ -136,21 +136,21 @@ mod tests {
     fn the_law_only_dissipates_and_is_odd_and_monotone() {
         let f = some();
         for k in -2000..=2000 {
-            let v = Vector7::repeat(k as f64 * 1e-3);
+            let v = VectorJ::repeat(k as f64 * 1e-3);
             let t = f.torque(&v);
             let t_neg = f.torque(&-v);
             for i in 0..7 {
                 assert!(t[i] * v[i] >= 0.0, "power τ_f·v = {} < 0 at v = {}", t[i] * v[i], v[i]);
                 assert_eq!(t[i], -t_neg[i], "odd");
             }
-            let t_next = f.torque(&Vector7::repeat((k + 1) as f64 * 1e-3));
+            let t_next = f.torque(&VectorJ::repeat((k + 1) as f64 * 1e-3));
             assert!((0..7).all(|i| t_next[i] >= t[i]), "monotone at v = {}", v[0]);
         }
         // Coulomb level reached well above v_s, slope F_c/v_s + F_v at zero.
-        let big = f.torque(&Vector7::repeat(1.0));
+        let big = f.torque(&VectorJ::repeat(1.0));
         assert!((big - (f.coulomb + f.viscous)).amax() < 1e-12);
         let h = 1e-7;
-        let slope = (f.torque(&Vector7::repeat(h)) - f.torque(&Vector7::repeat(-h))) / (2.0 * h);
+        let slope = (f.torque(&VectorJ::repeat(h)) - f.torque(&VectorJ::repeat(-h))) / (2.0 * h);
         assert!((slope - f.max_slope()).amax() < 1e-6);
     }
 
@@ -159,7 +159,7 @@ mod tests {
         let f = JointFriction::none();
         assert!(!f.is_active());
         for v in [-3.0, -0.0, 0.0, 1e-300, 2.0] {
-            let t = f.torque(&Vector7::repeat(v));
+            let t = f.torque(&VectorJ::repeat(v));
             assert!(t.iter().all(|x| x.to_bits() == 0), "{t:?}");
         }
     }

@@ -17,11 +17,11 @@ use crate::error::{Error, Result};
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
 use crate::plant::spring_modes::SpringModes;
-use crate::robot::{Data, Model, Vector13, Vector7, NJ};
+use crate::robot::{Data, Model, VectorJ, VectorV, NJ, NV};
 
 /// Length of the flat state vector.
-pub const NX: usize = 3 + 4 + NJ + NJ + 13 + NJ;
-/// Flat state: `[c (3), quaternion w,x,y,z (4), q (7), θ (7), ν (13), θ̇ (7)]`, with c the
+pub const NX: usize = 3 + 4 + NJ + NJ + NV + NJ;
+/// Flat state: `[c (3), quaternion w,x,y,z (4), q (NJ), θ (NJ), ν (NV), θ̇ (NJ)]`, with c the
 /// base COM, the quaternion the base attitude (body → inertial), ν = [v_com; ω_b; q̇] in
 /// inertial coordinates, θ the motor angles. In rigid mode θ ≡ q and θ̇ ≡ q̇.
 pub type StateVector = SVector<f64, NX>;
@@ -29,9 +29,9 @@ pub type StateVector = SVector<f64, NX>;
 const C: usize = 0;
 const QUAT: usize = 3;
 const Q: usize = 7;
-const THETA: usize = 14;
-const NU: usize = 21;
-const THETA_DOT: usize = 34;
+const THETA: usize = Q + NJ;
+const NU: usize = THETA + NJ;
+const THETA_DOT: usize = NU + NV;
 
 /// The plant state with named access to the flat vector.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,7 +40,7 @@ pub struct PlantState(pub StateVector);
 impl PlantState {
     /// Base at `base_position` with attitude `base_orientation`, joints at `q`, motors at θ = q,
     /// everything at rest.
-    pub fn at_rest(base_position: Vector3<f64>, base_orientation: UnitQuaternion<f64>, q: Vector7) -> Self {
+    pub fn at_rest(base_position: Vector3<f64>, base_orientation: UnitQuaternion<f64>, q: VectorJ) -> Self {
         let mut s = PlantState(StateVector::zeros());
         s.0.fixed_rows_mut::<3>(C).copy_from(&base_position);
         s.set_base_orientation(&base_orientation);
@@ -61,26 +61,26 @@ impl PlantState {
         let (w, i, j, k) = (r.w, r.i, r.j, r.k);
         self.0.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[w, i, j, k]);
     }
-    pub fn q(&self) -> Vector7 {
+    pub fn q(&self) -> VectorJ {
         self.0.fixed_rows::<NJ>(Q).into_owned()
     }
-    pub fn theta(&self) -> Vector7 {
+    pub fn theta(&self) -> VectorJ {
         self.0.fixed_rows::<NJ>(THETA).into_owned()
     }
     /// Generalized velocity ν = [v_com; ω_b; q̇].
-    pub fn nu(&self) -> Vector13 {
-        self.0.fixed_rows::<13>(NU).into_owned()
+    pub fn nu(&self) -> VectorV {
+        self.0.fixed_rows::<NV>(NU).into_owned()
     }
-    pub fn set_nu(&mut self, nu: &Vector13) {
-        self.0.fixed_rows_mut::<13>(NU).copy_from(nu);
+    pub fn set_nu(&mut self, nu: &VectorV) {
+        self.0.fixed_rows_mut::<NV>(NU).copy_from(nu);
     }
-    pub fn q_dot(&self) -> Vector7 {
+    pub fn q_dot(&self) -> VectorJ {
         self.0.fixed_rows::<NJ>(NU + 6).into_owned()
     }
-    pub fn theta_dot(&self) -> Vector7 {
+    pub fn theta_dot(&self) -> VectorJ {
         self.0.fixed_rows::<NJ>(THETA_DOT).into_owned()
     }
-    pub fn set_theta(&mut self, theta: &Vector7, theta_dot: &Vector7) {
+    pub fn set_theta(&mut self, theta: &VectorJ, theta_dot: &VectorJ) {
         self.0.fixed_rows_mut::<NJ>(THETA).copy_from(theta);
         self.0.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(theta_dot);
     }
@@ -168,7 +168,7 @@ impl FactoredInertia {
     /// ([`crate::dynamics::reduced::ReducedDynamics::h_star_factor`]).
     pub fn free_floating(
         reduced: &crate::dynamics::reduced::ReducedDynamics,
-        h_star: nalgebra::Cholesky<f64, nalgebra::U7>,
+        h_star: nalgebra::Cholesky<f64, nalgebra::Const<NJ>>,
     ) -> Self {
         FactoredInertia::FreeFloating { h_star: SpringModes::new(h_star), base: reduced.base_elimination() }
     }
@@ -193,7 +193,7 @@ impl FactoredInertia {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantInput {
     /// Motor torque τ_m (N·m); applied to the links directly when joints are rigid.
-    pub motor_torque: Vector7,
+    pub motor_torque: VectorJ,
     /// Base wrench F_b = [force; torque about the base COM] (inertial).
     pub base_wrench: Vector6<f64>,
     /// Flange wrench F_e = [force; torque about the flange origin] (inertial).
@@ -328,7 +328,7 @@ impl Plant {
 
     /// Friction torque τ_f at `state`: of the motor rate θ̇ (flexible joints) or of the joint
     /// rate q̇ (rigid), `docs/model.md` §7; exactly zero without friction.
-    pub fn friction_torque(&self, state: &PlantState) -> Vector7 {
+    pub fn friction_torque(&self, state: &PlantState) -> VectorJ {
         let rate = if self.config.flexible { state.theta_dot() } else { state.q_dot() };
         self.friction.torque(&rate)
     }
@@ -363,7 +363,7 @@ impl Plant {
 
     /// Link-side joint torque τ_J (flexible: spring and damper; rigid: `motor_torque`, which
     /// [`Plant::derivative`] passes net of friction).
-    pub fn joint_torque(&self, state: &PlantState, motor_torque: &Vector7) -> Vector7 {
+    pub fn joint_torque(&self, state: &PlantState, motor_torque: &VectorJ) -> VectorJ {
         if self.config.flexible {
             self.config.elasticity.joint_torque(&state.theta(), &state.q(), &state.theta_dot(), &state.q_dot())
         } else {
@@ -397,11 +397,11 @@ impl Plant {
             // H* and the base elimination do not depend on the flange Jacobian: the reduced
             // dynamics with a zero one.
             BaseMode::FreeFloating => {
-                let reduced = crate::dynamics::reduced::reduced_dynamics(&h, &crate::robot::Matrix6x13::zeros())?;
+                let reduced = crate::dynamics::reduced::reduced_dynamics(&h, &crate::robot::Matrix6xV::zeros())?;
                 FactoredInertia::free_floating(&reduced, reduced.h_star_factor()?)
             }
             BaseMode::Prescribed => {
-                let h_m: crate::robot::Matrix7 = crate::robot::block(&h, 6, 6);
+                let h_m: crate::robot::MatrixJ = crate::robot::block(&h, 6, 6);
                 FactoredInertia::Prescribed {
                     h_m: SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
                         context: "joint modes".into(),
@@ -422,10 +422,10 @@ impl Plant {
     /// g₄ = 6 (Q w₀ + P u₀)/h − 12 Q w₁/h². The first stage stays the derivative at the state (the
     /// one handed over as [`StepStart::derivative`], if any).
     fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [StageForcing; 4] {
-        let part = |at: usize| -> Vector7 { k1.fixed_rows::<NJ>(at).into_owned() };
+        let part = |at: usize| -> VectorJ { k1.fixed_rows::<NJ>(at).into_owned() };
         let theta_dot = part(THETA);
         // docs/model.md §7: the motors' friction slope at the start (exactly zero without friction).
-        let slope = if self.friction_active { self.friction.slope(&theta_dot) } else { Vector7::zeros() };
+        let slope = if self.friction_active { self.friction.slope(&theta_dot) } else { VectorJ::zeros() };
         let f = modes.fifth_order_forcing(
             &self.config.elasticity,
             &slope,
@@ -437,7 +437,7 @@ impl Plant {
         );
         let [w0, w1, w2] = f.rate;
         let g2 = w2 * (12.0 / h.powi(3));
-        let zero = Vector7::zeros();
+        let zero = VectorJ::zeros();
         [
             StageForcing { rate: zero, acceleration: zero },
             StageForcing { rate: g2, acceleration: zero },
@@ -532,7 +532,7 @@ impl Plant {
 
     /// The motor torque net of friction (`docs/model.md` §7: what drives the motor when flexible,
     /// the link when rigid; exactly τ_m without friction) and the joint torque on the link side.
-    fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (Vector7, Vector7) {
+    fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (VectorJ, VectorJ) {
         let motor_torque =
             if self.friction_active { input.motor_torque - self.friction_torque(state) } else { input.motor_torque };
         let tau_joint = self.joint_torque(state, &motor_torque);
@@ -592,14 +592,14 @@ impl Plant {
         let gravity = self.config.gravity;
         let nu_dot = match factored {
             FactoredInertia::FreeFloating { h_star, base } => {
-                let bias = rnea(&mut self.data, &nu, &Vector13::zeros(), &gravity, &input.flange_wrench);
-                let mut force = Vector13::zeros();
+                let bias = rnea(&mut self.data, &nu, &VectorV::zeros(), &gravity, &input.flange_wrench);
+                let mut force = VectorV::zeros();
                 force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
                 force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
                 base.solve(h_star, &(force - bias))
             }
             FactoredInertia::Prescribed { h_m } => {
-                let mut nu_dot = Vector13::zeros();
+                let mut nu_dot = VectorV::zeros();
                 nu_dot.fixed_rows_mut::<6>(0).copy_from(&input.base_acceleration);
                 let bias = rnea(&mut self.data, &nu, &nu_dot, &gravity, &input.flange_wrench);
                 let q_ddot = h_m.solve(&(tau_joint - bias.fixed_rows::<NJ>(6)));
@@ -616,9 +616,9 @@ impl Plant {
     fn assemble(
         &self,
         state: &PlantState,
-        nu_dot: &Vector13,
-        motor_torque: &Vector7,
-        tau_joint: &Vector7,
+        nu_dot: &VectorV,
+        motor_torque: &VectorJ,
+        tau_joint: &VectorJ,
         dx: &mut StateVector,
     ) {
         let nu = state.nu();
@@ -630,7 +630,7 @@ impl Plant {
         let dq = Quaternion::new(0.0, nu[3], nu[4], nu[5]) * qb * 0.5;
         dx.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[dq.w, dq.i, dq.j, dq.k]);
         dx.fixed_rows_mut::<NJ>(Q).copy_from(&nu.fixed_rows::<NJ>(6));
-        dx.fixed_rows_mut::<13>(NU).copy_from(nu_dot);
+        dx.fixed_rows_mut::<NV>(NU).copy_from(nu_dot);
         if self.config.flexible {
             dx.fixed_rows_mut::<NJ>(THETA).copy_from(&state.theta_dot());
             let theta_ddot = self.config.elasticity.motor_acceleration(motor_torque, tau_joint);
@@ -768,8 +768,8 @@ impl Plant {
 /// (the θ rows of the stage) and to the motor accelerations (the θ̇ rows).
 #[derive(Clone, Copy, Debug)]
 struct StageForcing {
-    rate: Vector7,
-    acceleration: Vector7,
+    rate: VectorJ,
+    acceleration: VectorJ,
 }
 
 /// The error of a joint-mode step without H factored at its start (not reached: the step factors

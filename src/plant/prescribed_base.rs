@@ -11,7 +11,7 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 use crate::dynamics::kinematics::{base_motion, forward_velocities};
 use crate::dynamics::rnea::base_bias;
 use crate::plant::{Plant, PlantInput, PlantState, StateVector};
-use crate::robot::{Data, Model, Vector13, NJ};
+use crate::robot::{Data, Model, VectorV, NJ};
 use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 
 /// Spatial force (about the inertial origin, inertial coordinates) that the base exerts on the
@@ -20,8 +20,8 @@ use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linea
 /// gravity as a fictitious upward acceleration). Requires forward kinematics; fills the twists.
 pub fn force_on_arm(
     data: &mut Data,
-    nu: &Vector13,
-    nu_dot: &Vector13,
+    nu: &VectorV,
+    nu_dot: &VectorV,
     gravity: &Vector3<f64>,
     flange_wrench: &Vector6<f64>,
 ) -> Vector6<f64> {

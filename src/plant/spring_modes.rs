@@ -11,30 +11,30 @@
 //! [`SpringModes::fifth_order_forcing`] gives the missing term z⁵/120 as a forcing of the motors,
 //! which [`crate::plant::Integrator::Rk4JointModes`] adds to RK4's stages.
 
-use nalgebra::{Cholesky, U7};
+use nalgebra::{Cholesky, Const};
 
 use crate::plant::flexible_joint::JointElasticity;
-use crate::robot::{Matrix7, Vector7};
+use crate::robot::{MatrixJ, VectorJ, NJ};
 
 /// The factored link inertia M = L Lᵀ that the joint springs drive.
 #[derive(Clone, Copy, Debug)]
 pub struct SpringModes {
     /// The lower Cholesky factor L.
-    factor: Matrix7,
+    factor: MatrixJ,
     /// 1 / L_ii: the substitutions multiply (a division's latency, ×14 per solve, would set the
     /// pace of the forcing's three dependent solves).
-    inverse_diagonal: Vector7,
+    inverse_diagonal: VectorJ,
 }
 
 impl crate::dynamics::JointInertiaSolve for SpringModes {
     #[inline]
-    fn solve(&self, tau: &Vector7) -> Vector7 {
+    fn solve(&self, tau: &VectorJ) -> VectorJ {
         SpringModes::solve(self, tau)
     }
 }
 
 /// Rows (q, θ, q̇, θ̇) of a vector of the subsystem.
-type Rows = (Vector7, Vector7, Vector7, Vector7);
+type Rows = (VectorJ, VectorJ, VectorJ, VectorJ);
 
 /// A forcing of the motors that stands for the state increment Q w₀ + P u₀ + A Q w₁ + A² Q w₂,
 /// with Q w = (0, w, 0, 0) in the motor-angle rows and P u = (0, 0, 0, u) in the motor-rate rows
@@ -42,35 +42,35 @@ type Rows = (Vector7, Vector7, Vector7, Vector7);
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MotorForcing {
     /// w₀ (rad), w₁ (rad·s), w₂ (rad·s²): A has units of 1/s.
-    pub rate: [Vector7; 3],
+    pub rate: [VectorJ; 3],
     /// u₀ (rad/s).
-    pub acceleration: Vector7,
+    pub acceleration: VectorJ,
 }
 
 impl SpringModes {
     /// `link_inertia`: the Cholesky factor of H* = H_m − H_bmᵀ H_b⁻¹ H_bm (free-floating base: the
     /// base reacts at fixed momentum) or of H_m (prescribed base).
-    pub fn new(link_inertia: Cholesky<f64, U7>) -> Self {
+    pub fn new(link_inertia: Cholesky<f64, Const<NJ>>) -> Self {
         let factor = link_inertia.unpack();
         Self { inverse_diagonal: factor.diagonal().map(|d| 1.0 / d), factor }
     }
 
     /// M⁻¹ τ by forward and backward substitution with L.
     #[inline]
-    pub fn solve(&self, tau: &Vector7) -> Vector7 {
+    pub fn solve(&self, tau: &VectorJ) -> VectorJ {
         let (l, r) = (&self.factor, &self.inverse_diagonal);
-        let mut y = Vector7::zeros();
-        for i in 0..7 {
+        let mut y = VectorJ::zeros();
+        for i in 0..NJ {
             let mut sum = tau[i];
             for j in 0..i {
                 sum -= l[(i, j)] * y[j];
             }
             y[i] = sum * r[i];
         }
-        let mut x = Vector7::zeros();
-        for i in (0..7).rev() {
+        let mut x = VectorJ::zeros();
+        for i in (0..NJ).rev() {
             let mut sum = y[i];
-            for j in i + 1..7 {
+            for j in i + 1..NJ {
                 sum -= l[(j, i)] * x[j];
             }
             x[i] = sum * r[i];
@@ -96,12 +96,12 @@ impl SpringModes {
     pub fn fifth_order_forcing(
         &self,
         elasticity: &JointElasticity,
-        friction_slope: &Vector7,
+        friction_slope: &VectorJ,
         h: f64,
-        q_dot: &Vector7,
-        theta_dot: &Vector7,
-        q_ddot: &Vector7,
-        theta_ddot: &Vector7,
+        q_dot: &VectorJ,
+        theta_dot: &VectorJ,
+        q_ddot: &VectorJ,
+        theta_ddot: &VectorJ,
     ) -> MotorForcing {
         let JointElasticity { stiffness: k, damping: d, motor_inertia: b } = elasticity;
         let torque = |y: &Rows| k.component_mul(&(y.1 - y.0)) + d.component_mul(&(y.3 - y.2));
@@ -134,24 +134,24 @@ mod tests {
     /// without a friction slope.
     #[test]
     fn forcing_is_the_fifth_order_term() {
-        let x = Matrix7::from_fn(|i, j| ((i * 7 + j) as f64 * 0.37).sin());
-        let m = x * x.transpose() + Matrix7::identity() * 0.5;
+        let x = MatrixJ::from_fn(|i, j| ((i * 7 + j) as f64 * 0.37).sin());
+        let m = x * x.transpose() + MatrixJ::identity() * 0.5;
         let el = JointElasticity {
-            stiffness: Vector7::from_fn(|i, _| 1.0e4 + 2.0e3 * i as f64),
-            damping: Vector7::from_fn(|i, _| 8.0 + 3.0 * i as f64),
-            motor_inertia: Vector7::from_fn(|i, _| 0.1 + 0.02 * i as f64),
+            stiffness: VectorJ::from_fn(|i, _| 1.0e4 + 2.0e3 * i as f64),
+            damping: VectorJ::from_fn(|i, _| 8.0 + 3.0 * i as f64),
+            motor_inertia: VectorJ::from_fn(|i, _| 0.1 + 0.02 * i as f64),
         };
         let modes = SpringModes::new(m.cholesky().unwrap());
         let n = m.try_inverse().unwrap();
-        let diag = |v: &Vector7| Matrix7::from_diagonal(v);
+        let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
         let (k, d, b) = (diag(&el.stiffness), diag(&el.damping), diag(&el.motor_inertia.map(|v| 1.0 / v)));
-        for slope in [Vector7::zeros(), Vector7::from_fn(|i, _| 50.0 * (i as f64 + 1.0))] {
+        for slope in [VectorJ::zeros(), VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0))] {
             let f = diag(&slope);
             // Rows and columns (q, θ, q̇, θ̇).
             let mut a = DMatrix::<f64>::zeros(28, 28);
-            let mut put = |r: usize, c: usize, blk: &Matrix7| a.view_mut((7 * r, 7 * c), (7, 7)).copy_from(blk);
-            put(0, 2, &Matrix7::identity());
-            put(1, 3, &Matrix7::identity());
+            let mut put = |r: usize, c: usize, blk: &MatrixJ| a.view_mut((7 * r, 7 * c), (7, 7)).copy_from(blk);
+            put(0, 2, &MatrixJ::identity());
+            put(1, 3, &MatrixJ::identity());
             put(2, 0, &(-n * k));
             put(2, 1, &(n * k));
             put(2, 2, &(-n * d));
@@ -164,10 +164,10 @@ mod tests {
             let k1 = &a * &state;
             let h: f64 = 1e-3;
             let expected = &a * &a * &a * &a * &k1 * (h.powi(5) / 120.0);
-            let part = |v: &DVector<f64>, r: usize| Vector7::from_fn(|i, _| v[7 * r + i]);
+            let part = |v: &DVector<f64>, r: usize| VectorJ::from_fn(|i, _| v[7 * r + i]);
             let forcing =
                 modes.fifth_order_forcing(&el, &slope, h, &part(&k1, 0), &part(&k1, 1), &part(&k1, 2), &part(&k1, 3));
-            let rows = |r: usize, w: &Vector7| {
+            let rows = |r: usize, w: &VectorJ| {
                 DVector::from_fn(28, |i, _| if (7 * r..7 * r + 7).contains(&i) { w[i - 7 * r] } else { 0.0 })
             };
             let [w0, w1, w2] = forcing.rate;
@@ -177,8 +177,8 @@ mod tests {
             // 5e-16 and 7e-16).
             assert!(err < 1e-14, "friction slope {slope:?}: relative difference {err:e}");
             assert!(expected.amax() > 0.0);
-            if slope == Vector7::zeros() {
-                assert_eq!((w0, forcing.acceleration), (Vector7::zeros(), Vector7::zeros()));
+            if slope == VectorJ::zeros() {
+                assert_eq!((w0, forcing.acceleration), (VectorJ::zeros(), VectorJ::zeros()));
             }
         }
     }

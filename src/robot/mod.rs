@@ -3,29 +3,30 @@
 //! As in Pinocchio, [`Model`] is the fixed description and [`Data`] the preallocated workspace
 //! that the algorithms fill.
 
+pub mod arm;
 mod data;
 mod model;
 pub mod urdf;
 
 pub use data::Data;
-#[cfg(test)]
-pub(crate) use model::DEFAULT_URDF;
 pub use model::{Body, Joint, JointKind, Model, Turn, NJ, NV};
 
 use nalgebra::{SMatrix, SVector};
 
-/// Joint-space vector of the shipped arm (7).
-pub type Vector7 = SVector<f64, NJ>;
-/// Generalized velocity / force vector (13 = 6 base + 7 joints).
-pub type Vector13 = SVector<f64, NV>;
-/// Joint-space matrix (7×7).
-pub type Matrix7 = SMatrix<f64, NJ, NJ>;
-/// Full mass matrix (13×13).
-pub type Matrix13 = SMatrix<f64, NV, NV>;
-/// Flange Jacobian w.r.t. the joints (6×7).
-pub type Matrix6x7 = SMatrix<f64, 6, NJ>;
-/// Flange Jacobian w.r.t. all generalized velocities (6×13).
-pub type Matrix6x13 = SMatrix<f64, 6, NV>;
+// Sizes of the arm this build is for ([`arm`]): NJ joints (7 for the shipped arm), NV = 6 + NJ
+// generalized velocities.
+/// Joint-space vector.
+pub type VectorJ = SVector<f64, NJ>;
+/// Generalized velocity / force vector (6 base, then the joints).
+pub type VectorV = SVector<f64, NV>;
+/// Joint-space matrix.
+pub type MatrixJ = SMatrix<f64, NJ, NJ>;
+/// Full mass matrix.
+pub type MatrixV = SMatrix<f64, NV, NV>;
+/// Flange Jacobian w.r.t. the joints (6×NJ).
+pub type Matrix6xJ = SMatrix<f64, 6, NJ>;
+/// Flange Jacobian w.r.t. all generalized velocities (6×NV).
+pub type Matrix6xV = SMatrix<f64, 6, NV>;
 
 /// The `R`×`C` block of `m` at row `r0`, column `c0`, copied element by element (nalgebra's
 /// `fixed_view(..).into_owned()` copies through iterators, several times slower in the loop).

@@ -2,10 +2,10 @@ use nalgebra::{Matrix3, Unit, Vector3};
 
 use crate::error::Result;
 
-/// Number of joints of the shipped arm. The dynamics take any N ([`Model`]); the plant, the
-/// controllers and the FMI interface are sized for this one.
-pub const NJ: usize = 7;
-/// Number of generalized velocities of the shipped arm: 6 of the floating base, then the joints.
+pub use super::arm::NJ;
+
+/// Number of generalized velocities of the arm this build is for: 6 of the floating base, then
+/// the joints.
 pub const NV: usize = 6 + NJ;
 
 /// Rigid-body inertial parameters in the body's own frame. The rotational inertia is read through
@@ -70,6 +70,11 @@ pub struct Joint {
     /// given).
     pub effort: f64,
     pub velocity: f64,
+    /// The URDF's `<dynamics damping friction>` (N·m·s/rad and N·m, or N·s/m and N; 0 = not
+    /// given): the defaults of the FMU's joint friction (`fmu-build`), never applied by the
+    /// dynamics themselves.
+    pub damping: f64,
+    pub friction: f64,
     /// Derived from `origin_rotation` and `axis` by [`Joint::new`].
     origin_is_identity: bool,
     turn: Turn,
@@ -114,6 +119,8 @@ impl Joint {
             upper,
             effort,
             velocity,
+            damping: 0.0,
+            friction: 0.0,
             turn,
         }
     }
@@ -202,12 +209,22 @@ impl<const N: usize> Model<N> {
 }
 
 impl Model {
-    /// The default model of docs/model.md §1, embedded at compile time from `resources/servicer.urdf`.
+    /// The model of the arm this build is for ([`super::arm::ARM`]; the shipped one is
+    /// docs/model.md §1), from the URDF embedded at compile time.
     pub fn servicer() -> Self {
-        // The file is part of the crate and covered by tests: it always loads.
-        Self::from_urdf_str(DEFAULT_URDF, "resources/servicer.urdf").expect("the shipped servicer.urdf loads")
+        let arm = &super::arm::ARM;
+        // The file was checked when the build was made (fmu-build, or the tests for the shipped
+        // arm): it always loads.
+        Self::from_arm_urdf(arm.urdf, arm.urdf_file).expect("the arm's URDF was checked when this build was made")
+    }
+
+    /// Loads URDF text as this build reads its arm: the chain to the build's end-effector link
+    /// if it names one ([`super::urdf::Chain::to_end_effector`]), else the default flange rule.
+    pub fn from_arm_urdf(text: &str, file: &str) -> Result<Self> {
+        let chain = match super::arm::ARM.end_effector {
+            "" => super::urdf::Chain::from_urdf_str(text, file)?,
+            link => super::urdf::Chain::to_end_effector(text, file, link)?,
+        };
+        chain.into_model(file)
     }
 }
-
-/// The shipped default URDF text.
-pub const DEFAULT_URDF: &str = include_str!("../../resources/servicer.urdf");

@@ -8,7 +8,7 @@ use crate::control::unit_quaternion_from_wxyz;
 use crate::dynamics::kinematics::{flange_pose, forward_kinematics};
 use crate::dynamics::motion::Motion;
 use crate::error::{Error, Result};
-use crate::robot::{Data, Model, Vector7};
+use crate::robot::{Data, Model, VectorJ};
 
 /// Inputs of the closed loop, held between calls to [`super::Servicer::advance`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,7 +16,7 @@ pub struct ServicerInputs {
     /// `target.*`: the target with `trajectory = 0`.
     pub target: MotionInputs,
     /// `tauCommand` (N·m), used by controller 0.
-    pub tau_command: Vector7,
+    pub tau_command: VectorJ,
     /// `Fe` = [force; torque about the flange origin] applied to the flange (inertial).
     pub fe: Vector6<f64>,
     /// `baseMotion.*`: the base motion with a prescribed base (`baseMode = 1`, `docs/model.md` §8).
@@ -199,7 +199,7 @@ impl ServicerInputs {
     pub fn at_rest(position: Vector3<f64>, orientation: UnitQuaternion<f64>) -> Self {
         ServicerInputs {
             target: MotionInputs::from_motion(&Motion::at_rest(position, orientation)),
-            tau_command: Vector7::zeros(),
+            tau_command: VectorJ::zeros(),
             fe: Vector6::zeros(),
             base_motion: MotionInputs::default(),
         }
@@ -207,7 +207,7 @@ impl ServicerInputs {
 }
 
 /// Initial flange pose of `model` at joint angles `q0` with the base at the origin (identity).
-pub fn initial_flange_pose(model: &Model, q0: &Vector7) -> (Vector3<f64>, UnitQuaternion<f64>) {
+pub fn initial_flange_pose(model: &Model, q0: &VectorJ) -> (Vector3<f64>, UnitQuaternion<f64>) {
     let mut data: Data = Data::default();
     forward_kinematics(model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), q0);
     let pose = flange_pose(&data);

@@ -53,7 +53,7 @@ use crate::dynamics::reduced::reduced_dynamics;
 use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
 use crate::plant::{BaseMode, Derivative, FactoredInertia, FirstStage, Plant, PlantInput, PlantState, StepStart};
-use crate::robot::{Matrix6x7, Model, Vector13, Vector7};
+use crate::robot::{Matrix6xJ, Model, VectorJ, VectorV, NJ};
 pub use crate::sampling::MAX_STEPS_PER_CALL;
 use crate::sampling::{self, Clock, SampledSystem};
 
@@ -61,7 +61,7 @@ use crate::sampling::{self, Clock, SampledSystem};
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ControlSample {
     /// Motor torque τ_m.
-    torque: Vector7,
+    torque: VectorJ,
     /// The target it tracked.
     target: Motion,
     /// The base acceleration ν̇_b sampled with a prescribed base (zero when free floating),
@@ -75,7 +75,7 @@ struct ControlSample {
 struct Provisional {
     index: u64,
     sample: ControlSample,
-    j_star: Option<Matrix6x7>,
+    j_star: Option<Matrix6xJ>,
 }
 
 /// What was computed at grid point `index` for the plant step that starts there, handed to the
@@ -154,16 +154,16 @@ fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
 
 /// g(q): the joint torques that hold the arm still against `gravity` with its base held, at the
 /// base attitude of `s` (joint rows of RNEA at zero velocity and acceleration, `docs/model.md` §8).
-fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> Vector7 {
+fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> VectorJ {
     plant.forward_kinematics(s);
     arm_gravity_at_kinematics(plant, gravity)
 }
 
 /// [`arm_gravity_torque`] at the configuration whose forward kinematics the plant's workspace
 /// holds (the RNEA sets its own, zero, velocities).
-fn arm_gravity_at_kinematics(plant: &mut Plant, gravity: &Vector3<f64>) -> Vector7 {
-    let g = rnea(&mut plant.data, &Vector13::zeros(), &Vector13::zeros(), gravity, &Vector6::zeros());
-    g.fixed_rows::<7>(6).into_owned()
+fn arm_gravity_at_kinematics(plant: &mut Plant, gravity: &Vector3<f64>) -> VectorJ {
+    let g = rnea(&mut plant.data, &VectorV::zeros(), &VectorV::zeros(), gravity, &Vector6::zeros());
+    g.fixed_rows::<NJ>(6).into_owned()
 }
 
 /// The closed-loop servicer.
@@ -215,14 +215,14 @@ impl Servicer {
             // its weight, K(θ₀ − q₀) = g(q₀) (the first sample redoes this for the sampled attitude).
             (BaseMode::Prescribed, true) => {
                 let load = arm_gravity_torque(&mut plant, &grid, &params.gravity);
-                grid.set_theta(&(params.q0 + load.component_div(&params.elasticity.stiffness)), &Vector7::zeros());
+                grid.set_theta(&(params.q0 + load.component_div(&params.elasticity.stiffness)), &VectorJ::zeros());
             }
             (BaseMode::Prescribed, false) | (BaseMode::FreeFloating, _) => {}
         }
         let state = LoopState {
             grid,
             clock: Clock::new(params.effective_integration_step(), params.substeps()?, "integration step"),
-            held: ControlSample { torque: Vector7::zeros(), target, base_acceleration: Vector6::zeros() },
+            held: ControlSample { torque: VectorJ::zeros(), target, base_acceleration: Vector6::zeros() },
             held_fe: Vector6::zeros(),
             warned_singular: false,
         };
@@ -402,7 +402,7 @@ impl Servicer {
     /// The sample pending at the current grid point with the current inputs, computed once and
     /// kept until the inputs or gains change (used by the outputs), with J* of the state if the
     /// law computed it.
-    fn provisional_sample(&mut self) -> Result<(ControlSample, Option<Matrix6x7>)> {
+    fn provisional_sample(&mut self) -> Result<(ControlSample, Option<Matrix6xJ>)> {
         let index = self.state.clock.grid_index();
         match self.provisional {
             Some(p) if p.index == index => Ok((p.sample, p.j_star)),
@@ -463,7 +463,7 @@ impl Servicer {
     }
 
     /// g(q) at the base attitude of `s` (see [`arm_gravity_torque`]).
-    fn arm_gravity(&mut self, s: &PlantState) -> Vector7 {
+    fn arm_gravity(&mut self, s: &PlantState) -> VectorJ {
         arm_gravity_torque(&mut self.plant, s, &self.params.gravity)
     }
 
@@ -477,7 +477,7 @@ impl Servicer {
 
     /// The controller at the current grid point (a control instant) with the current inputs, and
     /// J* of the state when the law needed it.
-    fn control_sample(&mut self) -> Result<(ControlSample, Option<Matrix6x7>)> {
+    fn control_sample(&mut self) -> Result<(ControlSample, Option<Matrix6xJ>)> {
         let t_k = self.grid_time();
         let target = self.target_at(t_k)?;
         let grid = self.state.grid;
@@ -510,7 +510,7 @@ impl Servicer {
     /// A Cartesian law's torque `tau` with, on a prescribed base, g(q) for the arm on the current
     /// base attitude (RNEA) scaled by gravityCompensation (`docs/model.md` §8). Called right after
     /// [`Servicer::with_control_context`], whose forward kinematics of the sampled state it uses.
-    fn with_gravity_compensation(&mut self, tau: Vector7) -> Vector7 {
+    fn with_gravity_compensation(&mut self, tau: VectorJ) -> VectorJ {
         match self.params.base {
             BaseMode::FreeFloating => tau,
             BaseMode::Prescribed => {
@@ -535,8 +535,8 @@ impl Servicer {
         s: &PlantState,
         target: &Motion,
         feedforward: bool,
-        law: impl FnOnce(&ControlContext<'_>) -> Vector7,
-    ) -> Result<(Vector7, Matrix6x7)> {
+        law: impl FnOnce(&ControlContext<'_>) -> VectorJ,
+    ) -> Result<(VectorJ, Matrix6xJ)> {
         let s = *s;
         let nu = s.nu();
         let g = match self.params.base {
@@ -570,18 +570,18 @@ impl Servicer {
         let twist_error = twist_error(&flange_twist(&plant.data), &target.twist());
         let gravity_torque = match self.params.base {
             // g* (eq. 8, §5), which the JT law adds (zero for a uniform field).
-            BaseMode::FreeFloating if g == Vector3::zeros() => Vector7::zeros(),
+            BaseMode::FreeFloating if g == Vector3::zeros() => VectorJ::zeros(),
             BaseMode::FreeFloating => {
                 reduced.reduced_force(&rnea(
                     &mut plant.data,
-                    &Vector13::zeros(),
-                    &Vector13::zeros(),
+                    &VectorV::zeros(),
+                    &VectorV::zeros(),
                     &g,
                     &Vector6::zeros(),
                 )) * self.params.gravity_compensation
             }
             // The model is the orbit: g(q) is added by the loop (`control_sample`).
-            BaseMode::Prescribed => Vector7::zeros(),
+            BaseMode::Prescribed => VectorJ::zeros(),
         };
         let (drift, wrench) = if feedforward {
             let mu = drift_acceleration(&mut plant.data, &nu, &g)?;

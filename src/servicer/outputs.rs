@@ -12,18 +12,18 @@ use crate::dynamics::reduced::reduced_dynamics;
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::plant_mount_wrench;
 use crate::plant::{BaseMode, Derivative, PlantInput, PlantState, StepStart};
-use crate::robot::{Matrix6x7, Vector7, NJ};
+use crate::robot::{Matrix6xJ, VectorJ, NJ};
 
 /// Outputs at the current time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outputs {
     /// Commanded motor torque τ_m (held; at a pending control instant, the sample the current
     /// inputs give).
-    pub tau: Vector7,
+    pub tau: VectorJ,
     /// Measured joint torque: spring torque K(θ − q) when flexible, τ_m when rigid.
-    pub tau_joint: Vector7,
-    pub q: Vector7,
-    pub qd: Vector7,
+    pub tau_joint: VectorJ,
+    pub q: VectorJ,
+    pub qd: VectorJ,
     pub base_position: Vector3<f64>,
     pub base_orientation: UnitQuaternion<f64>,
     pub base_velocity: Vector3<f64>,
@@ -43,7 +43,7 @@ pub struct Outputs {
     /// `singularity.sigmaMin`, is computed when asked for ([`Outputs::sigma_min`]: a 6×6
     /// symmetric eigenproblem, as much work as a sixth of a control period, that an importer
     /// not reading it does not pay).
-    pub j_star: Matrix6x7,
+    pub j_star: Matrix6xJ,
     /// Wrench the arm exerts on its base at the arm mount, [force; torque about the mount
     /// origin] in the arm-mount frame (`docs/model.md` §8).
     pub base_wrench: nalgebra::Vector6<f64>,

@@ -13,7 +13,7 @@ use crate::error::{Error, Result};
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
 use crate::plant::{BaseMode, Integrator, PlantConfig};
-use crate::robot::Vector7;
+use crate::robot::{VectorJ, NJ};
 
 /// Which torque reaches the motors (`controller` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -66,7 +66,7 @@ pub struct ServicerParameters {
     pub null_space_damping: f64,
     pub elasticity: JointElasticity,
     /// Initial joint angles (rad).
-    pub q0: Vector7,
+    pub q0: VectorJ,
     /// Uniform gravity (m/s², inertial).
     pub gravity: Vector3<f64>,
     /// The plant's integration method.
@@ -98,31 +98,42 @@ pub const FRICTION_STEP_FRACTION: f64 = 0.25;
 pub const MAX_SUBSTEPS: u64 = 1000;
 
 impl Default for ServicerParameters {
-    /// The paper's controller and gains (§4, its tables) on the shipped arm; joint stiffness,
-    /// damping and motor inertia are assumed values (the paper gives none, `docs/model.md` §1).
+    /// The paper's controller on the arm this build is for, with the arm's defaults
+    /// ([`crate::robot::arm::ARM`]: for the shipped arm the paper's gains, §4 and its tables,
+    /// and assumed joint stiffness, damping and motor inertia, `docs/model.md` §1).
     fn default() -> Self {
+        let arm = &crate::robot::arm::ARM;
+        let joints = |a: &[f64; crate::robot::NJ]| VectorJ::from_column_slice(a);
+        let six = |a: &[f64; 6]| Vector6::from_column_slice(a);
         ServicerParameters {
-            controller: ControllerKind::JacobianTranspose,
+            // An arm of fewer than 6 joints cannot hold the 6-dof task of the Cartesian laws.
+            controller: if NJ < 6 { ControllerKind::External } else { ControllerKind::JacobianTranspose },
             flexible_joints: true,
             trajectory: TrajectoryMode::BuiltIn,
             control_period: 1e-3,
-            jt: JacobianTransposeGains {
-                kp: Vector6::new(1000.0, 1000.0, 1000.0, 200.0, 200.0, 200.0),
-                kd: Vector6::new(25.0, 25.0, 25.0, 4.0, 4.0, 4.0),
-            },
-            id: InverseDynamicsGains { kp: Vector6::repeat(40.0), kd: Vector6::repeat(13.0), m: Vector6::repeat(1.0) },
-            null_space_damping: 1.0,
+            jt: JacobianTransposeGains { kp: six(&arm.jt_kp), kd: six(&arm.jt_kd) },
+            id: InverseDynamicsGains { kp: six(&arm.id_kp), kd: six(&arm.id_kd), m: six(&arm.id_m) },
+            null_space_damping: arm.null_space_damping,
             elasticity: JointElasticity {
-                stiffness: Vector7::from_column_slice(&[15000.0, 15000.0, 10000.0, 10000.0, 5000.0, 5000.0, 5000.0]),
-                damping: Vector7::from_column_slice(&[15.0, 15.0, 10.0, 10.0, 5.0, 5.0, 5.0]),
-                motor_inertia: Vector7::from_column_slice(&[0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.1]),
+                stiffness: joints(&arm.stiffness),
+                damping: joints(&arm.damping),
+                motor_inertia: joints(&arm.motor_inertia),
             },
-            q0: Vector7::from_column_slice(&[0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]),
+            q0: joints(&arm.q0),
             gravity: Vector3::zeros(),
             integrator: IntegratorChoice::Automatic,
             integration_step: 0.0,
-            maneuver: ManeuverParameters::default(),
-            friction: JointFriction::default(),
+            maneuver: ManeuverParameters {
+                start: arm.maneuver_start,
+                duration: arm.maneuver_duration,
+                displacement: Vector3::from_column_slice(&arm.maneuver_displacement),
+                rotation: arm.maneuver_rotation,
+            },
+            friction: JointFriction {
+                coulomb: joints(&arm.coulomb),
+                viscous: joints(&arm.viscous),
+                ..JointFriction::none()
+            },
             base: BaseMode::FreeFloating,
             gravity_compensation: 1.0,
         }
@@ -241,6 +252,16 @@ impl ServicerParameters {
             }
             Ok(())
         };
+        if NJ < 6 && self.controller != ControllerKind::External {
+            return Err(Error::invalid(
+                "controller",
+                self.controller as i32,
+                format!(
+                    "the Cartesian laws (1, 2) need the 6-dof task of the flange and this arm has {NJ} joints: \
+                     use 0 (external torques)"
+                ),
+            ));
+        }
         at_least("control period", &[self.control_period], 0.0, true)?;
         at_least("Jacobian-transpose stiffness", self.jt.kp.as_slice(), 0.0, false)?;
         at_least("Jacobian-transpose damping", self.jt.kd.as_slice(), 0.0, false)?;

@@ -10,7 +10,7 @@ use crate::codec::{checksum, StateReader, StateWriter};
 use crate::dynamics::motion::{read_motion, write_motion};
 use crate::error::{Error, Result};
 use crate::plant::{PlantState, StateVector};
-use crate::robot::{Body, Model, Vector7};
+use crate::robot::{Body, Model, VectorJ};
 use crate::sampling::{Clock, ClockState};
 
 fn bad(reason: impl Into<String>) -> Error {
@@ -67,7 +67,7 @@ impl Servicer {
         r.f64s_into(grid.0.as_mut_slice()).map_err(bad)?;
         let grid_index = r.u64().map_err(bad)?;
         let time = r.f64().map_err(bad)?;
-        let mut torque = Vector7::zeros();
+        let mut torque = VectorJ::zeros();
         r.f64s_into(torque.as_mut_slice()).map_err(bad)?;
         let target = read_motion(r)?;
         let mut base_acceleration = Vector6::zeros();

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
-use free_floating_servicer::robot::{Data, Model, Vector13, Vector7};
+use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use free_floating_servicer::servicer::{Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
@@ -26,15 +26,15 @@ pub fn random_rotation(rng: &mut ChaCha8Rng) -> UnitQuaternion<f64> {
 pub struct RandomState {
     pub base_position: Vector3<f64>,
     pub base_orientation: UnitQuaternion<f64>,
-    pub q: Vector7,
-    pub nu: Vector13,
+    pub q: VectorJ,
+    pub nu: VectorV,
 }
 
 pub fn random_state(rng: &mut ChaCha8Rng) -> RandomState {
     let base_position = uniform::<3>(rng, 1.0);
     let base_orientation = random_rotation(rng);
     let q = uniform::<7>(rng, 2.0);
-    let mut nu = Vector13::zeros();
+    let mut nu = VectorV::zeros();
     nu.fixed_rows_mut::<6>(0).copy_from(&uniform::<6>(rng, 0.5));
     nu.fixed_rows_mut::<7>(6).copy_from(&uniform::<7>(rng, 1.5));
     RandomState { base_position, base_orientation, q, nu }

@@ -4,6 +4,7 @@
 
 use crate::fmu::variables::Var;
 use crate::robot::Model;
+use crate::robot::NJ;
 use crate::servicer::{initial_flange_pose, Input, ServicerInputs, ServicerParameters};
 
 type I = ServicerInputs;
@@ -74,7 +75,7 @@ pub fn input_table() -> Vec<Var<ServicerInputs>> {
         Var::real(name(Input::MotorTorqueCommand), |m: &I, i| m.tau_command[i])
             .set_real(|m, i, v| m.tau_command[i] = v)
             .input()
-            .array(7)
+            .array(NJ)
             .unit("N.m")
             .describe("Motor torque command (controller = 0), sampled every controlPeriod"),
         Var::real(name(Input::FlangeWrench), |m: &I, i| m.fe[i])

@@ -15,6 +15,7 @@ use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
+use crate::robot::arm::ARM;
 use crate::robot::{JointKind, Model};
 use crate::servicer::{Output, Outputs, Servicer, ServicerInputs, ServicerParameters};
 
@@ -27,8 +28,8 @@ use inputs::INPUTS;
 pub use parameters::parameter_table;
 use parameters::PARAMETER_NAMES;
 
-/// The default URDF's file name in `resources/`.
-pub const DEFAULT_URDF: &str = "servicer.urdf";
+/// The default URDF's file name in `resources/`: the arm this build is for.
+pub const DEFAULT_URDF: &str = ARM.urdf_file;
 
 /// The FMU model: parameters as the importer set them, and the closed loop (with its inputs).
 pub struct ServicerFmu {
@@ -238,9 +239,10 @@ fn table() -> VariableTable<ServicerFmu> {
     );
     vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
     let info = ModelInfo {
-        name: "FreeFloatingServicer",
-        description: "Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)",
+        name: ARM.model_name,
+        description: ARM.description,
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 12.0, step_size: 1e-3 },
+        embedded: ARM.urdf,
     };
     VariableTable::new(info, vars).expect("the FreeFloatingServicer table is valid (tested)")
 }
@@ -285,7 +287,7 @@ pub(crate) fn load_robot(
 ) -> Result<Model, ModelError> {
     let path = match resource_dir {
         None if urdf == DEFAULT_URDF => {
-            log.event("no fmuResourceLocation given: using the built-in copy of servicer.urdf");
+            log.event(&format!("no fmuResourceLocation given: using the built-in copy of {DEFAULT_URDF}"));
             return Ok(builtin.clone());
         }
         // Which names may be opened: the one rule of crate::robot::urdf (README "URDF files").
@@ -296,14 +298,24 @@ pub(crate) fn load_robot(
             return Ok(m.clone());
         }
     }
-    let model = Model::from_urdf_file(&path).map_err(err)?;
-    // The variable table declares q in rad and τ in N·m for every joint.
-    if let Some(j) = model.joints.iter().find(|j| j.kind == JointKind::Prismatic) {
-        return Err(err(Error::urdf(
-            &crate::robot::urdf::shown_path(&path.to_string_lossy()),
-            format!("joint '{}'", crate::robot::urdf::shown(&j.name)),
-            "is prismatic: this FMU declares every joint revolute (q in rad, τ in N·m); an arm with prismatic joints needs an FMU made for it",
-        )));
+    let label = crate::robot::urdf::shown_path(&path.to_string_lossy());
+    let text = crate::robot::urdf::read_urdf_file(&path, &label).map_err(err)?;
+    let model = Model::from_arm_urdf(&text, &label).map_err(err)?;
+    // The variable table declares each joint's units (rad and N·m, or m and N) for its kind.
+    for (i, j) in model.joints.iter().enumerate() {
+        let prismatic = j.kind == JointKind::Prismatic;
+        if prismatic != ARM.prismatic[i] {
+            let (is, built) = if prismatic { ("prismatic", "revolute") } else { ("revolute", "prismatic") };
+            return Err(err(Error::urdf(
+                &label,
+                format!("joint '{}'", crate::robot::urdf::shown(&j.name)),
+                format!(
+                    "is {is}: this FMU is built for an arm whose joint {} is {built} (its variables carry that \
+                     joint's units); an arm with other joint kinds needs an FMU built for it (fmu-build --urdf)",
+                    i + 1
+                ),
+            )));
+        }
     }
     let is_shipped = model.joints == builtin.joints
         && model.links == builtin.links
@@ -551,12 +563,8 @@ mod tests {
     fn a_prismatic_joint_is_refused_by_this_fmu() {
         let dir = std::env::temp_dir().join(format!("ffs-prismatic-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        let text = crate::robot::DEFAULT_URDF.replacen(
-            "name=\"joint3\" type=\"revolute\"",
-            "name=\"joint3\" type=\"prismatic\"",
-            1,
-        );
-        assert_ne!(text, crate::robot::DEFAULT_URDF);
+        let text = ARM.urdf.replacen("name=\"joint3\" type=\"revolute\"", "name=\"joint3\" type=\"prismatic\"", 1);
+        assert_ne!(text, ARM.urdf);
         std::fs::write(dir.join("rail.urdf"), &text).unwrap();
         assert!(Model::<7>::from_urdf_str(&text, "rail.urdf").is_ok());
         let e =

@@ -5,14 +5,16 @@
 
 use crate::fmu::variables::Var;
 use crate::plant::BaseMode;
+use crate::robot::NJ;
 use crate::servicer::{ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode};
 
 type P = ServicerParameters;
 
 /// The parameters as the physics names them ([`ServicerParameters::validate`], the joints', the
 /// friction's and the manoeuvre's checks), each with its variable.
-pub(super) const PARAMETER_NAMES: [(&str, &str); 20] = [
+pub(super) const PARAMETER_NAMES: [(&str, &str); 21] = [
     ("control period", "controlPeriod"),
+    ("controller", "controller"),
     ("Jacobian-transpose stiffness", "jt.Kp"),
     ("Jacobian-transpose damping", "jt.Kd"),
     ("inverse-dynamics stiffness", "id.Kp"),
@@ -155,28 +157,28 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
         Var::real("joint.stiffness", |p: &P, i| p.elasticity.stiffness[i])
             .set_real(|p, i, v| p.elasticity.stiffness[i] = v)
             .fixed()
-            .array(7)
+            .array(NJ)
             .range(1.0, 1e10)
             .unit("N.m/rad")
             .describe("Joint stiffness K of the flexible joints (assumed values: the paper gives none)"),
         Var::real("joint.damping", |p: &P, i| p.elasticity.damping[i])
             .set_real(|p, i, v| p.elasticity.damping[i] = v)
             .fixed()
-            .array(7)
+            .array(NJ)
             .range(0.0, 1e6)
             .unit("N.m.s/rad")
             .describe("Joint damping D of the flexible joints (assumed values)"),
         Var::real("motor.inertia", |p: &P, i| p.elasticity.motor_inertia[i])
             .set_real(|p, i, v| p.elasticity.motor_inertia[i] = v)
             .fixed()
-            .array(7)
+            .array(NJ)
             .range(1e-6, 1e3)
             .unit("kg.m2")
             .describe("Motor inertia B of the flexible joints, link side (assumed values)"),
         Var::real("q0", |p: &P, i| p.q0[i])
             .set_real(|p, i, v| p.q0[i] = v)
             .fixed()
-            .array(7)
+            .array(NJ)
             .range(-100.0, 100.0)
             .unit("rad")
             .describe("Initial joint angles (motors start at the same angles, everything at rest)"),
@@ -229,14 +231,14 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
         Var::real("friction.coulomb", |p: &P, i| p.friction.coulomb[i])
             .set_real(|p, i, v| p.friction.coulomb[i] = v)
             .fixed()
-            .array(7)
+            .array(NJ)
             .range(0.0, 1e3)
             .unit("N.m")
             .describe("Coulomb friction level F_c per joint, on the motor (flexible joints) or the joint (rigid), regularized by tanh(v/friction.smoothingVelocity) (docs/model.md section 7)"),
         Var::real("friction.viscous", |p: &P, i| p.friction.viscous[i])
             .set_real(|p, i, v| p.friction.viscous[i] = v)
             .fixed()
-            .array(7)
+            .array(NJ)
             .range(0.0, 1e4)
             .unit("N.m.s/rad")
             .describe("Viscous friction coefficient F_v per joint, on the motor (flexible joints) or the joint (rigid)"),

@@ -390,7 +390,7 @@ fn build(text: &str, file: &str, end_effector: Option<&str>) -> Result<Chain> {
             } else {
                 (j.limit.lower, j.limit.upper)
             };
-            let revolute = Joint::new(
+            let mut joint = Joint::new(
                 j.name.clone(),
                 origin.rotation.to_rotation_matrix().into_inner(),
                 origin.translation.vector,
@@ -398,9 +398,22 @@ fn build(text: &str, file: &str, end_effector: Option<&str>) -> Result<Chain> {
                 (lower, upper),
                 (j.limit.effort, j.limit.velocity),
             );
+            if let Some(d) = &j.dynamics {
+                if !(d.damping.is_finite() && d.damping >= 0.0 && d.friction.is_finite() && d.friction >= 0.0) {
+                    return Err(Error::urdf(
+                        file,
+                        element,
+                        format!(
+                            "<dynamics damping=\"{}\" friction=\"{}\">: both must be finite and non-negative",
+                            d.damping, d.friction
+                        ),
+                    ));
+                }
+                (joint.damping, joint.friction) = (d.damping, d.friction);
+            }
             joints.push(match j.joint_type {
-                urdf_rs::JointType::Prismatic => revolute.prismatic(),
-                _ => revolute,
+                urdf_rs::JointType::Prismatic => joint.prismatic(),
+                _ => joint,
             });
         }
         match movable.as_slice() {
