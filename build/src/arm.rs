@@ -379,6 +379,15 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
     let label = request.urdf.display().to_string();
     let text = read_urdf_file(&request.urdf, &label).map_err(|e| e.to_string())?;
     let chain = read_chain(&text, &label, request.end_effector.as_deref())?;
+    if let Some(j) = chain.joints.iter().find(|j| j.kind == JointKind::Prismatic) {
+        // The dynamics take it (tests/reference_arms.rs); the variable table does not yet give a
+        // prismatic joint its own units (m, N), and an FMU must not declare rad for metres.
+        return Err(format!(
+            "{label}: joint '{}' is prismatic: an FMU for an arm with prismatic joints is not built yet (its \
+             variables would need per-joint units); no FMU written",
+            j.name
+        ));
+    }
     if let Some(base) = &request.base {
         let root = &chain.base.name;
         if base != root {

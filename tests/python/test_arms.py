@@ -1,0 +1,150 @@
+"""FMUs built for other arms by `fmu-build --urdf` (docs/arms.md): their interface is sized by
+the arm, their closed loop matches Pinocchio's, the Cartesian laws track the manoeuvre scaled to
+the arm's reach with momentum conserved, and what cannot be built or run is refused clearly."""
+
+import json
+import re
+import subprocess
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+from conftest import FMU_DIR, REPO
+
+ARMS = REPO / "tests" / "reference" / "arms"
+REFERENCE = json.loads((ARMS / "closed_loop.json").read_text())["arms"]
+
+
+def fmu_build(*args):
+    return subprocess.run(
+        ["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", *map(str, args)],
+        cwd=REPO, capture_output=True, text=True, timeout=1800,
+    )
+
+
+def build(urdf, name, *extra):
+    r = fmu_build("--urdf", urdf, "--name", name, *extra)
+    assert r.returncode == 0, r.stderr[-3000:]
+    return FMU_DIR / f"{name}.fmu"
+
+
+@pytest.fixture(scope="module")
+def arm_fmus():
+    """The FMUs of the reference arms (the first build compiles the dependencies for the arms'
+    target folder, minutes; each later one about 15 s)."""
+    built = {"ur5": build(ARMS / "ur5.urdf", "Ur5Servicer", "--parameters", REPO / "tests" / "arms" / "ur5.toml")}
+    for name in ("xarm7", "panda"):
+        built[name] = build(ARMS / f"{name}.urdf", f"{name.capitalize()}Servicer")
+    return built
+
+
+def joint_values(name, values):
+    return {f"{name}[{i + 1}]": v for i, v in enumerate(values)}
+
+
+def test_the_interface_is_sized_by_the_arm(arm_fmus, servicer_fmu):
+    md = read_model_description(str(arm_fmus["ur5"]))
+    names = {v.name for v in md.modelVariables}
+    for var in ("q", "qd", "tau", "tauJoint", "tauCommand", "joint.stiffness", "motor.inertia", "q0"):
+        assert f"{var}[6]" in names and f"{var}[7]" not in names, var
+    assert md.coSimulation.modelIdentifier == "Ur5Servicer"
+    assert md.guid != read_model_description(str(servicer_fmu)).guid
+    with zipfile.ZipFile(arm_fmus["ur5"]) as z:
+        assert z.read("resources/ur5.urdf") == (ARMS / "ur5.urdf").read_bytes()
+        assert "binaries/linux64/Ur5Servicer.so" in z.namelist()
+    start = {v.name: v.start for v in md.modelVariables}
+    assert start["urdf"] == "ur5.urdf"
+    # The TOML's q0, as the FMU's start value.
+    assert [float(start[f"q0[{i}]"]) for i in range(1, 7)] == [0.0, -2.0, 1.8, -1.4, -1.57, 0.0]
+
+
+@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda"])
+def test_held_torques_match_pinocchio(arm_fmus, arm):
+    """External torques held on flexible joints, classical RK4 at 1 ms for 2 s: the joint angles
+    against Pinocchio's aba in the same integration (generate_closed_loop_references.py). Both
+    sides take the same steps, so they differ only by rounding grown by the dynamics; 1e-6 rad
+    is the issue's bound, far above that and far below any modelling difference."""
+    ref = REFERENCE[arm]
+    n = len(ref["q0"])
+    start = {"controller": 0, "flexibleJoints": True, "integrator": 1, "integrationStep": ref["step"]}
+    for var, key in [("q0", "q0"), ("joint.stiffness", "K"), ("joint.damping", "D"), ("motor.inertia", "B"),
+                     ("tauCommand", "tau")]:
+        start.update(joint_values(var, ref[key]))
+    start.update(joint_values("friction.coulomb", [0.0] * n))
+    start.update(joint_values("friction.viscous", [0.0] * n))
+    r = simulate_fmu(str(arm_fmus[arm]), stop_time=2.0, step_size=ref["step"], output_interval=ref["step"],
+                     start_values=start, output=[f"q[{i + 1}]" for i in range(n)])
+    q = np.array([[row[f"q[{i + 1}]"] for i in range(n)] for row in r])[:: ref["every"]]
+    expected = np.array(ref["q"])
+    assert q.shape == expected.shape
+    worst = np.max(np.abs(q - expected))
+    assert worst < 1e-6, f"{arm}: joints differ from Pinocchio by {worst:e} rad"
+    assert np.max(np.abs(expected[-1] - expected[0])) > 0.3  # the arm really moved
+
+
+@pytest.mark.parametrize("controller", [1, 2])
+def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, controller):
+    """The UR5 with the rule's joint parameters tracks the default manoeuvre (scaled to its
+    reach) and the momentum of the free-floating system stays at its initial zero."""
+    out = [f"error.position[{i}]" for i in (1, 2, 3)] + [f"momentum.{k}[{i}]" for k in ("linear", "angular")
+                                                          for i in (1, 2, 3)]
+    r = simulate_fmu(str(arm_fmus["ur5"]), stop_time=12.0, output_interval=1e-3,
+                     start_values={"controller": controller}, output=out + ["singularity.sigmaMin"])
+    e = np.sqrt(sum(r[f"error.position[{i}]"] ** 2 for i in (1, 2, 3)))
+    # Measured 1.9 mm (JT) and 2.6 mm (ID) at worst, 0.45 mm and 0.03 mm at the end.
+    assert e.max() < 5e-3 and e[-1] < 1e-3, (e.max(), e[-1])
+    momentum = max(np.max(np.abs(r[k])) for k in out[3:])
+    # Zero to rounding: the arm's torques are internal (a drift would be a dynamics bug).
+    assert momentum < 1e-9, momentum
+    assert np.min(r["singularity.sigmaMin"]) > 0.05
+
+
+def test_an_arm_of_fewer_than_six_joints_runs_external_torques_only(tmp_path):
+    """The chain to the UR5's wrist_2_link has 5 joints (--end-effector): the Cartesian laws are
+    refused at initialization, naming why; external torques run."""
+    fmu = build(ARMS / "ur5.urdf", "Ur5FiveJoints", "--end-effector", "wrist_2_link")
+    md = read_model_description(str(fmu))
+    names = {v.name for v in md.modelVariables}
+    assert "q[5]" in names and "q[6]" not in names
+    start = {v.name: v.start for v in md.modelVariables}
+    assert start["controller"] == "0"
+    with pytest.raises(Exception):
+        simulate_fmu(str(fmu), stop_time=0.01, start_values={"controller": 1})
+    messages = []
+    try:
+        simulate_fmu(str(fmu), stop_time=0.01, start_values={"controller": 1},
+                     logger=lambda *a: messages.append(a[-1].decode() if isinstance(a[-1], bytes) else str(a[-1])),
+                     debug_logging=True)
+    except Exception:
+        pass
+    assert any("6-dof task" in m and "5 joints" in m for m in messages), messages[-5:]
+    r = simulate_fmu(str(fmu), stop_time=0.5, start_values=joint_values("tauCommand", [0.5, 0, 0, 0, 0]),
+                     output=["q[1]"])
+    assert np.isfinite(r["q[1]"]).all() and abs(r["q[1]"][-1]) > 1e-4
+
+
+@pytest.mark.parametrize(
+    "edit, expected",
+    [
+        # A moving link without <inertial> has no mass (URDF).
+        (lambda t: re.sub(r'(<link name="forearm_link">)<inertial>.*?</inertial>', r"\1", t, flags=re.S),
+         "link 'forearm_link'"),
+        (lambda t: t.replace('<mass value="2.275" />', '<mass value="0" />', 1), "link 'forearm_link'"),
+        (lambda t: t.replace('ixx="0.049443313556"', 'ixx="-1"', 1), "link 'forearm_link'"),
+        (lambda t: t.replace('<axis xyz="0 1 0" />', '<axis xyz="0 0 0" />', 1), "joint 'shoulder_lift_joint'"),
+    ],
+    ids=["missing inertia", "zero mass", "not positive definite", "zero axis"],
+)
+def test_a_bad_urdf_gets_a_clear_error_and_no_fmu(tmp_path, edit, expected):
+    text = (ARMS / "ur5.urdf").read_text()
+    bad = edit(text)
+    assert bad != text
+    path = tmp_path / "bad.urdf"
+    path.write_text(bad)
+    r = fmu_build("--urdf", path, "--name", "BadArm")
+    assert r.returncode != 0
+    last = r.stderr.strip().splitlines()[-1]
+    assert "error" in last and expected in last, last
+    assert not (FMU_DIR / "BadArm.fmu").exists()
