@@ -161,7 +161,7 @@ pub fn read_chain(text: &str, file: &str, end_effector: Option<&str>) -> Result<
 /// The chain's length: the distance along its joint origins and the flange (m), an upper bound
 /// of the reach, by which the default manoeuvre is scaled.
 fn chain_length(chain: &Chain) -> f64 {
-    chain.joints.iter().map(|j| j.origin_translation.norm()).sum::<f64>().max(0.0) + chain.flange_translation.norm()
+    chain.joints.iter().map(|j| j.origin_translation.norm()).sum::<f64>() + chain.flange_translation.norm()
 }
 
 /// The joint-space inertia H_m of the arm on a fixed base at `q0`: its diagonal is the inertia
