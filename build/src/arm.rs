@@ -11,10 +11,11 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use free_floating_servicer::dynamics::crba::crba;
+use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::robot::urdf::{read_urdf_file, Chain};
 use free_floating_servicer::robot::{Data, JointKind, Model};
-use nalgebra::{SVector, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, SVector, UnitQuaternion, Vector3};
 
 /// The most joints an arm may have: each size is its own monomorphized build, and this bounds
 /// the work a URDF can ask for.
@@ -22,14 +23,19 @@ pub const MAX_JOINTS: usize = 16;
 
 /// The shipped arm's URDF: its reach scales the default manoeuvre for another arm.
 const SHIPPED_URDF: &str = include_str!("../../resources/servicer.urdf");
+/// The shipped arm's initial posture (src/robot/shipped_arm.rs), where its flange inertia is
+/// taken for the JT gain rule.
+const SHIPPED_Q0: [f64; 7] = [0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0];
 /// The shipped arm's manoeuvre: displacement (m), rotation (rad), start and duration (s).
 const SHIPPED_MANEUVER: ([f64; 3], f64, f64, f64) = ([0.15, 0.10, -0.10], 0.349, 1.0, 8.0);
 /// The shipped arm's Cartesian gains (the paper's tables) and null-space damping.
 const JT_KP: [f64; 6] = [1000.0, 1000.0, 1000.0, 200.0, 200.0, 200.0];
 const JT_KD: [f64; 6] = [25.0, 25.0, 25.0, 4.0, 4.0, 4.0];
-/// The joint-mode rule (docs/arms.md): K = B ω², D = 2 ζ √(K B).
+/// The joint-mode rule (docs/arms.md).
 const JOINT_MODE_FREQUENCY_HZ: f64 = 30.0;
 const JOINT_MODE_DAMPING_RATIO: f64 = 0.1;
+/// The least ratio of a joint's stiffness to the stiffness the Cartesian law puts on it.
+const STIFFNESS_OVER_LAW: f64 = 10.0;
 /// The least motor inertia of a revolute (kg·m²) and a prismatic (kg) joint: 25 times the
 /// control period (1 ms) times the Cartesian damping the joint's motor carries (4 N·m·s/rad,
 /// 25 N·s/m), the ratio of the shipped arm's wrist (B = 0.1 kg·m²). The motor is what the
@@ -54,6 +60,8 @@ pub struct ArmValues {
     pub values: BTreeMap<&'static str, Vec<f64>>,
     /// Where each value came from ("rule", "URDF <dynamics>", "arm.toml"), for the report.
     pub sources: BTreeMap<&'static str, &'static str>,
+    /// σ_min(J*) at q0, for the report.
+    pub sigma_min: f64,
 }
 
 /// The start values an arm file sets: (variable, length: 0 = one per joint).
@@ -164,27 +172,150 @@ fn chain_length(chain: &Chain) -> f64 {
     chain.joints.iter().map(|j| j.origin_translation.norm()).sum::<f64>() + chain.flange_translation.norm()
 }
 
-/// The joint-space inertia H_m of the arm on a fixed base at `q0`: its diagonal is the inertia
-/// each joint moves (the motor inertia rule of docs/arms.md).
-fn joint_inertia_diagonal(chain: &Chain, q0: &[f64]) -> Result<Vec<f64>, String> {
-    fn at<const N: usize, const V: usize>(chain: &Chain, q0: &[f64]) -> Result<Vec<f64>, String> {
+/// How many postures the q0 rule samples before refining the best (docs/arms.md).
+const POSTURE_SAMPLES: usize = 256;
+/// The margin the q0 rule keeps from each joint limit, as a fraction of the range.
+const POSTURE_LIMIT_MARGIN: f64 = 0.1;
+
+/// The arm at a posture, as the defaults rule sees it (base free, at rest).
+struct Posture {
+    /// The diagonal of the joint-space inertia H_m: the inertia each joint moves with the other
+    /// joints held (the motor inertia rule).
+    inertia_diagonal: Vec<f64>,
+    /// The generalized Jacobian J* = J_m − J_b H_b⁻¹ H_bm (eq. 5), 6×n: the flange's motion per
+    /// joint rate with the base free.
+    j_star: DMatrix<f64>,
+    /// The generalized inertia H* = H_m − H_bmᵀ H_b⁻¹ H_bm (n×n).
+    h_star: DMatrix<f64>,
+}
+
+impl Posture {
+    /// The smallest singular value of J*: the distance to a dynamic singularity that the
+    /// controllers see (`singularity.sigmaMin`).
+    fn sigma_min(&self) -> f64 {
+        self.j_star.singular_values().iter().cloned().fold(f64::INFINITY, f64::min)
+    }
+
+    /// The least inertia the flange shows to a force and to a torque: 1 / the largest eigenvalue
+    /// of the linear and the angular block of the mobility J* H*⁻¹ J*ᵀ (kg, kg·m²).
+    fn flange_inertia(&self) -> (f64, f64) {
+        let Some(c) = self.h_star.clone().cholesky() else { return (0.0, 0.0) };
+        let mobility = &self.j_star * c.solve(&self.j_star.transpose());
+        let least = |k: usize| {
+            let block = mobility.view((k, k), (3, 3)).into_owned();
+            1.0 / block.symmetric_eigenvalues().iter().cloned().fold(f64::MIN_POSITIVE, f64::max)
+        };
+        (least(0), least(3))
+    }
+}
+
+/// The posture of the arm at a q.
+type Evaluate<'a> = dyn FnMut(&[f64]) -> Posture + 'a;
+
+/// Calls `qs` with an evaluator of the arm of `chain` (sized by its dof at compile time), which
+/// `qs` calls at the postures it wants.
+fn postures(chain: &Chain, qs: &mut dyn FnMut(&mut Evaluate)) -> Result<(), String> {
+    fn at<const N: usize, const V: usize>(chain: &Chain, qs: &mut dyn FnMut(&mut Evaluate)) -> Result<(), String> {
         let model: Model<N> = chain.clone().into_model("arm").map_err(|e| e.to_string())?;
         let mut data: Data<N, V> = Data::default();
-        let q = SVector::<f64, N>::from_column_slice(q0);
-        forward_kinematics(&model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), &q);
-        let h = crba(&mut data);
-        Ok((0..N).map(|i| h[(6 + i, 6 + i)]).collect())
+        qs(&mut |q: &[f64]| {
+            let q = SVector::<f64, N>::from_column_slice(q);
+            forward_kinematics(&model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), &q);
+            let h = crba(&mut data);
+            let j = flange_jacobian(&data);
+            let h = DMatrix::from_column_slice(V, V, h.as_slice());
+            let j = DMatrix::from_column_slice(6, V, j.as_slice());
+            let (h_b, h_bm, h_m) = (h.view((0, 0), (6, 6)), h.view((0, 6), (6, N)), h.view((6, 6), (N, N)));
+            // H_b is a rigid body's spatial inertia: positive definite for a base with mass.
+            let base_solve = h_b.into_owned().cholesky().map(|c| c.solve(&h_bm.into_owned()));
+            let coupling = base_solve.unwrap_or_else(|| DMatrix::zeros(6, N));
+            Posture {
+                inertia_diagonal: (0..N).map(|i| h[(6 + i, 6 + i)]).collect(),
+                j_star: j.view((0, 6), (6, N)) - j.view((0, 0), (6, 6)) * &coupling,
+                h_star: h_m - h_bm.transpose() * &coupling,
+            }
+        });
+        Ok(())
     }
     macro_rules! sizes {
         ($($n:literal => $v:literal),*) => {
             match chain.dof() {
-                $($n => at::<$n, $v>(chain, q0),)*
+                $($n => at::<$n, $v>(chain, qs),)*
                 n => Err(format!("{n} joints: more than {MAX_JOINTS}")),
             }
         };
     }
     sizes!(1 => 7, 2 => 8, 3 => 9, 4 => 10, 5 => 11, 6 => 12, 7 => 13, 8 => 14, 9 => 15, 10 => 16, 11 => 17,
            12 => 18, 13 => 19, 14 => 20, 15 => 21, 16 => 22)
+}
+
+/// The i-th point of the Halton sequence in base `b`, in [0, 1): deterministic samples that fill
+/// the joint box evenly.
+fn halton(mut i: usize, b: usize) -> f64 {
+    let (mut f, mut r) = (1.0, 0.0);
+    while i > 0 {
+        f /= b as f64;
+        r += f * (i % b) as f64;
+        i /= b;
+    }
+    r
+}
+
+/// The q0 rule (docs/arms.md): the posture inside the joint limits (less a 10 % margin; ±π for a
+/// continuous joint) that maximizes σ_min(J*), found by 256 Halton samples and a pattern search
+/// from the best, rounded to 1 mrad (1 mm). Bounded work: at most 256 + 200·2n evaluations.
+fn q0_rule(chain: &Chain) -> Result<Vec<f64>, String> {
+    const PRIMES: [usize; MAX_JOINTS] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
+    let box_: Vec<(f64, f64)> = chain
+        .joints
+        .iter()
+        .map(|j| {
+            let (lo, hi) = (j.lower.max(-std::f64::consts::PI), j.upper.min(std::f64::consts::PI));
+            let m = POSTURE_LIMIT_MARGIN * (hi - lo);
+            (lo + m, hi - m)
+        })
+        .collect();
+    let n = box_.len();
+    let mut best: (f64, Vec<f64>) = (f64::NEG_INFINITY, vec![0.0; n]);
+    postures(chain, &mut |eval| {
+        let mut score = |q: &[f64]| eval(q).sigma_min();
+        for s in 1..=POSTURE_SAMPLES {
+            let q: Vec<f64> = (0..n).map(|i| box_[i].0 + halton(s, PRIMES[i]) * (box_[i].1 - box_[i].0)).collect();
+            let v = score(&q);
+            if v > best.0 {
+                best = (v, q);
+            }
+        }
+        let mut step = 0.2;
+        for _ in 0..200 {
+            let mut improved = false;
+            for i in 0..n {
+                for sign in [1.0, -1.0] {
+                    let mut q = best.1.clone();
+                    q[i] = (q[i] + sign * step).clamp(box_[i].0, box_[i].1);
+                    let v = score(&q);
+                    if v > best.0 {
+                        best = (v, q);
+                        improved = true;
+                    }
+                }
+            }
+            if !improved {
+                step *= 0.5;
+                if step < 1e-3 {
+                    break;
+                }
+            }
+        }
+    })?;
+    Ok(best.1.iter().map(|x| (x * 1000.0).round() / 1000.0).collect())
+}
+
+/// The posture of the arm at `q0`.
+fn posture_at(chain: &Chain, q0: &[f64]) -> Result<Posture, String> {
+    let mut out = None;
+    postures(chain, &mut |eval| out = Some(eval(q0)))?;
+    out.ok_or_else(|| "no posture evaluated".to_string())
 }
 
 /// The defaults of the rule of docs/arms.md, then the URDF's `<dynamics>`, then `overrides`
@@ -198,20 +329,36 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
         values.insert(key, v);
         sources.insert(key, source);
     };
-    // q0: zero, or the middle of the limits when zero is outside them.
-    let q0: Vec<f64> = chain
-        .joints
-        .iter()
-        .map(|j| if j.lower <= 0.0 && 0.0 <= j.upper { 0.0 } else { 0.5 * (j.lower + j.upper) })
-        .collect();
-    let q0_given = overrides.get("q0").cloned().unwrap_or_else(|| q0.clone());
-    put("q0", q0, "rule");
-    let q0 = q0_given;
+    // q0: the best-conditioned posture (the rule), unless the TOML gives one.
+    let q0 = match overrides.get("q0") {
+        Some(q0) => q0.clone(),
+        None => q0_rule(chain)?,
+    };
+    put("q0", q0.clone(), "rule");
     check_length("q0", &q0, n)?;
+    let posture = posture_at(chain, &q0)?;
+    let shipped = Chain::from_urdf_str(SHIPPED_URDF, "servicer.urdf").map_err(|e| e.to_string())?;
+    // JT gains: the paper's, scaled down (force and torque blocks apart) by how much lighter
+    // this arm's flange is than the shipped arm's at q0: the sampled damping Kd·h/m stays where
+    // the paper has it (docs/arms.md).
+    let (m_lin, m_rot) = posture.flange_inertia();
+    let (s_lin, s_rot) = posture_at(&shipped, &SHIPPED_Q0)?.flange_inertia();
+    let scale = [(m_lin / s_lin).min(1.0), (m_rot / s_rot).min(1.0)];
+    let rule_kp: Vec<f64> = (0..6).map(|i| JT_KP[i] * scale[i / 3]).collect();
+    put("jt.Kp", rule_kp.clone(), "rule");
+    put("jt.Kd", (0..6).map(|i| JT_KD[i] * scale[i / 3]).collect(), "rule");
+    let jt_kp = match overrides.get("jt.Kp") {
+        Some(v) if v.len() == 1 => vec![v[0]; 6],
+        Some(v) => v.clone(),
+        None => rule_kp,
+    };
+    check_length("jt.Kp", &jt_kp, 6)?;
     // B: the inertia the joint moves (H_m,ii at q0), at least what the controller's damping
-    // needs at the control period (docs/arms.md). K and D: the joint's mode, its motor against
-    // its link with the other joints held (inertia B H/(B + H)), at 30 Hz with 10 % damping.
-    let h = joint_inertia_diagonal(chain, &q0)?;
+    // needs at the control period. K: the joint's mode, its motor against its link with the
+    // other joints held (inertia B H/(B + H)), at 30 Hz, but at least 10 times the stiffness the
+    // Cartesian law puts on the joint (diag J*ᵀ Kp J*): the law feeds back the link side through
+    // the spring. D: 10 % of critical on the mode's inertia.
+    let h = &posture.inertia_diagonal;
     let w = 2.0 * std::f64::consts::PI * JOINT_MODE_FREQUENCY_HZ;
     let mut b = Vec::with_capacity(n);
     let (mut k, mut d) = (Vec::with_capacity(n), Vec::with_capacity(n));
@@ -219,9 +366,11 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
         let floor = if j.kind == JointKind::Prismatic { MIN_MOTOR_INERTIA.1 } else { MIN_MOTOR_INERTIA.0 };
         let bi = h[i].max(floor);
         let series = bi * h[i] / (bi + h[i]);
+        let law: f64 = (0..6).map(|r| jt_kp[r] * posture.j_star[(r, i)].powi(2)).sum();
+        let ki = (series * w * w).max(STIFFNESS_OVER_LAW * law);
         b.push(bi);
-        k.push(series * w * w);
-        d.push(2.0 * JOINT_MODE_DAMPING_RATIO * series * w);
+        k.push(ki);
+        d.push(2.0 * JOINT_MODE_DAMPING_RATIO * (ki * series).sqrt());
     }
     put("joint.stiffness", k, "rule");
     put("joint.damping", d, "rule");
@@ -230,13 +379,10 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
     let dynamics = if has_dynamics { "URDF <dynamics>" } else { "rule" };
     put("friction.coulomb", chain.joints.iter().map(|j| j.friction).collect(), dynamics);
     put("friction.viscous", chain.joints.iter().map(|j| j.damping).collect(), dynamics);
-    put("jt.Kp", JT_KP.to_vec(), "rule");
-    put("jt.Kd", JT_KD.to_vec(), "rule");
     put("id.Kp", vec![40.0; 6], "rule");
     put("id.Kd", vec![13.0; 6], "rule");
     put("id.M", vec![1.0; 6], "rule");
     put("nullSpaceDamping", vec![1.0], "rule");
-    let shipped = Chain::from_urdf_str(SHIPPED_URDF, "servicer.urdf").map_err(|e| e.to_string())?;
     let scale = chain_length(chain) / chain_length(&shipped);
     let (d, rotation, start, duration) = SHIPPED_MANEUVER;
     put("maneuver.displacement", d.iter().map(|x| x * scale).collect(), "rule");
@@ -255,7 +401,7 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
             return Err(format!("{key}: {x} is not finite"));
         }
     }
-    Ok(ArmValues { n, prismatic, values, sources })
+    Ok(ArmValues { n, prismatic, values, sources, sigma_min: posture.sigma_min() })
 }
 
 fn unknown_key(key: &str) -> String {
@@ -379,15 +525,6 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
     let label = request.urdf.display().to_string();
     let text = read_urdf_file(&request.urdf, &label).map_err(|e| e.to_string())?;
     let chain = read_chain(&text, &label, request.end_effector.as_deref())?;
-    if let Some(j) = chain.joints.iter().find(|j| j.kind == JointKind::Prismatic) {
-        // The dynamics take it (tests/reference_arms.rs); the variable table does not yet give a
-        // prismatic joint its own units (m, N), and an FMU must not declare rad for metres.
-        return Err(format!(
-            "{label}: joint '{}' is prismatic: an FMU for an arm with prismatic joints is not built yet (its \
-             variables would need per-joint units); no FMU written",
-            j.name
-        ));
-    }
     if let Some(base) = &request.base {
         let root = &chain.base.name;
         if base != root {
@@ -434,6 +571,7 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
     for (key, v) in &values.values {
         report.push(format!("{key} = {} ({})", array(v), values.sources[key]));
     }
+    report.push(format!("smallest singular value of J* at q0: {:.3}", values.sigma_min));
     Ok(Prepared { arm_file, report })
 }
 

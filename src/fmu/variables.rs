@@ -258,7 +258,9 @@ pub struct Var<M> {
     variability: Variability,
     initial: Option<Initial>,
     start: Vec<Value>,
-    unit: Option<&'static str>,
+    /// None, one unit for every element, or one per element (a joint array of an arm with
+    /// revolute and prismatic joints).
+    unit: Vec<&'static str>,
     description: &'static str,
     min: Option<f64>,
     max: Option<f64>,
@@ -281,7 +283,7 @@ impl<M: 'static> Var<M> {
             variability,
             initial: None,
             start: Vec::new(),
-            unit: None,
+            unit: Vec::new(),
             description: "",
             min: None,
             max: None,
@@ -434,7 +436,12 @@ impl<M: 'static> Var<M> {
     }
     /// The SI unit (must be one of [`units::KNOWN_UNITS`]).
     pub fn unit(mut self, unit: &'static str) -> Self {
-        self.unit = Some(unit);
+        self.unit = vec![unit];
+        self
+    }
+    /// Units of an array, one per element (or one for all, or none when empty).
+    pub fn units(mut self, units: &[&'static str]) -> Self {
+        self.unit = units.to_vec();
         self
     }
     /// The description written to modelDescription.xml.
@@ -621,7 +628,11 @@ impl<M: 'static> VariableTable<M> {
                     variability: var.variability,
                     initial: var.initial,
                     start,
-                    unit: var.unit,
+                    unit: match var.unit.len() {
+                        0 => None,
+                        1 => Some(var.unit[0]),
+                        _ => Some(var.unit[i]),
+                    },
                     description: var.description,
                     min: var.min,
                     max: var.max,
@@ -702,6 +713,9 @@ fn check_declaration<M: 'static>(var: &Var<M>) -> Result<(), String> {
     let n = var.len.unwrap_or(1);
     if var.start.len() > 1 && var.start.len() != n {
         return Err(format!("expected 1 or {n} start values, received {}", var.start.len()));
+    }
+    if var.unit.len() > 1 && var.unit.len() != n {
+        return Err(format!("expected 1 or {n} units, received {}", var.unit.len()));
     }
     if ty != VarType::Real && var.variability == Variability::Continuous {
         return Err(format!("a {} cannot be continuous (FMI 2.0: only Real)", ty.as_str()));
@@ -872,6 +886,25 @@ mod tests {
             Ok(_) => panic!("expected an error containing {needle:?}, the table was accepted"),
             Err(e) => assert!(e.to_string().contains(needle), "expected {needle:?} in {e}"),
         }
+    }
+
+    #[test]
+    fn an_array_may_carry_one_unit_per_element() {
+        let mut v = good();
+        v.push(Var::real("w", |m: &M, i| m.v[i]).output().array(3).units(&["m", "rad", "m"]).depends_on(&[]));
+        let t = VariableTable::new(info(), v).expect("valid table");
+        let units: Vec<_> = (1..=3).map(|i| t.meta.by_name(&format!("w[{i}]")).and_then(|s| s.unit)).collect();
+        assert_eq!(units, [Some("m"), Some("rad"), Some("m")]);
+        let md = &t.meta.model_description;
+        let w2 = &md[md.find(r#"name="w[2]""#).expect("w[2] written")..];
+        assert!(w2[..w2.find("</ScalarVariable>").expect("closed")].contains(r#"unit="rad""#));
+        assert!(md.contains(r#"<Unit name="rad">"#) && md.contains(r#"<Unit name="m">"#));
+        let mut v = good();
+        v.push(Var::real("w", |m: &M, i| m.v[i]).output().array(3).units(&["m", "rad"]).depends_on(&[]));
+        expect_err(v, "expected 1 or 3 units, received 2");
+        let mut v = good();
+        v.push(Var::real("w", |m: &M, i| m.v[i]).output().array(3).units(&["m", "furlong", "m"]).depends_on(&[]));
+        expect_err(v, "`w[2]` has unit `furlong`");
     }
 
     #[test]

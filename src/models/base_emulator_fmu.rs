@@ -12,6 +12,7 @@ use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
+use crate::models::joint_units;
 use crate::robot::NJ;
 use crate::robot::{Model, VectorJ};
 use crate::servicer::ServicerParameters;
@@ -38,56 +39,56 @@ const OUTPUTS: &[OutputRow<Output>] = &[
     OutputRow {
         output: Output::BasePosition,
         name: "base.position",
-        unit: Some("m"),
+        unit: &["m"],
         description: "Base centre of mass imposed by the emulating robot, inertial frame",
         depends_on: &[],
     },
     OutputRow {
         output: Output::BaseOrientation,
         name: "base.orientation",
-        unit: None,
+        unit: &[],
         description: "Base attitude imposed by the emulating robot, quaternion (w, x, y, z), base to inertial",
         depends_on: &[],
     },
     OutputRow {
         output: Output::BaseVelocity,
         name: "base.velocity",
-        unit: Some("m/s"),
+        unit: &["m/s"],
         description: "Base centre-of-mass velocity, inertial frame",
         depends_on: &[],
     },
     OutputRow {
         output: Output::BaseAngularVelocity,
         name: "base.angularVelocity",
-        unit: Some("rad/s"),
+        unit: &["rad/s"],
         description: "Base angular velocity, inertial frame",
         depends_on: &[],
     },
     OutputRow {
         output: Output::BaseAcceleration,
         name: "base.acceleration",
-        unit: Some("m/s2"),
+        unit: &["m/s2"],
         description: "Base centre-of-mass acceleration, inertial frame",
         depends_on: &[],
     },
     OutputRow {
         output: Output::BaseAngularAcceleration,
         name: "base.angularAcceleration",
-        unit: Some("rad/s2"),
+        unit: &["rad/s2"],
         description: "Base angular acceleration, inertial frame",
         depends_on: &[],
     },
     OutputRow {
         output: Output::CommandPosition,
         name: "command.position",
-        unit: Some("m"),
+        unit: &["m"],
         description: "Free-floating base centre of mass integrated from the joints (the command, before the robot's delay and tracking)",
         depends_on: &[],
     },
     OutputRow {
         output: Output::CommandOrientation,
         name: "command.orientation",
-        unit: None,
+        unit: &[],
         description: "Free-floating base attitude integrated from the joints, quaternion (w, x, y, z)",
         depends_on: &[],
     },
@@ -203,14 +204,14 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .input()
             .array(NJ)
             .starts(q0.as_slice())
-            .unit("rad")
+            .units(&joint_units::POSITION)
             .describe("Measured joint angles of the arm (link side), sampled every samplePeriod"),
         Var::real("qd", |m: &M, i| m.emulator.joints().1[i])
             .set_real(|m, i, v| m.emulator.q_dot_mut()[i] = v)
             .input()
             .array(NJ)
             .start(0.0)
-            .unit("rad/s")
+            .units(&joint_units::RATE)
             .describe("Measured joint rates of the arm (link side), sampled every samplePeriod"),
     ];
     vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));

@@ -8,6 +8,7 @@ use crate::fmu::ModelEntry;
 use crate::robot::arm::ARM;
 
 mod base_emulator_fmu;
+mod joint_units;
 mod names;
 mod outputs;
 mod servicer;

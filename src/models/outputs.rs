@@ -44,7 +44,8 @@ impl Quantity for crate::tumbling_target::Output {
 pub(crate) struct OutputRow<O> {
     pub(crate) output: O,
     pub(crate) name: &'static str,
-    pub(crate) unit: Option<&'static str>,
+    /// No unit, one for every element, or one per element (see [`super::joint_units`]).
+    pub(crate) unit: &'static [&'static str],
     pub(crate) description: &'static str,
     /// The inputs it depends on directly (`<ModelStructure>`).
     pub(crate) depends_on: &'static [&'static str],
@@ -59,11 +60,7 @@ pub(crate) fn output_variables<M: 'static, O: Quantity>(
         let output = row.output;
         let var = Var::real(row.name, move |m: &M, i| get(m, output, i));
         let var = if output.len() > 1 { var.array(output.len()) } else { var };
-        let var = match row.unit {
-            Some(unit) => var.unit(unit),
-            None => var,
-        };
-        var.describe(row.description).output().depends_on(row.depends_on)
+        var.units(row.unit).describe(row.description).output().depends_on(row.depends_on)
     })
 }
 

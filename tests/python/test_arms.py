@@ -35,8 +35,8 @@ def arm_fmus():
     """The FMUs of the reference arms (the first build compiles the dependencies for the arms'
     target folder, minutes; each later one about 15 s)."""
     built = {"ur5": build(ARMS / "ur5.urdf", "Ur5Servicer", "--parameters", REPO / "tests" / "arms" / "ur5.toml")}
-    for name in ("xarm7", "panda"):
-        built[name] = build(ARMS / f"{name}.urdf", f"{name.capitalize()}Servicer")
+    for name, model in (("xarm7", "Xarm7Servicer"), ("panda", "PandaServicer"), ("rail_ur5", "RailUr5Servicer")):
+        built[name] = build(ARMS / f"{name}.urdf", model)
     return built
 
 
@@ -60,7 +60,22 @@ def test_the_interface_is_sized_by_the_arm(arm_fmus, servicer_fmu):
     assert [float(start[f"q0[{i}]"]) for i in range(1, 7)] == [0.0, -2.0, 1.8, -1.4, -1.57, 0.0]
 
 
-@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda"])
+def test_a_prismatic_joint_has_lengths_and_forces_for_units(arm_fmus):
+    """The rail of rail_ur5 (joint 1) is prismatic: its elements of every joint array carry
+    metres and newtons; the UR5's revolute joints keep radians and newton-metres."""
+    md = read_model_description(str(arm_fmus["rail_ur5"]))
+    unit = {v.name: v.unit for v in md.modelVariables}
+    expected = {"q": ("m", "rad"), "q0": ("m", "rad"), "qd": ("m/s", "rad/s"), "tau": ("N", "N.m"),
+                "tauJoint": ("N", "N.m"), "tauCommand": ("N", "N.m"), "joint.stiffness": ("N/m", "N.m/rad"),
+                "joint.damping": ("N.s/m", "N.m.s/rad"), "motor.inertia": ("kg", "kg.m2"),
+                "friction.coulomb": ("N", "N.m"), "friction.viscous": ("N.s/m", "N.m.s/rad")}
+    for var, (rail, arm) in expected.items():
+        assert unit[f"{var}[1]"] == rail and all(unit[f"{var}[{i}]"] == arm for i in range(2, 8)), var
+    declared = {u.name for u in md.unitDefinitions}
+    assert {"m", "N", "N/m", "N.s/m", "kg"} <= declared
+
+
+@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5"])
 def test_held_torques_match_pinocchio(arm_fmus, arm):
     """External torques held on flexible joints, classical RK4 at 1 ms for 2 s: the joint angles
     against Pinocchio's aba in the same integration (generate_closed_loop_references.py). Both
@@ -85,16 +100,27 @@ def test_held_torques_match_pinocchio(arm_fmus, arm):
 
 
 @pytest.mark.parametrize("controller", [1, 2])
-def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, controller):
-    """The UR5 with the rule's joint parameters tracks the default manoeuvre (scaled to its
-    reach) and the momentum of the free-floating system stays at its initial zero."""
+@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5"])
+def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, arm, controller):
+    """Each arm with the rule's defaults (q0, joint parameters, JT gains; the UR5's q0 from its
+    TOML) tracks the default manoeuvre scaled to its reach, and the momentum of the free-floating
+    system stays at its initial zero. Friction is off: the URDFs' <dynamics> friction (xArm7)
+    leaves a static error of its own, which is physics, not tracking."""
+    md = read_model_description(str(arm_fmus[arm]))
+    n = sum(1 for v in md.modelVariables if v.name.startswith("q0["))
     out = [f"error.position[{i}]" for i in (1, 2, 3)] + [f"momentum.{k}[{i}]" for k in ("linear", "angular")
                                                           for i in (1, 2, 3)]
-    r = simulate_fmu(str(arm_fmus["ur5"]), stop_time=12.0, output_interval=1e-3,
-                     start_values={"controller": controller}, output=out + ["singularity.sigmaMin"])
+    start = {"controller": controller, **joint_values("friction.coulomb", [0.0] * n),
+             **joint_values("friction.viscous", [0.0] * n)}
+    r = simulate_fmu(str(arm_fmus[arm]), stop_time=12.0, output_interval=1e-3, start_values=start,
+                     output=out + ["singularity.sigmaMin"])
     e = np.sqrt(sum(r[f"error.position[{i}]"] ** 2 for i in (1, 2, 3)))
-    # Measured 1.9 mm (JT) and 2.6 mm (ID) at worst, 0.45 mm and 0.03 mm at the end.
-    assert e.max() < 5e-3 and e[-1] < 1e-3, (e.max(), e[-1])
+    # Measured (mm, max / final): JT UR5 1.9 / 0.17, xArm7 2.4 / 2.3, Panda 1.3 / 0.25, rail
+    # 6.6 / 3.3; ID 2.4 / 0.02, 2.4 / 0.51, 1.4 / 0.17, 2.2 / 0.04. JT has no model feedforward
+    # and, with gains scaled down for a light flange, settles slowly: its bounds are 1 cm and 5 mm,
+    # ID's 5 mm and 1 mm; a diverging or singular loop is off by metres.
+    worst, final = (10e-3, 5e-3) if controller == 1 else (5e-3, 1e-3)
+    assert e.max() < worst and e[-1] < final, (e.max(), e[-1])
     momentum = max(np.max(np.abs(r[k])) for k in out[3:])
     # Zero to rounding: the arm's torques are internal (a drift would be a dynamics bug).
     assert momentum < 1e-9, momentum

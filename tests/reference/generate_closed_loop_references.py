@@ -32,12 +32,15 @@ EVERY = 10
 
 # name: q0, and the signs of the held motor torques. The joint parameters are set per joint from
 # the arm's inertia H_m,ii at q0 on a fixed base (the rule of docs/arms.md, written out here so
-# that the reference does not depend on fmu-build): B = max(H_ii, 0.1), K and D a 30 Hz, 10 %
-# joint mode; the torque moves each joint by about 0.5 rad in 2 s.
+# that the reference does not depend on fmu-build): B = max(H_ii, 0.1 kg m^2, or 0.625 kg for a
+# prismatic joint), K and D a 30 Hz, 10 % joint mode; the torque moves each joint by about
+# 0.5 rad (0.5 m) in 2 s.
 CASES = {
     "ur5": dict(q0=[0.0, -2.0, 1.8, -1.4, -1.57, 0.0], signs=[1, -1, 1, 1, -1, 1]),
     "xarm7": dict(q0=[0.0, -0.5, 0.0, 1.0, 0.0, 1.2, 0.0], signs=[1, -1, 1, 1, 1, -1, 1]),
     "panda": dict(q0=[0.0, -0.6, 0.0, -2.2, 0.0, 1.6, 0.8], signs=[-1, 1, 1, -1, 1, 1, -1]),
+    # The rail (prismatic, m and N) carrying the UR5.
+    "rail_ur5": dict(q0=[0.0, 0.0, -2.0, 1.8, -1.4, -1.57, 0.0], signs=[1, 1, -1, 1, 1, -1, 1]),
 }
 
 
@@ -45,7 +48,8 @@ def joint_parameters(model, q0):
     fixed = pin.buildModelFromXML(open(model).read())
     hii = np.diag(pin.crba(fixed, fixed.createData(), np.array(q0, float)))
     w = 2 * np.pi * 30.0
-    B = np.maximum(hii, 0.1)
+    prismatic = np.array(["P" in fixed.joints[i + 1].shortname() for i in range(fixed.nv)])
+    B = np.maximum(hii, np.where(prismatic, 0.625, 0.1))
     series = B * hii / (B + hii)
     return dict(K=(series * w * w).tolist(), D=(0.2 * series * w).tolist(), B=B.tolist(),
                 tau=(0.25 * (B + hii)).tolist())

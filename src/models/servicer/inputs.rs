@@ -3,6 +3,7 @@
 //! flange pose), never typed by hand.
 
 use crate::fmu::variables::Var;
+use crate::models::joint_units;
 use crate::robot::Model;
 use crate::robot::NJ;
 use crate::servicer::{initial_flange_pose, Input, ServicerInputs, ServicerParameters};
@@ -76,7 +77,7 @@ pub fn input_table() -> Vec<Var<ServicerInputs>> {
             .set_real(|m, i, v| m.tau_command[i] = v)
             .input()
             .array(NJ)
-            .unit("N.m")
+            .units(&joint_units::TORQUE)
             .describe("Motor torque command (controller = 0), sampled every controlPeriod"),
         Var::real(name(Input::FlangeWrench), |m: &I, i| m.fe[i])
             .set_real(|m, i, v| m.fe[i] = v)

@@ -4,6 +4,7 @@
 //! when a state is restored.
 
 use crate::fmu::variables::Var;
+use crate::models::joint_units;
 use crate::plant::BaseMode;
 use crate::robot::NJ;
 use crate::servicer::{ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode};
@@ -159,28 +160,28 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .fixed()
             .array(NJ)
             .range(1.0, 1e10)
-            .unit("N.m/rad")
+            .units(&joint_units::STIFFNESS)
             .describe("Joint stiffness K of the flexible joints (assumed values: the paper gives none)"),
         Var::real("joint.damping", |p: &P, i| p.elasticity.damping[i])
             .set_real(|p, i, v| p.elasticity.damping[i] = v)
             .fixed()
             .array(NJ)
             .range(0.0, 1e6)
-            .unit("N.m.s/rad")
+            .units(&joint_units::DAMPING)
             .describe("Joint damping D of the flexible joints (assumed values)"),
         Var::real("motor.inertia", |p: &P, i| p.elasticity.motor_inertia[i])
             .set_real(|p, i, v| p.elasticity.motor_inertia[i] = v)
             .fixed()
             .array(NJ)
             .range(1e-6, 1e3)
-            .unit("kg.m2")
+            .units(&joint_units::INERTIA)
             .describe("Motor inertia B of the flexible joints, link side (assumed values)"),
         Var::real("q0", |p: &P, i| p.q0[i])
             .set_real(|p, i, v| p.q0[i] = v)
             .fixed()
             .array(NJ)
             .range(-100.0, 100.0)
-            .unit("rad")
+            .units(&joint_units::POSITION)
             .describe("Initial joint angles (motors start at the same angles, everything at rest)"),
         Var::real("gravity", |p: &P, i| p.gravity[i])
             .set_real(|p, i, v| p.gravity[i] = v)
@@ -233,14 +234,14 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .fixed()
             .array(NJ)
             .range(0.0, 1e3)
-            .unit("N.m")
+            .units(&joint_units::TORQUE)
             .describe("Coulomb friction level F_c per joint, on the motor (flexible joints) or the joint (rigid), regularized by tanh(v/friction.smoothingVelocity) (docs/model.md section 7)"),
         Var::real("friction.viscous", |p: &P, i| p.friction.viscous[i])
             .set_real(|p, i, v| p.friction.viscous[i] = v)
             .fixed()
             .array(NJ)
             .range(0.0, 1e4)
-            .unit("N.m.s/rad")
+            .units(&joint_units::DAMPING)
             .describe("Viscous friction coefficient F_v per joint, on the motor (flexible joints) or the joint (rigid)"),
         Var::real("friction.smoothingVelocity", |p: &P, _| p.friction.smoothing_velocity)
             .set_real(|p, _, v| p.friction.smoothing_velocity = v)
