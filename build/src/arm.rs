@@ -34,6 +34,9 @@ const JT_KD: [f64; 6] = [25.0, 25.0, 25.0, 4.0, 4.0, 4.0];
 /// The joint-mode rule (docs/arms.md).
 const JOINT_MODE_FREQUENCY_HZ: f64 = 30.0;
 const JOINT_MODE_DAMPING_RATIO: f64 = 0.1;
+/// The largest ω h the automatic integration step leaves a joint mode: the shipped arm's
+/// highest mode at 1 ms (docs/model.md §3).
+const JOINT_MODE_OMEGA_H: f64 = 0.9;
 /// The least ratio of a joint's stiffness to the stiffness the Cartesian law puts on it.
 const STIFFNESS_OVER_LAW: f64 = 10.0;
 /// The least motor inertia of a revolute (kg·m²) and a prismatic (kg) joint: 25 times the
@@ -62,6 +65,10 @@ pub struct ArmValues {
     pub sources: BTreeMap<&'static str, &'static str>,
     /// σ_min(J*) at q0, for the report.
     pub sigma_min: f64,
+    /// The highest joint-mode frequency at q0 (rad/s) and the automatic step bound that
+    /// resolves it (`Arm::joint_mode_step`).
+    pub joint_mode_frequency: f64,
+    pub joint_mode_step: f64,
 }
 
 /// The start values an arm file sets: (variable, length: 0 = one per joint).
@@ -206,6 +213,27 @@ impl Posture {
             1.0 / block.symmetric_eigenvalues().iter().cloned().fold(f64::MIN_POSITIVE, f64::max)
         };
         (least(0), least(3))
+    }
+
+    /// The highest frequency (rad/s) of the joint modes with stiffness `k` and motor inertia `b`:
+    /// links H* q̈ = K (θ − q), motors B θ̈ = −K (θ − q), the base free (docs/model.md §3).
+    fn highest_joint_mode(&self, k: &[f64], b: &[f64]) -> f64 {
+        let n = k.len();
+        let mut mass = DMatrix::zeros(2 * n, 2 * n);
+        let mut stiffness = DMatrix::zeros(2 * n, 2 * n);
+        mass.view_mut((0, 0), (n, n)).copy_from(&self.h_star);
+        for i in 0..n {
+            mass[(n + i, n + i)] = b[i];
+            stiffness[(i, i)] = k[i];
+            stiffness[(n + i, n + i)] = k[i];
+            stiffness[(i, n + i)] = -k[i];
+            stiffness[(n + i, i)] = -k[i];
+        }
+        let Some(l) = mass.cholesky() else { return f64::INFINITY };
+        let l = l.l();
+        let Some(l_inv) = l.clone().try_inverse() else { return f64::INFINITY };
+        let symmetric = &l_inv * stiffness * l_inv.transpose();
+        symmetric.symmetric_eigenvalues().iter().cloned().fold(0.0, f64::max).sqrt()
     }
 }
 
@@ -401,7 +429,18 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
             return Err(format!("{key}: {x} is not finite"));
         }
     }
-    Ok(ArmValues { n, prismatic, values, sources, sigma_min: posture.sigma_min() })
+    let joint_mode_frequency = posture.highest_joint_mode(&values["joint.stiffness"], &values["motor.inertia"]);
+    // The longest divisor of 1 ms with ω h ≤ 0.9, where the shipped arm's highest mode sits.
+    let joint_mode_step = 1e-3 / (joint_mode_frequency * 1e-3 / JOINT_MODE_OMEGA_H).ceil().max(1.0);
+    Ok(ArmValues {
+        n,
+        prismatic,
+        values,
+        sources,
+        sigma_min: posture.sigma_min(),
+        joint_mode_frequency,
+        joint_mode_step,
+    })
 }
 
 fn unknown_key(key: &str) -> String {
@@ -489,7 +528,8 @@ pub fn arm_source(name: &str, urdf_file: &str, urdf_copy: &Path, end_effector: &
          stiffness: {k},\n    damping: {d},\n    motor_inertia: {b},\n    q0: {q0},\n    coulomb: {fc},\n    \
          viscous: {fv},\n    jt_kp: {jkp},\n    jt_kd: {jkd},\n    id_kp: {ikp},\n    id_kd: {ikd},\n    \
          id_m: {im},\n    null_space_damping: {nd},\n    maneuver_displacement: {md},\n    \
-         maneuver_rotation: {mr},\n    maneuver_start: {ms},\n    maneuver_duration: {mt},\n}};\n",
+         maneuver_rotation: {mr},\n    maneuver_start: {ms},\n    maneuver_duration: {mt},\n    \
+         joint_mode_step: {js},\n}};\n",
         n = v.n,
         copy = urdf_copy.display().to_string(),
         k = get("joint.stiffness"),
@@ -508,6 +548,7 @@ pub fn arm_source(name: &str, urdf_file: &str, urdf_copy: &Path, end_effector: &
         mr = one("maneuver.rotation"),
         ms = one("maneuver.start"),
         mt = one("maneuver.duration"),
+        js = literal(v.joint_mode_step),
     )
 }
 
@@ -572,6 +613,11 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
         report.push(format!("{key} = {} ({})", array(v), values.sources[key]));
     }
     report.push(format!("smallest singular value of J* at q0: {:.3}", values.sigma_min));
+    report.push(format!(
+        "highest joint mode at q0: {:.0} Hz; the automatic integration step with flexible joints is at most {:e} s",
+        values.joint_mode_frequency / (2.0 * std::f64::consts::PI),
+        values.joint_mode_step
+    ));
     Ok(Prepared { arm_file, report })
 }
 
@@ -586,6 +632,27 @@ mod tests {
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
             assert!(s.contains('.') || s.contains('e'), "{s} is not a float literal");
         }
+    }
+
+    #[test]
+    fn the_rule_reproduces_the_shipped_arms_figures() {
+        // The shipped arm's own values, against what docs/model.md §3 says of them: its joint
+        // modes reach 141 Hz, resolved at 1 ms (ω h = 0.89), so its step bound is 1 ms.
+        use free_floating_servicer::robot::arm::ARM;
+        let shipped = Chain::from_urdf_str(SHIPPED_URDF, "servicer.urdf").unwrap();
+        assert_eq!(SHIPPED_Q0, ARM.q0);
+        let posture = posture_at(&shipped, &SHIPPED_Q0).unwrap();
+        let w = posture.highest_joint_mode(&ARM.stiffness, &ARM.motor_inertia);
+        assert!((w / (2.0 * std::f64::consts::PI) - 141.0).abs() < 0.5, "{} Hz", w / (2.0 * std::f64::consts::PI));
+        // The JT gains rule leaves the shipped arm's gains unscaled, and its q0 is not singular.
+        let values = arm_values(&shipped, &BTreeMap::from([("q0".to_string(), SHIPPED_Q0.to_vec())])).unwrap();
+        assert_eq!(values.values["jt.Kp"], JT_KP.to_vec());
+        assert_eq!(values.joint_mode_step, 1e-3);
+        // The q0 rule finds a posture at least as well conditioned as the shipped one.
+        let rule = arm_values(&shipped, &BTreeMap::new()).unwrap();
+        assert!(rule.sigma_min >= values.sigma_min, "{} < {}", rule.sigma_min, values.sigma_min);
+        let inside = shipped.joints.iter().zip(&rule.values["q0"]).all(|(j, q)| j.lower < *q && *q < j.upper);
+        assert!(inside, "{:?}", rule.values["q0"]);
     }
 
     #[test]

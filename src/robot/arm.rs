@@ -47,6 +47,9 @@ pub struct Arm {
     pub maneuver_rotation: f64,
     pub maneuver_start: f64,
     pub maneuver_duration: f64,
+    /// The longest integration step that resolves the joint modes of the defaults (the highest
+    /// at ω h ≤ 0.9, docs/arms.md): the automatic step with flexible joints is at most this.
+    pub joint_mode_step: f64,
 }
 
 include!(concat!(env!("OUT_DIR"), "/arm.rs"));

@@ -30,4 +30,6 @@ pub const ARM: Arm = Arm {
     maneuver_rotation: 0.349,
     maneuver_start: 1.0,
     maneuver_duration: 8.0,
+    // The highest joint mode is 141 Hz: ω h = 0.89 at 1 ms (docs/model.md §3).
+    joint_mode_step: 1e-3,
 };

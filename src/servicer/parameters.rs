@@ -13,6 +13,7 @@ use crate::error::{Error, Result};
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
 use crate::plant::{BaseMode, Integrator, PlantConfig};
+use crate::robot::arm::ARM;
 use crate::robot::{VectorJ, NJ};
 
 /// Which torque reaches the motors (`controller` parameter).
@@ -198,14 +199,18 @@ impl ServicerParameters {
         };
         // Never longer than the control period.
         let auto = auto.min(self.control_period);
+        if !self.flexible_joints {
+            return auto;
+        }
+        // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm.
+        let mut bound = ARM.joint_mode_step;
         // docs/model.md §7: friction on the motors adds the rate constant (F_c/v_s + F_v)/B,
         // which the step resolves, as a divisor of the period. With rigid joints that rate
         // depends on the configuration's joint-space inertia: the loop warns instead.
-        if !(self.flexible_joints && self.friction.is_active()) {
-            return auto;
+        if self.friction.is_active() {
+            let slope = self.friction.max_slope().component_div(&self.elasticity.motor_inertia).max();
+            bound = bound.min(FRICTION_STEP_FRACTION / slope);
         }
-        let slope = self.friction.max_slope().component_div(&self.elasticity.motor_inertia).max();
-        let bound = FRICTION_STEP_FRACTION / slope;
         if bound >= auto {
             auto
         } else {

@@ -37,6 +37,7 @@ def arm_fmus():
     built = {"ur5": build(ARMS / "ur5.urdf", "Ur5Servicer", "--parameters", REPO / "tests" / "arms" / "ur5.toml")}
     for name, model in (("xarm7", "Xarm7Servicer"), ("panda", "PandaServicer"), ("rail_ur5", "RailUr5Servicer")):
         built[name] = build(ARMS / f"{name}.urdf", model)
+    built["chain12"] = build(REPO / "tests" / "arms" / "chain12.urdf", "Chain12Servicer")
     return built
 
 
@@ -100,12 +101,14 @@ def test_held_torques_match_pinocchio(arm_fmus, arm):
 
 
 @pytest.mark.parametrize("controller", [1, 2])
-@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5"])
+@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5", "chain12"])
 def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, arm, controller):
-    """Each arm with the rule's defaults (q0, joint parameters, JT gains; the UR5's q0 from its
-    TOML) tracks the default manoeuvre scaled to its reach, and the momentum of the free-floating
-    system stays at its initial zero. Friction is off: the URDFs' <dynamics> friction (xArm7)
-    leaves a static error of its own, which is physics, not tracking."""
+    """Each arm with the rule's defaults (q0, joint parameters, JT gains, the automatic step's
+    bound; the UR5's q0 from its TOML) tracks the default manoeuvre scaled to its reach, and the
+    momentum of the free-floating system stays at its initial zero. Friction is off: the URDFs'
+    <dynamics> friction (xArm7) leaves a static error of its own, which is physics, not
+    tracking. The 12-joint chain's joint modes reach 380 Hz: without the step bound of its arm
+    file (1/3 ms) its loop diverges at 1 ms."""
     md = read_model_description(str(arm_fmus[arm]))
     n = sum(1 for v in md.modelVariables if v.name.startswith("q0["))
     out = [f"error.position[{i}]" for i in (1, 2, 3)] + [f"momentum.{k}[{i}]" for k in ("linear", "angular")
@@ -116,7 +119,7 @@ def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, arm, controller):
                      output=out + ["singularity.sigmaMin"])
     e = np.sqrt(sum(r[f"error.position[{i}]"] ** 2 for i in (1, 2, 3)))
     # Measured (mm, max / final): JT UR5 1.9 / 0.17, xArm7 2.4 / 2.3, Panda 1.3 / 0.25, rail
-    # 6.6 / 3.3; ID 2.4 / 0.02, 2.4 / 0.51, 1.4 / 0.17, 2.2 / 0.04. JT has no model feedforward
+    # 6.6 / 3.3, chain 1.3 / 0.57; ID 2.4 / 0.02, 2.4 / 0.51, 1.4 / 0.17, 2.2 / 0.04, 0.57 / 0.06. JT has no model feedforward
     # and, with gains scaled down for a light flange, settles slowly: its bounds are 1 cm and 5 mm,
     # ID's 5 mm and 1 mm; a diverging or singular loop is off by metres.
     worst, final = (10e-3, 5e-3) if controller == 1 else (5e-3, 1e-3)
