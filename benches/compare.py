@@ -167,7 +167,8 @@ def urdf_to_mjcf(urdf_path):
         elif joint.get("type") != "fixed":
             raise SystemExit(f"joint type {joint.get('type')} not handled")
         inertial = links[name].find("inertial")
-        if inertial is not None:
+        # A massless link (a URDF's frame marker) is welded with no inertia of its own.
+        if inertial is not None and float(inertial.find("mass").get("value")) > 0:
             p, r = origin(inertial)
             i = inertial.find("inertia")
             ic = np.array([[float(i.get("ixx")), float(i.get("ixy")), float(i.get("ixz"))],
@@ -248,11 +249,12 @@ _KEEP_ALIVE = []  # fmpy's native logger proxy keeps a pointer to the last logge
 
 class Slave:
     """A bare fmpy FMU2Slave loop timing the FMI calls; `outputs` "all" reads every Real output
-    after each step, "one" reads error.position[1] (or, for TumblingTarget, grasp.position[1])."""
+    after each step, "one" reads error.position[1] (or, for TumblingTarget, grasp.position[1]).
+    `start` maps variable names to start values, set before initialization."""
 
     unpacked = {}
 
-    def __init__(self, fmu=FMU, name="a", outputs="all"):
+    def __init__(self, fmu=FMU, name="a", outputs="all", start=None):
         from ctypes import byref
         from fmpy import calloc, extract, free, read_model_description
         from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
@@ -266,6 +268,8 @@ class Slave:
         real_out = [v for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
         one = [v for v in real_out if v.name in ("error.position[1]", "grasp.position[1]")]
         self.outputs = [v.valueReference for v in (real_out if outputs == "all" else one)]
+        by_name = {v.name: v for v in md.modelVariables}
+        self.start = [(by_name[k].type, by_name[k].valueReference, v) for k, v in (start or {}).items()]
         cb = fmi2CallbackFunctions()
         cb.logger = fmi2CallbackLoggerTYPE(lambda *args: None)  # the link-4 warning, every instance
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
@@ -279,6 +283,8 @@ class Slave:
         f = self.fmu
         f.instantiate(callbacks=self.callbacks)
         f.setupExperiment(startTime=0.0)
+        for kind, vr, value in self.start:
+            {"Real": f.setReal, "Integer": f.setInteger, "Boolean": f.setBoolean}[kind]([vr], [value])
         f.enterInitializationMode()
         f.exitInitializationMode()
         inside, n = 0.0, int(round(stop / step))

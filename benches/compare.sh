@@ -10,12 +10,6 @@ bash scripts/setup.sh   # system packages (gcc, ...) and the main venv, as the m
 command -v g++ >/dev/null || {
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq g++; }
-stamp=.venv-bench/.requirements.installed
-if [ ! -x .venv-bench/bin/python ] || ! cat requirements.txt benches/requirements.txt | cmp -s - "$stamp"; then
-  python3 -m venv .venv-bench
-  .venv-bench/bin/python -m pip install -q --upgrade pip
-  .venv-bench/bin/python -m pip install -q -r requirements.txt -r benches/requirements.txt
-  cat requirements.txt benches/requirements.txt > "$stamp"
-fi
+source benches/venv.sh
 cargo run --release -p fmu-build
 .venv-bench/bin/python benches/compare.py "$@"
