@@ -113,6 +113,12 @@ def main():
     a = ap.parse_args()
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
+    # The tree measured: the short revision of HEAD, or `worktree` with uncommitted changes, at
+    # the start (what the FMUs are built from).
+    rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True, text=True).stdout.strip()
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO, capture_output=True,
+                           text=True).stdout.strip()
+    rev = "worktree" if dirty else rev
     chains = {n: REPO / "tests" / "arms" / f"chain{n}.urdf" for n in (9, 12)}
     arms = [("shipped arm", REPO / "resources" / "servicer.urdf", FMU_DIR / "FreeFloatingServicer.fmu"),
             ("UR5", ARMS / "ur5.urdf", ("Ur5Servicer", "--parameters", REPO / "tests" / "arms" / "ur5.toml")),
@@ -139,10 +145,6 @@ def main():
             r = ours(fmu, n, a.repeat, harness, work)
             raw[label] = {"n": n, "mujoco_rk4_us": mj_us, **r}
             rows.append((label, n, mj_us, r))
-    rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO, capture_output=True,
-                           text=True).stdout.strip()
-    rev = "worktree" if dirty else rev
     load = os.getloadavg()
     lines = [f"`{' '.join(['.venv-bench/bin/python', 'benches/sizes.py'] + sys.argv[1:])}` on {rev}, "
              f"{os.cpu_count()} cores, load {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}, MuJoCo {mj_version}. "

@@ -111,16 +111,15 @@ fn compare_aba(name: &str) -> f64 {
 }
 
 #[test]
-fn ur5_matches_pinocchio() {
-    let chain = Chain::from_urdf_str(
-        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/arms/ur5.urdf")).unwrap(),
-        "ur5.urdf",
-    )
-    .unwrap();
-    assert_eq!(chain.dof(), 6);
-    assert_eq!(chain.flange_name, "flange");
-    let worst = compare::<6, 12>("ur5");
-    println!("ur5 worst relative errors (pose, H, b, J, momentum, energy): {:?}", worst.map(|e| format!("{e:.1e}")));
+fn six_joint_arms_match_pinocchio() {
+    for name in ["ur5", "ur10"] {
+        let path = format!("{}/tests/reference/arms/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+        let chain = Chain::from_urdf_str(&std::fs::read_to_string(path).unwrap(), name).unwrap();
+        assert_eq!(chain.dof(), 6);
+        assert_eq!(chain.flange_name, "flange");
+        let worst = compare::<6, 12>(name);
+        println!("{name} worst relative errors (pose, H, b, J, momentum, energy): {:?}", worst.map(|e| format!("{e:.1e}")));
+    }
 }
 
 #[test]

@@ -177,3 +177,24 @@ def test_a_bad_urdf_gets_a_clear_error_and_no_fmu(tmp_path, edit, expected):
     last = r.stderr.strip().splitlines()[-1]
     assert "error" in last and expected in last, last
     assert not (FMU_DIR / "BadArm.fmu").exists()
+
+
+def test_the_paper_scenarios_run_on_a_built_arm(arm_fmus, tmp_path):
+    """examples/arm_scenarios.py (ffs.arms) reads the names and sizes of a built FMU from its
+    modelDescription and runs the paper's four scenarios on it, figures and table included. The
+    figures it reports are those of a direct run."""
+    from ffs.arms import run
+
+    rows = run(arm_fmus["ur5"], tmp_path)
+    assert [r["scenario"] for r in rows] == ["jt_rigid", "id_rigid", "id_flexible", "jt_flexible"]
+    assert not any(r["diverged"] for r in rows)
+    for name in ("errors.png", "torques.png", "base.png", "results.csv", "results.md"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert "(6 joints)" in (tmp_path / "results.md").read_text()
+    r = simulate_fmu(str(arm_fmus["ur5"]), stop_time=12.0, output_interval=1e-3,
+                     start_values={"controller": 1, "flexibleJoints": True}, output=["error.position[1]",
+                                                                                     "error.position[2]",
+                                                                                     "error.position[3]"])
+    e = np.sqrt(sum(r[f"error.position[{i}]"] ** 2 for i in (1, 2, 3)))
+    assert rows[3]["max_position_error_mm"] == pytest.approx(e.max() * 1e3, rel=1e-12)
+    assert all(r["max_momentum"] < 1e-9 for r in rows)

@@ -46,6 +46,7 @@ ARMS = {
               ["panda_finger_joint1", "panda_finger_joint2"], None),
     "xarm7": ("xarm_description/urdf/xarm7.urdf", "link_base", "link7", [], None),
     "rail_ur5": ("ur_description/urdf/ur5_robot.urdf", "base_link", "tool0", [], (1.0, 0.0, 0.0)),
+    "ur10": ("ur_description/urdf/ur10_robot.urdf", "base_link", "tool0", [], None),
 }
 
 

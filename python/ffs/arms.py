@@ -1,0 +1,166 @@
+"""The paper's scenarios on any arm: build its servicer FMU from a URDF (`fmu-build --urdf`,
+docs/arms.md) or take a built .fmu, run §4.1–4.3 and the §5 configuration with the manoeuvre
+scaled to its reach through fmpy, and write plots and a results table.
+
+    python examples/arm_scenarios.py --urdf tests/reference/arms/ur10.urdf --name Ur10Servicer --out out/ur10
+    python examples/arm_scenarios.py --fmu target/fmu/Ur5Servicer.fmu --out out/ur5
+
+Names, sizes and defaults come from the FMU's modelDescription.xml (n joints: `tau[1..n]`, the
+arm's q0, gains and manoeuvre), so the same code runs every built arm. Writes DIR/errors.png
+(flange position and orientation error of every scenario), DIR/torques.png (the motor torques of
+the §5 configuration), DIR/base.png (its base reaction), DIR/results.csv and DIR/results.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import pathlib
+import subprocess
+import time
+
+import numpy as np
+from fmpy import read_model_description
+
+from .cosim import Fmu
+from .fmus import REPO, columns, default_experiment, fmt, names, simulate, start_values
+from .paper.scenarios import SCENARIOS
+from .plotting import plot_base_motion, plt, save
+from .rotations import deg, quat_to_matrix, rotation_angle
+
+
+def build(urdf: pathlib.Path, name: str, *extra: str) -> pathlib.Path:
+    """`cargo run --release -p fmu-build -- --urdf URDF --name NAME ...`: the arm's .fmu."""
+    subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", "--urdf", str(urdf), "--name", name,
+                    *extra], cwd=REPO, check=True)
+    return REPO / "target" / "fmu" / f"{name}.fmu"
+
+
+def joints(md) -> int:
+    """The arm's number of joints, from its modelDescription (the elements of q0)."""
+    return sum(1 for v in md.modelVariables if v.name.startswith("q0["))
+
+
+def outputs(n: int) -> list[str]:
+    return (names("error.position", 3) + names("error.orientation", 3) + names("base.position", 3)
+            + names("base.orientation", 4) + names("momentum.linear", 3) + names("momentum.angular", 3)
+            + ["singularity.sigmaMin"] + names("tau", n))
+
+
+def metrics(r, n: int, stop: float) -> dict:
+    """Per-run figures of the results table."""
+    t = np.asarray(r["time"])
+    e_pos = np.linalg.norm(columns(r, "error.position", 3), axis=1)
+    e_ang = np.linalg.norm(columns(r, "error.orientation", 3), axis=1)
+    pb = columns(r, "base.position", 3)
+    rb = quat_to_matrix(columns(r, "base.orientation", 4))
+    momentum = np.hstack([columns(r, "momentum.linear", 3), columns(r, "momentum.angular", 3)])
+    return {
+        "reached_s": float(t[-1]), "diverged": bool(t[-1] < stop - 1e-9),
+        "max_position_error_mm": float(e_pos.max() * 1e3), "final_position_error_mm": float(e_pos[-1] * 1e3),
+        "max_orientation_error_deg": float(deg(e_ang.max())),
+        "base_displacement_mm": float(np.linalg.norm(pb - pb[0], axis=1).max() * 1e3),
+        "base_rotation_deg": float(deg(rotation_angle(rb @ np.swapaxes(rb[:1], -1, -2)).max())),
+        "max_momentum": float(np.abs(momentum).max()), "min_sigma": float(np.min(r["singularity.sigmaMin"])),
+        "peak_torque": float(np.abs(columns(r, "tau", n)).max()),
+    }
+
+
+def run(fmu_file: pathlib.Path, out: pathlib.Path) -> list[dict]:
+    """The four scenarios on `fmu_file`; figures and tables into `out`. Returns the table rows."""
+    out.mkdir(parents=True, exist_ok=True)
+    md = read_model_description(str(fmu_file))
+    n = joints(md)
+    stop, _ = default_experiment(md)
+    start = start_values(md)
+    fmu = Fmu.extract(fmu_file)
+    rows, results = [], {}
+    for key, sc in SCENARIOS.items():
+        t0 = time.perf_counter()
+        reached = [0.0]
+
+        def step_finished(t, recorder):
+            reached[0] = t
+            return True
+
+        try:
+            r = simulate(fmu, sc["start"], outputs(n), stop_time=stop, output_interval=1e-3, step_finished=step_finished)
+            m = metrics(r, n, stop)
+            results[key] = r
+        except Exception as e:  # the FMU refused to go on: a diverged run, reported as such
+            m = {"reached_s": reached[0], "diverged": True, "error": str(e)}
+        rows.append({"scenario": key, "title": sc["title"], "wall_s": time.perf_counter() - t0, **m})
+
+    fig, (a, b) = plt().subplots(2, 1, figsize=(7.5, 6), sharex=True)
+    for key, r in results.items():
+        a.plot(r["time"], np.linalg.norm(columns(r, "error.position", 3), axis=1) * 1e3, label=SCENARIOS[key]["title"])
+        b.plot(r["time"], deg(np.linalg.norm(columns(r, "error.orientation", 3), axis=1)))
+    a.set_ylabel("|position error| (mm)")
+    b.set_ylabel("|orientation error| (deg)")
+    b.set_xlabel("time (s)")
+    a.legend(fontsize=7)
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+    save(fig, out / "errors.png", f"{md.modelName}: flange tracking, {n}-joint arm")
+    if "jt_flexible" in results:
+        r = results["jt_flexible"]
+        fig, ax = plt().subplots(figsize=(7.5, 4))
+        tau = columns(r, "tau", n)
+        for i in range(n):
+            ax.plot(r["time"], tau[:, i], label=f"tau[{i + 1}]")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("motor torque (N·m, N for a prismatic joint)")
+        ax.legend(fontsize=7, ncol=min(n, 6))
+        ax.grid(alpha=0.3)
+        save(fig, out / "torques.png", f"{md.modelName}: {SCENARIOS['jt_flexible']['title']}")
+        plot_base_motion(r["time"], columns(r, "base.position", 3), columns(r, "base.orientation", 4),
+                         f"{md.modelName}: base reaction ({SCENARIOS['jt_flexible']['title']})", out / "base.png")
+
+    fields = ["scenario", "title", "reached_s", "diverged", "max_position_error_mm", "final_position_error_mm",
+              "max_orientation_error_deg", "base_displacement_mm", "base_rotation_deg", "max_momentum", "min_sigma",
+              "peak_torque", "wall_s", "error"]
+    with open(out / "results.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+    q0 = ", ".join(fmt(float(start[f"q0[{i}]"])) for i in range(1, n + 1))
+    disp = ", ".join(fmt(float(start[f"maneuver.displacement[{i}]"])) for i in range(1, 4))
+    lines = [f"# The paper's scenarios on {md.modelName} ({n} joints)", "",
+             f"`{fmu_file.name}`, its defaults (docs/arms.md): q0 = [{q0}] rad, manoeuvre displacement [{disp}] m, "
+             f"rotation {fmt(float(start['maneuver.rotation']))} rad over {fmt(float(start['maneuver.duration']))} s "
+             f"from t = {fmt(float(start['maneuver.start']))} s; {fmt(stop)} s runs, 1 ms outputs.", "",
+             "| scenario | max / final position error (mm) | max orientation error (deg) | base displacement (mm) | "
+             "base rotation (deg) | max momentum | min σ(J*) | peak torque | wall (s) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for row in rows:
+        if row["diverged"]:
+            lines.append(f"| {row['title']} | diverged at t = {row['reached_s']:.3f} s: {row.get('error', '')} "
+                         f"| | | | | | | {row['wall_s']:.2f} |")
+            continue
+        lines.append(f"| {row['title']} | {row['max_position_error_mm']:.3f} / {row['final_position_error_mm']:.4f} | "
+                     f"{row['max_orientation_error_deg']:.3f} | {row['base_displacement_mm']:.1f} | "
+                     f"{row['base_rotation_deg']:.3f} | {row['max_momentum']:.1e} | {row['min_sigma']:.3f} | "
+                     f"{row['peak_torque']:.2f} | {row['wall_s']:.2f} |")
+    lines += ["", "Figures: [errors.png](errors.png), [torques.png](torques.png), [base.png](base.png)."]
+    (out / "results.md").write_text("\n".join(lines) + "\n")
+    return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    src = ap.add_mutually_exclusive_group(required=True)
+    src.add_argument("--urdf", type=pathlib.Path, help="build the FMU of this URDF's arm first (with --name)")
+    src.add_argument("--fmu", type=pathlib.Path, help="a servicer FMU already built")
+    ap.add_argument("--name", help="the model name of the FMU to build (with --urdf)")
+    ap.add_argument("--parameters", type=pathlib.Path, help="the defaults TOML of fmu-build (with --urdf)")
+    ap.add_argument("--out", type=pathlib.Path, required=True)
+    a = ap.parse_args(argv)
+    if a.urdf is not None:
+        if not a.name:
+            ap.error("--urdf needs --name")
+        fmu = build(a.urdf.resolve(), a.name, *(["--parameters", str(a.parameters.resolve())] if a.parameters else []))
+    else:
+        fmu = a.fmu
+    rows = run(fmu, a.out)
+    print((a.out / "results.md").read_text())
+    return 1 if any(r["diverged"] for r in rows) else 0
