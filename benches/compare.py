@@ -138,7 +138,8 @@ def pinocchio(work, seconds):
 
 # -------------------------------------------------------------------------------------- MuJoCo
 def urdf_to_mjcf(urdf_path):
-    """MJCF of a URDF tree: one body per link, hinge per revolute joint, a free joint on the root,
+    """MJCF of a URDF tree: one body per link, hinge per revolute joint, slide per prismatic joint,
+    a free joint on the root,
     fixed joints as welded bodies, no geometry, zero gravity, contacts off, balanceinertia on."""
     robot = ET.parse(urdf_path).getroot()
     links = {l.get("name"): l for l in robot.findall("link")}
@@ -164,6 +165,9 @@ def urdf_to_mjcf(urdf_path):
         elif joint.get("type") in ("revolute", "continuous"):
             axis = joint.find("axis").get("xyz") if joint.find("axis") is not None else "1 0 0"
             ET.SubElement(b, "joint", name=joint.get("name"), type="hinge", axis=axis, limited="false")
+        elif joint.get("type") == "prismatic":
+            axis = joint.find("axis").get("xyz") if joint.find("axis") is not None else "1 0 0"
+            ET.SubElement(b, "joint", name=joint.get("name"), type="slide", axis=axis, limited="false")
         elif joint.get("type") != "fixed":
             raise SystemExit(f"joint type {joint.get('type')} not handled")
         inertial = links[name].find("inertial")

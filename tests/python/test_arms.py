@@ -198,3 +198,53 @@ def test_the_paper_scenarios_run_on_a_built_arm(arm_fmus, tmp_path):
     e = np.sqrt(sum(r[f"error.position[{i}]"] ** 2 for i in (1, 2, 3)))
     assert rows[3]["max_position_error_mm"] == pytest.approx(e.max() * 1e3, rel=1e-12)
     assert all(r["max_momentum"] < 1e-9 for r in rows)
+
+
+def test_a_campaign_runs_on_a_built_arm(arm_fmus, tmp_path):
+    """The campaign runner takes a built FMU by its `fmu` key and reads its names and sizes from
+    its modelDescription: `joint.stiffness[*]` is the UR5's six joints and `|tau|` its six
+    torques. A case's metrics equal an independent fmpy run of the same start values."""
+    import ffs_campaign
+    from ffs.fmus import columns
+
+    path = tmp_path / "ur5.toml"
+    path.write_text(f'''
+name = "ur5_stiffness"
+fmu = "{arm_fmus["ur5"]}"
+seed = 3
+runs = 2
+stop_time = 1.5
+step = 0.01
+
+[start]
+"maneuver.start" = 0.1
+"maneuver.duration" = 1.0
+
+[parameters.stiffness]
+distribution = "log-uniform"
+low = 0.5
+high = 2.0
+relative = true
+variables = ["joint.stiffness[*]"]
+
+[metrics.e_max]
+signal = "|error.position|"
+reduce = "max"
+
+[metrics.tau_peak]
+signal = "|tau|"
+reduce = "max"
+''')
+    camp = ffs_campaign.load(path)
+    with ffs_campaign.cluster(workers=1) as client:
+        ffs_campaign.run(camp, tmp_path / "out", client=client, progress=False)
+    import pyarrow.parquet as pq
+
+    rows = pq.read_table(tmp_path / "out" / "results.parquet").to_pylist()
+    assert [r["status"] for r in rows] == ["ok", "ok"]
+    sv = {var: v for (_, var), v in camp.case_start(1).items()}
+    assert sorted(k for k in sv if k.startswith("joint.stiffness")) == [f"joint.stiffness[{i}]" for i in range(1, 7)]
+    r = simulate_fmu(str(arm_fmus["ur5"]), start_values=sv, stop_time=1.5, output_interval=0.01,
+                     output=[f"error.position[{i}]" for i in (1, 2, 3)] + [f"tau[{i}]" for i in range(1, 7)])
+    assert rows[1]["e_max"] == pytest.approx(np.linalg.norm(columns(r, "error.position", 3), axis=1).max(), rel=1e-12)
+    assert rows[1]["tau_peak"] == pytest.approx(np.linalg.norm(columns(r, "tau", 6), axis=1).max(), rel=1e-12)
