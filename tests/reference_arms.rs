@@ -118,7 +118,10 @@ fn six_joint_arms_match_pinocchio() {
         assert_eq!(chain.dof(), 6);
         assert_eq!(chain.flange_name, "flange");
         let worst = compare::<6, 12>(name);
-        println!("{name} worst relative errors (pose, H, b, J, momentum, energy): {:?}", worst.map(|e| format!("{e:.1e}")));
+        println!(
+            "{name} worst relative errors (pose, H, b, J, momentum, energy): {:?}",
+            worst.map(|e| format!("{e:.1e}"))
+        );
     }
 }
 

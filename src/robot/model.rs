@@ -181,8 +181,7 @@ impl<const N: usize> Model<N> {
     /// [`MAX_URDF_BYTES`](super::urdf::MAX_URDF_BYTES) (see [`super::urdf::read_urdf_file`]);
     /// which names may be given is decided by [`super::urdf::resolve_urdf_path`].
     pub fn from_urdf_file(path: &std::path::Path) -> Result<Self> {
-        let label = super::urdf::shown_path(&path.to_string_lossy());
-        let text = super::urdf::read_urdf_file(path, &label)?;
+        let (text, label) = read_labelled(path)?;
         Self::from_urdf_str(&text, &label)
     }
 
@@ -227,4 +226,18 @@ impl Model {
         };
         chain.into_model(file)
     }
+
+    /// Loads a URDF file as this build reads its arm ([`Self::from_arm_urdf`]), with the bounded
+    /// read of [`Self::from_urdf_file`].
+    pub fn from_arm_urdf_file(path: &std::path::Path) -> Result<Self> {
+        let (text, label) = read_labelled(path)?;
+        Self::from_arm_urdf(&text, &label)
+    }
+}
+
+/// The text of a URDF file (bounded read) and the label that names it in error messages.
+fn read_labelled(path: &std::path::Path) -> Result<(String, String)> {
+    let label = super::urdf::shown_path(&path.to_string_lossy());
+    let text = super::urdf::read_urdf_file(path, &label)?;
+    Ok((text, label))
 }

@@ -29,7 +29,7 @@ import sysconfig
 
 import numpy as np
 import pinocchio as pin
-from quaternion import quat_to_R
+from quaternion import quat_to_R, to_pinocchio
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT_DIR = os.path.join(HERE, "arms")
@@ -162,18 +162,11 @@ def reference(name, text, flange):
         fb = np.concatenate([rng.uniform(-50, 50, 3), rng.uniform(-20, 20, 3)]) if index % 2 else np.zeros(6)
         g = rng.normal(size=3)
         g = 9.81 * g / np.linalg.norm(g) if index % 3 == 1 else np.zeros(3)
+        qp, vp, P, corr = to_pinocchio(c, qw, q, nu)
         R = quat_to_R(qw)
-        P = np.eye(6 + n)
-        P[0:3, 0:3] = R.T
-        P[3:6, 3:6] = R.T
-        w, x, y, z = qw
-        qp = np.concatenate([c, [x, y, z, w], q])
-        vp = P @ nu
         model.gravity = pin.Motion(g, np.zeros(3))
         Hp = pin.crba(model, data, qp)
         Hp = np.triu(Hp) + np.triu(Hp, 1).T
-        corr = np.zeros(6 + n)
-        corr[0:3] = -np.cross(vp[3:6], vp[0:3])
         bp = pin.rnea(model, data, qp, vp, np.zeros(6 + n))
         H = P.T @ Hp @ P
         b = P.T @ (bp + Hp @ corr)

@@ -22,7 +22,7 @@ import os
 
 import numpy as np
 import pinocchio as pin
-from quaternion import quat_to_R
+from quaternion import to_pinocchio
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ARMS = os.path.join(HERE, "arms")
@@ -71,17 +71,8 @@ def simulate(name, c):
 
     def derivative(x):
         cc, quat, q, th, nu, thd = split(x)
-        qn = quat / np.linalg.norm(quat)
-        R = quat_to_R(qn)
-        P = np.eye(6 + n)
-        P[0:3, 0:3] = R.T
-        P[3:6, 3:6] = R.T
-        w, xx, y, z = qn
-        qp = np.concatenate([cc, [xx, y, z, w], q])
-        vp = P @ nu
+        qp, vp, P, corr = to_pinocchio(cc, quat / np.linalg.norm(quat), q, nu)
         tau_j = K * (th - q) + D * (thd - nu[6:])
-        corr = np.zeros(6 + n)
-        corr[0:3] = -np.cross(vp[3:6], vp[0:3])
         ap = pin.aba(model, data, qp, vp, np.concatenate([np.zeros(6), tau_j]))
         nu_dot = P.T @ (ap - corr)
         om = nu[3:6]

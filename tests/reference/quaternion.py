@@ -1,5 +1,6 @@
-"""Quaternion algebra (scalar first, w x y z) shared by the reference-data generators of this
-folder (imported as `quaternion` when a generator runs as a script from here)."""
+"""Quaternion algebra (scalar first, w x y z) and the conversion of our coordinates to
+Pinocchio's, shared by the reference-data generators of this folder (imported as `quaternion`
+when a generator runs as a script from here)."""
 
 import numpy as np
 
@@ -22,3 +23,21 @@ def quat_mul(a, b):  # wxyz Hamilton product
         aw * by - ax * bz + ay * bw + az * bx,
         aw * bz + ax * by - ay * bx + az * bw,
     ])
+
+
+def to_pinocchio(c, qw, q, nu):
+    """Our state in Pinocchio's free-flyer coordinates (README.md): base COM c, unit attitude qw
+    (w x y z), joints q and nu = [v_com; omega; qd] (inertial) become the configuration
+    [c; x y z w; q] and the velocity P nu, P = diag(Rᵀ, Rᵀ, 1). Also returns P and the term
+    corr with which accelerations convert back: nu_dot = Pᵀ (a_pinocchio − corr)."""
+    n = len(q)
+    R = quat_to_R(qw)
+    P = np.eye(6 + n)
+    P[0:3, 0:3] = R.T
+    P[3:6, 3:6] = R.T
+    w, x, y, z = qw
+    qp = np.concatenate([c, [x, y, z, w], q])
+    vp = P @ nu
+    corr = np.zeros(6 + n)
+    corr[0:3] = -np.cross(vp[3:6], vp[0:3])
+    return qp, vp, P, corr

@@ -299,9 +299,8 @@ pub(crate) fn load_robot(
             return Ok(m.clone());
         }
     }
+    let model = Model::from_arm_urdf_file(&path).map_err(err)?;
     let label = crate::robot::urdf::shown_path(&path.to_string_lossy());
-    let text = crate::robot::urdf::read_urdf_file(&path, &label).map_err(err)?;
-    let model = Model::from_arm_urdf(&text, &label).map_err(err)?;
     // The variable table declares each joint's units (rad and N·m, or m and N) for its kind.
     for (i, j) in model.joints.iter().enumerate() {
         let prismatic = j.kind == JointKind::Prismatic;
