@@ -70,6 +70,7 @@ fn names() -> Names {
         ("tumble rate", "tumble.rate"),
         ("spin axis", "spin.axis"),
         ("spin rate", "spin.rate"),
+        ("the grasp orientation", "graspOrientation"),
     ];
     Names::new(parameters.into_iter().chain(output_names(OUTPUTS)))
 }
@@ -118,6 +119,15 @@ fn table() -> VariableTable<TumblingTarget> {
             .describe("Grasp point from the centre, in the target body frame"),
     ];
     vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
+    // Added after the outputs, so that the value references of the earlier variables stay.
+    vars.push(
+        Var::real("graspOrientation", |m: &M, i| m.params.grasp_orientation[i])
+            .set_real(|m, i, x| m.params.grasp_orientation[i] = x)
+            .fixed()
+            .array(4)
+            .starts(&d.grasp_orientation)
+            .describe("Attitude of the grasp frame in the target body frame, w x y z (normalized by the model): the grasp frame's attitude is the body's turned by it"),
+    );
     let info = ModelInfo {
         name: "TumblingTarget",
         description: "Target satellite tumbling at constant rate (optionally spinning); closed-form pose, twist and acceleration of its grasp point",
@@ -179,6 +189,9 @@ mod tests {
         let p = TumbleParams { spin_axis: [0.0; 3], spin_rate: 0.1, ..TumbleParams::default() };
         let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
         assert_eq!(e, "spin.axis must be a non-zero vector when spin.rate = 0.1 != 0, received [0.0, 0.0, 0.0]");
+        let p = TumbleParams { grasp_orientation: [0.0; 4], ..TumbleParams::default() };
+        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
+        assert_eq!(e, "graspOrientation must be a non-zero quaternion, received [0.0, 0.0, 0.0, 0.0]");
         let p = TumbleParams { tumble_rate: 1e200, spin_rate: 1.0, ..TumbleParams::default() };
         let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
         assert!(e.starts_with("grasp.acceleration is not finite at t = 0 s"), "{e}");

@@ -11,10 +11,12 @@
 //! p(t) = c + R(t) r,  v = ω × (R r),  a = α × (R r) + ω × (ω × (R r))
 //!
 //! with c the centre of mass (fixed: the target is not translating) and r the grasp offset in
-//! the body frame. The grasp frame is parallel to the body frame. Quaternions are scalar first
+//! the body frame. The grasp frame is turned from the body frame by the unit quaternion q_g
+//! (identity by default): its attitude is R(t) R_g, its twist and acceleration those of the
+//! body at the grasp point. Quaternions are scalar first
 //! (w, x, y, z) and continuous in time (they are not folded onto one hemisphere). Units SI.
 
-use nalgebra::{Unit, UnitQuaternion, Vector3};
+use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
 
 use crate::dynamics::motion::{Field, Motion};
 
@@ -33,6 +35,9 @@ pub struct TumbleParams {
     pub center: [f64; 3],
     /// Grasp point in the target body frame, from the centre (m).
     pub grasp_offset: [f64; 3],
+    /// Attitude of the grasp frame in the target body frame, w x y z (normalized before use;
+    /// must be non-zero).
+    pub grasp_orientation: [f64; 4],
 }
 
 /// Why the parameters do not define a motion, in the model's words (the FMU names its
@@ -43,6 +48,8 @@ pub enum TumbleError {
     ZeroTumbleAxis([f64; 3]),
     #[error("the spin axis must be a non-zero vector when the spin rate = {rate} != 0, received {axis:?}")]
     ZeroSpinAxis { axis: [f64; 3], rate: f64 },
+    #[error("the grasp orientation must be a non-zero quaternion, received {0:?}")]
+    ZeroGraspOrientation([f64; 4]),
     #[error("{label} is not finite at t = {time} s (parameters or time too large)", label = .0.label(), time = .1)]
     NonFiniteOutput(Output, f64),
 }
@@ -145,7 +152,17 @@ impl TumbleParams {
         if self.spin_rate != 0.0 && unit_axis(self.spin_axis).is_none() {
             return Err(TumbleError::ZeroSpinAxis { axis: self.spin_axis, rate: self.spin_rate });
         }
+        if self.grasp_frame().is_none() {
+            return Err(TumbleError::ZeroGraspOrientation(self.grasp_orientation));
+        }
         Ok(())
+    }
+
+    /// The grasp frame's attitude in the body frame, normalized (None for a zero quaternion).
+    fn grasp_frame(&self) -> Option<UnitQuaternion<f64>> {
+        let [w, x, y, z] = self.grasp_orientation;
+        let q = Quaternion::new(w, x, y, z);
+        (q.norm() > 1e-12 && q.norm().is_finite()).then(|| UnitQuaternion::from_quaternion(q))
     }
 
     /// The grasp point's pose, twist and acceleration at time `t` (s), all inertial.
@@ -180,9 +197,15 @@ impl TumbleParams {
         let p = Vector3::from(self.center) + r;
         let v = w.cross(&r);
         let acc = alpha.cross(&r) + w.cross(&v);
+        // The identity leaves the body's attitude as it is, bit for bit (a product would turn
+        // -0 into +0).
+        let orientation = match self.grasp_orientation {
+            [1.0, 0.0, 0.0, 0.0] => q,
+            _ => q * self.grasp_frame().ok_or(TumbleError::ZeroGraspOrientation(self.grasp_orientation))?,
+        };
         Ok(Motion {
             position: p,
-            orientation: q,
+            orientation,
             velocity: v,
             angular_velocity: w,
             acceleration: acc,
@@ -203,6 +226,7 @@ impl Default for TumbleParams {
             spin_rate: 0.0,
             center: [0.6, 0.0, 1.4],
             grasp_offset: [-0.5, 0.0, 0.2],
+            grasp_orientation: [1.0, 0.0, 0.0, 0.0],
         }
     }
 }
@@ -219,6 +243,7 @@ mod tests {
             spin_rate: -0.7,
             center: [0.6, 0.1, 1.4],
             grasp_offset: [-0.5, 0.2, 0.3],
+            grasp_orientation: [1.0, 0.0, 0.0, 0.0],
         }
     }
 
@@ -288,6 +313,24 @@ mod tests {
         // distance from the centre is preserved
         let d = |g: &Motion| ((0..3).map(|i| (g.position[i] - p.center[i]).powi(2)).sum::<f64>()).sqrt();
         assert!((d(&s) - d(&s0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_turned_grasp_frame_turns_only_the_attitude() {
+        let body = spinning();
+        // 90° about z, given unnormalized.
+        let turned = TumbleParams { grasp_orientation: [2.0, 0.0, 0.0, 2.0], ..body };
+        for t in [0.0, 1.3, 40.0] {
+            let (a, b) = (body.grasp_state(t).unwrap(), turned.grasp_state(t).unwrap());
+            let q_g = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), std::f64::consts::FRAC_PI_2);
+            assert!((b.orientation.angle_to(&(a.orientation * q_g))) < 1e-15, "t = {t}");
+            assert_eq!((a.position, a.velocity, a.acceleration), (b.position, b.velocity, b.acceleration));
+            assert_eq!((a.angular_velocity, a.angular_acceleration), (b.angular_velocity, b.angular_acceleration));
+        }
+        let zero = TumbleParams { grasp_orientation: [0.0; 4], ..body };
+        assert_eq!(zero.grasp_state(0.0), Err(TumbleError::ZeroGraspOrientation([0.0; 4])));
+        let nan = TumbleParams { grasp_orientation: [f64::NAN, 0.0, 0.0, 0.0], ..body };
+        assert!(nan.grasp_state(0.0).is_err());
     }
 
     #[test]

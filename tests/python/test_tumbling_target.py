@@ -245,3 +245,22 @@ def test_debug_logging_categories(tumbling):
     assert (status, category) == (1, "logWarnings") and 'unknown log category "logNothing" ignored' in message
     s.doStep(0.0, 0.1)
     s.freeInstance()
+
+
+def test_a_turned_grasp_frame_turns_the_grasp_attitude_only(tumbling_fmu):
+    """graspOrientation (given unnormalized) turns the grasp frame in the body: its attitude is
+    the body's times it (quaternion product), the position, twist and acceleration unchanged."""
+    names = [f"grasp.{g}[{i}]" for g in GRASP for i in range(1, 5 if g == "orientation" else 4)]
+    plain = simulate_fmu(str(tumbling_fmu), stop_time=3.0, output_interval=0.5, output=names)
+    turned = simulate_fmu(str(tumbling_fmu), stop_time=3.0, output_interval=0.5, output=names,
+                          start_values={f"graspOrientation[{i + 1}]": v for i, v in enumerate([3.0, 0.0, 4.0, 0.0])})
+    g = np.array([0.6, 0.0, 0.8, 0.0])
+    for k in range(len(plain)):
+        w, x, y, z = (plain[f"grasp.orientation[{i}]"][k] for i in range(1, 5))
+        product = np.array([w * g[0] - x * g[1] - y * g[2] - z * g[3], w * g[1] + x * g[0] + y * g[3] - z * g[2],
+                            w * g[2] - x * g[3] + y * g[0] + z * g[1], w * g[3] + x * g[2] - y * g[1] + z * g[0]])
+        got = np.array([turned[f"grasp.orientation[{i}]"][k] for i in range(1, 5)])
+        assert np.max(np.abs(got - product)) < 1e-15
+    for n in names:
+        if "orientation" not in n:
+            assert np.array_equal(plain[n], turned[n]), n
