@@ -1,6 +1,6 @@
 """Mission-level co-simulation: TumblingTarget.fmu -> FreeFloatingServicer.fmu (trajectory = 0).
 
-    python examples/mission_cosim.py --out DIR [--stop 12] [--step 0.01] [--no-engine]
+    python examples/mission_cosim.py --out DIR [--stop 12] [--step 0.01] [--no-engine] [--servicer NAME]
 
 The system is `examples/mission.ssd` (SSP 1.0): its parameter bindings and its connections
 (grasp.* -> target.*). It runs twice, at a 10 ms communication step:
@@ -18,6 +18,10 @@ reproduces libcosim's time arithmetic (integer nanoseconds; step size passed as 
 doubles), so the two runs are bit-identical (measured: max difference 0). The check allows 1e-9:
 with the naive times k·h and step h, which differ from libcosim's by an ulp, the closed loop
 amplifies that to ~1e-12 (measured 9e-13), still far below any physical scale of the mission.
+
+--servicer NAME runs the mission with another servicer FMU of the FMU directory (one built by
+`fmu-build --urdf`): the target is placed for that arm's initial flange (`ssd_for`), the SSD
+copy written to DIR/mission.ssd.
 
 Writes DIR/approach.png (flange vs grasp point: position and orientation error), DIR/base.png
 (base reaction), DIR/mission.csv and DIR/mission.md.
@@ -38,12 +42,70 @@ from .plotting import plot_base_motion, plt, save
 from .rotations import error_rotation, euler321, rotation_angle
 
 SSD = REPO / "examples" / "mission.ssd"
-TRACE = {
-    "servicer": names("ee.position", 3) + names("ee.orientation", 4) + names("base.position", 3)
-    + names("base.orientation", 4) + names("error.position", 3) + names("momentum.linear", 3)
-    + names("momentum.angular", 3) + names("tau", 7),
-    "target": names("grasp.position", 3) + names("grasp.orientation", 4) + names("grasp.velocity", 3),
-}
+SHIPPED = "FreeFloatingServicer"
+#: The target's grasp point at t = 0, from the servicer's initial flange (inertial, m).
+GAP0 = (0.02, 0.0, 0.0)
+
+
+def trace(joints: int) -> dict:
+    """The traced variables of a servicer of `joints` joints and the target. The joint torques
+    come last, so every other column has the same index whatever the arm (`col`)."""
+    return {
+        "servicer": names("ee.position", 3) + names("ee.orientation", 4) + names("base.position", 3)
+        + names("base.orientation", 4) + names("error.position", 3) + names("momentum.linear", 3)
+        + names("momentum.angular", 3) + names("tau", joints),
+        "target": names("grasp.position", 3) + names("grasp.orientation", 4) + names("grasp.velocity", 3),
+    }
+
+
+TRACE = trace(7)  # the shipped servicer's
+
+
+def ssd_for(servicer: str, out_dir, fmu_dir=None, ssd=SSD) -> tuple[pathlib.Path, dict]:
+    """The mission for another servicer FMU (`fmu-build --urdf`, docs/arms.md), by name in the
+    FMU directory: a copy of `ssd` in OUT_DIR/mission.ssd whose servicer component is that FMU
+    and whose target starts as the SSD's does for the shipped arm, GAP0 from the initial flange,
+    the grasp frame in the flange's attitude (TumblingTarget's center and graspOrientation).
+    Returns the file and the trace for that arm's joints."""
+    import xml.etree.ElementTree as ET
+
+    from fmpy import read_model_description, simulate_fmu
+
+    from .fmus import fmu_path
+
+    path = fmu_path(servicer, fmu_dir)
+    md = read_model_description(str(path))
+    joints = sum(1 for v in md.modelVariables if v.name.startswith("q0["))
+    comps, _ = ssp.read_ssd(ssd)
+    pose = names("ee.position", 3) + names("ee.orientation", 4)
+    r = simulate_fmu(str(path), stop_time=1e-3, output_interval=1e-3, start_values=comps["servicer"][1], output=pose)
+    flange = np.array([r[v][0] for v in pose[:3]])
+    attitude = [float(r[v][0]) for v in pose[3:]]
+    offset = np.array([comps["target"][1][f"graspOffset[{i}]"] for i in (1, 2, 3)])
+    center = flange + np.array(GAP0) - offset  # the target's attitude at t = 0 is the identity
+    for prefix, uri in ssp.NS.items():
+        ET.register_namespace(prefix, uri)
+    ET.register_namespace("ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon")
+    ET.register_namespace("oms", "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd")
+    tree = ET.parse(ssd)
+    ssd_ns, ssv = "{%s}" % ssp.NS["ssd"], "{%s}" % ssp.NS["ssv"]
+    for comp in tree.getroot().iter(f"{ssd_ns}Component"):
+        if comp.get("name") == "servicer":
+            comp.set("source", f"resources/{servicer}.fmu")
+        if comp.get("name") != "target":
+            continue
+        params = next(comp.iter(f"{ssv}Parameters"))
+        values = {f"center[{i + 1}]": repr(float(center[i])) for i in range(3)}
+        values.update({f"graspOrientation[{i + 1}]": repr(attitude[i]) for i in range(4)})
+        for p in params.findall(f"{ssv}Parameter"):
+            if p.get("name") in values:
+                p.find(f"{ssv}Real").set("value", values.pop(p.get("name")))
+        for name, value in values.items():
+            p = ET.SubElement(params, f"{ssv}Parameter", name=name)
+            ET.SubElement(p, f"{ssv}Real", value=value)
+    out = pathlib.Path(out_dir) / "mission.ssd"
+    tree.write(out, xml_declaration=True, encoding="UTF-8")
+    return out, trace(joints)
 AGREE_TOL = 1e-9  # same FMUs, same inputs, same order: bit-identical; 1e-9 allows ulp-level time differences
 
 
@@ -51,11 +113,11 @@ def read_ssd(path=SSD):
     return ssp.read_ssd(path)
 
 
-def run_fmpy(stop=12.0, step=0.01, fmu_dir=None, ssd=SSD):
-    """(times, {component: array of the TRACE variables}) from the fmpy master."""
+def run_fmpy(stop=12.0, step=0.01, fmu_dir=None, ssd=SSD, record=TRACE):
+    """(times, {component: array of the `record` variables}) from the fmpy master."""
     system = ssp.System(ssd, fmu_dir)
     try:
-        return system.run(stop, step, TRACE)
+        return system.run(stop, step, record)
     finally:
         system.close()
 
@@ -64,8 +126,8 @@ def pack_ssp(out_dir: pathlib.Path, fmu_dir=None, ssd=SSD) -> pathlib.Path:
     return ssp.pack(ssd, out_dir, fmu_dir)
 
 
-def run_libcosim(ssp_file: pathlib.Path, stop=12.0, step=0.01):
-    return libcosim.run(ssp_file, TRACE, stop, step)
+def run_libcosim(ssp_file: pathlib.Path, stop=12.0, step=0.01, record=TRACE):
+    return libcosim.run(ssp_file, record, stop, step)
 
 
 compare = libcosim.max_difference
@@ -75,6 +137,7 @@ compare = libcosim.max_difference
 
 
 def col(out, comp, prefix, n):
+    # The same index for every arm's trace but for its torques, which come last (`trace`).
     i = TRACE[comp].index(f"{prefix}[1]")
     return out[comp][:, i : i + n]
 
@@ -126,10 +189,10 @@ def plots(times, out, path_dir: pathlib.Path, label):
     )
 
 
-def write_csv(path, times, fm):
+def write_csv(path, times, fm, record=TRACE):
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["time_s"] + [f"servicer.{v}" for v in TRACE["servicer"]] + [f"target.{v}" for v in TRACE["target"]])
+        w.writerow(["time_s"] + [f"servicer.{v}" for v in record["servicer"]] + [f"target.{v}" for v in record["target"]])
         for k in range(len(times)):
             w.writerow([f"{times[k]:.6f}"] + [f"{x:.12g}" for x in fm["servicer"][k]] + [f"{x:.12g}" for x in fm["target"][k]])
 
@@ -137,9 +200,11 @@ def write_csv(path, times, fm):
 def write_md(path, a, summary, t_fmpy, engine_line):
     path.write_text(
         "\n".join([
-            "# Mission co-simulation: TumblingTarget → FreeFloatingServicer",
+            f"# Mission co-simulation: TumblingTarget → {a.servicer}",
             "",
-            f"System `mission.ssd` (packed as `mission.ssp`), communication step {a.step:g} s, {a.stop:g} s.",
+            f"System `mission.ssd` (packed as `mission.ssp`), communication step {a.step:g} s, {a.stop:g} s."
+            + ("" if a.servicer == SHIPPED else " The target placed for this arm's initial flange (`ffs.mission.ssd_for`); "
+               "the bound's 3e-5 m term is the shipped arm's."),
             "Servicer: trajectory = 0, controller 1 (JT), flexible joints. Target: 2°/s tumble about (0, −0.6, −0.8),",
             "grasp point 0.54 m from its centre, starting 2 cm from the flange.",
             "",
@@ -162,13 +227,16 @@ def main(argv=None):
     ap.add_argument("--step", type=float, default=0.01, help="communication step (s), default 0.01")
     ap.add_argument("--no-engine", action="store_true", help="fmpy master only")
     ap.add_argument("--fmu-dir", default=None)
+    ap.add_argument("--servicer", default=SHIPPED,
+                    help="the servicer FMU by model name in the FMU directory, e.g. one built by fmu-build --urdf")
     a = ap.parse_args(argv)
     out_dir = pathlib.Path(a.out)
     out_dir.mkdir(parents=True, exist_ok=True)
     fmu_dir = pathlib.Path(a.fmu_dir) if a.fmu_dir else None
+    ssd, record = (SSD, TRACE) if a.servicer == SHIPPED else ssd_for(a.servicer, out_dir, fmu_dir)
 
     t0 = time.perf_counter()
-    times, fm = run_fmpy(a.stop, a.step, fmu_dir)
+    times, fm = run_fmpy(a.stop, a.step, fmu_dir, ssd, record)
     t_fmpy = time.perf_counter() - t0
     dp, ang, _ = approach(fm)
     bound = final_bound(fm, a.step)
@@ -185,9 +253,9 @@ def main(argv=None):
     )
     engine_line = "libcosim: not run (--no-engine)"
     if not a.no_engine:
-        ssp_file = pack_ssp(out_dir, fmu_dir)
+        ssp_file = pack_ssp(out_dir, fmu_dir, ssd)
         t1 = time.perf_counter()
-        times2, lc, _ = run_libcosim(ssp_file, a.stop, a.step)
+        times2, lc, _ = run_libcosim(ssp_file, a.stop, a.step, record)
         t_lc = time.perf_counter() - t1
         diff = compare(fm, lc)
         summary.update(libcosim_seconds=t_lc, max_diff=diff, libcosim_final_pos=float(np.linalg.norm(approach(lc)[0][-1])))
@@ -199,6 +267,6 @@ def main(argv=None):
         if diff > AGREE_TOL:
             print("[mission]  WARNING: the two masters disagree", flush=True)
     plots(times, fm, out_dir, "fmpy master" + ("" if a.no_engine else "; libcosim identical"))
-    write_csv(out_dir / "mission.csv", times, fm)
+    write_csv(out_dir / "mission.csv", times, fm, record)
     write_md(out_dir / "mission.md", a, summary, t_fmpy, engine_line)
     return summary

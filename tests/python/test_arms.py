@@ -248,3 +248,21 @@ reduce = "max"
                      output=[f"error.position[{i}]" for i in (1, 2, 3)] + [f"tau[{i}]" for i in range(1, 7)])
     assert rows[1]["e_max"] == pytest.approx(np.linalg.norm(columns(r, "error.position", 3), axis=1).max(), rel=1e-12)
     assert rows[1]["tau_peak"] == pytest.approx(np.linalg.norm(columns(r, "tau", 6), axis=1).max(), rel=1e-12)
+
+
+def test_the_mission_runs_with_a_built_servicer(arm_fmus, tmp_path):
+    """examples/mission_cosim.py --servicer: the target is placed 2 cm from the built arm's own
+    initial flange, in its attitude (TumblingTarget's graspOrientation), the torques traced are
+    the arm's six, and fmpy and libcosim run the same system bit for bit."""
+    from ffs import mission
+
+    summary = mission.main(["--out", str(tmp_path), "--servicer", "Ur5Servicer"])
+    assert summary["gap0"] == pytest.approx(0.02, abs=1e-12)
+    assert summary["max_diff"] == 0.0
+    header = (tmp_path / "mission.csv").read_text().splitlines()[0].split(",")
+    assert "servicer.tau[6]" in header and "servicer.tau[7]" not in header
+    # Measured at 12 s: 2.5 mm and 0.034 deg. The paper's JT gains on the UR5's lighter flange
+    # (damping ratio ~0.13) close the 2 cm gap in a slowly decaying oscillation (0.85 s period,
+    # 16 mm at 0.8 s); 5 mm and 0.1 deg say it has decayed and follows the grasp point.
+    assert summary["final_pos"] < 5e-3 and summary["final_ang_deg"] < 0.1
+    assert "Ur5Servicer" in (tmp_path / "mission.md").read_text()
