@@ -5,8 +5,8 @@ against MuJoCo's RK4 on the same model, in one run.
     bash benches/sizes.sh              (sets up .venv-bench, builds the FMUs, runs this)
     .venv-bench/bin/python benches/sizes.py [--out out/bench-sizes] [--repeat 3]
 
-The arms: the shipped 7-joint arm, the UR5 (6), xArm7, Panda and the UR5 on a rail (7, one
-prismatic) of tests/reference/arms/, and the synthetic chains of 9 and 12 revolute joints of
+The arms: the shipped 7-joint arm, the UR5 and UR10 (6), xArm7, Panda, iiwa and the UR5 on a rail
+(7, one prismatic) of tests/reference/arms/, and the synthetic chains of 9 and 12 revolute joints of
 tests/arms/ (written by tests/arms/chain.py). Each is built into an FMU with the defaults rule
 of docs/arms.md. For each arm, in the same run:
   - the control period: one 1 ms fmi2DoStep (controller + plant), called from C on the unzipped
@@ -126,6 +126,8 @@ def main():
             ("xArm7", ARMS / "xarm7.urdf", ("Xarm7Servicer",)),
             ("Panda", ARMS / "panda.urdf", ("PandaServicer",)),
             ("UR5 on a rail", ARMS / "rail_ur5.urdf", ("RailUr5Servicer",)),
+            ("UR10", ARMS / "ur10.urdf", ("Ur10Servicer",)),
+            ("iiwa", ARMS / "iiwa.urdf", ("IiwaServicer",)),
             ("chain 9", chains[9], ("Chain9Servicer",)),
             ("chain 12", chains[12], ("Chain12Servicer",))]
     print("building the FMUs ...", flush=True)

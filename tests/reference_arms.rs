@@ -127,7 +127,7 @@ fn six_joint_arms_match_pinocchio() {
 
 #[test]
 fn seven_joint_arms_match_pinocchio_including_the_aba() {
-    for name in ["panda", "xarm7", "rail_ur5"] {
+    for name in ["panda", "xarm7", "rail_ur5", "iiwa"] {
         let worst = compare::<7, 13>(name);
         let aba = compare_aba(name);
         println!(

@@ -184,3 +184,17 @@ fn a_branching_tree_gives_the_chain_to_a_named_end_effector() {
     let e = Chain::to_end_effector(GOOD, "x.urdf", "nope").unwrap_err().to_string();
     assert!(e.contains("end-effector link 'nope' is not defined"), "{e}");
 }
+
+#[test]
+fn a_massless_link_with_an_inertia_loses_the_inertia_with_a_warning() {
+    // The iiwa of pybullet carries such a link 0; a massless body has no rotational inertia.
+    let massless = r#"<link name="arm_mount"><inertial><mass value="0"/><inertia ixx="0.05" ixy="0" ixz="0" iyy="0.06" iyz="0" izz="0.03"/></inertial></link>"#;
+    let text = GOOD.replace(r#"<link name="arm_mount"/>"#, massless);
+    assert_ne!(text, GOOD);
+    let (plain, turned) = (load(GOOD).unwrap(), load(&text).unwrap());
+    assert_eq!(plain.base, turned.base);
+    let warning = turned.warnings.iter().find(|w| w.contains("link 'arm_mount'")).expect("a warning");
+    assert!(warning.contains("zero mass and a non-zero inertia: the inertia is ignored"), "{warning}");
+    // A massless frame without an inertia is not worth a warning.
+    assert_eq!(plain.warnings.len(), 1, "{:?}", plain.warnings);
+}

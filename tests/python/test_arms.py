@@ -35,7 +35,8 @@ def arm_fmus():
     """The FMUs of the reference arms (the first build compiles the dependencies for the arms'
     target folder, minutes; each later one about 15 s)."""
     built = {"ur5": build(ARMS / "ur5.urdf", "Ur5Servicer", "--parameters", REPO / "tests" / "arms" / "ur5.toml")}
-    for name, model in (("xarm7", "Xarm7Servicer"), ("panda", "PandaServicer"), ("rail_ur5", "RailUr5Servicer")):
+    for name, model in (("xarm7", "Xarm7Servicer"), ("panda", "PandaServicer"), ("rail_ur5", "RailUr5Servicer"),
+                        ("iiwa", "IiwaServicer")):
         built[name] = build(ARMS / f"{name}.urdf", model)
     built["chain12"] = build(REPO / "tests" / "arms" / "chain12.urdf", "Chain12Servicer")
     return built
@@ -76,7 +77,7 @@ def test_a_prismatic_joint_has_lengths_and_forces_for_units(arm_fmus):
     assert {"m", "N", "N/m", "N.s/m", "kg"} <= declared
 
 
-@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5"])
+@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5", "iiwa"])
 def test_held_torques_match_pinocchio(arm_fmus, arm):
     """External torques held on flexible joints, classical RK4 at 1 ms for 2 s: the joint angles
     against Pinocchio's aba in the same integration (generate_closed_loop_references.py). Both
@@ -101,7 +102,7 @@ def test_held_torques_match_pinocchio(arm_fmus, arm):
 
 
 @pytest.mark.parametrize("controller", [1, 2])
-@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5", "chain12"])
+@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5", "iiwa", "chain12"])
 def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, arm, controller):
     """Each arm with the rule's defaults (q0, joint parameters, JT gains, the automatic step's
     bound; the UR5's q0 from its TOML) tracks the default manoeuvre scaled to its reach, and the

@@ -323,6 +323,13 @@ fn build(text: &str, file: &str, end_effector: Option<&str>) -> Result<Chain> {
                 let to_body = pose_in_body * origin;
                 let r = to_body.rotation.to_rotation_matrix();
                 lump.add(inertial.mass.value, to_body.translation.vector, r * inertia_frame * r.transpose());
+            } else if [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz].iter().any(|&x| x != 0.0) {
+                // A massless body has no rotational inertia (each moment is bounded by m r²):
+                // the URDF contradicts itself, and the mass wins. Pinocchio keeps the inertia.
+                warnings.push(format!(
+                    "{} has zero mass and a non-zero inertia: the inertia is ignored (a massless body has none)",
+                    link(name)
+                ));
             }
             let kids = children.get(name).map(Vec::as_slice).unwrap_or(&[]);
             if name != body_link && kids.is_empty() {
