@@ -97,6 +97,7 @@ def test_held_torques_match_pinocchio(arm_fmus, arm):
     expected = np.array(ref["q"])
     assert q.shape == expected.shape
     worst = np.max(np.abs(q - expected))
+    print(f"{arm}: joints differ from Pinocchio by {worst:.1e} rad at most")  # shown with pytest -s
     assert worst < 1e-6, f"{arm}: joints differ from Pinocchio by {worst:e} rad"
     assert np.max(np.abs(expected[-1] - expected[0])) > 0.3  # the arm really moved
 
