@@ -43,9 +43,24 @@ fn get(i: &mut Instance, names: &[&str]) -> Vec<f64> {
 
 fn outputs(i: &mut Instance) -> Vec<f64> {
     let meta = (entry().meta)();
-    let vrs: Vec<u32> = meta.variables.iter().filter(|v| v.causality.as_str() == "output").map(|v| v.vr).collect();
+    let vrs: Vec<u32> = meta
+        .variables
+        .iter()
+        .filter(|v| v.causality.as_str() == "output" && v.var_type == VarType::Real)
+        .map(|v| v.vr)
+        .collect();
     let mut out = vec![0.0; vrs.len()];
     i.get_real(&vrs, &mut out).unwrap();
+    // The Boolean outputs, as 0 and 1.
+    let booleans: Vec<u32> = meta
+        .variables
+        .iter()
+        .filter(|v| v.causality.as_str() == "output" && v.var_type == VarType::Boolean)
+        .map(|v| v.vr)
+        .collect();
+    let mut flags = vec![false; booleans.len()];
+    i.get_boolean(&booleans, &mut flags).unwrap();
+    out.extend(flags.iter().map(|&b| f64::from(u8::from(b))));
     out
 }
 

@@ -140,15 +140,14 @@ pub fn flange_twist<const N: usize, const V: usize>(data: &Data<N, V>) -> Vector
     crate::spatial::motion_at_point(&data.velocity[N], &data.flange_position)
 }
 
-/// Classical acceleration of the flange `[a_e; α_e]` (linear acceleration of the flange origin,
-/// angular acceleration; inertial) for generalized acceleration `nu_dot`, i.e. `J ν̇ + J̇ ν`
-/// (requires [`forward_kinematics`]; fills the twists). Gravity plays no part: this is kinematics.
-pub fn flange_acceleration<const N: usize, const V: usize>(
+/// Spatial acceleration of the last link (Featherstone's, at the inertial origin) for generalized
+/// velocity `nu` and acceleration `nu_dot` (requires [`forward_kinematics`]; fills the twists).
+pub fn last_link_acceleration<const N: usize, const V: usize>(
     data: &mut Data<N, V>,
     nu: &SVector<f64, V>,
     nu_dot: &SVector<f64, V>,
 ) -> Vector6<f64> {
-    use crate::spatial::{angular, cross_motion, linear};
+    use crate::spatial::cross_motion;
     forward_velocities(data, nu);
     let nu_dot_b: Vector6<f64> = nu_dot.fixed_rows::<6>(0).into_owned();
     let v = Vector3::new(nu[0], nu[1], nu[2]);
@@ -158,6 +157,19 @@ pub fn flange_acceleration<const N: usize, const V: usize>(
         let s = data.joint_subspace[i];
         a += s * nu_dot[6 + i] + cross_motion(&data.velocity[i + 1], &s) * nu[6 + i];
     }
+    a
+}
+
+/// Classical acceleration of the flange `[a_e; α_e]` (linear acceleration of the flange origin,
+/// angular acceleration; inertial) for generalized acceleration `nu_dot`, i.e. `J ν̇ + J̇ ν`
+/// (requires [`forward_kinematics`]; fills the twists). Gravity plays no part: this is kinematics.
+pub fn flange_acceleration<const N: usize, const V: usize>(
+    data: &mut Data<N, V>,
+    nu: &SVector<f64, V>,
+    nu_dot: &SVector<f64, V>,
+) -> Vector6<f64> {
+    use crate::spatial::{angular, linear};
+    let a = last_link_acceleration(data, nu, nu_dot);
     // Spatial → classical: a_p = v̇_O + ω̇ × p + ω × v_p.
     let p = data.flange_position;
     let twist = flange_twist(data);

@@ -10,6 +10,7 @@
 pub mod aba;
 pub mod centroidal;
 pub mod crba;
+pub mod impact;
 pub mod jacobian;
 pub mod kinematics;
 pub mod motion;

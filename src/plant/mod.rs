@@ -351,6 +351,12 @@ impl Plant {
     }
 
     /// The robot model.
+    /// Exchanges the plant's model with `other` (a grasp: the arm with its payload, or back),
+    /// without allocating. The state keeps its meaning: the joints and the base are the same.
+    pub fn swap_model(&mut self, other: &mut Model) {
+        std::mem::swap(&mut self.model, other);
+    }
+
     pub fn model(&self) -> &Model {
         &self.model
     }

@@ -6,10 +6,12 @@
 pub mod arm;
 mod data;
 mod model;
+pub mod payload;
 pub mod urdf;
 
 pub use data::Data;
 pub use model::{Body, Joint, JointKind, Model, Turn, NJ, NV};
+pub use payload::Payload;
 
 use nalgebra::{SMatrix, SVector};
 

@@ -21,6 +21,11 @@ pub struct ServicerInputs {
     pub fe: Vector6<f64>,
     /// `baseMotion.*`: the base motion with a prescribed base (`baseMode = 1`, `docs/model.md` §8).
     pub base_motion: MotionInputs,
+    /// `actuation.*` = [force; torque about the base centre of mass] on the base, base frame: the
+    /// spacecraft's thrusters and reaction wheels (free floating only, `docs/model.md` §9).
+    pub actuation: Vector6<f64>,
+    /// `grasp`: the target becomes fixed to the flange when it turns true (`docs/model.md` §9).
+    pub grasp: bool,
 }
 
 /// A pose, twist and acceleration as the importer set it, component by component (`target.*`,
@@ -62,10 +67,13 @@ pub enum Input {
     BaseAngularVelocity,
     BaseAcceleration,
     BaseAngularAcceleration,
+    ActuationForce,
+    ActuationTorque,
+    Grasp,
 }
 
 impl Input {
-    pub const ALL: [Input; 14] = [
+    pub const ALL: [Input; 17] = [
         Input::TargetPosition,
         Input::TargetOrientation,
         Input::TargetVelocity,
@@ -80,6 +88,9 @@ impl Input {
         Input::BaseAngularVelocity,
         Input::BaseAcceleration,
         Input::BaseAngularAcceleration,
+        Input::ActuationForce,
+        Input::ActuationTorque,
+        Input::Grasp,
     ];
 
     /// Number of elements (quaternions as w, x, y, z).
@@ -89,6 +100,7 @@ impl Input {
             Input::TargetOrientation | Input::BaseOrientation => 4,
             Input::MotorTorqueCommand => crate::robot::NJ,
             Input::FlangeWrench => 6,
+            Input::Grasp => 1,
             Input::TargetPosition
             | Input::TargetVelocity
             | Input::TargetAngularVelocity
@@ -98,7 +110,9 @@ impl Input {
             | Input::BaseVelocity
             | Input::BaseAngularVelocity
             | Input::BaseAcceleration
-            | Input::BaseAngularAcceleration => 3,
+            | Input::BaseAngularAcceleration
+            | Input::ActuationForce
+            | Input::ActuationTorque => 3,
         }
     }
 
@@ -119,6 +133,9 @@ impl Input {
             Input::BaseAngularVelocity => "prescribed base angular velocity",
             Input::BaseAcceleration => "prescribed base acceleration",
             Input::BaseAngularAcceleration => "prescribed base angular acceleration",
+            Input::ActuationForce => "base actuation force",
+            Input::ActuationTorque => "base actuation torque",
+            Input::Grasp => "grasp",
         }
     }
 }
@@ -202,14 +219,27 @@ impl ServicerInputs {
             tau_command: VectorJ::zeros(),
             fe: Vector6::zeros(),
             base_motion: MotionInputs::default(),
+            actuation: Vector6::zeros(),
+            grasp: false,
         }
     }
 }
 
 /// Initial flange pose of `model` at joint angles `q0` with the base at the origin (identity).
 pub fn initial_flange_pose(model: &Model, q0: &VectorJ) -> (Vector3<f64>, UnitQuaternion<f64>) {
+    initial_flange_pose_at(model, &Vector3::zeros(), &UnitQuaternion::identity(), q0)
+}
+
+/// Flange pose of `model` at joint angles `q0` with the base centre of mass at `base_position`
+/// and the base attitude `base_orientation`.
+pub fn initial_flange_pose_at(
+    model: &Model,
+    base_position: &Vector3<f64>,
+    base_orientation: &UnitQuaternion<f64>,
+    q0: &VectorJ,
+) -> (Vector3<f64>, UnitQuaternion<f64>) {
     let mut data: Data = Data::default();
-    forward_kinematics(model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), q0);
+    forward_kinematics(model, &mut data, base_position, base_orientation, q0);
     let pose = flange_pose(&data);
     (pose.translation.vector, pose.rotation)
 }

@@ -30,12 +30,12 @@ mod parameters;
 mod snapshot;
 
 pub use inputs::{
-    initial_flange_pose, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_INPUTS, TARGET_INPUTS,
+    initial_flange_pose, initial_flange_pose_at, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_INPUTS, TARGET_INPUTS,
 };
 pub use outputs::{Output, Outputs};
 pub use parameters::{
-    ControllerKind, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE,
-    MAX_SUBSTEPS,
+    ControllerKind, InitialMotion, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP,
+    AUTO_STEP_RK4_FLEXIBLE, DEFAULT_PAYLOAD, MAX_SUBSTEPS,
 };
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -46,6 +46,7 @@ use crate::control::{
     wrench_acceleration, ControlContext, ControlLaw, OperationalSpace,
 };
 use crate::dynamics::crba::crba;
+use crate::dynamics::impact::grasp_impact;
 use crate::dynamics::jacobian::flange_jacobian;
 use crate::dynamics::kinematics::{flange_pose, flange_twist};
 use crate::dynamics::motion::Motion;
@@ -60,8 +61,11 @@ use crate::sampling::{self, Clock, SampledSystem};
 /// What the controller computed at one control instant, held until the next.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ControlSample {
-    /// Motor torque τ_m.
+    /// Motor torque τ_m applied: the controller's, clipped to the effort limits with
+    /// `torqueSaturation`.
     torque: VectorJ,
+    /// The controller's τ_m before any saturation.
+    commanded: VectorJ,
     /// The target it tracked.
     target: Motion,
     /// The base acceleration ν̇_b sampled with a prescribed base (zero when free floating),
@@ -126,8 +130,18 @@ pub(crate) struct LoopState {
     /// The last control sample and the flange wrench sampled at the last grid point.
     held: ControlSample,
     held_fe: Vector6<f64>,
+    /// The base actuation sampled at the last grid point, turned into the inertial frame there
+    /// (`docs/model.md` §9).
+    held_actuation: Vector6<f64>,
     /// Whether the singularity warning was given.
     warned_singular: bool,
+    /// The target is fixed to the flange (the plant carries the combined body).
+    grasped: bool,
+    /// The flange pose at the grasp, held still afterwards by the Cartesian laws.
+    hold: Motion,
+    /// The impulse of a grasp taken in the current call to `advance` (zero otherwise): what the
+    /// flange gave the target, [N·s; N·m·s about the inertial origin], inertial.
+    impulse: Vector6<f64>,
 }
 
 /// The step that resolves friction on rigid joints: [`parameters::FRICTION_STEP_FRACTION`] of
@@ -182,6 +196,11 @@ pub struct Servicer {
     start: Option<GridStart>,
     /// Messages for the importer's log (warnings), drained by [`Servicer::take_messages`].
     messages: Vec<String>,
+    /// The model the plant does not carry: the arm with its payload before the grasp, the arm
+    /// alone after it (swapped in and out, [`Servicer::sync_model`]).
+    other_model: Model,
+    /// Whether the plant carries the payload (follows `state.grasped`).
+    plant_has_payload: bool,
 }
 
 impl Servicer {
@@ -190,7 +209,10 @@ impl Servicer {
     /// sample is taken with the inputs of the first step.
     pub fn new(model: Model, params: ServicerParameters) -> Result<Self> {
         params.validate()?;
-        let (p0, r0) = initial_flange_pose(&model, &params.q0);
+        let other_model = model.with_payload(&params.payload);
+        let initial = params.initial;
+        let base_orientation = crate::control::unit_quaternion_from_wxyz(initial.base_orientation)?;
+        let (p0, r0) = initial_flange_pose_at(&model, &initial.base_position, &base_orientation, &params.q0);
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
         // The Cartesian laws factor H* at every control instant, free floating the plant's own
         // (docs/model.md §3, *The first stage*): the first stage then starts from it. External
@@ -209,7 +231,14 @@ impl Servicer {
             .with_friction(params.friction)?
             .with_base(params.base);
         let target = Motion::at_rest(p0, r0);
-        let mut grid = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), params.q0);
+        let mut grid = PlantState::at_rest(initial.base_position, base_orientation, params.q0);
+        // docs/model.md §9: the base's twist and the joint rates; the motors move with the links.
+        let mut nu = VectorV::zeros();
+        nu.fixed_rows_mut::<3>(0).copy_from(&initial.base_velocity);
+        nu.fixed_rows_mut::<3>(3).copy_from(&initial.base_angular_velocity);
+        nu.fixed_rows_mut::<NJ>(6).copy_from(&initial.qd0);
+        grid.set_nu(&nu);
+        grid.set_theta(&params.q0, &initial.qd0);
         match (params.base, params.flexible_joints) {
             // docs/model.md §8: on a held base the arm starts at rest in 1 g, its springs carrying
             // its weight, K(θ₀ − q₀) = g(q₀) (the first sample redoes this for the sampled attitude).
@@ -222,9 +251,18 @@ impl Servicer {
         let state = LoopState {
             grid,
             clock: Clock::new(params.effective_integration_step(), params.substeps()?, "integration step"),
-            held: ControlSample { torque: VectorJ::zeros(), target, base_acceleration: Vector6::zeros() },
+            held: ControlSample {
+                torque: VectorJ::zeros(),
+                commanded: VectorJ::zeros(),
+                target,
+                base_acceleration: Vector6::zeros(),
+            },
             held_fe: Vector6::zeros(),
+            held_actuation: Vector6::zeros(),
             warned_singular: false,
+            grasped: false,
+            hold: target,
+            impulse: Vector6::zeros(),
         };
         let mut messages = Vec::new();
         // docs/model.md §7: with rigid joints the automatic step does not resolve friction.
@@ -237,6 +275,22 @@ impl Servicer {
                 rigid_friction_step(&plant, &params)
             ));
         }
+        if params.torque_saturation {
+            let unlimited: Vec<String> = plant
+                .model
+                .joints
+                .iter()
+                .enumerate()
+                .filter(|(_, j)| !(j.effort > 0.0))
+                .map(|(i, _)| (i + 1).to_string())
+                .collect();
+            if !unlimited.is_empty() {
+                messages.push(format!(
+                    "torque saturation: the URDF gives no <limit effort> for joint(s) {}: their torque is not clipped",
+                    unlimited.join(", ")
+                ));
+            }
+        }
         Ok(Self {
             params,
             plant,
@@ -246,14 +300,88 @@ impl Servicer {
             provisional: None,
             start: None,
             messages,
+            other_model,
+            plant_has_payload: false,
         })
+    }
+
+    /// The arm's model (without a grasped payload).
+    fn arm_model(&self) -> &Model {
+        if self.plant_has_payload {
+            &self.other_model
+        } else {
+            &self.plant.model
+        }
+    }
+
+    /// Puts the model that `state.grasped` says into the plant (after the loop state was set
+    /// back or loaded).
+    fn sync_model(&mut self) {
+        if self.plant_has_payload != self.state.grasped {
+            self.plant.swap_model(&mut self.other_model);
+            self.plant_has_payload = self.state.grasped;
+        }
+    }
+
+    /// Whether the target is fixed to the flange.
+    pub fn grasped(&self) -> bool {
+        self.state.grasped
+    }
+
+    /// Whether the current inputs ask for a grasp not yet taken.
+    fn grasp_pending(&self) -> bool {
+        self.inputs.grasp && !self.state.grasped
+    }
+
+    /// Takes the grasp at the current grid point (`docs/model.md` §9): the velocities jump by
+    /// the momentum balance of [`grasp_impact`], the plant carries the combined body from now
+    /// on, and the Cartesian laws hold the flange where it is.
+    fn take_grasp(&mut self) -> Result<()> {
+        let s = self.state.grid;
+        let target = &self.inputs.target;
+        let twist = Vector6::new(
+            target.velocity[0],
+            target.velocity[1],
+            target.velocity[2],
+            target.angular_velocity[0],
+            target.angular_velocity[1],
+            target.angular_velocity[2],
+        );
+        let impact = grasp_impact(
+            &self.plant.model,
+            &self.other_model,
+            &mut self.plant.data,
+            &s.base_position(),
+            &s.base_orientation(),
+            &s.q(),
+            &s.nu(),
+            &self.params.payload,
+            &twist,
+        )?;
+        // The workspace now holds the combined model's kinematics of the grid configuration.
+        let pose = flange_pose(&self.plant.data);
+        let mut next = s;
+        next.set_nu(&impact.nu);
+        if !self.params.flexible_joints {
+            // Rigid: the motor is the link.
+            next.set_theta(&s.q(), &impact.nu.fixed_rows::<NJ>(6).into_owned());
+        }
+        self.state.grid = next;
+        self.state.grasped = true;
+        self.state.hold = Motion::at_rest(pose.translation.vector, pose.rotation);
+        self.state.impulse = impact.impulse;
+        self.sync_model();
+        self.start = None;
+        self.provisional = None;
+        Ok(())
     }
 
     pub fn parameters(&self) -> &ServicerParameters {
         &self.params
     }
+    /// The arm's model (without a grasped payload).
     pub fn model(&self) -> &Model {
-        &self.plant.model
+        self.arm_model()
     }
     pub fn time(&self) -> f64 {
         self.state.clock.time()
@@ -302,7 +430,13 @@ impl Servicer {
     /// [`Error::Numerical`] when the integration diverges, [`Error::TooMuchWork`] for a step of
     /// more than [`MAX_STEPS_PER_CALL`] integration steps, others for bad inputs.
     pub fn advance(&mut self, step: f64) -> Result<()> {
-        sampling::advance(self, step)
+        // The impulse output holds for the call in which the grasp is taken.
+        let impulse = std::mem::replace(&mut self.state.impulse, Vector6::zeros());
+        let result = sampling::advance(self, step);
+        if result.is_err() {
+            self.state.impulse = impulse;
+        }
+        result
     }
 
     /// [`Servicer::advance`], then the outputs at the new time, as one operation: if the outputs
@@ -315,6 +449,7 @@ impl Servicer {
             Ok(out) => Ok(out),
             Err(e) => {
                 self.state = saved;
+                self.sync_model();
                 self.provisional = None;
                 self.start = None;
                 Err(self.diverged(e))
@@ -357,7 +492,7 @@ impl Servicer {
     fn held_input(&self) -> PlantInput {
         PlantInput {
             motor_torque: self.state.held.torque,
-            base_wrench: Vector6::zeros(),
+            base_wrench: self.state.held_actuation,
             flange_wrench: self.state.held_fe,
             base_acceleration: self.state.held.base_acceleration,
         }
@@ -367,6 +502,9 @@ impl Servicer {
     /// wrench, and at a control instant the controller's torque and target and, with a
     /// prescribed base, the base motion (the base state is set to the sampled pose and twist).
     fn take_sample(&mut self, j: u64, is_control_instant: bool) -> Result<()> {
+        if self.grasp_pending() {
+            self.take_grasp()?;
+        }
         if is_control_instant {
             // The provisional sample is looked at before it is taken: taking moves the whole
             // option, present or not.
@@ -396,7 +534,22 @@ impl Servicer {
             self.state.held = sample;
         }
         self.state.held_fe = self.inputs.fe;
+        self.state.held_actuation = self.inertial_actuation();
         Ok(())
+    }
+
+    /// The `actuation.*` inputs turned from the base frame into the inertial one at the grid
+    /// state's attitude (held over the integration step, so that the momentum gains exactly
+    /// h·F in each step). Zero stays exactly zero.
+    fn inertial_actuation(&self) -> Vector6<f64> {
+        let a = self.inputs.actuation;
+        if a == Vector6::zeros() {
+            return Vector6::zeros();
+        }
+        let r = self.state.grid.base_orientation();
+        let force = r * Vector3::new(a[0], a[1], a[2]);
+        let torque = r * Vector3::new(a[3], a[4], a[5]);
+        Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
     }
 
     /// The sample pending at the current grid point with the current inputs, computed once and
@@ -406,6 +559,15 @@ impl Servicer {
         let index = self.state.clock.grid_index();
         match self.provisional {
             Some(p) if p.index == index => Ok((p.sample, p.j_star)),
+            // The sample comes after the grasp these inputs ask for: taken on a copy (an
+            // allocation, once, outside the step loop), its J* not that of the current state.
+            _ if self.grasp_pending() => {
+                let mut probe = self.clone();
+                probe.take_grasp()?;
+                let (sample, _) = probe.control_sample()?;
+                self.provisional = Some(Provisional { index, sample, j_star: None });
+                Ok((sample, None))
+            }
             _ => {
                 let (sample, j_star) = self.control_sample()?;
                 self.provisional = Some(Provisional { index, sample, j_star });
@@ -426,6 +588,42 @@ impl Servicer {
             })
         };
         finite(Input::FlangeWrench, self.inputs.fe.as_slice())?;
+        finite(Input::ActuationForce, &self.inputs.actuation.as_slice()[..3])?;
+        finite(Input::ActuationTorque, &self.inputs.actuation.as_slice()[3..])?;
+        if self.state.grasped && !self.inputs.grasp {
+            return Err(Error::invalid(
+                Input::Grasp.label(),
+                "false",
+                "the target is grasped: releasing it is not supported (docs/model.md section 9)",
+            ));
+        }
+        match self.params.base {
+            BaseMode::Prescribed if self.inputs.actuation != Vector6::zeros() => {
+                let input = if self.inputs.actuation.fixed_rows::<3>(0) != Vector3::zeros() {
+                    Input::ActuationForce
+                } else {
+                    Input::ActuationTorque
+                };
+                return Err(Error::invalid(
+                    input.label(),
+                    "a non-zero value",
+                    "with a prescribed base the base follows the baseMotion.* inputs: it takes no actuation",
+                ));
+            }
+            BaseMode::Prescribed if self.grasp_pending() => {
+                return Err(Error::invalid(
+                    Input::Grasp.label(),
+                    "true",
+                    "a grasp needs a free-floating base: with a prescribed base the emulating robot's loads are not \
+                     modelled",
+                ));
+            }
+            BaseMode::Prescribed | BaseMode::FreeFloating => {}
+        }
+        if self.grasp_pending() {
+            finite(Input::TargetVelocity, &self.inputs.target.velocity)?;
+            finite(Input::TargetAngularVelocity, &self.inputs.target.angular_velocity)?;
+        }
         match self.params.control_law() {
             ControlLaw::External => finite(Input::MotorTorqueCommand, self.inputs.tau_command.as_slice())?,
             ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => {}
@@ -469,6 +667,9 @@ impl Servicer {
 
     /// The target at time t: the built-in manoeuvre, or the inputs.
     fn target_at(&self, t: f64) -> Result<Motion> {
+        if self.state.grasped {
+            return Ok(self.state.hold);
+        }
         match self.params.trajectory {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t),
             TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_INPUTS),
@@ -504,7 +705,25 @@ impl Servicer {
                 reason: format!("torque is not finite at t = {t_k} s"),
             });
         }
-        Ok((ControlSample { torque, target, base_acceleration }, j_star))
+        let applied = self.saturated(&torque);
+        Ok((ControlSample { torque: applied, commanded: torque, target, base_acceleration }, j_star))
+    }
+
+    /// `torque` clipped to ±`<limit effort>` of the joints that give one, with
+    /// `torqueSaturation`; else `torque`.
+    fn saturated(&self, torque: &VectorJ) -> VectorJ {
+        if !self.params.torque_saturation {
+            return *torque;
+        }
+        let joints = &self.plant.model.joints;
+        VectorJ::from_fn(|i, _| {
+            let limit = joints[i].effort;
+            if limit > 0.0 {
+                torque[i].clamp(-limit, limit)
+            } else {
+                torque[i]
+            }
+        })
     }
 
     /// A Cartesian law's torque `tau` with, on a prescribed base, g(q) for the arm on the current
@@ -649,6 +868,7 @@ impl SampledSystem for Servicer {
 
     fn roll_back(&mut self, checkpoint: LoopState) {
         self.state = checkpoint;
+        self.sync_model();
         self.start = None;
     }
 

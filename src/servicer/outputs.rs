@@ -2,7 +2,7 @@
 
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
-use super::{GridStart, Servicer, TrajectoryMode};
+use super::{GridStart, Servicer, TrajectoryMode, TARGET_INPUTS};
 use crate::control::{pose_error, sigma_min};
 use crate::dynamics::centroidal::momentum;
 use crate::dynamics::crba::crba;
@@ -12,7 +12,10 @@ use crate::dynamics::reduced::reduced_dynamics;
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::plant_mount_wrench;
 use crate::plant::{BaseMode, Derivative, PlantInput, PlantState, StepStart};
-use crate::robot::{Matrix6xJ, VectorJ, NJ};
+use crate::dynamics::impact::payload_wrench;
+use crate::dynamics::kinematics::last_link_acceleration;
+use crate::robot::{Matrix6xJ, VectorJ, VectorV, NJ};
+use crate::spatial::{angular, linear, spatial, SpatialInertia};
 
 /// Outputs at the current time.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,6 +50,19 @@ pub struct Outputs {
     /// Wrench the arm exerts on its base at the arm mount, [force; torque about the mount
     /// origin] in the arm-mount frame (`docs/model.md` §8).
     pub base_wrench: nalgebra::Vector6<f64>,
+    /// The motor torque applied: `tau` clipped to the effort limits with `torqueSaturation`.
+    pub tau_applied: VectorJ,
+    /// The target is fixed to the flange (`docs/model.md` §9).
+    pub grasped: bool,
+    /// The wrench the flange exerts on the grasped payload, [force; torque about the flange
+    /// origin] in the flange frame (zero before the grasp).
+    pub grasp_wrench: Vector6<f64>,
+    /// Momentum of servicer and target [P; L about the inertial origin]: before the grasp the
+    /// target's from the `target.*` inputs and the payload parameters.
+    pub combined_momentum: Vector6<f64>,
+    /// The grasp's impulse on the target in the last step ([N·s; N·m·s about the flange
+    /// origin], inertial), zero in any other step.
+    pub impulse: Vector6<f64>,
 }
 
 /// The loop's output quantities, in the order the FMU declares them. Each is declared here once:
@@ -73,10 +89,17 @@ pub enum Output {
     SigmaMin,
     MountForce,
     MountTorque,
+    AppliedTorque,
+    GraspForce,
+    GraspTorque,
+    CombinedLinearMomentum,
+    CombinedAngularMomentum,
+    ImpulseLinear,
+    ImpulseAngular,
 }
 
 impl Output {
-    pub const ALL: [Output; 19] = [
+    pub const ALL: [Output; 26] = [
         Output::MotorTorque,
         Output::JointTorque,
         Output::JointAngles,
@@ -96,13 +119,24 @@ impl Output {
         Output::SigmaMin,
         Output::MountForce,
         Output::MountTorque,
+        Output::AppliedTorque,
+        Output::GraspForce,
+        Output::GraspTorque,
+        Output::CombinedLinearMomentum,
+        Output::CombinedAngularMomentum,
+        Output::ImpulseLinear,
+        Output::ImpulseAngular,
     ];
 
     /// Number of elements (quaternions as w, x, y, z).
     #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
     pub fn len(self) -> usize {
         match self {
-            Output::MotorTorque | Output::JointTorque | Output::JointAngles | Output::JointRates => NJ,
+            Output::MotorTorque
+            | Output::JointTorque
+            | Output::JointAngles
+            | Output::JointRates
+            | Output::AppliedTorque => NJ,
             Output::BaseOrientation | Output::FlangeOrientation | Output::ReferenceOrientation => 4,
             Output::SigmaMin => 1,
             Output::BasePosition
@@ -115,7 +149,13 @@ impl Output {
             | Output::AngularMomentum
             | Output::ReferencePosition
             | Output::MountForce
-            | Output::MountTorque => 3,
+            | Output::MountTorque
+            | Output::GraspForce
+            | Output::GraspTorque
+            | Output::CombinedLinearMomentum
+            | Output::CombinedAngularMomentum
+            | Output::ImpulseLinear
+            | Output::ImpulseAngular => 3,
         }
     }
 
@@ -141,6 +181,13 @@ impl Output {
             Output::SigmaMin => "the smallest singular value of J*",
             Output::MountForce => "the force at the arm mount",
             Output::MountTorque => "the torque at the arm mount",
+            Output::AppliedTorque => "the applied motor torque",
+            Output::GraspForce => "the grasp force",
+            Output::GraspTorque => "the grasp torque",
+            Output::CombinedLinearMomentum => "the combined linear momentum",
+            Output::CombinedAngularMomentum => "the combined angular momentum",
+            Output::ImpulseLinear => "the grasp impulse",
+            Output::ImpulseAngular => "the grasp angular impulse",
         }
     }
 }
@@ -177,6 +224,13 @@ impl Outputs {
             Output::SigmaMin => self.sigma_min(),
             Output::MountForce => self.base_wrench[i],
             Output::MountTorque => self.base_wrench[3 + i],
+            Output::AppliedTorque => self.tau_applied[i],
+            Output::GraspForce => self.grasp_wrench[i],
+            Output::GraspTorque => self.grasp_wrench[3 + i],
+            Output::CombinedLinearMomentum => self.combined_momentum[i],
+            Output::CombinedAngularMomentum => self.combined_momentum[3 + i],
+            Output::ImpulseLinear => self.impulse[i],
+            Output::ImpulseAngular => self.impulse[3 + i],
         }
     }
 
@@ -206,6 +260,13 @@ impl Outputs {
             Output::SigmaMin => self.j_star.as_slice().iter().fold(true, |ok, v| ok & (v.abs() < 1e100)),
             Output::MountForce => finite(&self.base_wrench.as_slice()[..3]),
             Output::MountTorque => finite(&self.base_wrench.as_slice()[3..]),
+            Output::AppliedTorque => finite(self.tau_applied.as_slice()),
+            Output::GraspForce => finite(&self.grasp_wrench.as_slice()[..3]),
+            Output::GraspTorque => finite(&self.grasp_wrench.as_slice()[3..]),
+            Output::CombinedLinearMomentum => finite(&self.combined_momentum.as_slice()[..3]),
+            Output::CombinedAngularMomentum => finite(&self.combined_momentum.as_slice()[3..]),
+            Output::ImpulseLinear => finite(&self.impulse.as_slice()[..3]),
+            Output::ImpulseAngular => finite(&self.impulse.as_slice()[3..]),
         }
     }
 
@@ -232,7 +293,12 @@ impl Servicer {
     /// plant's derivative there; `kinematics`: the workspace holds those of `s`. At a grid point
     /// the derivative (and H factored for it) is also the first stage of the next step: it is
     /// kept for that step ([`GridStart`]), which takes it if its input is the same.
-    fn mount_wrench(&mut self, s: &PlantState, input: &PlantInput, kinematics: bool) -> Result<Vector6<f64>> {
+    fn mount_wrench(
+        &mut self,
+        s: &PlantState,
+        input: &PlantInput,
+        kinematics: bool,
+    ) -> Result<(Vector6<f64>, VectorV)> {
         let derivative = if self.state.clock.since_grid() == 0.0 {
             let index = self.state.clock.grid_index();
             let plant = &mut self.plant;
@@ -252,7 +318,25 @@ impl Servicer {
         } else {
             self.plant.derivative_from(s, input, &StepStart { kinematics, ..StepStart::default() })?
         };
-        Ok(plant_mount_wrench(&mut self.plant, s, input, &derivative))
+        let nu_dot = PlantState(derivative).nu();
+        Ok((plant_mount_wrench(&mut self.plant, s, input, &derivative), nu_dot))
+    }
+
+    /// The target's momentum [P; L about the origin] before the grasp, when the `target.*`
+    /// inputs describe it (`trajectory = 0`): the payload moving with the grasp frame's pose and
+    /// twist. Zero with the built-in manoeuvre (no target) and after the grasp (the plant
+    /// carries it).
+    fn target_momentum(&self) -> Result<Vector6<f64>> {
+        if self.state.grasped || self.params.trajectory == TrajectoryMode::BuiltIn {
+            return Ok(Vector6::zeros());
+        }
+        let t = self.inputs.target.to_motion(&TARGET_INPUTS)?;
+        let payload = &self.params.payload;
+        let r = t.orientation.to_rotation_matrix().into_inner();
+        let com = t.position + r * payload.com;
+        let inertia = SpatialInertia::from_com(payload.mass, &com, &(r * payload.inertia * r.transpose()));
+        let omega = t.angular_velocity;
+        Ok(inertia.apply(&spatial(t.velocity - omega.cross(&t.position), omega)))
     }
 
     /// The outputs at the current time. At a grid point whose sample is pending (the end of a
@@ -284,8 +368,13 @@ impl Servicer {
         let s = self.current_state()?;
         let input =
             PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
-        let base_wrench = self.mount_wrench(&s, &input, kinematics)?;
+        let (base_wrench, nu_dot) = self.mount_wrench(&s, &input, kinematics)?;
+        let target_momentum = self.target_momentum()?;
+        // After the grasp (or at the pending sample of one) the flange is held where it was.
+        let pending_grasp = self.grasp_pending() && self.sample_pending() && self.is_control_instant();
         let reference = match self.params.trajectory {
+            _ if self.state.grasped => self.state.hold,
+            _ if pending_grasp => held.target,
             TrajectoryMode::BuiltIn => self.trajectory.sample(t)?,
             TrajectoryMode::Inputs => held.target,
         };
@@ -310,9 +399,20 @@ impl Servicer {
             true => self.params.elasticity.spring_torque(&s.theta(), &s.q()),
             false => tau - plant.friction_torque(&s),
         };
+        let grasp_wrench = if self.state.grasped {
+            let a = last_link_acceleration(&mut plant.data, &nu, &nu_dot);
+            let twist = plant.data.velocity[NJ];
+            payload_wrench(&plant.data, &self.params.payload, &twist, &a, &self.params.gravity)
+        } else {
+            Vector6::zeros()
+        };
+        let impulse = {
+            let f = linear(&self.state.impulse);
+            spatial(f, angular(&self.state.impulse) - self.state.hold.position.cross(&f))
+        };
         let e = pose_error(&p, &r, &reference.position, &reference.orientation);
         let out = Outputs {
-            tau,
+            tau: held.commanded,
             tau_joint,
             q: s.q(),
             qd: s.q_dot(),
@@ -330,6 +430,11 @@ impl Servicer {
             reference_orientation: reference.orientation,
             j_star,
             base_wrench,
+            tau_applied: tau,
+            grasped: self.state.grasped,
+            grasp_wrench,
+            combined_momentum: h + target_momentum,
+            impulse,
         };
         // NaN never leaves unnoticed: a finite state can still overflow an output (e.g. the
         // mount wrench of a forged, enormous velocity).

@@ -14,7 +14,7 @@ use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
 use crate::plant::{BaseMode, Integrator, PlantConfig};
 use crate::robot::arm::ARM;
-use crate::robot::{VectorJ, NJ};
+use crate::robot::{Payload, VectorJ, NJ};
 
 /// Which torque reaches the motors (`controller` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +53,51 @@ pub enum IntegratorChoice {
     Rk4JointModes = 4,
 }
 
+/// The initial motion beyond q0 (`docs/model.md` §9): the base's pose and twist and the joint
+/// rates. The motors start with the links (θ = q0, θ̇ = q̇0: the springs unloaded).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InitialMotion {
+    /// Base centre of mass (m, inertial).
+    pub base_position: Vector3<f64>,
+    /// Base attitude (w, x, y, z), base to inertial, as set (normalized on use).
+    pub base_orientation: [f64; 4],
+    /// Base centre-of-mass velocity (m/s, inertial).
+    pub base_velocity: Vector3<f64>,
+    /// Base angular velocity (rad/s, inertial).
+    pub base_angular_velocity: Vector3<f64>,
+    /// Joint rates q̇0 (rad/s or m/s).
+    pub qd0: VectorJ,
+}
+
+impl Default for InitialMotion {
+    /// The paper's start: the base at the origin, everything at rest.
+    fn default() -> Self {
+        InitialMotion {
+            base_position: Vector3::zeros(),
+            base_orientation: [1.0, 0.0, 0.0, 0.0],
+            base_velocity: Vector3::zeros(),
+            base_angular_velocity: Vector3::zeros(),
+            qd0: VectorJ::zeros(),
+        }
+    }
+}
+
+impl InitialMotion {
+    /// Whether the base starts where the paper's does: at the origin, level, at rest.
+    pub fn base_is_default(&self) -> bool {
+        let d = InitialMotion::default();
+        InitialMotion { qd0: d.qd0, ..*self } == d
+    }
+}
+
+/// The target that TumblingTarget's defaults describe, as a payload: its centre of mass is
+/// −graspOffset from the grasp frame (docs/model.md §9).
+pub const DEFAULT_PAYLOAD: Payload = Payload {
+    mass: 30.0,
+    com: Vector3::new(0.5, 0.0, -0.2),
+    inertia: nalgebra::Matrix3::new(1.2, 0.0, 0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.9),
+};
+
 /// Every parameter of the closed loop. The values of [`Default`] are the FMU's start values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ServicerParameters {
@@ -82,6 +127,12 @@ pub struct ServicerParameters {
     pub base: BaseMode,
     /// Scale of the gravity torque the Cartesian laws add (1 = exact; `docs/model.md` §8).
     pub gravity_compensation: f64,
+    /// The base's initial pose and twist and the joints' initial rates (`docs/model.md` §9).
+    pub initial: InitialMotion,
+    /// The target as a payload once grasped (`docs/model.md` §9).
+    pub payload: Payload,
+    /// Clip the motor torque to the URDF's `<limit effort>` (joints that give one).
+    pub torque_saturation: bool,
 }
 
 /// Automatic integration steps (`integrationStep = 0`, see
@@ -137,6 +188,9 @@ impl Default for ServicerParameters {
             },
             base: BaseMode::FreeFloating,
             gravity_compensation: 1.0,
+            initial: InitialMotion::default(),
+            payload: DEFAULT_PAYLOAD,
+            torque_saturation: false,
         }
     }
 }
@@ -278,6 +332,36 @@ impl ServicerParameters {
         at_least("gravity-compensation scale", &[self.gravity_compensation], 0.0, false)?;
         let finite = |name: &'static str, values: &[f64]| at_least(name, values, f64::NEG_INFINITY, true);
         finite("initial joint angles", self.q0.as_slice())?;
+        let initial = &self.initial;
+        finite("initial base position", initial.base_position.as_slice())?;
+        finite("initial base velocity", initial.base_velocity.as_slice())?;
+        finite("initial base angular velocity", initial.base_angular_velocity.as_slice())?;
+        finite("initial joint rates", initial.qd0.as_slice())?;
+        let [w, x, y, z] = initial.base_orientation;
+        crate::control::unit_quaternion_from_wxyz(initial.base_orientation)
+            .map_err(|e| Error::invalid("initial base attitude", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+        match self.base {
+            BaseMode::Prescribed if !initial.base_is_default() => {
+                let d = InitialMotion::default();
+                let name = if initial.base_position != d.base_position {
+                    "initial base position"
+                } else if initial.base_orientation != d.base_orientation {
+                    "initial base attitude"
+                } else if initial.base_velocity != d.base_velocity {
+                    "initial base velocity"
+                } else {
+                    "initial base angular velocity"
+                };
+                return Err(Error::invalid(
+                    name,
+                    "a value other than its default",
+                    "with a prescribed base the base follows the baseMotion.* inputs: its initial pose and twist \
+                     keep their defaults (origin, identity, at rest)",
+                ));
+            }
+            BaseMode::Prescribed | BaseMode::FreeFloating => {}
+        }
+        self.payload.validate()?;
         finite("gravity", self.gravity.as_slice())?;
         self.elasticity.validate()?;
         self.maneuver.validate()?;

@@ -39,12 +39,16 @@ impl Servicer {
         let LoopState {
             grid,
             clock,
-            held: ControlSample { torque, target, base_acceleration },
+            held: ControlSample { torque, commanded, target, base_acceleration },
             held_fe,
+            held_actuation,
             warned_singular,
+            grasped,
+            hold,
+            impulse,
         } = &self.state;
         let ClockState { grid_index, time, sampled_index } = clock.saved();
-        w.u64(model_fingerprint(&self.plant.model));
+        w.u64(model_fingerprint(self.arm_model()));
         w.f64s(grid.0.as_slice());
         w.u64(grid_index);
         w.f64(time);
@@ -54,13 +58,19 @@ impl Servicer {
         w.f64s(held_fe.as_slice());
         w.u64(sampled_index);
         w.bool(*warned_singular);
+        // docs/model.md §9: the capture's part.
+        w.f64s(commanded.as_slice());
+        w.f64s(held_actuation.as_slice());
+        w.bool(*grasped);
+        write_motion(w, hold);
+        w.f64s(impulse.as_slice());
     }
 
     /// Restores what [`Servicer::save_loop`] wrote, into a loop built with the same model and
     /// parameters. Everything is checked (the bytes may be forged): the model, finiteness, a
     /// unit base quaternion, a time that lies on this loop's grid. On error nothing changes.
     pub fn load_loop(&mut self, r: &mut StateReader<'_>) -> Result<()> {
-        if r.u64().map_err(bad)? != model_fingerprint(&self.plant.model) {
+        if r.u64().map_err(bad)? != model_fingerprint(self.arm_model()) {
             return Err(bad("it was saved with a different robot model (URDF)"));
         }
         let mut grid = PlantState(StateVector::zeros());
@@ -76,9 +86,23 @@ impl Servicer {
         r.f64s_into(held_fe.as_mut_slice()).map_err(bad)?;
         let sampled_index = r.u64().map_err(bad)?;
         let warned_singular = r.bool().map_err(bad)?;
-        let held = ControlSample { torque, target, base_acceleration };
+        let mut commanded = VectorJ::zeros();
+        r.f64s_into(commanded.as_mut_slice()).map_err(bad)?;
+        let mut held_actuation = Vector6::zeros();
+        r.f64s_into(held_actuation.as_mut_slice()).map_err(bad)?;
+        let grasped = r.bool().map_err(bad)?;
+        let hold = read_motion(r)?;
+        let mut impulse = Vector6::zeros();
+        r.f64s_into(impulse.as_mut_slice()).map_err(bad)?;
+        let held = ControlSample { torque, commanded, target, base_acceleration };
+        let finite = commanded.iter().chain(held_actuation.iter()).chain(impulse.iter()).all(|v| v.is_finite());
+        if !finite {
+            return Err(bad("state values are not finite"));
+        }
         let clock = self.check_loop_state(&grid, &held, &held_fe, ClockState { grid_index, time, sampled_index })?;
-        self.state = LoopState { grid, clock, held, held_fe, warned_singular };
+        self.state =
+            LoopState { grid, clock, held, held_fe, held_actuation, warned_singular, grasped, hold, impulse };
+        self.sync_model();
         self.provisional = None;
         self.start = None;
         Ok(())

@@ -28,9 +28,22 @@ pub(super) const INPUTS: [(Input, &str); 14] = [
     (Input::BaseAngularAcceleration, "baseMotion.angularAcceleration"),
 ];
 
+/// The inputs of the capture (`docs/model.md` §9), declared after the outputs so that the value
+/// references before them stay what they were.
+pub(super) const CAPTURE_INPUTS: [(Input, &str); 3] = [
+    (Input::ActuationForce, "actuation.force"),
+    (Input::ActuationTorque, "actuation.torque"),
+    (Input::Grasp, "grasp"),
+];
+
 /// The variable of `input`.
 fn name(input: Input) -> &'static str {
-    INPUTS.iter().find(|(i, _)| *i == input).map(|(_, n)| *n).expect("every input has a variable")
+    INPUTS
+        .iter()
+        .chain(&CAPTURE_INPUTS)
+        .find(|(i, _)| *i == input)
+        .map(|(_, n)| *n)
+        .expect("every input has a variable")
 }
 
 /// Every input of the closed loop.
@@ -125,6 +138,32 @@ pub fn input_table() -> Vec<Var<ServicerInputs>> {
     .collect()
 }
 
+/// The capture's inputs: the base actuation and the grasp.
+pub fn capture_input_table() -> Vec<Var<ServicerInputs>> {
+    let start = ServicerInputs::at_rest(nalgebra::Vector3::zeros(), nalgebra::UnitQuaternion::identity());
+    vec![
+        Var::real(name(Input::ActuationForce), |m: &I, i| m.actuation[i])
+            .set_real(|m, i, v| m.actuation[i] = v)
+            .input()
+            .array(3)
+            .unit("N")
+            .describe("Force on the base at its centre of mass, base frame (thrusters; free-floating base only), sampled on the integration grid and held in the inertial frame over each integration step"),
+        Var::real(name(Input::ActuationTorque), |m: &I, i| m.actuation[3 + i])
+            .set_real(|m, i, v| m.actuation[3 + i] = v)
+            .input()
+            .array(3)
+            .unit("N.m")
+            .describe("Torque on the base, base frame (reaction wheels, thrusters; free-floating base only), sampled like actuation.force"),
+        Var::boolean(name(Input::Grasp), |m: &I, _| m.grasp)
+            .set_boolean(|m, _, v| m.grasp = v)
+            .input()
+            .describe("When it turns true the target (payload.*) becomes fixed to the flange, moving as target.velocity and target.angularVelocity say; turning it back to false (a release) is refused"),
+    ]
+    .into_iter()
+    .map(|v| v.starts_from(&start))
+    .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -132,8 +171,12 @@ mod tests {
     /// The rows are the loop's inputs in order, each as long as the quantity.
     #[test]
     fn rows_follow_the_inputs() {
-        assert_eq!(INPUTS.map(|(i, _)| i), Input::ALL);
-        let rows = input_table();
-        assert_eq!(rows.iter().map(|v| (v.name(), v.len())).collect::<Vec<_>>(), INPUTS.map(|(i, n)| (n, i.len())));
+        let all: Vec<(Input, &str)> = INPUTS.iter().chain(&CAPTURE_INPUTS).copied().collect();
+        assert_eq!(all.iter().map(|(i, _)| *i).collect::<Vec<_>>(), Input::ALL);
+        let rows: Vec<_> = input_table().into_iter().chain(capture_input_table()).collect();
+        assert_eq!(
+            rows.iter().map(|v| (v.name(), v.len())).collect::<Vec<_>>(),
+            all.iter().map(|&(i, n)| (n, i.len())).collect::<Vec<_>>()
+        );
     }
 }

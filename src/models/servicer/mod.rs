@@ -24,9 +24,9 @@ mod inputs;
 mod parameters;
 
 use crate::Error;
-pub use inputs::input_table;
-use inputs::INPUTS;
-pub use parameters::parameter_table;
+pub use inputs::{capture_input_table, input_table};
+use inputs::{CAPTURE_INPUTS, INPUTS};
+pub use parameters::{capture_parameter_table, parameter_table};
 use parameters::PARAMETER_NAMES;
 
 /// The default URDF's file name in `resources/`: the arm this build is for.
@@ -52,16 +52,22 @@ pub struct ServicerFmu {
 /// Every input: the direct dependencies of the outputs that the control sample feeds (the
 /// union over the modes: `tau` reads the targets with controllers 1 and 2, `tauCommand` with
 /// controller 0, `Fe` with controller 2, the base motion with a prescribed base; `tauJoint` is
-/// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration).
+/// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration;
+/// `grasp`: a pending grasp's sample is taken after it, docs/model.md §9). Not `actuation.*`: it
+/// acts through the integration only.
 const ALL_INPUTS: &[&str] = &{
-    let mut names = [""; INPUTS.len()];
+    let mut names = [""; INPUTS.len() + 1];
     let mut i = 0;
-    while i < names.len() {
+    while i < INPUTS.len() {
         names[i] = INPUTS[i].1;
         i += 1;
     }
+    names[i] = GRASP;
     names
 };
+
+/// The `grasp` input's variable.
+const GRASP: &str = CAPTURE_INPUTS[2].1;
 
 /// Every output, in value-reference order: the one declaration of each output's variable.
 const OUTPUTS: &[OutputRow<Output>] = &[
@@ -140,14 +146,14 @@ const OUTPUTS: &[OutputRow<Output>] = &[
         name: "error.position",
         unit: &["m"],
         description: "Position error p_c - p_t (eq. 6)",
-        depends_on: &["target.position"],
+        depends_on: &["target.position", GRASP],
     },
     OutputRow {
         output: Output::OrientationError,
         name: "error.orientation",
         unit: &["rad"],
         description: "Orientation error -2 eta e of R_t R_c^T (eq. 5, restoring sign)",
-        depends_on: &["target.orientation"],
+        depends_on: &["target.orientation", GRASP],
     },
     OutputRow {
         output: Output::LinearMomentum,
@@ -168,14 +174,14 @@ const OUTPUTS: &[OutputRow<Output>] = &[
         name: "reference.position",
         unit: &["m"],
         description: "Target position actually tracked",
-        depends_on: &["target.position"],
+        depends_on: &["target.position", GRASP],
     },
     OutputRow {
         output: Output::ReferenceOrientation,
         name: "reference.orientation",
         unit: &[],
         description: "Target orientation actually tracked, quaternion (w, x, y, z)",
-        depends_on: &["target.orientation"],
+        depends_on: &["target.orientation", GRASP],
     },
     OutputRow {
         output: Output::SigmaMin,
@@ -200,11 +206,71 @@ const OUTPUTS: &[OutputRow<Output>] = &[
     },
 ];
 
+/// The capture's outputs (`docs/model.md` §9), declared after its parameters and inputs, which
+/// follow the outputs above: the value references before them stay what they were.
+const CAPTURE_OUTPUTS: &[OutputRow<Output>] = &[
+    OutputRow {
+        output: Output::AppliedTorque,
+        name: "tauApplied",
+        unit: &joint_units::TORQUE,
+        description: "Motor torque applied: tau clipped to the URDF's effort limits with torqueSaturation, else tau",
+        depends_on: ALL_INPUTS,
+    },
+    OutputRow {
+        output: Output::GraspForce,
+        name: "graspWrench.force",
+        unit: &["N"],
+        description: "Force the flange exerts on the grasped target, flange frame (a wrist force-torque sensor; zero before the grasp)",
+        depends_on: ALL_INPUTS,
+    },
+    OutputRow {
+        output: Output::GraspTorque,
+        name: "graspWrench.torque",
+        unit: &["N.m"],
+        description: "Torque the flange exerts on the grasped target about the flange origin, flange frame",
+        depends_on: ALL_INPUTS,
+    },
+    OutputRow {
+        output: Output::CombinedLinearMomentum,
+        name: "combinedMomentum.linear",
+        unit: &["kg.m/s"],
+        description: "Linear momentum of servicer and target: before the grasp the target's from target.* and payload.* (trajectory = 0; none with the built-in manoeuvre)",
+        depends_on: &["target.position", "target.orientation", "target.velocity", "target.angularVelocity"],
+    },
+    OutputRow {
+        output: Output::CombinedAngularMomentum,
+        name: "combinedMomentum.angular",
+        unit: &["kg.m2/s"],
+        description: "Angular momentum of servicer and target about the inertial origin",
+        depends_on: &["target.position", "target.orientation", "target.velocity", "target.angularVelocity"],
+    },
+    OutputRow {
+        output: Output::ImpulseLinear,
+        name: "impact.linear",
+        unit: &["kg.m/s"],
+        description: "Impulse the flange gave the target at the grasp, inertial frame: non-zero after the step that took the grasp only",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::ImpulseAngular,
+        name: "impact.angular",
+        unit: &["kg.m2/s"],
+        description: "Angular impulse the flange gave the target at the grasp, about the flange origin, inertial frame",
+        depends_on: &[],
+    },
+];
+
 /// The loop's quantities by their variables: the parameters and inputs as the physics names
 /// them, and the outputs.
 fn names() -> Names {
-    let inputs = INPUTS.iter().map(|&(input, name)| (input.label(), name));
-    Names::new(PARAMETER_NAMES.into_iter().chain(inputs).chain(output_names(OUTPUTS)))
+    let inputs = INPUTS.iter().chain(&CAPTURE_INPUTS).map(|&(input, name)| (input.label(), name));
+    Names::new(
+        PARAMETER_NAMES
+            .into_iter()
+            .chain(inputs)
+            .chain(output_names(OUTPUTS))
+            .chain(output_names(CAPTURE_OUTPUTS)),
+    )
 }
 
 fn table() -> VariableTable<ServicerFmu> {
@@ -239,6 +305,28 @@ fn table() -> VariableTable<ServicerFmu> {
         input_table().into_iter().map(|v| v.lift(|m: &M| m.servicer.inputs(), |m: &mut M| m.servicer.inputs_mut())),
     );
     vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
+    let lift_parameter = |v: Var<ServicerParameters>| {
+        v.lift(
+            |m: &M| &m.params,
+            |m: &mut M| {
+                m.params_changed = true;
+                &mut m.params
+            },
+        )
+    };
+    vars.extend(capture_parameter_table().into_iter().map(lift_parameter));
+    vars.extend(
+        capture_input_table()
+            .into_iter()
+            .map(|v| v.lift(|m: &M| m.servicer.inputs(), |m: &mut M| m.servicer.inputs_mut())),
+    );
+    vars.extend(output_variables(CAPTURE_OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
+    vars.push(
+        Var::boolean("grasped", |m: &M, _| m.out.grasped)
+            .output()
+            .depends_on(&[])
+            .describe("The target is fixed to the flange (after the step that took the grasp)"),
+    );
     let info = ModelInfo {
         name: ARM.model_name,
         description: ARM.description,
@@ -513,7 +601,7 @@ mod tests {
     /// Every label the loop's physics uses has a variable, and the errors a user can meet name it.
     #[test]
     fn errors_name_the_variables() {
-        assert_eq!(OUTPUTS.iter().map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
+        assert_eq!(OUTPUTS.iter().chain(CAPTURE_OUTPUTS).map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
         super::super::names::assert_declared(&table().meta, &names());
         let p = ServicerParameters { integration_step: 3e-4, ..ServicerParameters::default() };
         assert_eq!(

@@ -13,7 +13,7 @@ type P = ServicerParameters;
 
 /// The parameters as the physics names them ([`ServicerParameters::validate`], the joints', the
 /// friction's and the manoeuvre's checks), each with its variable.
-pub(super) const PARAMETER_NAMES: [(&str, &str); 21] = [
+pub(super) const PARAMETER_NAMES: [(&str, &str); 29] = [
     ("control period", "controlPeriod"),
     ("controller", "controller"),
     ("Jacobian-transpose stiffness", "jt.Kp"),
@@ -35,6 +35,14 @@ pub(super) const PARAMETER_NAMES: [(&str, &str); 21] = [
     ("viscous friction", "friction.viscous"),
     ("friction smoothing velocity", "friction.smoothingVelocity"),
     ("gravity-compensation scale", "gravityCompensation"),
+    ("initial base position", "base0.position"),
+    ("initial base attitude", "base0.orientation"),
+    ("initial base velocity", "base0.velocity"),
+    ("initial base angular velocity", "base0.angularVelocity"),
+    ("initial joint rates", "qd0"),
+    ("payload mass", "payload.mass"),
+    ("payload centre of mass", "payload.com"),
+    ("payload inertia", "payload.inertia"),
 ];
 
 fn invalid(name: &str, value: i32, reason: &str) -> String {
@@ -262,6 +270,90 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
             .fixed()
             .range(0.0, 2.0)
             .describe("Scale of the gravity torque the Cartesian controllers add, computed by RNEA on the current base attitude: 1 = exact (g* free-floating, g(q) on a prescribed base)"),
+    ]
+    .into_iter()
+    .map(|v| v.starts_from(&default))
+    .collect()
+}
+
+/// The six moments `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` of a symmetric inertia, element `i`.
+fn moment(m: &nalgebra::Matrix3<f64>, i: usize) -> f64 {
+    const AT: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+    m[AT[i]]
+}
+
+/// Sets moment `i` of a symmetric inertia (both off-diagonal elements).
+fn set_moment(m: &mut nalgebra::Matrix3<f64>, i: usize, v: f64) {
+    const AT: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+    let (r, c) = AT[i];
+    m[(r, c)] = v;
+    m[(c, r)] = v;
+}
+
+/// The parameters of the capture (`docs/model.md` §9): the initial motion, the payload and the
+/// torque saturation. Declared after the outputs, so that the value references of the variables
+/// before them stay what they were.
+pub fn capture_parameter_table() -> Vec<Var<ServicerParameters>> {
+    let default = ServicerParameters::default();
+    vec![
+        Var::real("base0.position", |p: &P, i| p.initial.base_position[i])
+            .set_real(|p, i, v| p.initial.base_position[i] = v)
+            .fixed()
+            .array(3)
+            .range(-1e6, 1e6)
+            .unit("m")
+            .describe("Initial base centre of mass, inertial frame (free-floating base only)"),
+        Var::real("base0.orientation", |p: &P, i| p.initial.base_orientation[i])
+            .set_real(|p, i, v| p.initial.base_orientation[i] = v)
+            .fixed()
+            .array(4)
+            .range(-1.0, 1.0)
+            .describe("Initial base attitude, quaternion (w, x, y, z), base to inertial, normalized on use (free-floating base only)"),
+        Var::real("base0.velocity", |p: &P, i| p.initial.base_velocity[i])
+            .set_real(|p, i, v| p.initial.base_velocity[i] = v)
+            .fixed()
+            .array(3)
+            .range(-1e3, 1e3)
+            .unit("m/s")
+            .describe("Initial base centre-of-mass velocity, inertial frame (free-floating base only)"),
+        Var::real("base0.angularVelocity", |p: &P, i| p.initial.base_angular_velocity[i])
+            .set_real(|p, i, v| p.initial.base_angular_velocity[i] = v)
+            .fixed()
+            .array(3)
+            .range(-100.0, 100.0)
+            .unit("rad/s")
+            .describe("Initial base angular velocity, inertial frame (free-floating base only)"),
+        Var::real("qd0", |p: &P, i| p.initial.qd0[i])
+            .set_real(|p, i, v| p.initial.qd0[i] = v)
+            .fixed()
+            .array(NJ)
+            .range(-100.0, 100.0)
+            .units(&joint_units::RATE)
+            .describe("Initial joint rates (the motors move with the links; the momentum outputs start from the momentum they give)"),
+        Var::real("payload.mass", |p: &P, _| p.payload.mass)
+            .set_real(|p, _, v| p.payload.mass = v)
+            .fixed()
+            .range(1e-6, 1e6)
+            .unit("kg")
+            .describe("Mass of the target, fixed to the flange once grasped"),
+        Var::real("payload.com", |p: &P, i| p.payload.com[i])
+            .set_real(|p, i, v| p.payload.com[i] = v)
+            .fixed()
+            .array(3)
+            .range(-100.0, 100.0)
+            .unit("m")
+            .describe("Centre of mass of the target in the grasp frame, which is the flange frame once grasped (TumblingTarget: -graspOffset turned into the grasp frame)"),
+        Var::real("payload.inertia", |p: &P, i| moment(&p.payload.inertia, i))
+            .set_real(|p, i, v| set_moment(&mut p.payload.inertia, i, v))
+            .fixed()
+            .array(6)
+            .range(-1e6, 1e6)
+            .unit("kg.m2")
+            .describe("Inertia of the target about its centre of mass, grasp-frame axes: [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], symmetric positive definite"),
+        Var::boolean("torqueSaturation", |p: &P, _| p.torque_saturation)
+            .set_boolean(|p, _, v| p.torque_saturation = v)
+            .fixed()
+            .describe("Clip the motor torque to the URDF's <limit effort> of each joint that gives one (tauApplied)"),
     ]
     .into_iter()
     .map(|v| v.starts_from(&default))
