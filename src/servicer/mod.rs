@@ -45,6 +45,7 @@ use crate::control::{
     drift_acceleration, inverse_dynamics_torque, jacobian_transpose_torque, pose_error, twist_error,
     wrench_acceleration, ControlContext, ControlLaw, OperationalSpace,
 };
+use crate::dynamics::centroidal::{center_of_mass, momentum};
 use crate::dynamics::crba::crba;
 use crate::dynamics::impact::grasp_impact;
 use crate::dynamics::jacobian::flange_jacobian;
@@ -137,10 +138,13 @@ pub(crate) struct LoopState {
     warned_singular: bool,
     /// The target is fixed to the flange (the plant carries the combined body).
     grasped: bool,
-    /// The flange pose at the grasp, held still afterwards by the Cartesian laws.
+    /// The flange pose at the grasp (inertial, at rest), held afterwards by the Cartesian laws
+    /// in the frame of the system's centre of mass (`docs/model.md` §9).
     hold: Motion,
+    /// The system's centre of mass at the grasp (m, inertial).
+    hold_com: Vector3<f64>,
     /// The impulse of a grasp taken in the current call to `advance` (zero otherwise): what the
-    /// flange gave the target, [N·s; N·m·s about the inertial origin], inertial.
+    /// flange gave the target, [N·s; N·m·s about the flange origin], inertial.
     impulse: Vector6<f64>,
 }
 
@@ -262,6 +266,7 @@ impl Servicer {
             warned_singular: false,
             grasped: false,
             hold: target,
+            hold_com: Vector3::zeros(),
             impulse: Vector6::zeros(),
         };
         let mut messages = Vec::new();
@@ -360,6 +365,10 @@ impl Servicer {
         )?;
         // The workspace now holds the combined model's kinematics of the grid configuration.
         let pose = flange_pose(&self.plant.data);
+        let (p, r) = (pose.translation.vector, pose.rotation);
+        let com = center_of_mass(&self.plant.data);
+        let f = impact.impulse.fixed_rows::<3>(0).into_owned();
+        let n = impact.impulse.fixed_rows::<3>(3).into_owned() - p.cross(&f);
         let mut next = s;
         next.set_nu(&impact.nu);
         if !self.params.flexible_joints {
@@ -368,8 +377,9 @@ impl Servicer {
         }
         self.state.grid = next;
         self.state.grasped = true;
-        self.state.hold = Motion::at_rest(pose.translation.vector, pose.rotation);
-        self.state.impulse = impact.impulse;
+        self.state.hold = Motion::at_rest(p, r);
+        self.state.hold_com = com;
+        self.state.impulse = Vector6::new(f.x, f.y, f.z, n.x, n.y, n.z);
         self.sync_model();
         self.start = None;
         self.provisional = None;
@@ -667,12 +677,28 @@ impl Servicer {
 
     /// The target at time t: the built-in manoeuvre, or the inputs.
     fn target_at(&self, t: f64) -> Result<Motion> {
-        if self.state.grasped {
-            return Ok(self.state.hold);
-        }
         match self.params.trajectory {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t),
             TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_INPUTS),
+        }
+    }
+
+    /// After the grasp, the reference (`docs/model.md` §9): the flange pose at the grasp, held
+    /// in the frame of the system's centre of mass, which moves uniformly unless actuation acts
+    /// (the momentum the target brought cannot be removed by the arm): the grasp position moved
+    /// as the centre of mass moved since, at its velocity P/m, and the grasp attitude, at rest.
+    /// The Cartesian laws then damp the target's motion; the angular momentum is the AOCS's to
+    /// remove (`actuation.torque`).
+    fn held_flange(&mut self, s: &PlantState) -> Motion {
+        let plant = &mut self.plant;
+        plant.update_kinematics(s);
+        let com = center_of_mass(&plant.data);
+        let velocity = momentum(&plant.data).fixed_rows::<3>(0) / plant.model.total_mass();
+        let hold = &self.state.hold;
+        Motion {
+            position: hold.position + (com - self.state.hold_com),
+            velocity: velocity.into_owned(),
+            ..*hold
         }
     }
 
@@ -680,9 +706,9 @@ impl Servicer {
     /// J* of the state when the law needed it.
     fn control_sample(&mut self) -> Result<(ControlSample, Option<Matrix6xJ>)> {
         let t_k = self.grid_time();
-        let target = self.target_at(t_k)?;
         let grid = self.state.grid;
         let s = self.sampled_state(&grid)?;
+        let target = if self.state.grasped { self.held_flange(&s) } else { self.target_at(t_k)? };
         let base_acceleration = match self.params.base {
             BaseMode::FreeFloating => Vector6::zeros(),
             BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS)?.twist_rate(),

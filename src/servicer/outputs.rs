@@ -15,7 +15,7 @@ use crate::plant::{BaseMode, Derivative, PlantInput, PlantState, StepStart};
 use crate::dynamics::impact::payload_wrench;
 use crate::dynamics::kinematics::last_link_acceleration;
 use crate::robot::{Matrix6xJ, VectorJ, VectorV, NJ};
-use crate::spatial::{angular, linear, spatial, SpatialInertia};
+use crate::spatial::{spatial, SpatialInertia};
 
 /// Outputs at the current time.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -373,8 +373,7 @@ impl Servicer {
         // After the grasp (or at the pending sample of one) the flange is held where it was.
         let pending_grasp = self.grasp_pending() && self.sample_pending() && self.is_control_instant();
         let reference = match self.params.trajectory {
-            _ if self.state.grasped => self.state.hold,
-            _ if pending_grasp => held.target,
+            _ if self.state.grasped || pending_grasp => held.target,
             TrajectoryMode::BuiltIn => self.trajectory.sample(t)?,
             TrajectoryMode::Inputs => held.target,
         };
@@ -406,10 +405,7 @@ impl Servicer {
         } else {
             Vector6::zeros()
         };
-        let impulse = {
-            let f = linear(&self.state.impulse);
-            spatial(f, angular(&self.state.impulse) - self.state.hold.position.cross(&f))
-        };
+        let impulse = self.state.impulse;
         let e = pose_error(&p, &r, &reference.position, &reference.orientation);
         let out = Outputs {
             tau: held.commanded,

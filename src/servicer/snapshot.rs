@@ -45,6 +45,7 @@ impl Servicer {
             warned_singular,
             grasped,
             hold,
+            hold_com,
             impulse,
         } = &self.state;
         let ClockState { grid_index, time, sampled_index } = clock.saved();
@@ -63,6 +64,7 @@ impl Servicer {
         w.f64s(held_actuation.as_slice());
         w.bool(*grasped);
         write_motion(w, hold);
+        w.f64s(hold_com.as_slice());
         w.f64s(impulse.as_slice());
     }
 
@@ -92,16 +94,18 @@ impl Servicer {
         r.f64s_into(held_actuation.as_mut_slice()).map_err(bad)?;
         let grasped = r.bool().map_err(bad)?;
         let hold = read_motion(r)?;
+        let mut hold_com = nalgebra::Vector3::zeros();
+        r.f64s_into(hold_com.as_mut_slice()).map_err(bad)?;
         let mut impulse = Vector6::zeros();
         r.f64s_into(impulse.as_mut_slice()).map_err(bad)?;
         let held = ControlSample { torque, commanded, target, base_acceleration };
-        let finite = commanded.iter().chain(held_actuation.iter()).chain(impulse.iter()).all(|v| v.is_finite());
+        let finite = commanded.iter().chain(held_actuation.iter()).chain(hold_com.iter()).chain(impulse.iter()).all(|v| v.is_finite());
         if !finite {
             return Err(bad("state values are not finite"));
         }
         let clock = self.check_loop_state(&grid, &held, &held_fe, ClockState { grid_index, time, sampled_index })?;
         self.state =
-            LoopState { grid, clock, held, held_fe, held_actuation, warned_singular, grasped, hold, impulse };
+            LoopState { grid, clock, held, held_fe, held_actuation, warned_singular, grasped, hold, hold_com, impulse };
         self.sync_model();
         self.provisional = None;
         self.start = None;
