@@ -1,4 +1,4 @@
-//! The capture (docs/model.md §9): base actuation, the initial motion, and the grasp of a
+//! The capture (docs/model.md §11): base actuation, the initial motion, and the grasp of a
 //! payload, against conservation laws and Pinocchio (tests/reference/capture_reference.json).
 
 mod common;
@@ -206,7 +206,7 @@ fn momentum_is_conserved_through_the_grasp() {
 /// it), brings the target to rest relative to it: the joint and base rates fall by 1e4 from
 /// their peak in 30 s. (The Jacobian transpose with the shipped arm's rotational damping,
 /// 4 N·m·s/rad, is lightly damped with a 30 kg target of ~10 kg·m² about the flange:
-/// docs/model.md §9.)
+/// docs/model.md §11.)
 #[test]
 fn with_attitude_control_the_target_comes_to_rest() {
     {

@@ -512,3 +512,22 @@ fn facility_twin_agrees_with_the_free_floating_run() {
         }
     }
 }
+
+/// The emulated system starts at rest with zero momentum: joint rates that are not zero at t = 0
+/// (a servicer started with qd0) are refused, naming the joint, and nothing changes; later they
+/// are the emulation's input as always.
+#[test]
+fn emulator_refuses_joints_moving_at_the_start() {
+    let q0 = ServicerParameters::default().q0;
+    let mut e = BaseEmulator::new(Model::servicer(), EmulatorParameters::default(), q0).unwrap();
+    let mut qd = VectorJ::zeros();
+    qd[2] = 0.1;
+    e.set_joints(&q0, &qd);
+    let err = e.advance(1e-3).unwrap_err();
+    assert!(err.to_string().contains("measured joint rates[3]") && err.to_string().contains("zero momentum"), "{err}");
+    assert_eq!(e.time(), 0.0);
+    e.set_joints(&q0, &VectorJ::zeros());
+    e.advance(1e-3).unwrap();
+    e.set_joints(&q0, &qd);
+    e.advance(1e-3).unwrap();
+}

@@ -1,4 +1,4 @@
-//! The grasp as an impulsive constraint, and the load on a grasped payload (`docs/model.md` §9).
+//! The grasp as an impulsive constraint, and the load on a grasped payload (`docs/model.md` §11).
 //!
 //! At the grasp the target's grasp frame becomes fixed to the flange. Over the impact the
 //! impulse Λ between flange and target is all that acts (the joint springs, the motors and any

@@ -694,7 +694,19 @@ impl SampledSystem for BaseEmulator {
         }
     }
 
-    fn sample(&mut self, _index: u64, _is_control_instant: bool) -> Result<()> {
+    fn sample(&mut self, index: u64, _is_control_instant: bool) -> Result<()> {
+        // docs/model.md §11: the emulated system starts at rest with zero momentum; joints
+        // that already move at t = 0 (a servicer's qd0) would need a base moving with them.
+        if index == 0 {
+            if let Some((i, &value)) = self.q_dot.iter().enumerate().find(|(_, v)| **v != 0.0) {
+                return Err(Error::invalid(
+                    format!("measured joint rates[{}]", i + 1),
+                    value,
+                    "must be 0 at t = 0: the emulated free-floating system starts at rest with zero momentum \
+                     (the servicer's qd0 must stay 0 on the facility)",
+                ));
+            }
+        }
         self.state.previous_q_dot = self.state.sampled_q_dot;
         self.state.sampled_q = self.q;
         self.state.sampled_q_dot = self.q_dot;

@@ -1,4 +1,4 @@
-//! A grasped payload: a rigid body fixed to the flange (`docs/model.md` §9). After a grasp the
+//! A grasped payload: a rigid body fixed to the flange (`docs/model.md` §11). After a grasp the
 //! plant carries the arm's model with the payload lumped into its last link
 //! ([`Model::with_payload`]), which is what Pinocchio's `appendBodyToJoint` does.
 

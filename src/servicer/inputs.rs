@@ -22,9 +22,9 @@ pub struct ServicerInputs {
     /// `baseMotion.*`: the base motion with a prescribed base (`baseMode = 1`, `docs/model.md` §8).
     pub base_motion: MotionInputs,
     /// `actuation.*` = [force; torque about the base centre of mass] on the base, base frame: the
-    /// spacecraft's thrusters and reaction wheels (free floating only, `docs/model.md` §9).
+    /// spacecraft's thrusters and reaction wheels (free floating only, `docs/model.md` §11).
     pub actuation: Vector6<f64>,
-    /// `grasp`: the target becomes fixed to the flange when it turns true (`docs/model.md` §9).
+    /// `grasp`: the target becomes fixed to the flange when it turns true (`docs/model.md` §11).
     pub grasp: bool,
 }
 

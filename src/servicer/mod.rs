@@ -132,14 +132,14 @@ pub(crate) struct LoopState {
     held: ControlSample,
     held_fe: Vector6<f64>,
     /// The base actuation sampled at the last grid point, turned into the inertial frame there
-    /// (`docs/model.md` §9).
+    /// (`docs/model.md` §11).
     held_actuation: Vector6<f64>,
     /// Whether the singularity warning was given.
     warned_singular: bool,
     /// The target is fixed to the flange (the plant carries the combined body).
     grasped: bool,
     /// The flange pose at the grasp (inertial, at rest), held afterwards by the Cartesian laws
-    /// in the frame of the system's centre of mass (`docs/model.md` §9).
+    /// in the frame of the system's centre of mass (`docs/model.md` §11).
     hold: Motion,
     /// The system's centre of mass at the grasp (m, inertial).
     hold_com: Vector3<f64>,
@@ -236,7 +236,7 @@ impl Servicer {
             .with_base(params.base);
         let target = Motion::at_rest(p0, r0);
         let mut grid = PlantState::at_rest(initial.base_position, base_orientation, params.q0);
-        // docs/model.md §9: the base's twist and the joint rates; the motors move with the links.
+        // docs/model.md §11: the base's twist and the joint rates; the motors move with the links.
         let mut nu = VectorV::zeros();
         nu.fixed_rows_mut::<3>(0).copy_from(&initial.base_velocity);
         nu.fixed_rows_mut::<3>(3).copy_from(&initial.base_angular_velocity);
@@ -338,7 +338,7 @@ impl Servicer {
         self.inputs.grasp && !self.state.grasped
     }
 
-    /// Takes the grasp at the current grid point (`docs/model.md` §9): the velocities jump by
+    /// Takes the grasp at the current grid point (`docs/model.md` §11): the velocities jump by
     /// the momentum balance of [`grasp_impact`], the plant carries the combined body from now
     /// on, and the Cartesian laws hold the flange where it is.
     fn take_grasp(&mut self) -> Result<()> {
@@ -604,7 +604,7 @@ impl Servicer {
             return Err(Error::invalid(
                 Input::Grasp.label(),
                 "false",
-                "the target is grasped: releasing it is not supported (docs/model.md section 9)",
+                "the target is grasped: releasing it is not supported (docs/model.md section 11)",
             ));
         }
         match self.params.base {
@@ -683,7 +683,7 @@ impl Servicer {
         }
     }
 
-    /// After the grasp, the reference (`docs/model.md` §9): the flange pose at the grasp, held
+    /// After the grasp, the reference (`docs/model.md` §11): the flange pose at the grasp, held
     /// in the frame of the system's centre of mass, which moves uniformly unless actuation acts
     /// (the momentum the target brought cannot be removed by the arm): the grasp position moved
     /// as the centre of mass moved since, at its velocity P/m, and the grasp attitude, at rest.

@@ -52,7 +52,7 @@ pub struct Outputs {
     pub base_wrench: nalgebra::Vector6<f64>,
     /// The motor torque applied: `tau` clipped to the effort limits with `torqueSaturation`.
     pub tau_applied: VectorJ,
-    /// The target is fixed to the flange (`docs/model.md` §9).
+    /// The target is fixed to the flange (`docs/model.md` §11).
     pub grasped: bool,
     /// The wrench the flange exerts on the grasped payload, [force; torque about the flange
     /// origin] in the flange frame (zero before the grasp).

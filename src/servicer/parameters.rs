@@ -53,7 +53,7 @@ pub enum IntegratorChoice {
     Rk4JointModes = 4,
 }
 
-/// The initial motion beyond q0 (`docs/model.md` §9): the base's pose and twist and the joint
+/// The initial motion beyond q0 (`docs/model.md` §11): the base's pose and twist and the joint
 /// rates. The motors start with the links (θ = q0, θ̇ = q̇0: the springs unloaded).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InitialMotion {
@@ -91,7 +91,7 @@ impl InitialMotion {
 }
 
 /// The target that TumblingTarget's defaults describe, as a payload: its centre of mass is
-/// −graspOffset from the grasp frame (docs/model.md §9).
+/// −graspOffset from the grasp frame (docs/model.md §11).
 pub const DEFAULT_PAYLOAD: Payload = Payload {
     mass: 30.0,
     com: Vector3::new(0.5, 0.0, -0.2),
@@ -127,9 +127,9 @@ pub struct ServicerParameters {
     pub base: BaseMode,
     /// Scale of the gravity torque the Cartesian laws add (1 = exact; `docs/model.md` §8).
     pub gravity_compensation: f64,
-    /// The base's initial pose and twist and the joints' initial rates (`docs/model.md` §9).
+    /// The base's initial pose and twist and the joints' initial rates (`docs/model.md` §11).
     pub initial: InitialMotion,
-    /// The target as a payload once grasped (`docs/model.md` §9).
+    /// The target as a payload once grasped (`docs/model.md` §11).
     pub payload: Payload,
     /// Clip the motor torque to the URDF's `<limit effort>` (joints that give one).
     pub torque_saturation: bool,

@@ -59,7 +59,7 @@ impl Servicer {
         w.f64s(held_fe.as_slice());
         w.u64(sampled_index);
         w.bool(*warned_singular);
-        // docs/model.md §9: the capture's part.
+        // docs/model.md §11: the capture's part.
         w.f64s(commanded.as_slice());
         w.f64s(held_actuation.as_slice());
         w.bool(*grasped);

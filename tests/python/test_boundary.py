@@ -124,17 +124,21 @@ def test_model_structure_declares_the_feedthrough(servicer):
     md = servicer.md
     index = {v.name: i + 1 for i, v in enumerate(md.modelVariables)}
     inputs = {i + 1 for i, v in enumerate(md.modelVariables) if v.causality == "input"}
+    # The base actuation acts through the integration only (docs/model.md section 11).
+    actuation = {index[n] for n in arr("actuation.force", 3) + arr("actuation.torque", 3)}
     deps = {u.variable.name: u for u in md.outputs}
-    for name in arr("tau", 7) + arr("tauJoint", 7):
-        assert {index[d.name] for d in deps[name].dependencies} == inputs, name
-    assert [d.name for d in deps["error.position[1]"].dependencies] == arr("target.position", 3)
-    assert [d.name for d in deps["reference.orientation[4]"].dependencies] == arr("target.orientation", 4)
+    for name in arr("tau", 7) + arr("tauJoint", 7) + arr("tauApplied", 7):
+        assert {index[d.name] for d in deps[name].dependencies} == inputs - actuation, name
+    # A pending grasp's sample is taken after it: the reference is then the held grasp pose.
+    assert [d.name for d in deps["error.position[1]"].dependencies] == arr("target.position", 3) + ["grasp"]
+    assert [d.name for d in deps["reference.orientation[4]"].dependencies] == arr("target.orientation", 4) + ["grasp"]
+    assert deps["grasped"].dependencies == [] and deps["impact.linear[1]"].dependencies == []
     for name in arr("q", 7) + arr("base.position", 3) + arr("momentum.angular", 3) + ["singularity.sigmaMin"]:
         assert deps[name].dependencies == [], name
     params = {i + 1 for i, v in enumerate(md.modelVariables) if v.causality == "parameter"}
     initial = {u.variable.name: u for u in md.initialUnknowns}
     assert {index[d.name] for d in initial["q[1]"].dependencies} == params
-    assert {index[d.name] for d in initial["tau[1]"].dependencies} == params | inputs
+    assert {index[d.name] for d in initial["tau[1]"].dependencies} == params | (inputs - actuation)
 
 
 PENDING = [

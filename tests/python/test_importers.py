@@ -46,7 +46,7 @@ def outputs(servicer_fmu):
     md = read_model_description(str(servicer_fmu))
     de = md.defaultExperiment
     assert (float(de.startTime), float(de.stopTime), float(de.stepSize)) == (0.0, STOP, STEP), "the default experiment"
-    names = [v.name for v in md.modelVariables if v.causality == "output"]
+    names = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
     assert len(names) >= 68 and "q[1]" in names and "singularity.sigmaMin" in names
     return names
 

@@ -28,7 +28,7 @@ pub(super) const INPUTS: [(Input, &str); 14] = [
     (Input::BaseAngularAcceleration, "baseMotion.angularAcceleration"),
 ];
 
-/// The inputs of the capture (`docs/model.md` §9), declared after the outputs so that the value
+/// The inputs of the capture (`docs/model.md` §11), declared after the outputs so that the value
 /// references before them stay what they were.
 pub(super) const CAPTURE_INPUTS: [(Input, &str); 3] = [
     (Input::ActuationForce, "actuation.force"),

@@ -53,7 +53,7 @@ pub struct ServicerFmu {
 /// union over the modes: `tau` reads the targets with controllers 1 and 2, `tauCommand` with
 /// controller 0, `Fe` with controller 2, the base motion with a prescribed base; `tauJoint` is
 /// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration;
-/// `grasp`: a pending grasp's sample is taken after it, docs/model.md §9). Not `actuation.*`: it
+/// `grasp`: a pending grasp's sample is taken after it, docs/model.md §11). Not `actuation.*`: it
 /// acts through the integration only.
 const ALL_INPUTS: &[&str] = &{
     let mut names = [""; INPUTS.len() + 1];
@@ -206,7 +206,7 @@ const OUTPUTS: &[OutputRow<Output>] = &[
     },
 ];
 
-/// The capture's outputs (`docs/model.md` §9), declared after its parameters and inputs, which
+/// The capture's outputs (`docs/model.md` §11), declared after its parameters and inputs, which
 /// follow the outputs above: the value references before them stay what they were.
 const CAPTURE_OUTPUTS: &[OutputRow<Output>] = &[
     OutputRow {

@@ -290,7 +290,7 @@ fn set_moment(m: &mut nalgebra::Matrix3<f64>, i: usize, v: f64) {
     m[(c, r)] = v;
 }
 
-/// The parameters of the capture (`docs/model.md` §9): the initial motion, the payload and the
+/// The parameters of the capture (`docs/model.md` §11): the initial motion, the payload and the
 /// torque saturation. Declared after the outputs, so that the value references of the variables
 /// before them stay what they were.
 pub fn capture_parameter_table() -> Vec<Var<ServicerParameters>> {
