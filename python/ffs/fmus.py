@@ -64,21 +64,52 @@ def quiet_logger(env, name, status, category, message):
         print(f"[{name.decode() if isinstance(name, bytes) else name}] {text}")
 
 
+_DEFAULT_LOGGER = []
+
+
+def restore_fmpy_logger():
+    """Points fmpy's native logger proxy back at fmpy's own printing logger, kept alive here.
+
+    fmpy formats an FMU's log messages in a native proxy (its `logging` library) that forwards
+    them to one process-wide callback: the logger of the last `simulate_fmu(logger=...)`. That
+    call's ctypes callback is freed when it returns, so a later run without a logger (fmpy's
+    default callbacks, which go through the same proxy) calls freed memory at its first log
+    message: a segmentation fault (fmpy 0.3.32). Call this after any run with a logger of its
+    own; `simulate` does."""
+    from ctypes import byref
+
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+    from fmpy.logging import addLoggerProxy
+
+    if not _DEFAULT_LOGGER:
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+        _DEFAULT_LOGGER.append(callbacks)
+    # addLoggerProxy stores the logger it finds and puts the proxy in its place: hand it a copy
+    # whose logger is fmpy's printing one, whose callback the kept structure holds alive.
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = _DEFAULT_LOGGER[0].logger
+    addLoggerProxy(byref(callbacks))
+
+
 def simulate(fmu, start_values: dict, outputs: list[str], stop_time=12.0, output_interval=1e-3, **kw):
     """fmpy.simulate_fmu with the quiet logger; `fmu` is a path or an unzipped `ffs.cosim.Fmu`."""
     from fmpy import simulate_fmu
 
     unzipped = hasattr(fmu, "md")
-    return simulate_fmu(
-        fmu.dir if unzipped else str(fmu),
-        model_description=fmu.md if unzipped else None,
-        stop_time=stop_time,
-        output_interval=output_interval,
-        start_values=start_values,
-        output=list(outputs),
-        logger=quiet_logger,
-        **kw,
-    )
+    try:
+        return simulate_fmu(
+            fmu.dir if unzipped else str(fmu),
+            model_description=fmu.md if unzipped else None,
+            stop_time=stop_time,
+            output_interval=output_interval,
+            start_values=start_values,
+            output=list(outputs),
+            logger=quiet_logger,
+            **kw,
+        )
+    finally:
+        restore_fmpy_logger()
 
 
 def names(prefix: str, n: int) -> list[str]:

@@ -35,6 +35,17 @@ def _working_directory_is_the_repository():
     os.chdir(REPO)
 
 
+@pytest.fixture(autouse=True)
+def _fmpy_logger_restored():
+    """A test's `simulate_fmu(logger=...)` leaves fmpy's native logger proxy pointing at a
+    callback that is freed when the call returns; the next run without a logger would call it
+    (ffs.fmus.restore_fmpy_logger). Each test ends with fmpy's own logger restored."""
+    yield
+    from ffs.fmus import restore_fmpy_logger
+
+    restore_fmpy_logger()
+
+
 def fmu_path(name: str) -> pathlib.Path:
     p = FMU_DIR / f"{name}.fmu"
     if not p.is_file():

@@ -10,6 +10,7 @@ import zipfile
 import numpy as np
 import pytest
 from fmpy import read_model_description, simulate_fmu
+from ffs.fmus import restore_fmpy_logger
 
 from conftest import FMU_DIR, REPO
 
@@ -150,6 +151,7 @@ def test_an_arm_of_fewer_than_six_joints_runs_external_torques_only(tmp_path):
                      debug_logging=True)
     except Exception:
         pass
+    restore_fmpy_logger()  # the lambda's callback is freed now: fmpy's proxy must not call it
     assert any("6-dof task" in m and "5 joints" in m for m in messages), messages[-5:]
     r = simulate_fmu(str(fmu), stop_time=0.5, start_values=joint_values("tauCommand", [0.5, 0, 0, 0, 0]),
                      output=["q[1]"])

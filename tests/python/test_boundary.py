@@ -244,3 +244,37 @@ def test_one_call_does_bounded_work(servicer):
     s.setFMUstate(state)
     s.doStep(0.0, 1.0)
     s.freeInstance()
+
+
+FMPY_LOGGER = """
+import gc, sys
+from fmpy import simulate_fmu
+from ffs.fmus import restore_fmpy_logger
+fmu, restore = sys.argv[1], sys.argv[2] == "restore"
+messages = []
+for _ in range(3):
+    simulate_fmu(fmu, stop_time=0.01, logger=lambda *a: messages.append(a[-1]), debug_logging=True)
+if restore:
+    restore_fmpy_logger()
+gc.collect()
+reuse = [bytearray(64) for _ in range(100000)]  # the freed callbacks' memory is reused
+# Friction on rigid joints at the automatic step: the FMU warns, through fmpy's default logger.
+simulate_fmu(fmu, stop_time=0.01, start_values={"flexibleJoints": False, "friction.coulomb[1]": 1.0})
+print("logged", len(messages))
+"""
+
+
+def test_a_run_without_a_logger_after_one_with_a_logger_does_not_crash(servicer_fmu):
+    """fmpy 0.3.32's native logger proxy keeps the callback of the last run with a logger, freed
+    when that run returns: a later run without one calls freed memory at its first message
+    (a segmentation fault, seen in the arms' campaign test). ffs.fmus.restore_fmpy_logger points
+    the proxy back at fmpy's own logger; without it the same script crashes (shown, not
+    asserted: it is fmpy's bug)."""
+    import subprocess
+    import sys
+
+    runs = {mode: subprocess.run([sys.executable, "-c", FMPY_LOGGER, str(servicer_fmu), mode], capture_output=True,
+                                 text=True, timeout=300) for mode in ("restore", "no-restore")}
+    print("without the restore the script exits with", runs["no-restore"].returncode)
+    assert runs["restore"].returncode == 0, runs["restore"].stderr[-2000:]
+    assert "friction on rigid joints" in runs["restore"].stdout + runs["restore"].stderr
