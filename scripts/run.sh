@@ -10,3 +10,6 @@ cargo run --release -p fmu-build
 # the example campaigns (issue 11) in a short form: a few draws each, on the embedded Dask cluster
 .venv/bin/ffs-campaign run examples/campaigns/stiffness_dispersion.toml --runs 6 --out out/campaigns/stiffness_dispersion --fresh
 .venv/bin/ffs-campaign run examples/campaigns/mission_dispersion.toml --runs 8 --out out/campaigns/mission_dispersion --fresh
+# the capture: approach, grasp and detumble with the attitude control, in fmpy and libcosim, and
+# its sweep over tumble rate and target inertia on Dask (docs/cosim.md)
+.venv/bin/python examples/capture_cosim.py --out out/capture --sweep

@@ -16,6 +16,7 @@
 //! [`models`] lists the exported models.
 #![deny(unsafe_code)]
 
+pub mod attitude_control;
 pub mod codec;
 pub mod control;
 pub mod dynamics;

@@ -194,14 +194,28 @@ class _Block:
         self.buf = np.empty(self.n) if buf is None else buf
 
 
-def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), record=None, names=None, echo=False):
+def event_steps(events, times) -> dict:
+    """{k: [(instance, name, value)]}: each event (time, instance, name, value) at the first
+    communication point t_k at or after its time (half a nanosecond of slack)."""
+    at = {}
+    for time, inst, name, value in events or ():
+        k = int(np.searchsorted(times, time - 5e-10))
+        if k < len(times) - 1:
+            at.setdefault(k, []).append((inst, name, value))
+    return at
+
+
+def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), record=None, names=None, echo=False,
+             events=()):
     """Run the system once. Returns (times, {instance: array (N + 1, len(record[instance]))}).
 
     fmus: {instance: Fmu}, stepped in this order; start: {instance: {name: value} or [(name,
     value)]}, set one by one in that order after fmi2SetupExperiment (types from the model
     description); connections: [(source instance, output, destination instance, input)], Real;
     record: {instance: [Real variable names]}; names: {instance: FMI instance name} (default:
-    the instance's key); echo: print the FMUs' warnings and errors. Raises CosimError."""
+    the instance's key); echo: print the FMUs' warnings and errors; events: [(time, instance,
+    input, value)] set at the first communication point t_k >= time, after the connections and
+    before the step from t_k (what libcosim's override manipulator does). Raises CosimError."""
     start = start or {}
     record = {k: v for k, v in (record or {}).items() if v}
     names = names or {}
@@ -291,10 +305,16 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
                 if st > 1:
                     raise _failure(f"{inst}: fmi2GetReal", _status("fmi2GetReal", st), t_now)
 
+        at = event_steps(events, times)
         sample(0)
         for k in range(nsteps):
             if gets:
                 transfer()
+            for inst, name, value in at.get(k, ()):
+                typ = fmus[inst].types[name]
+                setter = {"Real": slaves[inst].setReal, "Integer": slaves[inst].setInteger,
+                          "Boolean": slaves[inst].setBoolean}[typ]
+                call(f"{inst}: setting {name} = {value!r} at t = {tl[k]:g} s", setter, [fmus[inst].vr[name]], [value])
             t, h = tl[k], tl[k + 1] - tl[k]
             t_now = t
             for do, comp, inst in steps:

@@ -7,9 +7,11 @@ from __future__ import annotations
 import numpy as np
 
 
-def run(ssp, trace: dict, stop: float, step: float):
+def run(ssp, trace: dict, stop: float, step: float, events=()):
     """Returns (times, {instance: array (N + 1, len(trace[instance]))}, execution status). Row 0 is
-    NaN: libcosim initializes on its first step and gives no access before it."""
+    NaN: libcosim initializes on its first step and gives no access before it. `events` [(time,
+    instance, input, value)] (Real or Boolean) are overrides from the first communication point
+    t_k >= time on, applied before the step from t_k (`ffs.cosim.simulate` does the same)."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -26,7 +28,23 @@ def run(ssp, trace: dict, stop: float, step: float):
     execution.add_observer(obs)
     nsteps = int(round(stop / step))
     out = {n: np.full((nsteps + 1, len(trace[n])), np.nan) for n in trace}
+    at = {}
+    if events:
+        from libcosimpy.CosimManipulator import CosimManipulator
+
+        from .cosim import event_steps, time_points
+
+        manipulator = CosimManipulator.create_override()
+        execution.add_manipulator(manipulator)
+        at = event_steps(events, time_points(stop, step))
     for k in range(nsteps):
+        for inst, name, value in at.get(k, ()):
+            i = execution.slave_index_from_instance_name(inst)
+            ref = {v.name.decode(): v.reference for v in execution.slave_variables(i)}[name]
+            if isinstance(value, bool):
+                manipulator.slave_boolean_values(i, [ref], [value])
+            else:
+                manipulator.slave_real_values(i, [ref], [float(value)])
         if not execution.step(1):
             raise RuntimeError(f"libcosim step {k} failed")
         for n in trace:

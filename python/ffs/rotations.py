@@ -48,3 +48,8 @@ def error_rotation(q_current: np.ndarray, q_target: np.ndarray) -> np.ndarray:
 
 def deg(x):
     return np.degrees(x)
+
+
+def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(N, 3) vectors v turned by the (N, 4) quaternions q (w, x, y, z): R(q) v, e.g. base frame -> inertial."""
+    return np.einsum("nij,nj->ni", quat_to_matrix(q), np.asarray(v, float))

@@ -62,14 +62,16 @@ class System:
         self.params = {name: params for name, (_, params) in comps.items()}
         self.fmus = {name: Fmu.extract(component_fmu(src, fmu_dir)) for name, (src, _) in comps.items()}
 
-    def run(self, stop: float, step: float, record: dict, overrides=None):
+    def run(self, stop: float, step: float, record: dict, overrides=None, events=()):
         """(times, {component: array of `record[component]`}); `overrides` {component: {parameter:
-        value}} go on top of the SSD's parameter set. Raises ffs.cosim.CosimError."""
+        value}} go on top of the SSD's parameter set; `events` [(time, component, input, value)]
+        (`ffs.cosim.simulate`). Raises ffs.cosim.CosimError."""
         from .cosim import simulate
 
         overrides = overrides or {}
         start = {name: {**p, **overrides.get(name, {})} for name, p in self.params.items()}
-        return simulate(self.fmus, stop, step, start=start, connections=self.connections, record=record, echo=True)
+        return simulate(self.fmus, stop, step, start=start, connections=self.connections, record=record, echo=True,
+                        events=events)
 
     def close(self):
         for f in self.fmus.values():

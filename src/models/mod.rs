@@ -7,6 +7,7 @@
 use crate::fmu::ModelEntry;
 use crate::robot::arm::ARM;
 
+mod attitude_control_fmu;
 mod base_emulator_fmu;
 mod joint_units;
 mod names;
@@ -14,6 +15,7 @@ mod outputs;
 mod servicer;
 mod tumbling_target_fmu;
 
+pub use attitude_control_fmu::AttitudeControlFmu;
 pub use base_emulator_fmu::BaseEmulatorFmu;
 pub use servicer::{input_table, parameter_table, ServicerFmu};
 pub use tumbling_target_fmu::TumblingTarget;
@@ -26,5 +28,10 @@ pub static MODELS: &[ModelEntry] = &[
         "BaseEmulator",
         &[ARM.urdf_file],
         "modelDescription/BaseEmulator/modelDescription.xml",
+    ),
+    ModelEntry::of::<AttitudeControlFmu>(
+        "AttitudeControl",
+        &[],
+        "modelDescription/AttitudeControl/modelDescription.xml",
     ),
 ];

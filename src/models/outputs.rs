@@ -31,6 +31,15 @@ impl Quantity for crate::facility::Output {
     }
 }
 
+impl Quantity for crate::attitude_control::Output {
+    fn len(self) -> usize {
+        self.len()
+    }
+    fn label(self) -> &'static str {
+        self.label()
+    }
+}
+
 impl Quantity for crate::tumbling_target::Output {
     fn len(self) -> usize {
         self.len()
