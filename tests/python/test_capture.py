@@ -78,3 +78,54 @@ def test_fmutool_checks_the_attitude_control_compliant():
 
     rc, out, _ = fmutool(fmu_path("AttitudeControl"))
     assert rc == 0 and "compliant" in out.lower(), out[-2000:]
+
+
+def test_a_state_serialized_across_the_grasp_continues_bit_for_bit(servicer):
+    """fmi2SerializeFMUstate before and after the grasp, deserialized into a fresh instance: the
+    run goes on bit for bit (the grasp, the payload in the plant and the held pose are saved);
+    a release is refused and changes nothing."""
+    from conftest import init
+
+    u = servicer
+    outs = [v for v in u.md.modelVariables if v.causality == "output" and v.type == "Real"]
+    vrs = [v.valueReference for v in outs]
+    twist = {"target.velocity[1]": 0.01, "target.angularVelocity[2]": 0.03, "target.angularVelocity[3]": -0.02}
+
+    def start():
+        s = u.slave()
+        init(s, integers={"trajectory": 0, "controller": 2}, vr=u.vr)
+        s.setReal([u.vr[n] for n in twist], list(twist.values()))
+        s.doStep(0.0, 0.2)
+        return s
+
+    def run(s, t, n):
+        rows = []
+        for _ in range(n):
+            s.doStep(t, 0.01)
+            t += 0.01
+            rows.append(s.getReal(vrs))
+        return rows
+
+    for grasp_first in (False, True):
+        s = start()
+        s.setBoolean([u.vr["grasp"]], [True])
+        t = 0.2
+        if grasp_first:
+            run(s, t, 5)
+            t += 0.05
+            assert s.getBoolean([u.vr["grasped"]]) == [True]
+        state = s.serializeFMUstate(s.getFMUstate())
+        expected = run(s, t, 100)
+        b = start()
+        b.setFMUstate(b.deSerializeFMUstate(state))
+        assert run(b, t, 100) == expected, f"grasped before saving: {grasp_first}"
+        from fmpy.fmi1 import FMICallException
+
+        b.setBoolean([u.vr["grasp"]], [False])
+        before = b.getReal(vrs)
+        with pytest.raises(FMICallException):
+            b.doStep(t + 1.0, 0.01)
+        assert "releasing it is not supported" in u.messages[-1][2], u.messages[-1]
+        assert b.getReal(vrs) == before
+        s.freeInstance()
+        b.freeInstance()
