@@ -6,10 +6,11 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cargo run --release -p fmu-build
 .venv/bin/python examples/facility_cosim.py --out out/facility
+# the capture: approach, grasp and detumble with the attitude control, in fmpy and libcosim, and
+# its sweep over tumble rate and target inertia on Dask (docs/cosim.md); its rows go into
+# out/results.md with the facility's
+.venv/bin/python examples/capture_cosim.py --out out/capture --sweep
 .venv/bin/python examples/paper_scenarios.py --out out
 # the example campaigns (issue 11) in a short form: a few draws each, on the embedded Dask cluster
 .venv/bin/ffs-campaign run examples/campaigns/stiffness_dispersion.toml --runs 6 --out out/campaigns/stiffness_dispersion --fresh
 .venv/bin/ffs-campaign run examples/campaigns/mission_dispersion.toml --runs 8 --out out/campaigns/mission_dispersion --fresh
-# the capture: approach, grasp and detumble with the attitude control, in fmpy and libcosim, and
-# its sweep over tumble rate and target inertia on Dask (docs/cosim.md)
-.venv/bin/python examples/capture_cosim.py --out out/capture --sweep

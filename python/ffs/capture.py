@@ -183,7 +183,7 @@ ROWS = [
 
 def write_results(path, a, s, t_fmpy, engine_line):
     lines = [
-        "# Capture: approach → grasp → detumble",
+        "## Capture: approach → grasp → detumble (`out/capture/`)",
         "",
         f"System `capture.ssd`: TumblingTarget (2°/s), FreeFloatingServicer (controller 2, flexible joints, payload",
         f"30 kg), AttitudeControl (PD, wheels 1 N·m, 12 N·m·s); grasp at t = {a.grasp_time:g} s, communication step",
@@ -243,7 +243,7 @@ def write_sweep(directory: pathlib.Path, rows):
         w = csv.DictWriter(f, keys, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
-    lines = ["# Capture sweep: tumble rate × target inertia", "",
+    lines = ["### Capture sweep: tumble rate × target inertia (after the grasp)", "",
              "| tumble (deg/s) | inertia × | time to rest (s) | peak grasp force (N) | peak grasp torque (N·m) | "
              "peak joint torque (N·m) | base excursion (deg) | peak wheel momentum (N·m·s) |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -291,5 +291,8 @@ def main(argv=None):
     if a.sweep:
         rows = sweep(a.stop, a.step, a.grasp_time, fmu_dir, a.scheduler)
         write_sweep(out_dir, rows)
-        print((out_dir / "sweep.md").read_text(), flush=True)
+        table = (out_dir / "sweep.md").read_text()
+        with open(out_dir / "results.md", "a") as f:
+            f.write("\n" + table)
+        print(table, flush=True)
     return s

@@ -1,5 +1,5 @@
 """The paper pipeline's table: results.csv, stiffness_sweep.csv and results.md (with the facility
-twin's section when out/facility/results.md exists)."""
+twin's and the capture's sections when out/facility/results.md and out/capture/results.md exist)."""
 
 from __future__ import annotations
 
@@ -88,9 +88,12 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
     ]
     lines += verdict
     lines += ["", timing, ""]
-    facility = out / "facility" / "results.md"  # written by examples/facility_cosim.py (scripts/run.sh)
-    if facility.is_file():
-        lines += [facility.read_text()]
+    # Written by examples/facility_cosim.py and examples/capture_cosim.py (scripts/run.sh runs
+    # both before this pipeline).
+    for part in ("facility", "capture"):
+        path = out / part / "results.md"
+        if path.is_file():
+            lines += [path.read_text()]
     (out / "results.md").write_text("\n".join(lines))
 
 
