@@ -296,8 +296,11 @@ def outputs_of(md_sig):
 class Side:
     """One build's FMUs, extracted once; runs scenarios in this process."""
 
-    def __init__(self, fmu_dir: pathlib.Path, work: pathlib.Path):
+    def __init__(self, fmu_dir: pathlib.Path, work: pathlib.Path, outputs=None):
         from fmpy import extract, read_model_description
+
+        # {model: output names} to record (--common: those both builds declare), or all.
+        self.only_outputs = outputs
 
         from fmpy.fmi1 import calloc, free
         from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
@@ -319,6 +322,11 @@ class Side:
             md = read_model_description(str(fmu))
             self.models[m] = (d, md)
 
+    def outputs(self, model, md):
+        """The outputs to record, in declaration order."""
+        keep = (self.only_outputs or {}).get(model)
+        return [x for x in md.modelVariables if x.causality == "output" and (keep is None or x.name in keep)]
+
     def slave(self, model, instance):
         from fmpy.fmi2 import FMU2Slave
 
@@ -333,7 +341,7 @@ class Side:
             return self.run_facility(sc)
         d, md = self.models[sc.model]
         v = {x.name: x for x in md.modelVariables}
-        outs = [x for x in md.modelVariables if x.causality == "output"]
+        outs = self.outputs(sc.model, md)
         real_vr = [x.valueReference for x in outs if x.type == "Real"]
         int_vr = [x.valueReference for x in outs if x.type in ("Integer", "Enumeration")]
         bool_vr = [x.valueReference for x in outs if x.type == "Boolean"]
@@ -447,7 +455,7 @@ class Side:
                 x = vars_[n]
                 {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean}[x.type]([x.valueReference], [val])
             slaves[m], vrs[m] = s, {n: x.valueReference for n, x in vars_.items()}
-            outs[m] = [x for x in md.modelVariables if x.causality == "output"]
+            outs[m] = self.outputs(m, md)
             assert all(x.type == "Real" for x in outs[m]), "the facility scenario reads Real outputs only"
         srv, emu = slaves["FreeFloatingServicer"], slaves["BaseEmulator"]
         fwd = ([vrs["FreeFloatingServicer"][a] for a, _ in sc.LINKS], [vrs["BaseEmulator"][b] for _, b in sc.LINKS])
@@ -490,11 +498,11 @@ class Side:
         return np.array(rows), labels, order, {}
 
 
-def run_side(fmu_dir: str, only):
+def run_side(fmu_dir: str, only, outputs=None):
     """Runs every scenario on one build; returns {name: (rows, labels, order, extra, seconds)}."""
     work = pathlib.Path(tempfile.mkdtemp(prefix="bit-identity-"))
     try:
-        side = Side(pathlib.Path(fmu_dir), work / "fmus")
+        side = Side(pathlib.Path(fmu_dir), work / "fmus", outputs)
         result = {}
         for sc in SCENARIOS:
             if only and sc.name not in only:
@@ -610,6 +618,9 @@ def main(argv=None):
     ap.add_argument("--only", nargs="*", default=None, help="run only these scenarios")
     ap.add_argument("--list", action="store_true", help="list the scenarios and exit")
     ap.add_argument("--strict", action="store_true", help="excuse none of the FIXED differences")
+    ap.add_argument("--common", action="store_true",
+                    help="a change that adds variables: record only the outputs both builds declare, and print the "
+                         "modelDescription and serialized-state differences without counting them")
     args = ap.parse_args(argv)
     if args.list:
         for sc in SCENARIOS:
@@ -629,13 +640,18 @@ def main(argv=None):
     failed = False
     problems = compare_model_descriptions(base_dir, cur_dir)
     for p in problems:
-        print(f"  DIFFERENT {p}")
-    failed |= bool(problems)
+        print(f"  DIFFERENT {p}" + (" (not counted: --common)" if args.common else ""))
+    failed |= bool(problems) and not args.common
+    common = None
+    if args.common:
+        names = {d: {m: {n for (n, _vr, _t) in outputs_of(model_description_signature(d / f"{m}.fmu")[0])} for m in MODELS}
+                 for d in (base_dir, cur_dir)}
+        common = {m: names[base_dir][m] & names[cur_dir][m] for m in MODELS}
 
     t0 = time.perf_counter()
     with cf.ProcessPoolExecutor(max_workers=2) as ex:
-        fa = ex.submit(run_side, str(base_dir), only)
-        fb = ex.submit(run_side, str(cur_dir), only)
+        fa = ex.submit(run_side, str(base_dir), only, common)
+        fb = ex.submit(run_side, str(cur_dir), only, common)
         base, cur = fa.result(), fb.result()
     wall = time.perf_counter() - t0
 
@@ -693,7 +709,7 @@ def main(argv=None):
             for side, e in (("base", ea), ("current", eb)):
                 if not e.get("state_reproduces", True):
                     notes.append(f"{side}: the run from the restored / deserialized state does not reproduce the first run")
-            if not eb.get("state_reproduces", True) or not same_blob:
+            if not eb.get("state_reproduces", True) or (not same_blob and not args.common):
                 failed = True
         total_values += diff.size
         print(f"{sc.name:50s} {nsteps:6d} {len(ob):7d} {diff.size:9d} {maxd:10.3g} {ndiff:9d} {state_col:>6s}"
