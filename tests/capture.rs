@@ -126,7 +126,8 @@ fn the_closed_loop_after_the_grasp_follows_pinocchio() {
     set_target_twist(&mut s, &twist);
     s.inputs_mut().grasp = true;
     let tau = &r["tau_command"];
-    let (a, f, phi) = (json_fixed::<7>(&tau["amplitude"]), json_fixed::<7>(&tau["frequency_hz"]), json_fixed::<7>(&tau["phase"]));
+    let (a, f, phi) =
+        (json_fixed::<7>(&tau["amplitude"]), json_fixed::<7>(&tau["frequency_hz"]), json_fixed::<7>(&tau["phase"]));
     let h = r["communication_step"].as_f64().unwrap();
     let records = r["closed_loop"]["records"].as_array().unwrap();
     let mut worst = 0.0f64;
@@ -236,7 +237,11 @@ fn with_attitude_control_the_target_comes_to_rest() {
             o.base_angular_velocity.norm()
         );
         assert!(o.qd.amax() < settled * peak, "{controller:?}: joint rates {:?}", o.qd);
-        assert!(o.base_angular_velocity.norm() < settled * peak, "{controller:?}: base rate {:?}", o.base_angular_velocity);
+        assert!(
+            o.base_angular_velocity.norm() < settled * peak,
+            "{controller:?}: base rate {:?}",
+            o.base_angular_velocity
+        );
     }
 }
 
@@ -245,7 +250,9 @@ fn with_attitude_control_the_target_comes_to_rest() {
 /// with no force).
 #[test]
 fn actuation_changes_momentum_by_the_impulse() {
-    for (force, torque) in [(Vector3::new(2.0, -1.0, 0.5), Vector3::zeros()), (Vector3::zeros(), Vector3::new(0.3, 0.2, -0.4))] {
+    for (force, torque) in
+        [(Vector3::new(2.0, -1.0, 0.5), Vector3::zeros()), (Vector3::zeros(), Vector3::new(0.3, 0.2, -0.4))]
+    {
         let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
         s.inputs_mut().actuation = Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z);
         let h = s.integration_step();
@@ -398,4 +405,3 @@ fn torque_saturation_clips_to_the_effort_limits() {
         }
     }
 }
-

@@ -128,7 +128,12 @@ impl AttitudeControl {
 
     /// The PD torque for the sampled attitude and rate, limited per axis, with no torque that
     /// would load a saturated wheel further.
-    fn law(&self, r: &UnitQuaternion<f64>, omega: &Vector3<f64>, wheels: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    fn law(
+        &self,
+        r: &UnitQuaternion<f64>,
+        omega: &Vector3<f64>,
+        wheels: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let [w, x, y, z] = self.params.reference;
         let reference = UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z));
         // The rotation from the reference to the base, in the base frame, the short way round.
@@ -163,7 +168,10 @@ impl AttitudeControl {
         let wheels = h0 + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
         let (torque, error) = self.law(&r, &omega, &wheels);
         if !wheels.iter().chain(torque.iter()).all(|v| v.is_finite()) {
-            return Err(Error::Numerical { context: "attitude control".into(), reason: "wheel momentum is not finite".into() });
+            return Err(Error::Numerical {
+                context: "attitude control".into(),
+                reason: "wheel momentum is not finite".into(),
+            });
         }
         self.wheel_momentum = wheels;
         self.torque = torque;

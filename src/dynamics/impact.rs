@@ -17,7 +17,7 @@ use super::crba::{base_transpose_apply, crba};
 use super::kinematics::forward_kinematics;
 use crate::error::{Error, Result};
 use crate::robot::{Data, Model, Payload, VectorJ, VectorV, NJ};
-use crate::spatial::{cross_force, force_from_point, linear, angular, spatial, SpatialInertia};
+use crate::spatial::{angular, cross_force, force_from_point, linear, spatial, SpatialInertia};
 
 /// The payload's spatial inertia at the inertial origin, fixed to the flange of the configuration
 /// whose forward kinematics `data` holds.
@@ -122,15 +122,8 @@ mod tests {
     use super::*;
     use crate::dynamics::centroidal::{kinetic_energy, momentum};
     use crate::dynamics::kinematics::forward_velocities;
+    use crate::robot::payload::test_payload as payload;
     use nalgebra::Matrix3;
-
-    fn payload() -> Payload {
-        Payload {
-            mass: 20.0,
-            com: Vector3::new(0.02, -0.01, 0.25),
-            inertia: Payload::inertia_from_moments(&[0.5, 0.6, 0.3, 0.01, -0.02, 0.03]),
-        }
-    }
 
     fn case() -> (Model, Model, Vector3<f64>, UnitQuaternion<f64>, VectorJ, VectorV, Vector6<f64>) {
         let free = Model::servicer();

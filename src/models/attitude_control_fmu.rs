@@ -99,13 +99,17 @@ fn table() -> VariableTable<AttitudeControlFmu> {
             .range(1e-9, 1e6)
             .unit("kg.m2/s")
             .start(d.max_momentum)
-            .describe("Momentum limit of each wheel axis: a saturated wheel takes no torque that would load it further"),
+            .describe(
+                "Momentum limit of each wheel axis: a saturated wheel takes no torque that would load it further",
+            ),
         Var::real("base.orientation", |m: &M, i| m.control.inputs.orientation[i])
             .set_real(|m, i, x| m.control.inputs.orientation[i] = x)
             .input()
             .array(4)
             .starts(&[1.0, 0.0, 0.0, 0.0])
-            .describe("Measured base attitude, quaternion (w, x, y, z), base to inertial (the servicer's base.orientation)"),
+            .describe(
+                "Measured base attitude, quaternion (w, x, y, z), base to inertial (the servicer's base.orientation)",
+            ),
         Var::real("base.angularVelocity", |m: &M, i| m.control.inputs.angular_velocity[i])
             .set_real(|m, i, x| m.control.inputs.angular_velocity[i] = x)
             .input()

@@ -34,18 +34,15 @@ impl Payload {
         }
         if !self.com.iter().all(|v| v.is_finite()) {
             let c = self.com;
-            return Err(Error::invalid("payload centre of mass", format!("({}, {}, {})", c.x, c.y, c.z), "must be finite"));
+            return Err(Error::invalid(
+                "payload centre of mass",
+                format!("({}, {}, {})", c.x, c.y, c.z),
+                "must be finite",
+            ));
         }
         let i = &self.inertia;
-        let shown = format!(
-            "[{}, {}, {}, {}, {}, {}]",
-            i[(0, 0)],
-            i[(1, 1)],
-            i[(2, 2)],
-            i[(0, 1)],
-            i[(0, 2)],
-            i[(1, 2)]
-        );
+        let shown =
+            format!("[{}, {}, {}, {}, {}, {}]", i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]);
         if !i.iter().all(|v| v.is_finite()) {
             return Err(Error::invalid("payload inertia", shown, "must be finite"));
         }
@@ -89,18 +86,21 @@ impl<const N: usize> Model<N> {
     }
 }
 
+/// A general payload for the unit tests: off-diagonal inertia, centre of mass off every axis.
+#[cfg(test)]
+pub(crate) fn test_payload() -> Payload {
+    Payload {
+        mass: 20.0,
+        com: Vector3::new(0.02, -0.01, 0.25),
+        inertia: Payload::inertia_from_moments(&[0.5, 0.6, 0.3, 0.01, -0.02, 0.03]),
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::test_payload as payload;
     use super::*;
     use crate::robot::NJ;
-
-    fn payload() -> Payload {
-        Payload {
-            mass: 20.0,
-            com: Vector3::new(0.02, -0.01, 0.25),
-            inertia: Payload::inertia_from_moments(&[0.5, 0.6, 0.3, 0.01, -0.02, 0.03]),
-        }
-    }
 
     #[test]
     fn the_lumped_link_has_the_sum_of_masses_and_moments() {
@@ -116,7 +116,8 @@ mod tests {
             i + (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m
         };
         let r = model.flange_rotation;
-        let expected = about_origin(a.mass, a.com, a.inertia()) + about_origin(p.mass, c_p, &(r * p.inertia * r.transpose()));
+        let expected =
+            about_origin(a.mass, a.com, a.inertia()) + about_origin(p.mass, c_p, &(r * p.inertia * r.transpose()));
         assert!((about_origin(b.mass, b.com, b.inertia()) - expected).amax() < 1e-12);
         assert_eq!(with.joints, model.joints);
         assert_eq!((with.base.clone(), with.flange_translation), (model.base.clone(), model.flange_translation));
@@ -128,9 +129,15 @@ mod tests {
             (Payload { mass: -1.0, ..payload() }, "payload mass"),
             (Payload { mass: 0.0, ..payload() }, "payload mass"),
             (Payload { com: Vector3::new(f64::NAN, 0.0, 0.0), ..payload() }, "payload centre of mass"),
-            (Payload { inertia: Payload::inertia_from_moments(&[1.0, 1.0, -1.0, 0.0, 0.0, 0.0]), ..payload() }, "payload inertia"),
+            (
+                Payload { inertia: Payload::inertia_from_moments(&[1.0, 1.0, -1.0, 0.0, 0.0, 0.0]), ..payload() },
+                "payload inertia",
+            ),
             // Positive diagonal, not positive definite.
-            (Payload { inertia: Payload::inertia_from_moments(&[1.0, 1.0, 1.0, 2.0, 0.0, 0.0]), ..payload() }, "payload inertia"),
+            (
+                Payload { inertia: Payload::inertia_from_moments(&[1.0, 1.0, 1.0, 2.0, 0.0, 0.0]), ..payload() },
+                "payload inertia",
+            ),
         ];
         for (p, name) in cases {
             let e = p.validate().unwrap_err();

@@ -30,7 +30,8 @@ mod parameters;
 mod snapshot;
 
 pub use inputs::{
-    initial_flange_pose, initial_flange_pose_at, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_INPUTS, TARGET_INPUTS,
+    initial_flange_pose, initial_flange_pose_at, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_INPUTS,
+    TARGET_INPUTS,
 };
 pub use outputs::{Output, Outputs};
 pub use parameters::{
@@ -695,11 +696,7 @@ impl Servicer {
         let com = center_of_mass(&plant.data);
         let velocity = momentum(&plant.data).fixed_rows::<3>(0) / plant.model.total_mass();
         let hold = &self.state.hold;
-        Motion {
-            position: hold.position + (com - self.state.hold_com),
-            velocity: velocity.into_owned(),
-            ..*hold
-        }
+        Motion { position: hold.position + (com - self.state.hold_com), velocity: velocity.into_owned(), ..*hold }
     }
 
     /// The controller at the current grid point (a control instant) with the current inputs, and

@@ -6,14 +6,14 @@ use super::{GridStart, Servicer, TrajectoryMode, TARGET_INPUTS};
 use crate::control::{pose_error, sigma_min};
 use crate::dynamics::centroidal::momentum;
 use crate::dynamics::crba::crba;
+use crate::dynamics::impact::payload_wrench;
 use crate::dynamics::jacobian::flange_jacobian;
 use crate::dynamics::kinematics::flange_pose;
+use crate::dynamics::kinematics::last_link_acceleration;
 use crate::dynamics::reduced::reduced_dynamics;
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::plant_mount_wrench;
 use crate::plant::{BaseMode, Derivative, PlantInput, PlantState, StepStart};
-use crate::dynamics::impact::payload_wrench;
-use crate::dynamics::kinematics::last_link_acceleration;
 use crate::robot::{Matrix6xJ, VectorJ, VectorV, NJ};
 use crate::spatial::{spatial, SpatialInertia};
 

@@ -99,7 +99,12 @@ impl Servicer {
         let mut impulse = Vector6::zeros();
         r.f64s_into(impulse.as_mut_slice()).map_err(bad)?;
         let held = ControlSample { torque, commanded, target, base_acceleration };
-        let finite = commanded.iter().chain(held_actuation.iter()).chain(hold_com.iter()).chain(impulse.iter()).all(|v| v.is_finite());
+        let finite = commanded
+            .iter()
+            .chain(held_actuation.iter())
+            .chain(hold_com.iter())
+            .chain(impulse.iter())
+            .all(|v| v.is_finite());
         if !finite {
             return Err(bad("state values are not finite"));
         }

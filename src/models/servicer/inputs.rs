@@ -30,11 +30,8 @@ pub(super) const INPUTS: [(Input, &str); 14] = [
 
 /// The inputs of the capture (`docs/model.md` §11), declared after the outputs so that the value
 /// references before them stay what they were.
-pub(super) const CAPTURE_INPUTS: [(Input, &str); 3] = [
-    (Input::ActuationForce, "actuation.force"),
-    (Input::ActuationTorque, "actuation.torque"),
-    (Input::Grasp, "grasp"),
-];
+pub(super) const CAPTURE_INPUTS: [(Input, &str); 3] =
+    [(Input::ActuationForce, "actuation.force"), (Input::ActuationTorque, "actuation.torque"), (Input::Grasp, "grasp")];
 
 /// The variable of `input`.
 fn name(input: Input) -> &'static str {

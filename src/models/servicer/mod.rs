@@ -26,8 +26,8 @@ mod parameters;
 use crate::Error;
 pub use inputs::{capture_input_table, input_table};
 use inputs::{CAPTURE_INPUTS, INPUTS};
-pub use parameters::{capture_parameter_table, parameter_table};
 use parameters::PARAMETER_NAMES;
+pub use parameters::{capture_parameter_table, parameter_table};
 
 /// The default URDF's file name in `resources/`: the arm this build is for.
 pub const DEFAULT_URDF: &str = ARM.urdf_file;
@@ -265,11 +265,7 @@ const CAPTURE_OUTPUTS: &[OutputRow<Output>] = &[
 fn names() -> Names {
     let inputs = INPUTS.iter().chain(&CAPTURE_INPUTS).map(|&(input, name)| (input.label(), name));
     Names::new(
-        PARAMETER_NAMES
-            .into_iter()
-            .chain(inputs)
-            .chain(output_names(OUTPUTS))
-            .chain(output_names(CAPTURE_OUTPUTS)),
+        PARAMETER_NAMES.into_iter().chain(inputs).chain(output_names(OUTPUTS)).chain(output_names(CAPTURE_OUTPUTS)),
     )
 }
 
