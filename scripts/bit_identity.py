@@ -124,12 +124,15 @@ Q0 = (0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0)
 
 
 def joint_inputs(k, t):
-    """BaseEmulator q, qd: the arm moving (consistent q and qd) plus jitter."""
+    """BaseEmulator q, qd: the arm moving (consistent q and qd) plus jitter, from rest at t = 0:
+    the emulated system starts at rest with zero momentum and refuses joints already moving
+    (docs/model.md section 11)."""
     out = {}
+    moving = 1.0 if k > 0 else 0.0
     for i in range(7):
         a, w, ph = 0.15 / (1 + 0.2 * i), 1.2 + 0.3 * i, 0.4 * i
         out[f"q[{i + 1}]"] = Q0[i] + a * math.sin(w * t + ph) - a * math.sin(ph) + 1e-6 * jitter(80 + i, k)
-        out[f"qd[{i + 1}]"] = a * w * math.cos(w * t + ph) + 1e-4 * jitter(87 + i, k)
+        out[f"qd[{i + 1}]"] = moving * (a * w * math.cos(w * t + ph) + 1e-4 * jitter(87 + i, k))
     return out
 
 

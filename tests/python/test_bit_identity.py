@@ -19,7 +19,9 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
                            "output bit of the three FMUs with it (scripts/bit_identity.sh)")
 def test_every_output_bit_matches_the_reference_revision():
     rev = os.environ.get("FFS_BIT_IDENTITY_REV", "bec9f80")
-    proc = subprocess.run(["bash", str(REPO / "scripts" / "bit_identity.sh"), rev, "--diffs", "5"],
+    # --common: the capture added variables (docs/model.md section 11); the outputs both builds
+    # declare are still compared bit for bit.
+    proc = subprocess.run(["bash", str(REPO / "scripts" / "bit_identity.sh"), rev, "--diffs", "5", "--common"],
                           cwd=REPO, capture_output=True, text=True, timeout=3 * 3600)
     print(proc.stdout)
     assert proc.returncode == 0, f"bit identity against {rev} failed:\n{proc.stdout}\n{proc.stderr[-4000:]}"
