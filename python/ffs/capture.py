@@ -181,13 +181,32 @@ ROWS = [
 ]
 
 
-def write_results(path, a, s, t_fmpy, engine_line):
+def configuration(fmu_dir=None, ssd=SSD) -> dict:
+    """What the results table says of the system: from the SSD and the servicer's start values."""
+    from fmpy import read_model_description
+
+    from .fmus import fmu_path
+
+    comps, _ = ssp.read_ssd(ssd)
+    md = read_model_description(str(fmu_path("FreeFloatingServicer", fmu_dir)))
+    start = {v.name: v.start for v in md.modelVariables}
+    servicer, attitude = comps["servicer"][1], comps["attitude"][1]
+    return dict(
+        rate_deg=float(np.degrees(comps["target"][1]["tumble.rate"])),
+        controller=servicer.get("controller", start["controller"]),
+        mass=float(servicer.get("payload.mass", start["payload.mass"])),
+        torque=attitude["wheel.maxTorque"], momentum=attitude["wheel.maxMomentum"],
+    )
+
+
+def write_results(path, a, s, t_fmpy, engine_line, c):
     lines = [
         "## Capture: approach → grasp → detumble (`out/capture/`)",
         "",
-        f"System `capture.ssd`: TumblingTarget (2°/s), FreeFloatingServicer (controller 2, flexible joints, payload",
-        f"30 kg), AttitudeControl (PD, wheels 1 N·m, 12 N·m·s); grasp at t = {a.grasp_time:g} s, communication step",
-        f"{a.step:g} s, {a.stop:g} s. Rest: flange rate below {REST_FRACTION:g} of the tumble rate.",
+        f"System `capture.ssd`: TumblingTarget ({c['rate_deg']:g}°/s), FreeFloatingServicer (controller {c['controller']}, "
+        f"payload {c['mass']:g} kg), AttitudeControl (PD, wheels {c['torque']:g} N·m, {c['momentum']:g} N·m·s); grasp at",
+        f"t = {a.grasp_time:g} s, communication step {a.step:g} s, {a.stop:g} s. Rest: flange rate below "
+        f"{REST_FRACTION:g} of the tumble rate.",
         "",
         "| quantity | value | unit |",
         "|---|---|---|",
@@ -287,7 +306,7 @@ def main(argv=None):
         print(f"[capture]  {engine_line}", flush=True)
     plots(times, fm, a.grasp_time, out_dir, "fmpy master" + ("" if a.no_engine else "; libcosim identical"))
     write_csv(out_dir / "capture.csv", times, fm)
-    write_results(out_dir / "results.md", a, s, t_fmpy, engine_line)
+    write_results(out_dir / "results.md", a, s, t_fmpy, engine_line, configuration(fmu_dir))
     if a.sweep:
         rows = sweep(a.stop, a.step, a.grasp_time, fmu_dir, a.scheduler)
         write_sweep(out_dir, rows)

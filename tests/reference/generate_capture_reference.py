@@ -22,7 +22,7 @@ import os
 
 import numpy as np
 import pinocchio as pin
-from quaternion import quat_mul, quat_to_R, to_pinocchio
+from quaternion import quat_mul, to_pinocchio
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
