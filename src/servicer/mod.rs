@@ -689,14 +689,24 @@ impl Servicer {
     /// (the momentum the target brought cannot be removed by the arm): the grasp position moved
     /// as the centre of mass moved since, at its velocity P/m, and the grasp attitude, at rest.
     /// The Cartesian laws then damp the target's motion; the angular momentum is the AOCS's to
-    /// remove (`actuation.torque`).
-    fn held_flange(&mut self, s: &PlantState) -> Motion {
-        let plant = &mut self.plant;
-        plant.update_kinematics(s);
-        let com = center_of_mass(&plant.data);
-        let velocity = momentum(&plant.data).fixed_rows::<3>(0) / plant.model.total_mass();
+    /// remove (`actuation.torque`). `data` holds the kinematics and twists of the sampled state.
+    fn held_flange(&self, data: &crate::robot::Data) -> Motion {
+        let com = center_of_mass(data);
+        let velocity = momentum(data).fixed_rows::<3>(0) / self.plant.model.total_mass();
         let hold = &self.state.hold;
         Motion { position: hold.position + (com - self.state.hold_com), velocity: velocity.into_owned(), ..*hold }
+    }
+
+    /// The target of a control sample at the sampled state `s`: the held grasp pose once grasped
+    /// (from kinematics computed here: the Cartesian laws compute them in their context and call
+    /// [`Servicer::held_flange`] there instead), the built-in manoeuvre or the inputs before.
+    fn sample_target(&mut self, s: &PlantState, t: f64) -> Result<Motion> {
+        if self.state.grasped {
+            self.plant.update_kinematics(s);
+            Ok(self.held_flange(&self.plant.data))
+        } else {
+            self.target_at(t)
+        }
     }
 
     /// The controller at the current grid point (a control instant) with the current inputs, and
@@ -705,21 +715,23 @@ impl Servicer {
         let t_k = self.grid_time();
         let grid = self.state.grid;
         let s = self.sampled_state(&grid)?;
-        let target = if self.state.grasped { self.held_flange(&s) } else { self.target_at(t_k)? };
         let base_acceleration = match self.params.base {
             BaseMode::FreeFloating => Vector6::zeros(),
             BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS)?.twist_rate(),
         };
-        let (torque, j_star) = match self.params.control_law() {
-            ControlLaw::External => (self.inputs.tau_command, None),
+        // Once grasped the Cartesian laws take the held pose from their own kinematics of `s`.
+        let given = if self.state.grasped { None } else { Some(self.target_at(t_k)?) };
+        let (torque, j_star, target) = match self.params.control_law() {
+            ControlLaw::External => (self.inputs.tau_command, None, self.sample_target(&s, t_k)?),
             ControlLaw::JacobianTranspose(gains) => {
-                let (tau, j) =
-                    self.with_control_context(&s, &target, false, |k| jacobian_transpose_torque(&gains, k))?;
-                (self.with_gravity_compensation(tau), Some(j))
+                let (tau, j, target) =
+                    self.with_control_context(&s, given, false, |k| jacobian_transpose_torque(&gains, k))?;
+                (self.with_gravity_compensation(tau), Some(j), target)
             }
             ControlLaw::InverseDynamics(gains) => {
-                let (tau, j) = self.with_control_context(&s, &target, true, |k| inverse_dynamics_torque(&gains, k))?;
-                (self.with_gravity_compensation(tau), Some(j))
+                let (tau, j, target) =
+                    self.with_control_context(&s, given, true, |k| inverse_dynamics_torque(&gains, k))?;
+                (self.with_gravity_compensation(tau), Some(j), target)
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -763,7 +775,9 @@ impl Servicer {
     }
 
     /// Builds what a Cartesian law sees at the sampled state `s` (reduced dynamics of eq. 2–4,
-    /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it; returns the torque and J*.
+    /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it; returns the torque, J* and the
+    /// target tracked: `target`, or with `None` the held grasp pose ([`Servicer::held_flange`])
+    /// from the kinematics computed here.
     /// `feedforward`: also compute μ and the wrench acceleration (eq. 12), which only the
     /// inverse-dynamics law uses. Neither law uses C* (the bias of eq. 2), so it is not computed.
     ///
@@ -775,18 +789,22 @@ impl Servicer {
     fn with_control_context(
         &mut self,
         s: &PlantState,
-        target: &Motion,
+        target: Option<Motion>,
         feedforward: bool,
         law: impl FnOnce(&ControlContext<'_>) -> VectorJ,
-    ) -> Result<(VectorJ, Matrix6xJ)> {
+    ) -> Result<(VectorJ, Matrix6xJ, Motion)> {
         let s = *s;
         let nu = s.nu();
         let g = match self.params.base {
             BaseMode::FreeFloating => self.params.gravity,
             BaseMode::Prescribed => Vector3::zeros(),
         };
+        self.plant.update_kinematics(&s);
+        let target = match target {
+            Some(t) => t,
+            None => self.held_flange(&self.plant.data),
+        };
         let plant = &mut self.plant;
-        plant.update_kinematics(&s);
         let h = crba(&mut plant.data);
         let jac = flange_jacobian(&plant.data);
         let reduced = reduced_dynamics(&h, &jac)?;
@@ -842,7 +860,7 @@ impl Servicer {
             drift_acceleration: drift,
             wrench_acceleration: wrench,
         };
-        Ok((law(&k), reduced.j_star))
+        Ok((law(&k), reduced.j_star, target))
     }
 
     /// Plant state at the current time: the grid state, or a partial integration step from it
