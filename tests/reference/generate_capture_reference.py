@@ -22,7 +22,7 @@ import os
 
 import numpy as np
 import pinocchio as pin
-from quaternion import quat_mul, to_pinocchio
+from quaternion import quat_mul, rk4_step, to_pinocchio
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -117,12 +117,7 @@ def closed_loop():
     for k in range(round(HORIZON / COMMUNICATION_STEP)):
         tau = tau_command(k * COMMUNICATION_STEP)
         for _ in range(n_sub):
-            k1 = rhs(x, tau)
-            k2 = rhs(x + 0.5 * DT * k1, tau)
-            k3 = rhs(x + 0.5 * DT * k2, tau)
-            k4 = rhs(x + DT * k3, tau)
-            x = x + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-            x[3:7] /= np.linalg.norm(x[3:7])
+            x = rk4_step(rhs, x, tau, DT)
         if (k + 1) % round(RECORD_EVERY / COMMUNICATION_STEP) == 0:
             records.append({"time": (k + 1) * COMMUNICATION_STEP, "q": x[7:14].tolist(), "qd": x[20:27].tolist(),
                             "base_position": x[0:3].tolist(), "base_orientation_wxyz": x[3:7].tolist()})

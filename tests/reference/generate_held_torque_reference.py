@@ -23,7 +23,7 @@ import os
 
 import numpy as np
 import pinocchio as pin
-from quaternion import quat_mul, quat_to_R
+from quaternion import quat_mul, quat_to_R, rk4_step
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.normpath(os.path.join(HERE, "..", ".."))
@@ -86,12 +86,7 @@ def run(H, late):
                 tau = tau_command(t_c - H) if k > 0 else np.zeros(7)
             else:
                 tau = tau_command(t_c)
-            k1 = rhs(x, tau)
-            k2 = rhs(x + 0.5 * DT * k1, tau)
-            k3 = rhs(x + 0.5 * DT * k2, tau)
-            k4 = rhs(x + DT * k3, tau)
-            x = x + DT / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-            x[3:7] /= np.linalg.norm(x[3:7])
+            x = rk4_step(rhs, x, tau, DT)
         if (k + 1) % rec_every == 0:
             records.append({
                 "time": (k + 1) * H,

@@ -41,3 +41,15 @@ def to_pinocchio(c, qw, q, nu):
     corr = np.zeros(6 + n)
     corr[0:3] = -np.cross(vp[3:6], vp[0:3])
     return qp, vp, P, corr
+
+
+def rk4_step(rhs, x, u, dt):
+    """One classical RK4 step of x' = rhs(x, u) with u held, for x = (c, quaternion w x y z, ...):
+    the base quaternion x[3:7] is re-normalized after the step, as the plant does."""
+    k1 = rhs(x, u)
+    k2 = rhs(x + 0.5 * dt * k1, u)
+    k3 = rhs(x + 0.5 * dt * k2, u)
+    k4 = rhs(x + dt * k3, u)
+    x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    x[3:7] /= np.linalg.norm(x[3:7])
+    return x
