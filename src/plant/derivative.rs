@@ -1,0 +1,239 @@
+//! The plant's derivative (eq. 1 with the joint elasticity, friction and base mode): by the
+//! ABA, or from H factored at the state (`docs/model.md` §3, *The first stage*).
+
+use nalgebra::Quaternion;
+
+use crate::dynamics::aba::{aba, FloatingBase, PrescribedBase};
+use crate::dynamics::rnea::rnea;
+use crate::error::{Error, Result};
+use crate::plant::reuse::same_input;
+use crate::plant::spring_modes::SpringModes;
+use crate::plant::state::{C, NU, Q, QUAT, THETA, THETA_DOT};
+use crate::plant::{BaseMode, Derivative, FactoredInertia, Plant, PlantInput, PlantState, StateVector, StepStart};
+use crate::robot::{VectorJ, VectorV, NJ, NV};
+
+impl Plant {
+    /// H factored at the configuration of `state` from the CRBA (H* and the base elimination
+    /// free floating, H_m on a prescribed base), with the forward kinematics computed unless
+    /// `kinematics` says the workspace holds them.
+    pub fn factor_inertia(&mut self, state: &PlantState, kinematics: bool) -> Result<FactoredInertia> {
+        if !kinematics {
+            self.forward_kinematics(state);
+        }
+        let h = crate::dynamics::crba::crba(&mut self.data);
+        let factored = match self.base {
+            // H* and the base elimination do not depend on the flange Jacobian: the reduced
+            // dynamics with a zero one.
+            BaseMode::FreeFloating => {
+                let reduced = crate::dynamics::reduced::reduced_dynamics(&h, &crate::robot::Matrix6xV::zeros())?;
+                FactoredInertia::free_floating(&reduced, reduced.h_star_factor()?)
+            }
+            BaseMode::Prescribed => {
+                let h_m: crate::robot::MatrixJ = crate::robot::block(&h, 6, 6);
+                FactoredInertia::Prescribed {
+                    h_m: SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
+                        context: "joint modes".into(),
+                        reason: "H_m is not positive definite".into(),
+                    })?),
+                }
+            }
+        };
+        Ok(factored)
+    }
+
+    /// Time derivative of the state: the first stage of a step from `state` (from H factored
+    /// there if [`Plant::starts_from_factor`]), everything computed here.
+    pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
+        self.derivative_from(state, input, &StepStart::default())
+    }
+
+    /// [`Plant::derivative`] with what the caller computed at `state` ([`StepStart`]): the first
+    /// stage of a step from `state` with `start`. Unless it took `start.derivative`, it leaves
+    /// the forward kinematics of `state` in the workspace.
+    pub fn derivative_from(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        start: &StepStart,
+    ) -> Result<StateVector> {
+        let mut dx = StateVector::zeros();
+        self.start_derivative_into(state, input, start, &mut None, &mut dx)?;
+        Ok(dx)
+    }
+
+    /// The derivative at a step's start written into `dx` (every row), so that the first stage
+    /// is filled in place rather than returned and copied: `start.derivative` if it holds, else
+    /// from H factored at `state` if [`Plant::starts_from_factor`] (`start.factored`, or factored
+    /// here into `own`), or by the ABA. Inlined into the step, with the rarely used
+    /// [`Plant::first_stage_from`] kept out of line: the stage is not copied.
+    #[inline(always)]
+    pub(super) fn start_derivative_into(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        start: &StepStart,
+        own: &mut Option<FactoredInertia>,
+        dx: &mut StateVector,
+    ) -> Result<()> {
+        if let Some(derivative) = start.derivative {
+            if self.first_stage_from(state, input, derivative, dx) {
+                return Ok(());
+            }
+        }
+        match (self.starts_from_factor(), self.factor_of_this_base(start)) {
+            (true, Some(factored)) => self.evaluate_factored(state, input, start.kinematics, factored, dx),
+            (true, None) => {
+                let factored = own.insert(self.factor_inertia(state, start.kinematics)?);
+                self.evaluate_factored(state, input, true, factored, dx)
+            }
+            (false, _) => self.evaluate(state, input, start.kinematics, dx),
+        }
+    }
+
+    /// The factor handed over in `start`, if it is of this plant's base mode (a controller's H*
+    /// is not the H_m of an arm on a prescribed base).
+    #[inline(always)]
+    pub(super) fn factor_of_this_base<'a>(&self, start: &StepStart<'a>) -> Option<&'a FactoredInertia> {
+        start.factored.filter(|f| f.base_mode() == self.base)
+    }
+
+    /// Writes `derivative` (computed at `state`) into `dx` and returns true if it holds for
+    /// `input`: computed with the same input bits, or, with flexible joints, with only another
+    /// motor torque. The links feel the springs, not the motor torque, so a new motor torque
+    /// (the next control sample) changes only the motor accelerations, recomputed by the same
+    /// code as in a full evaluation (so the result has the same bits).
+    #[inline(never)]
+    fn first_stage_from(
+        &self,
+        state: &PlantState,
+        input: &PlantInput,
+        derivative: &Derivative,
+        dx: &mut StateVector,
+    ) -> bool {
+        let u = &derivative.input;
+        let same = same_input(u, input);
+        let usable =
+            same || (self.config.flexible && same_input(&PlantInput { motor_torque: input.motor_torque, ..*u }, input));
+        if usable {
+            dx.copy_from(&derivative.value);
+            if !same {
+                let (motor_torque, tau_joint) = self.drive_torques(state, input);
+                let theta_ddot = self.config.elasticity.motor_acceleration(&motor_torque, &tau_joint);
+                dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
+            }
+        }
+        usable
+    }
+
+    /// The motor torque net of friction (`docs/model.md` §7: what drives the motor when flexible,
+    /// the link when rigid; exactly τ_m without friction) and the joint torque on the link side.
+    fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (VectorJ, VectorJ) {
+        let motor_torque =
+            if self.friction_active { input.motor_torque - self.friction_torque(state) } else { input.motor_torque };
+        let tau_joint = self.joint_torque(state, &motor_torque);
+        (motor_torque, tau_joint)
+    }
+
+    /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA; the
+    /// forward kinematics are computed unless `kinematics` says the workspace holds them.
+    #[inline(always)]
+    pub(super) fn evaluate(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        kinematics: bool,
+        dx: &mut StateVector,
+    ) -> Result<()> {
+        let nu = state.nu();
+        if !kinematics {
+            self.forward_kinematics(state);
+        }
+        let (motor_torque, tau_joint) = self.drive_torques(state, input);
+        let (gravity, fe) = (&self.config.gravity, &input.flange_wrench);
+        let nu_dot = match self.base {
+            BaseMode::FreeFloating => {
+                aba(&mut self.data, &nu, &FloatingBase { wrench: input.base_wrench }, &tau_joint, gravity, fe)?
+            }
+            // docs/model.md §8: the base moves with the held acceleration, the arm follows the
+            // second row of eq. 1.
+            BaseMode::Prescribed => {
+                let root = PrescribedBase { acceleration: input.base_acceleration };
+                aba(&mut self.data, &nu, &root, &tau_joint, gravity, fe)?
+            }
+        };
+        self.assemble(state, &nu_dot, &motor_torque, &tau_joint, dx);
+        Ok(())
+    }
+
+    /// [`Plant::evaluate`] with ν̇ from eq. 1 solved with H `factored` at `state` (`docs/model.md`
+    /// §3, *The first stage*): the RNEA's generalized force at zero joint acceleration
+    /// (free floating: b(ν, g) − Jᵀ F_e; prescribed: with the given base acceleration), then
+    /// [`BaseElimination::solve`] or H_m⁻¹. The same ν̇ to round-off, and cheaper than the ABA
+    /// when the factor is at hand.
+    #[inline(never)]
+    pub(super) fn evaluate_factored(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        kinematics: bool,
+        factored: &FactoredInertia,
+        dx: &mut StateVector,
+    ) -> Result<()> {
+        let nu = state.nu();
+        if !kinematics {
+            self.forward_kinematics(state);
+        }
+        let (motor_torque, tau_joint) = self.drive_torques(state, input);
+        let gravity = self.config.gravity;
+        let nu_dot = match factored {
+            FactoredInertia::FreeFloating { h_star, base } => {
+                let bias = rnea(&mut self.data, &nu, &VectorV::zeros(), &gravity, &input.flange_wrench);
+                let mut force = VectorV::zeros();
+                force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
+                force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
+                base.solve(h_star, &(force - bias))
+            }
+            FactoredInertia::Prescribed { h_m } => {
+                let mut nu_dot = VectorV::zeros();
+                nu_dot.fixed_rows_mut::<6>(0).copy_from(&input.base_acceleration);
+                let bias = rnea(&mut self.data, &nu, &nu_dot, &gravity, &input.flange_wrench);
+                let q_ddot = h_m.solve(&(tau_joint - bias.fixed_rows::<NJ>(6)));
+                nu_dot.fixed_rows_mut::<NJ>(6).copy_from(&q_ddot);
+                nu_dot
+            }
+        };
+        self.assemble(state, &nu_dot, &motor_torque, &tau_joint, dx);
+        Ok(())
+    }
+
+    /// Writes the derivative with link accelerations `nu_dot` into `dx` (every row).
+    #[inline(always)]
+    fn assemble(
+        &self,
+        state: &PlantState,
+        nu_dot: &VectorV,
+        motor_torque: &VectorJ,
+        tau_joint: &VectorJ,
+        dx: &mut StateVector,
+    ) {
+        let nu = state.nu();
+        dx.fixed_rows_mut::<3>(C).copy_from(&nu.fixed_rows::<3>(0));
+        // q̇_b = ½ [0; ω] ⊗ q_b with ω in inertial coordinates. Uses the stored (not re-normalized)
+        // quaternion so that the flow is smooth in the state.
+        let qv = state.0.fixed_rows::<4>(QUAT);
+        let qb = Quaternion::new(qv[0], qv[1], qv[2], qv[3]);
+        let dq = Quaternion::new(0.0, nu[3], nu[4], nu[5]) * qb * 0.5;
+        dx.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[dq.w, dq.i, dq.j, dq.k]);
+        dx.fixed_rows_mut::<NJ>(Q).copy_from(&nu.fixed_rows::<NJ>(6));
+        dx.fixed_rows_mut::<NV>(NU).copy_from(nu_dot);
+        if self.config.flexible {
+            dx.fixed_rows_mut::<NJ>(THETA).copy_from(&state.theta_dot());
+            let theta_ddot = self.config.elasticity.motor_acceleration(motor_torque, tau_joint);
+            dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&theta_ddot);
+        } else {
+            // Rigid: the motor is the link.
+            dx.fixed_rows_mut::<NJ>(THETA).copy_from(&nu.fixed_rows::<NJ>(6));
+            dx.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(&nu_dot.fixed_rows::<NJ>(6));
+        }
+    }
+}

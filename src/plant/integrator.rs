@@ -1,0 +1,313 @@
+//! Time integration of the plant: explicit Runge–Kutta steps with their tableaux, and the
+//! joint-mode term of [`Integrator::Rk4JointModes`] (`docs/model.md` §3).
+
+use crate::error::{Error, Result};
+use crate::plant::spring_modes::SpringModes;
+use crate::plant::state::{NU, Q, THETA, THETA_DOT};
+use crate::plant::{FactoredInertia, Plant, PlantInput, PlantState, StateVector, StepStart};
+use crate::robot::{VectorJ, NJ};
+
+/// Time integration of the plant (one step of size h, inputs held constant over it).
+///
+/// Measured on the default 12 s closed loop (`tests/integrators.rs`). The joint modes of the default arm at q0 lie at 32–141 Hz (ωh ≤ 0.9 at 1 ms):
+/// resolved, so the step is limited by accuracy, not stability. They are mostly link motion (the
+/// wrist links' effective inertias, 0.007–0.014 kg·m², are 7–13× below the motors' 0.1), which is
+/// why integrating the motor–spring subsystem apart does not help (a Lawson RK4 with the exact
+/// motor flow is 500× less accurate than RK4 at 1 ms, `docs/model.md` §3).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Integrator {
+    /// Classical fourth-order Runge–Kutta, 4 evaluations of the dynamics per step: the reference.
+    #[default]
+    Rk4,
+    /// Butcher's fifth-order Runge–Kutta method, 6 evaluations per step. At 1 ms it meets the
+    /// step-halving criterion of the default closed loop with both impedance controllers
+    /// (≤ 2e-10, the round-off of the run), where RK4 needs 0.5 ms (8 evaluations).
+    Rk5,
+    /// A five-stage fourth-order method (`RK4_FIVE_STAGE`), 5 evaluations per step, whose
+    /// stability polynomial is the fifth-degree Taylor polynomial of eˣ — the same as
+    /// [`Integrator::Rk5`]'s, so on the (nearly linear) joint modes it is as accurate as RK5 —
+    /// with its other fifth-order error coefficients made small (`docs/model.md` §3).
+    Rk4FiveStage,
+    /// Classical RK4 with the fifth-order term of the joint springs' linear subsystem, 4
+    /// evaluations per step: on the joint modes its stability polynomial is the degree-5 Taylor
+    /// polynomial, like [`Integrator::Rk4FiveStage`]'s, at one evaluation less. The term
+    /// (h⁵/120) A⁴ k₁ (A the subsystem of [`SpringModes`] at the step's start) enters as a
+    /// forcing of the motor angles in stages 2–4, so every stage is the plant's own dynamics and
+    /// the links' momentum is conserved as by RK4 (`docs/model.md` §3). With rigid joints there
+    /// are no springs and it is RK4.
+    Rk4JointModes,
+}
+
+impl Plant {
+    /// The motor forcing added to RK4's four stages (rates of the motor angles, motor
+    /// accelerations) that makes up the fifth-order term of `modes`
+    /// ([`SpringModes::fifth_order_forcing`]: Q w₀ + P u₀ + A Q w₁ + A² Q w₂) for a step of size `h`
+    /// whose first stage is `k1`. With RK4's stages k_i = A x_i + g_i, a forcing adds to the step
+    /// (h/6)(g₁ + 2g₂ + 2g₃ + g₄) + (h²/6) A(g₁ + g₂ + g₃) + (h³/12) A²(g₁ + g₂) + (h⁴/24) A³g₁ on the
+    /// linear subsystem, so g₁ = 0, g₂ = 12 Q w₂/h³, g₃ = 6 Q w₁/h² − g₂ and
+    /// g₄ = 6 (Q w₀ + P u₀)/h − 12 Q w₁/h². The first stage stays the derivative at the state (the
+    /// one handed over as [`StepStart::derivative`], if any).
+    fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [StageForcing; 4] {
+        let part = |at: usize| -> VectorJ { k1.fixed_rows::<NJ>(at).into_owned() };
+        let theta_dot = part(THETA);
+        // docs/model.md §7: the motors' friction slope at the start (exactly zero without friction).
+        let slope = if self.friction_active { self.friction.slope(&theta_dot) } else { VectorJ::zeros() };
+        let f = modes.fifth_order_forcing(
+            &self.config.elasticity,
+            &slope,
+            h,
+            &part(Q),
+            &theta_dot,
+            &part(NU + 6),
+            &part(THETA_DOT),
+        );
+        let [w0, w1, w2] = f.rate;
+        let g2 = w2 * (12.0 / h.powi(3));
+        let zero = VectorJ::zeros();
+        [
+            StageForcing { rate: zero, acceleration: zero },
+            StageForcing { rate: g2, acceleration: zero },
+            StageForcing { rate: w1 * (6.0 / (h * h)) - g2, acceleration: zero },
+            StageForcing { rate: w0 * (6.0 / h) - w1 * (12.0 / (h * h)), acceleration: f.acceleration * (6.0 / h) },
+        ]
+    }
+
+    /// One classical Runge–Kutta step of size `h` with inputs held constant, whatever
+    /// [`Plant::integrator`] says (the reference; its first stage is the plant's derivative at
+    /// `state`, [`Plant::derivative`]); the base quaternion is re-normalized at the end of the
+    /// step. No heap allocation.
+    pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
+        self.step_explicit(state, input, h, &RK4, false, &StepStart::default())
+    }
+
+    /// One step of size `h` of the selected [`Integrator`], inputs held constant; the base
+    /// quaternion is re-normalized at the end of the step. No heap allocation.
+    pub fn step(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
+        self.step_from(state, input, h, &StepStart::default())
+    }
+
+    /// [`Plant::step`] with what the caller computed at `state` ([`StepStart`]).
+    pub fn step_from(&mut self, state: &mut PlantState, input: &PlantInput, h: f64, start: &StepStart) -> Result<()> {
+        match self.integrator {
+            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, false, start),
+            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, false, start),
+            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, false, start),
+            Integrator::Rk4JointModes if self.uses_spring_modes() => {
+                self.step_explicit(state, input, h, &RK4, true, start)
+            }
+            Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, false, start),
+        }
+    }
+
+    /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
+    /// with, if `joint_mode_forcing` (RK4 only: [`Integrator::Rk4JointModes`]), the joint-mode
+    /// forcing of its springs' linear subsystem from H factored at `state` (`start.factored`, or
+    /// factored here); the first stage is the plant's derivative at `state`
+    /// ([`Plant::derivative_from`]: from H factored there if [`Plant::starts_from_factor`],
+    /// whatever `tableau` is, so that a derivative handed over is always that one). The base
+    /// quaternion is re-normalized at the end of the step. No heap allocation.
+    fn step_explicit<const S: usize>(
+        &mut self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        h: f64,
+        tableau: &Tableau<S>,
+        joint_mode_forcing: bool,
+        start: &StepStart,
+    ) -> Result<()> {
+        let x = state.0;
+        let diverged = |e: Error| diverged(e, h);
+        // The joint-mode term needs H factored at the start even when the first stage is handed
+        // over: factored here (into a local, read in place: a copy is ~1 kB) unless it was.
+        let mut own = None;
+        let start = match (joint_mode_forcing, self.factor_of_this_base(start)) {
+            (true, None) => {
+                let factored: &FactoredInertia =
+                    own.insert(self.factor_inertia(state, start.kinematics).map_err(diverged)?);
+                StepStart { kinematics: true, factored: Some(factored), derivative: start.derivative }
+            }
+            (true, Some(_)) | (false, _) => *start,
+        };
+        let mut k = [StateVector::zeros(); S];
+        // The stages' motor-angle forcing of the joint-mode term (RK4's stages only).
+        let mut forcing: Option<[StageForcing; 4]> = None;
+        for i in 0..S {
+            // Each stage is written into its slot of `k` (no copy of a returned derivative).
+            let (done, rest) = k.split_at_mut(i);
+            if i == 0 {
+                self.start_derivative_into(state, input, &start, &mut None, &mut rest[0]).map_err(diverged)?;
+                if joint_mode_forcing {
+                    debug_assert!(S == 4, "the joint-mode forcing is RK4's");
+                    let modes = start.factored.ok_or_else(|| diverged(not_factored()))?.spring_modes();
+                    forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
+                }
+                continue;
+            }
+            let mut xi = x;
+            for (kj, &a) in done.iter().zip(&tableau.a[i]) {
+                if a != 0.0 {
+                    xi.axpy(a * h, kj, 1.0);
+                }
+            }
+            self.evaluate(&PlantState(xi), input, false, &mut rest[0]).map_err(diverged)?;
+            if let Some(g) = &forcing {
+                let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);
+                theta_rate += g[i].rate;
+                let mut theta_acceleration = rest[0].fixed_rows_mut::<NJ>(THETA_DOT);
+                theta_acceleration += g[i].acceleration;
+            }
+        }
+        let mut next = x;
+        for (ki, &b) in k.iter().zip(&tableau.b) {
+            if b != 0.0 {
+                next.axpy(b * h, ki, 1.0);
+            }
+        }
+        self.finish_step(state, next, h)
+    }
+
+    /// Re-normalizes the base quaternion of `next` and commits it, unless it is not finite.
+    fn finish_step(&mut self, state: &mut PlantState, next: StateVector, h: f64) -> Result<()> {
+        let mut next = PlantState(next);
+        let r = next.base_orientation();
+        next.set_base_orientation(&r);
+        // Without short-circuit: one vectorized pass over the state.
+        if !next.0.as_slice().iter().fold(true, |ok, v| ok & v.is_finite()) {
+            return Err(diverged(
+                Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() },
+                h,
+            ));
+        }
+        *state = next;
+        Ok(())
+    }
+}
+
+/// What [`Integrator::Rk4JointModes`] adds to one RK4 stage: to the rates of the motor angles
+/// (the θ rows of the stage) and to the motor accelerations (the θ̇ rows).
+#[derive(Clone, Copy, Debug)]
+struct StageForcing {
+    rate: VectorJ,
+    acceleration: VectorJ,
+}
+
+/// The error of a joint-mode step without H factored at its start (not reached: the step factors
+/// it when it is not handed over).
+fn not_factored() -> Error {
+    Error::Numerical { context: "plant".into(), reason: "H was not factored".into() }
+}
+
+/// Butcher tableau of an explicit Runge–Kutta method with `S` stages.
+struct Tableau<const S: usize> {
+    a: [[f64; S]; S],
+    b: [f64; S],
+}
+
+/// The classical fourth-order method.
+const RK4: Tableau<4> = Tableau {
+    a: [[0.0; 4], [0.5, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]],
+    b: [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
+};
+
+/// Butcher's fifth-order method with six stages (Butcher 2008, §236).
+const BUTCHER_RK5: Tableau<6> = Tableau {
+    a: [
+        [0.0; 6],
+        [0.25, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.125, 0.125, 0.0, 0.0, 0.0, 0.0],
+        [0.0, -0.5, 1.0, 0.0, 0.0, 0.0],
+        [3.0 / 16.0, 0.0, 0.0, 9.0 / 16.0, 0.0, 0.0],
+        [-3.0 / 7.0, 2.0 / 7.0, 12.0 / 7.0, -12.0 / 7.0, 8.0 / 7.0, 0.0],
+    ],
+    b: [7.0 / 90.0, 0.0, 32.0 / 90.0, 12.0 / 90.0, 32.0 / 90.0, 7.0 / 90.0],
+};
+
+/// A five-stage, fourth-order explicit method with `b·A³c = 1/120` (the tall tree of order 5,
+/// so that its stability polynomial is 1 + z + … + z⁵/120, like Butcher's RK5: fifth order on
+/// linear dynamics), and the other eight fifth-order error coefficients minimized: principal
+/// error norm ‖τ⁽⁵⁾‖₂ = 9.2e-5, against 1.45e-2 for classical RK4. Coefficients from
+/// `scripts/derive_tableau.py` (constrained least squares, then Newton on the order conditions
+/// to round-off); `tests::five_stage_method_meets_its_order_conditions` checks them.
+const RK4_FIVE_STAGE: Tableau<5> = Tableau {
+    a: [
+        [0.0; 5],
+        [0.331972534694127, 0.0, 0.0, 0.0, 0.0],
+        [-0.5105286217684858, 1.054677149850855, 0.0, 0.0, 0.0],
+        [0.9027097705917526, -0.834967689844304, 0.8929393940869531, 0.0, 0.0],
+        [1.2637424836977837, -1.4447746718993781, 1.246011540293045, -0.06545845127735962, 0.0],
+    ],
+    b: [0.11433592628980617, 0.3830985511065134, 0.22607602421248735, 0.6836909837417173, -0.4072014853505243],
+};
+
+/// The error of a step whose evaluation failed or whose result is not finite.
+fn diverged(e: Error, h: f64) -> Error {
+    Error::Numerical {
+        context: "plant step".into(),
+        reason: format!(
+            "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
+             and torques, or the integration step ({h:e} s) is too coarse for the joint stiffness/damping (reduce it)"
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Tableau, BUTCHER_RK5, RK4, RK4_FIVE_STAGE};
+
+    /// The elementary weights Φ(t) of the rooted trees of order ≤ 5 with their densities γ(t)
+    /// and symmetries σ(t) (Butcher 2008, §31): the order conditions are Φ(t) = 1/γ(t), the
+    /// error coefficients (Φ(t) − 1/γ(t))/σ(t).
+    fn trees<const S: usize>(m: &Tableau<S>) -> Vec<(usize, f64, f64, f64)> {
+        let c: [f64; S] = core::array::from_fn(|i| m.a[i].iter().sum());
+        let a_times = |v: &[f64; S]| -> [f64; S] { core::array::from_fn(|i| (0..S).map(|j| m.a[i][j] * v[j]).sum()) };
+        let mul = |u: &[f64; S], v: &[f64; S]| -> [f64; S] { core::array::from_fn(|i| u[i] * v[i]) };
+        let pow = |k: i32| -> [f64; S] { core::array::from_fn(|i| c[i].powi(k)) };
+        let b = |v: &[f64; S]| -> f64 { (0..S).map(|i| m.b[i] * v[i]).sum() };
+        let one = [1.0; S];
+        let ac = a_times(&c);
+        let a2c = a_times(&ac);
+        vec![
+            (1, b(&one), 1.0, 1.0),
+            (2, b(&c), 2.0, 1.0),
+            (3, b(&pow(2)), 3.0, 2.0),
+            (3, b(&ac), 6.0, 1.0),
+            (4, b(&pow(3)), 4.0, 6.0),
+            (4, b(&mul(&c, &ac)), 8.0, 1.0),
+            (4, b(&a_times(&pow(2))), 12.0, 2.0),
+            (4, b(&a2c), 24.0, 1.0),
+            (5, b(&pow(4)), 5.0, 24.0),
+            (5, b(&mul(&pow(2), &ac)), 10.0, 2.0),
+            (5, b(&mul(&c, &a_times(&pow(2)))), 15.0, 2.0),
+            (5, b(&mul(&c, &a2c)), 30.0, 1.0),
+            (5, b(&mul(&ac, &ac)), 20.0, 2.0),
+            (5, b(&a_times(&pow(3))), 20.0, 6.0),
+            (5, b(&a_times(&mul(&c, &ac))), 40.0, 1.0),
+            (5, b(&a_times(&a_times(&pow(2)))), 60.0, 2.0),
+            (5, b(&a_times(&a2c)), 120.0, 1.0),
+        ]
+    }
+
+    /// Norm of the fifth-order error coefficients, and the largest residual of the conditions
+    /// of order ≤ `order`.
+    fn check<const S: usize>(m: &Tableau<S>, order: usize) -> (f64, f64) {
+        let t = trees(m);
+        let residual = t.iter().filter(|x| x.0 <= order).map(|x| (x.1 - 1.0 / x.2).abs()).fold(0.0, f64::max);
+        let error = t.iter().filter(|x| x.0 == 5).map(|x| ((x.1 - 1.0 / x.2) / x.3).powi(2)).sum::<f64>().sqrt();
+        (residual, error)
+    }
+
+    #[test]
+    fn five_stage_method_meets_its_order_conditions() {
+        let (residual, error) = check(&RK4_FIVE_STAGE, 4);
+        // A few ulp: the coefficients are the nearest doubles of a solution.
+        assert!(residual < 4e-16, "order-4 conditions off by {residual:e}");
+        // The tall tree b·A³c = 1/120: the stability polynomial is the Taylor polynomial of degree 5.
+        let tall = trees(&RK4_FIVE_STAGE).last().unwrap().1;
+        assert!((tall - 1.0 / 120.0).abs() < 4e-17, "b·A³c = {tall}");
+        let (_, rk4_error) = check(&RK4, 4);
+        assert!((error - 9.19e-5).abs() < 1e-7, "principal error norm {error:e}");
+        assert!((rk4_error - 1.4505e-2).abs() < 1e-6, "RK4's principal error norm {rk4_error:e}");
+        // The references meet theirs (to a few ulp: the fractions are rounded to doubles).
+        assert!(check(&RK4, 4).0 < 4e-16 && check(&BUTCHER_RK5, 5).0 < 4e-16);
+    }
+}

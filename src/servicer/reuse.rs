@@ -1,0 +1,41 @@
+//! What the step from a grid point can take over from the samples and outputs computed there.
+
+use crate::plant::{Derivative, FactoredInertia, StepStart};
+
+/// What was computed at grid point `index` for the plant step that starts there, handed to the
+/// plant as a [`StepStart`] (derived data: never saved, dropped when the loop state is rolled
+/// back or loaded). The control sample's H* factor, and the derivative that the outputs
+/// computed there (the mount wrench), would otherwise be computed again by the step
+/// (`docs/model.md` §3, *The first stage*).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct GridStart {
+    pub(super) index: u64,
+    /// The plant's workspace holds the forward kinematics of the grid state: a control sample
+    /// ran them at this grid point and nothing has used the workspace since (the outputs and
+    /// [`Servicer::current_state`] clear it).
+    pub(super) kinematics: bool,
+    pub(super) factored: Option<FactoredInertia>,
+    pub(super) derivative: Option<Derivative>,
+}
+
+impl GridStart {
+    /// The one of grid point `index` in `kept`, a new one if what is kept is of another point.
+    pub(super) fn at(kept: &mut Option<GridStart>, index: u64) -> &mut GridStart {
+        if !matches!(kept, Some(start) if start.index == index) {
+            *kept = None;
+        }
+        kept.get_or_insert_with(|| GridStart::new(index))
+    }
+
+    pub(super) fn new(index: u64) -> Self {
+        GridStart { index, kinematics: false, factored: None, derivative: None }
+    }
+
+    pub(super) fn step_start(&self) -> StepStart<'_> {
+        StepStart {
+            kinematics: self.kinematics,
+            factored: self.factored.as_ref(),
+            derivative: self.derivative.as_ref(),
+        }
+    }
+}

@@ -1,0 +1,240 @@
+//! Sampling: the controller's sample at a control instant (held until the next), the flange
+//! wrench and actuation at every grid point, and the sample pending with the current inputs.
+
+use nalgebra::{Vector3, Vector6};
+
+use super::*;
+use crate::control::{inverse_dynamics_torque, jacobian_transpose_torque, ControlLaw};
+use crate::dynamics::motion::Motion;
+use crate::dynamics::rnea::rnea;
+use crate::error::{Error, Result};
+use crate::plant::{BaseMode, Plant, PlantInput, PlantState};
+use crate::robot::{Matrix6xJ, VectorJ, VectorV, NJ};
+
+/// What the controller computed at one control instant, held until the next.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct ControlSample {
+    /// Motor torque τ_m applied: the controller's, clipped to the effort limits with
+    /// `torqueSaturation`.
+    pub(super) torque: VectorJ,
+    /// The controller's τ_m before any saturation.
+    pub(super) commanded: VectorJ,
+    /// The target it tracked.
+    pub(super) target: Motion,
+    /// The base acceleration ν̇_b sampled with a prescribed base (zero when free floating),
+    /// held like the torque (`docs/model.md` §8).
+    pub(super) base_acceleration: Vector6<f64>,
+}
+
+/// The sample pending at grid point `index` with the current inputs, and the generalized
+/// Jacobian of that state when the law computed it (the outputs reuse it for σ_min).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Provisional {
+    pub(super) index: u64,
+    pub(super) sample: ControlSample,
+    pub(super) j_star: Option<Matrix6xJ>,
+}
+
+/// g(q): the joint torques that hold the arm still against `gravity` with its base held, at the
+/// base attitude of `s` (joint rows of RNEA at zero velocity and acceleration, `docs/model.md` §8).
+pub(super) fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> VectorJ {
+    plant.forward_kinematics(s);
+    arm_gravity_at_kinematics(plant, gravity)
+}
+
+/// [`arm_gravity_torque`] at the configuration whose forward kinematics the plant's workspace
+/// holds (the RNEA sets its own, zero, velocities).
+pub(super) fn arm_gravity_at_kinematics(plant: &mut Plant, gravity: &Vector3<f64>) -> VectorJ {
+    let g = rnea(&mut plant.data, &VectorV::zeros(), &VectorV::zeros(), gravity, &Vector6::zeros());
+    g.fixed_rows::<NJ>(6).into_owned()
+}
+
+impl Servicer {
+    /// What the plant integrates over the next step: the held torque, flange wrench and base
+    /// acceleration (the latter used with a prescribed base only).
+    pub(super) fn held_input(&self) -> PlantInput {
+        PlantInput {
+            motor_torque: self.state.held.torque,
+            base_wrench: self.state.held_actuation,
+            flange_wrench: self.state.held_fe,
+            base_acceleration: self.state.held.base_acceleration,
+        }
+    }
+
+    /// Takes the sample of grid point `j` (the current one) with the current inputs: the flange
+    /// wrench, and at a control instant the controller's torque and target and, with a
+    /// prescribed base, the base motion (the base state is set to the sampled pose and twist).
+    pub(super) fn take_sample(&mut self, j: u64, is_control_instant: bool) -> Result<()> {
+        if self.grasp_pending() {
+            self.take_grasp()?;
+        }
+        if is_control_instant {
+            // The provisional sample is looked at before it is taken: taking moves the whole
+            // option, present or not.
+            let provisional = if self.provisional.is_some() { self.provisional.take() } else { None };
+            let (sample, fresh) = match provisional {
+                Some(p) if p.index == j => (p.sample, false),
+                _ => (self.control_sample()?.0, true),
+            };
+            // A Cartesian law sampled just now ran the forward kinematics of the sampled state,
+            // which the step starts from.
+            let kinematics = fresh
+                && match self.params.control_law() {
+                    ControlLaw::External => false,
+                    ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => true,
+                };
+            match self.params.base {
+                // The sampled state is the grid state (no copy of it).
+                BaseMode::FreeFloating => GridStart::at(&mut self.start, j).kinematics = kinematics,
+                BaseMode::Prescribed => {
+                    let grid = self.state.grid;
+                    self.state.grid = self.sampled_state(&grid)?;
+                    // The base was set to the inputs: what was computed at the grid state before
+                    // does not hold.
+                    self.start = Some(GridStart { kinematics, ..GridStart::new(j) });
+                }
+            }
+            self.state.held = sample;
+        }
+        self.state.held_fe = self.inputs.fe;
+        self.state.held_actuation = self.inertial_actuation();
+        Ok(())
+    }
+
+    /// The `actuation.*` inputs turned from the base frame into the inertial one at the grid
+    /// state's attitude (held over the integration step, so that the momentum gains exactly
+    /// h·F in each step). Zero stays exactly zero.
+    pub(super) fn inertial_actuation(&self) -> Vector6<f64> {
+        let a = self.inputs.actuation;
+        if a == Vector6::zeros() {
+            return Vector6::zeros();
+        }
+        let r = self.state.grid.base_orientation();
+        let force = r * Vector3::new(a[0], a[1], a[2]);
+        let torque = r * Vector3::new(a[3], a[4], a[5]);
+        Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z)
+    }
+
+    /// The sample pending at the current grid point with the current inputs, computed once and
+    /// kept until the inputs or gains change (used by the outputs), with J* of the state if the
+    /// law computed it.
+    pub(super) fn provisional_sample(&mut self) -> Result<(ControlSample, Option<Matrix6xJ>)> {
+        let index = self.state.clock.grid_index();
+        match self.provisional {
+            Some(p) if p.index == index => Ok((p.sample, p.j_star)),
+            // The sample comes after the grasp these inputs ask for: taken on a copy (an
+            // allocation, once, outside the step loop), its J* not that of the current state.
+            _ if self.grasp_pending() => {
+                let mut probe = self.clone();
+                probe.take_grasp()?;
+                let (sample, _) = probe.control_sample()?;
+                self.provisional = Some(Provisional { index, sample, j_star: None });
+                Ok((sample, None))
+            }
+            _ => {
+                let (sample, j_star) = self.control_sample()?;
+                self.provisional = Some(Provisional { index, sample, j_star });
+                Ok((sample, j_star))
+            }
+        }
+    }
+
+    /// The plant state that a control sample at the current grid point sees, `docs/model.md` §8:
+    /// with a prescribed base, `s` with the base pose and twist of the `baseMotion.*` inputs
+    /// (and, at t = 0 with flexible joints, the motors where the springs carry the arm's weight,
+    /// K(θ − q) = g(q)); free floating, `s` itself.
+    pub(super) fn sampled_state(&mut self, s: &PlantState) -> Result<PlantState> {
+        match self.params.base {
+            BaseMode::FreeFloating => Ok(*s),
+            BaseMode::Prescribed => {
+                let m = self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS)?;
+                let mut out = *s;
+                out.set_base(&m.position, &m.orientation, &m.twist());
+                if self.state.clock.grid_index() == 0 && self.params.flexible_joints {
+                    let load = self.arm_gravity(&out);
+                    let theta = out.q() + load.component_div(&self.params.elasticity.stiffness);
+                    out.set_theta(&theta, &out.q_dot());
+                }
+                Ok(out)
+            }
+        }
+    }
+
+    /// g(q) at the base attitude of `s` (see [`arm_gravity_torque`]).
+    pub(super) fn arm_gravity(&mut self, s: &PlantState) -> VectorJ {
+        arm_gravity_torque(&mut self.plant, s, &self.params.gravity)
+    }
+
+    /// The target at time t: the built-in manoeuvre, or the inputs.
+    pub(super) fn target_at(&self, t: f64) -> Result<Motion> {
+        match self.params.trajectory {
+            TrajectoryMode::BuiltIn => self.trajectory.sample(t),
+            TrajectoryMode::Inputs => self.inputs.target.to_motion(&TARGET_INPUTS),
+        }
+    }
+
+    /// The controller at the current grid point (a control instant) with the current inputs, and
+    /// J* of the state when the law needed it.
+    pub(super) fn control_sample(&mut self) -> Result<(ControlSample, Option<Matrix6xJ>)> {
+        let t_k = self.grid_time();
+        let grid = self.state.grid;
+        let s = self.sampled_state(&grid)?;
+        let base_acceleration = match self.params.base {
+            BaseMode::FreeFloating => Vector6::zeros(),
+            BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS)?.twist_rate(),
+        };
+        // Once grasped the Cartesian laws take the held pose from their own kinematics of `s`.
+        let given = if self.state.grasped { None } else { Some(self.target_at(t_k)?) };
+        let (torque, j_star, target) = match self.params.control_law() {
+            ControlLaw::External => (self.inputs.tau_command, None, self.sample_target(&s, t_k)?),
+            ControlLaw::JacobianTranspose(gains) => {
+                let (tau, j, target) =
+                    self.with_control_context(&s, given, false, |k| jacobian_transpose_torque(&gains, k))?;
+                (self.with_gravity_compensation(tau), Some(j), target)
+            }
+            ControlLaw::InverseDynamics(gains) => {
+                let (tau, j, target) =
+                    self.with_control_context(&s, given, true, |k| inverse_dynamics_torque(&gains, k))?;
+                (self.with_gravity_compensation(tau), Some(j), target)
+            }
+        };
+        if !torque.iter().all(|v| v.is_finite()) {
+            return Err(Error::Numerical {
+                context: "controller".into(),
+                reason: format!("torque is not finite at t = {t_k} s"),
+            });
+        }
+        let applied = self.saturated(&torque);
+        Ok((ControlSample { torque: applied, commanded: torque, target, base_acceleration }, j_star))
+    }
+
+    /// `torque` clipped to ±`<limit effort>` of the joints that give one, with
+    /// `torqueSaturation`; else `torque`.
+    pub(super) fn saturated(&self, torque: &VectorJ) -> VectorJ {
+        if !self.params.torque_saturation {
+            return *torque;
+        }
+        let joints = &self.plant.model.joints;
+        VectorJ::from_fn(|i, _| {
+            let limit = joints[i].effort;
+            if limit > 0.0 {
+                torque[i].clamp(-limit, limit)
+            } else {
+                torque[i]
+            }
+        })
+    }
+
+    /// A Cartesian law's torque `tau` with, on a prescribed base, g(q) for the arm on the current
+    /// base attitude (RNEA) scaled by gravityCompensation (`docs/model.md` §8). Called right after
+    /// [`Servicer::with_control_context`], whose forward kinematics of the sampled state it uses.
+    pub(super) fn with_gravity_compensation(&mut self, tau: VectorJ) -> VectorJ {
+        match self.params.base {
+            BaseMode::FreeFloating => tau,
+            BaseMode::Prescribed => {
+                tau + arm_gravity_at_kinematics(&mut self.plant, &self.params.gravity)
+                    * self.params.gravity_compensation
+            }
+        }
+    }
+}
