@@ -7,7 +7,6 @@
 mod common;
 
 use common::{rng, uniform};
-use free_floating_servicer::dynamics::centroidal::momentum;
 use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
@@ -47,8 +46,7 @@ fn moving_state() -> PlantState {
 }
 
 fn momentum_of(plant: &mut Plant, s: &PlantState) -> Vector6<f64> {
-    plant.update_kinematics(s);
-    momentum(plant.data())
+    plant.momentum(s)
 }
 
 fn rel(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {

@@ -113,8 +113,7 @@ fn friction_only_dissipates() {
         let nu = VectorV::from_column_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
         s.set_nu(&nu);
         s.set_theta(&s.q(), &nu.fixed_rows::<7>(6).into_owned());
-        plant.update_kinematics(&s);
-        let p0 = free_floating_servicer::dynamics::centroidal::momentum(plant.data());
+        let p0 = plant.momentum(&s);
         let e0 = plant.energy(&s);
         let rate = |s: &PlantState| if flexible { s.theta_dot() } else { s.q_dot() };
         let power = |plant: &Plant, s: &PlantState| plant.friction_torque(s).dot(&rate(s));
@@ -131,8 +130,7 @@ fn friction_only_dissipates() {
             worst_balance = worst_balance.max((e_next - e0 + work).abs());
             e = e_next;
         }
-        plant.update_kinematics(&s);
-        let drift = (free_floating_servicer::dynamics::centroidal::momentum(plant.data()) - p0).norm();
+        let drift = (plant.momentum(&s) - p0).norm();
         eprintln!(
             "flexible {flexible}: E {e0:.4} J -> {e:.4} J, friction work {work:.4} J, balance {worst_balance:.2e} J, \
              largest rise in one step {worst_rise:.2e} J, momentum drift {drift:.2e}"

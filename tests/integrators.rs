@@ -252,12 +252,8 @@ fn moving_state(p: &ServicerParameters) -> free_floating_servicer::plant::PlantS
 /// factorization: where the factor came from does not change the trajectory.
 #[test]
 fn a_handed_over_h_star_changes_no_bit() {
-    use free_floating_servicer::dynamics::crba::crba;
-    use free_floating_servicer::dynamics::jacobian::flange_jacobian;
-    use free_floating_servicer::dynamics::kinematics::forward_kinematics;
-    use free_floating_servicer::dynamics::reduced::reduced_dynamics;
-    use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput, StepStart};
-    use free_floating_servicer::robot::{Data, VectorJ};
+    use free_floating_servicer::plant::{Integrator, Plant, PlantInput, StepStart};
+    use free_floating_servicer::robot::VectorJ;
 
     let p = ServicerParameters::default();
     let s = moving_state(&p);
@@ -265,16 +261,94 @@ fn a_handed_over_h_star_changes_no_bit() {
     let new_plant =
         || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
     let (mut own, mut handed) = (new_plant(), new_plant());
-    let mut data: Data = Data::default();
-    forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
-    let reduced = reduced_dynamics(&crba(&mut data), &flange_jacobian(&data)).unwrap();
-    let factored = FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap());
+    let kinematics = handed.forward_kinematics(&s);
+    let (_, factored) = handed.reduced_dynamics(&kinematics).unwrap().factor().unwrap();
     let (mut a, mut b) = (s, s);
     own.step(&mut a, &input, 1e-3).unwrap();
-    let start = StepStart { factored: Some(&factored), ..StepStart::default() };
+    let start = StepStart { kinematics: Some(kinematics), factored: Some(&factored), ..StepStart::default() };
     handed.step_from(&mut b, &input, 1e-3, &start).unwrap();
     assert!(a.0.iter().zip(b.0.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{:?}", a.0 - b.0);
     assert_ne!(a.0, s.0);
+}
+
+/// What a step may reuse is checked by the plant before it is used (`docs/model.md` §3, *Reuse
+/// by construction*): kinematics, a factor or a derivative of another configuration, another
+/// plant or another model are computed again, so that the step is the plant's own, bit for bit.
+/// Each of them would change the step if it were used: the test would see it.
+#[test]
+fn reuse_of_another_state_plant_or_model_is_refused() {
+    use free_floating_servicer::plant::{Integrator, Plant, PlantInput, PlantState, StepStart};
+    use free_floating_servicer::robot::{Payload, VectorJ};
+
+    let p = ServicerParameters::default();
+    let s = moving_state(&p);
+    let mut other = s;
+    other.set_theta(&s.theta(), &s.theta_dot());
+    let mut moved = PlantState(s.0);
+    moved.0[7] += 1e-3; // q₁ of another configuration
+    let input = PlantInput { motor_torque: VectorJ::repeat(0.5), ..PlantInput::default() };
+    let new_plant =
+        || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
+    let same_bits =
+        |a: &PlantState, b: &PlantState| a.0.iter().zip(b.0.iter()).all(|(x, y)| x.to_bits() == y.to_bits());
+    let mut reference = s;
+    new_plant().step(&mut reference, &input, 1e-3).unwrap();
+
+    // A factor and kinematics of another configuration.
+    let mut plant = new_plant();
+    let kinematics = plant.forward_kinematics(&moved);
+    let (_, factored) = plant.reduced_dynamics(&kinematics).unwrap().factor().unwrap();
+    let mut b = s;
+    let start = StepStart { kinematics: Some(kinematics), factored: Some(&factored), ..StepStart::default() };
+    plant.step_from(&mut b, &input, 1e-3, &start).unwrap();
+    assert!(same_bits(&b, &reference), "a factor of another configuration was used: {:?}", b.0 - reference.0);
+    let mut used = moved;
+    plant.step_from(&mut used, &input, 1e-3, &StepStart { factored: Some(&factored), ..StepStart::default() }).unwrap();
+    let mut own = moved;
+    new_plant().step(&mut own, &input, 1e-3).unwrap();
+    assert!(same_bits(&used, &own), "the factor of its own configuration is the plant's own");
+
+    // Stale kinematics: the workspace was filled again since; a clone's plant is another plant.
+    let mut plant = new_plant();
+    let stale = plant.forward_kinematics(&s);
+    assert!(plant.flange_pose(&stale).is_ok());
+    plant.forward_kinematics(&moved);
+    assert!(plant.flange_pose(&stale).is_err() && !plant.holds(&stale));
+    let current = plant.forward_kinematics(&s);
+    let clone = plant.clone();
+    assert!(plant.holds(&current) && !clone.holds(&current));
+
+    // A derivative of another state, of another plant, of another model.
+    let mut plant = new_plant();
+    let (derivative, _) = plant.derivative_and_kinematics(&moved, &input, &StepStart::default()).unwrap();
+    let mut b = s;
+    plant
+        .step_from(&mut b, &input, 1e-3, &StepStart { derivative: Some(&derivative), ..StepStart::default() })
+        .unwrap();
+    assert!(same_bits(&b, &reference), "a derivative of another state was used");
+    let (at_s, _) = plant.derivative_and_kinematics(&s, &input, &StepStart::default()).unwrap();
+    let mut heavy =
+        Model::servicer().with_payload(&Payload { mass: 30.0, ..free_floating_servicer::servicer::DEFAULT_PAYLOAD });
+    let mut swapped = plant.clone();
+    swapped.swap_model(&mut heavy);
+    swapped.swap_model(&mut heavy);
+    let mut b = s;
+    swapped.step_from(&mut b, &input, 1e-3, &StepStart { derivative: Some(&at_s), ..StepStart::default() }).unwrap();
+    assert!(same_bits(&b, &reference), "the model is the same again: the step is the plant's own");
+    let mut carrying = new_plant();
+    let mut payload_model = Model::servicer().with_payload(&free_floating_servicer::servicer::DEFAULT_PAYLOAD);
+    carrying.swap_model(&mut payload_model);
+    let (mut b, mut c) = (s, s);
+    carrying.step_from(&mut b, &input, 1e-3, &StepStart { derivative: Some(&at_s), ..StepStart::default() }).unwrap();
+    let mut fresh_carrying = new_plant();
+    let mut payload_model = Model::servicer().with_payload(&free_floating_servicer::servicer::DEFAULT_PAYLOAD);
+    fresh_carrying.swap_model(&mut payload_model);
+    fresh_carrying.step(&mut c, &input, 1e-3).unwrap();
+    assert!(same_bits(&b, &c), "a derivative of the arm without its payload was used on the arm with it");
+    assert!(!same_bits(&b, &reference), "the payload changes the step");
+    let mut b = s;
+    plant.step_from(&mut b, &input, 1e-3, &StepStart { derivative: Some(&at_s), ..StepStart::default() }).unwrap();
+    assert!(same_bits(&b, &reference), "its own derivative is the plant's own first stage");
 }
 
 /// Starting from the factor (`FirstStage::FromFactor`, always with the joint-mode term), the
@@ -286,14 +360,12 @@ fn a_handed_over_h_star_changes_no_bit() {
 #[test]
 fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::dynamics::crba::crba;
-    use free_floating_servicer::dynamics::jacobian::flange_jacobian;
+
     use free_floating_servicer::dynamics::kinematics::forward_kinematics;
-    use free_floating_servicer::dynamics::reduced::reduced_dynamics;
+
     use free_floating_servicer::dynamics::rnea::rnea;
     use free_floating_servicer::plant::friction::JointFriction;
-    use free_floating_servicer::plant::{
-        BaseMode, FactoredInertia, FirstStage, Integrator, Plant, PlantInput, StepStart,
-    };
+    use free_floating_servicer::plant::{BaseMode, FirstStage, Integrator, Plant, PlantInput, StepStart};
     use free_floating_servicer::robot::{Data, VectorJ, VectorV};
     use nalgebra::{Vector3, Vector6};
 
@@ -372,9 +444,9 @@ fn the_first_stage_from_the_factor_is_the_aba() {
             other.rows_mut(rows[0], rows[1]).fill(0.0);
             assert_eq!(other.amax(), 0.0, "{case}");
             if base == BaseMode::FreeFloating {
-                let reduced = reduced_dynamics(&h, &flange_jacobian(&data)).unwrap();
                 let mut handed = plant(Integrator::Rk4, FirstStage::FromFactor);
-                let factored = FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap());
+                let kinematics = handed.forward_kinematics(&s);
+                let (_, factored) = handed.reduced_dynamics(&kinematics).unwrap().factor().unwrap();
                 let start = StepStart { factored: Some(&factored), ..StepStart::default() };
                 let c = handed.derivative_from(&s, &input, &start).unwrap();
                 assert!(b.iter().zip(c.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{case}: {:?}", b - c);

@@ -1,14 +1,11 @@
 //! Inverse-dynamics (feedback-linearizing) impedance controller (paper §3.2, eq. 12–16;
 //! Abiko et al.), with the two feed-forward terms it needs: μ and the wrench acceleration.
 
-use nalgebra::{Vector3, Vector6};
+use nalgebra::Vector6;
 
-use super::law::ControlContext;
-use crate::dynamics::aba::{aba, FloatingBase};
-use crate::dynamics::kinematics::flange_acceleration;
+use super::context::ControlContext;
 use crate::dynamics::reduced::ReducedDynamics;
-use crate::error::Result;
-use crate::robot::{Data, VectorJ, VectorV};
+use crate::robot::VectorJ;
 
 /// K_p, K_d and M of eq. 15 (diagonal). Start values (variable table): the paper's table
 /// values K_p = 40, K_d = 13, M = 1 (its "ξ = 0.7, f = 10 Hz" remark does not produce them).
@@ -27,14 +24,6 @@ pub fn inverse_dynamics_torque(gains: &InverseDynamicsGains, k: &ControlContext<
         - gains.kd.component_mul(&k.twist_error);
     k.os.j_star.transpose() * k.os.lambda_apply(&(u - k.drift_acceleration - k.wrench_acceleration))
         + k.null_space_damping_torque()
-}
-
-/// μ of eq. 12: the flange acceleration of the current state with zero joint torque and zero
-/// external wrench (gravity included), from the floating-base ABA. `data` holds the forward
-/// kinematics of the state; `nu` is its generalized velocity.
-pub fn drift_acceleration(data: &mut Data, nu: &VectorV, gravity: &Vector3<f64>) -> Result<Vector6<f64>> {
-    let free = aba(data, nu, &FloatingBase::default(), &VectorJ::zeros(), gravity, &Vector6::zeros())?;
-    Ok(flange_acceleration(data, nu, &free))
 }
 
 /// `(Λ⁻¹ + Λ_b⁻¹) F_e` of eq. 12–13: the flange acceleration the external wrench causes, with

@@ -2,7 +2,7 @@
 
 use nalgebra::Vector6;
 
-use super::law::ControlContext;
+use super::context::ControlContext;
 use super::operational_space::restoring_wrench;
 use crate::robot::VectorJ;
 

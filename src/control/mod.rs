@@ -4,6 +4,7 @@
 //! Conventions: inertial frame I, 6-vectors [linear; angular], quaternions scalar-first
 //! (w, x, y, z), errors "current minus target" so that restoring wrenches carry a minus sign.
 
+mod context;
 mod errors;
 mod inverse_dynamics;
 mod jacobian_transpose;
@@ -12,9 +13,10 @@ mod operational_space;
 mod quaternion;
 pub mod trajectory;
 
-pub use inverse_dynamics::{drift_acceleration, inverse_dynamics_torque, wrench_acceleration, InverseDynamicsGains};
+pub use context::{ControlContext, SampledRobot};
+pub use inverse_dynamics::{inverse_dynamics_torque, wrench_acceleration, InverseDynamicsGains};
 pub use jacobian_transpose::{jacobian_transpose_torque, JacobianTransposeGains};
-pub use law::{ControlContext, ControlLaw};
+pub use law::ControlLaw;
 pub use operational_space::{
     restoring_wrench, sigma_min, singularity_measure, OperationalSpace, MAX_REGULARIZATION, SINGULARITY_THRESHOLD,
 };

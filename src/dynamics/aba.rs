@@ -237,3 +237,11 @@ pub fn aba<R: Root>(
     }
     Ok(out)
 }
+
+/// μ of eq. 12: the flange acceleration of the current state with zero joint torque and zero
+/// external wrench (gravity included), from the floating-base ABA. `data` holds the forward
+/// kinematics of the state; `nu` is its generalized velocity.
+pub fn drift_acceleration(data: &mut Data, nu: &VectorV, gravity: &Vector3<f64>) -> Result<Vector6<f64>> {
+    let free = aba(data, nu, &FloatingBase::default(), &VectorJ::zeros(), gravity, &Vector6::zeros())?;
+    Ok(crate::dynamics::kinematics::flange_acceleration(data, nu, &free))
+}

@@ -117,6 +117,20 @@ pub fn payload_wrench(
     spatial(r_t * linear(&about_flange), r_t * angular(&about_flange))
 }
 
+/// [`payload_wrench`] with the last link's twist and acceleration at generalized velocity `nu`
+/// and acceleration `nu_dot` (requires the forward kinematics; fills the twists).
+pub fn held_payload_wrench(
+    data: &mut Data,
+    nu: &VectorV,
+    nu_dot: &VectorV,
+    payload: &Payload,
+    gravity: &Vector3<f64>,
+) -> Vector6<f64> {
+    let a = crate::dynamics::kinematics::last_link_acceleration(data, nu, nu_dot);
+    let twist = data.velocity[crate::robot::NJ];
+    payload_wrench(data, payload, &twist, &a, gravity)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

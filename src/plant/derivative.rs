@@ -5,51 +5,23 @@ use nalgebra::Quaternion;
 
 use crate::dynamics::aba::{aba, FloatingBase, PrescribedBase};
 use crate::dynamics::rnea::rnea;
-use crate::error::{Error, Result};
-use crate::plant::reuse::same_input;
-use crate::plant::spring_modes::SpringModes;
+use crate::error::Result;
+use crate::plant::reuse::{same_input, Factor};
 use crate::plant::state::{C, NU, Q, QUAT, THETA, THETA_DOT};
-use crate::plant::{BaseMode, Derivative, FactoredInertia, Plant, PlantInput, PlantState, StateVector, StepStart};
+use crate::plant::{
+    BaseMode, Derivative, FactoredInertia, Kinematics, Plant, PlantInput, PlantState, StateVector, StepStart,
+};
 use crate::robot::{VectorJ, VectorV, NJ, NV};
 
 impl Plant {
-    /// H factored at the configuration of `state` from the CRBA (H* and the base elimination
-    /// free floating, H_m on a prescribed base), with the forward kinematics computed unless
-    /// `kinematics` says the workspace holds them.
-    pub fn factor_inertia(&mut self, state: &PlantState, kinematics: bool) -> Result<FactoredInertia> {
-        if !kinematics {
-            self.forward_kinematics(state);
-        }
-        let h = crate::dynamics::crba::crba(&mut self.data);
-        let factored = match self.base {
-            // H* and the base elimination do not depend on the flange Jacobian: the reduced
-            // dynamics with a zero one.
-            BaseMode::FreeFloating => {
-                let reduced = crate::dynamics::reduced::reduced_dynamics(&h, &crate::robot::Matrix6xV::zeros())?;
-                FactoredInertia::free_floating(&reduced, reduced.h_star_factor()?)
-            }
-            BaseMode::Prescribed => {
-                let h_m: crate::robot::MatrixJ = crate::robot::block(&h, 6, 6);
-                FactoredInertia::Prescribed {
-                    h_m: SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
-                        context: "joint modes".into(),
-                        reason: "H_m is not positive definite".into(),
-                    })?),
-                }
-            }
-        };
-        Ok(factored)
-    }
-
     /// Time derivative of the state: the first stage of a step from `state` (from H factored
     /// there if [`Plant::starts_from_factor`]), everything computed here.
     pub fn derivative(&mut self, state: &PlantState, input: &PlantInput) -> Result<StateVector> {
         self.derivative_from(state, input, &StepStart::default())
     }
 
-    /// [`Plant::derivative`] with what the caller computed at `state` ([`StepStart`]): the first
-    /// stage of a step from `state` with `start`. Unless it took `start.derivative`, it leaves
-    /// the forward kinematics of `state` in the workspace.
+    /// [`Plant::derivative`] with what was computed at `state` before ([`StepStart`], each part
+    /// used only if it is of `state`): the first stage of a step from `state` with `start`.
     pub fn derivative_from(
         &mut self,
         state: &PlantState,
@@ -61,11 +33,34 @@ impl Plant {
         Ok(dx)
     }
 
+    /// The derivative at `state` under `input` as [`Plant::derivative_from`] computes it without
+    /// a derivative handed over, for a step from `state` to take ([`StepStart::derivative`]), and
+    /// the forward kinematics of `state` that it leaves in the workspace.
+    pub fn derivative_and_kinematics(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        start: &StepStart,
+    ) -> Result<(Derivative, Kinematics)> {
+        let mut dx = StateVector::zeros();
+        let start = StepStart { derivative: None, ..*start };
+        let kinematics = self.start_derivative_into(state, input, &start, &mut None, &mut dx)?;
+        // Without a derivative handed over the evaluation ran on the kinematics of `state`.
+        let kinematics = match kinematics {
+            Some(k) => k,
+            None => self.forward_kinematics(state),
+        };
+        let derivative = Derivative { input: *input, value: dx, state: state.0, model: self.generations.model() };
+        Ok((derivative, kinematics))
+    }
+
     /// The derivative at a step's start written into `dx` (every row), so that the first stage
-    /// is filled in place rather than returned and copied: `start.derivative` if it holds, else
-    /// from H factored at `state` if [`Plant::starts_from_factor`] (`start.factored`, or factored
-    /// here into `own`), or by the ABA. Inlined into the step, with the rarely used
-    /// [`Plant::first_stage_from`] kept out of line: the stage is not copied.
+    /// is filled in place rather than returned and copied: `start.derivative` if it is of `state`
+    /// and holds for `input`, else from H factored at `state` if [`Plant::starts_from_factor`]
+    /// (`start.factored` if it is of `state`, or factored here into `own`), or by the ABA, on the
+    /// forward kinematics of `state` (`start.kinematics` if the workspace still holds them),
+    /// which it returns. Inlined into the step, with the rarely used [`Plant::first_stage_from`]
+    /// kept out of line: the stage is not copied.
     #[inline(always)]
     pub(super) fn start_derivative_into(
         &mut self,
@@ -74,27 +69,22 @@ impl Plant {
         start: &StepStart,
         own: &mut Option<FactoredInertia>,
         dx: &mut StateVector,
-    ) -> Result<()> {
+    ) -> Result<Option<Kinematics>> {
         if let Some(derivative) = start.derivative {
             if self.first_stage_from(state, input, derivative, dx) {
-                return Ok(());
+                return Ok(None);
             }
         }
-        match (self.starts_from_factor(), self.factor_of_this_base(start)) {
-            (true, Some(factored)) => self.evaluate_factored(state, input, start.kinematics, factored, dx),
+        let kinematics = self.kinematics_of(state, start.kinematics.as_ref());
+        match (self.starts_from_factor(), self.factor_for(state, start.factored)) {
+            (true, Some(factored)) => self.evaluate_factored(state, input, factored, dx)?,
             (true, None) => {
-                let factored = own.insert(self.factor_inertia(state, start.kinematics)?);
-                self.evaluate_factored(state, input, true, factored, dx)
+                let factored = own.insert(self.factor_inertia(&kinematics)?);
+                self.evaluate_factored(state, input, factored, dx)?
             }
-            (false, _) => self.evaluate(state, input, start.kinematics, dx),
+            (false, _) => self.evaluate(state, input, dx)?,
         }
-    }
-
-    /// The factor handed over in `start`, if it is of this plant's base mode (a controller's H*
-    /// is not the H_m of an arm on a prescribed base).
-    #[inline(always)]
-    pub(super) fn factor_of_this_base<'a>(&self, start: &StepStart<'a>) -> Option<&'a FactoredInertia> {
-        start.factored.filter(|f| f.base_mode() == self.base)
+        Ok(Some(kinematics))
     }
 
     /// Writes `derivative` (computed at `state`) into `dx` and returns true if it holds for
@@ -110,6 +100,9 @@ impl Plant {
         derivative: &Derivative,
         dx: &mut StateVector,
     ) -> bool {
+        if !derivative.is_at(state, self.generations.model()) {
+            return false;
+        }
         let u = &derivative.input;
         let same = same_input(u, input);
         let usable =
@@ -134,20 +127,11 @@ impl Plant {
         (motor_torque, tau_joint)
     }
 
-    /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA; the
-    /// forward kinematics are computed unless `kinematics` says the workspace holds them.
+    /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA on the
+    /// forward kinematics of `state`, which the workspace holds (the caller's [`Kinematics`]).
     #[inline(always)]
-    pub(super) fn evaluate(
-        &mut self,
-        state: &PlantState,
-        input: &PlantInput,
-        kinematics: bool,
-        dx: &mut StateVector,
-    ) -> Result<()> {
+    pub(super) fn evaluate(&mut self, state: &PlantState, input: &PlantInput, dx: &mut StateVector) -> Result<()> {
         let nu = state.nu();
-        if !kinematics {
-            self.forward_kinematics(state);
-        }
         let (motor_torque, tau_joint) = self.drive_torques(state, input);
         let (gravity, fe) = (&self.config.gravity, &input.flange_wrench);
         let nu_dot = match self.base {
@@ -175,25 +159,21 @@ impl Plant {
         &mut self,
         state: &PlantState,
         input: &PlantInput,
-        kinematics: bool,
         factored: &FactoredInertia,
         dx: &mut StateVector,
     ) -> Result<()> {
         let nu = state.nu();
-        if !kinematics {
-            self.forward_kinematics(state);
-        }
         let (motor_torque, tau_joint) = self.drive_torques(state, input);
         let gravity = self.config.gravity;
-        let nu_dot = match factored {
-            FactoredInertia::FreeFloating { h_star, base } => {
+        let nu_dot = match &factored.factor {
+            Factor::FreeFloating { h_star, base } => {
                 let bias = rnea(&mut self.data, &nu, &VectorV::zeros(), &gravity, &input.flange_wrench);
                 let mut force = VectorV::zeros();
                 force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
                 force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
                 base.solve(h_star, &(force - bias))
             }
-            FactoredInertia::Prescribed { h_m } => {
+            Factor::Prescribed { h_m } => {
                 let mut nu_dot = VectorV::zeros();
                 nu_dot.fixed_rows_mut::<6>(0).copy_from(&input.base_acceleration);
                 let bias = rnea(&mut self.data, &nu, &nu_dot, &gravity, &input.flange_wrench);

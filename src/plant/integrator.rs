@@ -120,11 +120,11 @@ impl Plant {
         // The joint-mode term needs H factored at the start even when the first stage is handed
         // over: factored here (into a local, read in place: a copy is ~1 kB) unless it was.
         let mut own = None;
-        let start = match (joint_mode_forcing, self.factor_of_this_base(start)) {
+        let start = match (joint_mode_forcing, self.factor_for(state, start.factored)) {
             (true, None) => {
-                let factored: &FactoredInertia =
-                    own.insert(self.factor_inertia(state, start.kinematics).map_err(diverged)?);
-                StepStart { kinematics: true, factored: Some(factored), derivative: start.derivative }
+                let kinematics = self.kinematics_of(state, start.kinematics.as_ref());
+                let factored: &FactoredInertia = own.insert(self.factor_inertia(&kinematics).map_err(diverged)?);
+                StepStart { kinematics: Some(kinematics), factored: Some(factored), derivative: start.derivative }
             }
             (true, Some(_)) | (false, _) => *start,
         };
@@ -138,7 +138,8 @@ impl Plant {
                 self.start_derivative_into(state, input, &start, &mut None, &mut rest[0]).map_err(diverged)?;
                 if joint_mode_forcing {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");
-                    let modes = start.factored.ok_or_else(|| diverged(not_factored()))?.spring_modes();
+                    let factored = self.factor_for(state, start.factored);
+                    let modes = factored.ok_or_else(|| diverged(not_factored()))?.spring_modes();
                     forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
                 }
                 continue;
@@ -149,7 +150,9 @@ impl Plant {
                     xi.axpy(a * h, kj, 1.0);
                 }
             }
-            self.evaluate(&PlantState(xi), input, false, &mut rest[0]).map_err(diverged)?;
+            let xi = PlantState(xi);
+            self.forward_kinematics(&xi);
+            self.evaluate(&xi, input, &mut rest[0]).map_err(diverged)?;
             if let Some(g) = &forcing {
                 let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);
                 theta_rate += g[i].rate;

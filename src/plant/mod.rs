@@ -10,17 +10,19 @@ pub mod prescribed_base;
 mod reuse;
 pub mod spring_modes;
 mod state;
+mod workspace;
 
 pub use integrator::Integrator;
-pub use reuse::{Derivative, FactoredInertia, FirstStage, StepStart};
+pub use reuse::{Derivative, FactoredInertia, FirstStage, Kinematics, StepStart};
 pub use state::{PlantState, StateVector, NX};
+pub use workspace::{Reduced, Velocities};
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::dynamics::kinematics::{forward_kinematics, forward_velocities};
 use crate::error::{Error, Result};
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
+use crate::plant::reuse::Generations;
 use crate::robot::{Data, Model, VectorJ};
 
 /// Fixed plant parameters.
@@ -61,10 +63,13 @@ pub enum BaseMode {
 /// The plant with its model and workspace.
 #[derive(Clone, Debug)]
 pub struct Plant {
-    /// The robot; `pub(crate)` like the workspace, whose poses depend on it.
-    pub(crate) model: Model,
-    /// Workspace; `pub(crate)` so that poses are only computed through the plant.
-    pub(crate) data: Data,
+    /// The robot (changed only by [`Plant::swap_model`], which counts the change).
+    model: Model,
+    /// Workspace, computed only through the plant (`workspace.rs`): what it holds is told by
+    /// the [`Kinematics`] the plant returns.
+    data: Data,
+    /// Which filling of the workspace and which model are current: derived data, never saved.
+    generations: Generations,
     pub config: PlantConfig,
     /// Joint friction (`docs/model.md` §7; none unless set with [`Plant::with_friction`]).
     friction: JointFriction,
@@ -89,6 +94,7 @@ impl Plant {
         Ok(Self {
             model,
             data: Data::default(),
+            generations: Generations::new(),
             config,
             friction: JointFriction::none(),
             friction_active: false,
@@ -152,38 +158,8 @@ impl Plant {
         self.friction.torque(&rate)
     }
 
-    /// Forward kinematics and twists of `state` into the workspace ([`Plant::data`]).
-    pub fn update_kinematics(&mut self, state: &PlantState) {
-        self.forward_kinematics(state);
-        forward_velocities(&mut self.data, &state.nu());
-    }
-
-    /// The twists of `state` into the workspace, which holds the forward kinematics of its
-    /// configuration: the caller computed them through the plant just before.
-    pub fn update_velocities(&mut self, state: &PlantState) {
-        forward_velocities(&mut self.data, &state.nu());
-    }
-
-    /// Forward kinematics of the configuration of `state` into the workspace.
-    pub fn forward_kinematics(&mut self, state: &PlantState) {
-        forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
-    }
-
-    /// The robot model.
-    /// Exchanges the plant's model with `other` (a grasp: the arm with its payload, or back),
-    /// without allocating. The state keeps its meaning: the joints and the base are the same.
-    pub fn swap_model(&mut self, other: &mut Model) {
-        std::mem::swap(&mut self.model, other);
-    }
-
     pub fn model(&self) -> &Model {
         &self.model
-    }
-
-    /// The workspace filled by the last call (read-only: poses are only computed by the plant,
-    /// which tracks the configuration they belong to).
-    pub fn data(&self) -> &Data {
-        &self.data
     }
 
     /// Link-side joint torque τ_J (flexible: spring and damper; rigid: `motor_torque`, which
@@ -213,8 +189,12 @@ impl Plant {
     /// Total energy: kinetic energy of the rigid bodies, plus motor kinetic and spring energy when
     /// joints are flexible, plus the potential of uniform gravity (−m g·c_sys) (J).
     pub fn energy(&mut self, state: &PlantState) -> f64 {
-        self.update_kinematics(state);
-        let mut e = crate::dynamics::centroidal::kinetic_energy(&self.data);
+        let kinematics = self.forward_kinematics(state);
+        let nu = state.nu();
+        let mut e = match self.velocities(&kinematics, &nu) {
+            Ok(v) => v.kinetic_energy(),
+            Err(_) => f64::NAN,
+        };
         if self.config.flexible {
             e += self.config.elasticity.energy(&state.theta(), &state.q(), &state.theta_dot());
         }

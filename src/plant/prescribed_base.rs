@@ -10,7 +10,8 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 
 use crate::dynamics::kinematics::{base_motion, forward_velocities};
 use crate::dynamics::rnea::base_bias;
-use crate::plant::{Plant, PlantInput, PlantState, StateVector};
+use crate::error::Result;
+use crate::plant::{Kinematics, Plant, PlantInput, PlantState, StateVector};
 use crate::robot::{Data, Model, VectorV, NJ};
 use crate::spatial::{angular, cross_force, cross_motion, force_from_point, linear, spatial};
 
@@ -58,16 +59,16 @@ pub fn mount_wrench(model: &Model, data: &Data, force_on_arm: &Vector6<f64>) -> 
 /// The wrench [force; torque about the mount origin] that the arm exerts on its base, in the
 /// arm-mount frame (a force–torque sensor at the mount), at `state` of `plant` under `input`:
 /// [`mount_wrench`] of [`force_on_arm`] with ν̇ from `derivative`, the plant's own derivative
-/// there (either base mode). Requires the forward kinematics of `state` in the plant's workspace
-/// ([`Plant::derivative_from`] leaves them there).
+/// there (either base mode), on the forward kinematics of `state` (`kinematics`).
 pub fn plant_mount_wrench(
     plant: &mut Plant,
+    kinematics: &Kinematics,
     state: &PlantState,
     input: &PlantInput,
     derivative: &StateVector,
-) -> Vector6<f64> {
+) -> Result<Vector6<f64>> {
     let nu_dot = PlantState(*derivative).nu();
     let gravity = plant.config.gravity;
-    let f = force_on_arm(&mut plant.data, &state.nu(), &nu_dot, &gravity, &input.flange_wrench);
-    mount_wrench(&plant.model, &plant.data, &f)
+    let f = force_on_arm(plant.workspace_mut(kinematics)?, &state.nu(), &nu_dot, &gravity, &input.flange_wrench);
+    Ok(mount_wrench(plant.model(), plant.workspace(kinematics)?, &f))
 }

@@ -4,12 +4,9 @@
 use nalgebra::Vector6;
 
 use super::*;
-use crate::dynamics::centroidal::{center_of_mass, momentum};
-use crate::dynamics::impact::grasp_impact;
-use crate::dynamics::kinematics::flange_pose;
 use crate::dynamics::motion::Motion;
 use crate::error::Result;
-use crate::plant::PlantState;
+use crate::plant::{PlantState, Velocities};
 use crate::robot::{Model, NJ};
 
 impl Servicer {
@@ -18,7 +15,7 @@ impl Servicer {
         if self.plant_has_payload {
             &self.other_model
         } else {
-            &self.plant.model
+            self.plant.model()
         }
     }
 
@@ -55,23 +52,7 @@ impl Servicer {
             target.angular_velocity[1],
             target.angular_velocity[2],
         );
-        let impact = grasp_impact(
-            &self.plant.model,
-            &self.other_model,
-            &mut self.plant.data,
-            &s.base_position(),
-            &s.base_orientation(),
-            &s.q(),
-            &s.nu(),
-            &self.params.payload,
-            &twist,
-        )?;
-        // The workspace now holds the combined model's kinematics of the grid configuration.
-        let pose = flange_pose(&self.plant.data);
-        let (p, r) = (pose.translation.vector, pose.rotation);
-        let com = center_of_mass(&self.plant.data);
-        let f = impact.impulse.fixed_rows::<3>(0).into_owned();
-        let n = impact.impulse.fixed_rows::<3>(3).into_owned() - p.cross(&f);
+        let impact = self.plant.grasp_impact(&self.other_model, &s, &self.params.payload, &twist)?;
         let mut next = s;
         next.set_nu(&impact.nu);
         if !self.params.flexible_joints {
@@ -80,37 +61,47 @@ impl Servicer {
         }
         self.state.grid = next;
         self.state.grasped = true;
+        self.sync_model();
+        // The flange and the centre of mass of the combined body at the grasp.
+        let kinematics = self.plant.forward_kinematics(&next);
+        let pose = self.plant.flange_pose(&kinematics)?;
+        let (p, r) = (pose.translation.vector, pose.rotation);
+        let com = self.plant.center_of_mass(&kinematics)?;
+        let f = impact.impulse.fixed_rows::<3>(0).into_owned();
+        let n = impact.impulse.fixed_rows::<3>(3).into_owned() - p.cross(&f);
         self.state.hold = Motion::at_rest(p, r);
         self.state.hold_com = com;
         self.state.impulse = Vector6::new(f.x, f.y, f.z, n.x, n.y, n.z);
-        self.sync_model();
         self.start = None;
         self.provisional = None;
         Ok(())
     }
 
-    /// After the grasp, the reference (`docs/model.md` §11): the flange pose at the grasp, held
-    /// in the frame of the system's centre of mass, which moves uniformly unless actuation acts
-    /// (the momentum the target brought cannot be removed by the arm): the grasp position moved
-    /// as the centre of mass moved since, at its velocity P/m, and the grasp attitude, at rest.
-    /// The Cartesian laws then damp the target's motion; the angular momentum is the AOCS's to
-    /// remove (`actuation.torque`). `data` holds the kinematics and twists of the sampled state.
-    pub(super) fn held_flange(&self, data: &crate::robot::Data) -> Motion {
-        let com = center_of_mass(data);
-        let velocity = momentum(data).fixed_rows::<3>(0) / self.plant.model.total_mass();
-        let hold = &self.state.hold;
-        Motion { position: hold.position + (com - self.state.hold_com), velocity: velocity.into_owned(), ..*hold }
-    }
-
     /// The target of a control sample at the sampled state `s`: the held grasp pose once grasped
     /// (from kinematics computed here: the Cartesian laws compute them in their context and call
-    /// [`Servicer::held_flange`] there instead), the built-in manoeuvre or the inputs before.
+    /// [`held_flange`] there instead), the built-in manoeuvre or the inputs before.
     pub(super) fn sample_target(&mut self, s: &PlantState, t: f64) -> Result<Motion> {
         if self.state.grasped {
-            self.plant.update_kinematics(s);
-            Ok(self.held_flange(&self.plant.data))
+            let total_mass = self.plant.model().total_mass();
+            let kinematics = self.plant.forward_kinematics(s);
+            let velocities = self.plant.velocities(&kinematics, &s.nu())?;
+            Ok(held_flange(&self.state, total_mass, &velocities))
         } else {
             self.target_at(t)
         }
     }
+}
+
+/// After the grasp, the reference (`docs/model.md` §11): the flange pose at the grasp, held
+/// in the frame of the system's centre of mass, which moves uniformly unless actuation acts
+/// (the momentum the target brought cannot be removed by the arm): the grasp position moved
+/// as the centre of mass moved since, at its velocity P/m, and the grasp attitude, at rest.
+/// The Cartesian laws then damp the target's motion; the angular momentum is the AOCS's to
+/// remove (`actuation.torque`). `velocities` are those of the sampled state, of the system of
+/// mass `total_mass`.
+pub(super) fn held_flange(state: &LoopState, total_mass: f64, velocities: &Velocities<'_>) -> Motion {
+    let com = velocities.center_of_mass();
+    let velocity = velocities.momentum().fixed_rows::<3>(0) / total_mass;
+    let hold = &state.hold;
+    Motion { position: hold.position + (com - state.hold_com), velocity: velocity.into_owned(), ..*hold }
 }

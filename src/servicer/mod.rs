@@ -147,7 +147,7 @@ impl Servicer {
             // docs/model.md §8: on a held base the arm starts at rest in 1 g, its springs carrying
             // its weight, K(θ₀ − q₀) = g(q₀) (the first sample redoes this for the sampled attitude).
             (BaseMode::Prescribed, true) => {
-                let load = arm_gravity_torque(&mut plant, &grid, &params.gravity);
+                let load = arm_gravity_torque(&mut plant, &grid, &params.gravity)?;
                 grid.set_theta(&(params.q0 + load.component_div(&params.elasticity.stiffness)), &VectorJ::zeros());
             }
             (BaseMode::Prescribed, false) | (BaseMode::FreeFloating, _) => {}
@@ -303,7 +303,6 @@ impl Servicer {
     /// Plant state at the current time: the grid state, or a partial integration step from it
     /// with the held torque and wrench.
     pub fn current_state(&mut self) -> Result<PlantState> {
-        self.workspace_used();
         let dt = self.state.clock.since_grid();
         let mut s = self.state.grid;
         if dt > 0.0 {
@@ -311,14 +310,6 @@ impl Servicer {
             self.plant.step(&mut s, &input, dt)?;
         }
         Ok(s)
-    }
-
-    /// Notes that the plant's workspace is about to be used for something other than the next
-    /// step: it will not hold the kinematics of the grid state.
-    fn workspace_used(&mut self) {
-        if let Some(start) = &mut self.start {
-            start.kinematics = false;
-        }
     }
 
     /// Warnings produced since the last call (e.g. the singularity warning, given once).

@@ -4,16 +4,9 @@ use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 use super::{GridStart, Servicer, TrajectoryMode, TARGET_INPUTS};
 use crate::control::{pose_error, sigma_min};
-use crate::dynamics::centroidal::momentum;
-use crate::dynamics::crba::crba;
-use crate::dynamics::impact::payload_wrench;
-use crate::dynamics::jacobian::flange_jacobian;
-use crate::dynamics::kinematics::flange_pose;
-use crate::dynamics::kinematics::last_link_acceleration;
-use crate::dynamics::reduced::reduced_dynamics;
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::plant_mount_wrench;
-use crate::plant::{BaseMode, Derivative, PlantInput, PlantState, StepStart};
+use crate::plant::{Kinematics, PlantInput, PlantState, StepStart};
 use crate::robot::{Matrix6xJ, VectorJ, VectorV, NJ};
 use crate::spatial::{spatial, SpatialInertia};
 
@@ -290,36 +283,34 @@ impl Outputs {
 
 impl Servicer {
     /// The mount wrench at the current state `s` under `input` ([`plant_mount_wrench`]), from the
-    /// plant's derivative there; `kinematics`: the workspace holds those of `s`. At a grid point
-    /// the derivative (and H factored for it) is also the first stage of the next step: it is
-    /// kept for that step ([`GridStart`]), which takes it if its input is the same.
+    /// plant's derivative there, and the forward kinematics of `s` it leaves in the workspace
+    /// (`kinematics`, if still valid, or computed). At a grid point the derivative (and H
+    /// factored for it) is also the first stage of the next step: it is kept for that step
+    /// ([`GridStart`]), which takes it if its input is the same.
     fn mount_wrench(
         &mut self,
         s: &PlantState,
         input: &PlantInput,
-        kinematics: bool,
-    ) -> Result<(Vector6<f64>, VectorV)> {
-        let derivative = if self.state.clock.since_grid() == 0.0 {
+        kinematics: Option<Kinematics>,
+    ) -> Result<(Vector6<f64>, VectorV, Kinematics)> {
+        let (derivative, kinematics) = if self.state.clock.since_grid() == 0.0 {
             let index = self.state.clock.grid_index();
             let plant = &mut self.plant;
             let start = GridStart::at(&mut self.start, index);
-            let mut kinematics = kinematics;
-            if plant.starts_from_factor() && start.factored.is_none() {
-                start.factored = Some(plant.factor_inertia(s, kinematics)?);
-                kinematics = true;
+            let kinematics = plant.kinematics_of(s, kinematics.as_ref());
+            if plant.starts_from_factor() && plant.factor_for(s, start.factored.as_ref()).is_none() {
+                start.factored = Some(plant.factor_inertia(&kinematics)?);
             }
-            let value = plant.derivative_from(
-                s,
-                input,
-                &StepStart { kinematics, factored: start.factored.as_ref(), derivative: None },
-            )?;
-            start.derivative = Some(Derivative { input: *input, value });
-            value
+            let given = StepStart { kinematics: Some(kinematics), factored: start.factored.as_ref(), derivative: None };
+            let (derivative, kinematics) = plant.derivative_and_kinematics(s, input, &given)?;
+            start.derivative = Some(derivative);
+            (derivative, kinematics)
         } else {
-            self.plant.derivative_from(s, input, &StepStart { kinematics, ..StepStart::default() })?
+            self.plant.derivative_and_kinematics(s, input, &StepStart { kinematics, ..StepStart::default() })?
         };
-        let nu_dot = PlantState(derivative).nu();
-        Ok((plant_mount_wrench(&mut self.plant, s, input, &derivative), nu_dot))
+        let nu_dot = PlantState(*derivative.value()).nu();
+        let wrench = plant_mount_wrench(&mut self.plant, &kinematics, s, input, derivative.value())?;
+        Ok((wrench, nu_dot, kinematics))
     }
 
     /// The target's momentum [P; L about the origin] before the grasp, when the `target.*`
@@ -344,31 +335,22 @@ impl Servicer {
     /// the torque that will be applied from now on.
     pub fn outputs(&mut self) -> Result<Outputs> {
         let t = self.time();
-        self.workspace_used();
-        // Whether a control sample computed here leaves the kinematics of the grid state (where
-        // a pending sample is) in the plant's workspace.
-        let fresh = !matches!(self.provisional, Some(p) if p.index == self.state.clock.grid_index());
-        let (held, j_star) = if self.sample_pending() && self.is_control_instant() {
-            self.provisional_sample()?
+        let (held, j_star, kinematics) = if self.sample_pending() && self.is_control_instant() {
+            let p = self.provisional_sample()?;
+            (p.sample, p.j_star, p.kinematics)
         } else {
-            (self.state.held, None)
+            (self.state.held, None, None)
         };
-        // (Free floating: on a prescribed base the sample sees the base of the inputs.)
-        let kinematics = fresh
-            && j_star.is_some()
-            && self.state.clock.since_grid() == 0.0
-            && match self.params.base {
-                BaseMode::FreeFloating => true,
-                BaseMode::Prescribed => false,
-            };
         // The plant state at t (with a prescribed base, the base as integrated with the held
         // acceleration: the sample at a pending control instant sets it to the inputs only when
         // it is taken, docs/model.md §8; the outputs depend on the state, not on those inputs).
-        // σ_min(J*) does not depend on the base pose, so the pending sample's J* serves.
+        // σ_min(J*) does not depend on the base pose, so the pending sample's J* serves. The
+        // sample's kinematics serve where they are of this state (free floating, at the grid
+        // point): the plant checks.
         let s = self.current_state()?;
         let input =
             PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
-        let (base_wrench, nu_dot) = self.mount_wrench(&s, &input, kinematics)?;
+        let (base_wrench, nu_dot, kinematics) = self.mount_wrench(&s, &input, kinematics)?;
         let target_momentum = self.target_momentum()?;
         // After the grasp (or at the pending sample of one) the flange is held where it was.
         let pending_grasp = self.grasp_pending() && self.sample_pending() && self.is_control_instant();
@@ -377,31 +359,22 @@ impl Servicer {
             TrajectoryMode::BuiltIn => self.trajectory.sample(t)?,
             TrajectoryMode::Inputs => held.target,
         };
-        let plant = &mut self.plant;
-        // The mount wrench's derivative left the kinematics of `s` in the workspace.
-        plant.update_velocities(&s);
-        let h = momentum(&plant.data);
-        let pose = flange_pose(&plant.data);
-        let (p, r) = (pose.translation.vector, pose.rotation);
         let nu = s.nu();
+        let h = self.plant.velocities(&kinematics, &nu)?.momentum();
+        let pose = self.plant.flange_pose(&kinematics)?;
+        let (p, r) = (pose.translation.vector, pose.rotation);
         let j_star = match j_star {
             // The pending sample's controller computed J* of this very (grid) state.
             Some(j) => j,
-            None => {
-                let mass = crba(&mut plant.data);
-                let jac = flange_jacobian(&plant.data);
-                reduced_dynamics(&mass, &jac)?.j_star
-            }
+            None => self.plant.reduced_dynamics(&kinematics)?.dynamics.j_star,
         };
         let tau = held.torque;
         let tau_joint = match self.params.flexible_joints {
             true => self.params.elasticity.spring_torque(&s.theta(), &s.q()),
-            false => tau - plant.friction_torque(&s),
+            false => tau - self.plant.friction_torque(&s),
         };
         let grasp_wrench = if self.state.grasped {
-            let a = last_link_acceleration(&mut plant.data, &nu, &nu_dot);
-            let twist = plant.data.velocity[NJ];
-            payload_wrench(&plant.data, &self.params.payload, &twist, &a, &self.params.gravity)
+            self.plant.payload_wrench(&kinematics, &nu, &nu_dot, &self.params.payload, &self.params.gravity)?
         } else {
             Vector6::zeros()
         };

@@ -1,19 +1,18 @@
 //! What the step from a grid point can take over from the samples and outputs computed there.
 
-use crate::plant::{Derivative, FactoredInertia, StepStart};
+use crate::plant::{Derivative, FactoredInertia, Kinematics, StepStart};
 
 /// What was computed at grid point `index` for the plant step that starts there, handed to the
 /// plant as a [`StepStart`] (derived data: never saved, dropped when the loop state is rolled
-/// back or loaded). The control sample's H* factor, and the derivative that the outputs
-/// computed there (the mount wrench), would otherwise be computed again by the step
-/// (`docs/model.md` §3, *The first stage*).
+/// back or loaded). The control sample's forward kinematics and H* factor, and the derivative
+/// that the outputs computed there (the mount wrench), would otherwise be computed again by the
+/// step (`docs/model.md` §3, *The first stage*). Each is a value the plant made and checks: one
+/// that does not hold any more (the workspace filled since, the base set to the inputs, the
+/// grasp) is computed again, never used.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct GridStart {
     pub(super) index: u64,
-    /// The plant's workspace holds the forward kinematics of the grid state: a control sample
-    /// ran them at this grid point and nothing has used the workspace since (the outputs and
-    /// [`Servicer::current_state`] clear it).
-    pub(super) kinematics: bool,
+    pub(super) kinematics: Option<Kinematics>,
     pub(super) factored: Option<FactoredInertia>,
     pub(super) derivative: Option<Derivative>,
 }
@@ -28,7 +27,7 @@ impl GridStart {
     }
 
     pub(super) fn new(index: u64) -> Self {
-        GridStart { index, kinematics: false, factored: None, derivative: None }
+        GridStart { index, kinematics: None, factored: None, derivative: None }
     }
 
     pub(super) fn step_start(&self) -> StepStart<'_> {

@@ -6,10 +6,9 @@ use nalgebra::{Vector3, Vector6};
 use super::*;
 use crate::control::{inverse_dynamics_torque, jacobian_transpose_torque, ControlLaw};
 use crate::dynamics::motion::Motion;
-use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
-use crate::plant::{BaseMode, Plant, PlantInput, PlantState};
-use crate::robot::{Matrix6xJ, VectorJ, VectorV, NJ};
+use crate::plant::{BaseMode, Kinematics, Plant, PlantInput, PlantState};
+use crate::robot::{Matrix6xJ, VectorJ, NJ};
 
 /// What the controller computed at one control instant, held until the next.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,27 +25,33 @@ pub(super) struct ControlSample {
     pub(super) base_acceleration: Vector6<f64>,
 }
 
-/// The sample pending at grid point `index` with the current inputs, and the generalized
-/// Jacobian of that state when the law computed it (the outputs reuse it for σ_min).
+/// A control sample with what computing it left: the generalized Jacobian of the state when the
+/// law computed it (the outputs reuse it for σ_min), and the forward kinematics of the sampled
+/// state when a Cartesian law ran them (the plant step may start from them).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Sampled {
+    pub(super) sample: ControlSample,
+    pub(super) j_star: Option<Matrix6xJ>,
+    pub(super) kinematics: Option<Kinematics>,
+}
+
+/// The sample pending at grid point `index` with the current inputs.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Provisional {
     pub(super) index: u64,
-    pub(super) sample: ControlSample,
-    pub(super) j_star: Option<Matrix6xJ>,
+    pub(super) sampled: Sampled,
 }
 
 /// g(q): the joint torques that hold the arm still against `gravity` with its base held, at the
 /// base attitude of `s` (joint rows of RNEA at zero velocity and acceleration, `docs/model.md` §8).
-pub(super) fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> VectorJ {
-    plant.forward_kinematics(s);
-    arm_gravity_at_kinematics(plant, gravity)
+pub(super) fn arm_gravity_torque(plant: &mut Plant, s: &PlantState, gravity: &Vector3<f64>) -> Result<VectorJ> {
+    let kinematics = plant.forward_kinematics(s);
+    arm_gravity_at(plant, &kinematics, gravity)
 }
 
-/// [`arm_gravity_torque`] at the configuration whose forward kinematics the plant's workspace
-/// holds (the RNEA sets its own, zero, velocities).
-pub(super) fn arm_gravity_at_kinematics(plant: &mut Plant, gravity: &Vector3<f64>) -> VectorJ {
-    let g = rnea(&mut plant.data, &VectorV::zeros(), &VectorV::zeros(), gravity, &Vector6::zeros());
-    g.fixed_rows::<NJ>(6).into_owned()
+/// [`arm_gravity_torque`] at the configuration of `kinematics`.
+pub(super) fn arm_gravity_at(plant: &mut Plant, kinematics: &Kinematics, gravity: &Vector3<f64>) -> Result<VectorJ> {
+    Ok(plant.gravity_force(kinematics, gravity)?.fixed_rows::<NJ>(6).into_owned())
 }
 
 impl Servicer {
@@ -72,29 +77,22 @@ impl Servicer {
             // The provisional sample is looked at before it is taken: taking moves the whole
             // option, present or not.
             let provisional = if self.provisional.is_some() { self.provisional.take() } else { None };
-            let (sample, fresh) = match provisional {
-                Some(p) if p.index == j => (p.sample, false),
-                _ => (self.control_sample()?.0, true),
+            let sampled = match provisional {
+                Some(p) if p.index == j => p.sampled,
+                _ => self.control_sample()?,
             };
-            // A Cartesian law sampled just now ran the forward kinematics of the sampled state,
-            // which the step starts from.
-            let kinematics = fresh
-                && match self.params.control_law() {
-                    ControlLaw::External => false,
-                    ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_) => true,
-                };
             match self.params.base {
                 // The sampled state is the grid state (no copy of it).
-                BaseMode::FreeFloating => GridStart::at(&mut self.start, j).kinematics = kinematics,
+                BaseMode::FreeFloating => GridStart::at(&mut self.start, j).kinematics = sampled.kinematics,
                 BaseMode::Prescribed => {
                     let grid = self.state.grid;
                     self.state.grid = self.sampled_state(&grid)?;
                     // The base was set to the inputs: what was computed at the grid state before
                     // does not hold.
-                    self.start = Some(GridStart { kinematics, ..GridStart::new(j) });
+                    self.start = Some(GridStart { kinematics: sampled.kinematics, ..GridStart::new(j) });
                 }
             }
-            self.state.held = sample;
+            self.state.held = sampled.sample;
         }
         self.state.held_fe = self.inputs.fe;
         self.state.held_actuation = self.inertial_actuation();
@@ -118,23 +116,24 @@ impl Servicer {
     /// The sample pending at the current grid point with the current inputs, computed once and
     /// kept until the inputs or gains change (used by the outputs), with J* of the state if the
     /// law computed it.
-    pub(super) fn provisional_sample(&mut self) -> Result<(ControlSample, Option<Matrix6xJ>)> {
+    pub(super) fn provisional_sample(&mut self) -> Result<Sampled> {
         let index = self.state.clock.grid_index();
         match self.provisional {
-            Some(p) if p.index == index => Ok((p.sample, p.j_star)),
+            Some(p) if p.index == index => Ok(p.sampled),
             // The sample comes after the grasp these inputs ask for: taken on a copy (an
-            // allocation, once, outside the step loop), its J* not that of the current state.
+            // allocation, once, outside the step loop), its J* and kinematics not those of the
+            // current state.
             _ if self.grasp_pending() => {
                 let mut probe = self.clone();
                 probe.take_grasp()?;
-                let (sample, _) = probe.control_sample()?;
-                self.provisional = Some(Provisional { index, sample, j_star: None });
-                Ok((sample, None))
+                let sampled = Sampled { j_star: None, kinematics: None, ..probe.control_sample()? };
+                self.provisional = Some(Provisional { index, sampled });
+                Ok(sampled)
             }
             _ => {
-                let (sample, j_star) = self.control_sample()?;
-                self.provisional = Some(Provisional { index, sample, j_star });
-                Ok((sample, j_star))
+                let sampled = self.control_sample()?;
+                self.provisional = Some(Provisional { index, sampled });
+                Ok(sampled)
             }
         }
     }
@@ -151,7 +150,7 @@ impl Servicer {
                 let mut out = *s;
                 out.set_base(&m.position, &m.orientation, &m.twist());
                 if self.state.clock.grid_index() == 0 && self.params.flexible_joints {
-                    let load = self.arm_gravity(&out);
+                    let load = self.arm_gravity(&out)?;
                     let theta = out.q() + load.component_div(&self.params.elasticity.stiffness);
                     out.set_theta(&theta, &out.q_dot());
                 }
@@ -161,7 +160,7 @@ impl Servicer {
     }
 
     /// g(q) at the base attitude of `s` (see [`arm_gravity_torque`]).
-    pub(super) fn arm_gravity(&mut self, s: &PlantState) -> VectorJ {
+    pub(super) fn arm_gravity(&mut self, s: &PlantState) -> Result<VectorJ> {
         arm_gravity_torque(&mut self.plant, s, &self.params.gravity)
     }
 
@@ -174,8 +173,8 @@ impl Servicer {
     }
 
     /// The controller at the current grid point (a control instant) with the current inputs, and
-    /// J* of the state when the law needed it.
-    pub(super) fn control_sample(&mut self) -> Result<(ControlSample, Option<Matrix6xJ>)> {
+    /// J* and the kinematics of the state when the law computed them.
+    pub(super) fn control_sample(&mut self) -> Result<Sampled> {
         let t_k = self.grid_time();
         let grid = self.state.grid;
         let s = self.sampled_state(&grid)?;
@@ -185,17 +184,17 @@ impl Servicer {
         };
         // Once grasped the Cartesian laws take the held pose from their own kinematics of `s`.
         let given = if self.state.grasped { None } else { Some(self.target_at(t_k)?) };
-        let (torque, j_star, target) = match self.params.control_law() {
-            ControlLaw::External => (self.inputs.tau_command, None, self.sample_target(&s, t_k)?),
+        let (torque, j_star, target, kinematics) = match self.params.control_law() {
+            ControlLaw::External => (self.inputs.tau_command, None, self.sample_target(&s, t_k)?, None),
             ControlLaw::JacobianTranspose(gains) => {
-                let (tau, j, target) =
+                let (tau, j, target, kinematics) =
                     self.with_control_context(&s, given, false, |k| jacobian_transpose_torque(&gains, k))?;
-                (self.with_gravity_compensation(tau), Some(j), target)
+                (self.with_gravity_compensation(tau, &kinematics)?, Some(j), target, Some(kinematics))
             }
             ControlLaw::InverseDynamics(gains) => {
-                let (tau, j, target) =
+                let (tau, j, target, kinematics) =
                     self.with_control_context(&s, given, true, |k| inverse_dynamics_torque(&gains, k))?;
-                (self.with_gravity_compensation(tau), Some(j), target)
+                (self.with_gravity_compensation(tau, &kinematics)?, Some(j), target, Some(kinematics))
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -205,7 +204,8 @@ impl Servicer {
             });
         }
         let applied = self.saturated(&torque);
-        Ok((ControlSample { torque: applied, commanded: torque, target, base_acceleration }, j_star))
+        let sample = ControlSample { torque: applied, commanded: torque, target, base_acceleration };
+        Ok(Sampled { sample, j_star, kinematics })
     }
 
     /// `torque` clipped to ±`<limit effort>` of the joints that give one, with
@@ -214,7 +214,7 @@ impl Servicer {
         if !self.params.torque_saturation {
             return *torque;
         }
-        let joints = &self.plant.model.joints;
+        let joints = &self.plant.model().joints;
         VectorJ::from_fn(|i, _| {
             let limit = joints[i].effort;
             if limit > 0.0 {
@@ -226,15 +226,14 @@ impl Servicer {
     }
 
     /// A Cartesian law's torque `tau` with, on a prescribed base, g(q) for the arm on the current
-    /// base attitude (RNEA) scaled by gravityCompensation (`docs/model.md` §8). Called right after
-    /// [`Servicer::with_control_context`], whose forward kinematics of the sampled state it uses.
-    pub(super) fn with_gravity_compensation(&mut self, tau: VectorJ) -> VectorJ {
+    /// base attitude (RNEA) scaled by gravityCompensation (`docs/model.md` §8), on the forward
+    /// kinematics of the sampled state that [`Servicer::with_control_context`] computed.
+    pub(super) fn with_gravity_compensation(&mut self, tau: VectorJ, kinematics: &Kinematics) -> Result<VectorJ> {
         match self.params.base {
-            BaseMode::FreeFloating => tau,
-            BaseMode::Prescribed => {
-                tau + arm_gravity_at_kinematics(&mut self.plant, &self.params.gravity)
-                    * self.params.gravity_compensation
-            }
+            BaseMode::FreeFloating => Ok(tau),
+            BaseMode::Prescribed => Ok(tau
+                + arm_gravity_at(&mut self.plant, kinematics, &self.params.gravity)?
+                    * self.params.gravity_compensation),
         }
     }
 }

@@ -46,7 +46,7 @@ pub(super) fn construction_warnings(plant: &Plant, params: &ServicerParameters) 
     }
     if params.torque_saturation {
         let unlimited: Vec<String> = plant
-            .model
+            .model()
             .joints
             .iter()
             .enumerate()
