@@ -35,6 +35,21 @@ pub struct PlantConfig {
     pub gravity: Vector3<f64>,
 }
 
+/// Everything a plant is built from ([`Plant::with_settings`]): what a loop derives from its
+/// parameters once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantSettings {
+    pub config: PlantConfig,
+    /// The method of [`Plant::step`].
+    pub integrator: Integrator,
+    /// How the first stage gets ν̇.
+    pub first_stage: FirstStage,
+    /// Joint friction (`docs/model.md` §7).
+    pub friction: JointFriction,
+    /// Free-floating or prescribed base (`docs/model.md` §8).
+    pub base: BaseMode,
+}
+
 /// Inputs held constant over an integration step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlantInput {
@@ -102,6 +117,15 @@ impl Plant {
             integrator: Integrator::Rk4,
             first_stage: FirstStage::Aba,
         })
+    }
+
+    /// The plant of `model` with `settings`, validated, in one call.
+    pub fn with_settings(model: Model, settings: PlantSettings) -> Result<Self> {
+        Ok(Plant::new(model, settings.config)?
+            .with_integrator(settings.integrator)
+            .with_first_stage(settings.first_stage)
+            .with_friction(settings.friction)?
+            .with_base(settings.base))
     }
 
     /// The same plant integrated by `integrator` in [`Plant::step`].

@@ -30,6 +30,7 @@ mod grasp;
 mod inputs;
 mod outputs;
 mod parameters;
+mod plan;
 mod reuse;
 mod sample;
 mod snapshot;
@@ -47,13 +48,13 @@ pub use parameters::{
 };
 
 use crate::control::trajectory::ReferenceTrajectory;
-use crate::control::ControlLaw;
 use crate::dynamics::motion::Motion;
 use crate::error::{Error, Result};
 use crate::plant::{BaseMode, FirstStage, Plant, PlantState, StepStart};
 use crate::robot::{Model, VectorJ, VectorV, NJ};
 pub use crate::sampling::MAX_STEPS_PER_CALL;
 use crate::sampling::{self, Clock, SampledSystem};
+use plan::LoopPlan;
 use reuse::GridStart;
 use sample::{arm_gravity_torque, ControlSample, Provisional};
 
@@ -112,49 +113,32 @@ impl Servicer {
     /// start values (target = initial flange pose, zero twist, torque and wrench). The first
     /// sample is taken with the inputs of the first step.
     pub fn new(model: Model, params: ServicerParameters) -> Result<Self> {
+        // The parameters go down once: everything is derived from them first, the plant is built
+        // from that in one call, and nothing after it reads them (docs/model.md §3).
         params.validate()?;
+        let plan = LoopPlan::of(&params)?;
+        let messages = warnings::construction_warnings(&model, &params, plan.step);
         let other_model = model.with_payload(&params.payload);
-        let initial = params.initial;
-        let base_orientation = crate::control::unit_quaternion_from_wxyz(initial.base_orientation)?;
-        let (p0, r0) = initial_flange_pose_at(&model, &initial.base_position, &base_orientation, &params.q0);
+        let (p0, r0) =
+            initial_flange_pose_at(&model, &plan.initial.base_position(), &plan.base_orientation, &plan.initial.q());
         let trajectory = ReferenceTrajectory::new(params.maneuver, p0, r0)?;
-        // The Cartesian laws factor H* at every control instant, free floating the plant's own
-        // (docs/model.md §3, *The first stage*): the first stage then starts from it. External
-        // torques factor nothing, and on a prescribed base the plant's H_m is not the
-        // controller's H*, so there the ABA is cheaper (flexible joints with the joint-mode term
-        // start from the factor anyway).
-        let first_stage = match (params.base, params.control_law()) {
-            (BaseMode::FreeFloating, ControlLaw::JacobianTranspose(_) | ControlLaw::InverseDynamics(_)) => {
-                FirstStage::FromFactor
-            }
-            (BaseMode::FreeFloating, ControlLaw::External) | (BaseMode::Prescribed, _) => FirstStage::Aba,
-        };
-        let mut plant = Plant::new(model, params.plant_config())?
-            .with_integrator(params.effective_integrator())
-            .with_first_stage(first_stage)
-            .with_friction(params.friction)?
-            .with_base(params.base);
-        let target = Motion::at_rest(p0, r0);
-        let mut grid = PlantState::at_rest(initial.base_position, base_orientation, params.q0);
-        // docs/model.md §11: the base's twist and the joint rates; the motors move with the links.
-        let mut nu = VectorV::zeros();
-        nu.fixed_rows_mut::<3>(0).copy_from(&initial.base_velocity);
-        nu.fixed_rows_mut::<3>(3).copy_from(&initial.base_angular_velocity);
-        nu.fixed_rows_mut::<NJ>(6).copy_from(&initial.qd0);
-        grid.set_nu(&nu);
-        grid.set_theta(&params.q0, &initial.qd0);
-        match (params.base, params.flexible_joints) {
+        let clock = Clock::new(plan.step, plan.substeps, "integration step");
+        let mut plant = Plant::with_settings(model, plan.plant)?;
+        let mut grid = plan.initial;
+        let config = plant.config;
+        match (plant.base_mode(), config.flexible) {
             // docs/model.md §8: on a held base the arm starts at rest in 1 g, its springs carrying
             // its weight, K(θ₀ − q₀) = g(q₀) (the first sample redoes this for the sampled attitude).
             (BaseMode::Prescribed, true) => {
-                let load = arm_gravity_torque(&mut plant, &grid, &params.gravity)?;
-                grid.set_theta(&(params.q0 + load.component_div(&params.elasticity.stiffness)), &VectorJ::zeros());
+                let load = arm_gravity_torque(&mut plant, &grid, &config.gravity)?;
+                grid.set_theta(&(grid.q() + load.component_div(&config.elasticity.stiffness)), &VectorJ::zeros());
             }
             (BaseMode::Prescribed, false) | (BaseMode::FreeFloating, _) => {}
         }
+        let target = Motion::at_rest(p0, r0);
         let state = LoopState {
             grid,
-            clock: Clock::new(params.effective_integration_step(), params.substeps()?, "integration step"),
+            clock,
             held: ControlSample {
                 torque: VectorJ::zeros(),
                 commanded: VectorJ::zeros(),
@@ -169,7 +153,6 @@ impl Servicer {
             hold_com: Vector3::zeros(),
             impulse: Vector6::zeros(),
         };
-        let messages = warnings::construction_warnings(&plant, &params);
         Ok(Self {
             params,
             plant,

@@ -6,14 +6,13 @@ use super::*;
 use crate::dynamics::crba::crba;
 use crate::dynamics::jacobian::flange_jacobian;
 use crate::dynamics::reduced::reduced_dynamics;
-use crate::plant::Plant;
 
 /// The step that resolves friction on rigid joints: [`parameters::FRICTION_STEP_FRACTION`] of
 /// m / (F_c/v_s + F_v)_max with m the smallest eigenvalue of H* at q0 (`docs/model.md` §7).
-fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
+fn rigid_friction_step(model: &Model, params: &ServicerParameters) -> f64 {
     let mut data: crate::robot::Data = crate::robot::Data::default();
     crate::dynamics::kinematics::forward_kinematics(
-        plant.model(),
+        model,
         &mut data,
         &Vector3::zeros(),
         &UnitQuaternion::identity(),
@@ -30,9 +29,10 @@ fn rigid_friction_step(plant: &Plant, params: &ServicerParameters) -> f64 {
     }
 }
 
-/// The warnings that `params` call for on `plant`: the automatic step that does not resolve
-/// friction on rigid joints (`docs/model.md` §7), effort limits that the URDF does not give.
-pub(super) fn construction_warnings(plant: &Plant, params: &ServicerParameters) -> Vec<String> {
+/// The warnings that `params` call for on the arm `model` integrated at `step`: the automatic
+/// step that does not resolve friction on rigid joints (`docs/model.md` §7), effort limits that
+/// the URDF does not give.
+pub(super) fn construction_warnings(model: &Model, params: &ServicerParameters, step: f64) -> Vec<String> {
     let mut messages = Vec::new();
     // docs/model.md §7: with rigid joints the automatic step does not resolve friction.
     if !params.flexible_joints && params.friction.is_active() && params.integration_step == 0.0 {
@@ -40,13 +40,12 @@ pub(super) fn construction_warnings(plant: &Plant, params: &ServicerParameters) 
             "friction on rigid joints: the automatic integration step ({} s) does not resolve it; set integrationStep \
              <= {:.2e} s (0.25 x the smallest joint-space inertia at q0 x friction.smoothingVelocity / the largest \
              friction slope, docs/model.md section 7)",
-            params.effective_integration_step(),
-            rigid_friction_step(plant, params)
+            step,
+            rigid_friction_step(model, params)
         ));
     }
     if params.torque_saturation {
-        let unlimited: Vec<String> = plant
-            .model()
+        let unlimited: Vec<String> = model
             .joints
             .iter()
             .enumerate()
