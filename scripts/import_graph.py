@@ -7,13 +7,17 @@ A layer is a top-level module of src/ (a folder or a single file). Every `crate:
 layer's files (in `use` items, paths and doc links alike) is an edge to layer X. The rules:
   1. the physics never names the FMI layer: outside `fmu`, `fmi2` and `models`, no file names
      `crate::fmu`, `crate::fmi2` or `crate::models`;
-  2. the layer graph has no cycle;
-  3. no two modules (files) name each other.
-Prints the edges and exits 1 with the broken rule when one is broken. Comments are ignored.
+  2. the layer graph has no cycle, of any length;
+  3. the module (file) graph has no cycle, of any length: no two modules name each other, nor
+     three or more in a ring.
+Prints the edges and exits 1 with the broken rule when one is broken, naming for rules 2 and 3 a
+shortest cycle of each strongly connected group (and the group's members when it has more).
+Comments are ignored.
 """
 import pathlib
 import re
 import sys
+from collections import deque
 
 SRC = pathlib.Path(__file__).resolve().parent.parent / "src"
 if "--src" in sys.argv:
@@ -35,6 +39,85 @@ def code_lines(text: str):
         if stripped.startswith("//"):
             continue
         yield line.split("//", 1)[0] if "\"" not in line else line
+
+
+def strongly_connected(edges: dict) -> list[list]:
+    """The strongly connected components of more than one node of the graph `edges` (node ->
+    set of nodes), each sorted, in sorted order (Tarjan's algorithm, iterative)."""
+    nodes = sorted(set(edges) | {m for ts in edges.values() for m in ts})
+    index: dict = {}
+    low: dict = {}
+    on_stack: set = set()
+    stack: list = []
+    groups: list[list] = []
+    for root in nodes:
+        if root in index:
+            continue
+        work = [(root, iter(sorted(edges.get(root, ()))))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            n, it = work[-1]
+            m = next(it, None)
+            if m is not None:
+                if m not in index:
+                    index[m] = low[m] = len(index)
+                    stack.append(m)
+                    on_stack.add(m)
+                    work.append((m, iter(sorted(edges.get(m, ())))))
+                elif m in on_stack:
+                    low[n] = min(low[n], index[m])
+                continue
+            work.pop()
+            if work:
+                low[work[-1][0]] = min(low[work[-1][0]], low[n])
+            if low[n] == index[n]:
+                group = []
+                while True:
+                    x = stack.pop()
+                    on_stack.discard(x)
+                    group.append(x)
+                    if x == n:
+                        break
+                if len(group) > 1:
+                    groups.append(sorted(group))
+    return sorted(groups)
+
+
+def shortest_cycle(edges: dict, group: list) -> list:
+    """A shortest cycle inside the strongly connected `group`, as the path [a, ..., a] (a
+    breadth-first search from each member; of equally short ones, the one from the first)."""
+    members, best = set(group), None
+    for start in group:
+        parent = {start: None}
+        queue = deque([start])
+        while queue:
+            n = queue.popleft()
+            if start in edges.get(n, ()):  # n closes the cycle: the first such n is the nearest
+                path = [n]
+                while parent[path[-1]] is not None:
+                    path.append(parent[path[-1]])
+                cycle = path[::-1] + [start]
+                if best is None or len(cycle) < len(best):
+                    best = cycle
+                break
+            for m in sorted(edges.get(n, ())):
+                if m in members and m not in parent:
+                    parent[m] = n
+                    queue.append(m)
+    assert best is not None, "a strongly connected group has a cycle"
+    return best
+
+
+def cycles(rule: str, kind: str, edges: dict, name=str) -> list[str]:
+    """One line per strongly connected group of `edges`: a shortest cycle, and the members."""
+    out = []
+    for group in strongly_connected(edges):
+        cycle = " -> ".join(name(n) for n in shortest_cycle(edges, group))
+        more = f" (strongly connected: {', '.join(name(n) for n in group)})" if len(group) > 2 else ""
+        out.append(f"{rule}: {kind} cycle {cycle}{more}")
+    return out
 
 
 def main() -> int:
@@ -63,26 +146,9 @@ def main() -> int:
                     module_edges.setdefault(me, set()).add(target)
     for a in sorted(layer_edges):
         print(f"{a} -> {', '.join(sorted(layer_edges[a]))}")
-    # Rule 2: a cycle among layers (depth-first search).
-    state: dict[str, int] = {}
-
-    def visit(n: str, stack: list[str]) -> None:
-        state[n] = 1
-        for m in sorted(layer_edges.get(n, ())):
-            if state.get(m) == 1:
-                broken.append("rule 2: layer cycle " + " -> ".join(stack[stack.index(m):] + [m]))
-            elif m not in state:
-                visit(m, stack + [m])
-        state[n] = 2
-
-    for n in sorted(layer_edges):
-        if n not in state:
-            visit(n, [n])
-    # Rule 3: two modules that name each other.
-    for a, targets in module_edges.items():
-        for b in targets:
-            if a < b and a in module_edges.get(b, set()):
-                broken.append(f"rule 3: {'::'.join(a)} and {'::'.join(b)} name each other")
+    # Rule 2: a cycle among layers, rule 3: among modules (files), of any length.
+    broken += cycles("rule 2", "layer", layer_edges)
+    broken += cycles("rule 3", "module", module_edges, name="::".join)
     if "--dot" in sys.argv:
         print("digraph layers {")
         for a in sorted(layer_edges):
