@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
-# Every output bit of the three FMUs, after every step, against those of a git revision
+# Every output bit of the four FMUs, after every step, against those of a git revision
 # (docs/bit_identity.md):
 #
-#     bash scripts/bit_identity.sh [REV] [--diffs N] [--only SCENARIO ...] [--list]
+#     bash scripts/bit_identity.sh [REV] [--diffs N] [--only SCENARIO ...] [--list] [--strict] [--common]
 #
 # REV defaults to bec9f80 (the tree before the restructuring). Builds REV's FMUs in a git
 # worktree kept at target/bit-identity-src (checked out to REV on every run) with its own target
 # directory target/bit-identity-base, both reused so that a second run only rebuilds what
 # changed; builds this tree's FMUs (`cargo run --release -p fmu-build`, uncommitted changes
-# included); then runs scripts/bit_identity.py on the two sets. Exits non-zero on any
-# difference. The remaining arguments go to bit_identity.py.
+# included); then runs scripts/bit_identity/ (the Python package: scenarios, runner, compare)
+# on the two sets. Exits non-zero on any difference. The remaining arguments go to it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rev=bec9f80
@@ -17,7 +17,7 @@ if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then rev=$1; shift; fi
 sha=$(git rev-parse --verify --quiet "$rev^{commit}") || { echo "bit_identity: unknown revision $rev" >&2; exit 2; }
 
 if ! .venv/bin/python -c 'import fmpy, numpy' 2>/dev/null; then bash scripts/setup.sh; fi
-if [ "${1:-}" = --list ]; then exec .venv/bin/python scripts/bit_identity.py . . --list; fi
+if [ "${1:-}" = --list ]; then exec .venv/bin/python scripts/bit_identity . . --list; fi
 
 repo=$(pwd -P)
 src=$repo/target/bit-identity-src
@@ -55,7 +55,7 @@ echo "bit_identity: building this tree ($(git log -1 --format=%h)$(git diff --qu
 cargo run -q --release -p fmu-build
 t2=$(now)
 rc=0
-.venv/bin/python scripts/bit_identity.py "$base_target/fmu" "$cur_target/fmu" "$@" || rc=$?
+.venv/bin/python scripts/bit_identity "$base_target/fmu" "$cur_target/fmu" "$@" || rc=$?
 t3=$(now)
 awk -v a="$t0" -v b="$t1" -v c="$t2" -v d="$t3" -v r="$rev" 'BEGIN {
   printf "timings: base build (%s) %.1f s, current build %.1f s, scenarios %.1f s\n", r, b - a, c - b, d - c }'

@@ -1,4 +1,4 @@
-"""Every output bit of the three FMUs against a git revision (scripts/bit_identity.sh,
+"""Every output bit of the four FMUs against a git revision (scripts/bit_identity.sh,
 docs/bit_identity.md). The revision's build takes minutes, so this runs only on request:
 
     FFS_BIT_IDENTITY=1 bash scripts/test.sh            # against bec9f80
@@ -16,7 +16,7 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 
 @pytest.mark.skipif(os.environ.get("FFS_BIT_IDENTITY") != "1",
                     reason="set FFS_BIT_IDENTITY=1 to build the reference revision (minutes) and compare every "
-                           "output bit of the three FMUs with it (scripts/bit_identity.sh)")
+                           "output bit of the four FMUs with it (scripts/bit_identity.sh)")
 def test_every_output_bit_matches_the_reference_revision():
     rev = os.environ.get("FFS_BIT_IDENTITY_REV", "bec9f80")
     # --common: the capture added variables (docs/model.md section 11); the outputs both builds
@@ -28,7 +28,7 @@ def test_every_output_bit_matches_the_reference_revision():
 
 
 def test_the_comparison_sees_signed_zeros_nan_payloads_and_one_ulp():
-    """The comparison of scripts/bit_identity.py works on bit patterns (no build needed)."""
+    """The comparison of scripts/bit_identity/ works on bit patterns (no build needed)."""
     import struct
     import sys
 
