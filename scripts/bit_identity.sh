@@ -4,7 +4,8 @@
 #
 #     bash scripts/bit_identity.sh [REV] [--diffs N] [--only SCENARIO ...] [--list] [--strict] [--common]
 #
-# REV defaults to bec9f80 (the tree before the restructuring). Builds REV's FMUs in a git
+# REV defaults to 5e49c6c, against which every bit must hold (--strict; docs/bit_identity.md:
+# against bec9f80, the tree before the restructuring, pass --common). Builds REV's FMUs in a git
 # worktree kept at target/bit-identity-src (checked out to REV on every run) with its own target
 # directory target/bit-identity-base, both reused so that a second run only rebuilds what
 # changed; builds this tree's FMUs (`cargo run --release -p fmu-build`, uncommitted changes
@@ -12,7 +13,7 @@
 # on the two sets. Exits non-zero on any difference. The remaining arguments go to it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-rev=bec9f80
+rev=5e49c6c
 if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then rev=$1; shift; fi
 sha=$(git rev-parse --verify --quiet "$rev^{commit}") || { echo "bit_identity: unknown revision $rev" >&2; exit 2; }
 
