@@ -54,3 +54,37 @@ def test_the_comparison_sees_signed_zeros_nan_payloads_and_one_ulp():
     assert n == 1 and np.isnan(d)
     _, n, d = bi.compare_bits(a, bits(0.0, float("nan"), np.nextafter(1.0, 2.0), 2.5), typ)
     assert (n, d) == (1, 2.0**-52)
+
+
+def test_the_scenarios_are_well_formed():
+    """Names unique, every FMU compared, and the 2 ms prescribed-base scenario fed exactly its
+    three inputs, without jitter (no build needed)."""
+    import math
+    import sys
+
+    sys.path.insert(0, str(REPO / "scripts"))
+    import bit_identity as bi
+    from bit_identity.scenarios import Facility
+
+    names = [s.name for s in bi.SCENARIOS]
+    assert len(names) == len(set(names))
+    assert {m for s in bi.SCENARIOS for m in s.models} == set(bi.MODELS)
+    sc = next(s for s in bi.SCENARIOS if s.name == "servicer_prescribed_base_moving_friction_1g_2ms")
+    assert len(sc.steps) == 1500 and set(sc.steps) == {2e-3}
+    for k, t in ((0, 0.0), (7, 0.014), (1499, 2.998)):
+        assert sc.inputs(k, t) == {"baseMotion.position[1]": 0.01 * math.sin(2 * t),
+                                   "baseMotion.velocity[1]": 0.02 * math.cos(2 * t), "baseMotion.orientation[1]": 1.0}
+    assert Facility.links(6) == [(f"{g}[{i}]", f"{g}[{i}]") for g in ("q", "qd") for i in range(1, 7)]
+
+
+def test_the_facility_master_counts_the_servicers_joints():
+    import sys
+    from types import SimpleNamespace as V
+
+    sys.path.insert(0, str(REPO / "scripts"))
+    from bit_identity.runner import joint_count
+
+    md = V(modelVariables=[V(name=n, causality=c) for n, c in
+                           [("q0[1]", "parameter"), ("q[1]", "output"), ("q[2]", "output"), ("qd[1]", "output"),
+                            ("q[3]", "output"), ("q[10]", "output"), ("tau[1]", "output"), ("q[4]", "input")]])
+    assert joint_count(md) == 4
