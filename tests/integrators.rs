@@ -262,7 +262,10 @@ fn a_handed_over_h_star_changes_no_bit() {
         || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
     let (mut own, mut handed) = (new_plant(), new_plant());
     let kinematics = handed.forward_kinematics(&s);
-    let (_, factored) = handed.reduced_dynamics(&kinematics).unwrap().factor().unwrap();
+    let reduced = handed.reduced_dynamics(&kinematics).unwrap();
+    let mut factored = None;
+    handed.free_floating_factor(&kinematics, &reduced, reduced.h_star_factor().unwrap(), &mut factored).unwrap();
+    let factored = factored.unwrap();
     let (mut a, mut b) = (s, s);
     own.step(&mut a, &input, 1e-3).unwrap();
     let start = StepStart { kinematics: Some(kinematics), factored: Some(&factored), ..StepStart::default() };
@@ -297,7 +300,10 @@ fn reuse_of_another_state_plant_or_model_is_refused() {
     // A factor and kinematics of another configuration.
     let mut plant = new_plant();
     let kinematics = plant.forward_kinematics(&moved);
-    let (_, factored) = plant.reduced_dynamics(&kinematics).unwrap().factor().unwrap();
+    let reduced = plant.reduced_dynamics(&kinematics).unwrap();
+    let mut factored = None;
+    plant.free_floating_factor(&kinematics, &reduced, reduced.h_star_factor().unwrap(), &mut factored).unwrap();
+    let factored = factored.unwrap();
     let mut b = s;
     let start = StepStart { kinematics: Some(kinematics), factored: Some(&factored), ..StepStart::default() };
     plant.step_from(&mut b, &input, 1e-3, &start).unwrap();
@@ -317,16 +323,30 @@ fn reuse_of_another_state_plant_or_model_is_refused() {
     let current = plant.forward_kinematics(&s);
     let clone = plant.clone();
     assert!(plant.holds(&current) && !clone.holds(&current));
+    // A factor is made only of the reduced dynamics the plant computed from kinematics it holds.
+    let reduced = plant.reduced_dynamics(&current).unwrap();
+    let h_star = reduced.h_star_factor().unwrap();
+    let mut slot = None;
+    assert!(plant.free_floating_factor(&current, &reduced, h_star, &mut slot).is_ok() && slot.is_some());
+    let newer = plant.forward_kinematics(&s);
+    let mut slot = None;
+    assert!(plant.free_floating_factor(&current, &reduced, h_star, &mut slot).is_err(), "stale kinematics");
+    assert!(plant.free_floating_factor(&newer, &reduced, h_star, &mut slot).is_err(), "no reduced dynamics of these");
+    assert!(slot.is_none());
 
     // A derivative of another state, of another plant, of another model.
     let mut plant = new_plant();
-    let (derivative, _) = plant.derivative_and_kinematics(&moved, &input, &StepStart::default()).unwrap();
+    let mut derivative = None;
+    plant.derivative_into(&moved, &input, &StepStart::default(), &mut derivative).unwrap();
+    let derivative = derivative.unwrap();
     let mut b = s;
     plant
         .step_from(&mut b, &input, 1e-3, &StepStart { derivative: Some(&derivative), ..StepStart::default() })
         .unwrap();
     assert!(same_bits(&b, &reference), "a derivative of another state was used");
-    let (at_s, _) = plant.derivative_and_kinematics(&s, &input, &StepStart::default()).unwrap();
+    let mut at_s = None;
+    plant.derivative_into(&s, &input, &StepStart::default(), &mut at_s).unwrap();
+    let at_s = at_s.unwrap();
     let mut heavy =
         Model::servicer().with_payload(&Payload { mass: 30.0, ..free_floating_servicer::servicer::DEFAULT_PAYLOAD });
     let mut swapped = plant.clone();
@@ -446,7 +466,10 @@ fn the_first_stage_from_the_factor_is_the_aba() {
             if base == BaseMode::FreeFloating {
                 let mut handed = plant(Integrator::Rk4, FirstStage::FromFactor);
                 let kinematics = handed.forward_kinematics(&s);
-                let (_, factored) = handed.reduced_dynamics(&kinematics).unwrap().factor().unwrap();
+                let reduced = handed.reduced_dynamics(&kinematics).unwrap();
+    let mut factored = None;
+    handed.free_floating_factor(&kinematics, &reduced, reduced.h_star_factor().unwrap(), &mut factored).unwrap();
+    let factored = factored.unwrap();
                 let start = StepStart { factored: Some(&factored), ..StepStart::default() };
                 let c = handed.derivative_from(&s, &input, &start).unwrap();
                 assert!(b.iter().zip(c.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{case}: {:?}", b - c);

@@ -59,6 +59,7 @@ pub struct SampledRobot<'a> {
 impl<'a> ControlContext<'a> {
     /// What a law sees of `robot` tracking `target`: the pose and twist errors of eq. 5–7, the
     /// target's acceleration, and the null-space damping D_n.
+    #[inline(always)]
     pub fn new(robot: SampledRobot<'a>, target: &Motion, null_space_damping: f64) -> Self {
         let pose = &robot.flange_pose;
         ControlContext {

@@ -34,24 +34,29 @@ impl Plant {
     }
 
     /// The derivative at `state` under `input` as [`Plant::derivative_from`] computes it without
-    /// a derivative handed over, for a step from `state` to take ([`StepStart::derivative`]), and
-    /// the forward kinematics of `state` that it leaves in the workspace.
-    pub fn derivative_and_kinematics(
+    /// a derivative handed over, written into `slot` for a step from `state` to take
+    /// ([`StepStart::derivative`]); returns the forward kinematics of `state` that it leaves in
+    /// the workspace.
+    pub fn derivative_into(
         &mut self,
         state: &PlantState,
         input: &PlantInput,
         start: &StepStart,
-    ) -> Result<(Derivative, Kinematics)> {
-        let mut dx = StateVector::zeros();
+        slot: &mut Option<Derivative>,
+    ) -> Result<Kinematics> {
+        let model = self.generations.model();
+        let derivative = slot.insert(Derivative { input: *input, value: StateVector::zeros(), state: state.0, model });
         let start = StepStart { derivative: None, ..*start };
-        let kinematics = self.start_derivative_into(state, input, &start, &mut None, &mut dx)?;
-        // Without a derivative handed over the evaluation ran on the kinematics of `state`.
-        let kinematics = match kinematics {
-            Some(k) => k,
-            None => self.forward_kinematics(state),
-        };
-        let derivative = Derivative { input: *input, value: dx, state: state.0, model: self.generations.model() };
-        Ok((derivative, kinematics))
+        let kinematics = self.start_derivative_into(state, input, &start, &mut None, &mut derivative.value);
+        match kinematics {
+            // Without a derivative handed over the evaluation ran on the kinematics of `state`.
+            Ok(Some(k)) => Ok(k),
+            Ok(None) => Ok(self.forward_kinematics(state)),
+            Err(e) => {
+                *slot = None;
+                Err(e)
+            }
+        }
     }
 
     /// The derivative at a step's start written into `dx` (every row), so that the first stage

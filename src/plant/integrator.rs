@@ -151,7 +151,7 @@ impl Plant {
                 }
             }
             let xi = PlantState(xi);
-            self.forward_kinematics(&xi);
+            self.fill_kinematics(&xi);
             self.evaluate(&xi, input, &mut rest[0]).map_err(diverged)?;
             if let Some(g) = &forcing {
                 let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);

@@ -15,7 +15,7 @@ mod workspace;
 pub use integrator::Integrator;
 pub use reuse::{Derivative, FactoredInertia, FirstStage, Kinematics, StepStart};
 pub use state::{PlantState, StateVector, NX};
-pub use workspace::{Reduced, Velocities};
+pub use workspace::Velocities;
 
 use nalgebra::{Vector3, Vector6};
 

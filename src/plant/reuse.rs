@@ -9,7 +9,7 @@ use crate::dynamics::reduced::BaseElimination;
 use crate::plant::spring_modes::SpringModes;
 use crate::plant::state::Q;
 use crate::plant::{BaseMode, PlantInput, PlantState, StateVector};
-use crate::robot::{VectorJ, NJ};
+use crate::robot::NJ;
 
 /// How the derivative at a step's start (the first stage, and [`Plant::derivative`]) gets ν̇.
 /// With the joint-mode term it is always [`FirstStage::FromFactor`]: H is factored there anyway.
@@ -27,22 +27,21 @@ pub enum FirstStage {
 }
 
 /// The configuration of a state (the base position and attitude as stored, the joint angles):
-/// what the forward kinematics and H depend on. Compared bit for bit.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Configuration {
-    base: [f64; 7],
-    q: VectorJ,
-}
+/// what the forward kinematics and H depend on, as the bits of the state's first rows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Configuration([u64; Q + NJ]);
 
 impl Configuration {
+    #[inline(always)]
     pub(crate) fn of(state: &PlantState) -> Self {
-        let mut base = [0.0; 7];
-        base.copy_from_slice(&state.0.as_slice()[..7]);
-        Configuration { base, q: state.0.fixed_rows::<NJ>(Q).into_owned() }
+        let x = state.0.as_slice();
+        Configuration(core::array::from_fn(|i| x[i].to_bits()))
     }
 
+    /// Without short-circuit: one vectorized pass.
+    #[inline(always)]
     pub(crate) fn is(&self, other: &Configuration) -> bool {
-        same_bits(&self.base, &other.base) && same_bits(self.q.as_slice(), other.q.as_slice())
+        self.0.iter().zip(&other.0).fold(true, |same, (a, b)| same & (a == b))
     }
 }
 
@@ -56,6 +55,10 @@ pub(crate) struct Generations {
     pub(crate) plant: u64,
     pub(crate) workspace: u64,
     pub(crate) model: u64,
+    /// The configuration whose forward kinematics the workspace holds in this generation.
+    pub(crate) filled: Configuration,
+    /// The generation of the workspace of which the plant last computed the reduced dynamics.
+    pub(crate) reduced: u64,
 }
 
 impl Generations {
@@ -63,7 +66,7 @@ impl Generations {
     pub(crate) fn new() -> Self {
         static PLANTS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
         let plant = PLANTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        Generations { plant, workspace: 0, model: 0 }
+        Generations { plant, workspace: 0, model: 0, filled: Configuration([u64::MAX; Q + NJ]), reduced: u64::MAX }
     }
 
     /// The model's identity: this plant's, and which of its models.
@@ -88,16 +91,17 @@ pub(crate) struct ModelId {
 
 /// Proof that the plant's workspace holds the forward kinematics of one configuration of its
 /// current model: returned only by [`Plant::forward_kinematics`] (and the calls that run it),
-/// and taken by every plant function that reads poses. It is valid until the workspace is
-/// filled again; a plant function given one that is not valid any more refuses it (or, where it
-/// is a hint, as in [`StepStart::kinematics`], computes the kinematics again).
+/// and taken by every plant function that reads poses. It names the plant and the filling of its
+/// workspace; the plant records the configuration of each filling. It is valid until the
+/// workspace is filled again; a plant function given one that is not valid any more refuses it
+/// (or, where it is a hint, as in [`StepStart::kinematics`], computes the kinematics again, as it
+/// does for valid kinematics of another configuration than the state's).
 ///
 /// [`Plant::forward_kinematics`]: crate::plant::Plant::forward_kinematics
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Kinematics {
     pub(crate) plant: u64,
     pub(crate) generation: u64,
-    pub(crate) configuration: Configuration,
 }
 
 /// The two factorizations of eq. 1's H.
@@ -113,11 +117,11 @@ pub(crate) enum Factor {
 /// the link inertia M = L Lᵀ that the joint springs drive ([`SpringModes`]) and, with a
 /// free-floating base, the base's elimination. Its first stage solves eq. 1 with it
 /// (`docs/model.md` §3, *The first stage*). Made by the plant ([`Plant::factor_inertia`], or
-/// [`Reduced::factor`] of a controller's reduced dynamics) with the configuration and model it
-/// is of.
+/// [`Plant::free_floating_factor`] of the reduced dynamics a controller computed through it)
+/// with the configuration and model it is of.
 ///
 /// [`Plant::factor_inertia`]: crate::plant::Plant::factor_inertia
-/// [`Reduced::factor`]: crate::plant::Reduced::factor
+/// [`Plant::free_floating_factor`]: crate::plant::Plant::free_floating_factor
 #[derive(Clone, Copy, Debug)]
 pub struct FactoredInertia {
     pub(crate) factor: Factor,
@@ -159,9 +163,9 @@ pub struct StepStart<'a> {
     /// kinematics and CRBA): used by the first stage and the joint-mode term.
     pub factored: Option<&'a FactoredInertia>,
     /// The derivative at the state and the input it was computed for
-    /// ([`Plant::derivative_and_kinematics`]): the first stage, if it holds for the step's input.
+    /// ([`Plant::derivative_into`]): the first stage, if it holds for the step's input.
     ///
-    /// [`Plant::derivative_and_kinematics`]: crate::plant::Plant::derivative_and_kinematics
+    /// [`Plant::derivative_into`]: crate::plant::Plant::derivative_into
     pub derivative: Option<&'a Derivative>,
 }
 
@@ -181,14 +185,17 @@ impl Derivative {
     }
 
     /// Whether it was computed at `state` (bit for bit) of the model `model`.
+    #[inline(always)]
     pub(crate) fn is_at(&self, state: &PlantState, model: ModelId) -> bool {
         self.model == model && same_bits(self.state.as_slice(), state.0.as_slice())
     }
 }
 
-/// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself).
+/// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself). Without
+/// short-circuit: one vectorized pass.
+#[inline(always)]
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    a.len() == b.len() && a.iter().zip(b).fold(true, |same, (x, y)| same & (x.to_bits() == y.to_bits()))
 }
 
 pub(super) fn same_input(a: &PlantInput, b: &PlantInput) -> bool {

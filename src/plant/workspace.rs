@@ -15,52 +15,41 @@ use crate::dynamics::kinematics::{flange_pose, flange_twist, forward_kinematics,
 use crate::dynamics::reduced::{reduced_dynamics, ReducedDynamics};
 use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
-use crate::plant::reuse::{Configuration, Factor, FactoredInertia, Kinematics, ModelId};
+use crate::plant::reuse::{Configuration, Factor, FactoredInertia, Kinematics};
 use crate::plant::spring_modes::SpringModes;
 use crate::plant::{BaseMode, Plant, PlantState};
 use crate::robot::{Data, Matrix6xV, MatrixJ, MatrixV, Model, Payload, VectorV, NJ};
-
-/// Eq. 2–4 at the configuration of a [`Kinematics`] ([`Plant::reduced_dynamics`]): what the
-/// Cartesian laws and the outputs use, and the free-floating factor a step can start from.
-#[derive(Clone, Copy, Debug)]
-pub struct Reduced {
-    /// H*, J*, the base's elimination.
-    pub dynamics: ReducedDynamics,
-    configuration: Configuration,
-    model: ModelId,
-}
-
-impl Reduced {
-    /// H*'s Cholesky factor (for the operational space) and, from the same factor, H factored
-    /// free floating for the plant step that starts at this configuration.
-    pub fn factor(&self) -> Result<(Cholesky<f64, Const<NJ>>, FactoredInertia)> {
-        let h_star = self.dynamics.h_star_factor()?;
-        let factor = Factor::FreeFloating { h_star: SpringModes::new(h_star), base: self.dynamics.base_elimination() };
-        Ok((h_star, FactoredInertia { factor, configuration: self.configuration, model: self.model }))
-    }
-}
 
 /// The body twists of one generalized velocity in the workspace, on top of the kinematics of a
 /// configuration ([`Plant::velocities`]): it borrows the plant, so nothing can overwrite them
 /// while it is read.
 pub struct Velocities<'a> {
     data: &'a Data,
+    model: &'a Model,
 }
 
 impl Velocities<'_> {
     /// [P; L about the origin] of the whole system (inertial).
+    #[inline(always)]
     pub fn momentum(&self) -> Vector6<f64> {
         momentum(self.data)
     }
     /// The system's centre of mass (m, inertial).
+    #[inline(always)]
     pub fn center_of_mass(&self) -> Vector3<f64> {
         center_of_mass(self.data)
     }
+    /// The system's mass (kg): the model's whose velocities these are.
+    pub fn total_mass(&self) -> f64 {
+        self.model.total_mass()
+    }
     /// Kinetic energy of the rigid bodies (J).
+    #[inline(always)]
     pub fn kinetic_energy(&self) -> f64 {
         crate::dynamics::centroidal::kinetic_energy(self.data)
     }
     /// [v; ω] of the flange origin (inertial).
+    #[inline(always)]
     pub fn flange_twist(&self) -> Vector6<f64> {
         flange_twist(self.data)
     }
@@ -68,32 +57,40 @@ impl Velocities<'_> {
 
 impl Plant {
     /// Forward kinematics of the configuration of `state` into the workspace.
+    #[inline(always)]
     pub fn forward_kinematics(&mut self, state: &PlantState) -> Kinematics {
+        self.fill_kinematics(state);
+        Kinematics { plant: self.generations.plant, generation: self.generations.workspace }
+    }
+
+    /// The forward kinematics of `state` into the workspace, for a use within the plant that
+    /// needs no [`Kinematics`] (a Runge–Kutta stage).
+    #[inline(always)]
+    pub(super) fn fill_kinematics(&mut self, state: &PlantState) {
         self.generations.workspace = self.generations.workspace.wrapping_add(1);
+        self.generations.filled = Configuration::of(state);
         forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
-        Kinematics {
-            plant: self.generations.plant,
-            generation: self.generations.workspace,
-            configuration: Configuration::of(state),
-        }
     }
 
     /// The forward kinematics of `state`: `known` if the workspace still holds them for this
     /// configuration, else computed.
+    #[inline(always)]
     pub fn kinematics_of(&mut self, state: &PlantState, known: Option<&Kinematics>) -> Kinematics {
         match known {
-            Some(k) if self.holds(k) && k.configuration.is(&Configuration::of(state)) => *k,
+            Some(k) if self.holds(k) && self.generations.filled.is(&Configuration::of(state)) => *k,
             _ => self.forward_kinematics(state),
         }
     }
 
     /// Whether the workspace holds `kinematics` (nothing filled it since).
+    #[inline(always)]
     pub fn holds(&self, kinematics: &Kinematics) -> bool {
         kinematics.plant == self.generations.plant && kinematics.generation == self.generations.workspace
     }
 
     /// The workspace, if it holds `kinematics`; an error names the stale token otherwise (a
     /// defect of the caller, never of the inputs).
+    #[inline(always)]
     pub(super) fn workspace(&self, kinematics: &Kinematics) -> Result<&Data> {
         if self.holds(kinematics) {
             Ok(&self.data)
@@ -105,35 +102,67 @@ impl Plant {
         }
     }
 
+    #[inline(always)]
     pub(super) fn workspace_mut(&mut self, kinematics: &Kinematics) -> Result<&mut Data> {
         self.workspace(kinematics)?;
         Ok(&mut self.data)
     }
 
     /// H of eq. 1 at the kinematics' configuration (CRBA).
+    #[inline(always)]
     pub fn mass_matrix(&mut self, kinematics: &Kinematics) -> Result<MatrixV> {
         Ok(crba(self.workspace_mut(kinematics)?))
     }
 
     /// The flange Jacobian J (6 × NV, [v; ω] rows, inertial).
+    #[inline(always)]
     pub fn flange_jacobian(&self, kinematics: &Kinematics) -> Result<Matrix6xV> {
         Ok(flange_jacobian(self.workspace(kinematics)?))
     }
 
     /// The flange pose (inertial).
+    #[inline(always)]
     pub fn flange_pose(&self, kinematics: &Kinematics) -> Result<Isometry3<f64>> {
         Ok(flange_pose(self.workspace(kinematics)?))
     }
 
-    /// The reduced dynamics of eq. 2–4 (CRBA, flange Jacobian, base elimination).
-    pub fn reduced_dynamics(&mut self, kinematics: &Kinematics) -> Result<Reduced> {
-        let h = self.mass_matrix(kinematics)?;
-        let jacobian = self.flange_jacobian(kinematics)?;
-        Ok(Reduced {
-            dynamics: reduced_dynamics(&h, &jacobian)?,
-            configuration: kinematics.configuration,
+    /// The reduced dynamics of eq. 2–4 at the kinematics' configuration (CRBA, flange Jacobian,
+    /// base elimination): what the Cartesian laws and the outputs use, and what
+    /// [`Plant::free_floating_factor`] factors for a step.
+    #[inline(always)]
+    pub fn reduced_dynamics(&mut self, kinematics: &Kinematics) -> Result<ReducedDynamics> {
+        let data = self.workspace_mut(kinematics)?;
+        let h = crba(data);
+        let reduced = reduced_dynamics(&h, &flange_jacobian(data));
+        self.generations.reduced = kinematics.generation;
+        reduced
+    }
+
+    /// H factored free floating for the plant step that starts at the kinematics'
+    /// configuration, from `reduced`, the plant's reduced dynamics of those kinematics
+    /// ([`Plant::reduced_dynamics`], which the workspace must still hold), and H*'s Cholesky
+    /// factor `h_star` of it; written into `slot` (in place: it is about 1 kB).
+    #[inline(always)]
+    pub fn free_floating_factor(
+        &self,
+        kinematics: &Kinematics,
+        reduced: &ReducedDynamics,
+        h_star: Cholesky<f64, Const<NJ>>,
+        slot: &mut Option<FactoredInertia>,
+    ) -> Result<()> {
+        self.workspace(kinematics)?;
+        if self.generations.reduced != kinematics.generation {
+            return Err(Error::Numerical {
+                context: "plant workspace".into(),
+                reason: "the reduced dynamics to factor are not the plant's of these kinematics".into(),
+            });
+        }
+        *slot = Some(FactoredInertia {
+            factor: Factor::FreeFloating { h_star: SpringModes::new(h_star), base: reduced.base_elimination() },
+            configuration: self.generations.filled,
             model: self.generations.model(),
-        })
+        });
+        Ok(())
     }
 
     /// H factored at the kinematics' configuration from the CRBA: H* and the base elimination
@@ -160,7 +189,7 @@ impl Plant {
                 }
             }
         };
-        Ok(FactoredInertia { factor, configuration: kinematics.configuration, model: self.generations.model() })
+        Ok(FactoredInertia { factor, configuration: self.generations.filled, model: self.generations.model() })
     }
 
     /// The factor handed over in `factored`, if it is of this plant's base mode and model and of
@@ -181,6 +210,7 @@ impl Plant {
 
     /// The generalized force of `gravity` at rest, with the base held (RNEA at zero velocity and
     /// acceleration, no flange wrench): −g(q) of the whole chain, its joint rows g(q).
+    #[inline(always)]
     pub fn gravity_force(&mut self, kinematics: &Kinematics, gravity: &Vector3<f64>) -> Result<VectorV> {
         let data = self.workspace_mut(kinematics)?;
         Ok(rnea(data, &VectorV::zeros(), &VectorV::zeros(), gravity, &Vector6::zeros()))
@@ -188,6 +218,7 @@ impl Plant {
 
     /// μ of eq. 12: the flange acceleration at generalized velocity `nu` with zero joint torque
     /// and no external wrench, under `gravity` (the floating-base ABA).
+    #[inline(always)]
     pub fn drift_acceleration(
         &mut self,
         kinematics: &Kinematics,
@@ -198,14 +229,16 @@ impl Plant {
     }
 
     /// The twists of generalized velocity `nu` on the kinematics' configuration.
+    #[inline(always)]
     pub fn velocities(&mut self, kinematics: &Kinematics, nu: &VectorV) -> Result<Velocities<'_>> {
-        let data = self.workspace_mut(kinematics)?;
-        forward_velocities(data, nu);
-        Ok(Velocities { data })
+        self.workspace(kinematics)?;
+        forward_velocities(&mut self.data, nu);
+        Ok(Velocities { data: &self.data, model: &self.model })
     }
 
     /// The wrench the flange exerts on `payload`, held on the last link's motion at velocity `nu`
     /// and acceleration `nu_dot` ([`crate::dynamics::impact::payload_wrench`], flange frame).
+    #[inline(always)]
     pub fn payload_wrench(
         &mut self,
         kinematics: &Kinematics,
@@ -241,11 +274,13 @@ impl Plant {
     }
 
     /// The system's centre of mass at the kinematics' configuration (m, inertial).
+    #[inline(always)]
     pub fn center_of_mass(&self, kinematics: &Kinematics) -> Result<Vector3<f64>> {
         Ok(center_of_mass(self.workspace(kinematics)?))
     }
 
     /// The momentum [P; L about the origin] of the system at `state` (inertial).
+    #[inline(always)]
     pub fn momentum(&mut self, state: &PlantState) -> Vector6<f64> {
         let kinematics = self.forward_kinematics(state);
         let nu = state.nu();

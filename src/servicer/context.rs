@@ -36,13 +36,12 @@ impl Servicer {
             BaseMode::FreeFloating => self.params.gravity,
             BaseMode::Prescribed => Vector3::zeros(),
         };
-        let total_mass = self.plant.model().total_mass();
         let kinematics = self.plant.forward_kinematics(&s);
         let (flange_twist, target) = {
             let velocities = self.plant.velocities(&kinematics, &nu)?;
             let target = match target {
                 Some(t) => t,
-                None => held_flange(&self.state, total_mass, &velocities),
+                None => held_flange(&self.state, &velocities),
             };
             (velocities.flange_twist(), target)
         };
@@ -50,11 +49,12 @@ impl Servicer {
         // The next plant step starts from this configuration (free floating, the sampled state is
         // the grid state): its first stage (and joint-mode term) take H factored here (H* and the
         // base elimination) rather than factor it again.
-        let (h_star, factored) = reduced.factor()?;
-        let os = OperationalSpace::from_factor(&reduced.dynamics, h_star)?;
+        let h_star = reduced.h_star_factor()?;
+        let os = OperationalSpace::from_factor(&reduced, h_star)?;
         if self.plant.takes_free_floating_factor() {
             let index = self.state.clock.grid_index();
-            GridStart::at(&mut self.start, index).factored = Some(factored);
+            let slot = &mut GridStart::at(&mut self.start, index).factored;
+            self.plant.free_floating_factor(&kinematics, &reduced, h_star, slot)?;
         }
         if os.is_regularized() && !self.state.warned_singular {
             self.state.warned_singular = true;
@@ -69,7 +69,7 @@ impl Servicer {
             // g* (eq. 8, §5), which the JT law adds (zero for a uniform field).
             BaseMode::FreeFloating if g == Vector3::zeros() => VectorJ::zeros(),
             BaseMode::FreeFloating => {
-                reduced.dynamics.reduced_force(&self.plant.gravity_force(&kinematics, &g)?)
+                reduced.reduced_force(&self.plant.gravity_force(&kinematics, &g)?)
                     * self.params.gravity_compensation
             }
             // The model is the orbit: g(q) is added by the loop (`control_sample`).
@@ -77,7 +77,7 @@ impl Servicer {
         };
         let (drift_acceleration, wrench_acceleration) = if feedforward {
             let mu = self.plant.drift_acceleration(&kinematics, &nu, &g)?;
-            (mu, wrench_acceleration(&os.lambda_inv, &reduced.dynamics, &self.inputs.fe))
+            (mu, wrench_acceleration(&os.lambda_inv, &reduced, &self.inputs.fe))
         } else {
             (Vector6::zeros(), Vector6::zeros())
         };
@@ -91,6 +91,6 @@ impl Servicer {
             wrench_acceleration,
         };
         let k = ControlContext::new(robot, &target, self.params.null_space_damping);
-        Ok((law(&k), reduced.dynamics.j_star, target, kinematics))
+        Ok((law(&k), reduced.j_star, target, kinematics))
     }
 }

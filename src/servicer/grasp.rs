@@ -82,10 +82,9 @@ impl Servicer {
     /// [`held_flange`] there instead), the built-in manoeuvre or the inputs before.
     pub(super) fn sample_target(&mut self, s: &PlantState, t: f64) -> Result<Motion> {
         if self.state.grasped {
-            let total_mass = self.plant.model().total_mass();
             let kinematics = self.plant.forward_kinematics(s);
             let velocities = self.plant.velocities(&kinematics, &s.nu())?;
-            Ok(held_flange(&self.state, total_mass, &velocities))
+            Ok(held_flange(&self.state, &velocities))
         } else {
             self.target_at(t)
         }
@@ -97,11 +96,10 @@ impl Servicer {
 /// (the momentum the target brought cannot be removed by the arm): the grasp position moved
 /// as the centre of mass moved since, at its velocity P/m, and the grasp attitude, at rest.
 /// The Cartesian laws then damp the target's motion; the angular momentum is the AOCS's to
-/// remove (`actuation.torque`). `velocities` are those of the sampled state, of the system of
-/// mass `total_mass`.
-pub(super) fn held_flange(state: &LoopState, total_mass: f64, velocities: &Velocities<'_>) -> Motion {
+/// remove (`actuation.torque`). `velocities` are those of the sampled state.
+pub(super) fn held_flange(state: &LoopState, velocities: &Velocities<'_>) -> Motion {
     let com = velocities.center_of_mass();
-    let velocity = velocities.momentum().fixed_rows::<3>(0) / total_mass;
+    let velocity = velocities.momentum().fixed_rows::<3>(0) / velocities.total_mass();
     let hold = &state.hold;
     Motion { position: hold.position + (com - state.hold_com), velocity: velocity.into_owned(), ..*hold }
 }

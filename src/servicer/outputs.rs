@@ -293,23 +293,27 @@ impl Servicer {
         input: &PlantInput,
         kinematics: Option<Kinematics>,
     ) -> Result<(Vector6<f64>, VectorV, Kinematics)> {
-        let (derivative, kinematics) = if self.state.clock.since_grid() == 0.0 {
+        let mut off_grid = None;
+        let (kinematics, derivative) = if self.state.clock.since_grid() == 0.0 {
             let index = self.state.clock.grid_index();
             let plant = &mut self.plant;
-            let start = GridStart::at(&mut self.start, index);
+            let GridStart { factored, derivative, .. } = GridStart::at(&mut self.start, index);
             let kinematics = plant.kinematics_of(s, kinematics.as_ref());
-            if plant.starts_from_factor() && plant.factor_for(s, start.factored.as_ref()).is_none() {
-                start.factored = Some(plant.factor_inertia(&kinematics)?);
+            if plant.starts_from_factor() && plant.factor_for(s, factored.as_ref()).is_none() {
+                *factored = Some(plant.factor_inertia(&kinematics)?);
             }
-            let given = StepStart { kinematics: Some(kinematics), factored: start.factored.as_ref(), derivative: None };
-            let (derivative, kinematics) = plant.derivative_and_kinematics(s, input, &given)?;
-            start.derivative = Some(derivative);
-            (derivative, kinematics)
+            let given = StepStart { kinematics: Some(kinematics), factored: factored.as_ref(), derivative: None };
+            (plant.derivative_into(s, input, &given, derivative)?, derivative)
         } else {
-            self.plant.derivative_and_kinematics(s, input, &StepStart { kinematics, ..StepStart::default() })?
+            let given = StepStart { kinematics, ..StepStart::default() };
+            (self.plant.derivative_into(s, input, &given, &mut off_grid)?, &mut off_grid)
         };
-        let nu_dot = PlantState(*derivative.value()).nu();
-        let wrench = plant_mount_wrench(&mut self.plant, &kinematics, s, input, derivative.value())?;
+        let value = match derivative {
+            Some(d) => *d.value(),
+            None => return Err(Error::Numerical { context: "outputs".into(), reason: "no derivative".into() }),
+        };
+        let nu_dot = PlantState(value).nu();
+        let wrench = plant_mount_wrench(&mut self.plant, &kinematics, s, input, &value)?;
         Ok((wrench, nu_dot, kinematics))
     }
 
@@ -366,7 +370,7 @@ impl Servicer {
         let j_star = match j_star {
             // The pending sample's controller computed J* of this very (grid) state.
             Some(j) => j,
-            None => self.plant.reduced_dynamics(&kinematics)?.dynamics.j_star,
+            None => self.plant.reduced_dynamics(&kinematics)?.j_star,
         };
         let tau = held.torque;
         let tau_joint = match self.params.flexible_joints {
