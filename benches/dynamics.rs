@@ -9,6 +9,7 @@ use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
@@ -19,7 +20,7 @@ fn state() -> (Vector3<f64>, UnitQuaternion<f64>, VectorJ, VectorV) {
 }
 
 fn kernels(c: &mut Criterion) {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let (pos, rot, q, nu) = state();
     let mut data: Data = Data::default();
     let g = Vector3::zeros();
@@ -61,7 +62,7 @@ fn kernels(c: &mut Criterion) {
         })
     });
     for flexible in [false, true] {
-        let elasticity = free_floating_servicer::servicer::ServicerParameters::default().elasticity;
+        let elasticity = free_floating_servicer::servicer::ServicerParameters::for_arm(&ARM).elasticity;
         let mut plant =
             Plant::new(model.clone(), PlantConfig { flexible, elasticity, gravity: Vector3::zeros() }).unwrap();
         let mut s = PlantState::at_rest(pos, rot, q);

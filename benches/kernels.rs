@@ -20,6 +20,7 @@ use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_v
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
@@ -74,13 +75,13 @@ fn through_maneuver(s: Servicer, mut period: impl FnMut(&mut Servicer, u32) + 's
 
 /// The workload `name`, with its label, or None if there is none of that name.
 fn workload(name: &str) -> Option<(&'static str, Work)> {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let (pos, rot, q, nu) = state();
     let tau = VectorJ::repeat(1.0);
     let g = Vector3::zeros();
     let mut d = kinematics_data(&model);
     let plant_1ms = |integrator: Integrator, n: usize| -> Work {
-        let mut plant = Plant::new(Model::servicer(), ServicerParameters::default().plant_config())
+        let mut plant = Plant::new(Model::built_arm(), ServicerParameters::for_arm(&ARM).plant_config())
             .unwrap()
             .with_integrator(integrator);
         let mut start = PlantState::at_rest(pos, rot, q);
@@ -96,9 +97,11 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         })
     };
     let plant_step = |flexible: bool| -> Work {
-        let mut plant =
-            Plant::new(Model::servicer(), PlantConfig { flexible, ..ServicerParameters::default().plant_config() })
-                .unwrap();
+        let mut plant = Plant::new(
+            Model::built_arm(),
+            PlantConfig { flexible, ..ServicerParameters::for_arm(&ARM).plant_config() },
+        )
+        .unwrap();
         let mut start = PlantState::at_rest(pos, rot, q);
         start.set_nu(&nu);
         let input = PlantInput { motor_torque: VectorJ::repeat(0.01), ..Default::default() };
@@ -109,8 +112,8 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         })
     };
     let period = |controller: ControllerKind, flexible: bool| -> Work {
-        let p = ServicerParameters { controller, flexible_joints: flexible, ..Default::default() };
-        let mut s = Servicer::new(Model::servicer(), p).unwrap();
+        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::for_arm(&ARM) };
+        let mut s = Servicer::new(Model::built_arm(), p).unwrap();
         s.advance(1.0).unwrap();
         // External torques: a slow, small sinusoidal command (as `do_step_1ms_new_torque`), so
         // that the arm moves; at rest under zero torque every stage would find the kinematics and
@@ -211,7 +214,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             ("1 ms control period, inverse dynamics, flexible", period(ControllerKind::InverseDynamics, true))
         }
         "outputs" => {
-            let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+            let mut s = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
             s.advance(4.0).unwrap();
             (
                 "all outputs (one Servicer::outputs call)",
@@ -221,7 +224,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             )
         }
         "do_step_1ms" => {
-            let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+            let mut s = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
             s.advance(1.0).unwrap();
             (
                 "one 1 ms fmi2DoStep of the default loop: the period and every output (Servicer::advance_to_outputs)",
@@ -234,8 +237,8 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             // A master that sets a new torque command after reading the outputs (flexible
             // joints, external torques): the kept link accelerations are reused, the motor
             // accelerations recomputed.
-            let p = ServicerParameters { controller: ControllerKind::External, ..Default::default() };
-            let mut s = Servicer::new(Model::servicer(), p).unwrap();
+            let p = ServicerParameters { controller: ControllerKind::External, ..ServicerParameters::for_arm(&ARM) };
+            let mut s = Servicer::new(Model::built_arm(), p).unwrap();
             s.advance(1.0).unwrap();
             (
                 "one 1 ms fmi2DoStep, external torques, flexible, a new tauCommand set after each read",
@@ -248,7 +251,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         "run_default_10ms" => (
             "the default 12 s run in Rust, 10 ms steps, outputs read per step (per simulated ms)",
             Box::new(move || {
-                let mut s = Servicer::new(model.clone(), ServicerParameters::default()).unwrap();
+                let mut s = Servicer::new(model.clone(), ServicerParameters::for_arm(&ARM)).unwrap();
                 for _ in 0..1200 {
                     s.advance(1e-2).unwrap();
                     black_box(s.outputs().ok());

@@ -24,6 +24,7 @@ pub mod error;
 pub mod facility;
 pub mod fmi2;
 pub mod fmu;
+pub mod mode;
 pub mod models;
 pub mod plant;
 pub mod robot;

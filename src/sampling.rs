@@ -13,7 +13,25 @@
 //! of a step is therefore *not* sampled by that step: its sample waits for the inputs of the next
 //! step (in FMI terms: the values set before `fmi2DoStep(t_c, h)` are the inputs at t_c).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Quantity, Result};
+
+/// What a call to [`advance`] is given, as its errors name it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Argument {
+    /// The step to advance by (FMI's `communicationStepSize`).
+    CommunicationStep,
+}
+
+impl Quantity for Argument {
+    fn words(&self) -> &'static str {
+        match self {
+            Argument::CommunicationStep => "communication step size",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        &Argument::CommunicationStep
+    }
+}
 
 /// At most this many grid steps in one call to `advance` (about 4 s of computation on this
 /// project's machines): the bound on the work of one `fmi2DoStep`.
@@ -147,7 +165,7 @@ impl Clock {
 
 #[cold]
 fn bad_step(step: f64) -> Error {
-    Error::invalid("communication step size", step, "must be finite and >= 0")
+    Error::invalid(Argument::CommunicationStep, step, "must be finite and >= 0")
 }
 
 /// What the clock drives: the system samples its inputs at grid points and integrates between
@@ -244,6 +262,19 @@ mod tests {
         fail_end: bool,
     }
 
+    /// The recorder's one input.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    struct TheInput;
+
+    impl Quantity for TheInput {
+        fn words(&self) -> &'static str {
+            "input"
+        }
+        fn to_static(&self) -> &'static dyn Quantity {
+            &TheInput
+        }
+    }
+
     impl Recorder {
         fn new(h: f64, substeps: u64) -> Self {
             let clock = Clock::new(h, substeps, "grid step");
@@ -265,7 +296,7 @@ mod tests {
         }
         fn check_inputs(&self) -> Result<()> {
             if !self.input.is_finite() {
-                return Err(Error::NonFiniteInput { name: "input", index: 1, value: self.input });
+                return Err(Error::non_finite_input(TheInput, 1, self.input));
             }
             Ok(())
         }

@@ -10,9 +10,9 @@ use free_floating_servicer::dynamics::crba::crba;
 use free_floating_servicer::dynamics::impact::grasp_impact;
 use free_floating_servicer::dynamics::kinematics::{forward_kinematics, forward_velocities};
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Data, Model, Payload, VectorJ, VectorV};
-use free_floating_servicer::servicer::{ControllerKind, Outputs, Servicer, ServicerParameters, TrajectoryMode};
-use free_floating_servicer::Error;
+use free_floating_servicer::servicer::{ControllerKind, Input, Outputs, Servicer, ServicerParameters, TrajectoryMode};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector6};
 
 fn reference() -> serde_json::Value {
@@ -48,8 +48,8 @@ fn state_of(s: &serde_json::Value) -> (Vector3<f64>, UnitQuaternion<f64>, Vector
 #[test]
 fn the_combined_model_is_pinocchios_with_the_payload_appended() {
     let r = reference();
-    let combined = Model::servicer().with_payload(&reference_payload(&r));
-    let config = PlantConfig { flexible: false, ..ServicerParameters::default().plant_config() };
+    let combined = Model::built_arm().with_payload(&reference_payload(&r));
+    let config = PlantConfig { flexible: false, ..ServicerParameters::for_arm(&ARM).plant_config() };
     let mut plant = Plant::new(combined.clone(), config).unwrap();
     for (i, s) in r["samples"].as_array().unwrap().iter().enumerate() {
         let (c, q_b, q, nu) = state_of(s);
@@ -76,7 +76,7 @@ fn the_combined_model_is_pinocchios_with_the_payload_appended() {
 fn the_impact_matches_pinocchios_momentum_balance() {
     let r = reference();
     let payload = reference_payload(&r);
-    let free = Model::servicer();
+    let free = Model::built_arm();
     let combined = free.with_payload(&payload);
     let mut worst = 0.0f64;
     for (i, s) in r["samples"].as_array().unwrap().iter().enumerate() {
@@ -105,7 +105,7 @@ fn capture_parameters(r: &serde_json::Value) -> ServicerParameters {
         flexible_joints: false,
         trajectory: TrajectoryMode::Inputs,
         payload: reference_payload(r),
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     }
 }
 
@@ -121,7 +121,7 @@ fn set_target_twist(s: &mut Servicer, twist: &Vector6<f64>) {
 #[test]
 fn the_closed_loop_after_the_grasp_follows_pinocchio() {
     let r = reference();
-    let mut s = Servicer::new(Model::servicer(), capture_parameters(&r)).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), capture_parameters(&r)).unwrap();
     let twist = json_fixed::<6>(&r["grasp_twist"]);
     set_target_twist(&mut s, &twist);
     s.inputs_mut().grasp = true;
@@ -156,7 +156,7 @@ fn outputs(s: &mut Servicer) -> Outputs {
 /// A loop at 0.1 s into the default run with the target's grasp frame at the flange, tumbling
 /// with `twist`, and the grasp asked for.
 fn about_to_grasp(p: ServicerParameters, twist: &Vector6<f64>) -> Servicer {
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     for _ in 0..100 {
         s.advance(1e-3).unwrap();
     }
@@ -176,7 +176,7 @@ const TUMBLE: Vector6<f64> = Vector6::new(0.01, -0.005, 0.0, 0.0, 0.02, 0.03);
 /// the round-off of the momentum sums over 2000 steps.
 #[test]
 fn momentum_is_conserved_through_the_grasp() {
-    let p = ServicerParameters { trajectory: TrajectoryMode::Inputs, ..ServicerParameters::default() };
+    let p = ServicerParameters { trajectory: TrajectoryMode::Inputs, ..ServicerParameters::for_arm(&ARM) };
     let mut s = about_to_grasp(p, &TUMBLE);
     let before = outputs(&mut s).combined_momentum;
     assert!(before.norm() > 0.1, "the target carries momentum: {before:?}");
@@ -212,7 +212,8 @@ fn momentum_is_conserved_through_the_grasp() {
 fn with_attitude_control_the_target_comes_to_rest() {
     {
         let (controller, settled) = (ControllerKind::InverseDynamics, 1e-4);
-        let p = ServicerParameters { trajectory: TrajectoryMode::Inputs, controller, ..ServicerParameters::default() };
+        let p =
+            ServicerParameters { trajectory: TrajectoryMode::Inputs, controller, ..ServicerParameters::for_arm(&ARM) };
         let mut s = about_to_grasp(p, &TUMBLE);
         s.inputs_mut().grasp = true;
         let attitude = s.grid_state().base_orientation();
@@ -253,7 +254,7 @@ fn actuation_changes_momentum_by_the_impulse() {
     for (force, torque) in
         [(Vector3::new(2.0, -1.0, 0.5), Vector3::zeros()), (Vector3::zeros(), Vector3::new(0.3, 0.2, -0.4))]
     {
-        let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+        let mut s = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
         s.inputs_mut().actuation = Vector6::new(force.x, force.y, force.z, torque.x, torque.y, torque.z);
         let h = s.integration_step();
         let start = outputs(&mut s);
@@ -279,13 +280,13 @@ fn actuation_changes_momentum_by_the_impulse() {
 /// The initial base twist and joint rates give the momentum outputs their start, which stays.
 #[test]
 fn the_initial_motion_sets_the_momentum() {
-    let mut p = ServicerParameters { controller: ControllerKind::External, ..ServicerParameters::default() };
+    let mut p = ServicerParameters { controller: ControllerKind::External, ..ServicerParameters::for_arm(&ARM) };
     p.initial.base_position = Vector3::new(1.0, -2.0, 0.5);
     p.initial.base_orientation = [0.9, 0.1, -0.2, 0.3];
     p.initial.base_velocity = Vector3::new(0.01, 0.02, -0.03);
     p.initial.base_angular_velocity = Vector3::new(0.02, -0.01, 0.03);
     p.initial.qd0 = VectorJ::from_fn(|i, _| 0.05 * (i as f64 - 3.0));
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     let o = outputs(&mut s);
     assert_eq!(o.base_position, p.initial.base_position);
     assert_eq!(o.qd, p.initial.qd0);
@@ -319,11 +320,11 @@ fn save(s: &Servicer) -> Vec<u8> {
 /// A loop restored from bytes saved before or after the grasp continues bit for bit.
 #[test]
 fn a_restored_loop_continues_bit_for_bit_across_the_grasp() {
-    let p = ServicerParameters { trajectory: TrajectoryMode::Inputs, ..ServicerParameters::default() };
+    let p = ServicerParameters { trajectory: TrajectoryMode::Inputs, ..ServicerParameters::for_arm(&ARM) };
     let run = |s: &mut Servicer, steps: usize| -> Vec<Vec<f64>> {
         (0..steps).map(|_| s.advance_to_outputs(1e-3).unwrap().values()).collect()
     };
-    let mut a = Servicer::new(Model::servicer(), p).unwrap();
+    let mut a = Servicer::new(Model::built_arm(), p).unwrap();
     set_target_twist(&mut a, &Vector6::new(0.0, 0.01, 0.0, 0.03, 0.0, -0.02));
     run(&mut a, 50);
     for grasp_first in [false, true] {
@@ -333,7 +334,7 @@ fn a_restored_loop_continues_bit_for_bit_across_the_grasp() {
             run(&mut a, 10);
         }
         let bytes = save(&a);
-        let mut b = Servicer::new(Model::servicer(), p).unwrap();
+        let mut b = Servicer::new(Model::built_arm(), p).unwrap();
         b.set_inputs(*a.inputs());
         b.load_loop(&mut StateReader::new(&bytes)).unwrap();
         assert_eq!(b.grasped(), grasp_first);
@@ -345,22 +346,22 @@ fn a_restored_loop_continues_bit_for_bit_across_the_grasp() {
 /// get clear errors, and nothing changes.
 #[test]
 fn bad_payloads_and_unsupported_grasps_are_refused() {
-    let mut p = ServicerParameters::default();
+    let mut p = ServicerParameters::for_arm(&ARM);
     p.payload.mass = -1.0;
-    let e = Servicer::new(Model::servicer(), p).unwrap_err();
+    let e = Servicer::new(Model::built_arm(), p).unwrap_err();
     assert!(e.to_string().contains("payload mass"), "{e}");
-    let mut p = ServicerParameters::default();
+    let mut p = ServicerParameters::for_arm(&ARM);
     p.payload.inertia = Matrix3::new(1.0, 2.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0, 1.0);
-    let e = Servicer::new(Model::servicer(), p).unwrap_err();
+    let e = Servicer::new(Model::built_arm(), p).unwrap_err();
     assert!(e.to_string().contains("payload inertia") && e.to_string().contains("positive definite"), "{e}");
 
-    let prescribed = ServicerParameters { base: BaseMode::Prescribed, ..ServicerParameters::default() };
-    let mut s = Servicer::new(Model::servicer(), prescribed).unwrap();
+    let prescribed = ServicerParameters { base: BaseMode::Prescribed, ..ServicerParameters::for_arm(&ARM) };
+    let mut s = Servicer::new(Model::built_arm(), prescribed).unwrap();
     s.advance(1e-3).unwrap();
     let before = save(&s);
     s.inputs_mut().grasp = true;
     let e = s.advance(1e-3).unwrap_err();
-    assert!(matches!(&e, Error::InvalidValue { name, .. } if name == "grasp"), "{e}");
+    assert!(e.quantity().is_some_and(|q| q.is(Input::Grasp)), "{e}");
     assert!(e.to_string().contains("free-floating"), "{e}");
     s.inputs_mut().grasp = false;
     s.inputs_mut().actuation[4] = 1.0;
@@ -369,10 +370,10 @@ fn bad_payloads_and_unsupported_grasps_are_refused() {
     assert_eq!(save(&s), before, "nothing changed");
     let mut p = prescribed;
     p.initial.base_velocity.x = 0.1;
-    let e = Servicer::new(Model::servicer(), p).unwrap_err();
+    let e = Servicer::new(Model::built_arm(), p).unwrap_err();
     assert!(e.to_string().contains("initial base velocity"), "{e}");
 
-    let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
     s.inputs_mut().grasp = true;
     s.advance(1e-3).unwrap();
     let before = save(&s);
@@ -385,12 +386,12 @@ fn bad_payloads_and_unsupported_grasps_are_refused() {
 /// With torqueSaturation the applied torque is clipped to the URDF's effort limits.
 #[test]
 fn torque_saturation_clips_to_the_effort_limits() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let limits: Vec<f64> = model.joints.iter().map(|j| j.effort).collect();
     let p = ServicerParameters {
         controller: ControllerKind::External,
         torque_saturation: true,
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
     let mut s = Servicer::new(model, p).unwrap();
     let command = VectorJ::from_fn(|i, _| if i % 2 == 0 { 1e4 } else { -1e4 });

@@ -10,15 +10,16 @@ use free_floating_servicer::dynamics::jacobian::flange_jacobian;
 use free_floating_servicer::dynamics::kinematics::flange_acceleration;
 use free_floating_servicer::dynamics::motion::Motion;
 use free_floating_servicer::dynamics::reduced::reduced_dynamics;
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Model, VectorJ};
 use free_floating_servicer::servicer::{
-    initial_flange_pose, ControllerKind, MotionInputs, Servicer, ServicerParameters, TrajectoryMode,
+    initial_flange_pose, ControllerKind, Input, MotionInputs, Parameter, Servicer, ServicerParameters, TrajectoryMode,
 };
 use free_floating_servicer::Error;
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 fn params(controller: ControllerKind, flexible: bool) -> ServicerParameters {
-    ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::default() }
+    ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::for_arm(&ARM) }
 }
 
 /// Runs the default 12 s manoeuvre at 1 ms output steps; returns the largest position and
@@ -33,7 +34,7 @@ struct RunSummary {
 }
 
 fn run_default(p: ServicerParameters) -> RunSummary {
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     let mut r = RunSummary {
         max_position: 0.0,
         max_orientation: 0.0,
@@ -104,9 +105,9 @@ fn regulation(controller: ControllerKind, offset: Vector3<f64>, rotation: UnitQu
         controller,
         flexible_joints: false,
         trajectory: TrajectoryMode::Inputs,
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     let (p0, r0) = initial_flange_pose(s.model(), &p.q0);
     let target = Motion::at_rest(p0 + offset, rotation * r0);
     let mut inputs = *s.inputs();
@@ -143,7 +144,7 @@ fn inverse_dynamics_error_follows_equation_16() {
 /// Test 3: the null-space torque (I − J*ᵀJ̄*ᵀ)Γ changes no flange acceleration.
 #[test]
 fn null_space_torque_produces_no_flange_acceleration() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = common::rng(31);
     let mut checked = 0;
     for _ in 0..40 {
@@ -240,13 +241,13 @@ fn communication_step_does_not_change_the_trajectory() {
         maneuver: free_floating_servicer::control::trajectory::ManeuverParameters {
             start: 0.1,
             duration: 1.5,
-            ..ServicerParameters::default().maneuver
+            ..ServicerParameters::for_arm(&ARM).maneuver
         },
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
     let horizon = 1.85;
     let run = |steps: &mut dyn Iterator<Item = f64>| {
-        let mut s = Servicer::new(Model::servicer(), p).unwrap();
+        let mut s = Servicer::new(Model::built_arm(), p).unwrap();
         let mut out = Vec::new();
         for h in steps {
             if s.time() + h > horizon + 1e-9 {
@@ -292,7 +293,7 @@ fn communication_step_does_not_change_the_trajectory() {
 /// whole FMU state through bytes and other instances is `tests/servicer_instance.rs`).
 #[test]
 fn restored_state_continues_bit_for_bit() {
-    let mut a = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    let mut a = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
     for _ in 0..1234 {
         a.advance(1e-3).unwrap();
     }
@@ -301,7 +302,7 @@ fn restored_state_continues_bit_for_bit() {
     let mut w = StateWriter::new();
     a.save_loop(&mut w);
     let bytes = w.into_bytes();
-    let mut from_bytes = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    let mut from_bytes = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
     from_bytes.set_inputs(*a.inputs());
     let mut r = StateReader::new(&bytes);
     from_bytes.load_loop(&mut r).unwrap();
@@ -323,7 +324,7 @@ fn restored_state_continues_bit_for_bit() {
 /// rejected and changes nothing.
 #[test]
 fn corrupted_snapshots_are_rejected() {
-    let mut a = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    let mut a = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
     a.advance(0.05).unwrap();
     let mut w = StateWriter::new();
     a.save_loop(&mut w);
@@ -347,7 +348,7 @@ fn corrupted_snapshots_are_rejected() {
         "other.urdf",
     )
     .unwrap();
-    let mut b = Servicer::new(other, ServicerParameters::default()).unwrap();
+    let mut b = Servicer::new(other, ServicerParameters::for_arm(&ARM)).unwrap();
     let err = b.load_loop(&mut StateReader::new(&bytes)).unwrap_err();
     assert!(err.to_string().contains("different robot model"), "{err}");
 }
@@ -365,7 +366,7 @@ fn target_quaternion_handling() {
         s.advance(2e-3).unwrap();
         s.outputs().unwrap().tau
     };
-    let (_, r0) = initial_flange_pose(&Model::servicer(), &ServicerParameters::default().q0);
+    let (_, r0) = initial_flange_pose(&Model::built_arm(), &ServicerParameters::for_arm(&ARM).q0);
     let q = rot * r0;
     let w = [q.w, q.i, q.j, q.k];
     let t_pos = torque_for(w);
@@ -383,7 +384,7 @@ fn target_quaternion_handling() {
     i.target.orientation = [0.0; 4];
     s.set_inputs(i);
     let err = s.advance(1e-3).unwrap_err();
-    let named = |e: &Error| matches!(e, Error::InvalidValue { name, .. } if name == "target orientation");
+    let named = |e: &Error| e.quantity().is_some_and(|q| q.is(Input::TargetOrientation));
     assert!(named(&err) && err.to_string().contains("quaternion"), "{err}");
     // The pending sample reads the inputs now set (direct feedthrough): the outputs refuse them too.
     assert!(named(&s.outputs().unwrap_err()));
@@ -404,9 +405,9 @@ fn singular_configuration_gives_finite_torques() {
             flexible_joints: false,
             trajectory: TrajectoryMode::Inputs,
             q0: VectorJ::zeros(),
-            ..ServicerParameters::default()
+            ..ServicerParameters::for_arm(&ARM)
         };
-        let mut s = Servicer::new(Model::servicer(), p).unwrap();
+        let mut s = Servicer::new(Model::built_arm(), p).unwrap();
         let mut i = *s.inputs();
         i.target.position[2] += 0.05; // beyond reach along the stretched arm
         i.target.position[0] += 0.02;
@@ -449,30 +450,44 @@ fn automatic_integration_step_is_converged() {
 /// ranges under the variables' names, `tests/python/test_servicer.py`).
 #[test]
 fn bad_parameters_are_named() {
+    let d = ServicerParameters::for_arm(&ARM);
     let bad = [
-        (ServicerParameters { control_period: 0.0, ..Default::default() }, "control period"),
-        (ServicerParameters { integration_step: 3e-4, ..Default::default() }, "integration step"),
-        (ServicerParameters { null_space_damping: f64::NAN, ..Default::default() }, "null-space damping"),
-        (ServicerParameters { q0: VectorJ::repeat(f64::INFINITY), ..Default::default() }, "initial joint angles[1]"),
-        (ServicerParameters { gravity_compensation: -1.0, ..Default::default() }, "gravity-compensation scale"),
+        (ServicerParameters { control_period: 0.0, ..d }, Parameter::ControlPeriod, "control period"),
+        (ServicerParameters { integration_step: 3e-4, ..d }, Parameter::IntegrationStep, "integration step"),
+        (ServicerParameters { null_space_damping: f64::NAN, ..d }, Parameter::NullSpaceDamping, "null-space damping"),
+        (
+            ServicerParameters { q0: VectorJ::repeat(f64::INFINITY), ..d },
+            Parameter::InitialJointAngles,
+            "initial joint angles[1]",
+        ),
+        (
+            ServicerParameters { gravity_compensation: -1.0, ..d },
+            Parameter::GravityCompensation,
+            "gravity-compensation scale",
+        ),
     ];
-    for (p, name) in bad {
-        let e = Servicer::new(Model::servicer(), p).unwrap_err().to_string();
-        assert!(e.contains(name), "{e} should name {name}");
+    for (p, parameter, name) in bad {
+        let e = Servicer::new(Model::built_arm(), p).unwrap_err();
+        assert!(e.quantity().is_some_and(|q| q.is(parameter)), "{e} should be about {parameter:?}");
+        assert!(e.to_string().contains(name), "{e} should name {name}");
     }
-    let mut p = ServicerParameters::default();
+    let mut p = ServicerParameters::for_arm(&ARM);
     p.maneuver.duration = -1.0;
-    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("manoeuvre duration"));
-    p = ServicerParameters::default();
+    assert!(Servicer::new(Model::built_arm(), p).unwrap_err().to_string().contains("manoeuvre duration"));
+    p = ServicerParameters::for_arm(&ARM);
     p.elasticity.stiffness[4] = 0.0;
-    assert!(Servicer::new(Model::servicer(), p).unwrap_err().to_string().contains("joint stiffness[5]"));
+    assert!(Servicer::new(Model::built_arm(), p).unwrap_err().to_string().contains("joint stiffness[5]"));
 }
 
 /// Controller 0 passes tauCommand through (sampled and held) and a NaN command is rejected.
 #[test]
 fn external_torque_is_sampled_and_held() {
-    let p = ServicerParameters { controller: ControllerKind::External, flexible_joints: false, ..Default::default() };
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let p = ServicerParameters {
+        controller: ControllerKind::External,
+        flexible_joints: false,
+        ..ServicerParameters::for_arm(&ARM)
+    };
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     let mut i = *s.inputs();
     i.tau_command = VectorJ::from([0.5, -0.2, 0.1, 0.3, 0.0, 0.01, -0.01]);
     s.set_inputs(i);
@@ -493,11 +508,11 @@ fn external_torque_is_sampled_and_held() {
 /// A step too large for the joint stiffness diverges: the error says so and nothing changes.
 #[test]
 fn unstable_integration_step_is_reported() {
-    let mut p = ServicerParameters::default();
+    let mut p = ServicerParameters::for_arm(&ARM);
     p.elasticity.stiffness = VectorJ::repeat(1e8);
     p.maneuver.start = 0.0;
     p.maneuver.duration = 0.5;
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     let before = s.time();
     let e = s.advance(2.0).unwrap_err().to_string();
     assert!(e.contains("the integration step (1e-3 s) is too coarse"), "{e}");
@@ -527,7 +542,7 @@ fn reading_outputs_leaves_the_trajectory_unchanged() {
         // derivative then differs from the next stage only in the motor torque).
         for only_torque in [false, true] {
             let run = |read_every: Option<usize>| {
-                let mut s = Servicer::new(Model::servicer(), p).unwrap();
+                let mut s = Servicer::new(Model::built_arm(), p).unwrap();
                 let mut states = Vec::new();
                 for k in 0..3000 {
                     s.advance(1e-3).unwrap();

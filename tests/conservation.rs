@@ -13,6 +13,7 @@ use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::flexible_joint::JointElasticity;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector6};
 
@@ -22,11 +23,11 @@ fn q0() -> VectorJ {
 
 /// The default plant: the parameter table's joint values, zero gravity.
 fn flexible() -> PlantConfig {
-    free_floating_servicer::servicer::ServicerParameters::default().plant_config()
+    free_floating_servicer::servicer::ServicerParameters::for_arm(&ARM).plant_config()
 }
 
 fn default_elasticity() -> JointElasticity {
-    free_floating_servicer::servicer::ServicerParameters::default().elasticity
+    free_floating_servicer::servicer::ServicerParameters::for_arm(&ARM).elasticity
 }
 
 fn rigid() -> PlantConfig {
@@ -97,7 +98,7 @@ fn torque_free_motion_conserves_momentum_and_energy() {
     ] {
         let mut results = Vec::new();
         for &h in steps {
-            let mut plant = Plant::new(Model::servicer(), rigid()).unwrap().with_integrator(integrator);
+            let mut plant = Plant::new(Model::built_arm(), rigid()).unwrap().with_integrator(integrator);
             let mut s = moving_state();
             let m0 = momentum_of(&mut plant, &s);
             let e0 = plant.energy(&s);
@@ -137,7 +138,7 @@ fn flexible_joints_conserve_momentum() {
         (Integrator::Rk4FiveStage, 1e-3),
         (Integrator::Rk4JointModes, 1e-3),
     ] {
-        let mut plant = Plant::new(Model::servicer(), flexible()).unwrap().with_integrator(integrator);
+        let mut plant = Plant::new(Model::built_arm(), flexible()).unwrap().with_integrator(integrator);
         // θ = q, θ̇ = q̇ at start; the link's Coriolis and centrifugal torques load the springs.
         let mut s = moving_state();
         let m0 = momentum_of(&mut plant, &s);
@@ -169,7 +170,7 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
     ] {
         let elasticity = JointElasticity { damping: VectorJ::zeros(), ..default_elasticity() };
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
-        let mut plant = Plant::new(Model::servicer(), config).unwrap().with_integrator(integrator);
+        let mut plant = Plant::new(Model::built_arm(), config).unwrap().with_integrator(integrator);
         let torque = SmoothTorque::new(7, 0.3);
         let mut s = moving_state();
         let m0 = momentum_of(&mut plant, &s);
@@ -243,7 +244,7 @@ fn rigid_limit_step(
 /// Test 8a: as K grows, the flexible link trajectory converges to the rigid limit (error ∝ 1/K).
 #[test]
 fn stiff_flexible_joints_converge_to_the_rigid_limit() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let torque = SmoothTorque::new(11, 2.0);
     let duration: f64 = 0.5;
     // Reference.
@@ -301,7 +302,7 @@ fn undamped_flexible_joints_conserve_energy() {
         let mut drifts = Vec::new();
         for &h in &steps {
             let mut plant =
-                Plant::new(Model::servicer(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() })
+                Plant::new(Model::built_arm(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() })
                     .unwrap()
                     .with_integrator(integrator);
             // A small preload (1 mrad) puts energy into the joint modes.
@@ -341,7 +342,7 @@ fn integrators_converge_at_their_order() {
     ] {
         let torque = SmoothTorque::new(3, 0.1);
         let run = |h: f64| {
-            let mut plant = Plant::new(Model::servicer(), rigid()).unwrap().with_integrator(integrator);
+            let mut plant = Plant::new(Model::built_arm(), rigid()).unwrap().with_integrator(integrator);
             let mut s = moving_state();
             s.set_nu(&(s.nu() * 0.1));
             // Torque held over intervals of the coarsest step, identical for all step sizes.

@@ -23,7 +23,7 @@ fn is_spd(m: &nalgebra::SMatrix<f64, 13, 13>) -> bool {
 /// Test 1: H symmetric positive definite, H* symmetric positive definite.
 #[test]
 fn mass_matrices_are_symmetric_positive_definite() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(1);
     for _ in 0..STATES {
         let s = random_state(&mut r);
@@ -47,7 +47,7 @@ fn mass_matrices_are_symmetric_positive_definite() {
 /// energy of the bodies, and ABA equals the CRBA solve.
 #[test]
 fn crba_rnea_aba_and_energy_agree() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(2);
     for _ in 0..STATES {
         let s = random_state(&mut r);
@@ -82,7 +82,7 @@ fn crba_rnea_aba_and_energy_agree() {
 /// The generalized momentum H ν, moved to the origin, is the total momentum.
 #[test]
 fn base_rows_of_generalized_momentum_are_the_total_momentum() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(3);
     for _ in 0..STATES {
         let s = random_state(&mut r);
@@ -102,7 +102,7 @@ fn base_rows_of_generalized_momentum_are_the_total_momentum() {
 /// Test 4: the flange twist from the full state equals J* q̇ (zero momentum) and J* q̇ + drift.
 #[test]
 fn generalized_jacobian_gives_the_flange_twist() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(4);
     for case in 0..STATES {
         let mut s = random_state(&mut r);
@@ -138,7 +138,7 @@ fn generalized_jacobian_gives_the_flange_twist() {
 /// Test 5: the reduced dynamics H* q̈ + C* = τ + J*ᵀ F_e hold for the q̈ of the full system.
 #[test]
 fn reduced_dynamics_reproduce_full_forward_dynamics() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(5);
     for case in 0..STATES {
         let s = random_state(&mut r);
@@ -166,7 +166,7 @@ fn reduced_dynamics_reproduce_full_forward_dynamics() {
 /// that a wrong column (error ≥ 1e-3) cannot pass.
 #[test]
 fn flange_jacobian_matches_finite_differences() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(6);
     let eps = 1e-6;
     for _ in 0..20 {
@@ -213,7 +213,7 @@ fn flange_jacobian_matches_finite_differences() {
 /// The initial flange pose of docs/model.md §5: ≈ (0.0056, 0, 1.6400) m, identity orientation.
 #[test]
 fn initial_flange_pose_is_the_design_value() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut d: Data = Data::default();
     let q0 = VectorJ::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
     forward_kinematics(&model, &mut d, &Vector3::zeros(), &UnitQuaternion::identity(), &q0);

@@ -12,6 +12,7 @@ use free_floating_servicer::fmu::{StateReader, StateWriter};
 use free_floating_servicer::plant::friction::JointFriction;
 use free_floating_servicer::plant::prescribed_base::force_on_arm;
 use free_floating_servicer::plant::{BaseMode, Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters, TrajectoryMode};
 use free_floating_servicer::spatial::{cross_force, spatial};
@@ -29,7 +30,7 @@ fn earth() -> Vector3<f64> {
 /// signs and signed zeros included (the friction torque is +0.0 exactly, and x − (+0.0) = x).
 #[test]
 fn zero_friction_changes_nothing_bit_for_bit() {
-    let p = ServicerParameters::default();
+    let p = ServicerParameters::for_arm(&ARM);
     assert_eq!(p.friction.coulomb, VectorJ::zeros());
     assert_eq!(p.friction.viscous, VectorJ::zeros());
     assert_eq!(p.base, BaseMode::FreeFloating);
@@ -37,7 +38,7 @@ fn zero_friction_changes_nothing_bit_for_bit() {
     assert_eq!(p.effective_integration_step(), 1e-3);
     assert_eq!(ServicerParameters { flexible_joints: false, ..p }.effective_integration_step(), 1e-3);
 
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(12);
     for flexible in [true, false] {
         let config = PlantConfig { flexible, elasticity: p.elasticity, gravity: earth() };
@@ -65,15 +66,15 @@ fn zero_friction_changes_nothing_bit_for_bit() {
 /// joints adapt the step and say nothing.
 #[test]
 fn rigid_joints_with_friction_warn_about_the_step() {
-    let mut p = ServicerParameters { flexible_joints: false, ..Default::default() };
+    let mut p = ServicerParameters { flexible_joints: false, ..ServicerParameters::for_arm(&ARM) };
     p.friction.coulomb = VectorJ::repeat(0.5);
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     let m = s.take_messages();
     assert!(m.len() == 1 && m[0].contains("set integrationStep"), "{m:?}");
     // the step it names: 0.25 · λ_min(H*(q0)) · v_s / (F_c/v_s) = 0.25 · 0.0068 · 1e-3 / 0.5
     assert!(m[0].contains("3.41e-6"), "{}", m[0]);
     let flexible = ServicerParameters { flexible_joints: true, ..p };
-    assert!(Servicer::new(Model::servicer(), flexible).unwrap().take_messages().is_empty());
+    assert!(Servicer::new(Model::built_arm(), flexible).unwrap().take_messages().is_empty());
 }
 
 /// A friction coefficient too small to matter takes the friction path and reproduces the
@@ -81,7 +82,7 @@ fn rigid_joints_with_friction_warn_about_the_step() {
 /// differences ~1e-12 of the outputs' scale, not a jump).
 #[test]
 fn vanishing_friction_is_continuous_with_none() {
-    let p = ServicerParameters::default();
+    let p = ServicerParameters::for_arm(&ARM);
     let mut tiny = p;
     tiny.friction.coulomb = VectorJ::repeat(1e-12);
     assert!(tiny.friction.is_active());
@@ -105,11 +106,12 @@ fn friction_only_dissipates() {
         smoothing_velocity: 1e-3,
     };
     for (flexible, h, t_end) in [(true, 5e-5, 4.0_f64), (false, 1e-5, 2.0)] {
-        let mut elasticity = ServicerParameters::default().elasticity;
+        let mut elasticity = ServicerParameters::for_arm(&ARM).elasticity;
         elasticity.damping = VectorJ::zeros();
         let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
-        let mut plant = Plant::new(Model::servicer(), config).unwrap().with_friction(friction).unwrap();
-        let mut s = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), ServicerParameters::default().q0);
+        let mut plant = Plant::new(Model::built_arm(), config).unwrap().with_friction(friction).unwrap();
+        let mut s =
+            PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), ServicerParameters::for_arm(&ARM).q0);
         let nu = VectorV::from_column_slice(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.8, -0.6, 0.9, 0.7, -0.8, 0.75, -0.5]);
         s.set_nu(&nu);
         s.set_theta(&s.q(), &nu.fixed_rows::<7>(6).into_owned());
@@ -152,7 +154,7 @@ fn friction_only_dissipates() {
 #[test]
 fn automatic_step_with_friction_is_converged() {
     for (coulomb, vs, expected_step) in [(0.5, 1e-3, 5e-5), (1.0, 1e-3, 2.5e-5), (1.0, 0.01, 2.5e-4)] {
-        let mut p = ServicerParameters::default();
+        let mut p = ServicerParameters::for_arm(&ARM);
         p.friction.coulomb = VectorJ::repeat(coulomb);
         p.friction.smoothing_velocity = vs;
         let h = p.effective_integration_step();
@@ -176,7 +178,7 @@ fn automatic_step_with_friction_is_converged() {
 /// Newton–Euler I₀a₀ + v₀ ×* I₀v₀ (F_b = 0).
 #[test]
 fn prescribed_base_dynamics_is_the_second_row_of_eq_1() {
-    let model = Model::servicer();
+    let model = Model::built_arm();
     let mut r = rng(7);
     for _ in 0..32 {
         let rs = random_state(&mut r);
@@ -207,9 +209,9 @@ fn hold_still(flexible: bool, compensation: f64, attitude: UnitQuaternion<f64>) 
         trajectory: TrajectoryMode::Inputs,
         flexible_joints: flexible,
         gravity_compensation: compensation,
-        ..Default::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     s.inputs_mut().base_motion.orientation = [attitude.w, attitude.i, attitude.j, attitude.k];
     // The target: the flange where it is on this base (the default target is for identity).
     let mut data: Data = Data::default();
@@ -237,7 +239,7 @@ fn hold_still(flexible: bool, compensation: f64, attitude: UnitQuaternion<f64>) 
 /// Without compensation the arm falls (the test can fail).
 #[test]
 fn prescribed_base_holds_the_arm_still_under_gravity() {
-    let weight = Model::servicer().links.iter().map(|l| l.mass).sum::<f64>() * 9.81;
+    let weight = Model::built_arm().links.iter().map(|l| l.mass).sum::<f64>() * 9.81;
     for attitude in [UnitQuaternion::identity(), UnitQuaternion::from_euler_angles(0.5, -0.3, 0.2)] {
         for flexible in [false, true] {
             let (dq, ep, w) = hold_still(flexible, 1.0, attitude);
@@ -272,9 +274,9 @@ fn outputs_do_not_change_when_the_same_inputs_are_set_again() {
                     viscous: VectorJ::repeat(0.2),
                     smoothing_velocity: 0.5,
                 },
-                ..Default::default()
+                ..ServicerParameters::for_arm(&ARM)
             };
-            let mut s = Servicer::new(Model::servicer(), p).unwrap();
+            let mut s = Servicer::new(Model::built_arm(), p).unwrap();
             let set = |s: &mut Servicer| {
                 let b = &mut s.inputs_mut().base_motion;
                 b.position = [0.01, -0.02, 0.03];
@@ -299,7 +301,7 @@ fn outputs_do_not_change_when_the_same_inputs_are_set_again() {
 
 /// The free-floating run of the default manoeuvre, recorded every `t`: (q, q̇, base pose).
 fn free_floating_run(t: f64) -> (Vec<(VectorJ, VectorJ)>, Vec<Motion>) {
-    let mut s = Servicer::new(Model::servicer(), ServicerParameters::default()).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
     let (mut joints, mut base) = (Vec::new(), Vec::new());
     for _ in 0..=(12.0 / t).round() as usize {
         let o = s.outputs().unwrap();
@@ -318,7 +320,7 @@ fn free_floating_run(t: f64) -> (Vec<(VectorJ, VectorJ)>, Vec<Motion>) {
 fn emulate(t: f64) -> (f64, f64, f64, f64) {
     let (joints, base) = free_floating_run(t);
     let params = EmulatorParameters { sample_period: t, ..Default::default() };
-    let mut e = BaseEmulator::new(Model::servicer(), params, joints[0].0).unwrap();
+    let mut e = BaseEmulator::new(Model::built_arm(), params, joints[0].0).unwrap();
     let (mut dp, mut da, mut v, mut w) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for k in 0..joints.len() - 1 {
         e.set_joints(&joints[k].0, &joints[k].1);
@@ -355,7 +357,7 @@ fn base_emulator_reproduces_the_free_floating_base_pose() {
 fn the_emulating_robot_is_delayed_and_filtered_as_declared() {
     let (joints, _) = free_floating_run(1e-3);
     let run = |params: EmulatorParameters| {
-        let mut e = BaseEmulator::new(Model::servicer(), params, joints[0].0).unwrap();
+        let mut e = BaseEmulator::new(Model::built_arm(), params, joints[0].0).unwrap();
         let mut out = Vec::new();
         for (q, qd) in &joints[..joints.len() - 1] {
             e.set_joints(q, qd);
@@ -390,7 +392,7 @@ fn the_emulating_robot_is_delayed_and_filtered_as_declared() {
 fn emulator_state_round_trips() {
     let (joints, _) = free_floating_run(1e-3);
     let params = EmulatorParameters { delay: 0.005, bandwidth: 20.0, ..Default::default() };
-    let mut a = BaseEmulator::new(Model::servicer(), params, joints[0].0).unwrap();
+    let mut a = BaseEmulator::new(Model::built_arm(), params, joints[0].0).unwrap();
     for (q, qd) in &joints[..3000] {
         a.set_joints(q, qd);
         a.advance(1e-3).unwrap();
@@ -399,7 +401,7 @@ fn emulator_state_round_trips() {
     let mut w = StateWriter::new();
     a.save(&mut w);
     let bytes = w.into_bytes();
-    let mut b = BaseEmulator::new(Model::servicer(), params, joints[0].0).unwrap();
+    let mut b = BaseEmulator::new(Model::built_arm(), params, joints[0].0).unwrap();
     b.set_joints(&a.joints().0, &a.joints().1);
     b.load(&mut StateReader::new(&bytes)).unwrap();
     for (q, qd) in &joints[3000..4000] {
@@ -410,7 +412,7 @@ fn emulator_state_round_trips() {
         assert_eq!(a.motion(), b.motion());
     }
     let mut other =
-        BaseEmulator::new(Model::servicer(), EmulatorParameters { delay: 0.002, ..params }, joints[0].0).unwrap();
+        BaseEmulator::new(Model::built_arm(), EmulatorParameters { delay: 0.002, ..params }, joints[0].0).unwrap();
     assert!(other.load(&mut StateReader::new(&bytes)).unwrap_err().to_string().contains("delay"));
 }
 
@@ -425,8 +427,8 @@ fn facility(
     emulator: EmulatorParameters,
     t: f64,
 ) -> Vec<(Vector3<f64>, Vector3<f64>, UnitQuaternion<f64>)> {
-    let mut s = Servicer::new(Model::servicer(), ServicerParameters { base: BaseMode::Prescribed, ..params }).unwrap();
-    let mut e = BaseEmulator::new(Model::servicer(), emulator, params.q0).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), ServicerParameters { base: BaseMode::Prescribed, ..params }).unwrap();
+    let mut e = BaseEmulator::new(Model::built_arm(), emulator, params.q0).unwrap();
     let mut out = Vec::new();
     for _ in 0..(12.0 / t).round() as usize {
         let o = s.outputs().unwrap();
@@ -463,8 +465,9 @@ struct Agreement {
 /// max|p_e − c|). Two periods: the emulator's base acceleration is the mean over the last
 /// period of data a period old, and the servicer holds it over the next one (docs/model.md §9).
 fn agreement(t: f64, gravity: Vector3<f64>) -> Agreement {
-    let ff_params = ServicerParameters { control_period: t, integration_step: t / 2.0, ..Default::default() };
-    let mut ff = Servicer::new(Model::servicer(), ff_params).unwrap();
+    let ff_params =
+        ServicerParameters { control_period: t, integration_step: t / 2.0, ..ServicerParameters::for_arm(&ARM) };
+    let mut ff = Servicer::new(Model::built_arm(), ff_params).unwrap();
     let emulator = EmulatorParameters { sample_period: t, ..Default::default() };
     let twin = facility(ServicerParameters { gravity, ..ff_params }, emulator, t);
     let (mut error, mut position, mut attitude) = (0.0f64, 0.0f64, 0.0f64);
@@ -518,8 +521,8 @@ fn facility_twin_agrees_with_the_free_floating_run() {
 /// are the emulation's input as always.
 #[test]
 fn emulator_refuses_joints_moving_at_the_start() {
-    let q0 = ServicerParameters::default().q0;
-    let mut e = BaseEmulator::new(Model::servicer(), EmulatorParameters::default(), q0).unwrap();
+    let q0 = ServicerParameters::for_arm(&ARM).q0;
+    let mut e = BaseEmulator::new(Model::built_arm(), EmulatorParameters::default(), q0).unwrap();
     let mut qd = VectorJ::zeros();
     qd[2] = 0.1;
     e.set_joints(&q0, &qd);

@@ -5,6 +5,7 @@
 //!
 //! `cargo test --release --test integrators -- --nocapture` prints the table per output group.
 
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::Model;
 use free_floating_servicer::servicer::{ControllerKind, IntegratorChoice, Outputs, Servicer, ServicerParameters};
 use nalgebra::UnitQuaternion;
@@ -41,9 +42,9 @@ fn run(controller: ControllerKind, flexible: bool, integrator: IntegratorChoice,
         flexible_joints: flexible,
         integrator,
         integration_step: h,
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     (0..1200)
         .map(|_| {
             s.advance(1e-2).unwrap();
@@ -137,13 +138,13 @@ fn the_automatic_choice() {
         (InverseDynamics, false, Rk4),
         (External, false, Rk4),
     ] {
-        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::default() };
+        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::for_arm(&ARM) };
         assert_eq!((p.effective_integrator(), p.effective_integration_step()), (method, 1e-3), "{controller:?}");
     }
     let p = ServicerParameters {
         controller: InverseDynamics,
         integrator: IntegratorChoice::Rk4,
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
     assert_eq!(p.effective_integration_step(), 5e-4);
 }
@@ -162,8 +163,8 @@ fn joint_modes_of_the_default_arm() {
     use free_floating_servicer::robot::Data;
     use nalgebra::{SMatrix, Vector3};
 
-    let p = ServicerParameters::default();
-    let model = Model::servicer();
+    let p = ServicerParameters::for_arm(&ARM);
+    let model = Model::built_arm();
     let mut data: Data = Data::default();
     forward_kinematics(&model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), &p.q0);
     let h = crba(&mut data);
@@ -207,7 +208,7 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
     use free_floating_servicer::robot::VectorJ;
     use nalgebra::Vector3;
 
-    let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::default() };
+    let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::for_arm(&ARM) };
     let mut s0 = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), p.q0);
     let theta = p.q0 + VectorJ::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-5;
     s0.set_theta(&theta, &VectorJ::zeros());
@@ -215,7 +216,7 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
     for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
         let step = |integrator: Integrator, h: f64, n: usize| {
             let mut plant =
-                Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(integrator).with_base(base);
+                Plant::new(Model::built_arm(), p.plant_config()).unwrap().with_integrator(integrator).with_base(base);
             let mut s = s0;
             for _ in 0..n {
                 plant.step(&mut s, &input, h).unwrap();
@@ -259,14 +260,14 @@ fn a_handed_over_h_star_changes_no_bit() {
     use free_floating_servicer::plant::{FactoredInertia, Integrator, Plant, PlantInput, StepStart};
     use free_floating_servicer::robot::{Data, VectorJ};
 
-    let p = ServicerParameters::default();
+    let p = ServicerParameters::for_arm(&ARM);
     let s = moving_state(&p);
     let input = PlantInput { motor_torque: VectorJ::repeat(0.5), ..PlantInput::default() };
     let new_plant =
-        || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
+        || Plant::new(Model::built_arm(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
     let (mut own, mut handed) = (new_plant(), new_plant());
     let mut data: Data = Data::default();
-    forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
+    forward_kinematics(&Model::built_arm(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
     let reduced = reduced_dynamics(&crba(&mut data), &flange_jacobian(&data)).unwrap();
     let factored = FactoredInertia::free_floating(&reduced, reduced.h_star_factor().unwrap());
     let (mut a, mut b) = (s, s);
@@ -297,7 +298,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::robot::{Data, VectorJ, VectorV};
     use nalgebra::{Vector3, Vector6};
 
-    let p = ServicerParameters::default();
+    let p = ServicerParameters::for_arm(&ARM);
     let s = moving_state(&p);
     let input = PlantInput {
         motor_torque: VectorJ::from_fn(|i, _| 0.5 - 0.1 * i as f64),
@@ -314,7 +315,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
         for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
             let case = format!("flexible {flexible}, {base:?}");
             let plant = |integrator, first_stage| {
-                Plant::new(Model::servicer(), config)
+                Plant::new(Model::built_arm(), config)
                     .unwrap()
                     .with_integrator(integrator)
                     .with_first_stage(first_stage)
@@ -338,7 +339,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
             // that, κ(H)·ε (measured 5e-13–6e-13 against the bound 5.6e-12, κ(H) = 2.5e4; on a
             // prescribed base the solve is with H_m, whose κ is at most H's by interlacing).
             let mut data: Data = Data::default();
-            forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
+            forward_kinematics(&Model::built_arm(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
             let h = crba(&mut data);
             let eig = h.symmetric_eigenvalues();
             let kappa = eig.max() / eig.min();

@@ -7,6 +7,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 
 use free_floating_servicer::facility::{BaseEmulator, EmulatorParameters};
 use free_floating_servicer::plant::{BaseMode, Integrator, Plant, PlantConfig, PlantInput, PlantState};
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Model, VectorJ};
 use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -41,13 +42,18 @@ fn advancing_and_reading_outputs_does_not_allocate() {
     for controller in [ControllerKind::External, ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics] {
         for flexible in [false, true] {
             for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
-                let mut p = ServicerParameters { controller, flexible_joints: flexible, base, ..Default::default() };
+                let mut p = ServicerParameters {
+                    controller,
+                    flexible_joints: flexible,
+                    base,
+                    ..ServicerParameters::for_arm(&ARM)
+                };
                 if base == BaseMode::Prescribed {
                     p.gravity = Vector3::new(0.0, 0.0, -9.81);
                     p.friction.coulomb = VectorJ::repeat(0.05);
                     p.integration_step = 1e-4;
                 }
-                let mut s = Servicer::new(Model::servicer(), p).unwrap();
+                let mut s = Servicer::new(Model::built_arm(), p).unwrap();
                 s.advance(1.0).unwrap();
                 let before = thread_allocations();
                 for k in 0..500 {
@@ -72,8 +78,8 @@ fn plant_steps_do_not_allocate_with_any_integrator() {
     drop(probe);
     for integrator in [Integrator::Rk4, Integrator::Rk5, Integrator::Rk4FiveStage, Integrator::Rk4JointModes] {
         for flexible in [false, true] {
-            let config = PlantConfig { flexible, ..ServicerParameters::default().plant_config() };
-            let mut plant = Plant::new(Model::servicer(), config).unwrap().with_integrator(integrator);
+            let config = PlantConfig { flexible, ..ServicerParameters::for_arm(&ARM).plant_config() };
+            let mut plant = Plant::new(Model::built_arm(), config).unwrap().with_integrator(integrator);
             let q0 = VectorJ::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
             let mut s = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), q0);
             let input = PlantInput { motor_torque: VectorJ::repeat(0.1), ..PlantInput::default() };
@@ -91,11 +97,11 @@ fn plant_steps_do_not_allocate_with_any_integrator() {
 
 #[test]
 fn advancing_the_base_emulator_does_not_allocate() {
-    let q0 = ServicerParameters::default().q0;
+    let q0 = ServicerParameters::for_arm(&ARM).q0;
     for params in
         [EmulatorParameters::default(), EmulatorParameters { delay: 0.01, bandwidth: 20.0, ..Default::default() }]
     {
-        let mut e = BaseEmulator::new(Model::servicer(), params, q0).unwrap();
+        let mut e = BaseEmulator::new(Model::built_arm(), params, q0).unwrap();
         e.advance(0.1).unwrap();
         let before = thread_allocations();
         for k in 0..500 {

@@ -21,6 +21,7 @@ use fmu_build::{
     write_atomically, zip_bytes, CrossArtifact, Platform,
 };
 use free_floating_servicer::models::MODELS;
+use free_floating_servicer::robot::arm::ARM;
 
 /// The outer run of `--urdf`: checks the arm and writes its arm file, then runs fmu-build again,
 /// compiled for that arm (`FFS_ARM`, in a target folder of the arms' own so that the shipped
@@ -57,7 +58,7 @@ fn package_arm(out: &Path) -> Result<(), String> {
     use free_floating_servicer::servicer::{Servicer, ServicerParameters};
     let model = &MODELS[0];
     let name = model.name();
-    Servicer::new(Model::servicer(), ServicerParameters::default())
+    Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM))
         .map_err(|e| format!("the arm's default parameters do not make a loop: {e}; no FMU written"))?;
     let so = build_library()?;
     let entries = stage_arm(model, &[(Platform::Linux64, so.as_slice())]);

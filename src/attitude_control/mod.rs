@@ -11,7 +11,84 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use crate::codec::{StateReader, StateWriter};
-use crate::error::{Error, Result};
+use crate::error::{Domain, Error, Quantity, Result};
+
+/// A parameter of the controller (the fields of [`AttitudeControlParams`]), in the order the FMU
+/// declares them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Parameter {
+    /// Proportional gain per base axis.
+    Kp,
+    /// Rate gain per base axis.
+    Kd,
+    /// The attitude to hold (w, x, y, z).
+    Reference,
+    /// Torque limit of each wheel axis.
+    MaxTorque,
+    /// Momentum limit of each wheel axis.
+    MaxMomentum,
+}
+
+impl Parameter {
+    pub const ALL: [Parameter; 5] =
+        [Parameter::Kp, Parameter::Kd, Parameter::Reference, Parameter::MaxTorque, Parameter::MaxMomentum];
+
+    /// Number of elements.
+    #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
+    pub fn len(self) -> usize {
+        match self {
+            Parameter::Kp | Parameter::Kd => 3,
+            Parameter::Reference => 4,
+            Parameter::MaxTorque | Parameter::MaxMomentum => 1,
+        }
+    }
+
+    /// The domain of its elements (the reference attitude: also a quaternion that can be
+    /// normalized).
+    pub fn domain(self) -> Domain {
+        match self {
+            Parameter::Kp | Parameter::Kd => Domain::NonNegative,
+            Parameter::MaxTorque | Parameter::MaxMomentum => Domain::Positive,
+            Parameter::Reference => Domain::Finite,
+        }
+    }
+}
+
+impl Quantity for Parameter {
+    fn words(&self) -> &'static str {
+        match self {
+            Parameter::Kp => "attitude gain",
+            Parameter::Kd => "attitude rate gain",
+            Parameter::Reference => "reference attitude",
+            Parameter::MaxTorque => "wheel torque limit",
+            Parameter::MaxMomentum => "wheel momentum limit",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [Parameter; 5] = Parameter::ALL;
+        &ALL[*self as usize]
+    }
+}
+
+/// An input of the controller: the measured base motion.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    Orientation,
+    AngularVelocity,
+}
+
+impl Quantity for Input {
+    fn words(&self) -> &'static str {
+        match self {
+            Input::Orientation => "base attitude",
+            Input::AngularVelocity => "base angular velocity",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [Input; 2] = [Input::Orientation, Input::AngularVelocity];
+        &ALL[*self as usize]
+    }
+}
 
 /// The controller's parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,19 +122,15 @@ impl Default for AttitudeControlParams {
 
 impl AttitudeControlParams {
     pub fn validate(&self) -> Result<()> {
-        for (name, v) in [("attitude gain", &self.kp), ("attitude rate gain", &self.kd)] {
-            if let Some((i, &x)) = v.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x >= 0.0)) {
-                return Err(Error::invalid(format!("{name}[{}]", i + 1), x, "must be finite and >= 0"));
-            }
+        for (p, v) in [(Parameter::Kp, &self.kp), (Parameter::Kd, &self.kd)] {
+            p.domain().check_each(p, v)?;
         }
-        for (name, x) in [("wheel torque limit", self.max_torque), ("wheel momentum limit", self.max_momentum)] {
-            if !(x.is_finite() && x > 0.0) {
-                return Err(Error::invalid(name, x, "must be finite and > 0"));
-            }
+        for (p, x) in [(Parameter::MaxTorque, self.max_torque), (Parameter::MaxMomentum, self.max_momentum)] {
+            p.domain().check(p, x)?;
         }
         let [w, x, y, z] = self.reference;
         crate::control::unit_quaternion_from_wxyz(self.reference)
-            .map_err(|e| Error::invalid("reference attitude", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+            .map_err(|e| Error::invalid(Parameter::Reference, format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
         Ok(())
     }
 }
@@ -116,10 +189,10 @@ impl AttitudeControl {
     fn measured(&self) -> Result<(UnitQuaternion<f64>, Vector3<f64>)> {
         let [w, x, y, z] = self.inputs.orientation;
         let r = crate::control::unit_quaternion_from_wxyz(self.inputs.orientation)
-            .map_err(|e| Error::invalid("base attitude", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+            .map_err(|e| Error::invalid(Input::Orientation, format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
         for (i, &v) in self.inputs.angular_velocity.iter().enumerate() {
             if !v.is_finite() {
-                return Err(Error::NonFiniteInput { name: "base angular velocity", index: i + 1, value: v });
+                return Err(Error::non_finite_input(Input::AngularVelocity, i + 1, v));
             }
         }
         let w = Vector3::from(self.inputs.angular_velocity);
@@ -270,13 +343,20 @@ impl Output {
     pub fn len(self) -> usize {
         3
     }
+}
 
-    pub fn label(self) -> &'static str {
+/// An output in the model's words (errors name it so; the FMU names its variable).
+impl Quantity for Output {
+    fn words(&self) -> &'static str {
         match self {
             Output::Torque => "the attitude-control torque",
             Output::WheelMomentum => "the wheel momentum",
             Output::AttitudeError => "the attitude error",
         }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [Output; 3] = Output::ALL;
+        &ALL[*self as usize]
     }
 }
 

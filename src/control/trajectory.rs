@@ -8,7 +8,54 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 use crate::control::unit_quaternion_from_wxyz;
 use crate::dynamics::motion::Motion;
-use crate::error::{Error, Result};
+use crate::error::{Domain, Error, Quantity, Reason, Result};
+
+/// The fields of [`ManeuverParameters`], as its check names them (the servicer names each by
+/// its parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ManeuverField {
+    Start,
+    Duration,
+    Displacement,
+    Rotation,
+}
+
+impl Quantity for ManeuverField {
+    fn words(&self) -> &'static str {
+        match self {
+            ManeuverField::Start => "manoeuvre start",
+            ManeuverField::Duration => "manoeuvre duration",
+            ManeuverField::Displacement => "manoeuvre displacement",
+            ManeuverField::Rotation => "manoeuvre rotation",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [ManeuverField; 4] =
+            [ManeuverField::Start, ManeuverField::Duration, ManeuverField::Displacement, ManeuverField::Rotation];
+        &ALL[*self as usize]
+    }
+}
+
+/// What the trajectory is evaluated from besides its parameters: the initial flange pose it
+/// starts from (derived from `q0`) and the time it is sampled at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrajectoryInput {
+    InitialFlangePosition,
+    Time,
+}
+
+impl Quantity for TrajectoryInput {
+    fn words(&self) -> &'static str {
+        match self {
+            TrajectoryInput::InitialFlangePosition => "initial flange position",
+            TrajectoryInput::Time => "time",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [TrajectoryInput; 2] = [TrajectoryInput::InitialFlangePosition, TrajectoryInput::Time];
+        &ALL[*self as usize]
+    }
+}
 
 /// Parameters of the built-in manoeuvre (`maneuver.*` of docs/model.md §5).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,41 +74,25 @@ impl ManeuverParameters {
     /// Checks that every value is finite, duration > 0, start + duration is finite and the
     /// peak accelerations (∝ 1/T²) are finite.
     pub fn validate(&self) -> Result<()> {
-        let finite = |name: &'static str, value: f64| {
-            if value.is_finite() {
-                Ok(())
-            } else {
-                Err(Error::InvalidParameter { name, value, expected: "a finite number" })
-            }
-        };
-        finite("manoeuvre start", self.start)?;
-        finite("manoeuvre displacement[1]", self.displacement.x)?;
-        finite("manoeuvre displacement[2]", self.displacement.y)?;
-        finite("manoeuvre displacement[3]", self.displacement.z)?;
-        finite("manoeuvre rotation", self.rotation)?;
+        Domain::Finite.check(ManeuverField::Start, self.start)?;
+        Domain::Finite.check_each(ManeuverField::Displacement, self.displacement.as_slice())?;
+        Domain::Finite.check(ManeuverField::Rotation, self.rotation)?;
         let t = self.duration;
-        // `!(t > 0)` also catches NaN.
-        if !(t > 0.0 && t.is_finite()) {
-            return Err(Error::InvalidParameter {
-                name: "manoeuvre duration",
-                value: t,
-                expected: "a finite number > 0",
-            });
-        }
+        Domain::Positive.check(ManeuverField::Duration, t)?;
         if !(self.start + t).is_finite() {
-            return Err(Error::InvalidParameter {
-                name: "manoeuvre duration",
-                value: t,
-                expected: "start + duration finite",
-            });
+            return Err(Error::invalid(
+                ManeuverField::Duration,
+                t,
+                Reason::new("must keep ").mention(ManeuverField::Start).then(" + duration finite"),
+            ));
         }
         let peak = QUINTIC_PEAK_ACCELERATION / (t * t);
         if !(peak * self.displacement.norm()).is_finite() || !(peak * self.rotation).is_finite() {
-            return Err(Error::InvalidParameter {
-                name: "manoeuvre duration",
-                value: t,
-                expected: "a duration long enough for finite accelerations (∝ 1/T²)",
-            });
+            return Err(Error::invalid(
+                ManeuverField::Duration,
+                t,
+                "must be long enough for finite accelerations (∝ 1/T²)",
+            ));
         }
         Ok(())
     }
@@ -114,7 +145,7 @@ impl ReferenceTrajectory {
         parameters.validate()?;
         for (i, &value) in initial_position.iter().enumerate() {
             if !value.is_finite() {
-                return Err(Error::NonFiniteInput { name: "initial flange position", index: i + 1, value });
+                return Err(Error::non_finite_input(TrajectoryInput::InitialFlangePosition, i + 1, value));
             }
         }
         // Re-normalize through the checked path: rejects NaN and guards against drift.
@@ -136,7 +167,7 @@ impl ReferenceTrajectory {
     /// The target at time t (s). Errors with [`Error::NonFiniteInput`] for a non-finite t.
     pub fn sample(&self, t: f64) -> Result<Motion> {
         if !t.is_finite() {
-            return Err(Error::NonFiniteInput { name: "time", index: 1, value: t });
+            return Err(Error::non_finite_input(TrajectoryInput::Time, 1, t));
         }
         let p = &self.parameters;
         let inv_t = 1.0 / p.duration;
@@ -244,35 +275,37 @@ mod tests {
 
     #[test]
     fn validation_rejects_bad_parameters_by_name() {
-        let bad = |f: fn(&mut ManeuverParameters), name: &str| {
+        let bad = |f: fn(&mut ManeuverParameters), name: ManeuverField, element: Option<usize>| {
             let mut p = paper();
             f(&mut p);
             match p.validate() {
-                Err(Error::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
-                other => panic!("{p:?}: expected InvalidParameter {name}, got {other:?}"),
+                Err(Error::InvalidValue { quantity, element: e, .. }) => assert!(quantity.is(name) && e == element),
+                other => panic!("{p:?}: expected an invalid {name:?}, got {other:?}"),
             }
             assert!(ReferenceTrajectory::new(p, p0(), r0()).is_err());
         };
-        bad(|p| p.duration = 0.0, "manoeuvre duration");
-        bad(|p| p.duration = -1.0, "manoeuvre duration");
-        bad(|p| p.duration = f64::NAN, "manoeuvre duration");
-        bad(|p| p.duration = f64::INFINITY, "manoeuvre duration");
-        bad(|p| p.duration = 1e-200, "manoeuvre duration");
+        let duration = ManeuverField::Duration;
+        bad(|p| p.duration = 0.0, duration, None);
+        bad(|p| p.duration = -1.0, duration, None);
+        bad(|p| p.duration = f64::NAN, duration, None);
+        bad(|p| p.duration = f64::INFINITY, duration, None);
+        bad(|p| p.duration = 1e-200, duration, None);
         bad(
             |p| {
                 p.start = 1e308;
                 p.duration = 1e308
             },
-            "manoeuvre duration",
+            duration,
+            None,
         );
-        bad(|p| p.start = f64::NAN, "manoeuvre start");
-        bad(|p| p.start = f64::NEG_INFINITY, "manoeuvre start");
-        bad(|p| p.displacement.y = f64::NAN, "manoeuvre displacement[2]");
-        bad(|p| p.rotation = f64::INFINITY, "manoeuvre rotation");
+        bad(|p| p.start = f64::NAN, ManeuverField::Start, None);
+        bad(|p| p.start = f64::NEG_INFINITY, ManeuverField::Start, None);
+        bad(|p| p.displacement.y = f64::NAN, ManeuverField::Displacement, Some(2));
+        bad(|p| p.rotation = f64::INFINITY, ManeuverField::Rotation, None);
         let e = ManeuverParameters { duration: -2.0, ..paper() }.validate().unwrap_err();
-        assert!(e.to_string().contains("manoeuvre duration = -2"), "{e}");
-        let e = ManeuverParameters { duration: 0.0, ..paper() }.validate().unwrap_err();
-        assert!(matches!(e, Error::InvalidParameter { expected: "a finite number > 0", .. }), "{e}");
+        assert_eq!(e.to_string(), "invalid value for manoeuvre duration: must be finite and > 0 (got -2)");
+        let e = ManeuverParameters { start: 1e308, duration: 1e308, ..paper() }.validate().unwrap_err();
+        assert!(e.to_string().contains("must keep the manoeuvre start + duration finite"), "{e}");
         // Non-finite initial pose.
         let mut p = p0();
         p.z = f64::NAN;
@@ -283,7 +316,9 @@ mod tests {
     fn sample_rejects_non_finite_time() {
         let tr = ReferenceTrajectory::new(paper(), p0(), r0()).unwrap();
         for t in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-            assert!(matches!(tr.sample(t), Err(Error::NonFiniteInput { name: "time", .. })));
+            assert!(
+                matches!(tr.sample(t), Err(Error::NonFiniteInput { input, .. }) if input.is(TrajectoryInput::Time))
+            );
         }
     }
 

@@ -211,7 +211,7 @@ pub fn aba<R: Root>(
         if !(d > 0.0) {
             return Err(Error::Numerical {
                 context: R::CONTEXT.into(),
-                reason: format!("articulated inertia of joint {k} is {d}, not positive"),
+                reason: format!("articulated inertia of joint {k} is {d}, not positive").into(),
             });
         }
         let uf = joint_torque[k - 1] - s.dot(&pa[k]);

@@ -126,7 +126,7 @@ mod tests {
     use nalgebra::Matrix3;
 
     fn case() -> (Model, Model, Vector3<f64>, UnitQuaternion<f64>, VectorJ, VectorV, Vector6<f64>) {
-        let free = Model::servicer();
+        let free = Model::built_arm();
         let combined = free.with_payload(&payload());
         let q = VectorJ::from_fn(|i, _| 0.3 * (i as f64 + 1.0).sin());
         let nu = VectorV::from_fn(|i, _| 0.05 * (i as f64 * 0.7 + 0.2).cos());

@@ -197,7 +197,7 @@ mod tests {
         let mut data: Data = Data::default();
         let q = VectorJ::from([0.3, -0.7, 1.1, -1.4, 0.5, 0.9, -0.2]);
         let attitude = UnitQuaternion::from_euler_angles(0.4, -0.3, 1.2);
-        forward_kinematics(&Model::servicer(), &mut data, &Vector3::new(0.7, -1.2, 2.0), &attitude, &q);
+        forward_kinematics(&Model::built_arm(), &mut data, &Vector3::new(0.7, -1.2, 2.0), &attitude, &q);
         let hb = crba(&mut data).fixed_view::<6, 6>(0, 0).into_owned();
         let f = BaseFactor::new(&hb).unwrap();
         assert!(matches!(f, BaseFactor::Structured { .. }), "the CRBA's H_b has the structure");

@@ -40,10 +40,13 @@ use crate::codec::{StateReader, StateWriter};
 use crate::dynamics::crba::crba;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::motion::{read_motion, write_motion, Field, Motion};
-use crate::error::{Error, Result};
+use crate::error::{Error, Reason, Result};
 use crate::robot::{Data, Model, VectorJ, NJ};
 use crate::sampling::{self, Clock, ClockState, SampledSystem};
 use crate::spatial::{angular, linear};
+
+mod quantities;
+pub use quantities::{Input, Parameter};
 
 /// At most this many periods of delay (1 s at the default 1 ms).
 pub const MAX_DELAY_SAMPLES: usize = 1000;
@@ -98,19 +101,15 @@ impl EmulatorParameters {
     /// Checks the values and the relations between them; names the parameter in the model's
     /// words (the FMU names its variable).
     pub fn validate(&self) -> Result<()> {
-        let t = self.sample_period;
-        if !(t.is_finite() && t > 0.0) {
-            return Err(Error::invalid("sample period", t, "must be finite and > 0"));
-        }
+        Parameter::SamplePeriod.domain().check(Parameter::SamplePeriod, self.sample_period)?;
         self.delay_samples()?;
         self.tracking()?;
         let [w, x, y, z] = self.initial_orientation;
-        crate::control::unit_quaternion_from_wxyz(self.initial_orientation)
-            .map_err(|e| Error::invalid("initial base attitude", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
-        if !self.initial_position.iter().all(|v| v.is_finite()) {
-            return Err(Error::invalid("initial base position", self.initial_position.norm(), "must be finite"));
-        }
-        Ok(())
+        crate::control::unit_quaternion_from_wxyz(self.initial_orientation).map_err(|e| {
+            Error::invalid(Parameter::InitialOrientation, format!("({w}, {x}, {y}, {z})"), e.to_string())
+        })?;
+        let position = Parameter::InitialPosition;
+        position.domain().check_each(position, self.initial_position.as_slice())
     }
 
     /// n_d = delay / T, a whole number ≤ [`MAX_DELAY_SAMPLES`].
@@ -120,14 +119,16 @@ impl EmulatorParameters {
             || (n * self.sample_period - self.delay).abs() > 1e-9 * self.sample_period.max(self.delay)
         {
             return Err(Error::invalid(
-                "the emulating robot's delay",
+                Parameter::Delay,
                 self.delay,
-                format!("must be >= 0 and a whole multiple of the sample period = {} s", self.sample_period),
+                Reason::new("must be >= 0 and a whole multiple of ")
+                    .mention(Parameter::SamplePeriod)
+                    .then(format!(" = {} s", self.sample_period)),
             ));
         }
         if n > MAX_DELAY_SAMPLES as f64 {
             return Err(Error::invalid(
-                "the emulating robot's delay",
+                Parameter::Delay,
                 self.delay,
                 format!("is {n} sample periods, more than the {MAX_DELAY_SAMPLES} allowed"),
             ));
@@ -138,21 +139,19 @@ impl EmulatorParameters {
     /// The tracking model of the bandwidth and the damping ratio.
     pub fn tracking(&self) -> Result<Tracking> {
         let (f, zeta) = (self.bandwidth, self.damping);
-        if !(f.is_finite() && f >= 0.0) {
-            return Err(Error::invalid("the emulating robot's bandwidth", f, "must be finite and >= 0 (0 = ideal)"));
-        }
-        if !(zeta.is_finite() && zeta > 0.0) {
-            return Err(Error::invalid("the emulating robot's damping ratio", zeta, "must be finite and > 0"));
-        }
+        Parameter::Bandwidth.domain().check(Parameter::Bandwidth, f)?;
+        Parameter::Damping.domain().check(Parameter::Damping, zeta)?;
         if f == 0.0 {
             return Ok(Tracking::Ideal);
         }
         let omega = 2.0 * std::f64::consts::PI * f;
         if filter_substeps(omega, self.sample_period) > MAX_FILTER_SUBSTEPS {
             return Err(Error::invalid(
-                "the emulating robot's bandwidth",
+                Parameter::Bandwidth,
                 f,
-                format!("needs more than {MAX_FILTER_SUBSTEPS} filter steps per sample period"),
+                Reason::new(format!("needs more than {MAX_FILTER_SUBSTEPS} filter steps in "))
+                    .mention(Parameter::SamplePeriod)
+                    .then(format!(" = {} s", self.sample_period)),
             ));
         }
         Ok(Tracking::SecondOrder { omega, zeta })
@@ -209,20 +208,6 @@ impl Output {
     #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
     pub fn len(self) -> usize {
         self.field().1.len()
-    }
-
-    /// What it is, in the model's words (errors name it so; the FMU names its variable).
-    pub fn label(self) -> &'static str {
-        match self {
-            Output::BasePosition => "the base position",
-            Output::BaseOrientation => "the base attitude",
-            Output::BaseVelocity => "the base velocity",
-            Output::BaseAngularVelocity => "the base angular velocity",
-            Output::BaseAcceleration => "the base acceleration",
-            Output::BaseAngularAcceleration => "the base angular acceleration",
-            Output::CommandPosition => "the commanded base position",
-            Output::CommandOrientation => "the commanded base attitude",
-        }
     }
 }
 
@@ -582,7 +567,7 @@ impl BaseEmulator {
     pub fn check_outputs(&self) -> Result<()> {
         match self.outputs().first_non_finite() {
             None => Ok(()),
-            Some(output) => Err(Error::NonFiniteOutput { output: output.label(), time: self.time() }),
+            Some(output) => Err(Error::non_finite_output(output, self.time())),
         }
     }
 
@@ -667,10 +652,10 @@ impl SampledSystem for BaseEmulator {
     }
 
     fn check_inputs(&self) -> Result<()> {
-        for (name, v) in [("measured joint angles", &self.q), ("measured joint rates", &self.q_dot)] {
+        for (input, v) in [(Input::JointAngles, &self.q), (Input::JointRates, &self.q_dot)] {
             for (i, &value) in v.iter().enumerate() {
                 if !value.is_finite() {
-                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
+                    return Err(Error::non_finite_input(input, i + 1, value));
                 }
             }
         }
@@ -699,8 +684,9 @@ impl SampledSystem for BaseEmulator {
         // that already move at t = 0 (a servicer's qd0) would need a base moving with them.
         if index == 0 {
             if let Some((i, &value)) = self.q_dot.iter().enumerate().find(|(_, v)| **v != 0.0) {
-                return Err(Error::invalid(
-                    format!("measured joint rates[{}]", i + 1),
+                return Err(Error::invalid_element(
+                    Input::JointRates,
+                    i + 1,
                     value,
                     "must be 0 at t = 0: the emulated free-floating system starts at rest with zero momentum \
                      (the servicer's qd0 must stay 0 on the facility)",

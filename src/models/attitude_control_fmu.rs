@@ -2,9 +2,10 @@
 //! [`crate::attitude_control`]. Input names wire 1:1 from the servicer's `base.*` outputs and
 //! the output `actuation.torque` to the servicer's input of the same name.
 
-use super::names::Names;
-use super::outputs::{output_names, output_variables, OutputRow};
-use crate::attitude_control::{AttitudeControl, AttitudeControlParams, AttitudeOutputs, Output};
+use super::names;
+use super::outputs::{output_name, output_variables, OutputRow};
+use crate::attitude_control::{AttitudeControl, AttitudeControlParams, AttitudeOutputs, Input, Output, Parameter};
+use crate::error::Quantity;
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
@@ -43,28 +44,41 @@ const OUTPUTS: &[OutputRow<Output>] = &[
     },
 ];
 
-fn names() -> Names {
-    let labels = [
-        ("attitude gain", "kp"),
-        ("attitude rate gain", "kd"),
-        ("reference attitude", "referenceAttitude"),
-        ("wheel torque limit", "wheel.maxTorque"),
-        ("wheel momentum limit", "wheel.maxMomentum"),
-        ("base attitude", "base.orientation"),
-        ("base angular velocity", "base.angularVelocity"),
-    ];
-    Names::new(labels.into_iter().chain(output_names(OUTPUTS)))
+/// The variable of each parameter and input: the one place its FMI name is written.
+const fn parameter_name(p: Parameter) -> &'static str {
+    match p {
+        Parameter::Kp => "kp",
+        Parameter::Kd => "kd",
+        Parameter::Reference => "referenceAttitude",
+        Parameter::MaxTorque => "wheel.maxTorque",
+        Parameter::MaxMomentum => "wheel.maxMomentum",
+    }
+}
+
+const fn input_name(i: Input) -> &'static str {
+    match i {
+        Input::Orientation => "base.orientation",
+        Input::AngularVelocity => "base.angularVelocity",
+    }
+}
+
+/// The variable of each of the controller's quantities.
+fn variable(q: &dyn Quantity) -> Option<&'static str> {
+    q.downcast::<Parameter>()
+        .map(parameter_name)
+        .or_else(|| q.downcast::<Input>().map(input_name))
+        .or_else(|| output_name(OUTPUTS, q))
 }
 
 fn fail(e: crate::Error) -> ModelError {
-    ModelError::error(names().message(&e))
+    ModelError::error(names::message(&e, variable))
 }
 
 fn table() -> VariableTable<AttitudeControlFmu> {
     let d = AttitudeControlParams::default();
     type M = AttitudeControlFmu;
     let mut vars = vec![
-        Var::real("kp", |m: &M, i| m.control.params.kp[i])
+        Var::real(parameter_name(Parameter::Kp), |m: &M, i| m.control.params.kp[i])
             .set_real(|m, i, x| m.control.params.kp[i] = x)
             .fixed()
             .array(3)
@@ -72,7 +86,7 @@ fn table() -> VariableTable<AttitudeControlFmu> {
             .unit("N.m/rad")
             .starts(&d.kp)
             .describe("Attitude gain per base axis"),
-        Var::real("kd", |m: &M, i| m.control.params.kd[i])
+        Var::real(parameter_name(Parameter::Kd), |m: &M, i| m.control.params.kd[i])
             .set_real(|m, i, x| m.control.params.kd[i] = x)
             .fixed()
             .array(3)
@@ -80,20 +94,20 @@ fn table() -> VariableTable<AttitudeControlFmu> {
             .unit("N.m.s/rad")
             .starts(&d.kd)
             .describe("Rate gain per base axis"),
-        Var::real("referenceAttitude", |m: &M, i| m.control.params.reference[i])
+        Var::real(parameter_name(Parameter::Reference), |m: &M, i| m.control.params.reference[i])
             .set_real(|m, i, x| m.control.params.reference[i] = x)
             .fixed()
             .array(4)
             .starts(&d.reference)
             .describe("Attitude to hold, quaternion (w, x, y, z), base to inertial, normalized on use"),
-        Var::real("wheel.maxTorque", |m: &M, _| m.control.params.max_torque)
+        Var::real(parameter_name(Parameter::MaxTorque), |m: &M, _| m.control.params.max_torque)
             .set_real(|m, _, x| m.control.params.max_torque = x)
             .fixed()
             .range(1e-9, 1e6)
             .unit("N.m")
             .start(d.max_torque)
             .describe("Torque limit of each wheel axis"),
-        Var::real("wheel.maxMomentum", |m: &M, _| m.control.params.max_momentum)
+        Var::real(parameter_name(Parameter::MaxMomentum), |m: &M, _| m.control.params.max_momentum)
             .set_real(|m, _, x| m.control.params.max_momentum = x)
             .fixed()
             .range(1e-9, 1e6)
@@ -102,7 +116,7 @@ fn table() -> VariableTable<AttitudeControlFmu> {
             .describe(
                 "Momentum limit of each wheel axis: a saturated wheel takes no torque that would load it further",
             ),
-        Var::real("base.orientation", |m: &M, i| m.control.inputs.orientation[i])
+        Var::real(input_name(Input::Orientation), |m: &M, i| m.control.inputs.orientation[i])
             .set_real(|m, i, x| m.control.inputs.orientation[i] = x)
             .input()
             .array(4)
@@ -110,7 +124,7 @@ fn table() -> VariableTable<AttitudeControlFmu> {
             .describe(
                 "Measured base attitude, quaternion (w, x, y, z), base to inertial (the servicer's base.orientation)",
             ),
-        Var::real("base.angularVelocity", |m: &M, i| m.control.inputs.angular_velocity[i])
+        Var::real(input_name(Input::AngularVelocity), |m: &M, i| m.control.inputs.angular_velocity[i])
             .set_real(|m, i, x| m.control.inputs.angular_velocity[i] = x)
             .input()
             .array(3)
@@ -179,9 +193,21 @@ mod tests {
     #[test]
     fn rows_follow_the_outputs_and_errors_name_the_variables() {
         assert_eq!(OUTPUTS.iter().map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
-        super::super::names::assert_declared(&table().meta, &names());
-        let p = AttitudeControlParams { reference: [0.0; 4], ..AttitudeControlParams::default() };
-        let e = names().message(&AttitudeControl::new(p).unwrap_err());
-        assert!(e.contains("referenceAttitude"), "{e}");
+        let quantities = Parameter::ALL
+            .iter()
+            .map(|p| p.to_static())
+            .chain([Input::Orientation.to_static(), Input::AngularVelocity.to_static()])
+            .chain(Output::ALL.iter().map(|o| o.to_static()));
+        names::assert_declared(&table().meta, variable, quantities);
+        let d = AttitudeControlParams::default();
+        let message = |p: AttitudeControlParams| names::message(&AttitudeControl::new(p).unwrap_err(), variable);
+        let e = message(AttitudeControlParams { reference: [0.0; 4], ..d });
+        assert!(e.starts_with("invalid value for referenceAttitude: quaternion"), "{e}");
+        let e = message(AttitudeControlParams { kd: [1.0, -1.0, 1.0], ..d });
+        assert_eq!(e, "invalid value for kd[2]: must be finite and >= 0 (got -1)");
+        let mut c = AttitudeControl::new(d).unwrap();
+        c.inputs.angular_velocity[2] = f64::NAN;
+        let e = names::message(&c.step(0.01).unwrap_err(), variable);
+        assert_eq!(e, "input base.angularVelocity[3] = NaN is not finite: expected a finite number");
     }
 }

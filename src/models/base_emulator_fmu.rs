@@ -4,15 +4,17 @@
 
 use std::path::PathBuf;
 
-use super::names::Names;
-use super::outputs::{output_names, output_variables, OutputRow};
-use super::servicer::{load_robot, restore_loop, LoopModel, DEFAULT_URDF};
-use crate::facility::{BaseEmulator, EmulatorParameters, Output, Outputs};
+use super::loop_model::{load_robot, restore_loop, LoopModel, DEFAULT_URDF};
+use super::names;
+use super::outputs::{output_name, output_variables, OutputRow};
+use crate::error::Quantity;
+use crate::facility::{BaseEmulator, EmulatorParameters, Input, Output, Outputs, Parameter};
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
 use crate::models::joint_units;
+use crate::robot::arm::ARM;
 use crate::robot::NJ;
 use crate::robot::{Model, VectorJ};
 use crate::servicer::ServicerParameters;
@@ -94,20 +96,36 @@ const OUTPUTS: &[OutputRow<Output>] = &[
     },
 ];
 
-/// The emulator's quantities by their variables: the parameters and inputs as
-/// `crate::facility` names them, and the outputs.
-fn names() -> Names {
-    let parameters = [
-        ("sample period", "samplePeriod"),
-        ("initial base position", "initial.position"),
-        ("initial base attitude", "initial.orientation"),
-        ("the emulating robot's delay", "tracking.delay"),
-        ("the emulating robot's bandwidth", "tracking.bandwidth"),
-        ("the emulating robot's damping ratio", "tracking.damping"),
-        ("measured joint angles", "q"),
-        ("measured joint rates", "qd"),
-    ];
-    Names::new(parameters.into_iter().chain(output_names(OUTPUTS)))
+/// The variable of each parameter and input: the one place its FMI name is written.
+const fn parameter_name(p: Parameter) -> &'static str {
+    match p {
+        Parameter::SamplePeriod => "samplePeriod",
+        Parameter::InitialPosition => "initial.position",
+        Parameter::InitialOrientation => "initial.orientation",
+        Parameter::Delay => "tracking.delay",
+        Parameter::Bandwidth => "tracking.bandwidth",
+        Parameter::Damping => "tracking.damping",
+    }
+}
+
+const fn input_name(i: Input) -> &'static str {
+    match i {
+        Input::JointAngles => "q",
+        Input::JointRates => "qd",
+    }
+}
+
+/// The variable of each of the emulator's quantities.
+fn variable(q: &dyn Quantity) -> Option<&'static str> {
+    q.downcast::<Parameter>()
+        .map(parameter_name)
+        .or_else(|| q.downcast::<Input>().map(input_name))
+        .or_else(|| output_name(OUTPUTS, q))
+}
+
+/// The message of `e` at the boundary, naming the variables.
+fn message(e: &Error) -> String {
+    names::message(e, variable)
 }
 
 /// An error of the emulator where the user sees it, naming the variables: a step that could not
@@ -115,21 +133,21 @@ fn names() -> Names {
 fn boundary_error(e: Error) -> ModelError {
     match e {
         Error::NonFiniteOutput { .. } | Error::Numerical { .. } | Error::TooMuchWork(_) => {
-            ModelError::Discard(names().message(&e))
+            ModelError::Discard(message(&e))
         }
-        _ => ModelError::Error(names().message(&e)),
+        _ => ModelError::Error(message(&e)),
     }
 }
 
 /// An error of the emulator's construction or restore, naming the variables.
 fn fail(e: Error) -> ModelError {
-    ModelError::error(names().message(&e))
+    ModelError::error(message(&e))
 }
 
 fn table() -> VariableTable<BaseEmulatorFmu> {
     type M = BaseEmulatorFmu;
     let d = EmulatorParameters::default();
-    let q0 = ServicerParameters::default().q0;
+    let q0 = ServicerParameters::for_arm(&ARM).q0;
     let mut vars = vec![
         Var::string("urdf", |m: &M, _| m.urdf.clone())
             .set_string(|m, _, v| {
@@ -139,7 +157,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .fixed()
             .start(DEFAULT_URDF.to_string())
             .describe("Robot description of the servicer, relative to the FMU's resources/ folder (the same file as FreeFloatingServicer's)"),
-        Var::real("samplePeriod", |m: &M, _| m.params.sample_period)
+        Var::real(parameter_name(Parameter::SamplePeriod), |m: &M, _| m.params.sample_period)
             .set_real(|m, _, v| {
                 m.params.sample_period = v;
                 m.params_changed = true;
@@ -149,7 +167,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .range(1e-5, 1.0)
             .unit("s")
             .describe("Sampling period T of the joint measurements and of the base command (use it as the communication step)"),
-        Var::real("initial.position", |m: &M, i| m.params.initial_position[i])
+        Var::real(parameter_name(Parameter::InitialPosition), |m: &M, i| m.params.initial_position[i])
             .set_real(|m, i, v| {
                 m.params.initial_position[i] = v;
                 m.params_changed = true;
@@ -160,7 +178,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .range(-1e6, 1e6)
             .unit("m")
             .describe("Base centre of mass at t = 0, inertial frame (FreeFloatingServicer starts at the origin)"),
-        Var::real("initial.orientation", |m: &M, i| m.params.initial_orientation[i])
+        Var::real(parameter_name(Parameter::InitialOrientation), |m: &M, i| m.params.initial_orientation[i])
             .set_real(|m, i, v| {
                 m.params.initial_orientation[i] = v;
                 m.params_changed = true;
@@ -170,7 +188,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .starts(&d.initial_orientation)
             .range(-1.0, 1.0)
             .describe("Base attitude at t = 0, quaternion (w, x, y, z), normalized on use"),
-        Var::real("tracking.delay", |m: &M, _| m.params.delay)
+        Var::real(parameter_name(Parameter::Delay), |m: &M, _| m.params.delay)
             .set_real(|m, _, v| {
                 m.params.delay = v;
                 m.params_changed = true;
@@ -180,7 +198,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .range(0.0, 1.0)
             .unit("s")
             .describe("Pure delay of the emulating robot, a whole number of samplePeriod (0 = none)"),
-        Var::real("tracking.bandwidth", |m: &M, _| m.params.bandwidth)
+        Var::real(parameter_name(Parameter::Bandwidth), |m: &M, _| m.params.bandwidth)
             .set_real(|m, _, v| {
                 m.params.bandwidth = v;
                 m.params_changed = true;
@@ -190,7 +208,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .range(0.0, 1e4)
             .unit("Hz")
             .describe("Bandwidth of the emulating robot's second-order position and attitude tracking (0 = ideal)"),
-        Var::real("tracking.damping", |m: &M, _| m.params.damping)
+        Var::real(parameter_name(Parameter::Damping), |m: &M, _| m.params.damping)
             .set_real(|m, _, v| {
                 m.params.damping = v;
                 m.params_changed = true;
@@ -199,14 +217,14 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
             .start(d.damping)
             .range(0.01, 10.0)
             .describe("Damping ratio of the emulating robot's second-order tracking"),
-        Var::real("q", |m: &M, i| m.emulator.joints().0[i])
+        Var::real(input_name(Input::JointAngles), |m: &M, i| m.emulator.joints().0[i])
             .set_real(|m, i, v| m.emulator.q_mut()[i] = v)
             .input()
             .array(NJ)
             .starts(q0.as_slice())
             .units(&joint_units::POSITION)
             .describe("Measured joint angles of the arm (link side), sampled every samplePeriod"),
-        Var::real("qd", |m: &M, i| m.emulator.joints().1[i])
+        Var::real(input_name(Input::JointRates), |m: &M, i| m.emulator.joints().1[i])
             .set_real(|m, i, v| m.emulator.q_dot_mut()[i] = v)
             .input()
             .array(NJ)
@@ -219,7 +237,7 @@ fn table() -> VariableTable<BaseEmulatorFmu> {
         name: "BaseEmulator",
         description: "Base emulator of the ground facility (De Stefano et al., Fig. 8): integrates the free-floating base motion of the servicer from its measured joint positions and rates (momentum conservation, same URDF) and models the emulating robot's delay and tracking bandwidth",
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 12.0, step_size: 1e-3 },
-        embedded: crate::robot::arm::ARM.urdf,
+        embedded: ARM.urdf,
     };
     VariableTable::new(info, vars).expect("the BaseEmulator table is valid (tested)")
 }
@@ -237,8 +255,8 @@ impl FmuModel for BaseEmulatorFmu {
 
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
         let params = EmulatorParameters::default();
-        let q0: VectorJ = ServicerParameters::default().q0;
-        let builtin = Model::servicer();
+        let q0: VectorJ = ServicerParameters::for_arm(&ARM).q0;
+        let builtin = Model::built_arm();
         let emulator = BaseEmulator::new(builtin.clone(), params, q0).map_err(fail)?;
         let out = emulator.outputs();
         Ok(BaseEmulatorFmu {
@@ -335,9 +353,14 @@ mod tests {
     #[test]
     fn rows_follow_the_outputs_and_errors_name_the_variables() {
         assert_eq!(OUTPUTS.iter().map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
-        super::super::names::assert_declared(&table().meta, &names());
+        let quantities = Parameter::ALL
+            .iter()
+            .map(|p| p.to_static())
+            .chain(Input::ALL.iter().map(|i| i.to_static()))
+            .chain(Output::ALL.iter().map(|o| o.to_static()));
+        names::assert_declared(&table().meta, variable, quantities);
         let d = EmulatorParameters::default();
-        let message = |p: EmulatorParameters| names().message(&p.validate().unwrap_err());
+        let message = |p: EmulatorParameters| message(&p.validate().unwrap_err());
         let cases = [
             (EmulatorParameters { sample_period: f64::NAN, ..d }, "invalid value for samplePeriod: must be finite"),
             (
@@ -348,21 +371,24 @@ mod tests {
             (EmulatorParameters { bandwidth: -1.0, ..d }, "invalid value for tracking.bandwidth: must be finite"),
             (
                 EmulatorParameters { bandwidth: 1e4, sample_period: 1.0, ..d },
-                "tracking.bandwidth: needs more than 1000 filter steps per samplePeriod",
+                "tracking.bandwidth: needs more than 1000 filter steps in samplePeriod = 1 s",
             ),
             (EmulatorParameters { damping: 0.0, ..d }, "invalid value for tracking.damping:"),
             (
                 EmulatorParameters { initial_orientation: [0.0; 4], ..d },
                 "invalid value for initial.orientation: quaternion",
             ),
-            (EmulatorParameters { initial_position: Vector3::new(f64::NAN, 0.0, 0.0), ..d }, "for initial.position:"),
+            (
+                EmulatorParameters { initial_position: Vector3::new(f64::NAN, 0.0, 0.0), ..d },
+                "for initial.position[1]:",
+            ),
         ];
         for (p, needle) in cases {
             assert!(message(p).starts_with(needle) || message(p).contains(needle), "{}: {needle}", message(p));
         }
-        let e = Error::NonFiniteInput { name: "measured joint rates", index: 3, value: f64::NAN };
-        assert_eq!(names().message(&e), "input qd[3] = NaN is not finite: expected a finite number");
-        let e = Error::NonFiniteOutput { output: Output::CommandOrientation.label(), time: 1.5 };
-        assert_eq!(names().message(&e), "outputs: command.orientation is not finite at t = 1.5 s");
+        let e = Error::non_finite_input(Input::JointRates, 3, f64::NAN);
+        assert_eq!(super::message(&e), "input qd[3] = NaN is not finite: expected a finite number");
+        let e = Error::non_finite_output(Output::CommandOrientation, 1.5);
+        assert_eq!(super::message(&e), "outputs: command.orientation is not finite at t = 1.5 s");
     }
 }

@@ -30,3 +30,16 @@ pub(crate) const STIFFNESS: [&str; NJ] = per_joint("N.m/rad", "N/m");
 pub(crate) const DAMPING: [&str; NJ] = per_joint("N.m.s/rad", "N.s/m");
 /// The motor inertia B.
 pub(crate) const INERTIA: [&str; NJ] = per_joint("kg.m2", "kg");
+
+/// The units of a joint quantity of the physics ([`crate::servicer::JointUnit`]).
+pub(crate) const fn of(unit: crate::servicer::JointUnit) -> &'static [&'static str; NJ] {
+    use crate::servicer::JointUnit;
+    match unit {
+        JointUnit::Position => &POSITION,
+        JointUnit::Rate => &RATE,
+        JointUnit::Torque => &TORQUE,
+        JointUnit::Stiffness => &STIFFNESS,
+        JointUnit::Damping => &DAMPING,
+        JointUnit::Inertia => &INERTIA,
+    }
+}

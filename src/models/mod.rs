@@ -10,6 +10,7 @@ use crate::robot::arm::ARM;
 mod attitude_control_fmu;
 mod base_emulator_fmu;
 mod joint_units;
+mod loop_model;
 mod names;
 mod outputs;
 mod servicer;

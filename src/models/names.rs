@@ -1,84 +1,40 @@
-//! Physics words to FMI variables. The physics names each quantity in its own words, a label
-//! ("integration step", "target orientation", "the grasp point's acceleration"); each adapter
-//! pairs its model's labels with the variables that carry them ([`Names`]), so that a message
-//! leaving the model through the FMI layer names the variable the user sets or reads.
+//! How a message at the FMI boundary names the physics' quantities. An error carries the
+//! quantity it is about ([`crate::error::Quantity`]: a value of its model's `Parameter`,
+//! `Input` or `Output` enum); each adapter has one function from those values to its variables,
+//! read from the one declaration of each name in its table ([`Variables`]), and the message
+//! names the variable through it ([`message`]). Nothing searches the text.
 
-use crate::error::Error;
+use crate::error::{Error, Quantity};
+use crate::sampling::Argument;
 
-/// A model's labels, each with its variable.
-pub(crate) struct Names(Vec<(&'static str, &'static str)>);
+/// A model's map from its quantities to its variables (`None` for a quantity it has no
+/// variable for: the message keeps the model's words).
+pub(crate) type Variables = fn(&dyn Quantity) -> Option<&'static str>;
 
-impl Names {
-    /// From (label, variable) pairs. A label may start with "the"; it is matched with or without.
-    pub(crate) fn new(pairs: impl IntoIterator<Item = (&'static str, &'static str)>) -> Self {
-        let mut pairs: Vec<_> =
-            pairs.into_iter().map(|(label, v)| (label.strip_prefix("the ").unwrap_or(label), v)).collect();
-        // Longest first: "prescribed base position" before "base position".
-        pairs.sort_by_key(|(label, _)| std::cmp::Reverse(label.len()));
-        Names(pairs)
-    }
-
-    /// The variable of the quantity `label`.
-    pub(crate) fn variable(&self, label: &str) -> Option<&'static str> {
-        let label = label.strip_prefix("the ").unwrap_or(label);
-        self.0.iter().find(|(l, _)| *l == label).map(|(_, v)| *v)
-    }
-
-    /// `text` with every label, a whole phrase with or without "the" before it, replaced by its
-    /// variable: "invalid value for integration step[2]: must divide the control period" becomes
-    /// "invalid value for integrationStep[2]: must divide controlPeriod".
-    pub(crate) fn rename(&self, text: &str) -> String {
-        let word = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_' || c == '\'');
-        let mut out = String::with_capacity(text.len());
-        let mut i = 0;
-        while i < text.len() {
-            let rest = &text[i..];
-            let starts_word = !word(text[..i].chars().next_back());
-            let found = starts_word
-                .then(|| {
-                    self.0.iter().find_map(|&(label, variable)| {
-                        let body = rest.strip_prefix("the ").filter(|b| b.starts_with(label)).unwrap_or(rest);
-                        let after = body.strip_prefix(label)?;
-                        (!word(after.chars().next())).then(|| (rest.len() - after.len(), variable))
-                    })
-                })
-                .flatten();
-            match found {
-                Some((matched, variable)) => {
-                    out.push_str(variable);
-                    i += matched;
-                }
-                None => {
-                    let c = rest.chars().next().expect("i is inside the text");
-                    out.push(c);
-                    i += c.len_utf8();
-                }
-            }
-        }
-        out
-    }
-
-    /// The message of `e` at the FMI boundary: a check's error (a value, a parameter, an input,
-    /// an output that is not as the model needs it) names the variables; other errors (a URDF
-    /// file, a saved state, a numerical failure) are told as the model tells them.
-    pub(crate) fn message(&self, e: &Error) -> String {
-        match e {
-            Error::InvalidValue { .. }
-            | Error::InvalidParameter { .. }
-            | Error::NonFiniteInput { .. }
-            | Error::NonFiniteOutput { .. } => self.rename(&e.to_string()),
-            _ => e.to_string(),
-        }
-    }
+/// The message of `e` at the boundary of the model whose variables are `variables`.
+pub(crate) fn message(e: &Error, variables: Variables) -> String {
+    e.named(&|q| variables(q).or_else(|| common(q))).to_string()
 }
 
-/// Every variable of `names` is declared by the table `meta` (a scalar or an array).
+/// The variables of every model: the arguments of `fmi2DoStep`.
+fn common(q: &dyn Quantity) -> Option<&'static str> {
+    q.downcast::<Argument>().map(|a| match a {
+        Argument::CommunicationStep => "communicationStepSize",
+    })
+}
+
+/// Every quantity of `quantities` has a variable by `variables` that the table `meta` declares
+/// (a scalar or an array).
 #[cfg(test)]
-pub(crate) fn assert_declared(meta: &crate::fmu::variables::TableMeta, names: &Names) {
-    for (label, variable) in &names.0 {
-        let declared =
-            meta.variables.iter().any(|v| v.name == *variable || v.name.starts_with(&format!("{variable}[")));
-        assert!(declared, "{label}: no variable {variable} in {}", meta.info.name);
+pub(crate) fn assert_declared(
+    meta: &crate::fmu::variables::TableMeta,
+    variables: Variables,
+    quantities: impl IntoIterator<Item = &'static dyn Quantity>,
+) {
+    for q in quantities {
+        let Some(variable) = variables(q) else { panic!("{q:?} has no variable in {}", meta.info.name) };
+        let declared = meta.variables.iter().any(|v| v.name == variable || v.name.starts_with(&format!("{variable}[")));
+        assert!(declared, "{q:?}: no variable {variable} in {}", meta.info.name);
     }
 }
 
@@ -86,48 +42,9 @@ pub(crate) fn assert_declared(meta: &crate::fmu::variables::TableMeta, names: &N
 mod tests {
     use super::*;
 
-    fn names() -> Names {
-        Names::new([
-            ("integration step", "integrationStep"),
-            ("control period", "controlPeriod"),
-            ("base position", "base.position"),
-            ("prescribed base position", "baseMotion.position"),
-            ("the grasp point's acceleration", "grasp.acceleration"),
-        ])
-    }
-
     #[test]
-    fn labels_become_variables_as_whole_phrases() {
-        let n = names();
-        assert_eq!(
-            n.rename("invalid value for integration step: must divide the control period = 0.001 s"),
-            "invalid value for integrationStep: must divide controlPeriod = 0.001 s"
-        );
-        assert_eq!(n.rename("input prescribed base position[2] = NaN"), "input baseMotion.position[2] = NaN");
-        assert_eq!(
-            n.rename("the base position and the prescribed base position"),
-            "base.position and baseMotion.position"
-        );
-        assert_eq!(n.rename("the grasp point's acceleration is not finite"), "grasp.acceleration is not finite");
-        // Not inside other words: a plural, a longer word, a possessive.
-        assert_eq!(n.rename("1000 integration steps"), "1000 integration steps");
-        assert_eq!(n.rename("subcontrol period"), "subcontrol period");
-        assert_eq!(n.rename("control period's end"), "control period's end");
-        assert_eq!(n.rename("théta control period"), "théta controlPeriod");
-        assert_eq!(n.variable("the control period"), Some("controlPeriod"));
-        assert_eq!(n.variable("grasp point's acceleration"), Some("grasp.acceleration"));
-        assert_eq!(n.variable("control"), None);
-    }
-
-    #[test]
-    fn only_the_errors_of_checks_are_renamed() {
-        let n = names();
-        let e = Error::invalid("integration step", 3e-4, "must divide the control period = 0.001 s");
-        assert_eq!(
-            n.message(&e),
-            "invalid value for integrationStep: must divide controlPeriod = 0.001 s (got 0.0003)"
-        );
-        let e = Error::Snapshot("time 1 s does not lie on integration step 5".into());
-        assert_eq!(n.message(&e), e.to_string());
+    fn every_model_names_the_communication_step() {
+        let e = crate::sampling::Clock::new(1e-3, 1, "grid step").check_step(-1.0).unwrap_err();
+        assert_eq!(message(&e, |_| None), "invalid value for communicationStepSize: must be finite and >= 0 (got -1)");
     }
 }

@@ -1,51 +1,39 @@
 //! The outputs at the FMI boundary, the same way for every model: the physics declares each
-//! output once, as a variant of its model's output enum (length, values, finiteness check, label),
-//! and the adapter has one [`OutputRow`] per variant (name, unit, description, direct
-//! dependencies), from which the variables come.
+//! output once, as a variant of its model's output enum (length, values, finiteness check,
+//! words), and the adapter has one [`OutputRow`] per variant (name, unit, description, direct
+//! dependencies), from which the variables come and by which its errors are named
+//! ([`output_name`]).
 
 use crate::fmu::Var;
 
-/// A model's output quantity, as its physics declares it.
-pub(crate) trait Quantity: Copy + Send + Sync + 'static {
+/// A model's output quantity, as its physics declares it (its words are its
+/// [`crate::error::Quantity`]'s).
+pub(crate) trait OutputQuantity: crate::error::Quantity + Copy + PartialEq {
     /// Number of elements (quaternions as w, x, y, z).
     fn len(self) -> usize;
-    /// What it is, in the model's words (errors name it so).
-    fn label(self) -> &'static str;
 }
 
-impl Quantity for crate::servicer::Output {
+impl OutputQuantity for crate::servicer::Output {
     fn len(self) -> usize {
         self.len()
     }
-    fn label(self) -> &'static str {
-        self.label()
-    }
 }
 
-impl Quantity for crate::facility::Output {
+impl OutputQuantity for crate::facility::Output {
     fn len(self) -> usize {
         self.len()
     }
-    fn label(self) -> &'static str {
-        self.label()
-    }
 }
 
-impl Quantity for crate::attitude_control::Output {
+impl OutputQuantity for crate::attitude_control::Output {
     fn len(self) -> usize {
         self.len()
     }
-    fn label(self) -> &'static str {
-        self.label()
-    }
 }
 
-impl Quantity for crate::tumbling_target::Output {
+impl OutputQuantity for crate::tumbling_target::Output {
     fn len(self) -> usize {
         self.len()
-    }
-    fn label(self) -> &'static str {
-        self.label()
     }
 }
 
@@ -61,7 +49,7 @@ pub(crate) struct OutputRow<O> {
 }
 
 /// The variables of `rows`, in their order, element `i` of an output read by `get(model, output, i)`.
-pub(crate) fn output_variables<M: 'static, O: Quantity>(
+pub(crate) fn output_variables<M: 'static, O: OutputQuantity>(
     rows: &'static [OutputRow<O>],
     get: fn(&M, O, usize) -> f64,
 ) -> impl Iterator<Item = Var<M>> {
@@ -73,9 +61,11 @@ pub(crate) fn output_variables<M: 'static, O: Quantity>(
     })
 }
 
-/// The (label, variable) pairs of `rows`, for [`super::names::Names`].
-pub(crate) fn output_names<O: Quantity>(
+/// The variable of `q` if it is an output of `rows`: the row's name.
+pub(crate) fn output_name<O: OutputQuantity>(
     rows: &'static [OutputRow<O>],
-) -> impl Iterator<Item = (&'static str, &'static str)> {
-    rows.iter().map(|row| (row.output.label(), row.name))
+    q: &dyn crate::error::Quantity,
+) -> Option<&'static str> {
+    let output = q.downcast::<O>()?;
+    rows.iter().find(|row| row.output == output).map(|row| row.name)
 }

@@ -1,13 +1,14 @@
 //! `TumblingTarget` as an FMU: its variable table and the `FmuModel` glue around
 //! [`crate::tumbling_target`]. Output names wire 1:1 to the servicer's `target.*` inputs.
 
-use super::names::Names;
-use super::outputs::{output_names, output_variables, OutputRow};
+use super::names;
+use super::outputs::{output_name, output_variables, OutputRow};
+use crate::error::Quantity;
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
-use crate::tumbling_target::{Output, Outputs, TumbleParams};
+use crate::tumbling_target::{Output, Outputs, Parameter, TumbleParams};
 
 /// The FMU model: parameters, and the outputs at the current time.
 #[derive(Debug, Clone, Default)]
@@ -62,55 +63,65 @@ const OUTPUTS: &[OutputRow<Output>] = &[
     },
 ];
 
-/// The target's quantities by their variables: the parameters as `crate::tumbling_target`
-/// names them, and the outputs.
-fn names() -> Names {
-    let parameters = [
-        ("tumble axis", "tumble.axis"),
-        ("tumble rate", "tumble.rate"),
-        ("spin axis", "spin.axis"),
-        ("spin rate", "spin.rate"),
-        ("the grasp orientation", "graspOrientation"),
-    ];
-    Names::new(parameters.into_iter().chain(output_names(OUTPUTS)))
+/// The variable of each parameter: the one place its FMI name is written.
+const fn parameter_name(p: Parameter) -> &'static str {
+    match p {
+        Parameter::TumbleAxis => "tumble.axis",
+        Parameter::TumbleRate => "tumble.rate",
+        Parameter::SpinAxis => "spin.axis",
+        Parameter::SpinRate => "spin.rate",
+        Parameter::Center => "center",
+        Parameter::GraspOffset => "graspOffset",
+        Parameter::GraspOrientation => "graspOrientation",
+    }
+}
+
+/// The variable of each of the target's quantities: its parameters and outputs.
+fn variable(q: &dyn Quantity) -> Option<&'static str> {
+    q.downcast::<Parameter>().map(parameter_name).or_else(|| output_name(OUTPUTS, q))
+}
+
+/// The message of `e` at the boundary, naming the variables.
+fn message(e: &crate::Error) -> String {
+    names::message(e, variable)
 }
 
 fn table() -> VariableTable<TumblingTarget> {
     let d = TumbleParams::default();
     type M = TumblingTarget;
     let mut vars = vec![
-        Var::real("tumble.axis", |m: &M, i| m.params.tumble_axis[i])
+        Var::real(parameter_name(Parameter::TumbleAxis), |m: &M, i| m.params.tumble_axis[i])
             .set_real(|m, i, x| m.params.tumble_axis[i] = x)
             .fixed()
             .array(3)
             .starts(&d.tumble_axis)
             .describe("Tumble axis in the inertial frame (normalized by the model)"),
-        Var::real("tumble.rate", |m: &M, _| m.params.tumble_rate)
+        Var::real(parameter_name(Parameter::TumbleRate), |m: &M, _| m.params.tumble_rate)
             .set_real(|m, _, x| m.params.tumble_rate = x)
             .fixed()
             .start(d.tumble_rate)
             .unit("rad/s")
             .describe("Tumble rate about tumble.axis"),
-        Var::real("spin.axis", |m: &M, i| m.params.spin_axis[i])
+        Var::real(parameter_name(Parameter::SpinAxis), |m: &M, i| m.params.spin_axis[i])
             .set_real(|m, i, x| m.params.spin_axis[i] = x)
             .fixed()
             .array(3)
             .starts(&d.spin_axis)
             .describe("Spin axis in the target body frame (normalized by the model)"),
-        Var::real("spin.rate", |m: &M, _| m.params.spin_rate)
+        Var::real(parameter_name(Parameter::SpinRate), |m: &M, _| m.params.spin_rate)
             .set_real(|m, _, x| m.params.spin_rate = x)
             .fixed()
             .start(d.spin_rate)
             .unit("rad/s")
             .describe("Spin rate about spin.axis (0: rotation at constant angular velocity)"),
-        Var::real("center", |m: &M, i| m.params.center[i])
+        Var::real(parameter_name(Parameter::Center), |m: &M, i| m.params.center[i])
             .set_real(|m, i, x| m.params.center[i] = x)
             .fixed()
             .array(3)
             .starts(&d.center)
             .unit("m")
             .describe("Centre of the target in the inertial frame"),
-        Var::real("graspOffset", |m: &M, i| m.params.grasp_offset[i])
+        Var::real(parameter_name(Parameter::GraspOffset), |m: &M, i| m.params.grasp_offset[i])
             .set_real(|m, i, x| m.params.grasp_offset[i] = x)
             .fixed()
             .array(3)
@@ -121,7 +132,7 @@ fn table() -> VariableTable<TumblingTarget> {
     vars.extend(output_variables(OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
     // Added after the outputs, so that the value references of the earlier variables stay.
     vars.push(
-        Var::real("graspOrientation", |m: &M, i| m.params.grasp_orientation[i])
+        Var::real(parameter_name(Parameter::GraspOrientation), |m: &M, i| m.params.grasp_orientation[i])
             .set_real(|m, i, x| m.params.grasp_orientation[i] = x)
             .fixed()
             .array(4)
@@ -139,7 +150,12 @@ fn table() -> VariableTable<TumblingTarget> {
 
 impl TumblingTarget {
     fn compute(&mut self, time: f64) -> Result<(), ModelError> {
-        self.out = self.params.outputs(time).map_err(|e| ModelError::error(names().rename(&e.to_string())))?;
+        self.out = self.params.outputs(time).map_err(|e| match e {
+            crate::Error::NonFiniteOutput { .. } => {
+                ModelError::error(format!("{} (parameters or time too large)", message(&e)))
+            }
+            _ => ModelError::error(message(&e)),
+        })?;
         Ok(())
     }
 }
@@ -182,18 +198,23 @@ mod tests {
     #[test]
     fn rows_follow_the_outputs_and_errors_name_the_variables() {
         assert_eq!(OUTPUTS.iter().map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
-        super::super::names::assert_declared(&table().meta, &names());
-        let p = TumbleParams { tumble_axis: [0.0; 3], ..TumbleParams::default() };
-        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
-        assert_eq!(e, "tumble.axis must be a non-zero vector, received [0.0, 0.0, 0.0]");
-        let p = TumbleParams { spin_axis: [0.0; 3], spin_rate: 0.1, ..TumbleParams::default() };
-        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
-        assert_eq!(e, "spin.axis must be a non-zero vector when spin.rate = 0.1 != 0, received [0.0, 0.0, 0.0]");
-        let p = TumbleParams { grasp_orientation: [0.0; 4], ..TumbleParams::default() };
-        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
-        assert_eq!(e, "graspOrientation must be a non-zero quaternion, received [0.0, 0.0, 0.0, 0.0]");
-        let p = TumbleParams { tumble_rate: 1e200, spin_rate: 1.0, ..TumbleParams::default() };
-        let e = names().rename(&p.outputs(0.0).unwrap_err().to_string());
-        assert!(e.starts_with("grasp.acceleration is not finite at t = 0 s"), "{e}");
+        let quantities = Parameter::ALL.iter().map(|p| p.to_static()).chain(Output::ALL.iter().map(|o| o.to_static()));
+        names::assert_declared(&table().meta, variable, quantities);
+        let message = |p: TumbleParams| message(&p.outputs(0.0).unwrap_err());
+        let d = TumbleParams::default();
+        assert_eq!(
+            message(TumbleParams { tumble_axis: [0.0; 3], ..d }),
+            "invalid value for tumble.axis: must be a non-zero vector (got [0.0, 0.0, 0.0])"
+        );
+        assert_eq!(
+            message(TumbleParams { spin_axis: [0.0; 3], spin_rate: 0.1, ..d }),
+            "invalid value for spin.axis: must be a non-zero vector when spin.rate = 0.1 != 0 (got [0.0, 0.0, 0.0])"
+        );
+        assert_eq!(
+            message(TumbleParams { grasp_orientation: [0.0; 4], ..d }),
+            "invalid value for graspOrientation: must be a non-zero quaternion (got [0.0, 0.0, 0.0, 0.0])"
+        );
+        let e = message(TumbleParams { tumble_rate: 1e200, spin_rate: 1.0, ..d });
+        assert!(e.starts_with("outputs: grasp.acceleration is not finite at t = 0 s"), "{e}");
     }
 }

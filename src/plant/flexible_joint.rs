@@ -1,8 +1,44 @@
 //! Flexible joints (paper eq. 17–18, corrected after Albu-Schäffer, Ott, Hirzinger 2007):
 //! `B θ̈ + τ_J = τ_m`, the link side receives `τ_J = K(θ − q) + D(θ̇ − q̇)`.
 
-use crate::error::{Error, Result};
+use crate::error::{Domain, Quantity, Result};
 use crate::robot::VectorJ;
+
+/// The fields of [`JointElasticity`], as its check names them (the servicer names each by its
+/// parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ElasticityField {
+    Stiffness,
+    Damping,
+    MotorInertia,
+}
+
+impl ElasticityField {
+    pub const ALL: [ElasticityField; 3] =
+        [ElasticityField::Stiffness, ElasticityField::Damping, ElasticityField::MotorInertia];
+
+    /// What the dynamics admit: K > 0, D ≥ 0, B > 0.
+    pub fn domain(self) -> Domain {
+        match self {
+            ElasticityField::Stiffness | ElasticityField::MotorInertia => Domain::Positive,
+            ElasticityField::Damping => Domain::NonNegative,
+        }
+    }
+}
+
+impl Quantity for ElasticityField {
+    fn words(&self) -> &'static str {
+        match self {
+            ElasticityField::Stiffness => "joint stiffness",
+            ElasticityField::Damping => "joint damping",
+            ElasticityField::MotorInertia => "motor inertia",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [ElasticityField; 3] = ElasticityField::ALL;
+        &ALL[*self as usize]
+    }
+}
 
 /// Motor inertia B, joint stiffness K and joint damping D (diagonal, per joint). The defaults
 /// (assumed: the paper gives none) are the start values of the variable table, `docs/model.md` §1.
@@ -17,21 +53,19 @@ pub struct JointElasticity {
 }
 
 impl JointElasticity {
-    /// Checks K > 0, D ≥ 0, B > 0, all finite.
-    pub fn validate(&self) -> Result<()> {
-        for i in 0..crate::robot::NJ {
-            let (k, d, b) = (self.stiffness[i], self.damping[i], self.motor_inertia[i]);
-            if !(k.is_finite() && k > 0.0) {
-                return Err(Error::invalid(format!("joint stiffness[{}]", i + 1), k, "must be finite and > 0"));
-            }
-            if !(d.is_finite() && d >= 0.0) {
-                return Err(Error::invalid(format!("joint damping[{}]", i + 1), d, "must be finite and >= 0"));
-            }
-            if !(b.is_finite() && b > 0.0) {
-                return Err(Error::invalid(format!("motor inertia[{}]", i + 1), b, "must be finite and > 0"));
-            }
+    /// The values of `field`, per joint.
+    pub fn field(&self, field: ElasticityField) -> &VectorJ {
+        match field {
+            ElasticityField::Stiffness => &self.stiffness,
+            ElasticityField::Damping => &self.damping,
+            ElasticityField::MotorInertia => &self.motor_inertia,
         }
-        Ok(())
+    }
+
+    /// Checks each field against its [`ElasticityField::domain`]: K > 0, D ≥ 0, B > 0, all
+    /// finite.
+    pub fn validate(&self) -> Result<()> {
+        ElasticityField::ALL.into_iter().try_for_each(|f| f.domain().check_each(f, self.field(f).as_slice()))
     }
 
     /// Transmitted joint torque `τ_J = K(θ − q) + D(θ̇ − q̇)`.

@@ -16,8 +16,44 @@
 //! under a load below F_c a joint creeps at v_s · artanh(τ/F_c), so v_s must be small against the
 //! rates of the manoeuvre.
 
-use crate::error::{Error, Result};
+use crate::error::{Domain, Quantity, Result};
 use crate::robot::VectorJ;
+
+/// The fields of [`JointFriction`], as its check names them (the servicer names each by its
+/// parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrictionField {
+    Coulomb,
+    Viscous,
+    SmoothingVelocity,
+}
+
+impl FrictionField {
+    pub const ALL: [FrictionField; 3] =
+        [FrictionField::Coulomb, FrictionField::Viscous, FrictionField::SmoothingVelocity];
+
+    /// What the law admits: F_c ≥ 0, F_v ≥ 0, v_s > 0.
+    pub fn domain(self) -> Domain {
+        match self {
+            FrictionField::Coulomb | FrictionField::Viscous => Domain::NonNegative,
+            FrictionField::SmoothingVelocity => Domain::Positive,
+        }
+    }
+}
+
+impl Quantity for FrictionField {
+    fn words(&self) -> &'static str {
+        match self {
+            FrictionField::Coulomb => "Coulomb friction",
+            FrictionField::Viscous => "viscous friction",
+            FrictionField::SmoothingVelocity => "friction smoothing velocity",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [FrictionField; 3] = FrictionField::ALL;
+        &ALL[*self as usize]
+    }
+}
 
 /// Coulomb and viscous coefficients per joint and the regularization velocity. Zero friction
 /// (the default of the variable table) gives a torque of exactly +0.0, so that every result
@@ -38,22 +74,17 @@ impl JointFriction {
         JointFriction { coulomb: VectorJ::zeros(), viscous: VectorJ::zeros(), smoothing_velocity: 1e-3 }
     }
 
-    /// Checks F_c ≥ 0, F_v ≥ 0, v_s > 0, all finite.
+    /// Checks each field against its [`FrictionField::domain`]: F_c ≥ 0, F_v ≥ 0, v_s > 0, all
+    /// finite.
     pub fn validate(&self) -> Result<()> {
-        for i in 0..crate::robot::NJ {
-            let (c, v) = (self.coulomb[i], self.viscous[i]);
-            if !(c.is_finite() && c >= 0.0) {
-                return Err(Error::invalid(format!("Coulomb friction[{}]", i + 1), c, "must be finite and >= 0"));
+        FrictionField::ALL.into_iter().try_for_each(|f| {
+            let domain = f.domain();
+            match f {
+                FrictionField::Coulomb => domain.check_each(f, self.coulomb.as_slice()),
+                FrictionField::Viscous => domain.check_each(f, self.viscous.as_slice()),
+                FrictionField::SmoothingVelocity => domain.check(f, self.smoothing_velocity),
             }
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(Error::invalid(format!("viscous friction[{}]", i + 1), v, "must be finite and >= 0"));
-            }
-        }
-        let vs = self.smoothing_velocity;
-        if !(vs.is_finite() && vs > 0.0) {
-            return Err(Error::invalid("friction smoothing velocity", vs, "must be finite and > 0"));
-        }
-        Ok(())
+        })
     }
 
     /// Whether any coefficient is non-zero.

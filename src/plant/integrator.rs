@@ -1,9 +1,10 @@
 //! Time integration of the plant: explicit Runge–Kutta steps with their tableaux, and the
 //! joint-mode term of [`Integrator::Rk4JointModes`] (`docs/model.md` §3).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Reason, Result};
 use crate::plant::spring_modes::SpringModes;
 use crate::plant::state::{NU, Q, THETA, THETA_DOT};
+use crate::plant::Setting;
 use crate::plant::{FactoredInertia, Plant, PlantInput, PlantState, StateVector, StepStart};
 use crate::robot::{VectorJ, NJ};
 
@@ -243,10 +244,12 @@ const RK4_FIVE_STAGE: Tableau<5> = Tableau {
 fn diverged(e: Error, h: f64) -> Error {
     Error::Numerical {
         context: "plant step".into(),
-        reason: format!(
-            "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters \
-             and torques, or the integration step ({h:e} s) is too coarse for the joint stiffness/damping (reduce it)"
-        ),
+        reason: Reason::new(format!(
+            "the state diverged ({e}): either the closed loop is unstable for these gains, joint parameters and \
+             torques, or "
+        ))
+        .mention(Setting::IntegrationStep)
+        .then(format!(" ({h:e} s) is too coarse for the joint stiffness/damping (reduce it)")),
     }
 }
 

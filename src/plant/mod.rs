@@ -8,17 +8,19 @@ pub mod friction;
 mod integrator;
 pub mod prescribed_base;
 mod reuse;
+mod settings;
 pub mod spring_modes;
 mod state;
 
 pub use integrator::Integrator;
 pub use reuse::{Derivative, FactoredInertia, FirstStage, StepStart};
+pub use settings::Setting;
 pub use state::{PlantState, StateVector, NX};
 
 use nalgebra::{Vector3, Vector6};
 
 use crate::dynamics::kinematics::{forward_kinematics, forward_velocities};
-use crate::error::{Error, Result};
+use crate::error::{Domain, Result};
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
 use crate::robot::{Data, Model, VectorJ};
@@ -82,10 +84,7 @@ pub struct Plant {
 impl Plant {
     pub fn new(model: Model, config: PlantConfig) -> Result<Self> {
         config.elasticity.validate()?;
-        if !config.gravity.iter().all(|g| g.is_finite()) {
-            let g = config.gravity;
-            return Err(Error::invalid("gravity", format!("({}, {}, {})", g.x, g.y, g.z), "must be finite"));
-        }
+        Domain::Finite.check_each(Setting::Gravity, config.gravity.as_slice())?;
         Ok(Self {
             model,
             data: Data::default(),

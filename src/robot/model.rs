@@ -210,7 +210,7 @@ impl<const N: usize> Model<N> {
 impl Model {
     /// The model of the arm this build is for ([`super::arm::ARM`]; the shipped one is
     /// docs/model.md §1), from the URDF embedded at compile time.
-    pub fn servicer() -> Self {
+    pub fn built_arm() -> Self {
         let arm = &super::arm::ARM;
         // The file was checked when the build was made (fmu-build, or the tests for the shipped
         // arm): it always loads.

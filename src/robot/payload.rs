@@ -5,7 +5,29 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::{Body, Model};
-use crate::error::{Error, Result};
+use crate::error::{Domain, Error, Quantity, Result};
+
+/// The fields of [`Payload`], as its check names them (the servicer names each by its parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PayloadField {
+    Mass,
+    CentreOfMass,
+    Inertia,
+}
+
+impl Quantity for PayloadField {
+    fn words(&self) -> &'static str {
+        match self {
+            PayloadField::Mass => "payload mass",
+            PayloadField::CentreOfMass => "payload centre of mass",
+            PayloadField::Inertia => "payload inertia",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [PayloadField; 3] = [PayloadField::Mass, PayloadField::CentreOfMass, PayloadField::Inertia];
+        &ALL[*self as usize]
+    }
+}
 
 /// A payload's inertial parameters in the grasp frame, which is the flange frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,28 +51,19 @@ impl Payload {
     /// symmetric positive-definite inertia (the triangle inequality is not required: the arm's
     /// own links need not meet it either, `docs/model.md` §1).
     pub fn validate(&self) -> Result<()> {
-        if !(self.mass.is_finite() && self.mass > 0.0) {
-            return Err(Error::invalid("payload mass", self.mass, "must be finite and > 0"));
-        }
-        if !self.com.iter().all(|v| v.is_finite()) {
-            let c = self.com;
-            return Err(Error::invalid(
-                "payload centre of mass",
-                format!("({}, {}, {})", c.x, c.y, c.z),
-                "must be finite",
-            ));
-        }
+        Domain::Positive.check(PayloadField::Mass, self.mass)?;
+        Domain::Finite.check_each(PayloadField::CentreOfMass, self.com.as_slice())?;
         let i = &self.inertia;
         let shown =
             format!("[{}, {}, {}, {}, {}, {}]", i[(0, 0)], i[(1, 1)], i[(2, 2)], i[(0, 1)], i[(0, 2)], i[(1, 2)]);
         if !i.iter().all(|v| v.is_finite()) {
-            return Err(Error::invalid("payload inertia", shown, "must be finite"));
+            return Err(Error::invalid(PayloadField::Inertia, shown, "must be finite"));
         }
         // Sylvester's criterion on the leading minors: exact for a symmetric 3×3.
         let minors = [i[(0, 0)], i[(0, 0)] * i[(1, 1)] - i[(0, 1)] * i[(1, 0)], i.determinant()];
         if minors.iter().any(|&m| !(m > 0.0)) {
             return Err(Error::invalid(
-                "payload inertia",
+                PayloadField::Inertia,
                 shown,
                 "must be symmetric positive definite ([Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the centre of mass)",
             ));
@@ -104,7 +117,7 @@ mod tests {
 
     #[test]
     fn the_lumped_link_has_the_sum_of_masses_and_moments() {
-        let model = Model::servicer();
+        let model = Model::built_arm();
         let p = payload();
         let with = model.with_payload(&p);
         let (a, b) = (&model.links[NJ - 1], &with.links[NJ - 1]);
@@ -126,22 +139,22 @@ mod tests {
     #[test]
     fn bad_payloads_are_refused_naming_the_quantity() {
         let cases = [
-            (Payload { mass: -1.0, ..payload() }, "payload mass"),
-            (Payload { mass: 0.0, ..payload() }, "payload mass"),
-            (Payload { com: Vector3::new(f64::NAN, 0.0, 0.0), ..payload() }, "payload centre of mass"),
+            (Payload { mass: -1.0, ..payload() }, PayloadField::Mass),
+            (Payload { mass: 0.0, ..payload() }, PayloadField::Mass),
+            (Payload { com: Vector3::new(f64::NAN, 0.0, 0.0), ..payload() }, PayloadField::CentreOfMass),
             (
                 Payload { inertia: Payload::inertia_from_moments(&[1.0, 1.0, -1.0, 0.0, 0.0, 0.0]), ..payload() },
-                "payload inertia",
+                PayloadField::Inertia,
             ),
             // Positive diagonal, not positive definite.
             (
                 Payload { inertia: Payload::inertia_from_moments(&[1.0, 1.0, 1.0, 2.0, 0.0, 0.0]), ..payload() },
-                "payload inertia",
+                PayloadField::Inertia,
             ),
         ];
         for (p, name) in cases {
             let e = p.validate().unwrap_err();
-            assert!(matches!(&e, Error::InvalidValue { name: n, .. } if n == name), "{e}");
+            assert!(e.quantity().is_some_and(|q| q.is(name)), "{e}");
         }
         payload().validate().unwrap();
     }

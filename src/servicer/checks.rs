@@ -15,7 +15,7 @@ impl Servicer {
                 if value.is_finite() {
                     Ok(())
                 } else {
-                    Err(Error::NonFiniteInput { name: input.label(), index: i + 1, value })
+                    Err(Error::non_finite_input(input, i + 1, value))
                 }
             })
         };
@@ -24,7 +24,7 @@ impl Servicer {
         finite(Input::ActuationTorque, &self.inputs.actuation.as_slice()[3..])?;
         if self.state.grasped && !self.inputs.grasp {
             return Err(Error::invalid(
-                Input::Grasp.label(),
+                Input::Grasp,
                 "false",
                 "the target is grasped: releasing it is not supported (docs/model.md section 11)",
             ));
@@ -37,14 +37,14 @@ impl Servicer {
                     Input::ActuationTorque
                 };
                 return Err(Error::invalid(
-                    input.label(),
+                    input,
                     "a non-zero value",
                     "with a prescribed base the base follows the baseMotion.* inputs: it takes no actuation",
                 ));
             }
             BaseMode::Prescribed if self.grasp_pending() => {
                 return Err(Error::invalid(
-                    Input::Grasp.label(),
+                    Input::Grasp,
                     "true",
                     "a grasp needs a free-floating base: with a prescribed base the emulating robot's loads are not \
                      modelled",

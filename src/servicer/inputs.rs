@@ -7,7 +7,7 @@ use nalgebra::{UnitQuaternion, Vector3, Vector6};
 use crate::control::unit_quaternion_from_wxyz;
 use crate::dynamics::kinematics::{flange_pose, forward_kinematics};
 use crate::dynamics::motion::Motion;
-use crate::error::{Error, Result};
+use crate::error::{Error, Quantity, Result};
 use crate::robot::{Data, Model, VectorJ};
 
 /// Inputs of the closed loop, held between calls to [`super::Servicer::advance`].
@@ -49,8 +49,8 @@ pub struct MotionInputs {
 }
 
 /// The loop's input quantities, in the order the FMU declares them. Each is declared here once
-/// with its length and its label; errors name an input by its label, and the FMU's row names
-/// its variable.
+/// with its length and its words; errors carry the input ([`crate::error::Quantity`]), and the
+/// FMU's row names its variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Input {
     TargetPosition,
@@ -116,8 +116,16 @@ impl Input {
         }
     }
 
-    /// What it is, in the model's words (errors name it so; the FMU names its variable).
-    pub fn label(self) -> &'static str {
+    /// Whether it is an array (its FMI variable `name[1..len]`; `tauCommand` even for a
+    /// one-joint arm).
+    pub fn is_array(self) -> bool {
+        self != Input::Grasp
+    }
+}
+
+/// An input in the model's words (errors name it so; the FMU names its variable).
+impl Quantity for Input {
+    fn words(&self) -> &'static str {
         match self {
             Input::TargetPosition => "target position",
             Input::TargetOrientation => "target orientation",
@@ -137,6 +145,11 @@ impl Input {
             Input::ActuationTorque => "base actuation torque",
             Input::Grasp => "grasp",
         }
+    }
+
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [Input; 17] = Input::ALL;
+        &ALL[*self as usize]
     }
 }
 
@@ -187,19 +200,19 @@ impl MotionInputs {
     }
 
     /// Validates (all finite; orientation normalizable) and converts, with a normalized
-    /// orientation; an error names the offending input of `names` by its label.
+    /// orientation; an error names the offending input of `names`.
     pub fn to_motion(&self, names: &InputGroup) -> Result<Motion> {
         let v = |input: Input, c: &[f64; 3]| -> Result<Vector3<f64>> {
             for (i, &value) in c.iter().enumerate() {
                 if !value.is_finite() {
-                    return Err(Error::NonFiniteInput { name: input.label(), index: i + 1, value });
+                    return Err(Error::non_finite_input(input, i + 1, value));
                 }
             }
             Ok(Vector3::new(c[0], c[1], c[2]))
         };
         let [w, x, y, z] = self.orientation;
         let orientation = unit_quaternion_from_wxyz(self.orientation)
-            .map_err(|e| Error::invalid(names[1].label(), format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+            .map_err(|e| Error::invalid(names[1], format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
         Ok(Motion {
             position: v(names[0], &self.position)?,
             orientation,
@@ -278,18 +291,18 @@ mod tests {
         i.angular_acceleration[1] = f64::NAN;
         for names in [&TARGET_INPUTS, &BASE_MOTION_INPUTS] {
             match i.to_motion(names) {
-                Err(Error::NonFiniteInput { name, index, value }) => {
-                    assert_eq!((name, index), (names[5].label(), 2));
+                Err(Error::NonFiniteInput { input, index, value }) => {
+                    assert!(input.is(names[5]) && index == 2);
                     assert!(value.is_nan());
                 }
                 other => panic!("{other:?}"),
             }
         }
-        assert_eq!(BASE_MOTION_INPUTS[5].label(), "prescribed base angular acceleration");
+        assert_eq!(BASE_MOTION_INPUTS[5].words(), "prescribed base angular acceleration");
         let zero = MotionInputs { orientation: [0.0; 4], ..inputs() };
         for names in [&TARGET_INPUTS, &BASE_MOTION_INPUTS] {
             let e = zero.to_motion(names).unwrap_err();
-            assert!(matches!(&e, Error::InvalidValue { name, .. } if name == names[1].label()), "{e}");
+            assert!(e.quantity().is_some_and(|q| q.is(names[1])), "{e}");
             assert!(e.to_string().contains("quaternion"), "{e}");
         }
     }

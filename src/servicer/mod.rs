@@ -28,7 +28,9 @@ mod checks;
 mod context;
 mod grasp;
 mod inputs;
+mod modes;
 mod outputs;
+mod parameter;
 mod parameters;
 mod reuse;
 mod sample;
@@ -39,17 +41,18 @@ pub use inputs::{
     initial_flange_pose, initial_flange_pose_at, Input, InputGroup, MotionInputs, ServicerInputs, BASE_MOTION_INPUTS,
     TARGET_INPUTS,
 };
+pub use modes::{ControllerKind, IntegratorChoice, TrajectoryMode};
 use nalgebra::{Vector3, Vector6};
 pub use outputs::{Output, Outputs};
+pub use parameter::{Check, JointUnit, Kind, Parameter, Unit};
 pub use parameters::{
-    ControllerKind, InitialMotion, IntegratorChoice, ServicerParameters, TrajectoryMode, AUTO_STEP,
-    AUTO_STEP_RK4_FLEXIBLE, DEFAULT_PAYLOAD, MAX_SUBSTEPS,
+    InitialMotion, ServicerParameters, AUTO_STEP, AUTO_STEP_RK4_FLEXIBLE, DEFAULT_PAYLOAD, MAX_SUBSTEPS,
 };
 
 use crate::control::trajectory::ReferenceTrajectory;
 use crate::control::ControlLaw;
 use crate::dynamics::motion::Motion;
-use crate::error::{Error, Result};
+use crate::error::{Error, Reason, Result};
 use crate::plant::{BaseMode, FirstStage, Plant, PlantState, StepStart};
 use crate::robot::{Model, VectorJ, VectorV, NJ};
 pub use crate::sampling::MAX_STEPS_PER_CALL;
@@ -226,9 +229,9 @@ impl Servicer {
     /// Changes the tunable parameters (the gains) between steps; a difference in any other
     /// parameter is refused, naming it. Validated first; on error nothing changes.
     pub fn set_parameters(&mut self, params: &ServicerParameters) -> Result<()> {
-        if self.params.changes_fixed(params) {
+        if let Some(p) = self.params.changes_fixed(params) {
             return Err(Error::invalid(
-                "parameters",
+                p,
                 "a new value",
                 "fixed parameter: set before initialization only (only the gains are tunable)",
             ));
@@ -276,12 +279,17 @@ impl Servicer {
         match e {
             Error::Numerical { context, reason } => Error::Numerical {
                 context: format!("controller at t = {} s", self.grid_time()),
-                reason: format!(
-                    "{context}: {reason}. The state has diverged: either the closed loop is unstable for these gains, \
-                     joint parameters and torques, or the integration step ({:e} s) is too coarse for the joint \
-                     stiffness/damping (reduce it)",
-                    self.state.clock.h()
-                ),
+                reason: Reason::new(format!("{context}: "))
+                    .append(reason)
+                    .then(
+                        ". The state has diverged: either the closed loop is unstable for these gains, joint \
+                         parameters and torques, or ",
+                    )
+                    .mention(Parameter::IntegrationStep)
+                    .then(format!(
+                        " ({:e} s) is too coarse for the joint stiffness/damping (reduce it)",
+                        self.state.clock.h()
+                    )),
             },
             other => other,
         }

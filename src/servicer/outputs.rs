@@ -158,9 +158,11 @@ impl Output {
             | Output::ImpulseAngular => 3,
         }
     }
+}
 
-    /// What it is, in the model's words (errors name it so; the FMU names its variable).
-    pub fn label(self) -> &'static str {
+/// An output in the model's words (errors name it so; the FMU names its variable).
+impl crate::error::Quantity for Output {
+    fn words(&self) -> &'static str {
         match self {
             Output::MotorTorque => "the commanded motor torque",
             Output::JointTorque => "the measured joint torque",
@@ -189,6 +191,11 @@ impl Output {
             Output::ImpulseLinear => "the grasp impulse",
             Output::ImpulseAngular => "the grasp angular impulse",
         }
+    }
+
+    fn to_static(&self) -> &'static dyn crate::error::Quantity {
+        static ALL: [Output; 26] = Output::ALL;
+        &ALL[*self as usize]
     }
 }
 
@@ -436,7 +443,7 @@ impl Servicer {
         // mount wrench of a forged, enormous velocity).
         match out.first_non_finite() {
             None => Ok(out),
-            Some(output) => Err(Error::NonFiniteOutput { output: output.label(), time: t }),
+            Some(output) => Err(Error::non_finite_output(output, t)),
         }
     }
 }

@@ -1,57 +1,23 @@
-//! The parameters of the closed loop: their values ([`ServicerParameters::default`] holds the
+//! The parameters of the closed loop: their values ([`ServicerParameters::for_arm`] holds the
 //! defaults, the one place they are written), the integration step they imply, and the checks
 //! the model itself needs (finite, positive where the physics requires it, the step dividing the
-//! control period). Names, units, ranges and tunability at the FMI boundary are the rows of the
-//! FMU adapter (`src/models/`), whose start values are read from [`Default`]. Model and
+//! control period). Each parameter is a [`Parameter`], which declares its length, unit,
+//! tunability and check; names and ranges at the FMI boundary are the rows of the FMU adapter
+//! (`src/models/`), whose start values are read from [`ServicerParameters::for_arm`]. Model and
 //! conventions: `docs/model.md`.
 
 use nalgebra::{Vector3, Vector6};
 
+use super::{ControllerKind, IntegratorChoice, Parameter, TrajectoryMode};
 use crate::control::trajectory::ManeuverParameters;
 use crate::control::{ControlLaw, InverseDynamicsGains, JacobianTransposeGains};
-use crate::error::{Error, Result};
+use crate::error::{Domain, Error, Reason, Result};
+use crate::mode::Mode;
 use crate::plant::flexible_joint::JointElasticity;
 use crate::plant::friction::JointFriction;
 use crate::plant::{BaseMode, Integrator, PlantConfig};
-use crate::robot::arm::ARM;
+use crate::robot::arm::Arm;
 use crate::robot::{Payload, VectorJ, NJ};
-
-/// Which torque reaches the motors (`controller` parameter).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ControllerKind {
-    /// 0: τ_m = `tauCommand`.
-    External = 0,
-    /// 1: generalized Jacobian transpose (eq. 8–11).
-    JacobianTranspose = 1,
-    /// 2: inverse-dynamics linearization (eq. 12–16).
-    InverseDynamics = 2,
-}
-
-/// Where the target comes from (`trajectory` parameter).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TrajectoryMode {
-    /// 0: the `target.*` inputs.
-    Inputs = 0,
-    /// 1: the built-in quintic manoeuvre (`docs/model.md` §4).
-    BuiltIn = 1,
-}
-
-/// Which method integrates the plant (`integrator` parameter).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum IntegratorChoice {
-    /// 0: the cheapest method that meets the accuracy criterion at its automatic step: RK4 at
-    /// 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints.
-    Automatic = 0,
-    /// 1: classical RK4, the reference.
-    Rk4 = 1,
-    /// 2: Butcher's RK5 (automatic step 1 ms).
-    Rk5 = 2,
-    /// 3: the five-stage fourth-order method of `docs/model.md` §3 (automatic step 1 ms).
-    Rk4FiveStage = 3,
-    /// 4: RK4 with the fifth-order term of the linearized joint modes (`docs/model.md` §3;
-    /// automatic step 1 ms).
-    Rk4JointModes = 4,
-}
 
 /// The initial motion beyond q0 (`docs/model.md` §11): the base's pose and twist and the joint
 /// rates. The motors start with the links (θ = q0, θ̇ = q̇0: the springs unloaded).
@@ -98,7 +64,8 @@ pub const DEFAULT_PAYLOAD: Payload = Payload {
     inertia: nalgebra::Matrix3::new(1.2, 0.0, 0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.9),
 };
 
-/// Every parameter of the closed loop. The values of [`Default`] are the FMU's start values.
+/// Every parameter of the closed loop (one field or two per [`Parameter`]), and the arm's
+/// joint-mode step. The values of [`ServicerParameters::for_arm`] are the FMU's start values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ServicerParameters {
     pub controller: ControllerKind,
@@ -133,6 +100,10 @@ pub struct ServicerParameters {
     pub payload: Payload,
     /// Clip the motor torque to the URDF's `<limit effort>` (joints that give one).
     pub torque_saturation: bool,
+    /// The longest integration step that resolves the joint modes of the arm's default joints
+    /// ([`Arm::joint_mode_step`]): the automatic step with flexible joints is at most this. Not
+    /// a parameter of the FMU: it comes with the arm, like the defaults.
+    pub joint_mode_step: f64,
 }
 
 /// Automatic integration steps (`integrationStep = 0`, see
@@ -149,12 +120,12 @@ pub const FRICTION_STEP_FRACTION: f64 = 0.25;
 /// At most this many integration steps per control period (bounds the work of one period).
 pub const MAX_SUBSTEPS: u64 = 1000;
 
-impl Default for ServicerParameters {
-    /// The paper's controller on the arm this build is for, with the arm's defaults
-    /// ([`crate::robot::arm::ARM`]: for the shipped arm the paper's gains, §4 and its tables,
-    /// and assumed joint stiffness, damping and motor inertia, `docs/model.md` §1).
-    fn default() -> Self {
-        let arm = &crate::robot::arm::ARM;
+impl ServicerParameters {
+    /// The paper's controller on `arm` with the arm's defaults (for the shipped arm the paper's
+    /// gains, §4 and its tables, and assumed joint stiffness, damping and motor inertia,
+    /// `docs/model.md` §1). This build's arm is [`crate::robot::arm::ARM`]; the parameters are
+    /// for an arm of [`NJ`] joints.
+    pub fn for_arm(arm: &Arm) -> Self {
         let joints = |a: &[f64; crate::robot::NJ]| VectorJ::from_column_slice(a);
         let six = |a: &[f64; 6]| Vector6::from_column_slice(a);
         ServicerParameters {
@@ -191,11 +162,10 @@ impl Default for ServicerParameters {
             initial: InitialMotion::default(),
             payload: DEFAULT_PAYLOAD,
             torque_saturation: false,
+            joint_mode_step: arm.joint_mode_step,
         }
     }
-}
 
-impl ServicerParameters {
     /// The plant these parameters describe (joints, elasticity, gravity).
     pub fn plant_config(&self) -> PlantConfig {
         PlantConfig { flexible: self.flexible_joints, elasticity: self.elasticity, gravity: self.gravity }
@@ -257,7 +227,7 @@ impl ServicerParameters {
             return auto;
         }
         // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm.
-        let mut bound = ARM.joint_mode_step;
+        let mut bound = self.joint_mode_step;
         // docs/model.md §7: friction on the motors adds the rate constant (F_c/v_s + F_v)/B,
         // which the step resolves, as a divisor of the period. With rigid joints that rate
         // depends on the configuration's joint-space inertia: the loop warns instead.
@@ -277,83 +247,85 @@ impl ServicerParameters {
     pub fn substeps(&self) -> Result<u64> {
         let h = self.effective_integration_step();
         let n = (self.control_period / h).round();
-        if !(n >= 1.0) || ((n * h - self.control_period).abs() > 1e-9 * self.control_period) {
-            return Err(Error::invalid(
-                "integration step",
-                h,
-                format!("must divide the control period = {} s into a whole number of steps", self.control_period),
-            ));
+        let period = self.control_period;
+        if !(n >= 1.0) || ((n * h - period).abs() > 1e-9 * period) {
+            let reason = Reason::new("must divide ")
+                .mention(Parameter::ControlPeriod)
+                .then(format!(" = {period} s into a whole number of steps"));
+            return Err(Error::invalid(Parameter::IntegrationStep, h, reason));
         }
         if n > MAX_SUBSTEPS as f64 {
-            return Err(Error::invalid(
-                "integration step",
-                h,
-                format!(
-                    "divides the control period = {} s into {n} steps, more than the {MAX_SUBSTEPS} allowed (bounded work per period)",
-                    self.control_period
-                ),
+            let reason = Reason::new("divides ").mention(Parameter::ControlPeriod).then(format!(
+                " = {period} s into {n} steps, more than the {MAX_SUBSTEPS} allowed (bounded work per period)"
             ));
+            return Err(Error::invalid(Parameter::IntegrationStep, h, reason));
         }
         Ok(n as u64)
     }
 
-    /// Checks what the model needs: every value finite, the period and the step positive, the
-    /// gains non-negative, the joints', friction's and manoeuvre's own checks, and a step that
+    /// Checks what the model needs: every real value in the domain of its [`Parameter::check`]
+    /// (finite, the period and the step positive, the gains non-negative), the joints', friction's,
+    /// payload's and manoeuvre's own checks (their errors name the parameters), and a step that
     /// divides the period. The FMU's rows add their ranges at the boundary.
     pub fn validate(&self) -> Result<()> {
-        let at_least = |name: &'static str, values: &[f64], low: f64, strict: bool| -> Result<()> {
-            for (i, &v) in values.iter().enumerate() {
-                if !(v.is_finite() && (v > low || (!strict && v == low))) {
-                    let expected = if strict { "finite and > " } else { "finite and >= " };
-                    let name = if values.len() > 1 { format!("{name}[{}]", i + 1) } else { name.to_string() };
-                    return Err(Error::invalid(name, v, format!("must be {expected}{low}")));
-                }
-            }
-            Ok(())
-        };
+        self.check().map_err(|e| e.map_quantities(Parameter::lift))
+    }
+
+    fn check(&self) -> Result<()> {
+        use Parameter as P;
         if NJ < 6 && self.controller != ControllerKind::External {
             return Err(Error::invalid(
-                "controller",
+                P::Controller,
                 self.controller as i32,
                 format!(
                     "the Cartesian laws (1, 2) need the 6-dof task of the flange and this arm has {NJ} joints: \
-                     use 0 (external torques)"
+                     use 0 ({})",
+                    ControllerKind::External.name()
                 ),
             ));
         }
-        at_least("control period", &[self.control_period], 0.0, true)?;
-        at_least("Jacobian-transpose stiffness", self.jt.kp.as_slice(), 0.0, false)?;
-        at_least("Jacobian-transpose damping", self.jt.kd.as_slice(), 0.0, false)?;
-        at_least("inverse-dynamics stiffness", self.id.kp.as_slice(), 0.0, false)?;
-        at_least("inverse-dynamics damping", self.id.kd.as_slice(), 0.0, false)?;
-        at_least("inverse-dynamics acceleration weight", self.id.m.as_slice(), 0.0, false)?;
-        at_least("null-space damping", &[self.null_space_damping], 0.0, false)?;
-        at_least("integration step", &[self.integration_step], 0.0, false)?;
-        at_least("gravity-compensation scale", &[self.gravity_compensation], 0.0, false)?;
-        let finite = |name: &'static str, values: &[f64]| at_least(name, values, f64::NEG_INFINITY, true);
-        finite("initial joint angles", self.q0.as_slice())?;
         let initial = &self.initial;
-        finite("initial base position", initial.base_position.as_slice())?;
-        finite("initial base velocity", initial.base_velocity.as_slice())?;
-        finite("initial base angular velocity", initial.base_angular_velocity.as_slice())?;
-        finite("initial joint rates", initial.qd0.as_slice())?;
+        let values: [(Parameter, &[f64]); 14] = [
+            (P::ControlPeriod, core::slice::from_ref(&self.control_period)),
+            (P::JtStiffness, self.jt.kp.as_slice()),
+            (P::JtDamping, self.jt.kd.as_slice()),
+            (P::IdStiffness, self.id.kp.as_slice()),
+            (P::IdDamping, self.id.kd.as_slice()),
+            (P::IdAccelerationWeight, self.id.m.as_slice()),
+            (P::NullSpaceDamping, core::slice::from_ref(&self.null_space_damping)),
+            (P::IntegrationStep, core::slice::from_ref(&self.integration_step)),
+            (P::GravityCompensation, core::slice::from_ref(&self.gravity_compensation)),
+            (P::InitialJointAngles, self.q0.as_slice()),
+            (P::InitialBasePosition, initial.base_position.as_slice()),
+            (P::InitialBaseVelocity, initial.base_velocity.as_slice()),
+            (P::InitialBaseAngularVelocity, initial.base_angular_velocity.as_slice()),
+            (P::InitialJointRates, initial.qd0.as_slice()),
+        ];
+        for (p, v) in values {
+            let domain = p.check().domain().unwrap_or(Domain::Finite);
+            if p.is_array() {
+                domain.check_each(p, v)?;
+            } else {
+                domain.check(p, v[0])?;
+            }
+        }
         let [w, x, y, z] = initial.base_orientation;
         crate::control::unit_quaternion_from_wxyz(initial.base_orientation)
-            .map_err(|e| Error::invalid("initial base attitude", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
+            .map_err(|e| Error::invalid(P::InitialBaseOrientation, format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
         match self.base {
             BaseMode::Prescribed if !initial.base_is_default() => {
                 let d = InitialMotion::default();
-                let name = if initial.base_position != d.base_position {
-                    "initial base position"
+                let p = if initial.base_position != d.base_position {
+                    P::InitialBasePosition
                 } else if initial.base_orientation != d.base_orientation {
-                    "initial base attitude"
+                    P::InitialBaseOrientation
                 } else if initial.base_velocity != d.base_velocity {
-                    "initial base velocity"
+                    P::InitialBaseVelocity
                 } else {
-                    "initial base angular velocity"
+                    P::InitialBaseAngularVelocity
                 };
                 return Err(Error::invalid(
-                    name,
+                    p,
                     "a value other than its default",
                     "with a prescribed base the base follows the baseMotion.* inputs: its initial pose and twist \
                      keep their defaults (origin, identity, at rest)",
@@ -362,7 +334,7 @@ impl ServicerParameters {
             BaseMode::Prescribed | BaseMode::FreeFloating => {}
         }
         self.payload.validate()?;
-        finite("gravity", self.gravity.as_slice())?;
+        Domain::Finite.check_each(P::Gravity, self.gravity.as_slice())?;
         self.elasticity.validate()?;
         self.maneuver.validate()?;
         self.friction.validate()?;
@@ -370,15 +342,60 @@ impl ServicerParameters {
         Ok(())
     }
 
-    /// `other` with this loop's fixed parameters: equal to `other` when it changes only the
-    /// tunable ones (the gains of both laws and the null-space damping).
-    fn with_gains_of(&self, other: &Self) -> Self {
-        ServicerParameters { jt: other.jt, id: other.id, null_space_damping: other.null_space_damping, ..*self }
+    /// Whether parameter `p` has the same value in `self` and `other`, bit for bit (so that −0.0
+    /// and 0.0 differ, as they may in results).
+    pub fn same(&self, other: &Self, p: Parameter) -> bool {
+        fn bits(a: &[f64], b: &[f64]) -> bool {
+            a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        }
+        fn one(a: f64, b: f64) -> bool {
+            a.to_bits() == b.to_bits()
+        }
+        let (a, b) = (self, other);
+        let (i, j) = (&a.initial, &b.initial);
+        use Parameter::*;
+        match p {
+            Controller => a.controller == b.controller,
+            FlexibleJoints => a.flexible_joints == b.flexible_joints,
+            Trajectory => a.trajectory == b.trajectory,
+            ControlPeriod => one(a.control_period, b.control_period),
+            JtStiffness => bits(a.jt.kp.as_slice(), b.jt.kp.as_slice()),
+            JtDamping => bits(a.jt.kd.as_slice(), b.jt.kd.as_slice()),
+            IdStiffness => bits(a.id.kp.as_slice(), b.id.kp.as_slice()),
+            IdDamping => bits(a.id.kd.as_slice(), b.id.kd.as_slice()),
+            IdAccelerationWeight => bits(a.id.m.as_slice(), b.id.m.as_slice()),
+            NullSpaceDamping => one(a.null_space_damping, b.null_space_damping),
+            JointStiffness => bits(a.elasticity.stiffness.as_slice(), b.elasticity.stiffness.as_slice()),
+            JointDamping => bits(a.elasticity.damping.as_slice(), b.elasticity.damping.as_slice()),
+            MotorInertia => bits(a.elasticity.motor_inertia.as_slice(), b.elasticity.motor_inertia.as_slice()),
+            InitialJointAngles => bits(a.q0.as_slice(), b.q0.as_slice()),
+            Gravity => bits(a.gravity.as_slice(), b.gravity.as_slice()),
+            Integrator => a.integrator == b.integrator,
+            IntegrationStep => one(a.integration_step, b.integration_step),
+            ManeuverStart => one(a.maneuver.start, b.maneuver.start),
+            ManeuverDuration => one(a.maneuver.duration, b.maneuver.duration),
+            ManeuverDisplacement => bits(a.maneuver.displacement.as_slice(), b.maneuver.displacement.as_slice()),
+            ManeuverRotation => one(a.maneuver.rotation, b.maneuver.rotation),
+            FrictionCoulomb => bits(a.friction.coulomb.as_slice(), b.friction.coulomb.as_slice()),
+            FrictionViscous => bits(a.friction.viscous.as_slice(), b.friction.viscous.as_slice()),
+            FrictionSmoothingVelocity => one(a.friction.smoothing_velocity, b.friction.smoothing_velocity),
+            BaseMode => a.base == b.base,
+            GravityCompensation => one(a.gravity_compensation, b.gravity_compensation),
+            InitialBasePosition => bits(i.base_position.as_slice(), j.base_position.as_slice()),
+            InitialBaseOrientation => bits(&i.base_orientation, &j.base_orientation),
+            InitialBaseVelocity => bits(i.base_velocity.as_slice(), j.base_velocity.as_slice()),
+            InitialBaseAngularVelocity => bits(i.base_angular_velocity.as_slice(), j.base_angular_velocity.as_slice()),
+            InitialJointRates => bits(i.qd0.as_slice(), j.qd0.as_slice()),
+            PayloadMass => one(a.payload.mass, b.payload.mass),
+            PayloadCentreOfMass => bits(a.payload.com.as_slice(), b.payload.com.as_slice()),
+            PayloadInertia => bits(a.payload.inertia.as_slice(), b.payload.inertia.as_slice()),
+            TorqueSaturation => a.torque_saturation == b.torque_saturation,
+        }
     }
 
-    /// Whether `other` differs from `self` in a parameter that is not tunable. Compared bit for
-    /// bit, so that −0.0 and 0.0 differ, as they may in results.
-    pub fn changes_fixed(&self, other: &Self) -> bool {
-        format!("{:?}", self.with_gains_of(other)) != format!("{other:?}")
+    /// The first parameter that is not tunable ([`Parameter::is_tunable`]) and differs between
+    /// `self` and `other` ([`Self::same`]), if any.
+    pub fn changes_fixed(&self, other: &Self) -> Option<Parameter> {
+        Parameter::ALL.into_iter().find(|&p| !p.is_tunable() && !self.same(other, p))
     }
 }

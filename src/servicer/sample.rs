@@ -201,7 +201,7 @@ impl Servicer {
         if !torque.iter().all(|v| v.is_finite()) {
             return Err(Error::Numerical {
                 context: "controller".into(),
-                reason: format!("torque is not finite at t = {t_k} s"),
+                reason: format!("torque is not finite at t = {t_k} s").into(),
             });
         }
         let applied = self.saturated(&torque);

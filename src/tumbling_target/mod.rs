@@ -19,6 +19,7 @@
 use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
 
 use crate::dynamics::motion::{Field, Motion};
+use crate::error::{Error, Quantity, Reason, Result};
 
 /// Parameters of the tumbling target.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,18 +41,63 @@ pub struct TumbleParams {
     pub grasp_orientation: [f64; 4],
 }
 
-/// Why the parameters do not define a motion, in the model's words (the FMU names its
-/// variables).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum TumbleError {
-    #[error("the tumble axis must be a non-zero vector, received {0:?}")]
-    ZeroTumbleAxis([f64; 3]),
-    #[error("the spin axis must be a non-zero vector when the spin rate = {rate} != 0, received {axis:?}")]
-    ZeroSpinAxis { axis: [f64; 3], rate: f64 },
-    #[error("the grasp orientation must be a non-zero quaternion, received {0:?}")]
-    ZeroGraspOrientation([f64; 4]),
-    #[error("{label} is not finite at t = {time} s (parameters or time too large)", label = .0.label(), time = .1)]
-    NonFiniteOutput(Output, f64),
+/// A parameter of the target (a field of [`TumbleParams`]), in the order the FMU declares them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Parameter {
+    /// Tumble axis, inertial (non-zero).
+    TumbleAxis,
+    /// Tumble rate.
+    TumbleRate,
+    /// Spin axis, body frame (non-zero when the spin rate is not 0).
+    SpinAxis,
+    /// Spin rate.
+    SpinRate,
+    /// Centre of the target, inertial.
+    Center,
+    /// Grasp point from the centre, body frame.
+    GraspOffset,
+    /// Attitude of the grasp frame in the body frame (a non-zero quaternion).
+    GraspOrientation,
+}
+
+impl Parameter {
+    pub const ALL: [Parameter; 7] = [
+        Parameter::TumbleAxis,
+        Parameter::TumbleRate,
+        Parameter::SpinAxis,
+        Parameter::SpinRate,
+        Parameter::Center,
+        Parameter::GraspOffset,
+        Parameter::GraspOrientation,
+    ];
+
+    /// Number of elements.
+    #[allow(clippy::len_without_is_empty)] // a quantity's element count: never empty
+    pub fn len(self) -> usize {
+        match self {
+            Parameter::TumbleRate | Parameter::SpinRate => 1,
+            Parameter::GraspOrientation => 4,
+            Parameter::TumbleAxis | Parameter::SpinAxis | Parameter::Center | Parameter::GraspOffset => 3,
+        }
+    }
+}
+
+impl Quantity for Parameter {
+    fn words(&self) -> &'static str {
+        match self {
+            Parameter::TumbleAxis => "tumble axis",
+            Parameter::TumbleRate => "tumble rate",
+            Parameter::SpinAxis => "spin axis",
+            Parameter::SpinRate => "spin rate",
+            Parameter::Center => "centre",
+            Parameter::GraspOffset => "grasp offset",
+            Parameter::GraspOrientation => "grasp orientation",
+        }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [Parameter; 7] = Parameter::ALL;
+        &ALL[*self as usize]
+    }
 }
 
 /// The target's output quantities, in the order the FMU declares them: its grasp point's
@@ -94,9 +140,11 @@ impl Output {
     pub fn len(self) -> usize {
         self.field().len()
     }
+}
 
-    /// What it is, in the model's words (errors name it so; the FMU names its variable).
-    pub fn label(self) -> &'static str {
+/// An output in the model's words (errors name it so; the FMU names its variable).
+impl Quantity for Output {
+    fn words(&self) -> &'static str {
         match self {
             Output::GraspPosition => "the grasp point's position",
             Output::GraspOrientation => "the grasp frame's attitude",
@@ -105,6 +153,10 @@ impl Output {
             Output::GraspAcceleration => "the grasp point's acceleration",
             Output::GraspAngularAcceleration => "the grasp frame's angular acceleration",
         }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [Output; 6] = Output::ALL;
+        &ALL[*self as usize]
     }
 }
 
@@ -139,21 +191,32 @@ impl Outputs {
     }
 }
 
+fn zero_tumble_axis(axis: [f64; 3]) -> Error {
+    Error::invalid(Parameter::TumbleAxis, format!("{axis:?}"), "must be a non-zero vector")
+}
+
+fn zero_grasp_orientation(q: [f64; 4]) -> Error {
+    Error::invalid(Parameter::GraspOrientation, format!("{q:?}"), "must be a non-zero quaternion")
+}
+
 fn unit_axis(a: [f64; 3]) -> Option<Unit<Vector3<f64>>> {
     Unit::try_new(Vector3::from(a), 1e-12)
 }
 
 impl TumbleParams {
     /// Check that the axes define a motion.
-    pub fn validate(&self) -> Result<(), TumbleError> {
+    pub fn validate(&self) -> Result<()> {
         if unit_axis(self.tumble_axis).is_none() {
-            return Err(TumbleError::ZeroTumbleAxis(self.tumble_axis));
+            return Err(zero_tumble_axis(self.tumble_axis));
         }
         if self.spin_rate != 0.0 && unit_axis(self.spin_axis).is_none() {
-            return Err(TumbleError::ZeroSpinAxis { axis: self.spin_axis, rate: self.spin_rate });
+            let reason = Reason::new("must be a non-zero vector when ")
+                .mention(Parameter::SpinRate)
+                .then(format!(" = {} != 0", self.spin_rate));
+            return Err(Error::invalid(Parameter::SpinAxis, format!("{:?}", self.spin_axis), reason));
         }
         if self.grasp_frame().is_none() {
-            return Err(TumbleError::ZeroGraspOrientation(self.grasp_orientation));
+            return Err(zero_grasp_orientation(self.grasp_orientation));
         }
         Ok(())
     }
@@ -166,24 +229,24 @@ impl TumbleParams {
     }
 
     /// The grasp point's pose, twist and acceleration at time `t` (s), all inertial.
-    pub fn grasp_state(&self, t: f64) -> Result<Motion, TumbleError> {
+    pub fn grasp_state(&self, t: f64) -> Result<Motion> {
         self.outputs(t).map(|out| out.grasp)
     }
 
     /// The outputs at time `t` (s), checked to be finite.
-    pub fn outputs(&self, t: f64) -> Result<Outputs, TumbleError> {
+    pub fn outputs(&self, t: f64) -> Result<Outputs> {
         let out = Outputs { grasp: self.motion(t)? };
         // Values in range can still overflow (ω² r): NaN and ±inf never leave unnoticed.
         match out.first_non_finite() {
-            Some(output) => Err(TumbleError::NonFiniteOutput(output, t)),
+            Some(output) => Err(Error::non_finite_output(output, t)),
             None => Ok(out),
         }
     }
 
     /// The grasp point's motion at `t`, not yet checked to be finite.
-    fn motion(&self, t: f64) -> Result<Motion, TumbleError> {
+    fn motion(&self, t: f64) -> Result<Motion> {
         self.validate()?;
-        let a_t = unit_axis(self.tumble_axis).ok_or(TumbleError::ZeroTumbleAxis(self.tumble_axis))?;
+        let a_t = unit_axis(self.tumble_axis).ok_or_else(|| zero_tumble_axis(self.tumble_axis))?;
         let q_t = UnitQuaternion::from_axis_angle(&a_t, self.tumble_rate * t);
         let (q_s, a_s) = match unit_axis(self.spin_axis) {
             Some(a_s) if self.spin_rate != 0.0 => (UnitQuaternion::from_axis_angle(&a_s, self.spin_rate * t), *a_s),
@@ -201,7 +264,7 @@ impl TumbleParams {
         // -0 into +0).
         let orientation = match self.grasp_orientation {
             [1.0, 0.0, 0.0, 0.0] => q,
-            _ => q * self.grasp_frame().ok_or(TumbleError::ZeroGraspOrientation(self.grasp_orientation))?,
+            _ => q * self.grasp_frame().ok_or_else(|| zero_grasp_orientation(self.grasp_orientation))?,
         };
         Ok(Motion {
             position: p,
@@ -328,7 +391,7 @@ mod tests {
             assert_eq!((a.angular_velocity, a.angular_acceleration), (b.angular_velocity, b.angular_acceleration));
         }
         let zero = TumbleParams { grasp_orientation: [0.0; 4], ..body };
-        assert_eq!(zero.grasp_state(0.0), Err(TumbleError::ZeroGraspOrientation([0.0; 4])));
+        assert_eq!(zero.grasp_state(0.0), Err(zero_grasp_orientation([0.0; 4])));
         let nan = TumbleParams { grasp_orientation: [f64::NAN, 0.0, 0.0, 0.0], ..body };
         assert!(nan.grasp_state(0.0).is_err());
     }
@@ -336,15 +399,19 @@ mod tests {
     #[test]
     fn zero_axes_are_rejected() {
         let mut p = TumbleParams { tumble_axis: [0.0; 3], ..TumbleParams::default() };
-        assert_eq!(p.grasp_state(0.0), Err(TumbleError::ZeroTumbleAxis([0.0; 3])));
+        assert_eq!(p.grasp_state(0.0), Err(zero_tumble_axis([0.0; 3])));
         p.tumble_axis = [1.0, 0.0, 0.0];
         p.spin_axis = [0.0; 3];
         assert!(p.grasp_state(0.0).is_ok(), "a zero spin axis is fine without spin");
         p.spin_rate = 0.1;
-        assert!(matches!(p.grasp_state(0.0), Err(TumbleError::ZeroSpinAxis { .. })));
+        let e = p.grasp_state(0.0).unwrap_err();
+        assert_eq!(e.quantity().map(|q| q.is(Parameter::SpinAxis)), Some(true));
         // In the model's words (the FMU names tumble.axis and spin.axis).
-        let e = TumbleError::ZeroSpinAxis { axis: [0.0; 3], rate: 0.1 }.to_string();
-        assert!(e.starts_with("the spin axis must be a non-zero vector when the spin rate = 0.1"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("invalid value for spin axis: must be a non-zero vector when the spin rate = 0.1"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -356,8 +423,8 @@ mod tests {
         assert_eq!(out.get(Output::GraspOrientation, 0), out.grasp.orientation.w);
         // ω² r overflows the acceleration first.
         let fast = TumbleParams { tumble_rate: 1e200, ..p };
-        assert_eq!(fast.outputs(0.0), Err(TumbleError::NonFiniteOutput(Output::GraspAcceleration, 0.0)));
+        assert_eq!(fast.outputs(0.0), Err(Error::non_finite_output(Output::GraspAcceleration, 0.0)));
         let e = fast.outputs(0.0).unwrap_err().to_string();
-        assert!(e.starts_with("the grasp point's acceleration is not finite at t = 0 s"), "{e}");
+        assert_eq!(e, "outputs: the grasp point's acceleration is not finite at t = 0 s");
     }
 }

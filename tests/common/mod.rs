@@ -102,8 +102,8 @@ impl Collect {
 /// Runs a loop with `a` and one with `b` on the default model side by side, `steps` steps of
 /// `dt` each, and returns the largest difference of any output after any step.
 pub fn largest_output_difference(a: ServicerParameters, b: ServicerParameters, steps: usize, dt: f64) -> f64 {
-    let mut a = Servicer::new(Model::servicer(), a).unwrap();
-    let mut b = Servicer::new(Model::servicer(), b).unwrap();
+    let mut a = Servicer::new(Model::built_arm(), a).unwrap();
+    let mut b = Servicer::new(Model::built_arm(), b).unwrap();
     let mut worst = 0.0f64;
     for _ in 0..steps {
         a.advance(dt).unwrap();

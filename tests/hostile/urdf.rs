@@ -90,7 +90,7 @@ fn the_deepest_accepted_file_loads_on_a_256_kb_thread() {
     // And the default robot, of course.
     assert_eq!(
         on_small_thread(30, || Model::<7>::from_urdf_str(GOOD, "servicer.urdf").map(|m| m.total_mass())),
-        Ok(Model::servicer().total_mass())
+        Ok(Model::built_arm().total_mass())
     );
 }
 

@@ -9,28 +9,28 @@
 
 use std::path::PathBuf;
 
-use super::joint_units;
-use super::names::Names;
-use super::outputs::{output_names, output_variables, OutputRow};
+use super::loop_model::{load_robot, restore_loop, LoopModel, DEFAULT_URDF};
+use super::names;
+use super::outputs::{output_name, output_variables};
+use crate::error::Quantity;
 use crate::fmu::{
     DefaultExperiment, FmuModel, InstantiateContext, ModelError, ModelInfo, ModelLog, RestoreContext, StateReader,
     StateWriter, Var, VariableTable,
 };
 use crate::robot::arm::ARM;
-use crate::robot::{JointKind, Model};
-use crate::servicer::{Output, Outputs, Servicer, ServicerInputs, ServicerParameters};
+use crate::robot::Model;
+use crate::servicer::{Input, Outputs, Parameter, Servicer, ServicerInputs, ServicerParameters};
 
 mod inputs;
+mod outputs;
 mod parameters;
 
 use crate::Error;
+use inputs::input_name;
 pub use inputs::{capture_input_table, input_table};
-use inputs::{CAPTURE_INPUTS, INPUTS};
-use parameters::PARAMETER_NAMES;
+use outputs::{CAPTURE_OUTPUTS, OUTPUTS};
+use parameters::parameter_name;
 pub use parameters::{capture_parameter_table, parameter_table};
-
-/// The default URDF's file name in `resources/`: the arm this build is for.
-pub const DEFAULT_URDF: &str = ARM.urdf_file;
 
 /// The FMU model: parameters as the importer set them, and the closed loop (with its inputs).
 pub struct ServicerFmu {
@@ -49,224 +49,20 @@ pub struct ServicerFmu {
     loaded: Option<(PathBuf, Model)>,
 }
 
-/// Every input: the direct dependencies of the outputs that the control sample feeds (the
-/// union over the modes: `tau` reads the targets with controllers 1 and 2, `tauCommand` with
-/// controller 0, `Fe` with controller 2, the base motion with a prescribed base; `tauJoint` is
-/// `tau` with rigid joints; `baseWrench` also depends on the held torque and base acceleration;
-/// `grasp`: a pending grasp's sample is taken after it, docs/model.md §11). Not `actuation.*`: it
-/// acts through the integration only.
-const ALL_INPUTS: &[&str] = &{
-    let mut names = [""; INPUTS.len() + 1];
-    let mut i = 0;
-    while i < INPUTS.len() {
-        names[i] = INPUTS[i].1;
-        i += 1;
-    }
-    names[i] = GRASP;
-    names
-};
+/// The variable of each of the loop's quantities, from the one declaration of each name: its
+/// parameters (and the lower layers' fields that they set, [`Parameter::of`]), inputs and
+/// outputs.
+fn variable(q: &dyn Quantity) -> Option<&'static str> {
+    Parameter::of(q)
+        .map(parameter_name)
+        .or_else(|| q.downcast::<Input>().map(input_name))
+        .or_else(|| output_name(OUTPUTS, q))
+        .or_else(|| output_name(CAPTURE_OUTPUTS, q))
+}
 
-/// The `grasp` input's variable.
-const GRASP: &str = CAPTURE_INPUTS[2].1;
-
-/// Every output, in value-reference order: the one declaration of each output's variable.
-const OUTPUTS: &[OutputRow<Output>] = &[
-    OutputRow {
-        output: Output::MotorTorque,
-        name: "tau",
-        unit: &joint_units::TORQUE,
-        description: "Commanded motor torque tau_m (held between control samples)",
-        depends_on: ALL_INPUTS,
-    },
-    OutputRow {
-        output: Output::JointTorque,
-        name: "tauJoint",
-        unit: &joint_units::TORQUE,
-        description: "Measured joint torque: spring torque K(theta - q), or tau_m with rigid joints",
-        depends_on: ALL_INPUTS,
-    },
-    OutputRow {
-        output: Output::JointAngles,
-        name: "q",
-        unit: &joint_units::POSITION,
-        description: "Joint angles (link side)",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::JointRates,
-        name: "qd",
-        unit: &joint_units::RATE,
-        description: "Joint rates (link side)",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::BasePosition,
-        name: "base.position",
-        unit: &["m"],
-        description: "Base centre of mass, inertial frame",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::BaseOrientation,
-        name: "base.orientation",
-        unit: &[],
-        description: "Base attitude, quaternion (w, x, y, z), base to inertial",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::BaseVelocity,
-        name: "base.velocity",
-        unit: &["m/s"],
-        description: "Base centre-of-mass velocity, inertial frame",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::BaseAngularVelocity,
-        name: "base.angularVelocity",
-        unit: &["rad/s"],
-        description: "Base angular velocity, inertial frame",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::FlangePosition,
-        name: "ee.position",
-        unit: &["m"],
-        description: "Flange position, inertial frame",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::FlangeOrientation,
-        name: "ee.orientation",
-        unit: &[],
-        description: "Flange orientation, quaternion (w, x, y, z)",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::PositionError,
-        name: "error.position",
-        unit: &["m"],
-        description: "Position error p_c - p_t (eq. 6)",
-        depends_on: &["target.position", GRASP],
-    },
-    OutputRow {
-        output: Output::OrientationError,
-        name: "error.orientation",
-        unit: &["rad"],
-        description: "Orientation error -2 eta e of R_t R_c^T (eq. 5, restoring sign)",
-        depends_on: &["target.orientation", GRASP],
-    },
-    OutputRow {
-        output: Output::LinearMomentum,
-        name: "momentum.linear",
-        unit: &["kg.m/s"],
-        description: "Total linear momentum (with a prescribed base: of the arm and a base of the URDF's mass moving as prescribed; zero for a faithful emulation)",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::AngularMomentum,
-        name: "momentum.angular",
-        unit: &["kg.m2/s"],
-        description: "Total angular momentum about the inertial origin",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::ReferencePosition,
-        name: "reference.position",
-        unit: &["m"],
-        description: "Target position actually tracked",
-        depends_on: &["target.position", GRASP],
-    },
-    OutputRow {
-        output: Output::ReferenceOrientation,
-        name: "reference.orientation",
-        unit: &[],
-        description: "Target orientation actually tracked, quaternion (w, x, y, z)",
-        depends_on: &["target.orientation", GRASP],
-    },
-    OutputRow {
-        output: Output::SigmaMin,
-        name: "singularity.sigmaMin",
-        unit: &[],
-        description: "Smallest singular value of the generalized Jacobian J*: distance to a dynamic singularity",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::MountForce,
-        name: "baseWrench.force",
-        unit: &["N"],
-        description: "Force the arm exerts on its base at the arm mount, arm-mount frame (a force-torque sensor at the mount; docs/model.md section 8)",
-        depends_on: ALL_INPUTS,
-    },
-    OutputRow {
-        output: Output::MountTorque,
-        name: "baseWrench.torque",
-        unit: &["N.m"],
-        description: "Torque the arm exerts on its base about the arm-mount origin, arm-mount frame",
-        depends_on: ALL_INPUTS,
-    },
-];
-
-/// The capture's outputs (`docs/model.md` §11), declared after its parameters and inputs, which
-/// follow the outputs above: the value references before them stay what they were.
-const CAPTURE_OUTPUTS: &[OutputRow<Output>] = &[
-    OutputRow {
-        output: Output::AppliedTorque,
-        name: "tauApplied",
-        unit: &joint_units::TORQUE,
-        description: "Motor torque applied: tau clipped to the URDF's effort limits with torqueSaturation, else tau",
-        depends_on: ALL_INPUTS,
-    },
-    OutputRow {
-        output: Output::GraspForce,
-        name: "graspWrench.force",
-        unit: &["N"],
-        description: "Force the flange exerts on the grasped target, flange frame (a wrist force-torque sensor; zero before the grasp)",
-        depends_on: ALL_INPUTS,
-    },
-    OutputRow {
-        output: Output::GraspTorque,
-        name: "graspWrench.torque",
-        unit: &["N.m"],
-        description: "Torque the flange exerts on the grasped target about the flange origin, flange frame",
-        depends_on: ALL_INPUTS,
-    },
-    OutputRow {
-        output: Output::CombinedLinearMomentum,
-        name: "combinedMomentum.linear",
-        unit: &["kg.m/s"],
-        description: "Linear momentum of servicer and target: before the grasp the target's from target.* and payload.* (trajectory = 0; none with the built-in manoeuvre)",
-        depends_on: &["target.position", "target.orientation", "target.velocity", "target.angularVelocity"],
-    },
-    OutputRow {
-        output: Output::CombinedAngularMomentum,
-        name: "combinedMomentum.angular",
-        unit: &["kg.m2/s"],
-        description: "Angular momentum of servicer and target about the inertial origin",
-        depends_on: &["target.position", "target.orientation", "target.velocity", "target.angularVelocity"],
-    },
-    OutputRow {
-        output: Output::ImpulseLinear,
-        name: "impact.linear",
-        unit: &["kg.m/s"],
-        description: "Impulse the flange gave the target at the grasp, inertial frame: non-zero after the step that took the grasp only",
-        depends_on: &[],
-    },
-    OutputRow {
-        output: Output::ImpulseAngular,
-        name: "impact.angular",
-        unit: &["kg.m2/s"],
-        description: "Angular impulse the flange gave the target at the grasp, about the flange origin, inertial frame",
-        depends_on: &[],
-    },
-];
-
-/// The loop's quantities by their variables: the parameters and inputs as the physics names
-/// them, and the outputs.
-fn names() -> Names {
-    let inputs = INPUTS.iter().chain(&CAPTURE_INPUTS).map(|&(input, name)| (input.label(), name));
-    Names::new(
-        PARAMETER_NAMES.into_iter().chain(inputs).chain(output_names(OUTPUTS)).chain(output_names(CAPTURE_OUTPUTS)),
-    )
+/// The message of `e` at the boundary, naming the variables.
+fn message(e: &Error) -> String {
+    names::message(e, variable)
 }
 
 fn table() -> VariableTable<ServicerFmu> {
@@ -337,128 +133,20 @@ fn table() -> VariableTable<ServicerFmu> {
 /// else an Error.
 fn boundary_error(e: Error) -> ModelError {
     match e {
-        Error::NonFiniteOutput { output, time } => ModelError::Discard(format!(
-            "outputs: {} is not finite at t = {time} s: the state has diverged (the closed loop is unstable for \
-                 these gains and torques, or integrationStep is too coarse for the joints)",
-            names().variable(output).unwrap_or("an output")
+        Error::NonFiniteOutput { .. } => ModelError::Discard(format!(
+            "{}: the state has diverged (the closed loop is unstable for these gains and torques, or {} is too \
+             coarse for the joints)",
+            message(&e),
+            parameter_name(Parameter::IntegrationStep)
         )),
-        // A divergence's remedy names the integration step; its other words stay words.
-        Error::Numerical { .. } => {
-            ModelError::Discard(Names::new([("integration step", "integrationStep")]).rename(&e.to_string()))
-        }
-        Error::TooMuchWork(_) => ModelError::Discard(e.to_string()),
-        _ => ModelError::Error(names().message(&e)),
+        Error::Numerical { .. } | Error::TooMuchWork(_) => ModelError::Discard(message(&e)),
+        _ => ModelError::Error(message(&e)),
     }
 }
 
 /// An error of the loop's construction or of a parameter change, naming the variables.
 fn fail(e: Error) -> ModelError {
-    ModelError::error(names().message(&e))
-}
-
-pub(crate) fn err(e: impl std::fmt::Display) -> ModelError {
-    ModelError::error(e.to_string())
-}
-
-/// The robot model named by `urdf` in the resources folder `resource_dir`, cached by path in
-/// `cache` (shared by the models that read the servicer's URDF). The shipped default's known
-/// finding (link 4) is an event; a user URDF's findings are warnings.
-pub(crate) fn load_robot(
-    resource_dir: Option<&std::path::Path>,
-    urdf: &str,
-    builtin: &Model,
-    cache: &mut Option<(PathBuf, Model)>,
-    log: &dyn ModelLog,
-) -> Result<Model, ModelError> {
-    let path = match resource_dir {
-        None if urdf == DEFAULT_URDF => {
-            log.event(&format!("no fmuResourceLocation given: using the built-in copy of {DEFAULT_URDF}"));
-            return Ok(builtin.clone());
-        }
-        // Which names may be opened: the one rule of crate::robot::urdf (README "URDF files").
-        dir => crate::robot::urdf::resolve_urdf_path(dir, urdf).map_err(err)?,
-    };
-    if let Some((p, m)) = cache {
-        if *p == path {
-            return Ok(m.clone());
-        }
-    }
-    let model = Model::from_arm_urdf_file(&path).map_err(err)?;
-    let label = crate::robot::urdf::shown_path(&path.to_string_lossy());
-    // The variable table declares each joint's units (rad and N·m, or m and N) for its kind.
-    for (i, j) in model.joints.iter().enumerate() {
-        let prismatic = j.kind == JointKind::Prismatic;
-        if prismatic != ARM.prismatic[i] {
-            let (is, built) = if prismatic { ("prismatic", "revolute") } else { ("revolute", "prismatic") };
-            return Err(err(Error::urdf(
-                &label,
-                format!("joint '{}'", crate::robot::urdf::shown(&j.name)),
-                format!(
-                    "is {is}: this FMU is built for an arm whose joint {} is {built} (its variables carry that \
-                     joint's units); an arm with other joint kinds needs an FMU built for it (fmu-build --urdf)",
-                    i + 1
-                ),
-            )));
-        }
-    }
-    let is_shipped = model.joints == builtin.joints
-        && model.links == builtin.links
-        && model.base == builtin.base
-        && model.flange_translation == builtin.flange_translation;
-    for w in &model.warnings {
-        if is_shipped {
-            log.event(&format!("{w} (the shipped paper data, accepted as documented)"));
-        } else {
-            log.warning(w);
-        }
-    }
-    *cache = Some((path, model.clone()));
-    Ok(model)
-}
-
-/// A model around a loop that it builds from its parameters (the servicer's closed loop, the
-/// base emulator). The FMI layer saves and restores the parameters and inputs; the loop saves
-/// what they do not determine, and [`restore_loop`] restores it.
-pub(crate) trait LoopModel {
-    /// Whose clock a mismatch names, e.g. "the loop's".
-    const CLOCK: &'static str;
-    /// Builds the loop from the parameters as set (at t = 0), keeping the inputs.
-    fn rebuild(&mut self, log: &dyn ModelLog) -> Result<(), ModelError>;
-    /// The loop runs from now on (initialization ended, or an initialized state is restored).
-    fn set_initialized(&mut self);
-    /// Reads what the loop saved; returns its clock: the time since the start and the grid step.
-    fn read_loop(&mut self, input: &mut StateReader<'_>) -> crate::Result<(f64, f64)>;
-}
-
-/// The `FmuModel::load_state` of a [`LoopModel`]: nothing before initialization; after,
-/// the loop rebuilt, its saved state read and its clock checked against the FMI state's.
-/// Returns whether the loop was restored.
-pub(crate) fn restore_loop<M: LoopModel>(
-    m: &mut M,
-    input: &mut StateReader<'_>,
-    ctx: &RestoreContext<'_>,
-) -> Result<bool, ModelError> {
-    if !ctx.initialized {
-        return Ok(false);
-    }
-    m.rebuild(ctx.log)?;
-    m.set_initialized();
-    let (time, step) = m.read_loop(input).map_err(err)?;
-    check_restored_time(M::CLOCK, time, step, ctx)?;
-    Ok(true)
-}
-
-/// A restored model's own clock (time since the start, `model_time`) must match the FMI
-/// state's, to the communication-point tolerance of the grid `step`.
-fn check_restored_time(what: &str, model_time: f64, step: f64, ctx: &RestoreContext<'_>) -> Result<(), ModelError> {
-    let expected = ctx.time - ctx.start_time;
-    let tol = 1e-6 * step + 16.0 * f64::EPSILON * ctx.time.abs().max(1.0);
-    if (model_time - expected).abs() > tol {
-        return Err(err(format!(
-            "{what} time {model_time} s does not match the state's time {expected} s since the start"
-        )));
-    }
-    Ok(())
+    ModelError::error(message(&e))
 }
 
 impl ServicerFmu {
@@ -502,7 +190,7 @@ impl ServicerFmu {
         builtin: Model,
         loaded: Option<(PathBuf, Model)>,
     ) -> Result<Self, ModelError> {
-        let params = ServicerParameters::default();
+        let params = ServicerParameters::for_arm(&ARM);
         let mut servicer = Servicer::new(builtin.clone(), params).map_err(fail)?;
         let out = servicer.outputs().map_err(fail)?;
         Ok(ServicerFmu {
@@ -525,7 +213,7 @@ impl FmuModel for ServicerFmu {
     }
 
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
-        Self::with_models(ctx, Model::servicer(), None)
+        Self::with_models(ctx, Model::built_arm(), None)
     }
 
     fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
@@ -592,69 +280,65 @@ impl LoopModel for ServicerFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::servicer::{MotionInputs, TARGET_INPUTS};
+    use crate::robot::VectorJ;
+    use crate::servicer::{MotionInputs, Output, TARGET_INPUTS};
 
-    /// Every label the loop's physics uses has a variable, and the errors a user can meet name it.
+    /// Every quantity of the loop has a variable, and the errors a user can meet name it.
     #[test]
     fn errors_name_the_variables() {
         assert_eq!(OUTPUTS.iter().chain(CAPTURE_OUTPUTS).map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
-        super::super::names::assert_declared(&table().meta, &names());
-        let p = ServicerParameters { integration_step: 3e-4, ..ServicerParameters::default() };
+        let quantities = Parameter::ALL
+            .iter()
+            .map(|p| p.to_static())
+            .chain(Input::ALL.iter().map(|i| i.to_static()))
+            .chain(Output::ALL.iter().map(|o| o.to_static()));
+        names::assert_declared(&table().meta, variable, quantities);
+        let default = ServicerParameters::for_arm(&ARM);
+        let p = ServicerParameters { integration_step: 3e-4, ..default };
         assert_eq!(
-            names().message(&p.validate().unwrap_err()),
+            message(&p.validate().unwrap_err()),
             "invalid value for integrationStep: must divide controlPeriod = 0.001 s into a whole number of steps \
              (got 0.0003)"
         );
-        let mut p = ServicerParameters::default();
+        let mut p = default;
         p.elasticity.stiffness[4] = 0.0;
         p.friction.smoothing_velocity = 0.0;
-        assert!(names().message(&p.validate().unwrap_err()).starts_with("invalid value for joint.stiffness[5]:"));
-        p.elasticity = ServicerParameters::default().elasticity;
-        assert!(names()
-            .message(&p.validate().unwrap_err())
-            .starts_with("invalid value for friction.smoothingVelocity:"));
+        let e = p.validate().unwrap_err();
+        assert!(e.quantity().is_some_and(|q| q.is(Parameter::JointStiffness)), "{e:?}");
+        assert_eq!(message(&e), "invalid value for joint.stiffness[5]: must be finite and > 0 (got 0)");
+        p.elasticity = default.elasticity;
+        let e = message(&p.validate().unwrap_err());
+        assert_eq!(e, "invalid value for friction.smoothingVelocity: must be finite and > 0 (got 0)");
         let zero = MotionInputs { orientation: [0.0; 4], ..MotionInputs::default() };
-        let e = names().message(&zero.to_motion(&TARGET_INPUTS).unwrap_err());
+        let e = message(&zero.to_motion(&TARGET_INPUTS).unwrap_err());
         assert!(e.starts_with("invalid value for target.orientation: quaternion"), "{e}");
-        let e = Error::NonFiniteInput {
-            name: crate::servicer::Input::MotorTorqueCommand.label(),
-            index: 4,
-            value: f64::INFINITY,
-        };
-        assert_eq!(names().message(&e), "input tauCommand[4] = inf is not finite: expected a finite number");
-        let e = Error::Numerical {
-            context: "plant step".into(),
-            reason: "or the integration step (1e-3 s) is too coarse for the joint stiffness/damping (reduce it)".into(),
-        };
-        match boundary_error(e) {
-            ModelError::Discard(m) => assert!(
-                m.ends_with("or integrationStep (1e-3 s) is too coarse for the joint stiffness/damping (reduce it)"),
-                "{m}"
-            ),
-            other => panic!("{other:?}"),
-        }
-        match boundary_error(Error::NonFiniteOutput { output: Output::MountTorque.label(), time: 2.0 }) {
+        let e = Error::non_finite_input(Input::MotorTorqueCommand, 4, f64::INFINITY);
+        assert_eq!(message(&e), "input tauCommand[4] = inf is not finite: expected a finite number");
+        match boundary_error(Error::non_finite_output(Output::MountTorque, 2.0)) {
             ModelError::Discard(m) => {
                 assert!(m.starts_with("outputs: baseWrench.torque is not finite at t = 2 s"), "{m}")
             }
             other => panic!("{other:?}"),
         }
+        // A fixed parameter changed between steps is named.
+        let mut s = Servicer::new(Model::built_arm(), default).unwrap();
+        let e = s.set_parameters(&ServicerParameters { control_period: 2e-3, ..default }).unwrap_err();
+        assert!(message(&e).starts_with("invalid value for controlPeriod: fixed parameter"), "{e}");
     }
 
-    /// The FMU's variables say rad and N·m for every joint: a 7-joint URDF with a prismatic joint
-    /// is refused by name, which the model reader alone accepts.
+    /// A step too coarse for stiff joints diverges, and the remedy names the variable.
     #[test]
-    fn a_prismatic_joint_is_refused_by_this_fmu() {
-        let dir = std::env::temp_dir().join(format!("ffs-prismatic-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let text = ARM.urdf.replacen("name=\"joint3\" type=\"revolute\"", "name=\"joint3\" type=\"prismatic\"", 1);
-        assert_ne!(text, ARM.urdf);
-        std::fs::write(dir.join("rail.urdf"), &text).unwrap();
-        assert!(Model::<7>::from_urdf_str(&text, "rail.urdf").is_ok());
-        let e =
-            load_robot(Some(&dir), "rail.urdf", &Model::servicer(), &mut None, &crate::fmu::log::NullLog).unwrap_err();
-        std::fs::remove_dir_all(&dir).ok();
-        let m = format!("{e:?}");
-        assert!(m.contains("joint 'joint3'") && m.contains("is prismatic"), "{m}");
+    fn the_divergence_names_the_integration_step() {
+        let mut p = ServicerParameters::for_arm(&ARM);
+        p.elasticity.stiffness = VectorJ::repeat(1e8);
+        p.maneuver.start = 0.0;
+        p.maneuver.duration = 0.5;
+        let mut s = Servicer::new(Model::built_arm(), p).unwrap();
+        let e = s.advance(2.0).unwrap_err();
+        assert!(e.to_string().contains("or the integration step (1e-3 s) is too coarse"), "{e}");
+        match boundary_error(e) {
+            ModelError::Discard(m) => assert!(m.contains("or integrationStep (1e-3 s) is too coarse"), "{m}"),
+            other => panic!("{other:?}"),
+        }
     }
 }

@@ -1,0 +1,134 @@
+//! The servicer's integer mode parameters (`controller`, `trajectory`, `integrator`; `baseMode`
+//! is the plant's [`crate::plant::BaseMode`]): each item with its integer value and its name
+//! ([`crate::mode::Mode`]).
+
+use crate::mode::{self, Mode, UnknownMode};
+
+/// Which torque reaches the motors (`controller` parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// 0: τ_m = `tauCommand`.
+    External = 0,
+    /// 1: generalized Jacobian transpose (eq. 8–11).
+    JacobianTranspose = 1,
+    /// 2: inverse-dynamics linearization (eq. 12–16).
+    InverseDynamics = 2,
+}
+
+/// Where the target comes from (`trajectory` parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrajectoryMode {
+    /// 0: the `target.*` inputs.
+    Inputs = 0,
+    /// 1: the built-in quintic manoeuvre (`docs/model.md` §4).
+    BuiltIn = 1,
+}
+
+/// Which method integrates the plant (`integrator` parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IntegratorChoice {
+    /// 0: the cheapest method that meets the accuracy criterion at its automatic step: RK4 at
+    /// 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints.
+    Automatic = 0,
+    /// 1: classical RK4, the reference.
+    Rk4 = 1,
+    /// 2: Butcher's RK5 (automatic step 1 ms).
+    Rk5 = 2,
+    /// 3: the five-stage fourth-order method of `docs/model.md` §3 (automatic step 1 ms).
+    Rk4FiveStage = 3,
+    /// 4: RK4 with the fifth-order term of the linearized joint modes (`docs/model.md` §3;
+    /// automatic step 1 ms).
+    Rk4JointModes = 4,
+}
+
+impl Mode for ControllerKind {
+    const ALL: &'static [Self] =
+        &[ControllerKind::External, ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics];
+
+    fn name(self) -> &'static str {
+        match self {
+            ControllerKind::External => "externalTorques",
+            ControllerKind::JacobianTranspose => "jacobianTranspose",
+            ControllerKind::InverseDynamics => "inverseDynamics",
+        }
+    }
+
+    fn value(self) -> i32 {
+        self as i32
+    }
+}
+
+impl Mode for TrajectoryMode {
+    const ALL: &'static [Self] = &[TrajectoryMode::Inputs, TrajectoryMode::BuiltIn];
+
+    fn name(self) -> &'static str {
+        match self {
+            TrajectoryMode::Inputs => "inputs",
+            TrajectoryMode::BuiltIn => "builtIn",
+        }
+    }
+
+    fn value(self) -> i32 {
+        self as i32
+    }
+}
+
+impl Mode for IntegratorChoice {
+    const ALL: &'static [Self] = &[
+        IntegratorChoice::Automatic,
+        IntegratorChoice::Rk4,
+        IntegratorChoice::Rk5,
+        IntegratorChoice::Rk4FiveStage,
+        IntegratorChoice::Rk4JointModes,
+    ];
+
+    fn name(self) -> &'static str {
+        match self {
+            IntegratorChoice::Automatic => "automatic",
+            IntegratorChoice::Rk4 => "rk4",
+            IntegratorChoice::Rk5 => "rk5",
+            IntegratorChoice::Rk4FiveStage => "rk4FiveStage",
+            IntegratorChoice::Rk4JointModes => "rk4JointModes",
+        }
+    }
+
+    fn value(self) -> i32 {
+        self as i32
+    }
+}
+
+impl TryFrom<i32> for ControllerKind {
+    type Error = UnknownMode;
+    fn try_from(value: i32) -> Result<Self, UnknownMode> {
+        mode::from_value(value)
+    }
+}
+
+impl TryFrom<i32> for TrajectoryMode {
+    type Error = UnknownMode;
+    fn try_from(value: i32) -> Result<Self, UnknownMode> {
+        mode::from_value(value)
+    }
+}
+
+impl TryFrom<i32> for IntegratorChoice {
+    type Error = UnknownMode;
+    fn try_from(value: i32) -> Result<Self, UnknownMode> {
+        mode::from_value(value)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mode::{assert_listed_by_value, choices};
+
+    #[test]
+    fn modes_are_listed_by_value_and_named() {
+        assert_listed_by_value::<ControllerKind>();
+        assert_listed_by_value::<TrajectoryMode>();
+        assert_listed_by_value::<IntegratorChoice>();
+        assert_eq!(choices::<ControllerKind>(), "0 (externalTorques), 1 (jacobianTranspose) or 2 (inverseDynamics)");
+        assert_eq!(choices::<TrajectoryMode>(), "0 (inputs) or 1 (builtIn)");
+    }
+}
