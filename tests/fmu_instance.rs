@@ -246,7 +246,7 @@ fn bad_arguments_are_errors_with_messages() {
     let mut i = new_instance(&log);
     i.set_real(&[vr("tumble.axis[1]"), vr("tumble.axis[2]"), vr("tumble.axis[3]")], &[0.0; 3]).unwrap();
     i.enter_initialization_mode().unwrap();
-    assert_error(i.exit_initialization_mode(), &log, "tumble.axis must be a non-zero vector");
+    assert_error(i.exit_initialization_mode(), &log, "invalid value for tumble.axis: must be a non-zero vector");
     // stop time from SetupExperiment is enforced
     let mut i = new_instance(&log);
     i.setup_experiment(None, 0.0, Some(1.0)).unwrap();

@@ -3,9 +3,20 @@
 //! (eq. 2–4) and centroidal quantities; and [`motion::Motion`], the pose, twist and acceleration
 //! of a frame that the layers above exchange.
 //!
-//! Owns: the algorithms, as free functions of `(&Model, &mut Data, …)`. Uses: [`crate::spatial`],
-//! [`crate::robot`] (the model and its workspace), [`crate::error`] and [`crate::codec`] (a
-//! motion's saved layout); nothing of the plant, the controllers or the FMI layer.
+//! Owns: the algorithms, as free functions over the model's workspace [`crate::robot::Data`].
+//! Only [`kinematics::forward_kinematics`] reads the [`crate::robot::Model`] (and
+//! [`impact::grasp_impact`], which takes the models with and without the payload):
+//! `forward_kinematics(&Model, &mut Data, base position, base attitude, q)` writes the poses,
+//! motion subspaces and inertias of a configuration into `Data`. Every other algorithm is a
+//! function of that `Data` (so it requires forward kinematics first) and of the rates and loads:
+//! `crba(&mut Data) -> H`, `rnea(&mut Data, ν, ν̇, g, F_e) -> Q`,
+//! `aba(&mut Data, ν, &root, τ, g, F_e) -> Result<ν̇>` (the root, a [`aba::Root`], says whether the
+//! base floats or is given), `flange_jacobian(&Data)`, the centroidal quantities of `&Data`, and
+//! `forward_velocities(&mut Data, ν)` (the link twists, written into `Data`). The `&mut` ones
+//! write their workspace (velocities, forces, articulated inertias) into `Data`. Uses:
+//! [`crate::spatial`], [`crate::robot`] (the model and its workspace), [`crate::error`] and
+//! [`crate::codec`] (a motion's saved layout); nothing of the plant, the controllers or the FMI
+//! layer.
 
 pub mod aba;
 pub mod centroidal;
