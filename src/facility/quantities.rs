@@ -1,8 +1,7 @@
-//! The emulator's quantities as its errors name them: its parameters ([`Parameter`], the
-//! fields of [`super::EmulatorParameters`]), its inputs ([`Input`]) and its outputs
-//! ([`super::Output`]), each in the model's words; the FMU's table names their variables.
+//! The emulator's parameters ([`Parameter`], the fields of [`super::EmulatorParameters`]) and
+//! inputs ([`Input`]) as its errors name them, in the model's words (its outputs are
+//! [`super::Output`]); the FMU's table names their variables.
 
-use super::Output;
 use crate::error::{Domain, Quantity};
 
 /// A parameter of the emulator, in the order the FMU declares them.
@@ -95,28 +94,9 @@ impl Quantity for Input {
     }
 }
 
-/// An output in the model's words (errors name it so; the FMU names its variable).
-impl Quantity for Output {
-    fn words(&self) -> &'static str {
-        match self {
-            Output::BasePosition => "the base position",
-            Output::BaseOrientation => "the base attitude",
-            Output::BaseVelocity => "the base velocity",
-            Output::BaseAngularVelocity => "the base angular velocity",
-            Output::BaseAcceleration => "the base acceleration",
-            Output::BaseAngularAcceleration => "the base angular acceleration",
-            Output::CommandPosition => "the commanded base position",
-            Output::CommandOrientation => "the commanded base attitude",
-        }
-    }
-    fn to_static(&self) -> &'static dyn Quantity {
-        static ALL: [Output; 8] = Output::ALL;
-        &ALL[*self as usize]
-    }
-}
-
 #[cfg(test)]
 mod tests {
+    use super::super::Output;
     use super::*;
 
     #[test]
