@@ -2,8 +2,12 @@
 //! [`crate::servicer::Servicer`]. Names, causalities and start values are the contract of
 //! `docs/model.md` §5.
 //!
-//! The table is the parameter and input rows ([`parameter_table`], [`input_table`]) lifted
-//! into this model, the `urdf` parameter, and the outputs.
+//! The table is the parameter and input rows ([`parameter_table`], [`input_table`]; one per
+//! `servicer::Parameter` and `servicer::Input`) lifted into this model, the `urdf` parameter,
+//! and the output rows (`outputs.rs`, one per `servicer::Output`). Each of those files writes
+//! each variable's name once; `variable` reads them to name the quantities of an error.
+//! Loading the robot and restoring the loop are shared with the base emulator
+//! (`super::loop_model`).
 //! One copy of every value: parameters live in [`ServicerFmu::params`] (as set, checked at
 //! initialization), inputs in the loop itself.
 
