@@ -5,6 +5,7 @@
 //!
 //! `cargo test --release --test integrators -- --nocapture` prints the table per output group.
 
+use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::Model;
 use free_floating_servicer::servicer::{ControllerKind, IntegratorChoice, Outputs, Servicer, ServicerParameters};
 use nalgebra::UnitQuaternion;
@@ -41,9 +42,9 @@ fn run(controller: ControllerKind, flexible: bool, integrator: IntegratorChoice,
         flexible_joints: flexible,
         integrator,
         integration_step: h,
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
-    let mut s = Servicer::new(Model::servicer(), p).unwrap();
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
     (0..1200)
         .map(|_| {
             s.advance(1e-2).unwrap();
@@ -137,13 +138,13 @@ fn the_automatic_choice() {
         (InverseDynamics, false, Rk4),
         (External, false, Rk4),
     ] {
-        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::default() };
+        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::for_arm(&ARM) };
         assert_eq!((p.effective_integrator(), p.effective_integration_step()), (method, 1e-3), "{controller:?}");
     }
     let p = ServicerParameters {
         controller: InverseDynamics,
         integrator: IntegratorChoice::Rk4,
-        ..ServicerParameters::default()
+        ..ServicerParameters::for_arm(&ARM)
     };
     assert_eq!(p.effective_integration_step(), 5e-4);
 }
@@ -162,8 +163,8 @@ fn joint_modes_of_the_default_arm() {
     use free_floating_servicer::robot::Data;
     use nalgebra::{SMatrix, Vector3};
 
-    let p = ServicerParameters::default();
-    let model = Model::servicer();
+    let p = ServicerParameters::for_arm(&ARM);
+    let model = Model::built_arm();
     let mut data: Data = Data::default();
     forward_kinematics(&model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), &p.q0);
     let h = crba(&mut data);
@@ -207,7 +208,7 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
     use free_floating_servicer::robot::VectorJ;
     use nalgebra::Vector3;
 
-    let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::default() };
+    let p = ServicerParameters { gravity: Vector3::zeros(), ..ServicerParameters::for_arm(&ARM) };
     let mut s0 = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), p.q0);
     let theta = p.q0 + VectorJ::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-5;
     s0.set_theta(&theta, &VectorJ::zeros());
@@ -215,7 +216,7 @@ fn joint_mode_term_gives_the_five_stage_polynomial() {
     for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
         let step = |integrator: Integrator, h: f64, n: usize| {
             let mut plant =
-                Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(integrator).with_base(base);
+                Plant::new(Model::built_arm(), p.plant_config()).unwrap().with_integrator(integrator).with_base(base);
             let mut s = s0;
             for _ in 0..n {
                 plant.step(&mut s, &input, h).unwrap();
@@ -255,11 +256,11 @@ fn a_handed_over_h_star_changes_no_bit() {
     use free_floating_servicer::plant::{Integrator, Plant, PlantInput, StepStart};
     use free_floating_servicer::robot::VectorJ;
 
-    let p = ServicerParameters::default();
+    let p = ServicerParameters::for_arm(&ARM);
     let s = moving_state(&p);
     let input = PlantInput { motor_torque: VectorJ::repeat(0.5), ..PlantInput::default() };
     let new_plant =
-        || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
+        || Plant::new(Model::built_arm(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
     let (mut own, mut handed) = (new_plant(), new_plant());
     let kinematics = handed.forward_kinematics(&s);
     let reduced = handed.reduced_dynamics(&kinematics).unwrap();
@@ -283,7 +284,7 @@ fn reuse_of_another_state_plant_or_model_is_refused() {
     use free_floating_servicer::plant::{Integrator, Plant, PlantInput, PlantState, StepStart};
     use free_floating_servicer::robot::{Payload, VectorJ};
 
-    let p = ServicerParameters::default();
+    let p = ServicerParameters::for_arm(&ARM);
     let s = moving_state(&p);
     let mut other = s;
     other.set_theta(&s.theta(), &s.theta_dot());
@@ -291,7 +292,7 @@ fn reuse_of_another_state_plant_or_model_is_refused() {
     moved.0[7] += 1e-3; // q₁ of another configuration
     let input = PlantInput { motor_torque: VectorJ::repeat(0.5), ..PlantInput::default() };
     let new_plant =
-        || Plant::new(Model::servicer(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
+        || Plant::new(Model::built_arm(), p.plant_config()).unwrap().with_integrator(Integrator::Rk4JointModes);
     let same_bits =
         |a: &PlantState, b: &PlantState| a.0.iter().zip(b.0.iter()).all(|(x, y)| x.to_bits() == y.to_bits());
     let mut reference = s;
@@ -348,7 +349,7 @@ fn reuse_of_another_state_plant_or_model_is_refused() {
     plant.derivative_into(&s, &input, &StepStart::default(), &mut at_s).unwrap();
     let at_s = at_s.unwrap();
     let mut heavy =
-        Model::servicer().with_payload(&Payload { mass: 30.0, ..free_floating_servicer::servicer::DEFAULT_PAYLOAD });
+        Model::built_arm().with_payload(&Payload { mass: 30.0, ..free_floating_servicer::servicer::DEFAULT_PAYLOAD });
     let mut swapped = plant.clone();
     swapped.swap_model(&mut heavy);
     swapped.swap_model(&mut heavy);
@@ -356,12 +357,12 @@ fn reuse_of_another_state_plant_or_model_is_refused() {
     swapped.step_from(&mut b, &input, 1e-3, &StepStart { derivative: Some(&at_s), ..StepStart::default() }).unwrap();
     assert!(same_bits(&b, &reference), "the model is the same again: the step is the plant's own");
     let mut carrying = new_plant();
-    let mut payload_model = Model::servicer().with_payload(&free_floating_servicer::servicer::DEFAULT_PAYLOAD);
+    let mut payload_model = Model::built_arm().with_payload(&free_floating_servicer::servicer::DEFAULT_PAYLOAD);
     carrying.swap_model(&mut payload_model);
     let (mut b, mut c) = (s, s);
     carrying.step_from(&mut b, &input, 1e-3, &StepStart { derivative: Some(&at_s), ..StepStart::default() }).unwrap();
     let mut fresh_carrying = new_plant();
-    let mut payload_model = Model::servicer().with_payload(&free_floating_servicer::servicer::DEFAULT_PAYLOAD);
+    let mut payload_model = Model::built_arm().with_payload(&free_floating_servicer::servicer::DEFAULT_PAYLOAD);
     fresh_carrying.swap_model(&mut payload_model);
     fresh_carrying.step(&mut c, &input, 1e-3).unwrap();
     assert!(same_bits(&b, &c), "a derivative of the arm without its payload was used on the arm with it");
@@ -389,7 +390,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
     use free_floating_servicer::robot::{Data, VectorJ, VectorV};
     use nalgebra::{Vector3, Vector6};
 
-    let p = ServicerParameters::default();
+    let p = ServicerParameters::for_arm(&ARM);
     let s = moving_state(&p);
     let input = PlantInput {
         motor_torque: VectorJ::from_fn(|i, _| 0.5 - 0.1 * i as f64),
@@ -406,7 +407,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
         for base in [BaseMode::FreeFloating, BaseMode::Prescribed] {
             let case = format!("flexible {flexible}, {base:?}");
             let plant = |integrator, first_stage| {
-                Plant::new(Model::servicer(), config)
+                Plant::new(Model::built_arm(), config)
                     .unwrap()
                     .with_integrator(integrator)
                     .with_first_stage(first_stage)
@@ -430,7 +431,7 @@ fn the_first_stage_from_the_factor_is_the_aba() {
             // that, κ(H)·ε (measured 5e-13–6e-13 against the bound 5.6e-12, κ(H) = 2.5e4; on a
             // prescribed base the solve is with H_m, whose κ is at most H's by interlacing).
             let mut data: Data = Data::default();
-            forward_kinematics(&Model::servicer(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
+            forward_kinematics(&Model::built_arm(), &mut data, &s.base_position(), &s.base_orientation(), &s.q());
             let h = crba(&mut data);
             let eig = h.symmetric_eigenvalues();
             let kappa = eig.max() / eig.min();

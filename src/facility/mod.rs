@@ -39,6 +39,7 @@
 //!   current time;
 //! - `parameters.rs`: [`EmulatorParameters`], their checks, and the [`Tracking`] they give;
 //! - `outputs.rs`: the output quantities ([`Output`]) and their values at one time ([`Outputs`]);
+//! - `quantities.rs`: the parameters ([`Parameter`]) and inputs ([`Input`]) as errors name them;
 //! - `period.rs`: one sample period (the free-floating base by momentum conservation and RK4,
 //!   the delay line, the robot's tracking) and the emulator on its sampled-data clock;
 //! - `filter.rs`: the emulating robot's second-order tracking filter;
@@ -51,11 +52,13 @@ mod filter;
 mod outputs;
 mod parameters;
 mod period;
+mod quantities;
 mod snapshot;
 
 pub use extrapolation::extrapolate;
 pub use outputs::{Output, Outputs};
 pub use parameters::{EmulatorParameters, Tracking, MAX_DELAY_SAMPLES, MAX_FILTER_SUBSTEPS};
+pub use quantities::{Input, Parameter};
 
 use crate::dynamics::motion::Motion;
 use crate::error::{Error, Result};
@@ -184,7 +187,7 @@ impl BaseEmulator {
     pub fn check_outputs(&self) -> Result<()> {
         match self.outputs().first_non_finite() {
             None => Ok(()),
-            Some(output) => Err(Error::NonFiniteOutput { output: output.label(), time: self.time() }),
+            Some(output) => Err(Error::non_finite_output(output, self.time())),
         }
     }
 

@@ -1,6 +1,7 @@
 //! The emulator's output quantities and their values at one time.
 
 use crate::dynamics::motion::{Field, Motion};
+use crate::error::Quantity;
 
 /// The emulator's output quantities, in the order the FMU declares them: the base motion that the
 /// emulating robot imposes, and the free-floating command it follows. Each is declared here once:
@@ -49,9 +50,11 @@ impl Output {
     pub fn len(self) -> usize {
         self.field().1.len()
     }
+}
 
-    /// What it is, in the model's words (errors name it so; the FMU names its variable).
-    pub fn label(self) -> &'static str {
+/// An output in the model's words (errors name it so; the FMU names its variable).
+impl Quantity for Output {
+    fn words(&self) -> &'static str {
         match self {
             Output::BasePosition => "the base position",
             Output::BaseOrientation => "the base attitude",
@@ -62,6 +65,10 @@ impl Output {
             Output::CommandPosition => "the commanded base position",
             Output::CommandOrientation => "the commanded base attitude",
         }
+    }
+    fn to_static(&self) -> &'static dyn Quantity {
+        static ALL: [Output; 8] = Output::ALL;
+        &ALL[*self as usize]
     }
 }
 

@@ -3,7 +3,8 @@
 use nalgebra::Vector3;
 
 use super::filter::filter_substeps;
-use crate::error::{Error, Result};
+use super::Parameter;
+use crate::error::{Error, Reason, Result};
 
 /// At most this many periods of delay (1 s at the default 1 ms).
 pub const MAX_DELAY_SAMPLES: usize = 1000;
@@ -55,19 +56,15 @@ impl EmulatorParameters {
     /// Checks the values and the relations between them; names the parameter in the model's
     /// words (the FMU names its variable).
     pub fn validate(&self) -> Result<()> {
-        let t = self.sample_period;
-        if !(t.is_finite() && t > 0.0) {
-            return Err(Error::invalid("sample period", t, "must be finite and > 0"));
-        }
+        Parameter::SamplePeriod.domain().check(Parameter::SamplePeriod, self.sample_period)?;
         self.delay_samples()?;
         self.tracking()?;
         let [w, x, y, z] = self.initial_orientation;
-        crate::control::unit_quaternion_from_wxyz(self.initial_orientation)
-            .map_err(|e| Error::invalid("initial base attitude", format!("({w}, {x}, {y}, {z})"), e.to_string()))?;
-        if !self.initial_position.iter().all(|v| v.is_finite()) {
-            return Err(Error::invalid("initial base position", self.initial_position.norm(), "must be finite"));
-        }
-        Ok(())
+        crate::control::unit_quaternion_from_wxyz(self.initial_orientation).map_err(|e| {
+            Error::invalid(Parameter::InitialOrientation, format!("({w}, {x}, {y}, {z})"), e.to_string())
+        })?;
+        let position = Parameter::InitialPosition;
+        position.domain().check_each(position, self.initial_position.as_slice())
     }
 
     /// n_d = delay / T, a whole number ≤ [`MAX_DELAY_SAMPLES`].
@@ -77,14 +74,16 @@ impl EmulatorParameters {
             || (n * self.sample_period - self.delay).abs() > 1e-9 * self.sample_period.max(self.delay)
         {
             return Err(Error::invalid(
-                "the emulating robot's delay",
+                Parameter::Delay,
                 self.delay,
-                format!("must be >= 0 and a whole multiple of the sample period = {} s", self.sample_period),
+                Reason::new("must be >= 0 and a whole multiple of ")
+                    .mention(Parameter::SamplePeriod)
+                    .then(format!(" = {} s", self.sample_period)),
             ));
         }
         if n > MAX_DELAY_SAMPLES as f64 {
             return Err(Error::invalid(
-                "the emulating robot's delay",
+                Parameter::Delay,
                 self.delay,
                 format!("is {n} sample periods, more than the {MAX_DELAY_SAMPLES} allowed"),
             ));
@@ -95,21 +94,19 @@ impl EmulatorParameters {
     /// The tracking model of the bandwidth and the damping ratio.
     pub fn tracking(&self) -> Result<Tracking> {
         let (f, zeta) = (self.bandwidth, self.damping);
-        if !(f.is_finite() && f >= 0.0) {
-            return Err(Error::invalid("the emulating robot's bandwidth", f, "must be finite and >= 0 (0 = ideal)"));
-        }
-        if !(zeta.is_finite() && zeta > 0.0) {
-            return Err(Error::invalid("the emulating robot's damping ratio", zeta, "must be finite and > 0"));
-        }
+        Parameter::Bandwidth.domain().check(Parameter::Bandwidth, f)?;
+        Parameter::Damping.domain().check(Parameter::Damping, zeta)?;
         if f == 0.0 {
             return Ok(Tracking::Ideal);
         }
         let omega = 2.0 * std::f64::consts::PI * f;
         if filter_substeps(omega, self.sample_period) > MAX_FILTER_SUBSTEPS {
             return Err(Error::invalid(
-                "the emulating robot's bandwidth",
+                Parameter::Bandwidth,
                 f,
-                format!("needs more than {MAX_FILTER_SUBSTEPS} filter steps per sample period"),
+                Reason::new(format!("needs more than {MAX_FILTER_SUBSTEPS} filter steps in "))
+                    .mention(Parameter::SamplePeriod)
+                    .then(format!(" = {} s", self.sample_period)),
             ));
         }
         Ok(Tracking::SecondOrder { omega, zeta })

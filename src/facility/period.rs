@@ -6,7 +6,7 @@ use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 use super::extrapolation::{pose_of, quaternion_of, quaternion_rate, JointHold, Pose};
 use super::filter::filter_motion;
-use super::{BaseEmulator, EmulatorState, Tracking};
+use super::{BaseEmulator, EmulatorState, Input, Tracking};
 use crate::dynamics::crba::crba;
 use crate::dynamics::kinematics::forward_kinematics;
 use crate::dynamics::motion::Motion;
@@ -123,10 +123,10 @@ impl SampledSystem for BaseEmulator {
     }
 
     fn check_inputs(&self) -> Result<()> {
-        for (name, v) in [("measured joint angles", &self.q), ("measured joint rates", &self.q_dot)] {
+        for (input, v) in [(Input::JointAngles, &self.q), (Input::JointRates, &self.q_dot)] {
             for (i, &value) in v.iter().enumerate() {
                 if !value.is_finite() {
-                    return Err(Error::NonFiniteInput { name, index: i + 1, value });
+                    return Err(Error::non_finite_input(input, i + 1, value));
                 }
             }
         }
@@ -155,8 +155,9 @@ impl SampledSystem for BaseEmulator {
         // that already move at t = 0 (a servicer's qd0) would need a base moving with them.
         if index == 0 {
             if let Some((i, &value)) = self.q_dot.iter().enumerate().find(|(_, v)| **v != 0.0) {
-                return Err(Error::invalid(
-                    format!("measured joint rates[{}]", i + 1),
+                return Err(Error::invalid_element(
+                    Input::JointRates,
+                    i + 1,
                     value,
                     "must be 0 at t = 0: the emulated free-floating system starts at rest with zero momentum \
                      (the servicer's qd0 must stay 0 on the facility)",
