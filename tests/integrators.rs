@@ -468,9 +468,11 @@ fn the_first_stage_from_the_factor_is_the_aba() {
                 let mut handed = plant(Integrator::Rk4, FirstStage::FromFactor);
                 let kinematics = handed.forward_kinematics(&s);
                 let reduced = handed.reduced_dynamics(&kinematics).unwrap();
-    let mut factored = None;
-    handed.free_floating_factor(&kinematics, &reduced, reduced.h_star_factor().unwrap(), &mut factored).unwrap();
-    let factored = factored.unwrap();
+                let mut factored = None;
+                handed
+                    .free_floating_factor(&kinematics, &reduced, reduced.h_star_factor().unwrap(), &mut factored)
+                    .unwrap();
+                let factored = factored.unwrap();
                 let start = StepStart { factored: Some(&factored), ..StepStart::default() };
                 let c = handed.derivative_from(&s, &input, &start).unwrap();
                 assert!(b.iter().zip(c.iter()).all(|(x, y)| x.to_bits() == y.to_bits()), "{case}: {:?}", b - c);

@@ -6,7 +6,7 @@ use nalgebra::Quaternion;
 use crate::dynamics::aba::{aba, FloatingBase, PrescribedBase};
 use crate::dynamics::rnea::rnea;
 use crate::error::Result;
-use crate::plant::reuse::{same_input, Factor};
+use crate::plant::reuse::same_input;
 use crate::plant::state::{C, NU, Q, QUAT, THETA, THETA_DOT};
 use crate::plant::{
     BaseMode, Derivative, FactoredInertia, Kinematics, Plant, PlantInput, PlantState, StateVector, StepStart,
@@ -170,15 +170,15 @@ impl Plant {
         let nu = state.nu();
         let (motor_torque, tau_joint) = self.drive_torques(state, input);
         let gravity = self.config.gravity;
-        let nu_dot = match &factored.factor {
-            Factor::FreeFloating { h_star, base } => {
+        let nu_dot = match factored {
+            FactoredInertia::FreeFloating { h_star, base, .. } => {
                 let bias = rnea(&mut self.data, &nu, &VectorV::zeros(), &gravity, &input.flange_wrench);
                 let mut force = VectorV::zeros();
                 force.fixed_rows_mut::<6>(0).copy_from(&input.base_wrench);
                 force.fixed_rows_mut::<NJ>(6).copy_from(&tau_joint);
                 base.solve(h_star, &(force - bias))
             }
-            Factor::Prescribed { h_m } => {
+            FactoredInertia::Prescribed { h_m, .. } => {
                 let mut nu_dot = VectorV::zeros();
                 nu_dot.fixed_rows_mut::<6>(0).copy_from(&input.base_acceleration);
                 let bias = rnea(&mut self.data, &nu, &nu_dot, &gravity, &input.flange_wrench);

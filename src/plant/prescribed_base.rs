@@ -59,16 +59,19 @@ pub fn mount_wrench(model: &Model, data: &Data, force_on_arm: &Vector6<f64>) -> 
 /// The wrench [force; torque about the mount origin] that the arm exerts on its base, in the
 /// arm-mount frame (a force–torque sensor at the mount), at `state` of `plant` under `input`:
 /// [`mount_wrench`] of [`force_on_arm`] with ν̇ from `derivative`, the plant's own derivative
-/// there (either base mode), on the forward kinematics of `state` (`kinematics`).
+/// there (either base mode), on the forward kinematics of `state` (`kinematics`); and the
+/// system's momentum [P; L about the origin] at `state`, from the twists the wrench is computed
+/// with.
 pub fn plant_mount_wrench(
     plant: &mut Plant,
     kinematics: &Kinematics,
     state: &PlantState,
     input: &PlantInput,
     derivative: &StateVector,
-) -> Result<Vector6<f64>> {
+) -> Result<(Vector6<f64>, Vector6<f64>)> {
     let nu_dot = PlantState(*derivative).nu();
     let gravity = plant.config.gravity;
     let f = force_on_arm(plant.workspace_mut(kinematics)?, &state.nu(), &nu_dot, &gravity, &input.flange_wrench);
-    Ok(mount_wrench(plant.model(), plant.workspace(kinematics)?, &f))
+    let data = plant.workspace(kinematics)?;
+    Ok((mount_wrench(plant.model(), data, &f), crate::dynamics::centroidal::momentum(data)))
 }

@@ -104,13 +104,12 @@ pub struct Kinematics {
     pub(crate) generation: u64,
 }
 
-/// The two factorizations of eq. 1's H.
+/// What a factor of H was made from: the configuration and the model. Only the plant makes one
+/// (its fields are the plant's), so only the plant makes a [`FactoredInertia`].
 #[derive(Clone, Copy, Debug)]
-pub(crate) enum Factor {
-    /// M = H* (eq. 2) and the factor of H_b with H_b⁻¹ H_bm.
-    FreeFloating { h_star: SpringModes, base: BaseElimination },
-    /// M = H_m: the base's acceleration is given (`docs/model.md` §8).
-    Prescribed { h_m: SpringModes },
+pub struct Stamp {
+    pub(super) configuration: Configuration,
+    pub(super) model: ModelId,
 }
 
 /// Eq. 1's H factored at one configuration, what a step with the joint-mode term starts from:
@@ -118,30 +117,48 @@ pub(crate) enum Factor {
 /// free-floating base, the base's elimination. Its first stage solves eq. 1 with it
 /// (`docs/model.md` §3, *The first stage*). Made by the plant ([`Plant::factor_inertia`], or
 /// [`Plant::free_floating_factor`] of the reduced dynamics a controller computed through it)
-/// with the configuration and model it is of.
+/// with the configuration and model it is of (its [`Stamp`]).
 ///
 /// [`Plant::factor_inertia`]: crate::plant::Plant::factor_inertia
 /// [`Plant::free_floating_factor`]: crate::plant::Plant::free_floating_factor
 #[derive(Clone, Copy, Debug)]
-pub struct FactoredInertia {
-    pub(crate) factor: Factor,
-    pub(crate) configuration: Configuration,
-    pub(crate) model: ModelId,
+pub enum FactoredInertia {
+    /// M = H* (eq. 2) and the factor of H_b with H_b⁻¹ H_bm.
+    #[non_exhaustive]
+    FreeFloating {
+        h_star: SpringModes,
+        base: BaseElimination,
+        #[doc(hidden)]
+        stamp: Stamp,
+    },
+    /// M = H_m: the base's acceleration is given (`docs/model.md` §8).
+    #[non_exhaustive]
+    Prescribed {
+        h_m: SpringModes,
+        #[doc(hidden)]
+        stamp: Stamp,
+    },
 }
 
 impl FactoredInertia {
     /// The factored link inertia that the joint springs drive.
     pub fn spring_modes(&self) -> &SpringModes {
-        match &self.factor {
-            Factor::FreeFloating { h_star, .. } => h_star,
-            Factor::Prescribed { h_m } => h_m,
+        match self {
+            FactoredInertia::FreeFloating { h_star, .. } => h_star,
+            FactoredInertia::Prescribed { h_m, .. } => h_m,
         }
     }
 
     pub(crate) fn base_mode(&self) -> BaseMode {
-        match self.factor {
-            Factor::FreeFloating { .. } => BaseMode::FreeFloating,
-            Factor::Prescribed { .. } => BaseMode::Prescribed,
+        match self {
+            FactoredInertia::FreeFloating { .. } => BaseMode::FreeFloating,
+            FactoredInertia::Prescribed { .. } => BaseMode::Prescribed,
+        }
+    }
+
+    pub(super) fn stamp(&self) -> &Stamp {
+        match self {
+            FactoredInertia::FreeFloating { stamp, .. } | FactoredInertia::Prescribed { stamp, .. } => stamp,
         }
     }
 }

@@ -15,7 +15,7 @@ use crate::dynamics::kinematics::{flange_pose, flange_twist, forward_kinematics,
 use crate::dynamics::reduced::{reduced_dynamics, ReducedDynamics};
 use crate::dynamics::rnea::rnea;
 use crate::error::{Error, Result};
-use crate::plant::reuse::{Configuration, Factor, FactoredInertia, Kinematics};
+use crate::plant::reuse::{Configuration, FactoredInertia, Kinematics, Stamp};
 use crate::plant::spring_modes::SpringModes;
 use crate::plant::{BaseMode, Plant, PlantState};
 use crate::robot::{Data, Matrix6xV, MatrixJ, MatrixV, Model, Payload, VectorV, NJ};
@@ -157,10 +157,11 @@ impl Plant {
                 reason: "the reduced dynamics to factor are not the plant's of these kinematics".into(),
             });
         }
-        *slot = Some(FactoredInertia {
-            factor: Factor::FreeFloating { h_star: SpringModes::new(h_star), base: reduced.base_elimination() },
-            configuration: self.generations.filled,
-            model: self.generations.model(),
+        let stamp = Stamp { configuration: self.generations.filled, model: self.generations.model() };
+        *slot = Some(FactoredInertia::FreeFloating {
+            h_star: SpringModes::new(h_star),
+            base: reduced.base_elimination(),
+            stamp,
         });
         Ok(())
     }
@@ -169,27 +170,29 @@ impl Plant {
     /// free floating, H_m on a prescribed base.
     pub fn factor_inertia(&mut self, kinematics: &Kinematics) -> Result<FactoredInertia> {
         let h = self.mass_matrix(kinematics)?;
-        let factor = match self.base {
+        let stamp = Stamp { configuration: self.generations.filled, model: self.generations.model() };
+        Ok(match self.base {
             // H* and the base elimination do not depend on the flange Jacobian: the reduced
             // dynamics with a zero one.
             BaseMode::FreeFloating => {
                 let reduced = reduced_dynamics(&h, &Matrix6xV::zeros())?;
-                Factor::FreeFloating {
+                FactoredInertia::FreeFloating {
                     h_star: SpringModes::new(reduced.h_star_factor()?),
                     base: reduced.base_elimination(),
+                    stamp,
                 }
             }
             BaseMode::Prescribed => {
                 let h_m: MatrixJ = crate::robot::block(&h, 6, 6);
-                Factor::Prescribed {
+                FactoredInertia::Prescribed {
                     h_m: SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
                         context: "joint modes".into(),
                         reason: "H_m is not positive definite".into(),
                     })?),
+                    stamp,
                 }
             }
-        };
-        Ok(FactoredInertia { factor, configuration: self.generations.filled, model: self.generations.model() })
+        })
     }
 
     /// The factor handed over in `factored`, if it is of this plant's base mode and model and of
@@ -203,8 +206,8 @@ impl Plant {
     ) -> Option<&'a FactoredInertia> {
         factored.filter(|f| {
             f.base_mode() == self.base
-                && f.model == self.generations.model()
-                && f.configuration.is(&Configuration::of(state))
+                && f.stamp().model == self.generations.model()
+                && f.stamp().configuration.is(&Configuration::of(state))
         })
     }
 

@@ -7,14 +7,14 @@ use super::*;
 use crate::control::{wrench_acceleration, ControlContext, OperationalSpace, SampledRobot};
 use crate::dynamics::motion::Motion;
 use crate::error::Result;
-use crate::plant::{BaseMode, Kinematics, PlantState};
+use crate::plant::{BaseMode, PlantState};
 use crate::robot::{Matrix6xJ, VectorJ};
 
 impl Servicer {
     /// Builds what a Cartesian law sees at the sampled state `s` (reduced dynamics of eq. 2–4,
     /// Λ of eq. 10, errors of eq. 5–7) and applies `law` to it; returns the torque, J*, the
     /// target tracked: `target`, or with `None` the held grasp pose ([`held_flange`]) from
-    /// the kinematics computed here; and the forward kinematics of `s` it leaves in the plant.
+    /// the kinematics computed here, which it keeps for the grid point ([`GridStart`]).
     /// `feedforward`: also compute μ and the wrench acceleration (eq. 12), which only the
     /// inverse-dynamics law uses. Neither law uses C* (the bias of eq. 2), so it is not computed.
     ///
@@ -29,14 +29,17 @@ impl Servicer {
         target: Option<Motion>,
         feedforward: bool,
         law: impl FnOnce(&ControlContext<'_>) -> VectorJ,
-    ) -> Result<(VectorJ, Matrix6xJ, Motion, Kinematics)> {
-        let s = *s;
+    ) -> Result<(VectorJ, Matrix6xJ, Motion)> {
         let nu = s.nu();
         let g = match self.params.base {
             BaseMode::FreeFloating => self.params.gravity,
             BaseMode::Prescribed => Vector3::zeros(),
         };
-        let kinematics = self.plant.forward_kinematics(&s);
+        let kinematics = self.plant.forward_kinematics(s);
+        // The step from this grid point may start from these kinematics (the plant checks that
+        // they are of its state), and so may the outputs' derivative here.
+        let index = self.state.clock.grid_index();
+        GridStart::at(&mut self.start, index).kinematics = Some(kinematics);
         let (flange_twist, target) = {
             let velocities = self.plant.velocities(&kinematics, &nu)?;
             let target = match target {
@@ -52,7 +55,6 @@ impl Servicer {
         let h_star = reduced.h_star_factor()?;
         let os = OperationalSpace::from_factor(&reduced, h_star)?;
         if self.plant.takes_free_floating_factor() {
-            let index = self.state.clock.grid_index();
             let slot = &mut GridStart::at(&mut self.start, index).factored;
             self.plant.free_floating_factor(&kinematics, &reduced, h_star, slot)?;
         }
@@ -69,8 +71,7 @@ impl Servicer {
             // g* (eq. 8, §5), which the JT law adds (zero for a uniform field).
             BaseMode::FreeFloating if g == Vector3::zeros() => VectorJ::zeros(),
             BaseMode::FreeFloating => {
-                reduced.reduced_force(&self.plant.gravity_force(&kinematics, &g)?)
-                    * self.params.gravity_compensation
+                reduced.reduced_force(&self.plant.gravity_force(&kinematics, &g)?) * self.params.gravity_compensation
             }
             // The model is the orbit: g(q) is added by the loop (`control_sample`).
             BaseMode::Prescribed => VectorJ::zeros(),
@@ -91,6 +92,6 @@ impl Servicer {
             wrench_acceleration,
         };
         let k = ControlContext::new(robot, &target, self.params.null_space_damping);
-        Ok((law(&k), reduced.j_star, target, kinematics))
+        Ok((law(&k), reduced.j_star, target))
     }
 }

@@ -289,22 +289,23 @@ impl Outputs {
 }
 
 impl Servicer {
-    /// The mount wrench at the current state `s` under `input` ([`plant_mount_wrench`]), from the
+    /// The mount wrench and the momentum at the current state `s` under `input`
+    /// ([`plant_mount_wrench`]), from the
     /// plant's derivative there, and the forward kinematics of `s` it leaves in the workspace
-    /// (`kinematics`, if still valid, or computed). At a grid point the derivative (and H
+    /// (at a grid point those the sample kept there, if they are of `s`). At a grid point the
+    /// derivative (and H
     /// factored for it) is also the first stage of the next step: it is kept for that step
     /// ([`GridStart`]), which takes it if its input is the same.
     fn mount_wrench(
         &mut self,
         s: &PlantState,
         input: &PlantInput,
-        kinematics: Option<Kinematics>,
-    ) -> Result<(Vector6<f64>, VectorV, Kinematics)> {
+    ) -> Result<(Vector6<f64>, Vector6<f64>, VectorV, Kinematics)> {
         let mut off_grid = None;
         let (kinematics, derivative) = if self.state.clock.since_grid() == 0.0 {
             let index = self.state.clock.grid_index();
             let plant = &mut self.plant;
-            let GridStart { factored, derivative, .. } = GridStart::at(&mut self.start, index);
+            let GridStart { kinematics, factored, derivative, .. } = GridStart::at(&mut self.start, index);
             let kinematics = plant.kinematics_of(s, kinematics.as_ref());
             if plant.starts_from_factor() && plant.factor_for(s, factored.as_ref()).is_none() {
                 *factored = Some(plant.factor_inertia(&kinematics)?);
@@ -312,7 +313,7 @@ impl Servicer {
             let given = StepStart { kinematics: Some(kinematics), factored: factored.as_ref(), derivative: None };
             (plant.derivative_into(s, input, &given, derivative)?, derivative)
         } else {
-            let given = StepStart { kinematics, ..StepStart::default() };
+            let given = StepStart::default();
             (self.plant.derivative_into(s, input, &given, &mut off_grid)?, &mut off_grid)
         };
         let value = match derivative {
@@ -320,8 +321,8 @@ impl Servicer {
             None => return Err(Error::Numerical { context: "outputs".into(), reason: "no derivative".into() }),
         };
         let nu_dot = PlantState(value).nu();
-        let wrench = plant_mount_wrench(&mut self.plant, &kinematics, s, input, &value)?;
-        Ok((wrench, nu_dot, kinematics))
+        let (wrench, momentum) = plant_mount_wrench(&mut self.plant, &kinematics, s, input, &value)?;
+        Ok((wrench, momentum, nu_dot, kinematics))
     }
 
     /// The target's momentum [P; L about the origin] before the grasp, when the `target.*`
@@ -346,11 +347,11 @@ impl Servicer {
     /// the torque that will be applied from now on.
     pub fn outputs(&mut self) -> Result<Outputs> {
         let t = self.time();
-        let (held, j_star, kinematics) = if self.sample_pending() && self.is_control_instant() {
+        let (held, j_star) = if self.sample_pending() && self.is_control_instant() {
             let p = self.provisional_sample()?;
-            (p.sample, p.j_star, p.kinematics)
+            (p.sample, p.j_star)
         } else {
-            (self.state.held, None, None)
+            (self.state.held, None)
         };
         // The plant state at t (with a prescribed base, the base as integrated with the held
         // acceleration: the sample at a pending control instant sets it to the inputs only when
@@ -361,7 +362,7 @@ impl Servicer {
         let s = self.current_state()?;
         let input =
             PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
-        let (base_wrench, nu_dot, kinematics) = self.mount_wrench(&s, &input, kinematics)?;
+        let (base_wrench, h, nu_dot, kinematics) = self.mount_wrench(&s, &input)?;
         let target_momentum = self.target_momentum()?;
         // After the grasp (or at the pending sample of one) the flange is held where it was.
         let pending_grasp = self.grasp_pending() && self.sample_pending() && self.is_control_instant();
@@ -371,7 +372,6 @@ impl Servicer {
             TrajectoryMode::Inputs => held.target,
         };
         let nu = s.nu();
-        let h = self.plant.velocities(&kinematics, &nu)?.momentum();
         let pose = self.plant.flange_pose(&kinematics)?;
         let (p, r) = (pose.translation.vector, pose.rotation);
         let j_star = match j_star {

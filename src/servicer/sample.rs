@@ -25,14 +25,12 @@ pub(super) struct ControlSample {
     pub(super) base_acceleration: Vector6<f64>,
 }
 
-/// A control sample with what computing it left: the generalized Jacobian of the state when the
-/// law computed it (the outputs reuse it for σ_min), and the forward kinematics of the sampled
-/// state when a Cartesian law ran them (the plant step may start from them).
+/// A control sample with the generalized Jacobian of the state when the law computed it (the
+/// outputs reuse it for σ_min).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Sampled {
     pub(super) sample: ControlSample,
     pub(super) j_star: Option<Matrix6xJ>,
-    pub(super) kinematics: Option<Kinematics>,
 }
 
 /// The sample pending at grid point `index` with the current inputs.
@@ -82,14 +80,16 @@ impl Servicer {
                 _ => self.control_sample()?,
             };
             match self.params.base {
-                // The sampled state is the grid state (no copy of it).
-                BaseMode::FreeFloating => GridStart::at(&mut self.start, j).kinematics = sampled.kinematics,
+                // The sampled state is the grid state (no copy of it): what the sample computed
+                // there is kept for the step (`GridStart`).
+                BaseMode::FreeFloating => {}
                 BaseMode::Prescribed => {
                     let grid = self.state.grid;
                     self.state.grid = self.sampled_state(&grid)?;
                     // The base was set to the inputs: what was computed at the grid state before
-                    // does not hold.
-                    self.start = Some(GridStart { kinematics: sampled.kinematics, ..GridStart::new(j) });
+                    // does not hold; the sample's kinematics of the sampled state may.
+                    let kinematics = GridStart::at(&mut self.start, j).kinematics;
+                    self.start = Some(GridStart { kinematics, ..GridStart::new(j) });
                 }
             }
             self.state.held = sampled.sample;
@@ -126,7 +126,7 @@ impl Servicer {
             _ if self.grasp_pending() => {
                 let mut probe = self.clone();
                 probe.take_grasp()?;
-                let sampled = Sampled { j_star: None, kinematics: None, ..probe.control_sample()? };
+                let sampled = Sampled { j_star: None, ..probe.control_sample()? };
                 self.provisional = Some(Provisional { index, sampled });
                 Ok(sampled)
             }
@@ -184,17 +184,17 @@ impl Servicer {
         };
         // Once grasped the Cartesian laws take the held pose from their own kinematics of `s`.
         let given = if self.state.grasped { None } else { Some(self.target_at(t_k)?) };
-        let (torque, j_star, target, kinematics) = match self.params.control_law() {
-            ControlLaw::External => (self.inputs.tau_command, None, self.sample_target(&s, t_k)?, None),
+        let (torque, j_star, target) = match self.params.control_law() {
+            ControlLaw::External => (self.inputs.tau_command, None, self.sample_target(&s, t_k)?),
             ControlLaw::JacobianTranspose(gains) => {
-                let (tau, j, target, kinematics) =
+                let (tau, j, target) =
                     self.with_control_context(&s, given, false, |k| jacobian_transpose_torque(&gains, k))?;
-                (self.with_gravity_compensation(tau, &kinematics)?, Some(j), target, Some(kinematics))
+                (self.with_gravity_compensation(tau, &s)?, Some(j), target)
             }
             ControlLaw::InverseDynamics(gains) => {
-                let (tau, j, target, kinematics) =
+                let (tau, j, target) =
                     self.with_control_context(&s, given, true, |k| inverse_dynamics_torque(&gains, k))?;
-                (self.with_gravity_compensation(tau, &kinematics)?, Some(j), target, Some(kinematics))
+                (self.with_gravity_compensation(tau, &s)?, Some(j), target)
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
@@ -205,7 +205,7 @@ impl Servicer {
         }
         let applied = self.saturated(&torque);
         let sample = ControlSample { torque: applied, commanded: torque, target, base_acceleration };
-        Ok(Sampled { sample, j_star, kinematics })
+        Ok(Sampled { sample, j_star })
     }
 
     /// `torque` clipped to ±`<limit effort>` of the joints that give one, with
@@ -227,13 +227,18 @@ impl Servicer {
 
     /// A Cartesian law's torque `tau` with, on a prescribed base, g(q) for the arm on the current
     /// base attitude (RNEA) scaled by gravityCompensation (`docs/model.md` §8), on the forward
-    /// kinematics of the sampled state that [`Servicer::with_control_context`] computed.
-    pub(super) fn with_gravity_compensation(&mut self, tau: VectorJ, kinematics: &Kinematics) -> Result<VectorJ> {
+    /// kinematics of the sampled state `s` that [`Servicer::with_control_context`] computed (kept
+    /// for the grid point).
+    pub(super) fn with_gravity_compensation(&mut self, tau: VectorJ, s: &PlantState) -> Result<VectorJ> {
         match self.params.base {
             BaseMode::FreeFloating => Ok(tau),
-            BaseMode::Prescribed => Ok(tau
-                + arm_gravity_at(&mut self.plant, kinematics, &self.params.gravity)?
-                    * self.params.gravity_compensation),
+            BaseMode::Prescribed => {
+                let known = self.start.as_ref().and_then(|start| start.kinematics);
+                let kinematics = self.plant.kinematics_of(s, known.as_ref());
+                Ok(tau
+                    + arm_gravity_at(&mut self.plant, &kinematics, &self.params.gravity)?
+                        * self.params.gravity_compensation)
+            }
         }
     }
 }
