@@ -74,8 +74,13 @@ pub type Names<'a> = &'a dyn Fn(&dyn Quantity) -> Option<&'static str>;
 /// Why a value is refused, or what went wrong: text that may mention other quantities (an
 /// integration step "must divide the control period"). A mention reads "the {words}" in the
 /// model's words and is the variable's name where the caller names the quantities.
+/// Its first text is held apart, so that a reason in words alone (the errors of the numerical
+/// kernels) needs no list: building one costs what a `String` costs.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Reason(Vec<Part>);
+pub struct Reason {
+    first: Cow<'static, str>,
+    rest: Vec<Part>,
+}
 
 #[derive(Clone, Debug, PartialEq)]
 enum Part {
@@ -86,29 +91,30 @@ enum Part {
 impl Reason {
     /// A reason in words.
     pub fn new(text: impl Into<Cow<'static, str>>) -> Self {
-        Reason(vec![Part::Text(text.into())])
+        Reason { first: text.into(), rest: Vec::new() }
     }
 
     /// This reason, then a mention of `q`.
     pub fn mention(mut self, q: impl Quantity) -> Self {
-        self.0.push(Part::Mention(q.to_static()));
+        self.rest.push(Part::Mention(q.to_static()));
         self
     }
 
     /// This reason, then `text`.
     pub fn then(mut self, text: impl Into<Cow<'static, str>>) -> Self {
-        self.0.push(Part::Text(text.into()));
+        self.rest.push(Part::Text(text.into()));
         self
     }
 
     /// This reason, then every part of `other` (its mentions kept).
     pub fn append(mut self, other: Reason) -> Self {
-        self.0.extend(other.0);
+        self.rest.push(Part::Text(other.first));
+        self.rest.extend(other.rest);
         self
     }
 
     fn map_quantities(&mut self, f: &dyn Fn(&'static dyn Quantity) -> &'static dyn Quantity) {
-        for part in &mut self.0 {
+        for part in &mut self.rest {
             if let Part::Mention(q) = part {
                 *q = f(*q);
             }
@@ -116,7 +122,8 @@ impl Reason {
     }
 
     fn render(&self, f: &mut fmt::Formatter<'_>, names: Names<'_>) -> fmt::Result {
-        for part in &self.0 {
+        f.write_str(&self.first)?;
+        for part in &self.rest {
             match part {
                 Part::Text(t) => f.write_str(t)?,
                 Part::Mention(q) => match names(*q) {

@@ -60,15 +60,16 @@ impl Plant {
     #[inline(always)]
     pub fn forward_kinematics(&mut self, state: &PlantState) -> Kinematics {
         self.fill_kinematics(state);
+        self.generations.filled = Configuration::of(state);
         Kinematics { plant: self.generations.plant, generation: self.generations.workspace }
     }
 
     /// The forward kinematics of `state` into the workspace, for a use within the plant that
-    /// needs no [`Kinematics`] (a Runge–Kutta stage).
+    /// needs no [`Kinematics`] (a Runge–Kutta stage): a new generation, whose configuration is
+    /// recorded only where a [`Kinematics`] is made of it.
     #[inline(always)]
     pub(super) fn fill_kinematics(&mut self, state: &PlantState) {
         self.generations.workspace = self.generations.workspace.wrapping_add(1);
-        self.generations.filled = Configuration::of(state);
         forward_kinematics(&self.model, &mut self.data, &state.base_position(), &state.base_orientation(), &state.q());
     }
 

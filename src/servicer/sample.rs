@@ -173,11 +173,17 @@ impl Servicer {
     }
 
     /// The controller at the current grid point (a control instant) with the current inputs, and
-    /// J* and the kinematics of the state when the law computed them.
+    /// J* of the state when the law computed it.
     pub(super) fn control_sample(&mut self) -> Result<Sampled> {
         let t_k = self.grid_time();
-        let grid = self.state.grid;
-        let s = self.sampled_state(&grid)?;
+        // Free floating the sampled state is the grid state.
+        let s = match self.params.base {
+            BaseMode::FreeFloating => self.state.grid,
+            BaseMode::Prescribed => {
+                let grid = self.state.grid;
+                self.sampled_state(&grid)?
+            }
+        };
         let base_acceleration = match self.params.base {
             BaseMode::FreeFloating => Vector6::zeros(),
             BaseMode::Prescribed => self.inputs.base_motion.to_motion(&BASE_MOTION_INPUTS)?.twist_rate(),
@@ -229,6 +235,7 @@ impl Servicer {
     /// base attitude (RNEA) scaled by gravityCompensation (`docs/model.md` §8), on the forward
     /// kinematics of the sampled state `s` that [`Servicer::with_control_context`] computed (kept
     /// for the grid point).
+    #[inline(always)]
     pub(super) fn with_gravity_compensation(&mut self, tau: VectorJ, s: &PlantState) -> Result<VectorJ> {
         match self.params.base {
             BaseMode::FreeFloating => Ok(tau),
