@@ -17,6 +17,33 @@ pub trait Mode: Copy + Eq + fmt::Debug + TryFrom<i32, Error = UnknownMode> + 'st
     fn value(self) -> i32;
 }
 
+/// Declares a field-less enum a [`Mode`] with the name of each item, and its `TryFrom<i32>`, in
+/// one place: `mode_items!(BaseMode { FreeFloating => "freeFloating", Prescribed =>
+/// "prescribed" })`, the items listed by integer value.
+macro_rules! mode_items {
+    ($ty:ident { $($item:ident => $name:literal),+ $(,)? }) => {
+        impl $crate::mode::Mode for $ty {
+            const ALL: &'static [$ty] = &[$($ty::$item),+];
+            fn name(self) -> &'static str {
+                match self {
+                    $($ty::$item => $name),+
+                }
+            }
+            fn value(self) -> i32 {
+                self as i32
+            }
+        }
+
+        impl TryFrom<i32> for $ty {
+            type Error = $crate::mode::UnknownMode;
+            fn try_from(value: i32) -> Result<Self, $crate::mode::UnknownMode> {
+                $crate::mode::from_value(value)
+            }
+        }
+    };
+}
+pub(crate) use mode_items;
+
 /// An integer that is the value of no item of a mode.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UnknownMode(pub i32);

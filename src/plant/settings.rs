@@ -4,7 +4,6 @@
 
 use super::BaseMode;
 use crate::error::Quantity;
-use crate::mode::{self, Mode, UnknownMode};
 
 /// What the plant's errors are about besides the joints' and the friction's fields
 /// ([`super::flexible_joint::ElasticityField`], [`super::friction::FrictionField`]).
@@ -29,27 +28,7 @@ impl Quantity for Setting {
     }
 }
 
-impl Mode for BaseMode {
-    const ALL: &'static [BaseMode] = &[BaseMode::FreeFloating, BaseMode::Prescribed];
-
-    fn name(self) -> &'static str {
-        match self {
-            BaseMode::FreeFloating => "freeFloating",
-            BaseMode::Prescribed => "prescribed",
-        }
-    }
-
-    fn value(self) -> i32 {
-        self as i32
-    }
-}
-
-impl TryFrom<i32> for BaseMode {
-    type Error = UnknownMode;
-    fn try_from(value: i32) -> Result<Self, UnknownMode> {
-        mode::from_value(value)
-    }
-}
+crate::mode::mode_items!(BaseMode { FreeFloating => "freeFloating", Prescribed => "prescribed" });
 
 #[cfg(test)]
 mod tests {

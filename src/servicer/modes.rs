@@ -2,8 +2,6 @@
 //! is the plant's [`crate::plant::BaseMode`]): each item with its integer value and its name
 //! ([`crate::mode::Mode`]).
 
-use crate::mode::{self, Mode, UnknownMode};
-
 /// Which torque reaches the motors (`controller` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ControllerKind {
@@ -41,82 +39,9 @@ pub enum IntegratorChoice {
     Rk4JointModes = 4,
 }
 
-impl Mode for ControllerKind {
-    const ALL: &'static [Self] =
-        &[ControllerKind::External, ControllerKind::JacobianTranspose, ControllerKind::InverseDynamics];
-
-    fn name(self) -> &'static str {
-        match self {
-            ControllerKind::External => "externalTorques",
-            ControllerKind::JacobianTranspose => "jacobianTranspose",
-            ControllerKind::InverseDynamics => "inverseDynamics",
-        }
-    }
-
-    fn value(self) -> i32 {
-        self as i32
-    }
-}
-
-impl Mode for TrajectoryMode {
-    const ALL: &'static [Self] = &[TrajectoryMode::Inputs, TrajectoryMode::BuiltIn];
-
-    fn name(self) -> &'static str {
-        match self {
-            TrajectoryMode::Inputs => "inputs",
-            TrajectoryMode::BuiltIn => "builtIn",
-        }
-    }
-
-    fn value(self) -> i32 {
-        self as i32
-    }
-}
-
-impl Mode for IntegratorChoice {
-    const ALL: &'static [Self] = &[
-        IntegratorChoice::Automatic,
-        IntegratorChoice::Rk4,
-        IntegratorChoice::Rk5,
-        IntegratorChoice::Rk4FiveStage,
-        IntegratorChoice::Rk4JointModes,
-    ];
-
-    fn name(self) -> &'static str {
-        match self {
-            IntegratorChoice::Automatic => "automatic",
-            IntegratorChoice::Rk4 => "rk4",
-            IntegratorChoice::Rk5 => "rk5",
-            IntegratorChoice::Rk4FiveStage => "rk4FiveStage",
-            IntegratorChoice::Rk4JointModes => "rk4JointModes",
-        }
-    }
-
-    fn value(self) -> i32 {
-        self as i32
-    }
-}
-
-impl TryFrom<i32> for ControllerKind {
-    type Error = UnknownMode;
-    fn try_from(value: i32) -> Result<Self, UnknownMode> {
-        mode::from_value(value)
-    }
-}
-
-impl TryFrom<i32> for TrajectoryMode {
-    type Error = UnknownMode;
-    fn try_from(value: i32) -> Result<Self, UnknownMode> {
-        mode::from_value(value)
-    }
-}
-
-impl TryFrom<i32> for IntegratorChoice {
-    type Error = UnknownMode;
-    fn try_from(value: i32) -> Result<Self, UnknownMode> {
-        mode::from_value(value)
-    }
-}
+crate::mode::mode_items!(ControllerKind { External => "externalTorques", JacobianTranspose => "jacobianTranspose", InverseDynamics => "inverseDynamics" });
+crate::mode::mode_items!(TrajectoryMode { Inputs => "inputs", BuiltIn => "builtIn" });
+crate::mode::mode_items!(IntegratorChoice { Automatic => "automatic", Rk4 => "rk4", Rk5 => "rk5", Rk4FiveStage => "rk4FiveStage", Rk4JointModes => "rk4JointModes" });
 
 #[cfg(test)]
 mod tests {
