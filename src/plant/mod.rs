@@ -212,12 +212,8 @@ impl Plant {
     /// Total energy: kinetic energy of the rigid bodies, plus motor kinetic and spring energy when
     /// joints are flexible, plus the potential of uniform gravity (−m g·c_sys) (J).
     pub fn energy(&mut self, state: &PlantState) -> f64 {
-        let kinematics = self.forward_kinematics(state);
-        let nu = state.nu();
-        let mut e = match self.velocities(&kinematics, &nu) {
-            Ok(v) => v.kinetic_energy(),
-            Err(_) => f64::NAN,
-        };
+        self.fill_twists(state);
+        let mut e = crate::dynamics::centroidal::kinetic_energy(&self.data);
         if self.config.flexible {
             e += self.config.elasticity.energy(&state.theta(), &state.q(), &state.theta_dot());
         }

@@ -43,11 +43,6 @@ impl Velocities<'_> {
     pub fn total_mass(&self) -> f64 {
         self.model.total_mass()
     }
-    /// Kinetic energy of the rigid bodies (J).
-    #[inline(always)]
-    pub fn kinetic_energy(&self) -> f64 {
-        crate::dynamics::centroidal::kinetic_energy(self.data)
-    }
     /// [v; ω] of the flange origin (inertial).
     #[inline(always)]
     pub fn flange_twist(&self) -> Vector6<f64> {
@@ -286,8 +281,14 @@ impl Plant {
     /// The momentum [P; L about the origin] of the system at `state` (inertial).
     #[inline(always)]
     pub fn momentum(&mut self, state: &PlantState) -> Vector6<f64> {
-        let kinematics = self.forward_kinematics(state);
-        let nu = state.nu();
-        self.velocities(&kinematics, &nu).map(|v| v.momentum()).unwrap_or_else(|_| momentum(&self.data))
+        self.fill_twists(state);
+        momentum(&self.data)
+    }
+
+    /// The forward kinematics and the twists of `state` into the workspace, for a quantity the
+    /// plant reads at once (the momentum, the energy): no [`Kinematics`] is made of them.
+    pub(super) fn fill_twists(&mut self, state: &PlantState) {
+        self.fill_kinematics(state);
+        forward_velocities(&mut self.data, &state.nu());
     }
 }
