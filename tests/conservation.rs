@@ -167,7 +167,7 @@ fn internal_torques_conserve_momentum_and_balance_energy() {
         (true, Integrator::Rk4JointModes, 2.5e-4),
     ] {
         let elasticity = JointElasticity { damping: VectorJ::zeros(), ..default_elasticity() };
-        let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
+        let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros(), torque_control: None };
         let mut plant = Plant::new(Model::built_arm(), config).unwrap().with_integrator(integrator);
         let torque = SmoothTorque::new(7, 0.3);
         let mut s = moving_state();
@@ -262,7 +262,7 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
             motor_inertia: b_motor,
         };
         let mut plant =
-            Plant::new(model.clone(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() }).unwrap();
+            Plant::new(model.clone(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros(), torque_control: None }).unwrap();
         let mut s = moving_state();
         let h = 1e-5;
         let n = (duration / h).round() as usize;
@@ -300,7 +300,7 @@ fn undamped_flexible_joints_conserve_energy() {
         let mut drifts = Vec::new();
         for &h in &steps {
             let mut plant =
-                Plant::new(Model::built_arm(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros() })
+                Plant::new(Model::built_arm(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros(), torque_control: None })
                     .unwrap()
                     .with_integrator(integrator);
             // A small preload (1 mrad) puts energy into the joint modes.

@@ -41,7 +41,7 @@ fn zero_friction_changes_nothing_bit_for_bit() {
     let model = Model::built_arm();
     let mut r = rng(12);
     for flexible in [true, false] {
-        let config = PlantConfig { flexible, elasticity: p.elasticity, gravity: earth() };
+        let config = PlantConfig { flexible, elasticity: p.elasticity, gravity: earth(), torque_control: None };
         let mut plain = Plant::new(model.clone(), config).unwrap();
         let zero = JointFriction { smoothing_velocity: 1e-6, ..JointFriction::none() };
         let mut with_rows = Plant::new(model.clone(), config).unwrap().with_friction(zero).unwrap();
@@ -108,7 +108,7 @@ fn friction_only_dissipates() {
     for (flexible, h, t_end) in [(true, 5e-5, 4.0_f64), (false, 1e-5, 2.0)] {
         let mut elasticity = ServicerParameters::for_arm(&ARM).elasticity;
         elasticity.damping = VectorJ::zeros();
-        let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros() };
+        let config = PlantConfig { flexible, elasticity, gravity: Vector3::zeros(), torque_control: None };
         let mut plant = Plant::new(Model::built_arm(), config).unwrap().with_friction(friction).unwrap();
         let mut s =
             PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), ServicerParameters::for_arm(&ARM).q0);

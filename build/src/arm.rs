@@ -10,12 +10,13 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use free_floating_servicer::dynamics::crba::crba;
-use free_floating_servicer::dynamics::jacobian::flange_jacobian;
-use free_floating_servicer::dynamics::kinematics::forward_kinematics;
 use free_floating_servicer::robot::urdf::{read_urdf_file, Chain};
-use free_floating_servicer::robot::{Data, JointKind, Model};
-use nalgebra::{DMatrix, SVector, UnitQuaternion, Vector3};
+use free_floating_servicer::control::linearized::LinearJoints;
+use free_floating_servicer::robot::JointKind;
+
+use crate::closed_loop::{self, LoopRow, CONTROL_PERIOD};
+use crate::posture::{posture_at, q0_rule};
+use crate::rules;
 
 /// The most joints an arm may have: each size is its own monomorphized build, and this bounds
 /// the work a URDF can ask for.
@@ -28,23 +29,6 @@ const SHIPPED_URDF: &str = include_str!("../../resources/servicer.urdf");
 const SHIPPED_Q0: [f64; 7] = [0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0];
 /// The shipped arm's manoeuvre: displacement (m), rotation (rad), start and duration (s).
 const SHIPPED_MANEUVER: ([f64; 3], f64, f64, f64) = ([0.15, 0.10, -0.10], 0.349, 1.0, 8.0);
-/// The shipped arm's Cartesian gains (the paper's tables) and null-space damping.
-const JT_KP: [f64; 6] = [1000.0, 1000.0, 1000.0, 200.0, 200.0, 200.0];
-const JT_KD: [f64; 6] = [25.0, 25.0, 25.0, 4.0, 4.0, 4.0];
-/// The joint-mode rule (docs/arms.md).
-const JOINT_MODE_FREQUENCY_HZ: f64 = 30.0;
-const JOINT_MODE_DAMPING_RATIO: f64 = 0.1;
-/// The largest ω h the automatic integration step leaves a joint mode: the shipped arm's
-/// highest mode at 1 ms (docs/model.md §3).
-const JOINT_MODE_OMEGA_H: f64 = 0.9;
-/// The least ratio of a joint's stiffness to the stiffness the Cartesian law puts on it.
-const STIFFNESS_OVER_LAW: f64 = 10.0;
-/// The least motor inertia of a revolute (kg·m²) and a prismatic (kg) joint: 25 times the
-/// control period (1 ms) times the Cartesian damping the joint's motor carries (4 N·m·s/rad,
-/// 25 N·s/m), the ratio of the shipped arm's wrist (B = 0.1 kg·m²). The motor is what the
-/// sampled controller drives; lighter, its damping term would be unstable at that period.
-const MIN_MOTOR_INERTIA: (f64, f64) = (0.1, 0.625);
-
 /// What `fmu-build --urdf` was asked for.
 #[derive(Clone, Debug, Default)]
 pub struct Request {
@@ -53,6 +37,12 @@ pub struct Request {
     pub base: Option<String>,
     pub end_effector: Option<String>,
     pub parameters: Option<PathBuf>,
+    /// `--allow-unstable`: write the FMU even if the closed-loop check finds an unstable loop.
+    pub allow_unstable: bool,
+    /// `--check-loop`: print the closed-loop check and build nothing.
+    pub check_only: bool,
+    /// `--period S`: the control period the check samples at (default 1 ms, the FMU's).
+    pub period: Option<f64>,
 }
 
 /// Every value an arm file holds, by the FMU variable it is the start value of.
@@ -69,6 +59,11 @@ pub struct ArmValues {
     /// resolves it (`Arm::joint_mode_step`).
     pub joint_mode_frequency: f64,
     pub joint_mode_step: f64,
+    /// The same with the joint torque controller's shaped motors (`Arm::torque_control_step`).
+    pub torque_control_frequency: f64,
+    pub torque_control_step: f64,
+    /// The closed-loop check at q0 (JT and ID, rigid and flexible; none below 6 joints).
+    pub loop_rows: Vec<LoopRow>,
 }
 
 /// The start values an arm file sets: (variable, length: 0 = one per joint).
@@ -85,6 +80,9 @@ const KEYS: &[(&str, usize)] = &[
     ("id.Kd", 6),
     ("id.M", 6),
     ("nullSpaceDamping", 1),
+    ("jointTorqueControl", 1),
+    ("torqueControl.motorInertia", 0),
+    ("torqueControl.damping", 0),
     ("maneuver.displacement", 3),
     ("maneuver.rotation", 1),
     ("maneuver.start", 1),
@@ -109,15 +107,28 @@ pub fn parse_request(args: &[String]) -> Result<Request, String> {
             "--base" => r.base = Some(value()?),
             "--end-effector" => r.end_effector = Some(value()?),
             "--parameters" => r.parameters = Some(PathBuf::from(value()?)),
+            "--allow-unstable" => r.allow_unstable = true,
+            "--check-loop" => r.check_only = true,
+            "--period" => {
+                let v = value()?;
+                let h: f64 = v.parse().map_err(|_| format!("--period {v:?}: expected a number of seconds"))?;
+                if !(h > 0.0 && h <= 1.0) {
+                    return Err(format!("--period {h}: expected a control period in (0, 1] s"));
+                }
+                r.period = Some(h);
+            }
             other => {
                 return Err(format!(
                     "unknown argument {other:?} with --urdf; expected --name NAME [--base LINK] \
-                     [--end-effector LINK] [--parameters arm.toml]"
+                     [--end-effector LINK] [--parameters arm.toml] [--allow-unstable] [--check-loop [--period S]]"
                 ))
             }
         }
     }
     r.urdf = urdf.ok_or("--urdf needs a path")?;
+    if r.check_only && r.name.is_empty() {
+        r.name = "ClosedLoopCheck".into();
+    }
     check_name(&r.name)?;
     Ok(r)
 }
@@ -179,173 +190,6 @@ fn chain_length(chain: &Chain) -> f64 {
     chain.joints.iter().map(|j| j.origin_translation.norm()).sum::<f64>() + chain.flange_translation.norm()
 }
 
-/// How many postures the q0 rule samples before refining the best (docs/arms.md).
-const POSTURE_SAMPLES: usize = 256;
-/// The margin the q0 rule keeps from each joint limit, as a fraction of the range.
-const POSTURE_LIMIT_MARGIN: f64 = 0.1;
-
-/// The arm at a posture, as the defaults rule sees it (base free, at rest).
-struct Posture {
-    /// The diagonal of the joint-space inertia H_m: the inertia each joint moves with the other
-    /// joints held (the motor inertia rule).
-    inertia_diagonal: Vec<f64>,
-    /// The generalized Jacobian J* = J_m − J_b H_b⁻¹ H_bm (eq. 5), 6×n: the flange's motion per
-    /// joint rate with the base free.
-    j_star: DMatrix<f64>,
-    /// The generalized inertia H* = H_m − H_bmᵀ H_b⁻¹ H_bm (n×n).
-    h_star: DMatrix<f64>,
-}
-
-impl Posture {
-    /// The smallest singular value of J*: the distance to a dynamic singularity that the
-    /// controllers see (`singularity.sigmaMin`).
-    fn sigma_min(&self) -> f64 {
-        self.j_star.singular_values().iter().cloned().fold(f64::INFINITY, f64::min)
-    }
-
-    /// The least inertia the flange shows to a force and to a torque: 1 / the largest eigenvalue
-    /// of the linear and the angular block of the mobility J* H*⁻¹ J*ᵀ (kg, kg·m²).
-    fn flange_inertia(&self) -> (f64, f64) {
-        let Some(c) = self.h_star.clone().cholesky() else { return (0.0, 0.0) };
-        let mobility = &self.j_star * c.solve(&self.j_star.transpose());
-        let least = |k: usize| {
-            let block = mobility.view((k, k), (3, 3)).into_owned();
-            1.0 / block.symmetric_eigenvalues().iter().cloned().fold(f64::MIN_POSITIVE, f64::max)
-        };
-        (least(0), least(3))
-    }
-
-    /// The highest frequency (rad/s) of the joint modes with stiffness `k` and motor inertia `b`:
-    /// links H* q̈ = K (θ − q), motors B θ̈ = −K (θ − q), the base free (docs/model.md §3).
-    fn highest_joint_mode(&self, k: &[f64], b: &[f64]) -> f64 {
-        let n = k.len();
-        let mut mass = DMatrix::zeros(2 * n, 2 * n);
-        let mut stiffness = DMatrix::zeros(2 * n, 2 * n);
-        mass.view_mut((0, 0), (n, n)).copy_from(&self.h_star);
-        for i in 0..n {
-            mass[(n + i, n + i)] = b[i];
-            stiffness[(i, i)] = k[i];
-            stiffness[(n + i, n + i)] = k[i];
-            stiffness[(i, n + i)] = -k[i];
-            stiffness[(n + i, i)] = -k[i];
-        }
-        let Some(l) = mass.cholesky() else { return f64::INFINITY };
-        let l = l.l();
-        let Some(l_inv) = l.clone().try_inverse() else { return f64::INFINITY };
-        let symmetric = &l_inv * stiffness * l_inv.transpose();
-        symmetric.symmetric_eigenvalues().iter().cloned().fold(0.0, f64::max).sqrt()
-    }
-}
-
-/// The posture of the arm at a q.
-type Evaluate<'a> = dyn FnMut(&[f64]) -> Posture + 'a;
-
-/// Calls `qs` with an evaluator of the arm of `chain` (sized by its dof at compile time), which
-/// `qs` calls at the postures it wants.
-fn postures(chain: &Chain, qs: &mut dyn FnMut(&mut Evaluate)) -> Result<(), String> {
-    fn at<const N: usize, const V: usize>(chain: &Chain, qs: &mut dyn FnMut(&mut Evaluate)) -> Result<(), String> {
-        let model: Model<N> = chain.clone().into_model("arm").map_err(|e| e.to_string())?;
-        let mut data: Data<N, V> = Data::default();
-        qs(&mut |q: &[f64]| {
-            let q = SVector::<f64, N>::from_column_slice(q);
-            forward_kinematics(&model, &mut data, &Vector3::zeros(), &UnitQuaternion::identity(), &q);
-            let h = crba(&mut data);
-            let j = flange_jacobian(&data);
-            let h = DMatrix::from_column_slice(V, V, h.as_slice());
-            let j = DMatrix::from_column_slice(6, V, j.as_slice());
-            let (h_b, h_bm, h_m) = (h.view((0, 0), (6, 6)), h.view((0, 6), (6, N)), h.view((6, 6), (N, N)));
-            // H_b is a rigid body's spatial inertia: positive definite for a base with mass.
-            let base_solve = h_b.into_owned().cholesky().map(|c| c.solve(&h_bm.into_owned()));
-            let coupling = base_solve.unwrap_or_else(|| DMatrix::zeros(6, N));
-            Posture {
-                inertia_diagonal: (0..N).map(|i| h[(6 + i, 6 + i)]).collect(),
-                j_star: j.view((0, 6), (6, N)) - j.view((0, 0), (6, 6)) * &coupling,
-                h_star: h_m - h_bm.transpose() * &coupling,
-            }
-        });
-        Ok(())
-    }
-    macro_rules! sizes {
-        ($($n:literal => $v:literal),*) => {
-            match chain.dof() {
-                $($n => at::<$n, $v>(chain, qs),)*
-                n => Err(format!("{n} joints: more than {MAX_JOINTS}")),
-            }
-        };
-    }
-    sizes!(1 => 7, 2 => 8, 3 => 9, 4 => 10, 5 => 11, 6 => 12, 7 => 13, 8 => 14, 9 => 15, 10 => 16, 11 => 17,
-           12 => 18, 13 => 19, 14 => 20, 15 => 21, 16 => 22)
-}
-
-/// The i-th point of the Halton sequence in base `b`, in [0, 1): deterministic samples that fill
-/// the joint box evenly.
-fn halton(mut i: usize, b: usize) -> f64 {
-    let (mut f, mut r) = (1.0, 0.0);
-    while i > 0 {
-        f /= b as f64;
-        r += f * (i % b) as f64;
-        i /= b;
-    }
-    r
-}
-
-/// The q0 rule (docs/arms.md): the posture inside the joint limits (less a 10 % margin; ±π for a
-/// continuous joint) that maximizes σ_min(J*), found by 256 Halton samples and a pattern search
-/// from the best, rounded to 1 mrad (1 mm). Bounded work: at most 256 + 200·2n evaluations.
-fn q0_rule(chain: &Chain) -> Result<Vec<f64>, String> {
-    const PRIMES: [usize; MAX_JOINTS] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53];
-    let box_: Vec<(f64, f64)> = chain
-        .joints
-        .iter()
-        .map(|j| {
-            let (lo, hi) = (j.lower.max(-std::f64::consts::PI), j.upper.min(std::f64::consts::PI));
-            let m = POSTURE_LIMIT_MARGIN * (hi - lo);
-            (lo + m, hi - m)
-        })
-        .collect();
-    let n = box_.len();
-    let mut best: (f64, Vec<f64>) = (f64::NEG_INFINITY, vec![0.0; n]);
-    postures(chain, &mut |eval| {
-        let mut score = |q: &[f64]| eval(q).sigma_min();
-        for s in 1..=POSTURE_SAMPLES {
-            let q: Vec<f64> = (0..n).map(|i| box_[i].0 + halton(s, PRIMES[i]) * (box_[i].1 - box_[i].0)).collect();
-            let v = score(&q);
-            if v > best.0 {
-                best = (v, q);
-            }
-        }
-        let mut step = 0.2;
-        for _ in 0..200 {
-            let mut improved = false;
-            for i in 0..n {
-                for sign in [1.0, -1.0] {
-                    let mut q = best.1.clone();
-                    q[i] = (q[i] + sign * step).clamp(box_[i].0, box_[i].1);
-                    let v = score(&q);
-                    if v > best.0 {
-                        best = (v, q);
-                        improved = true;
-                    }
-                }
-            }
-            if !improved {
-                step *= 0.5;
-                if step < 1e-3 {
-                    break;
-                }
-            }
-        }
-    })?;
-    Ok(best.1.iter().map(|x| (x * 1000.0).round() / 1000.0).collect())
-}
-
-/// The posture of the arm at `q0`.
-fn posture_at(chain: &Chain, q0: &[f64]) -> Result<Posture, String> {
-    let mut out = None;
-    postures(chain, &mut |eval| out = Some(eval(q0)))?;
-    out.ok_or_else(|| "no posture evaluated".to_string())
-}
-
 /// The defaults of the rule of docs/arms.md, then the URDF's `<dynamics>`, then `overrides`
 /// (the parsed `--parameters` file).
 pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Result<ArmValues, String> {
@@ -366,43 +210,34 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
     check_length("q0", &q0, n)?;
     let posture = posture_at(chain, &q0)?;
     let shipped = Chain::from_urdf_str(SHIPPED_URDF, "servicer.urdf").map_err(|e| e.to_string())?;
-    // JT gains: the paper's, scaled down (force and torque blocks apart) by how much lighter
-    // this arm's flange is than the shipped arm's at q0: the sampled damping Kd·h/m stays where
-    // the paper has it (docs/arms.md).
-    let (m_lin, m_rot) = posture.flange_inertia();
-    let (s_lin, s_rot) = posture_at(&shipped, &SHIPPED_Q0)?.flange_inertia();
-    let scale = [(m_lin / s_lin).min(1.0), (m_rot / s_rot).min(1.0)];
-    let rule_kp: Vec<f64> = (0..6).map(|i| JT_KP[i] * scale[i / 3]).collect();
-    put("jt.Kp", rule_kp.clone(), "rule");
-    put("jt.Kd", (0..6).map(|i| JT_KD[i] * scale[i / 3]).collect(), "rule");
-    let jt_kp = match overrides.get("jt.Kp") {
-        Some(v) if v.len() == 1 => vec![v[0]; 6],
-        Some(v) => v.clone(),
-        None => rule_kp,
+    let shipped_posture = posture_at(&shipped, &SHIPPED_Q0)?;
+    let given = |key: &str| -> Result<Option<Vec<f64>>, String> {
+        match overrides.get(key) {
+            Some(v) if v.len() == 1 => Ok(Some(vec![v[0]; 6])),
+            Some(v) => check_length(key, v, 6).map(|_| Some(v.clone())),
+            None => Ok(None),
+        }
     };
-    check_length("jt.Kp", &jt_kp, 6)?;
-    // B: the inertia the joint moves (H_m,ii at q0), at least what the controller's damping
-    // needs at the control period. K: the joint's mode, its motor against its link with the
-    // other joints held (inertia B H/(B + H)), at 30 Hz, but at least 10 times the stiffness the
-    // Cartesian law puts on the joint (diag J*ᵀ Kp J*): the law feeds back the link side through
-    // the spring. D: 10 % of critical on the mode's inertia.
-    let h = &posture.inertia_diagonal;
-    let w = 2.0 * std::f64::consts::PI * JOINT_MODE_FREQUENCY_HZ;
-    let mut b = Vec::with_capacity(n);
-    let (mut k, mut d) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for (i, j) in chain.joints.iter().enumerate() {
-        let floor = if j.kind == JointKind::Prismatic { MIN_MOTOR_INERTIA.1 } else { MIN_MOTOR_INERTIA.0 };
-        let bi = h[i].max(floor);
-        let series = bi * h[i] / (bi + h[i]);
-        let law: f64 = (0..6).map(|r| jt_kp[r] * posture.j_star[(r, i)].powi(2)).sum();
-        let ki = (series * w * w).max(STIFFNESS_OVER_LAW * law);
-        b.push(bi);
-        k.push(ki);
-        d.push(2.0 * JOINT_MODE_DAMPING_RATIO * (ki * series).sqrt());
-    }
-    put("joint.stiffness", k, "rule");
-    put("joint.damping", d, "rule");
-    put("motor.inertia", b, "rule");
+    let null_space_damping = overrides.get("nullSpaceDamping").map_or(rules::NULL_SPACE_DAMPING, |v| v[0]);
+    let torque_control = overrides.get("jointTorqueControl").map_or(rules::TORQUE_CONTROL, |v| v[0] != 0.0);
+    let gains = rules::jt_gains(
+        &posture,
+        &shipped_posture,
+        &prismatic,
+        given("jt.Kp")?,
+        given("jt.Kd")?,
+        null_space_damping,
+        torque_control,
+    )?;
+    put("jt.Kp", gains.kp.clone(), "rule");
+    put("jt.Kd", gains.kd.clone(), "rule");
+    let joints = rules::joints(&posture, &prismatic, &gains.kp, &gains.kd, null_space_damping)?;
+    put("joint.stiffness", joints.stiffness, "rule");
+    put("joint.damping", joints.damping, "rule");
+    put("motor.inertia", joints.motor_inertia, "rule");
+    put("jointTorqueControl", vec![f64::from(u8::from(rules::TORQUE_CONTROL))], "rule");
+    put("torqueControl.motorInertia", joints.shaped_inertia, "rule");
+    put("torqueControl.damping", joints.torque_damping, "rule");
     let has_dynamics = chain.joints.iter().any(|j| j.friction != 0.0 || j.damping != 0.0);
     let dynamics = if has_dynamics { "URDF <dynamics>" } else { "rule" };
     put("friction.coulomb", chain.joints.iter().map(|j| j.friction).collect(), dynamics);
@@ -410,7 +245,7 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
     put("id.Kp", vec![40.0; 6], "rule");
     put("id.Kd", vec![13.0; 6], "rule");
     put("id.M", vec![1.0; 6], "rule");
-    put("nullSpaceDamping", vec![1.0], "rule");
+    put("nullSpaceDamping", vec![rules::NULL_SPACE_DAMPING], "rule");
     let scale = chain_length(chain) / chain_length(&shipped);
     let (d, rotation, start, duration) = SHIPPED_MANEUVER;
     put("maneuver.displacement", d.iter().map(|x| x * scale).collect(), "rule");
@@ -429,9 +264,21 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
             return Err(format!("{key}: {x} is not finite"));
         }
     }
-    let joint_mode_frequency = posture.highest_joint_mode(&values["joint.stiffness"], &values["motor.inertia"]);
-    // The longest divisor of 1 ms with ω h ≤ 0.9, where the shipped arm's highest mode sits.
-    let joint_mode_step = 1e-3 / (joint_mode_frequency * 1e-3 / JOINT_MODE_OMEGA_H).ceil().max(1.0);
+    let n_values = |key: &str| values[key].clone();
+    let passive = LinearJoints {
+        stiffness: n_values("joint.stiffness"),
+        damping: n_values("joint.damping"),
+        motor_inertia: n_values("motor.inertia"),
+        motor_damping: vec![0.0; n],
+    };
+    let shaped = LinearJoints {
+        motor_inertia: n_values("torqueControl.motorInertia"),
+        motor_damping: n_values("torqueControl.damping"),
+        ..passive.clone()
+    };
+    let (joint_mode_frequency, joint_mode_step) = posture.joint_mode_step(&passive)?;
+    let (torque_control_frequency, torque_control_step) = posture.joint_mode_step(&shaped)?;
+    let loop_rows = closed_loop::check(&posture, &values, CONTROL_PERIOD)?;
     Ok(ArmValues {
         n,
         prismatic,
@@ -440,6 +287,9 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
         sigma_min: posture.sigma_min(),
         joint_mode_frequency,
         joint_mode_step,
+        torque_control_frequency,
+        torque_control_step,
+        loop_rows,
     })
 }
 
@@ -529,7 +379,8 @@ pub fn arm_source(name: &str, urdf_file: &str, urdf_copy: &Path, end_effector: &
          viscous: {fv},\n    jt_kp: {jkp},\n    jt_kd: {jkd},\n    id_kp: {ikp},\n    id_kd: {ikd},\n    \
          id_m: {im},\n    null_space_damping: {nd},\n    maneuver_displacement: {md},\n    \
          maneuver_rotation: {mr},\n    maneuver_start: {ms},\n    maneuver_duration: {mt},\n    \
-         joint_mode_step: {js},\n}};\n",
+         joint_mode_step: {js},\n    torque_control: {tc},\n    shaped_inertia: {bt},\n    torque_damping: {dt},\n    \
+         torque_control_step: {ts},\n}};\n",
         n = v.n,
         copy = urdf_copy.display().to_string(),
         k = get("joint.stiffness"),
@@ -549,6 +400,24 @@ pub fn arm_source(name: &str, urdf_file: &str, urdf_copy: &Path, end_effector: &
         ms = one("maneuver.start"),
         mt = one("maneuver.duration"),
         js = literal(v.joint_mode_step),
+        tc = v.values["jointTorqueControl"][0] != 0.0,
+        bt = get("torqueControl.motorInertia"),
+        dt = get("torqueControl.damping"),
+        ts = literal(v.torque_control_step),
+    )
+}
+
+/// The file of the arm folder, and of the FMU's `resources/`, that holds the closed-loop table.
+pub const LOOP_TABLE: &str = "closed_loop.md";
+
+/// The FMU's `resources/closed_loop.md`: the check of its default values.
+pub fn loop_document(name: &str, urdf_file: &str, values: &ArmValues) -> String {
+    format!(
+        "# {name}: the closed loop at q0\n\nThe arm of {urdf_file}, its default values, free floating, linearized at \
+         q0 and sampled at {} ms (docs/arms.md, \"The closed-loop check\"). f is the damped frequency, ζ the damping \
+         ratio of s = ln λ / h; neutral modes (λ = 1) are postures of the null space that no law restores.\n\n{}",
+        CONTROL_PERIOD * 1e3,
+        closed_loop::table(&values.loop_rows, CONTROL_PERIOD)
     )
 }
 
@@ -558,10 +427,17 @@ pub struct Prepared {
     pub report: Vec<String>,
 }
 
-/// Reads and checks everything of `request`, and writes the arm folder `dir` (the arm file and
-/// the URDF copy it embeds). Fails, naming the link, joint or key, on anything the FMU could
-/// not take; then nothing is written.
-pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
+/// The URDF of `request` read and checked, and the arm's values (rule, `<dynamics>`, TOML).
+pub struct ReadArm {
+    pub file: String,
+    pub text: String,
+    pub chain: Chain,
+    pub values: ArmValues,
+}
+
+/// Reads and checks everything of `request`: the URDF, the chain, the base, the TOML; works out
+/// the values and the closed-loop check. Writes nothing.
+pub fn read_arm(request: &Request) -> Result<ReadArm, String> {
     let file = resource_name(&request.urdf)?;
     let label = request.urdf.display().to_string();
     let text = read_urdf_file(&request.urdf, &label).map_err(|e| e.to_string())?;
@@ -582,7 +458,51 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
         }
         None => BTreeMap::new(),
     };
-    let values = arm_values(&chain, &overrides)?;
+    let mut values = arm_values(&chain, &overrides)?;
+    if let Some(period) = request.period {
+        let posture = posture_at(&chain, &values.values["q0"])?;
+        values.loop_rows = closed_loop::check(&posture, &values.values, period)?;
+    }
+    Ok(ReadArm { file, text, chain, values })
+}
+
+/// The closed-loop check's verdict on the defaults: an error naming the unstable loops unless
+/// `allow_unstable`, and the warnings.
+pub fn judge_loop(values: &ArmValues, allow_unstable: bool) -> Result<Vec<String>, String> {
+    let mut warnings = Vec::new();
+    let unstable: Vec<String> = values
+        .loop_rows
+        .iter()
+        .filter(|r| r.is_judged() && !r.margins.is_stable())
+        .map(|r| format!("{} (|λ| = {:.4})", r.label(), r.margins.largest_magnitude()))
+        .collect();
+    if !unstable.is_empty() {
+        let what = format!("the closed loop at q0 is unstable with these values: {}", unstable.join(", "));
+        if !allow_unstable {
+            return Err(format!("{what}; no FMU written (--allow-unstable builds it anyway)"));
+        }
+        warnings.push(format!("warning: {what} (--allow-unstable)"));
+    }
+    for r in values.loop_rows.iter().filter(|r| r.is_judged() && r.margins.is_stable()) {
+        if let Some(m) = r.margins.least_damped().filter(|m| m.damping_ratio < closed_loop::WARN_DAMPING_RATIO) {
+            warnings.push(format!(
+                "warning: {}: its least-damped mode ({:.1} Hz) has ζ = {:.3}, below {}",
+                r.label(),
+                m.frequency,
+                m.damping_ratio,
+                closed_loop::WARN_DAMPING_RATIO
+            ));
+        }
+    }
+    Ok(warnings)
+}
+
+/// Reads and checks everything of `request`, and writes the arm folder `dir` (the arm file, the
+/// URDF copy it embeds and the closed-loop table). Fails, naming the link, joint, key or loop,
+/// on anything the FMU could not take; then nothing is written.
+pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
+    let ReadArm { file, text, chain, values } = read_arm(request)?;
+    let loop_warnings = judge_loop(&values, request.allow_unstable)?;
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let copy = dir.join(&file);
     std::fs::write(&copy, &text).map_err(|e| format!("{}: {e}", copy.display()))?;
@@ -590,6 +510,9 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
     let source = arm_source(&request.name, &file, &copy, request.end_effector.as_deref().unwrap_or(""), &values);
     let arm_file = dir.join("arm.rs");
     std::fs::write(&arm_file, source).map_err(|e| format!("{}: {e}", arm_file.display()))?;
+    let loop_table = dir.join(LOOP_TABLE);
+    std::fs::write(&loop_table, loop_document(&request.name, &file, &values))
+        .map_err(|e| format!("{}: {e}", loop_table.display()))?;
     let mut report = vec![format!(
         "{}: {} joints from '{}' to '{}' ({}), {:.2} kg",
         file,
@@ -614,10 +537,16 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
     }
     report.push(format!("smallest singular value of J* at q0: {:.3}", values.sigma_min));
     report.push(format!(
-        "highest joint mode at q0: {:.0} Hz; the automatic integration step with flexible joints is at most {:e} s",
+        "fastest joint mode at q0: {:.0} Hz passive, {:.0} Hz with the torque controller; the automatic integration \
+         step with flexible joints is at most {:e} s and {:e} s",
         values.joint_mode_frequency / (2.0 * std::f64::consts::PI),
-        values.joint_mode_step
+        values.torque_control_frequency / (2.0 * std::f64::consts::PI),
+        values.joint_mode_step,
+        values.torque_control_step
     ));
+    report.push(format!("the closed loop at q0 (free floating, sampled at {} ms):", CONTROL_PERIOD * 1e3));
+    report.extend(closed_loop::table(&values.loop_rows, CONTROL_PERIOD).lines().map(str::to_string));
+    report.extend(loop_warnings);
     Ok(Prepared { arm_file, report })
 }
 
@@ -646,13 +575,55 @@ mod tests {
         assert!((w / (2.0 * std::f64::consts::PI) - 141.0).abs() < 0.5, "{} Hz", w / (2.0 * std::f64::consts::PI));
         // The JT gains rule leaves the shipped arm's gains unscaled, and its q0 is not singular.
         let values = arm_values(&shipped, &BTreeMap::from([("q0".to_string(), SHIPPED_Q0.to_vec())])).unwrap();
-        assert_eq!(values.values["jt.Kp"], JT_KP.to_vec());
+        assert_eq!(values.values["jt.Kp"], rules::JT_KP.to_vec());
         assert_eq!(values.joint_mode_step, 1e-3);
         // The q0 rule finds a posture at least as well conditioned as the shipped one.
         let rule = arm_values(&shipped, &BTreeMap::new()).unwrap();
         assert!(rule.sigma_min >= values.sigma_min, "{} < {}", rule.sigma_min, values.sigma_min);
         let inside = shipped.joints.iter().zip(&rule.values["q0"]).all(|(j, q)| j.lower < *q && *q < j.upper);
         assert!(inside, "{:?}", rule.values["q0"]);
+    }
+
+    /// The shipped arm's torque controller (src/robot/shipped_arm.rs) is the rule's on its own
+    /// joints and gains at its q0, and its step bound resolves the shaped modes.
+    #[test]
+    fn the_shipped_torque_controller_follows_the_rule() {
+        use free_floating_servicer::robot::arm::ARM;
+        let shipped = Chain::from_urdf_str(SHIPPED_URDF, "servicer.urdf").unwrap();
+        let posture = posture_at(&shipped, &SHIPPED_Q0).unwrap();
+        let law = free_floating_servicer::control::linearized::LinearLaw {
+            kind: free_floating_servicer::control::linearized::LinearLawKind::JacobianTranspose,
+            kp: ARM.jt_kp,
+            kd: ARM.jt_kd,
+            null_space_damping: ARM.null_space_damping,
+        };
+        let (_, f_d) =
+            free_floating_servicer::control::linearized::feedback(&posture.h_star, &posture.j_star, &law).unwrap();
+        let (mut bt, mut dt) = (Vec::new(), Vec::new());
+        for i in 0..7 {
+            let floor = rules::MOTOR_DAMPING_PERIODS * CONTROL_PERIOD * f_d[(i, i)];
+            let (b, d) = rules::torque_controller(
+                posture.inertia_diagonal[i],
+                ARM.motor_inertia[i],
+                ARM.stiffness[i],
+                ARM.damping[i],
+                floor,
+            );
+            bt.push(b);
+            dt.push(d);
+        }
+        let shaped = LinearJoints {
+            stiffness: ARM.stiffness.to_vec(),
+            damping: ARM.damping.to_vec(),
+            motor_inertia: bt.clone(),
+            motor_damping: dt.clone(),
+        };
+        let (w, step) = posture.joint_mode_step(&shaped).unwrap();
+        eprintln!("shipped torque controller: B_theta {bt:?} D_theta {dt:?} fastest {} Hz step {step}", w / 6.283185307179586);
+        let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 0.005 * y.abs().max(1e-3));
+        assert!(close(&ARM.shaped_inertia, &bt), "{:?} vs {bt:?}", ARM.shaped_inertia);
+        assert!(close(&ARM.torque_damping, &dt), "{:?} vs {dt:?}", ARM.torque_damping);
+        assert_eq!(ARM.torque_control_step, step);
     }
 
     #[test]

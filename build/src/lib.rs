@@ -15,6 +15,9 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
 pub mod arm;
+pub mod closed_loop;
+pub mod posture;
+pub mod rules;
 pub mod interface;
 
 /// The repository: the folder above this crate's `build/`.
@@ -262,6 +265,12 @@ pub fn stage_arm(model: &ModelEntry, binaries: &[(Platform, &[u8])]) -> Vec<Entr
     entries.push(Entry {
         path: format!("resources/{}", arm.urdf_file),
         bytes: arm.urdf.as_bytes().to_vec(),
+        executable: false,
+    });
+    // What the build read the URDF with, for the closed-loop check on demand (`ffs.arms`).
+    entries.push(Entry {
+        path: "resources/arm.json".into(),
+        bytes: format!("{{\"urdf\": {:?}, \"end_effector\": {:?}}}\n", arm.urdf_file, arm.end_effector).into_bytes(),
         executable: false,
     });
     entries

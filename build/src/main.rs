@@ -28,6 +28,9 @@ use free_floating_servicer::robot::arm::ARM;
 /// build is not rebuilt), to package it.
 fn build_arm(args: &[String]) -> Result<(), String> {
     let request = arm::parse_request(args)?;
+    if request.check_only {
+        return check_loop(&request);
+    }
     let target = target_dir();
     let dir = target.join("arms").join(&request.name);
     let prepared = arm::prepare(&request, &dir)?;
@@ -51,6 +54,19 @@ fn build_arm(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+/// `--urdf … --check-loop`: the closed-loop check of the arm with its values (the rule, the
+/// URDF, `--parameters`), as a table on stderr and JSON on stdout (`ffs.arms.closed_loop`).
+fn check_loop(request: &arm::Request) -> Result<(), String> {
+    let read = arm::read_arm(request)?;
+    let period = request.period.unwrap_or(fmu_build::closed_loop::CONTROL_PERIOD);
+    eprint!("{}", fmu_build::closed_loop::table(&read.values.loop_rows, period));
+    for w in arm::judge_loop(&read.values, true)? {
+        eprintln!("fmu-build: {w}");
+    }
+    println!("{}", fmu_build::closed_loop::json(&read.values.loop_rows, period));
+    Ok(())
+}
+
 /// The inner run of `--urdf` (this fmu-build is compiled for the arm): checks that the arm's
 /// defaults make a loop, builds the shared library for the arm and writes `out/<name>.fmu`.
 fn package_arm(out: &Path) -> Result<(), String> {
@@ -61,7 +77,12 @@ fn package_arm(out: &Path) -> Result<(), String> {
     Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM))
         .map_err(|e| format!("the arm's default parameters do not make a loop: {e}; no FMU written"))?;
     let so = build_library()?;
-    let entries = stage_arm(model, &[(Platform::Linux64, so.as_slice())]);
+    let mut entries = stage_arm(model, &[(Platform::Linux64, so.as_slice())]);
+    // The closed-loop table the outer run wrote beside the arm file.
+    let arm_file = std::env::var_os("FFS_ARM").ok_or("FFS_ARM is not set: --package-arm is the inner run of --urdf")?;
+    let table = Path::new(&arm_file).with_file_name(arm::LOOP_TABLE);
+    let bytes = read(&table)?;
+    entries.push(fmu_build::Entry { path: format!("resources/{}", arm::LOOP_TABLE), bytes, executable: false });
     let bytes = zip_bytes(&entries)?;
     let path = out.join(format!("{name}.fmu"));
     write_atomically(&path, &bytes)?;

@@ -146,6 +146,57 @@ def run(fmu_file: pathlib.Path, out: pathlib.Path) -> list[dict]:
     return rows
 
 
+# The --parameters keys of fmu-build --urdf that the closed-loop check reads (build/src/arm.rs),
+# with their length: 0 = one per joint.
+CHECK_KEYS = {"joint.stiffness": 0, "joint.damping": 0, "motor.inertia": 0, "q0": 0, "jt.Kp": 6, "jt.Kd": 6,
+              "id.Kp": 6, "id.Kd": 6, "id.M": 6, "nullSpaceDamping": 1, "jointTorqueControl": 1,
+              "torqueControl.motorInertia": 0, "torqueControl.damping": 0}
+
+
+def closed_loop(fmu_file: pathlib.Path, values: dict | None = None, period: float | None = None) -> dict:
+    """The closed-loop check of docs/arms.md for a built servicer FMU with its start values, each
+    overridden by `values` (FMU variable names: a number for every element, or a list), sampled at
+    `period` (default: the FMU's controlPeriod). Runs `fmu-build --urdf <its URDF> --check-loop`
+    on the URDF in its resources/ and returns the check's JSON: per loop (JT and ID, rigid and
+    flexible, and the flexible ones with jointTorqueControl switched) its stability and every
+    mode (eigenvalue of the sampled loop, frequency, damping ratio, flange participation)."""
+    import json
+    import tempfile
+    import zipfile
+
+    md = read_model_description(str(fmu_file))
+    n = joints(md)
+    start = start_values(md)
+    merged = {}
+    for key, length in CHECK_KEYS.items():
+        size = length or n
+        v = (values or {}).get(key)
+        if v is None:
+            v = [start[key]] if size == 1 and key in start else [start[f"{key}[{i}]"] for i in range(1, size + 1)]
+        v = [float(x) for x in (v if isinstance(v, (list, tuple, np.ndarray)) else [v] * size)]
+        if len(v) != size:
+            raise ValueError(f"{key}: {len(v)} values, expected {size}")
+        merged[key] = v
+    unknown = set(values or {}) - set(CHECK_KEYS)
+    if unknown:
+        raise ValueError(f"the closed-loop check does not read {sorted(unknown)}; it reads {sorted(CHECK_KEYS)}")
+    with tempfile.TemporaryDirectory() as tmp, zipfile.ZipFile(fmu_file) as z:
+        urdf = pathlib.Path(tmp) / str(start["urdf"])
+        urdf.write_bytes(z.read(f"resources/{start['urdf']}"))
+        arm = json.loads(z.read("resources/arm.json"))
+        toml = pathlib.Path(tmp) / "values.toml"
+        toml.write_text("".join(f'"{k}" = [{", ".join(repr(x) for x in v)}]\n' for k, v in merged.items()))
+        args = ["--urdf", str(urdf), "--check-loop", "--parameters", str(toml),
+                "--period", repr(float(period if period is not None else start["controlPeriod"]))]
+        if arm.get("end_effector"):
+            args += ["--end-effector", arm["end_effector"]]
+        r = subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", *args], cwd=REPO,
+                           capture_output=True, text=True, timeout=1800)
+    if r.returncode != 0:
+        raise RuntimeError(f"fmu-build --check-loop failed: {r.stderr.strip().splitlines()[-1:]}")
+    return json.loads(r.stdout)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     src = ap.add_mutually_exclusive_group(required=True)

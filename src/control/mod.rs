@@ -9,6 +9,7 @@ mod errors;
 mod inverse_dynamics;
 mod jacobian_transpose;
 mod law;
+pub mod linearized;
 mod operational_space;
 mod quaternion;
 pub mod trajectory;

@@ -125,11 +125,33 @@ impl Plant {
 
     /// The motor torque net of friction (`docs/model.md` §7: what drives the motor when flexible,
     /// the link when rigid; exactly τ_m without friction) and the joint torque on the link side.
+    ///
+    /// With the joint torque controller, the motor torque is the controller's for the command
+    /// `input.motor_torque` (`TorqueControl::motor_torque`), friction then acting on the motor.
     fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (VectorJ, VectorJ) {
-        let motor_torque =
-            if self.friction_active { input.motor_torque - self.friction_torque(state) } else { input.motor_torque };
-        let tau_joint = self.joint_torque(state, &motor_torque);
-        (motor_torque, tau_joint)
+        match &self.config.torque_control {
+            Some(tc) if self.config.flexible => {
+                let tau_joint = self.joint_torque(state, &input.motor_torque);
+                let commanded = tc.motor_torque(
+                    &self.config.elasticity,
+                    &input.motor_torque,
+                    &tau_joint,
+                    &state.theta_dot(),
+                    &state.q_dot(),
+                );
+                let motor_torque = if self.friction_active { commanded - self.friction_torque(state) } else { commanded };
+                (motor_torque, tau_joint)
+            }
+            _ => {
+                let motor_torque = if self.friction_active {
+                    input.motor_torque - self.friction_torque(state)
+                } else {
+                    input.motor_torque
+                };
+                let tau_joint = self.joint_torque(state, &motor_torque);
+                (motor_torque, tau_joint)
+            }
+        }
     }
 
     /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA on the

@@ -11,17 +11,28 @@ pub enum ElasticityField {
     Stiffness,
     Damping,
     MotorInertia,
+    /// The torque controller's shaped motor inertia B_θ.
+    ShapedInertia,
+    /// The torque controller's injected damping D_θ.
+    TorqueDamping,
 }
 
 impl ElasticityField {
-    pub const ALL: [ElasticityField; 3] =
-        [ElasticityField::Stiffness, ElasticityField::Damping, ElasticityField::MotorInertia];
+    pub const ALL: [ElasticityField; 5] = [
+        ElasticityField::Stiffness,
+        ElasticityField::Damping,
+        ElasticityField::MotorInertia,
+        ElasticityField::ShapedInertia,
+        ElasticityField::TorqueDamping,
+    ];
 
-    /// What the dynamics admit: K > 0, D ≥ 0, B > 0.
+    /// What the dynamics admit: K > 0, D ≥ 0, B > 0, B_θ > 0, D_θ ≥ 0.
     pub fn domain(self) -> Domain {
         match self {
-            ElasticityField::Stiffness | ElasticityField::MotorInertia => Domain::Positive,
-            ElasticityField::Damping => Domain::NonNegative,
+            ElasticityField::Stiffness | ElasticityField::MotorInertia | ElasticityField::ShapedInertia => {
+                Domain::Positive
+            }
+            ElasticityField::Damping | ElasticityField::TorqueDamping => Domain::NonNegative,
         }
     }
 }
@@ -32,10 +43,12 @@ impl Quantity for ElasticityField {
             ElasticityField::Stiffness => "joint stiffness",
             ElasticityField::Damping => "joint damping",
             ElasticityField::MotorInertia => "motor inertia",
+            ElasticityField::ShapedInertia => "shaped motor inertia",
+            ElasticityField::TorqueDamping => "torque-control damping",
         }
     }
     fn to_static(&self) -> &'static dyn Quantity {
-        static ALL: [ElasticityField; 3] = ElasticityField::ALL;
+        static ALL: [ElasticityField; 5] = ElasticityField::ALL;
         &ALL[*self as usize]
     }
 }
@@ -53,19 +66,23 @@ pub struct JointElasticity {
 }
 
 impl JointElasticity {
-    /// The values of `field`, per joint.
-    pub fn field(&self, field: ElasticityField) -> &VectorJ {
+    /// The values of the passive joint's `field`, per joint (`None` for the torque controller's).
+    pub fn field(&self, field: ElasticityField) -> Option<&VectorJ> {
         match field {
-            ElasticityField::Stiffness => &self.stiffness,
-            ElasticityField::Damping => &self.damping,
-            ElasticityField::MotorInertia => &self.motor_inertia,
+            ElasticityField::Stiffness => Some(&self.stiffness),
+            ElasticityField::Damping => Some(&self.damping),
+            ElasticityField::MotorInertia => Some(&self.motor_inertia),
+            ElasticityField::ShapedInertia | ElasticityField::TorqueDamping => None,
         }
     }
 
     /// Checks each field against its [`ElasticityField::domain`]: K > 0, D ≥ 0, B > 0, all
     /// finite.
     pub fn validate(&self) -> Result<()> {
-        ElasticityField::ALL.into_iter().try_for_each(|f| f.domain().check_each(f, self.field(f).as_slice()))
+        ElasticityField::ALL
+            .into_iter()
+            .filter_map(|f| self.field(f).map(|v| (f, v)))
+            .try_for_each(|(f, v)| f.domain().check_each(f, v.as_slice()))
     }
 
     /// Transmitted joint torque `τ_J = K(θ − q) + D(θ̇ − q̇)`.
@@ -91,5 +108,50 @@ impl JointElasticity {
     pub fn energy(&self, theta: &VectorJ, q: &VectorJ, theta_dot: &VectorJ) -> f64 {
         let e = theta - q;
         0.5 * (theta_dot.component_mul(theta_dot).dot(&self.motor_inertia) + e.component_mul(&e).dot(&self.stiffness))
+    }
+}
+
+/// The joint torque controller of a torque-controlled flexible joint (Albu-Schäffer, Ott and
+/// Hirzinger 2007; `docs/model.md` §3): from the command u and the measured joint torque τ_J it
+/// drives the motor with
+///
+/// ```text
+/// τ_m = (B/B_θ) (u − D_θ (θ̇ − q̇)) + (1 − B/B_θ) τ_J,
+/// ```
+///
+/// so that the motor obeys `B_θ θ̈ = u − τ_J − D_θ (θ̇ − q̇)` (friction aside): the law drives a
+/// motor of the shaped inertia B_θ, and the joint mode gets the damping D_θ. The torque-feedback
+/// gain is B/B_θ − 1. The loop is modelled as continuous: the LWR's runs at 3 kHz, above the
+/// control period's 1 kHz.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TorqueControl {
+    /// B_θ (kg·m² or kg).
+    pub shaped_inertia: VectorJ,
+    /// D_θ (N·m·s/rad or N·s/m).
+    pub damping: VectorJ,
+}
+
+impl TorqueControl {
+    /// B_θ > 0 and D_θ ≥ 0, finite.
+    pub fn validate(&self) -> Result<()> {
+        ElasticityField::ShapedInertia.domain().check_each(ElasticityField::ShapedInertia, self.shaped_inertia.as_slice())?;
+        ElasticityField::TorqueDamping.domain().check_each(ElasticityField::TorqueDamping, self.damping.as_slice())
+    }
+
+    /// The motor torque τ_m for the command `u`, the joint torque `tau_joint` and the joint's
+    /// relative rate θ̇ − q̇, with the motor inertia B of `elasticity`.
+    #[inline]
+    pub fn motor_torque(
+        &self,
+        elasticity: &JointElasticity,
+        u: &VectorJ,
+        tau_joint: &VectorJ,
+        theta_dot: &VectorJ,
+        q_dot: &VectorJ,
+    ) -> VectorJ {
+        VectorJ::from_fn(|i, _| {
+            let gain = elasticity.motor_inertia[i] / self.shaped_inertia[i];
+            gain * (u[i] - self.damping[i] * (theta_dot[i] - q_dot[i])) + (1.0 - gain) * tau_joint[i]
+        })
     }
 }

@@ -22,7 +22,7 @@ pub use workspace::Velocities;
 use nalgebra::{Vector3, Vector6};
 
 use crate::error::{Domain, Result};
-use crate::plant::flexible_joint::JointElasticity;
+use crate::plant::flexible_joint::{JointElasticity, TorqueControl};
 use crate::plant::friction::JointFriction;
 use crate::plant::reuse::Generations;
 use crate::robot::{Data, Model, VectorJ};
@@ -35,6 +35,8 @@ pub struct PlantConfig {
     pub elasticity: JointElasticity,
     /// Uniform gravity field (m/s², inertial); zero in orbit.
     pub gravity: Vector3<f64>,
+    /// The joint torque controller of each motor (flexible joints only; `docs/model.md` §3).
+    pub torque_control: Option<TorqueControl>,
 }
 
 /// Everything a plant is built from ([`Plant::with_settings`]): what a loop derives from its
@@ -104,6 +106,9 @@ pub struct Plant {
 impl Plant {
     pub fn new(model: Model, config: PlantConfig) -> Result<Self> {
         config.elasticity.validate()?;
+        if let Some(tc) = &config.torque_control {
+            tc.validate()?;
+        }
         Domain::Finite.check_each(Setting::Gravity, config.gravity.as_slice())?;
         Ok(Self {
             model,

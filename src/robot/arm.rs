@@ -50,6 +50,13 @@ pub struct Arm {
     /// The longest integration step that resolves the joint modes of the defaults (the highest
     /// at ω h ≤ 0.9, docs/arms.md): the automatic step with flexible joints is at most this.
     pub joint_mode_step: f64,
+    /// Whether the joint torque controller is on by default, its shaped motor inertia B_θ and
+    /// injected damping D_θ (`docs/model.md` §3), and the step bound of the joint modes it
+    /// shapes (as [`Arm::joint_mode_step`]).
+    pub torque_control: bool,
+    pub shaped_inertia: [f64; NJ],
+    pub torque_damping: [f64; NJ],
+    pub torque_control_step: f64,
 }
 
 include!(concat!(env!("OUT_DIR"), "/arm.rs"));

@@ -32,4 +32,11 @@ pub const ARM: Arm = Arm {
     maneuver_duration: 8.0,
     // The highest joint mode is 141 Hz: ω h = 0.89 at 1 ms (docs/model.md §3).
     joint_mode_step: 1e-3,
+    // The joint torque controller is off (the paper's runs); its values are the rule of
+    // docs/arms.md on the joints above (build/src/rules.rs, test
+    // `the_shipped_torque_controller_follows_the_rule`).
+    torque_control: false,
+    shaped_inertia: [0.08, 0.08, 0.06, 0.06, 0.0201, 0.0204, 0.02],
+    torque_damping: [27.0, 33.0, 23.3, 23.4, 6.01, 3.50, 5.34],
+    torque_control_step: 5e-4,
 };

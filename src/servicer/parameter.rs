@@ -91,6 +91,12 @@ pub enum Parameter {
     PayloadInertia,
     /// Clip the motor torque to the URDF's effort limits.
     TorqueSaturation,
+    /// The joint torque controller on the motors of flexible joints.
+    TorqueControl,
+    /// The torque controller's shaped motor inertia B_θ per joint.
+    TorqueControlInertia,
+    /// The torque controller's injected joint damping D_θ per joint.
+    TorqueControlDamping,
 }
 
 /// What a parameter's values are: a real, an integer mode, or a flag.
@@ -159,7 +165,7 @@ enum Size {
 }
 
 impl Parameter {
-    pub const ALL: [Parameter; 35] = [
+    pub const ALL: [Parameter; 38] = [
         Parameter::Controller,
         Parameter::FlexibleJoints,
         Parameter::Trajectory,
@@ -195,6 +201,9 @@ impl Parameter {
         Parameter::PayloadCentreOfMass,
         Parameter::PayloadInertia,
         Parameter::TorqueSaturation,
+        Parameter::TorqueControl,
+        Parameter::TorqueControlInertia,
+        Parameter::TorqueControlDamping,
     ];
 
     fn size(self) -> Size {
@@ -214,9 +223,10 @@ impl Parameter {
             | BaseMode
             | GravityCompensation
             | PayloadMass
-            | TorqueSaturation => Size::Scalar,
+            | TorqueSaturation
+            | TorqueControl => Size::Scalar,
             JointStiffness | JointDamping | MotorInertia | InitialJointAngles | FrictionCoulomb | FrictionViscous
-            | InitialJointRates => Size::Joints,
+            | InitialJointRates | TorqueControlInertia | TorqueControlDamping => Size::Joints,
             Gravity
             | ManeuverDisplacement
             | InitialBasePosition
@@ -258,7 +268,7 @@ impl Parameter {
         use Parameter::*;
         match self {
             Controller | Trajectory | Integrator | BaseMode => Kind::Mode,
-            FlexibleJoints | TorqueSaturation => Kind::Flag,
+            FlexibleJoints | TorqueSaturation | TorqueControl => Kind::Flag,
             _ => Kind::Real,
         }
     }
@@ -277,7 +287,8 @@ impl Parameter {
             | BaseMode
             | GravityCompensation
             | InitialBaseOrientation
-            | TorqueSaturation => Unit::None,
+            | TorqueSaturation
+            | TorqueControl => Unit::None,
             ControlPeriod | IntegrationStep | ManeuverStart | ManeuverDuration => Unit::Si("s"),
             IdStiffness => Unit::Si("1/s2"),
             IdDamping => Unit::Si("1/s"),
@@ -290,8 +301,8 @@ impl Parameter {
             PayloadMass => Unit::Si("kg"),
             PayloadInertia => Unit::Si("kg.m2"),
             JointStiffness => Unit::Joint(JointUnit::Stiffness),
-            JointDamping | FrictionViscous => Unit::Joint(JointUnit::Damping),
-            MotorInertia => Unit::Joint(JointUnit::Inertia),
+            JointDamping | FrictionViscous | TorqueControlDamping => Unit::Joint(JointUnit::Damping),
+            MotorInertia | TorqueControlInertia => Unit::Joint(JointUnit::Inertia),
             InitialJointAngles => Unit::Joint(JointUnit::Position),
             InitialJointRates => Unit::Joint(JointUnit::Rate),
             FrictionCoulomb => Unit::Joint(JointUnit::Torque),
@@ -303,13 +314,15 @@ impl Parameter {
         use Parameter::*;
         match self {
             Controller | Trajectory | Integrator | BaseMode => Check::Mode,
-            FlexibleJoints | TorqueSaturation => Check::Flag,
+            FlexibleJoints | TorqueSaturation | TorqueControl => Check::Flag,
             ControlPeriod => Check::Values(Domain::Positive),
             JtStiffness | JtDamping | IdStiffness | IdDamping | IdAccelerationWeight | NullSpaceDamping
             | GravityCompensation => Check::Values(Domain::NonNegative),
             JointStiffness => Check::Values(ElasticityField::Stiffness.domain()),
             JointDamping => Check::Values(ElasticityField::Damping.domain()),
             MotorInertia => Check::Values(ElasticityField::MotorInertia.domain()),
+            TorqueControlInertia => Check::Values(ElasticityField::ShapedInertia.domain()),
+            TorqueControlDamping => Check::Values(ElasticityField::TorqueDamping.domain()),
             FrictionCoulomb => Check::Values(FrictionField::Coulomb.domain()),
             FrictionViscous => Check::Values(FrictionField::Viscous.domain()),
             FrictionSmoothingVelocity => Check::Values(FrictionField::SmoothingVelocity.domain()),
@@ -346,6 +359,8 @@ impl Parameter {
                 ElasticityField::Stiffness => Parameter::JointStiffness,
                 ElasticityField::Damping => Parameter::JointDamping,
                 ElasticityField::MotorInertia => Parameter::MotorInertia,
+                ElasticityField::ShapedInertia => Parameter::TorqueControlInertia,
+                ElasticityField::TorqueDamping => Parameter::TorqueControlDamping,
             });
         }
         if let Some(f) = q.downcast::<FrictionField>() {
@@ -423,11 +438,14 @@ impl Quantity for Parameter {
             PayloadCentreOfMass => PayloadField::CentreOfMass.words(),
             PayloadInertia => PayloadField::Inertia.words(),
             TorqueSaturation => "torque saturation",
+            TorqueControl => "joint torque control",
+            TorqueControlInertia => ElasticityField::ShapedInertia.words(),
+            TorqueControlDamping => ElasticityField::TorqueDamping.words(),
         }
     }
 
     fn to_static(&self) -> &'static dyn Quantity {
-        static ALL: [Parameter; 35] = Parameter::ALL;
+        static ALL: [Parameter; 38] = Parameter::ALL;
         &ALL[*self as usize]
     }
 }

@@ -13,7 +13,7 @@ use crate::control::trajectory::ManeuverParameters;
 use crate::control::{ControlLaw, InverseDynamicsGains, JacobianTransposeGains};
 use crate::error::{Domain, Error, Reason, Result};
 use crate::mode::Mode;
-use crate::plant::flexible_joint::JointElasticity;
+use crate::plant::flexible_joint::{JointElasticity, TorqueControl};
 use crate::plant::friction::JointFriction;
 use crate::plant::{BaseMode, Integrator, PlantConfig};
 use crate::robot::arm::Arm;
@@ -100,10 +100,16 @@ pub struct ServicerParameters {
     pub payload: Payload,
     /// Clip the motor torque to the URDF's `<limit effort>` (joints that give one).
     pub torque_saturation: bool,
+    /// The joint torque controller on the motors of flexible joints (`docs/model.md` §3).
+    pub torque_control: bool,
+    /// Its shaped inertia and damping (used when `torque_control`).
+    pub torque_controller: TorqueControl,
     /// The longest integration step that resolves the joint modes of the arm's default joints
     /// ([`Arm::joint_mode_step`]): the automatic step with flexible joints is at most this. Not
     /// a parameter of the FMU: it comes with the arm, like the defaults.
     pub joint_mode_step: f64,
+    /// The same with the joint torque controller on ([`Arm::torque_control_step`]).
+    pub torque_control_step: f64,
 }
 
 /// Automatic integration steps (`integrationStep = 0`, see
@@ -162,13 +168,29 @@ impl ServicerParameters {
             initial: InitialMotion::default(),
             payload: DEFAULT_PAYLOAD,
             torque_saturation: false,
+            torque_control: arm.torque_control,
+            torque_controller: TorqueControl {
+                shaped_inertia: joints(&arm.shaped_inertia),
+                damping: joints(&arm.torque_damping),
+            },
             joint_mode_step: arm.joint_mode_step,
+            torque_control_step: arm.torque_control_step,
         }
     }
 
     /// The plant these parameters describe (joints, elasticity, gravity).
     pub fn plant_config(&self) -> PlantConfig {
-        PlantConfig { flexible: self.flexible_joints, elasticity: self.elasticity, gravity: self.gravity }
+        PlantConfig {
+            flexible: self.flexible_joints,
+            elasticity: self.elasticity,
+            gravity: self.gravity,
+            torque_control: (self.flexible_joints && self.torque_control).then_some(self.torque_controller),
+        }
+    }
+
+    /// Whether the motors run the joint torque controller: flexible joints with `torque_control`.
+    pub fn torque_controlled(&self) -> bool {
+        self.flexible_joints && self.torque_control
     }
 
     /// The control law selected by `controller`, with its gains.
@@ -192,6 +214,8 @@ impl ServicerParameters {
             // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else RK4 with
             // the joint-mode term at 1 ms (4 and the term), cheaper than the five-stage RK4 at
             // 1 ms (5), RK5 at 1 ms (6) or RK4 at 0.5 ms (8).
+            // The joint-mode term models the passive joint: with the torque controller, RK4.
+            IntegratorChoice::Automatic if self.torque_controlled() => Integrator::Rk4,
             IntegratorChoice::Automatic => match self.rk4_step() {
                 AUTO_STEP => Integrator::Rk4,
                 _ => Integrator::Rk4JointModes,
@@ -226,8 +250,8 @@ impl ServicerParameters {
         if !self.flexible_joints {
             return auto;
         }
-        // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm.
-        let mut bound = self.joint_mode_step;
+        // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm, passive.
+        let mut bound = if self.torque_controlled() { self.torque_control_step } else { self.joint_mode_step };
         // docs/model.md §7: friction on the motors adds the rate constant (F_c/v_s + F_v)/B,
         // which the step resolves, as a divisor of the period. With rigid joints that rate
         // depends on the configuration's joint-space inertia: the loop warns instead.
@@ -336,6 +360,16 @@ impl ServicerParameters {
         self.payload.validate()?;
         Domain::Finite.check_each(P::Gravity, self.gravity.as_slice())?;
         self.elasticity.validate()?;
+        self.torque_controller.validate()?;
+        if self.torque_controlled() && self.integrator == IntegratorChoice::Rk4JointModes {
+            return Err(Error::invalid(
+                P::Integrator,
+                self.integrator as i32,
+                Reason::new("its joint-mode term is that of the passive joint; with ")
+                    .mention(P::TorqueControl)
+                    .then(" use 0 (automatic), 1, 2 or 3"),
+            ));
+        }
         self.maneuver.validate()?;
         self.friction.validate()?;
         self.substeps()?;
@@ -390,6 +424,11 @@ impl ServicerParameters {
             PayloadCentreOfMass => bits(a.payload.com.as_slice(), b.payload.com.as_slice()),
             PayloadInertia => bits(a.payload.inertia.as_slice(), b.payload.inertia.as_slice()),
             TorqueSaturation => a.torque_saturation == b.torque_saturation,
+            TorqueControl => a.torque_control == b.torque_control,
+            TorqueControlInertia => {
+                bits(a.torque_controller.shaped_inertia.as_slice(), b.torque_controller.shaped_inertia.as_slice())
+            }
+            TorqueControlDamping => bits(a.torque_controller.damping.as_slice(), b.torque_controller.damping.as_slice()),
         }
     }
 

@@ -34,7 +34,7 @@ use inputs::input_name;
 pub use inputs::{capture_input_table, input_table};
 use outputs::{CAPTURE_OUTPUTS, OUTPUTS};
 use parameters::parameter_name;
-pub use parameters::{capture_parameter_table, parameter_table};
+pub use parameters::{capture_parameter_table, parameter_table, torque_control_parameter_table};
 
 /// The FMU model: parameters as the importer set them, and the closed loop (with its inputs).
 pub struct ServicerFmu {
@@ -123,6 +123,7 @@ fn table() -> VariableTable<ServicerFmu> {
             .depends_on(&[])
             .describe("The target is fixed to the flange (after the step that took the grasp)"),
     );
+    vars.extend(torque_control_parameter_table().into_iter().map(lift_parameter));
     let info = ModelInfo {
         name: ARM.model_name,
         description: ARM.description,

@@ -52,6 +52,9 @@ pub(crate) const fn parameter_name(p: Parameter) -> &'static str {
         P::PayloadCentreOfMass => "payload.com",
         P::PayloadInertia => "payload.inertia",
         P::TorqueSaturation => "torqueSaturation",
+        P::TorqueControl => "jointTorqueControl",
+        P::TorqueControlInertia => "torqueControl.motorInertia",
+        P::TorqueControlDamping => "torqueControl.damping",
     }
 }
 
@@ -70,10 +73,19 @@ pub fn parameter_table() -> Vec<Var<ServicerParameters>> {
     rows(&Parameter::ALL[..FIRST_CAPTURE_PARAMETER as usize])
 }
 
+/// The first of the joint torque controller's parameters (`docs/model.md` §3), declared last so
+/// that the value references of every variable before them stay what they were.
+const FIRST_TORQUE_CONTROL_PARAMETER: Parameter = Parameter::TorqueControl;
+
 /// The parameters of the capture (`docs/model.md` §11): the initial motion, the payload and the
 /// torque saturation.
 pub fn capture_parameter_table() -> Vec<Var<ServicerParameters>> {
-    rows(&Parameter::ALL[FIRST_CAPTURE_PARAMETER as usize..])
+    rows(&Parameter::ALL[FIRST_CAPTURE_PARAMETER as usize..FIRST_TORQUE_CONTROL_PARAMETER as usize])
+}
+
+/// The parameters of the joint torque controller (`docs/model.md` §3).
+pub fn torque_control_parameter_table() -> Vec<Var<ServicerParameters>> {
+    rows(&Parameter::ALL[FIRST_TORQUE_CONTROL_PARAMETER as usize..])
 }
 
 /// The variable of `p` as the enum declares it: its name, variability, length and unit.
@@ -191,6 +203,12 @@ fn row(p: Parameter) -> Var<S> {
             .describe("Inertia of the target about its centre of mass, grasp-frame axes: [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], symmetric positive definite"),
         P::TorqueSaturation => flag(p, |m: &S| m.torque_saturation, |m, v| m.torque_saturation = v)
             .describe("Clip the motor torque to the URDF's <limit effort> of each joint that gives one (tauApplied)"),
+        P::TorqueControl => flag(p, |m: &S| m.torque_control, |m, v| m.torque_control = v)
+            .describe("Joint torque control on the motors of flexible joints (the LWR's inner loop): tau is its command, the motor is shaped to torqueControl.motorInertia and the joint damped by torqueControl.damping (docs/model.md section 3); no effect on rigid joints"),
+        P::TorqueControlInertia => real(p, |m: &S, i| m.torque_controller.shaped_inertia[i], |m, i, v| m.torque_controller.shaped_inertia[i] = v).range(1e-6, 1e3)
+            .describe("Shaped motor inertia B_theta of the joint torque controller: the torque feedback gain is motor.inertia / B_theta - 1"),
+        P::TorqueControlDamping => real(p, |m: &S, i| m.torque_controller.damping[i], |m, i, v| m.torque_controller.damping[i] = v).range(0.0, 1e6)
+            .describe("Joint damping D_theta that the joint torque controller injects on the motor, against the joint's relative rate"),
     }
 }
 
@@ -217,7 +235,8 @@ mod tests {
     /// enum says.
     #[test]
     fn rows_follow_the_parameters() {
-        let rows: Vec<_> = parameter_table().into_iter().chain(capture_parameter_table()).collect();
+        let rows: Vec<_> =
+            parameter_table().into_iter().chain(capture_parameter_table()).chain(torque_control_parameter_table()).collect();
         assert_eq!(rows.len(), Parameter::ALL.len());
         for (row, p) in rows.iter().zip(Parameter::ALL) {
             assert_eq!((row.name(), row.len()), (parameter_name(p), p.len()), "{p:?}");
