@@ -146,6 +146,44 @@ def run(fmu_file: pathlib.Path, out: pathlib.Path) -> list[dict]:
     return rows
 
 
+# The loops of the settling runs (docs/arms.md, "The closed-loop check"): (label, controller,
+# flexibleJoints).
+LOOPS = [("JT rigid", 1, False), ("ID rigid", 2, False), ("ID flexible", 2, True), ("JT flexible", 1, True)]
+# Below these the pose error is the outputs' round-off (measured ~1e-14 m, ~1e-12 deg after 30 s):
+# an error "smaller at 30 s than at 15 s" is asked only above them.
+ROUND_OFF_M, ROUND_OFF_DEG = 1e-9, 1e-7
+
+
+def settling(fmu_file: pathlib.Path, controller: int, flexible: bool, friction: bool = False, stop: float = 30.0,
+             extra: dict | None = None) -> dict:
+    """One run of `fmu_file` with its defaults and the built-in manoeuvre to `stop` (the URDF's
+    friction on or off), and the figures of its settling: the worst pose error after 12 s and over
+    20–30 s, the errors at 15 s and 30 s, whether it grew over 20–30 s, and the wall time."""
+    md = read_model_description(str(fmu_file))
+    n = joints(md)
+    start = {"controller": controller, "flexibleJoints": flexible, **(extra or {})}
+    if not friction:
+        start.update({f"friction.{k}[{i}]": 0.0 for k in ("coulomb", "viscous") for i in range(1, n + 1)})
+    t0 = time.perf_counter()
+    r = simulate(Fmu.extract(fmu_file), start, names("error.position", 3) + names("error.orientation", 3),
+                 stop_time=stop, output_interval=1e-2)
+    t = np.asarray(r["time"])
+    p = np.linalg.norm(columns(r, "error.position", 3), axis=1)
+    o = deg(np.linalg.norm(columns(r, "error.orientation", 3), axis=1))
+    at = lambda x, s: float(x[np.argmin(abs(t - s))])
+    late, first, second = t >= 20 - 1e-9, (t >= 20 - 1e-9) & (t < 25), t >= 25
+    return {
+        "reached_s": float(t[-1]), "wall_s": time.perf_counter() - t0,
+        "after_12_mm": float(p[t >= 12].max() * 1e3), "after_12_deg": float(o[t >= 12].max()),
+        "late_mm": float(p[late].max() * 1e3), "late_deg": float(o[late].max()),
+        "at_15_m": at(p, 15), "at_30_m": float(p[-1]), "at_15_deg": at(o, 15), "at_30_deg": float(o[-1]),
+        # The worst error of 25–30 s over that of 20–25 s (1 when it holds still).
+        "growth_position": float(p[second].max() / max(p[first].max(), ROUND_OFF_M)),
+        "growth_orientation": float(o[second].max() / max(o[first].max(), ROUND_OFF_DEG)),
+        "max_mm": float(p.max() * 1e3),
+    }
+
+
 # The --parameters keys of fmu-build --urdf that the closed-loop check reads (build/src/arm.rs),
 # with their length: 0 = one per joint.
 CHECK_KEYS = {"joint.stiffness": 0, "joint.damping": 0, "motor.inertia": 0, "q0": 0, "jt.Kp": 6, "jt.Kd": 6,

@@ -61,11 +61,16 @@ def trace(joints: int) -> dict:
 TRACE = trace(7)  # the shipped servicer's
 
 
-def ssd_for(servicer: str, out_dir, fmu_dir=None, ssd=SSD) -> tuple[pathlib.Path, dict]:
+def ssd_for(servicer: str, out_dir, fmu_dir=None, ssd=SSD, friction=True, stop=12.0) -> tuple[pathlib.Path, dict]:
     """The mission for another servicer FMU (`fmu-build --urdf`, docs/arms.md), by name in the
     FMU directory: a copy of `ssd` in OUT_DIR/mission.ssd whose servicer component is that FMU
     and whose target starts as the SSD's does for the shipped arm, GAP0 from the initial flange,
-    the grasp frame in the flange's attitude (TumblingTarget's center and graspOrientation).
+    the grasp frame in the flange's attitude (TumblingTarget's center and graspOrientation), its
+    grasp offset shortened so that over `stop` the grasp point sweeps no more than the arm's
+    manoeuvre displacement (its reach-scaled extent, docs/arms.md): a path inside the workspace
+    where the arm's q0 rule put it, away from the singularities the shipped arm's 0.5 m lever
+    would lead a smaller arm into over 30 s;
+    with `friction` False the servicer's friction.* (the URDF's <dynamics>) are set to zero.
     Returns the file and the trace for that arm's joints."""
     import xml.etree.ElementTree as ET
 
@@ -81,7 +86,11 @@ def ssd_for(servicer: str, out_dir, fmu_dir=None, ssd=SSD) -> tuple[pathlib.Path
     r = simulate_fmu(str(path), stop_time=1e-3, output_interval=1e-3, start_values=comps["servicer"][1], output=pose)
     flange = np.array([r[v][0] for v in pose[:3]])
     attitude = [float(r[v][0]) for v in pose[3:]]
+    start = {v.name: v.start for v in md.modelVariables}
+    extent = np.linalg.norm([float(start[f"maneuver.displacement[{i}]"]) for i in (1, 2, 3)])
     offset = np.array([comps["target"][1][f"graspOffset[{i}]"] for i in (1, 2, 3)])
+    sweep = float(comps["target"][1]["tumble.rate"]) * stop * np.linalg.norm(offset)
+    offset = min(1.0, extent / sweep) * offset
     center = flange + np.array(GAP0) - offset  # the target's attitude at t = 0 is the identity
     for prefix, uri in ssp.NS.items():
         ET.register_namespace(prefix, uri)
@@ -92,10 +101,16 @@ def ssd_for(servicer: str, out_dir, fmu_dir=None, ssd=SSD) -> tuple[pathlib.Path
     for comp in tree.getroot().iter(f"{ssd_ns}Component"):
         if comp.get("name") == "servicer":
             comp.set("source", f"resources/{servicer}.fmu")
+            if not friction:
+                params = next(comp.iter(f"{ssv}Parameters"))
+                for name in [f"friction.{k}[{i}]" for k in ("coulomb", "viscous") for i in range(1, joints + 1)]:
+                    p = ET.SubElement(params, f"{ssv}Parameter", name=name)
+                    ET.SubElement(p, f"{ssv}Real", value="0.0")
         if comp.get("name") != "target":
             continue
         params = next(comp.iter(f"{ssv}Parameters"))
         values = {f"center[{i + 1}]": repr(float(center[i])) for i in range(3)}
+        values.update({f"graspOffset[{i + 1}]": repr(float(offset[i])) for i in range(3)})
         values.update({f"graspOrientation[{i + 1}]": repr(attitude[i]) for i in range(4)})
         for p in params.findall(f"{ssv}Parameter"):
             if p.get("name") in values:
@@ -229,11 +244,16 @@ def main(argv=None):
     ap.add_argument("--fmu-dir", default=None)
     ap.add_argument("--servicer", default=SHIPPED,
                     help="the servicer FMU by model name in the FMU directory, e.g. one built by fmu-build --urdf")
+    ap.add_argument("--no-friction", action="store_true",
+                    help="with --servicer: set its friction.* (the URDF's <dynamics>) to zero")
     a = ap.parse_args(argv)
     out_dir = pathlib.Path(a.out)
     out_dir.mkdir(parents=True, exist_ok=True)
     fmu_dir = pathlib.Path(a.fmu_dir) if a.fmu_dir else None
-    ssd, record = (SSD, TRACE) if a.servicer == SHIPPED else ssd_for(a.servicer, out_dir, fmu_dir)
+    if a.servicer == SHIPPED:
+        ssd, record = SSD, TRACE
+    else:
+        ssd, record = ssd_for(a.servicer, out_dir, fmu_dir, friction=not a.no_friction, stop=a.stop)
 
     t0 = time.perf_counter()
     times, fm = run_fmpy(a.stop, a.step, fmu_dir, ssd, record)
