@@ -3,6 +3,7 @@ the arm, their closed loop matches Pinocchio's, the Cartesian laws track the man
 the arm's reach with momentum conserved, and what cannot be built or run is refused clearly."""
 
 import json
+import os
 import re
 import subprocess
 import zipfile
@@ -39,6 +40,8 @@ def arm_fmus():
     for name, model in (("xarm7", "Xarm7Servicer"), ("panda", "PandaServicer"), ("rail_ur5", "RailUr5Servicer"),
                         ("iiwa", "IiwaServicer")):
         built[name] = build(ARMS / f"{name}.urdf", model)
+    built["ur10"] = build(ARMS / "ur10.urdf", "Ur10Servicer")
+    built["chain9"] = build(REPO / "tests" / "arms" / "chain9.urdf", "Chain9Servicer")
     built["chain12"] = build(REPO / "tests" / "arms" / "chain12.urdf", "Chain12Servicer")
     return built
 
@@ -270,3 +273,149 @@ def test_the_mission_runs_with_a_built_servicer(arm_fmus, tmp_path):
     # 16 mm at 0.8 s); 5 mm and 0.1 deg say it has decayed and follows the grasp point.
     assert summary["final_pos"] < 5e-3 and summary["final_ang_deg"] < 0.1
     assert "Ur5Servicer" in (tmp_path / "mission.md").read_text()
+
+
+TEST_ARMS = ["ur5", "ur10", "xarm7", "panda", "iiwa", "rail_ur5", "chain9", "chain12"]
+SERVICERS = {"ur5": "Ur5Servicer", "ur10": "Ur10Servicer", "xarm7": "Xarm7Servicer", "panda": "PandaServicer",
+             "iiwa": "IiwaServicer", "rail_ur5": "RailUr5Servicer", "chain9": "Chain9Servicer",
+             "chain12": "Chain12Servicer"}
+
+
+@pytest.mark.parametrize("arm", TEST_ARMS)
+def test_every_loop_of_every_arm_settles_with_its_defaults(arm_fmus, arm):
+    """docs/arms.md, "The closed-loop check": each arm's defaults, friction off, the built-in
+    manoeuvre (1 s to 9 s), 30 s: after 12 s the pose error is at most 1 mm and 0.1°, over
+    20–30 s at most 0.1 mm and 0.01°, and the error at 30 s is below that at 15 s (unless both
+    are at the outputs' round-off, 1 nm and 1e-7°). Each law on rigid and flexible joints (with
+    the default joint torque controller). On 5e49c6c's defaults the xArm7's JT loop on flexible
+    joints grew to 37 mm at 20 s and the ID loops of the UR10, iiwa and xArm7 wandered by 4–34°."""
+    from ffs.arms import LOOPS, ROUND_OFF_DEG, ROUND_OFF_M, settling
+
+    for label, controller, flexible in LOOPS:
+        m = settling(arm_fmus[arm], controller, flexible)
+        print(f"{arm} {label}: after 12 s {m['after_12_mm']:.4f} mm / {m['after_12_deg']:.4f}°, 20-30 s "
+              f"{m['late_mm']:.5f} mm / {m['late_deg']:.5f}°")
+        assert m["reached_s"] == pytest.approx(30.0), (label, m)
+        assert m["after_12_mm"] <= 1.0 and m["after_12_deg"] <= 0.1, (label, m)
+        assert m["late_mm"] <= 0.1 and m["late_deg"] <= 0.01, (label, m)
+        assert m["at_30_m"] < m["at_15_m"] or m["at_30_m"] < ROUND_OFF_M, (label, m)
+        assert m["at_30_deg"] < m["at_15_deg"] or m["at_30_deg"] < ROUND_OFF_DEG, (label, m)
+
+
+@pytest.mark.parametrize("arm", ["panda"] + (["xarm7"] if os.environ.get("FFS_ARMS_LONG") == "1" else []))
+@pytest.mark.parametrize("label, controller", [("JT flexible", 1), ("ID flexible", 2)])
+def test_with_the_urdfs_friction_the_loops_stay_bounded(arm_fmus, arm, label, controller):
+    """The URDF's <dynamics> friction on (the Panda's viscous 0.003 N.m.s/rad; the xArm7's 1 N.m
+    Coulomb and 2-10 N.m.s/rad viscous, whose resolved step makes its runs minutes long: with
+    FFS_ARMS_LONG=1), flexible joints, 30 s: the run completes and the worst error of 25–30 s is
+    not above that of 20–25 s by more than 2 % (stiction holds a static error: it does not
+    grow). The other test arms carry no friction in their URDFs. Rigid joints put the friction
+    on the link's own inertia (0.001 kg.m2 at the xArm7's wrist): the FMU's warning asks for a
+    step of ~3e-8 s there (docs/arms.md)."""
+    from ffs.arms import settling
+
+    m = settling(arm_fmus[arm], controller, True, friction=True)
+    print(f"{arm} {label} with friction: after 12 s {m['after_12_mm']:.3f} mm / {m['after_12_deg']:.3f}°, "
+          f"20-30 s {m['late_mm']:.3f} mm / {m['late_deg']:.3f}°, growth {m['growth_position']:.3f}")
+    assert m["reached_s"] == pytest.approx(30.0), m
+    assert np.isfinite(m["late_mm"]) and m["growth_position"] <= 1.02 and m["growth_orientation"] <= 1.02, m
+
+
+@pytest.mark.parametrize("arm", TEST_ARMS)
+def test_the_mission_with_each_arm_ends_within_the_approach_bound(arm_fmus, arm, tmp_path):
+    """examples/mission_cosim.py --servicer NAME --stop 30 --no-engine --no-friction: the
+    approach ends within the 1.2e-4 m bound the shipped arm meets (9.2e-5 m) and within the
+    run's own bound (|v_grasp| h/2 + 3e-5 m, ffs.mission.final_bound). The grasp lever is
+    shortened for built arms so that the grasp point sweeps no more than the arm's manoeuvre
+    (ffs.mission.ssd_for): with the shipped 0.5 m lever the Panda and the xArm7 reach a
+    singularity after 20 s, which no loop tuning can help."""
+    from ffs import mission
+
+    summary = mission.main(["--out", str(tmp_path), "--servicer", SERVICERS[arm], "--stop", "30", "--no-engine",
+                            "--no-friction"])
+    print(f"{arm}: final approach error {summary['final_pos']:.2e} m / {summary['final_ang_deg']:.2e}°")
+    assert summary["final_pos"] < 1.2e-4 and summary["final_pos"] < summary["bound"], summary
+    assert summary["final_ang_deg"] < 0.02, summary
+
+
+def test_the_linearized_check_agrees_with_a_small_step_response(arm_fmus):
+    """The closed-loop check's slowest mode at the flange (ffs.arms.closed_loop, fmu-build
+    --check-loop) against the FMU itself: the xArm7, JT law, flexible joints with its torque
+    controller, started 1 mrad off q0 on every joint with the target held at q0's flange pose.
+    After 3 s (the next-slowest mode, 0.53 s, has decayed by e^-5.7) the error is that mode
+    alone: a second-order autoregression fitted to 3–10 s of the six error components gives its
+    frequency and decay rate, which agree with the prediction to 10 %."""
+    from ffs.arms import closed_loop
+    from ffs.fmus import columns
+
+    fmu = arm_fmus["xarm7"]
+    check = closed_loop(fmu)
+    row = next(r for r in check["rows"] if r["loop"] == "JT flexible")
+    flange = [m for m in row["modes"] if m["flange_participation"] > 1e-2]
+    slowest = max(flange, key=lambda m: abs(complex(m["re"], m["im"])))
+    s = np.log(complex(slowest["re"], slowest["im"])) / check["period"]
+    md = read_model_description(str(fmu))
+    n = sum(1 for v in md.modelVariables if v.name.startswith("q0["))
+    start = {v.name: v.start for v in md.modelVariables}
+    q0 = [float(start[f"q0[{i}]"]) for i in range(1, n + 1)]
+    pose = [f"ee.position[{i}]" for i in (1, 2, 3)] + [f"ee.orientation[{i}]" for i in (1, 2, 3, 4)]
+    nominal = simulate_fmu(str(fmu), stop_time=1e-3, output_interval=1e-3, output=pose)
+    target = {f"target.position[{i}]": float(nominal[f"ee.position[{i}]"][0]) for i in (1, 2, 3)}
+    target.update({f"target.orientation[{i}]": float(nominal[f"ee.orientation[{i}]"][0]) for i in (1, 2, 3, 4)})
+    run = {"controller": 1, "flexibleJoints": True, "trajectory": 0, **target,
+           **joint_values("q0", [q + 1e-3 for q in q0]),
+           **joint_values("friction.coulomb", [0.0] * n), **joint_values("friction.viscous", [0.0] * n)}
+    dt = 0.01
+    r = simulate_fmu(str(fmu), stop_time=10.0, output_interval=dt, start_values=run,
+                     output=[f"error.position[{i}]" for i in (1, 2, 3)] + [f"error.orientation[{i}]" for i in (1, 2, 3)])
+    t = np.asarray(r["time"])
+    y = np.hstack([columns(r, "error.position", 3), columns(r, "error.orientation", 3)])[t >= 3.0]
+    # y_{k+1} = a1 y_k + a2 y_{k-1} over every component: z² − a1 z − a2 = 0 gives the mode.
+    a = np.vstack([np.column_stack([y[1:-1, j], y[:-2, j]]) for j in range(6)])
+    b = np.concatenate([y[2:, j] for j in range(6)])
+    a1, a2 = np.linalg.lstsq(a, b, rcond=None)[0]
+    z = np.roots([1.0, -a1, -a2])[0]
+    measured = np.log(complex(z)) / dt
+    print(f"predicted {abs(s.imag) / 2 / np.pi:.4f} Hz, decay {s.real:.4f} 1/s; measured "
+          f"{abs(measured.imag) / 2 / np.pi:.4f} Hz, decay {measured.real:.4f} 1/s")
+    assert abs(abs(measured.imag) - abs(s.imag)) <= 0.1 * abs(s.imag)
+    assert abs(measured.real - s.real) <= 0.1 * abs(s.real)
+
+
+def test_a_deliberately_unstable_arm_is_refused_unless_allowed(tmp_path):
+    """tests/arms/unstable_wrist.toml (the UR5 with a soft, barely damped wrist and twice the
+    paper's JT gains, torque controller off): the build refuses it naming the unstable loops,
+    writes no FMU, and builds it with --allow-unstable; its resources/closed_loop.md says
+    UNSTABLE."""
+    toml = REPO / "tests" / "arms" / "unstable_wrist.toml"
+    r = fmu_build("--urdf", ARMS / "ur5.urdf", "--name", "UnstableUr5", "--parameters", toml)
+    assert r.returncode != 0
+    last = r.stderr.strip().splitlines()[-1]
+    assert "unstable" in last and "JT flexible" in last and "--allow-unstable" in last, last
+    assert not (FMU_DIR / "UnstableUr5.fmu").exists()
+    fmu = build(ARMS / "ur5.urdf", "UnstableUr5", "--parameters", toml, "--allow-unstable")
+    with zipfile.ZipFile(fmu) as z:
+        table = z.read("resources/closed_loop.md").decode()
+    assert "| JT flexible |" in table and "UNSTABLE" in table
+    fmu.unlink()
+
+
+def test_a_built_fmu_carries_its_closed_loop_table(arm_fmus):
+    """resources/closed_loop.md of a built FMU is the check of its defaults, the same as
+    ffs.arms.closed_loop computes on demand from the FMU's URDF and start values, and a user's
+    values change it: the UR10 with its torque controller off shows the lighter damping of the
+    passive joints."""
+    from ffs.arms import closed_loop
+
+    with zipfile.ZipFile(arm_fmus["ur10"]) as z:
+        table = z.read("resources/closed_loop.md").decode()
+    default = closed_loop(arm_fmus["ur10"])
+    judged = [r for r in default["rows"] if r["judged"]]
+    assert [r["loop"] for r in judged] == ["JT rigid", "JT flexible", "ID rigid", "ID flexible"]
+    assert all(r["stable"] for r in judged)
+    for r in judged:
+        assert f"| {r['loop']} |" in table
+    passive = closed_loop(arm_fmus["ur10"], {"jointTorqueControl": 0})
+    jt = lambda d: next(r for r in d["rows"] if r["loop"] == "JT flexible")
+    least = lambda row: min(m["damping_ratio"] for m in row["modes"])
+    assert least(jt(passive)) < least(jt(default))
