@@ -59,6 +59,49 @@ impl Plant {
         }
     }
 
+    /// The derivative at `state` under `input` for a step from `state` to take, as
+    /// [`Plant::derivative_into`] computes it, with what is kept for that step: `kinematics`, the
+    /// forward kinematics kept for `state` (used if the workspace still holds them), and
+    /// `factored`, H factored there (used if it is of `state`, else factored here into it when the
+    /// first stage takes a factor). Each is checked once. Returns the forward kinematics of
+    /// `state`, which it leaves in the workspace.
+    pub fn kept_derivative_into(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        kinematics: Option<&Kinematics>,
+        factored: &mut Option<FactoredInertia>,
+        slot: &mut Option<Derivative>,
+    ) -> Result<Kinematics> {
+        let kinematics = self.kinematics_of(state, kinematics);
+        let factored = if self.starts_from_factor() {
+            if self.factor_for(state, factored.as_ref()).is_none() {
+                self.factor_inertia_into(&kinematics, factored)?;
+            }
+            factored.as_ref()
+        } else {
+            None
+        };
+        let model = self.generations.model();
+        let derivative = slot.insert(Derivative { input: *input, value: StateVector::zeros(), state: state.0, model });
+        let done = self.checked_start_derivative_into(
+            state,
+            input,
+            None,
+            Some(&kinematics),
+            factored,
+            &mut None,
+            &mut derivative.value,
+        );
+        match done {
+            Ok(_) => Ok(kinematics),
+            Err(e) => {
+                *slot = None;
+                Err(e)
+            }
+        }
+    }
+
     /// The derivative at a step's start written into `dx` (every row), so that the first stage
     /// is filled in place rather than returned and copied: `start.derivative` if it is of `state`
     /// and holds for `input`, else from H factored at `state` if [`Plant::starts_from_factor`]
@@ -75,16 +118,35 @@ impl Plant {
         own: &mut Option<FactoredInertia>,
         dx: &mut StateVector,
     ) -> Result<Option<Kinematics>> {
-        if let Some(derivative) = start.derivative {
+        let factored = self.factor_for(state, start.factored);
+        self.checked_start_derivative_into(state, input, start.derivative, start.kinematics.as_ref(), factored, own, dx)
+    }
+
+    /// [`Plant::start_derivative_into`] with the factor handed over already checked
+    /// ([`Plant::factor_for`]: of `state`, of this plant's base mode and model), so that a step
+    /// that checked it once does not check it again.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // StepStart's parts, one of them checked: inlined
+    pub(super) fn checked_start_derivative_into(
+        &mut self,
+        state: &PlantState,
+        input: &PlantInput,
+        derivative: Option<&Derivative>,
+        kinematics: Option<&Kinematics>,
+        factored: Option<&FactoredInertia>,
+        own: &mut Option<FactoredInertia>,
+        dx: &mut StateVector,
+    ) -> Result<Option<Kinematics>> {
+        if let Some(derivative) = derivative {
             if self.first_stage_from(state, input, derivative, dx) {
                 return Ok(None);
             }
         }
-        let kinematics = self.kinematics_of(state, start.kinematics.as_ref());
-        match (self.starts_from_factor(), self.factor_for(state, start.factored)) {
+        let kinematics = self.kinematics_of(state, kinematics);
+        match (self.starts_from_factor(), factored) {
             (true, Some(factored)) => self.evaluate_factored(state, input, factored, dx)?,
             (true, None) => {
-                let factored = own.insert(self.factor_inertia(&kinematics)?);
+                let factored = self.factor_inertia_into(&kinematics, own)?;
                 self.evaluate_factored(state, input, factored, dx)?
             }
             (false, _) => self.evaluate(state, input, dx)?,

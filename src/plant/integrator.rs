@@ -49,7 +49,7 @@ impl Plant {
     /// g₄ = 6 (Q w₀ + P u₀)/h − 12 Q w₁/h². The first stage stays the derivative at the state (the
     /// one handed over as [`StepStart::derivative`], if any).
     fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [StageForcing; 4] {
-        let part = |at: usize| -> VectorJ { k1.fixed_rows::<NJ>(at).into_owned() };
+        let part = |at: usize| -> VectorJ { crate::plant::state::rows::<NJ>(k1, at) };
         let theta_dot = part(THETA);
         // docs/model.md §7: the motors' friction slope at the start (exactly zero without friction).
         let slope = if self.friction_active { self.friction.slope(&theta_dot) } else { VectorJ::zeros() };
@@ -120,14 +120,17 @@ impl Plant {
         let diverged = |e: Error| diverged(e, h);
         // The joint-mode term needs H factored at the start even when the first stage is handed
         // over: factored here (into a local, read in place: a copy is ~1 kB) unless it was.
+        // The factor handed over is checked once, here (and is then the one the first stage and
+        // the joint-mode term take).
         let mut own = None;
-        let start = match (joint_mode_forcing, self.factor_for(state, start.factored)) {
+        let handed = self.factor_for(state, start.factored);
+        let (kinematics, factored) = match (joint_mode_forcing, handed) {
             (true, None) => {
                 let kinematics = self.kinematics_of(state, start.kinematics.as_ref());
-                let factored: &FactoredInertia = own.insert(self.factor_inertia(&kinematics).map_err(diverged)?);
-                StepStart { kinematics: Some(kinematics), factored: Some(factored), derivative: start.derivative }
+                let factored: &FactoredInertia = self.factor_inertia_into(&kinematics, &mut own).map_err(diverged)?;
+                (Some(kinematics), Some(factored))
             }
-            (true, Some(_)) | (false, _) => *start,
+            (true, Some(_)) | (false, _) => (start.kinematics, handed),
         };
         let mut k = [StateVector::zeros(); S];
         // The stages' motor-angle forcing of the joint-mode term (RK4's stages only).
@@ -136,11 +139,22 @@ impl Plant {
             // Each stage is written into its slot of `k` (no copy of a returned derivative).
             let (done, rest) = k.split_at_mut(i);
             if i == 0 {
-                self.start_derivative_into(state, input, &start, &mut None, &mut rest[0]).map_err(diverged)?;
+                self.checked_start_derivative_into(
+                    state,
+                    input,
+                    start.derivative,
+                    kinematics.as_ref(),
+                    factored,
+                    &mut None,
+                    &mut rest[0],
+                )
+                .map_err(diverged)?;
                 if joint_mode_forcing {
                     debug_assert!(S == 4, "the joint-mode forcing is RK4's");
-                    let factored = self.factor_for(state, start.factored);
-                    let modes = factored.ok_or_else(|| diverged(not_factored()))?.spring_modes();
+                    let modes = match factored {
+                        Some(f) => f.spring_modes(),
+                        None => return Err(diverged(not_factored())),
+                    };
                     forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
                 }
                 continue;
@@ -177,10 +191,7 @@ impl Plant {
         next.set_base_orientation(&r);
         // Without short-circuit: one vectorized pass over the state.
         if !next.0.as_slice().iter().fold(true, |ok, v| ok & v.is_finite()) {
-            return Err(diverged(
-                Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() },
-                h,
-            ));
+            return Err(non_finite_state(h));
         }
         *state = next;
         Ok(())
@@ -197,6 +208,7 @@ struct StageForcing {
 
 /// The error of a joint-mode step without H factored at its start (not reached: the step factors
 /// it when it is not handed over).
+#[cold]
 fn not_factored() -> Error {
     Error::Numerical { context: "plant".into(), reason: "H was not factored".into() }
 }
@@ -243,7 +255,14 @@ const RK4_FIVE_STAGE: Tableau<5> = Tableau {
     b: [0.11433592628980617, 0.3830985511065134, 0.22607602421248735, 0.6836909837417173, -0.4072014853505243],
 };
 
+/// The error of a step whose result is not finite.
+#[cold]
+fn non_finite_state(h: f64) -> Error {
+    diverged(Error::Numerical { context: "plant step".into(), reason: "state became non-finite".into() }, h)
+}
+
 /// The error of a step whose evaluation failed or whose result is not finite.
+#[cold]
 fn diverged(e: Error, h: f64) -> Error {
     Error::Numerical {
         context: "plant step".into(),

@@ -9,7 +9,7 @@ use crate::dynamics::reduced::BaseElimination;
 use crate::plant::spring_modes::SpringModes;
 use crate::plant::state::Q;
 use crate::plant::{BaseMode, PlantInput, PlantState, StateVector};
-use crate::robot::NJ;
+use crate::robot::{VectorV, NJ, NV};
 
 /// How the derivative at a step's start (the first stage, and [`Plant::derivative`]) gets ν̇.
 /// With the joint-mode term it is always [`FirstStage::FromFactor`]: H is factored there anyway.
@@ -41,7 +41,7 @@ impl Configuration {
     /// Without short-circuit: one vectorized pass.
     #[inline(always)]
     pub(crate) fn is(&self, other: &Configuration) -> bool {
-        self.0.iter().zip(&other.0).fold(true, |same, (a, b)| same & (a == b))
+        self.0.iter().zip(&other.0).fold(0, |differ, (a, b)| differ | (a ^ b)) == 0
     }
 }
 
@@ -197,8 +197,15 @@ pub struct Derivative {
 
 impl Derivative {
     /// ẋ at the state.
+    #[inline(always)]
     pub fn value(&self) -> &StateVector {
         &self.value
+    }
+
+    /// ν̇: the rows of the generalized accelerations of ẋ.
+    #[inline(always)]
+    pub fn nu_dot(&self) -> VectorV {
+        crate::plant::state::rows::<NV>(&self.value, crate::plant::state::NU)
     }
 
     /// Whether it was computed at `state` (bit for bit) of the model `model`.
@@ -209,10 +216,10 @@ impl Derivative {
 }
 
 /// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself). Without
-/// short-circuit: one vectorized pass.
+/// short-circuit: one vectorized pass (the bits' differences or-ed together).
 #[inline(always)]
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).fold(true, |same, (x, y)| same & (x.to_bits() == y.to_bits()))
+    a.len() == b.len() && a.iter().zip(b).fold(0, |differ, (x, y)| differ | (x.to_bits() ^ y.to_bits())) == 0
 }
 
 pub(super) fn same_input(a: &PlantInput, b: &PlantInput) -> bool {

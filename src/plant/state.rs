@@ -22,6 +22,15 @@ pub(super) const THETA_DOT: usize = NU + NV;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlantState(pub StateVector);
 
+/// Rows `at..at + N` of `x`, copied element by element (a view's `into_owned` goes through
+/// nalgebra's iterator allocation, which the optimizer does not always inline: these are read
+/// in every stage).
+#[inline(always)]
+pub(crate) fn rows<const N: usize>(x: &StateVector, at: usize) -> SVector<f64, N> {
+    let x = x.as_slice();
+    SVector::from(core::array::from_fn::<f64, N, _>(|i| x[at + i]))
+}
+
 impl PlantState {
     /// Base at `base_position` with attitude `base_orientation`, joints at `q`, motors at θ = q,
     /// everything at rest.
@@ -34,8 +43,9 @@ impl PlantState {
         s
     }
 
+    #[inline(always)]
     pub fn base_position(&self) -> Vector3<f64> {
-        self.0.fixed_rows::<3>(C).into_owned()
+        rows(&self.0, C)
     }
     /// Base attitude, normalized.
     pub fn base_orientation(&self) -> UnitQuaternion<f64> {
@@ -46,32 +56,38 @@ impl PlantState {
         let (w, i, j, k) = (r.w, r.i, r.j, r.k);
         self.0.fixed_rows_mut::<4>(QUAT).copy_from_slice(&[w, i, j, k]);
     }
+    #[inline(always)]
     pub fn q(&self) -> VectorJ {
-        self.0.fixed_rows::<NJ>(Q).into_owned()
+        rows(&self.0, Q)
     }
+    #[inline(always)]
     pub fn theta(&self) -> VectorJ {
-        self.0.fixed_rows::<NJ>(THETA).into_owned()
+        rows(&self.0, THETA)
     }
     /// Generalized velocity ν = [v_com; ω_b; q̇].
+    #[inline(always)]
     pub fn nu(&self) -> VectorV {
-        self.0.fixed_rows::<NV>(NU).into_owned()
+        rows(&self.0, NU)
     }
     pub fn set_nu(&mut self, nu: &VectorV) {
         self.0.fixed_rows_mut::<NV>(NU).copy_from(nu);
     }
+    #[inline(always)]
     pub fn q_dot(&self) -> VectorJ {
-        self.0.fixed_rows::<NJ>(NU + 6).into_owned()
+        rows(&self.0, NU + 6)
     }
+    #[inline(always)]
     pub fn theta_dot(&self) -> VectorJ {
-        self.0.fixed_rows::<NJ>(THETA_DOT).into_owned()
+        rows(&self.0, THETA_DOT)
     }
     pub fn set_theta(&mut self, theta: &VectorJ, theta_dot: &VectorJ) {
         self.0.fixed_rows_mut::<NJ>(THETA).copy_from(theta);
         self.0.fixed_rows_mut::<NJ>(THETA_DOT).copy_from(theta_dot);
     }
     /// Base COM velocity and angular velocity (inertial).
+    #[inline(always)]
     pub fn base_twist(&self) -> Vector6<f64> {
-        self.0.fixed_rows::<6>(NU).into_owned()
+        rows(&self.0, NU)
     }
     /// Sets the base COM, attitude and twist [v_com; ω_b], keeping the joints and motors (a
     /// prescribed base, `docs/model.md` §8).

@@ -91,10 +91,7 @@ impl Plant {
         if self.holds(kinematics) {
             Ok(&self.data)
         } else {
-            Err(Error::Numerical {
-                context: "plant workspace".into(),
-                reason: "the forward kinematics asked for were overwritten since (a stale Kinematics)".into(),
-            })
+            Err(stale_kinematics())
         }
     }
 
@@ -148,10 +145,7 @@ impl Plant {
     ) -> Result<()> {
         self.workspace(kinematics)?;
         if self.generations.reduced != kinematics.generation {
-            return Err(Error::Numerical {
-                context: "plant workspace".into(),
-                reason: "the reduced dynamics to factor are not the plant's of these kinematics".into(),
-            });
+            return Err(foreign_reduced_dynamics());
         }
         let stamp = Stamp { configuration: self.generations.filled, model: self.generations.model() };
         *slot = Some(FactoredInertia::FreeFloating {
@@ -165,9 +159,20 @@ impl Plant {
     /// H factored at the kinematics' configuration from the CRBA: H* and the base elimination
     /// free floating, H_m on a prescribed base.
     pub fn factor_inertia(&mut self, kinematics: &Kinematics) -> Result<FactoredInertia> {
+        self.factor_inertia_into(kinematics, &mut None).copied()
+    }
+
+    /// [`Plant::factor_inertia`] written into `slot` (in place: it is about 1 kB), which it
+    /// returns; on error `slot` is unchanged.
+    #[inline(always)]
+    pub(crate) fn factor_inertia_into<'a>(
+        &mut self,
+        kinematics: &Kinematics,
+        slot: &'a mut Option<FactoredInertia>,
+    ) -> Result<&'a FactoredInertia> {
         let h = self.mass_matrix(kinematics)?;
         let stamp = Stamp { configuration: self.generations.filled, model: self.generations.model() };
-        Ok(match self.base {
+        Ok(slot.insert(match self.base {
             // H* and the base elimination do not depend on the flange Jacobian: the reduced
             // dynamics with a zero one.
             BaseMode::FreeFloating => {
@@ -180,15 +185,9 @@ impl Plant {
             }
             BaseMode::Prescribed => {
                 let h_m: MatrixJ = crate::robot::block(&h, 6, 6);
-                FactoredInertia::Prescribed {
-                    h_m: SpringModes::new(h_m.cholesky().ok_or_else(|| Error::Numerical {
-                        context: "joint modes".into(),
-                        reason: "H_m is not positive definite".into(),
-                    })?),
-                    stamp,
-                }
+                FactoredInertia::Prescribed { h_m: SpringModes::new(h_m.cholesky().ok_or_else(not_positive)?), stamp }
             }
-        })
+        }))
     }
 
     /// The factor handed over in `factored`, if it is of this plant's base mode and model and of
@@ -291,4 +290,25 @@ impl Plant {
         self.fill_kinematics(state);
         forward_velocities(&mut self.data, &state.nu());
     }
+}
+
+#[cold]
+fn stale_kinematics() -> Error {
+    Error::Numerical {
+        context: "plant workspace".into(),
+        reason: "the forward kinematics asked for were overwritten since (a stale Kinematics)".into(),
+    }
+}
+
+#[cold]
+fn foreign_reduced_dynamics() -> Error {
+    Error::Numerical {
+        context: "plant workspace".into(),
+        reason: "the reduced dynamics to factor are not the plant's of these kinematics".into(),
+    }
+}
+
+#[cold]
+fn not_positive() -> Error {
+    Error::Numerical { context: "joint modes".into(), reason: "H_m is not positive definite".into() }
 }

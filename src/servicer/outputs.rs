@@ -236,6 +236,7 @@ impl Outputs {
 
     /// Whether every element of `output` is finite (no allocation, no short-circuit: a
     /// vectorized pass per group, checked every step, `docs/model.md` §6).
+    #[inline(always)]
     pub fn is_finite(&self, output: Output) -> bool {
         let finite = |x: &[f64]| x.iter().fold(true, |ok, v| ok & v.is_finite());
         match output {
@@ -271,6 +272,7 @@ impl Outputs {
     }
 
     /// The first output that is not finite, if any.
+    #[inline(always)]
     pub fn first_non_finite(&self) -> Option<Output> {
         let finite = Output::ALL.map(|o| self.is_finite(o));
         Output::ALL.into_iter().zip(finite).find(|(_, ok)| !ok).map(|(o, _)| o)
@@ -306,22 +308,18 @@ impl Servicer {
             let index = self.state.clock.grid_index();
             let plant = &mut self.plant;
             let GridStart { kinematics, factored, derivative, .. } = GridStart::at(&mut self.start, index);
-            let kinematics = plant.kinematics_of(s, kinematics.as_ref());
-            if plant.starts_from_factor() && plant.factor_for(s, factored.as_ref()).is_none() {
-                *factored = Some(plant.factor_inertia(&kinematics)?);
-            }
-            let given = StepStart { kinematics: Some(kinematics), factored: factored.as_ref(), derivative: None };
-            (plant.derivative_into(s, input, &given, derivative)?, derivative)
+            (plant.kept_derivative_into(s, input, kinematics.as_ref(), factored, derivative)?, derivative)
         } else {
             let given = StepStart::default();
             (self.plant.derivative_into(s, input, &given, &mut off_grid)?, &mut off_grid)
         };
-        let value = match derivative {
-            Some(d) => *d.value(),
-            None => return Err(Error::Numerical { context: "outputs".into(), reason: "no derivative".into() }),
+        // Read where it is kept (no copy of it).
+        let derivative = match derivative {
+            Some(d) => d,
+            None => return Err(no_derivative()),
         };
-        let nu_dot = PlantState(value).nu();
-        let (wrench, momentum) = plant_mount_wrench(&mut self.plant, &kinematics, s, input, &value)?;
+        let nu_dot = derivative.nu_dot();
+        let (wrench, momentum) = plant_mount_wrench(&mut self.plant, &kinematics, s, input, derivative.value())?;
         Ok((wrench, momentum, nu_dot, kinematics))
     }
 
@@ -423,4 +421,9 @@ impl Servicer {
             Some(output) => Err(Error::non_finite_output(output, t)),
         }
     }
+}
+
+#[cold]
+fn no_derivative() -> Error {
+    Error::Numerical { context: "outputs".into(), reason: "no derivative".into() }
 }

@@ -72,13 +72,19 @@ impl Servicer {
             self.take_grasp()?;
         }
         if is_control_instant {
-            // The provisional sample is looked at before it is taken: taking moves the whole
-            // option, present or not.
-            let provisional = if self.provisional.is_some() { self.provisional.take() } else { None };
-            let sampled = match provisional {
-                Some(p) if p.index == j => p.sampled,
-                _ => self.control_sample()?,
-            };
+            // The provisional sample of this grid point is the sample; it is dropped either way.
+            // Either is written into the held sample at once (no copy of it): on error the loop
+            // state is rolled back (`sampling::advance`), and nothing below reads it.
+            match &self.provisional {
+                Some(p) if p.index == j => {
+                    self.state.held = p.sampled.sample;
+                    self.provisional = None;
+                }
+                _ => {
+                    self.provisional = None;
+                    self.control_sample_with(|s, sample, _| s.state.held = sample)?;
+                }
+            }
             match self.params.base {
                 // The sampled state is the grid state (no copy of it): what the sample computed
                 // there is kept for the step (`GridStart`).
@@ -92,7 +98,6 @@ impl Servicer {
                     self.start = Some(GridStart { kinematics, ..GridStart::new(j) });
                 }
             }
-            self.state.held = sampled.sample;
         }
         self.state.held_fe = self.inputs.fe;
         self.state.held_actuation = self.inertial_actuation();
@@ -115,26 +120,27 @@ impl Servicer {
 
     /// The sample pending at the current grid point with the current inputs, computed once and
     /// kept until the inputs or gains change (used by the outputs), with J* of the state if the
-    /// law computed it.
-    pub(super) fn provisional_sample(&mut self) -> Result<Sampled> {
+    /// law computed it: read where it is kept (no copy of it is returned).
+    pub(super) fn provisional_sample(&mut self) -> Result<&Sampled> {
         let index = self.state.clock.grid_index();
-        match self.provisional {
-            Some(p) if p.index == index => Ok(p.sampled),
-            // The sample comes after the grasp these inputs ask for: taken on a copy (an
-            // allocation, once, outside the step loop), its J* and kinematics not those of the
-            // current state.
-            _ if self.grasp_pending() => {
+        if !matches!(&self.provisional, Some(p) if p.index == index) {
+            if self.grasp_pending() {
+                // The sample comes after the grasp these inputs ask for: taken on a copy (an
+                // allocation, once, outside the step loop), its J* and kinematics not those of
+                // the current state.
                 let mut probe = self.clone();
                 probe.take_grasp()?;
                 let sampled = Sampled { j_star: None, ..probe.control_sample()? };
                 self.provisional = Some(Provisional { index, sampled });
-                Ok(sampled)
+            } else {
+                self.control_sample_with(|s, sample, j_star| {
+                    s.provisional = Some(Provisional { index, sampled: Sampled { sample, j_star } });
+                })?;
             }
-            _ => {
-                let sampled = self.control_sample()?;
-                self.provisional = Some(Provisional { index, sampled });
-                Ok(sampled)
-            }
+        }
+        match &self.provisional {
+            Some(p) => Ok(&p.sampled),
+            None => Err(not_kept()),
         }
     }
 
@@ -175,6 +181,16 @@ impl Servicer {
     /// The controller at the current grid point (a control instant) with the current inputs, and
     /// J* of the state when the law computed it.
     pub(super) fn control_sample(&mut self) -> Result<Sampled> {
+        self.control_sample_with(|_, sample, j_star| Sampled { sample, j_star })
+    }
+
+    /// [`Servicer::control_sample`], handed to `keep` (with the servicer) where it is kept: the
+    /// sample is written there, not returned and copied (it is about 650 bytes).
+    #[inline(always)]
+    pub(super) fn control_sample_with<R>(
+        &mut self,
+        keep: impl FnOnce(&mut Self, ControlSample, Option<Matrix6xJ>) -> R,
+    ) -> Result<R> {
         let t_k = self.grid_time();
         // Free floating the sampled state is the grid state.
         let s = match self.params.base {
@@ -204,14 +220,11 @@ impl Servicer {
             }
         };
         if !torque.iter().all(|v| v.is_finite()) {
-            return Err(Error::Numerical {
-                context: "controller".into(),
-                reason: format!("torque is not finite at t = {t_k} s").into(),
-            });
+            return Err(non_finite_torque(t_k));
         }
         let applied = self.saturated(&torque);
         let sample = ControlSample { torque: applied, commanded: torque, target, base_acceleration };
-        Ok(Sampled { sample, j_star })
+        Ok(keep(self, sample, j_star))
     }
 
     /// `torque` clipped to ±`<limit effort>` of the joints that give one, with
@@ -248,4 +261,15 @@ impl Servicer {
             }
         }
     }
+}
+
+#[cold]
+fn non_finite_torque(t_k: f64) -> Error {
+    Error::Numerical { context: "controller".into(), reason: format!("torque is not finite at t = {t_k} s").into() }
+}
+
+/// The error of a provisional sample that was not kept (not reached: it is kept just before).
+#[cold]
+fn not_kept() -> Error {
+    Error::Numerical { context: "controller".into(), reason: "the provisional sample was not kept".into() }
 }
