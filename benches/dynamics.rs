@@ -63,8 +63,11 @@ fn kernels(c: &mut Criterion) {
     });
     for flexible in [false, true] {
         let elasticity = free_floating_servicer::servicer::ServicerParameters::for_arm(&ARM).elasticity;
-        let mut plant =
-            Plant::new(model.clone(), PlantConfig { flexible, elasticity, gravity: Vector3::zeros(), torque_control: None }).unwrap();
+        let mut plant = Plant::new(
+            model.clone(),
+            PlantConfig { flexible, elasticity, gravity: Vector3::zeros(), torque_control: None },
+        )
+        .unwrap();
         let mut s = PlantState::at_rest(pos, rot, q);
         s.set_nu(&nu);
         let input = PlantInput { motor_torque: VectorJ::repeat(0.01), ..Default::default() };

@@ -261,8 +261,11 @@ fn stiff_flexible_joints_converge_to_the_rigid_limit() {
             damping: b_motor.map(|b| 0.2 * (stiffness * b).sqrt()),
             motor_inertia: b_motor,
         };
-        let mut plant =
-            Plant::new(model.clone(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros(), torque_control: None }).unwrap();
+        let mut plant = Plant::new(
+            model.clone(),
+            PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros(), torque_control: None },
+        )
+        .unwrap();
         let mut s = moving_state();
         let h = 1e-5;
         let n = (duration / h).round() as usize;
@@ -299,10 +302,12 @@ fn undamped_flexible_joints_conserve_energy() {
     ] {
         let mut drifts = Vec::new();
         for &h in &steps {
-            let mut plant =
-                Plant::new(Model::built_arm(), PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros(), torque_control: None })
-                    .unwrap()
-                    .with_integrator(integrator);
+            let mut plant = Plant::new(
+                Model::built_arm(),
+                PlantConfig { flexible: true, elasticity, gravity: Vector3::zeros(), torque_control: None },
+            )
+            .unwrap()
+            .with_integrator(integrator);
             // A small preload (1 mrad) puts energy into the joint modes.
             let mut s = moving_state();
             let theta = s.q() + VectorJ::from([1.0, -2.0, 1.5, 1.0, -1.0, 2.0, 1.0]) * 1e-3;

@@ -54,8 +54,8 @@ fn the_shaped_motor_obeys_its_equation_and_the_links_see_the_joint_torque() {
     let dx_passive = passive.derivative(&s, &input).unwrap();
     let tau_joint = passive.joint_torque(&s, &u);
     let theta_ddot = dx.fixed_rows::<NJ>(dx.len() - NJ).into_owned();
-    let expected = (u - tau_joint - tc.damping.component_mul(&(s.theta_dot() - s.q_dot())))
-        .component_div(&tc.shaped_inertia);
+    let expected =
+        (u - tau_joint - tc.damping.component_mul(&(s.theta_dot() - s.q_dot()))).component_div(&tc.shaped_inertia);
     let off = (theta_ddot - expected).amax() / expected.amax();
     assert!(off < 1e-12, "the shaped motor is off by {off:e} of its acceleration");
     let links = dx.rows(0, dx.len() - NJ) - dx_passive.rows(0, dx_passive.len() - NJ);

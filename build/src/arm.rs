@@ -10,8 +10,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use free_floating_servicer::robot::urdf::{read_urdf_file, Chain};
 use free_floating_servicer::control::linearized::LinearJoints;
+use free_floating_servicer::robot::urdf::{read_urdf_file, Chain};
 use free_floating_servicer::robot::JointKind;
 
 use crate::closed_loop::{self, LoopRow, CONTROL_PERIOD};
@@ -619,7 +619,10 @@ mod tests {
             motor_damping: dt.clone(),
         };
         let (w, step) = posture.joint_mode_step(&shaped).unwrap();
-        eprintln!("shipped torque controller: B_theta {bt:?} D_theta {dt:?} fastest {} Hz step {step}", w / 6.283185307179586);
+        eprintln!(
+            "shipped torque controller: B_theta {bt:?} D_theta {dt:?} fastest {} Hz step {step}",
+            w / 6.283185307179586
+        );
         let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 0.005 * y.abs().max(1e-3));
         assert!(close(&ARM.shaped_inertia, &bt), "{:?} vs {bt:?}", ARM.shaped_inertia);
         assert!(close(&ARM.torque_damping, &dt), "{:?} vs {dt:?}", ARM.torque_damping);

@@ -25,7 +25,9 @@ pub enum Joints {
     /// Flexible, as the values set `jointTorqueControl`.
     Flexible,
     /// Flexible with `jointTorqueControl` switched from its value: shown, not judged.
-    FlexibleSwitched { torque_control: bool },
+    FlexibleSwitched {
+        torque_control: bool,
+    },
 }
 
 /// One row of the check: a law on rigid or flexible joints and its modes.
@@ -76,7 +78,11 @@ pub fn torque_control(values: &BTreeMap<&str, Vec<f64>>) -> bool {
 
 /// The flexible joints the law drives: B and D as given, or with the joint torque controller
 /// (`torque_control`) the shaped inertia B_θ and the injected damping D_θ.
-pub fn linear_joints(values: &BTreeMap<&str, Vec<f64>>, n: usize, torque_control: bool) -> Result<LinearJoints, String> {
+pub fn linear_joints(
+    values: &BTreeMap<&str, Vec<f64>>,
+    n: usize,
+    torque_control: bool,
+) -> Result<LinearJoints, String> {
     let (motor_inertia, motor_damping) = if torque_control {
         (joints(values, "torqueControl.motorInertia", n)?, joints(values, "torqueControl.damping", n)?)
     } else {
@@ -143,7 +149,9 @@ pub fn table(rows: &[LoopRow], period: f64) -> String {
         let slowest = m.slowest().map(|x| format!("{:.2}", x.time_constant(period))).unwrap_or("-".into());
         let at_flange = m
             .slowest_at_flange()
-            .map(|x| format!("{:.2}, {:.2}", x.natural_frequency / (2.0 * std::f64::consts::PI), x.time_constant(period)))
+            .map(|x| {
+                format!("{:.2}, {:.2}", x.natural_frequency / (2.0 * std::f64::consts::PI), x.time_constant(period))
+            })
             .unwrap_or("-".into());
         out.push_str(&format!(
             "| {} | {} | {} | {} | {} | {:.6} | {} | {} |\n",

@@ -16,9 +16,9 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 
 pub mod arm;
 pub mod closed_loop;
+pub mod interface;
 pub mod posture;
 pub mod rules;
-pub mod interface;
 
 /// The repository: the folder above this crate's `build/`.
 pub fn repo() -> PathBuf {

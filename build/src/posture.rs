@@ -202,4 +202,3 @@ pub fn posture_at(chain: &Chain, q0: &[f64]) -> Result<Posture, String> {
     postures(chain, &mut |eval| out = Some(eval(q0)))?;
     out.ok_or_else(|| "no posture evaluated".to_string())
 }
-

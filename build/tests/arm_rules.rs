@@ -67,7 +67,11 @@ fn an_unstable_set_is_refused_naming_the_loop_unless_allowed() {
     assert!(!dir.join("arm.rs").exists(), "nothing is written when refused");
     r.allow_unstable = true;
     let prepared = prepare(&r, &dir).unwrap();
-    assert!(prepared.report.iter().any(|l| l.contains("warning") && l.contains("JT flexible")), "{:?}", prepared.report);
+    assert!(
+        prepared.report.iter().any(|l| l.contains("warning") && l.contains("JT flexible")),
+        "{:?}",
+        prepared.report
+    );
     let table = std::fs::read_to_string(dir.join("closed_loop.md")).unwrap();
     assert!(table.contains("UNSTABLE"), "{table}");
     std::fs::remove_dir_all(&dir).unwrap();

@@ -201,7 +201,8 @@ impl Plant {
                     &state.theta_dot(),
                     &state.q_dot(),
                 );
-                let motor_torque = if self.friction_active { commanded - self.friction_torque(state) } else { commanded };
+                let motor_torque =
+                    if self.friction_active { commanded - self.friction_torque(state) } else { commanded };
                 (motor_torque, tau_joint)
             }
             _ => {

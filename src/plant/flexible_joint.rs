@@ -134,7 +134,9 @@ pub struct TorqueControl {
 impl TorqueControl {
     /// B_θ > 0 and D_θ ≥ 0, finite.
     pub fn validate(&self) -> Result<()> {
-        ElasticityField::ShapedInertia.domain().check_each(ElasticityField::ShapedInertia, self.shaped_inertia.as_slice())?;
+        ElasticityField::ShapedInertia
+            .domain()
+            .check_each(ElasticityField::ShapedInertia, self.shaped_inertia.as_slice())?;
         ElasticityField::TorqueDamping.domain().check_each(ElasticityField::TorqueDamping, self.damping.as_slice())
     }
 

@@ -428,7 +428,9 @@ impl ServicerParameters {
             TorqueControlInertia => {
                 bits(a.torque_controller.shaped_inertia.as_slice(), b.torque_controller.shaped_inertia.as_slice())
             }
-            TorqueControlDamping => bits(a.torque_controller.damping.as_slice(), b.torque_controller.damping.as_slice()),
+            TorqueControlDamping => {
+                bits(a.torque_controller.damping.as_slice(), b.torque_controller.damping.as_slice())
+            }
         }
     }
 

@@ -17,6 +17,9 @@ from conftest import FMU_DIR, REPO
 
 ARMS = REPO / "tests" / "reference" / "arms"
 REFERENCE = json.loads((ARMS / "closed_loop.json").read_text())["arms"]
+# FFS_ARMS_LONG=1 adds the UR10 and the 9-joint chain (two more builds) to the loop and mission
+# runs, and the xArm7's runs with its URDF friction (minutes each): README, "Slow checks".
+LONG = os.environ.get("FFS_ARMS_LONG") == "1"
 
 
 def fmu_build(*args):
@@ -40,8 +43,9 @@ def arm_fmus():
     for name, model in (("xarm7", "Xarm7Servicer"), ("panda", "PandaServicer"), ("rail_ur5", "RailUr5Servicer"),
                         ("iiwa", "IiwaServicer")):
         built[name] = build(ARMS / f"{name}.urdf", model)
-    built["ur10"] = build(ARMS / "ur10.urdf", "Ur10Servicer")
-    built["chain9"] = build(REPO / "tests" / "arms" / "chain9.urdf", "Chain9Servicer")
+    if LONG:
+        built["ur10"] = build(ARMS / "ur10.urdf", "Ur10Servicer")
+        built["chain9"] = build(REPO / "tests" / "arms" / "chain9.urdf", "Chain9Servicer")
     built["chain12"] = build(REPO / "tests" / "arms" / "chain12.urdf", "Chain12Servicer")
     return built
 
@@ -275,7 +279,7 @@ def test_the_mission_runs_with_a_built_servicer(arm_fmus, tmp_path):
     assert "Ur5Servicer" in (tmp_path / "mission.md").read_text()
 
 
-TEST_ARMS = ["ur5", "ur10", "xarm7", "panda", "iiwa", "rail_ur5", "chain9", "chain12"]
+TEST_ARMS = ["ur5", "xarm7", "panda", "iiwa", "rail_ur5", "chain12"] + (["ur10", "chain9"] if LONG else [])
 SERVICERS = {"ur5": "Ur5Servicer", "ur10": "Ur10Servicer", "xarm7": "Xarm7Servicer", "panda": "PandaServicer",
              "iiwa": "IiwaServicer", "rail_ur5": "RailUr5Servicer", "chain9": "Chain9Servicer",
              "chain12": "Chain12Servicer"}
@@ -302,7 +306,7 @@ def test_every_loop_of_every_arm_settles_with_its_defaults(arm_fmus, arm):
         assert m["at_30_deg"] < m["at_15_deg"] or m["at_30_deg"] < ROUND_OFF_DEG, (label, m)
 
 
-@pytest.mark.parametrize("arm", ["panda"] + (["xarm7"] if os.environ.get("FFS_ARMS_LONG") == "1" else []))
+@pytest.mark.parametrize("arm", ["panda"] + (["xarm7"] if LONG else []))
 @pytest.mark.parametrize("label, controller", [("JT flexible", 1), ("ID flexible", 2)])
 def test_with_the_urdfs_friction_the_loops_stay_bounded(arm_fmus, arm, label, controller):
     """The URDF's <dynamics> friction on (the Panda's viscous 0.003 N.m.s/rad; the xArm7's 1 N.m
@@ -403,19 +407,19 @@ def test_a_deliberately_unstable_arm_is_refused_unless_allowed(tmp_path):
 def test_a_built_fmu_carries_its_closed_loop_table(arm_fmus):
     """resources/closed_loop.md of a built FMU is the check of its defaults, the same as
     ffs.arms.closed_loop computes on demand from the FMU's URDF and start values, and a user's
-    values change it: the UR10 with its torque controller off shows the lighter damping of the
+    values change it: the xArm7 with its torque controller off shows the lighter damping of the
     passive joints."""
     from ffs.arms import closed_loop
 
-    with zipfile.ZipFile(arm_fmus["ur10"]) as z:
+    with zipfile.ZipFile(arm_fmus["xarm7"]) as z:
         table = z.read("resources/closed_loop.md").decode()
-    default = closed_loop(arm_fmus["ur10"])
+    default = closed_loop(arm_fmus["xarm7"])
     judged = [r for r in default["rows"] if r["judged"]]
     assert [r["loop"] for r in judged] == ["JT rigid", "JT flexible", "ID rigid", "ID flexible"]
     assert all(r["stable"] for r in judged)
     for r in judged:
         assert f"| {r['loop']} |" in table
-    passive = closed_loop(arm_fmus["ur10"], {"jointTorqueControl": 0})
+    passive = closed_loop(arm_fmus["xarm7"], {"jointTorqueControl": 0})
     jt = lambda d: next(r for r in d["rows"] if r["loop"] == "JT flexible")
     least = lambda row: min(m["damping_ratio"] for m in row["modes"])
     assert least(jt(passive)) < least(jt(default))

@@ -235,8 +235,11 @@ mod tests {
     /// enum says.
     #[test]
     fn rows_follow_the_parameters() {
-        let rows: Vec<_> =
-            parameter_table().into_iter().chain(capture_parameter_table()).chain(torque_control_parameter_table()).collect();
+        let rows: Vec<_> = parameter_table()
+            .into_iter()
+            .chain(capture_parameter_table())
+            .chain(torque_control_parameter_table())
+            .collect();
         assert_eq!(rows.len(), Parameter::ALL.len());
         for (row, p) in rows.iter().zip(Parameter::ALL) {
             assert_eq!((row.name(), row.len()), (parameter_name(p), p.len()), "{p:?}");
