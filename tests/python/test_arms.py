@@ -93,7 +93,9 @@ def test_held_torques_match_pinocchio(arm_fmus, arm):
     is the issue's bound, far above that and far below any modelling difference."""
     ref = REFERENCE[arm]
     n = len(ref["q0"])
-    start = {"controller": 0, "flexibleJoints": True, "integrator": 1, "integrationStep": ref["step"]}
+    # The reference is the passive joint: the built arms' torque controller is switched off.
+    start = {"controller": 0, "flexibleJoints": True, "jointTorqueControl": False, "integrator": 1,
+             "integrationStep": ref["step"]}
     for var, key in [("q0", "q0"), ("joint.stiffness", "K"), ("joint.damping", "D"), ("motor.inertia", "B"),
                      ("tauCommand", "tau")]:
         start.update(joint_values(var, ref[key]))
