@@ -6,6 +6,7 @@ use nalgebra::Quaternion;
 use crate::dynamics::aba::{aba, FloatingBase, PrescribedBase};
 use crate::dynamics::rnea::rnea;
 use crate::error::Result;
+use crate::plant::flexible_joint::TorqueControl;
 use crate::plant::reuse::same_input;
 use crate::plant::state::{C, NU, Q, QUAT, THETA, THETA_DOT};
 use crate::plant::{
@@ -191,30 +192,34 @@ impl Plant {
     /// With the joint torque controller, the motor torque is the controller's for the command
     /// `input.motor_torque` (`TorqueControl::motor_torque`), friction then acting on the motor.
     fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (VectorJ, VectorJ) {
-        match &self.config.torque_control {
-            Some(tc) if self.config.flexible => {
-                let tau_joint = self.joint_torque(state, &input.motor_torque);
-                let commanded = tc.motor_torque(
-                    &self.config.elasticity,
-                    &input.motor_torque,
-                    &tau_joint,
-                    &state.theta_dot(),
-                    &state.q_dot(),
-                );
-                let motor_torque =
-                    if self.friction_active { commanded - self.friction_torque(state) } else { commanded };
-                (motor_torque, tau_joint)
-            }
-            _ => {
-                let motor_torque = if self.friction_active {
-                    input.motor_torque - self.friction_torque(state)
-                } else {
-                    input.motor_torque
-                };
-                let tau_joint = self.joint_torque(state, &motor_torque);
-                (motor_torque, tau_joint)
-            }
+        if let (Some(tc), true) = (&self.config.torque_control, self.config.flexible) {
+            return self.torque_controlled_drive(tc, state, input);
         }
+        let motor_torque =
+            if self.friction_active { input.motor_torque - self.friction_torque(state) } else { input.motor_torque };
+        let tau_joint = self.joint_torque(state, &motor_torque);
+        (motor_torque, tau_joint)
+    }
+
+    /// [`Self::drive_torques`] with the joint torque controller: kept out of line, so that the
+    /// passive joints' path stays what it was.
+    #[inline(never)]
+    fn torque_controlled_drive(
+        &self,
+        tc: &TorqueControl,
+        state: &PlantState,
+        input: &PlantInput,
+    ) -> (VectorJ, VectorJ) {
+        let tau_joint = self.joint_torque(state, &input.motor_torque);
+        let commanded = tc.motor_torque(
+            &self.config.elasticity,
+            &input.motor_torque,
+            &tau_joint,
+            &state.theta_dot(),
+            &state.q_dot(),
+        );
+        let motor_torque = if self.friction_active { commanded - self.friction_torque(state) } else { commanded };
+        (motor_torque, tau_joint)
     }
 
     /// A full evaluation of the derivative into `dx` (every row is written), ν̇ by the ABA on the
