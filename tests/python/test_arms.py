@@ -130,10 +130,10 @@ def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, arm, controller):
     r = simulate_fmu(str(arm_fmus[arm]), stop_time=12.0, output_interval=1e-3, start_values=start,
                      output=out + ["singularity.sigmaMin"])
     e = np.sqrt(sum(r[f"error.position[{i}]"] ** 2 for i in (1, 2, 3)))
-    # Measured (mm, max / final): JT UR5 1.9 / 0.17, xArm7 2.4 / 2.3, Panda 1.3 / 0.25, rail
-    # 6.6 / 3.3, chain 1.3 / 0.57; ID 2.4 / 0.02, 2.4 / 0.51, 1.4 / 0.17, 2.2 / 0.04, 0.57 / 0.06. JT has no model feedforward
-    # and, with gains scaled down for a light flange, settles slowly: its bounds are 1 cm and 5 mm,
-    # ID's 5 mm and 1 mm; a diverging or singular loop is off by metres.
+    # JT has no model feedforward and, with gains scaled down for a light flange, lags the most:
+    # its bounds are 1 cm and 5 mm, ID's 5 mm and 1 mm; a diverging or singular loop is off by
+    # metres. How far below them each arm settles is the 30 s test's
+    # (test_every_loop_of_every_arm_settles_with_its_defaults).
     worst, final = (10e-3, 5e-3) if controller == 1 else (5e-3, 1e-3)
     assert e.max() < worst and e[-1] < final, (e.max(), e[-1])
     momentum = max(np.max(np.abs(r[k])) for k in out[3:])
