@@ -264,18 +264,8 @@ pub fn arm_values(chain: &Chain, overrides: &BTreeMap<String, Vec<f64>>) -> Resu
             return Err(format!("{key}: {x} is not finite"));
         }
     }
-    let n_values = |key: &str| values[key].clone();
-    let passive = LinearJoints {
-        stiffness: n_values("joint.stiffness"),
-        damping: n_values("joint.damping"),
-        motor_inertia: n_values("motor.inertia"),
-        motor_damping: vec![0.0; n],
-    };
-    let shaped = LinearJoints {
-        motor_inertia: n_values("torqueControl.motorInertia"),
-        motor_damping: n_values("torqueControl.damping"),
-        ..passive.clone()
-    };
+    let passive = closed_loop::linear_joints(&values, n, false)?;
+    let shaped = closed_loop::linear_joints(&values, n, true)?;
     let (joint_mode_frequency, joint_mode_step) = posture.joint_mode_step(&passive)?;
     let (torque_control_frequency, torque_control_step) = posture.joint_mode_step(&shaped)?;
     let loop_rows = closed_loop::check(&posture, &values, CONTROL_PERIOD)?;
@@ -566,13 +556,20 @@ mod tests {
     #[test]
     fn the_rule_reproduces_the_shipped_arms_figures() {
         // The shipped arm's own values, against what docs/model.md §3 says of them: its joint
-        // modes reach 141 Hz, resolved at 1 ms (ω h = 0.89), so its step bound is 1 ms.
+        // modes reach 141 Hz, resolved at 1 ms (ω h = 0.89), so the step rule gives it its 1 ms.
         use free_floating_servicer::robot::arm::ARM;
         let shipped = Chain::from_urdf_str(SHIPPED_URDF, "servicer.urdf").unwrap();
         assert_eq!(SHIPPED_Q0, ARM.q0);
         let posture = posture_at(&shipped, &SHIPPED_Q0).unwrap();
-        let w = posture.highest_joint_mode(&ARM.stiffness, &ARM.motor_inertia);
+        let passive = LinearJoints {
+            stiffness: ARM.stiffness.to_vec(),
+            damping: ARM.damping.to_vec(),
+            motor_inertia: ARM.motor_inertia.to_vec(),
+            motor_damping: vec![0.0; 7],
+        };
+        let (w, step) = posture.joint_mode_step(&passive).unwrap();
         assert!((w / (2.0 * std::f64::consts::PI) - 141.0).abs() < 0.5, "{} Hz", w / (2.0 * std::f64::consts::PI));
+        assert_eq!(step, ARM.joint_mode_step);
         // The JT gains rule leaves the shipped arm's gains unscaled, and its q0 is not singular.
         let values = arm_values(&shipped, &BTreeMap::from([("q0".to_string(), SHIPPED_Q0.to_vec())])).unwrap();
         assert_eq!(values.values["jt.Kp"], rules::JT_KP.to_vec());

@@ -71,27 +71,6 @@ impl Posture {
         let step = 1e-3 / (1e-3 / bound).ceil().max(1.0);
         Ok((fastest, step))
     }
-
-    /// The highest frequency (rad/s) of the joint modes with stiffness `k` and motor inertia `b`:
-    /// links H* q̈ = K (θ − q), motors B θ̈ = −K (θ − q), the base free (docs/model.md §3).
-    pub fn highest_joint_mode(&self, k: &[f64], b: &[f64]) -> f64 {
-        let n = k.len();
-        let mut mass = DMatrix::zeros(2 * n, 2 * n);
-        let mut stiffness = DMatrix::zeros(2 * n, 2 * n);
-        mass.view_mut((0, 0), (n, n)).copy_from(&self.h_star);
-        for i in 0..n {
-            mass[(n + i, n + i)] = b[i];
-            stiffness[(i, i)] = k[i];
-            stiffness[(n + i, n + i)] = k[i];
-            stiffness[(i, n + i)] = -k[i];
-            stiffness[(n + i, i)] = -k[i];
-        }
-        let Some(l) = mass.cholesky() else { return f64::INFINITY };
-        let l = l.l();
-        let Some(l_inv) = l.clone().try_inverse() else { return f64::INFINITY };
-        let symmetric = &l_inv * stiffness * l_inv.transpose();
-        symmetric.symmetric_eigenvalues().iter().cloned().fold(0.0, f64::max).sqrt()
-    }
 }
 
 /// The posture of the arm at a q.
