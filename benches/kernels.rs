@@ -226,10 +226,12 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         "do_step_1ms" => {
             let mut s = Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM)).unwrap();
             s.advance(1.0).unwrap();
+            let mut out = s.outputs().unwrap();
             (
-                "one 1 ms fmi2DoStep of the default loop: the period and every output (Servicer::advance_to_outputs)",
-                through_maneuver(s, |s, _| {
-                    black_box(s.advance_to_outputs(1e-3).ok());
+                "one 1 ms fmi2DoStep of the default loop: the period and every output, kept where the FMU keeps them (Servicer::advance_to_outputs_into)",
+                through_maneuver(s, move |s, _| {
+                    black_box(s.advance_to_outputs_into(1e-3, &mut out).ok());
+                    black_box(&out);
                 }),
             )
         }
@@ -240,11 +242,13 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             let p = ServicerParameters { controller: ControllerKind::External, ..ServicerParameters::for_arm(&ARM) };
             let mut s = Servicer::new(Model::built_arm(), p).unwrap();
             s.advance(1.0).unwrap();
+            let mut out = s.outputs().unwrap();
             (
                 "one 1 ms fmi2DoStep, external torques, flexible, a new tauCommand set after each read",
-                through_maneuver(s, |s, k| {
+                through_maneuver(s, move |s, k| {
                     s.inputs_mut().tau_command = torque_command(k);
-                    black_box(s.advance_to_outputs(1e-3).ok());
+                    black_box(s.advance_to_outputs_into(1e-3, &mut out).ok());
+                    black_box(&out);
                 }),
             )
         }

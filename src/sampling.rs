@@ -197,11 +197,21 @@ pub(crate) trait SampledSystem {
 /// call's inputs (the sampling rule). On error nothing has changed: the system is rolled back.
 /// Errors: the step's ([`Clock::check_step`]), then the system's.
 pub(crate) fn advance<S: SampledSystem>(system: &mut S, step: f64) -> Result<()> {
+    advance_then(system, step, |_| Ok(()))
+}
+
+/// [`advance`], then `then` on the advanced system, as one operation: an error of `then` rolls
+/// the call back too. One checkpoint serves both (the system's state is copied once per call).
+pub(crate) fn advance_then<S: SampledSystem, R>(
+    system: &mut S,
+    step: f64,
+    then: impl FnOnce(&mut S) -> Result<R>,
+) -> Result<R> {
     system.clock().check_step(step)?;
     system.check_inputs()?;
     let checkpoint = system.checkpoint();
     let clock = *system.clock();
-    let result = run(system, step).and_then(|()| system.end());
+    let result = run(system, step).and_then(|()| system.end()).and_then(|()| then(system));
     if result.is_err() {
         system.roll_back(checkpoint);
         *system.clock() = clock;

@@ -19,6 +19,7 @@ pub mod closed_loop;
 pub mod interface;
 pub mod posture;
 pub mod rules;
+pub mod values;
 
 /// The repository: the folder above this crate's `build/`.
 pub fn repo() -> PathBuf {

@@ -191,6 +191,9 @@ impl Plant {
     ///
     /// With the joint torque controller, the motor torque is the controller's for the command
     /// `input.motor_torque` (`TorqueControl::motor_torque`), friction then acting on the motor.
+    /// Inlined into each evaluation, as before the controller came, with the controller's path
+    /// out of line.
+    #[inline(always)]
     fn drive_torques(&self, state: &PlantState, input: &PlantInput) -> (VectorJ, VectorJ) {
         if let (Some(tc), true) = (&self.config.torque_control, self.config.flexible) {
             return self.torque_controlled_drive(tc, state, input);

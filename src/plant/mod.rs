@@ -192,6 +192,7 @@ impl Plant {
 
     /// Link-side joint torque τ_J (flexible: spring and damper; rigid: `motor_torque`, which
     /// [`Plant::derivative`] passes net of friction).
+    #[inline(always)]
     pub fn joint_torque(&self, state: &PlantState, motor_torque: &VectorJ) -> VectorJ {
         if self.config.flexible {
             self.config.elasticity.joint_torque(&state.theta(), &state.q(), &state.theta_dot(), &state.q_dot())

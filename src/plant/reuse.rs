@@ -215,16 +215,23 @@ impl Derivative {
     }
 }
 
-/// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself). Without
-/// short-circuit: one vectorized pass (the bits' differences or-ed together).
+/// Whether two slices hold the same bits (so +0 and −0 differ, and NaN equals itself): their
+/// bytes compared by one `memcmp`, cheaper than a pass over the elements for a state.
 #[inline(always)]
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    bytemuck::cast_slice::<f64, u8>(a) == bytemuck::cast_slice::<f64, u8>(b)
+}
+
+/// [`same_bits`] for a short slice (an input's vector): one vectorized pass without
+/// short-circuit (the bits' differences or-ed together), cheaper there than a call.
+#[inline(always)]
+fn same_short_bits(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).fold(0, |differ, (x, y)| differ | (x.to_bits() ^ y.to_bits())) == 0
 }
 
 pub(super) fn same_input(a: &PlantInput, b: &PlantInput) -> bool {
-    same_bits(a.motor_torque.as_slice(), b.motor_torque.as_slice())
-        && same_bits(a.base_wrench.as_slice(), b.base_wrench.as_slice())
-        && same_bits(a.flange_wrench.as_slice(), b.flange_wrench.as_slice())
-        && same_bits(a.base_acceleration.as_slice(), b.base_acceleration.as_slice())
+    same_short_bits(a.motor_torque.as_slice(), b.motor_torque.as_slice())
+        && same_short_bits(a.base_wrench.as_slice(), b.base_wrench.as_slice())
+        && same_short_bits(a.flange_wrench.as_slice(), b.flange_wrench.as_slice())
+        && same_short_bits(a.base_acceleration.as_slice(), b.base_acceleration.as_slice())
 }

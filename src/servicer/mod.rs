@@ -229,31 +229,42 @@ impl Servicer {
     /// [`Error::Numerical`] when the integration diverges, [`Error::TooMuchWork`] for a step of
     /// more than [`MAX_STEPS_PER_CALL`] integration steps, others for bad inputs.
     pub fn advance(&mut self, step: f64) -> Result<()> {
-        // The impulse output holds for the call in which the grasp is taken.
-        let impulse = std::mem::replace(&mut self.state.impulse, Vector6::zeros());
-        let result = sampling::advance(self, step);
-        if result.is_err() {
-            self.state.impulse = impulse;
-        }
-        result
+        self.advance_then(step, |_| Ok(()))
     }
 
     /// [`Servicer::advance`], then the outputs at the new time, as one operation: if the outputs
     /// cannot be computed (a state that diverged without becoming non-finite), the step is
     /// rolled back too, and the error says the state diverged.
     pub fn advance_to_outputs(&mut self, step: f64) -> Result<Outputs> {
-        let saved = self.state;
-        self.advance(step)?;
-        match self.outputs() {
-            Ok(out) => Ok(out),
-            Err(e) => {
-                self.state = saved;
-                self.sync_model();
-                self.provisional = None;
-                self.start = None;
-                Err(self.diverged(e))
-            }
+        self.advance_to(step, Servicer::outputs)
+    }
+
+    /// [`Servicer::advance_to_outputs`] written into `out` (unchanged on error), as the FMU keeps
+    /// its outputs: they are not returned and copied.
+    pub fn advance_to_outputs_into(&mut self, step: f64, out: &mut Outputs) -> Result<()> {
+        self.advance_to(step, |s| {
+            *out = s.outputs()?;
+            Ok(())
+        })
+    }
+
+    /// [`Servicer::advance`], then `outputs`: an error of `outputs` rolls the step back and
+    /// says that the state diverged, of the rolled-back state as the other controller errors.
+    fn advance_to<R>(&mut self, step: f64, outputs: impl FnOnce(&mut Self) -> Result<R>) -> Result<R> {
+        let mut from_outputs = false;
+        let result = self.advance_then(step, |s| outputs(s).inspect_err(|_| from_outputs = true));
+        result.map_err(|e| if from_outputs { self.diverged(e) } else { e })
+    }
+
+    /// [`sampling::advance_then`] with the impulse output, which holds for the call in which the
+    /// grasp is taken (zeroed at each call, restored if the call is rolled back).
+    fn advance_then<R>(&mut self, step: f64, then: impl FnOnce(&mut Self) -> Result<R>) -> Result<R> {
+        let impulse = std::mem::replace(&mut self.state.impulse, Vector6::zeros());
+        let result = sampling::advance_then(self, step, then);
+        if result.is_err() {
+            self.state.impulse = impulse;
         }
+        result
     }
 
     /// A numerical failure of the controller during a step means that the integrated state has
@@ -329,6 +340,8 @@ impl SampledSystem for Servicer {
     fn roll_back(&mut self, checkpoint: LoopState) {
         self.state = checkpoint;
         self.sync_model();
+        // What was computed at the grid points of the call does not hold for the state restored.
+        self.provisional = None;
         self.start = None;
     }
 

@@ -238,10 +238,9 @@ impl FmuModel for ServicerFmu {
 
     fn do_step(&mut self, _time: f64, step: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
         self.sync_parameters(log)?;
-        let out = self.servicer.advance_to_outputs(step);
+        let done = self.servicer.advance_to_outputs_into(step, &mut self.out);
         self.log_messages(log);
-        self.out = out.map_err(boundary_error)?;
-        Ok(())
+        done.map_err(boundary_error)
     }
 
     fn time_step(&self) -> Option<f64> {
