@@ -242,10 +242,7 @@ impl Servicer {
     /// [`Servicer::advance_to_outputs`] written into `out` (unchanged on error), as the FMU keeps
     /// its outputs: they are not returned and copied.
     pub fn advance_to_outputs_into(&mut self, step: f64, out: &mut Outputs) -> Result<()> {
-        self.advance_to(step, |s| {
-            *out = s.outputs()?;
-            Ok(())
-        })
+        self.advance_to(step, |s| s.outputs_into(out))
     }
 
     /// [`Servicer::advance`], then `outputs`: an error of `outputs` rolls the step back and

@@ -344,6 +344,18 @@ impl Servicer {
     /// step), `tau`, `error.*` and `reference.*` show the sample that the current inputs give:
     /// the torque that will be applied from now on.
     pub fn outputs(&mut self) -> Result<Outputs> {
+        self.outputs_then(|o| o)
+    }
+
+    /// [`Servicer::outputs`] written into `dst` (unchanged on error): where the FMU keeps them,
+    /// without a copy through the result.
+    pub fn outputs_into(&mut self, dst: &mut Outputs) -> Result<()> {
+        self.outputs_then(|o| *dst = o)
+    }
+
+    /// The outputs, handed to `keep` once they are known to be finite.
+    #[inline(always)]
+    fn outputs_then<R>(&mut self, keep: impl FnOnce(Outputs) -> R) -> Result<R> {
         let t = self.time();
         let (held, j_star) = if self.sample_pending() && self.is_control_instant() {
             let p = self.provisional_sample()?;
@@ -417,7 +429,7 @@ impl Servicer {
         // NaN never leaves unnoticed: a finite state can still overflow an output (e.g. the
         // mount wrench of a forged, enormous velocity).
         match out.first_non_finite() {
-            None => Ok(out),
+            None => Ok(keep(out)),
             Some(output) => Err(Error::non_finite_output(output, t)),
         }
     }
