@@ -1,13 +1,14 @@
 //! The outputs of the closed loop at the current time (`docs/model.md` §5).
 
-use nalgebra::{UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector6};
 
 use super::{GridStart, Servicer, TrajectoryMode, TARGET_INPUTS};
 use crate::control::{pose_error, sigma_min};
+use crate::dynamics::motion::Motion;
 use crate::error::{Error, Result};
 use crate::plant::prescribed_base::plant_mount_wrench;
 use crate::plant::{Kinematics, PlantInput, PlantState, StepStart};
-use crate::robot::{Matrix6xJ, VectorJ, VectorV, NJ};
+use crate::robot::{Matrix6xJ, Payload, VectorJ, VectorV, NJ};
 use crate::spatial::{spatial, SpatialInertia};
 
 /// Outputs at the current time.
@@ -56,6 +57,14 @@ pub struct Outputs {
     /// The grasp's impulse on the target in the last step ([N·s; N·m·s about the flange
     /// origin], inertial), zero in any other step.
     pub impulse: Vector6<f64>,
+    /// The system's centre of mass (m, inertial): base and arm, and the target once grasped.
+    pub center_of_mass: Vector3<f64>,
+    /// The target's centre of mass (m, inertial) and its grasp frame's attitude: once grasped,
+    /// carried by the flange (the grasp frame is the flange frame); before, at the pose of the
+    /// `target.*` inputs (`trajectory = 0`), or on the flange as a grasp now would put it (the
+    /// built-in manoeuvre has no target).
+    pub payload_position: Vector3<f64>,
+    pub payload_orientation: UnitQuaternion<f64>,
 }
 
 /// The loop's output quantities, in the order the FMU declares them. Each is declared here once:
@@ -89,10 +98,13 @@ pub enum Output {
     CombinedAngularMomentum,
     ImpulseLinear,
     ImpulseAngular,
+    CenterOfMass,
+    PayloadPosition,
+    PayloadOrientation,
 }
 
 impl Output {
-    pub const ALL: [Output; 26] = [
+    pub const ALL: [Output; 29] = [
         Output::MotorTorque,
         Output::JointTorque,
         Output::JointAngles,
@@ -119,6 +131,9 @@ impl Output {
         Output::CombinedAngularMomentum,
         Output::ImpulseLinear,
         Output::ImpulseAngular,
+        Output::CenterOfMass,
+        Output::PayloadPosition,
+        Output::PayloadOrientation,
     ];
 
     /// Number of elements (quaternions as w, x, y, z).
@@ -130,7 +145,10 @@ impl Output {
             | Output::JointAngles
             | Output::JointRates
             | Output::AppliedTorque => NJ,
-            Output::BaseOrientation | Output::FlangeOrientation | Output::ReferenceOrientation => 4,
+            Output::BaseOrientation
+            | Output::FlangeOrientation
+            | Output::ReferenceOrientation
+            | Output::PayloadOrientation => 4,
             Output::SigmaMin => 1,
             Output::BasePosition
             | Output::BaseVelocity
@@ -148,7 +166,9 @@ impl Output {
             | Output::CombinedLinearMomentum
             | Output::CombinedAngularMomentum
             | Output::ImpulseLinear
-            | Output::ImpulseAngular => 3,
+            | Output::ImpulseAngular
+            | Output::CenterOfMass
+            | Output::PayloadPosition => 3,
         }
     }
 }
@@ -183,11 +203,14 @@ impl crate::error::Quantity for Output {
             Output::CombinedAngularMomentum => "the combined angular momentum",
             Output::ImpulseLinear => "the grasp impulse",
             Output::ImpulseAngular => "the grasp angular impulse",
+            Output::CenterOfMass => "the system's centre of mass",
+            Output::PayloadPosition => "the target's centre of mass",
+            Output::PayloadOrientation => "the target's attitude",
         }
     }
 
     fn to_static(&self) -> &'static dyn crate::error::Quantity {
-        static ALL: [Output; 26] = Output::ALL;
+        static ALL: [Output; 29] = Output::ALL;
         &ALL[*self as usize]
     }
 }
@@ -231,6 +254,9 @@ impl Outputs {
             Output::CombinedAngularMomentum => self.combined_momentum[3 + i],
             Output::ImpulseLinear => self.impulse[i],
             Output::ImpulseAngular => self.impulse[3 + i],
+            Output::CenterOfMass => self.center_of_mass[i],
+            Output::PayloadPosition => self.payload_position[i],
+            Output::PayloadOrientation => wxyz(&self.payload_orientation)[i],
         }
     }
 
@@ -268,6 +294,9 @@ impl Outputs {
             Output::CombinedAngularMomentum => finite(&self.combined_momentum.as_slice()[3..]),
             Output::ImpulseLinear => finite(&self.impulse.as_slice()[..3]),
             Output::ImpulseAngular => finite(&self.impulse.as_slice()[3..]),
+            Output::CenterOfMass => finite(self.center_of_mass.as_slice()),
+            Output::PayloadPosition => finite(self.payload_position.as_slice()),
+            Output::PayloadOrientation => finite(&wxyz(&self.payload_orientation)),
         }
     }
 
@@ -289,6 +318,10 @@ impl Outputs {
             .collect()
     }
 }
+
+/// The target before the grasp: the grasp frame's motion (the `target.*` inputs), its attitude
+/// as a matrix, and the target's centre of mass (inertial).
+type TargetPose = (Motion, Matrix3<f64>, Vector3<f64>);
 
 impl Servicer {
     /// The mount wrench and the momentum at the current state `s` under `input`
@@ -323,21 +356,30 @@ impl Servicer {
         Ok((wrench, momentum, nu_dot, kinematics))
     }
 
-    /// The target's momentum [P; L about the origin] before the grasp, when the `target.*`
-    /// inputs describe it (`trajectory = 0`): the payload moving with the grasp frame's pose and
-    /// twist. Zero with the built-in manoeuvre (no target) and after the grasp (the plant
-    /// carries it).
-    fn target_momentum(&self) -> Result<Vector6<f64>> {
+    /// The target's pose before the grasp when the `target.*` inputs describe it
+    /// (`trajectory = 0`): the grasp frame at the inputs' pose, and the target's centre of mass
+    /// in it, with the inputs' twist. None with the built-in manoeuvre (no target) and after
+    /// the grasp (the plant carries it).
+    fn target_pose(&self) -> Result<Option<TargetPose>> {
         if self.state.grasped || self.params.trajectory == TrajectoryMode::BuiltIn {
-            return Ok(Vector6::zeros());
+            return Ok(None);
         }
         let t = self.inputs.target.to_motion(&TARGET_INPUTS)?;
-        let payload = &self.params.payload;
         let r = t.orientation.to_rotation_matrix().into_inner();
-        let com = t.position + r * payload.com;
-        let inertia = SpatialInertia::from_com(payload.mass, &com, &(r * payload.inertia * r.transpose()));
+        let com = t.position + r * self.params.payload.com;
+        Ok(Some((t, r, com)))
+    }
+
+    /// The target's momentum [P; L about the origin] of its pose before the grasp
+    /// ([`Servicer::target_pose`]): the payload moving with the grasp frame's twist. Zero
+    /// without one.
+    fn target_momentum(pose: &Option<TargetPose>, payload: &Payload) -> Vector6<f64> {
+        let Some((t, r, com)) = pose else {
+            return Vector6::zeros();
+        };
+        let inertia = SpatialInertia::from_com(payload.mass, com, &(r * payload.inertia * r.transpose()));
         let omega = t.angular_velocity;
-        Ok(inertia.apply(&spatial(t.velocity - omega.cross(&t.position), omega)))
+        inertia.apply(&spatial(t.velocity - omega.cross(&t.position), omega))
     }
 
     /// The outputs at the current time. At a grid point whose sample is pending (the end of a
@@ -361,7 +403,8 @@ impl Servicer {
         let input =
             PlantInput { motor_torque: held.torque, base_acceleration: held.base_acceleration, ..self.held_input() };
         let (base_wrench, h, nu_dot, kinematics) = self.mount_wrench(&s, &input)?;
-        let target_momentum = self.target_momentum()?;
+        let target = self.target_pose()?;
+        let target_momentum = Self::target_momentum(&target, &self.params.payload);
         // After the grasp (or at the pending sample of one) the flange is held where it was.
         let pending_grasp = self.grasp_pending() && self.sample_pending() && self.is_control_instant();
         let reference = match self.params.trajectory {
@@ -388,6 +431,11 @@ impl Servicer {
             Vector6::zeros()
         };
         let impulse = self.state.impulse;
+        let (payload_position, payload_orientation) = match &target {
+            Some((t, _, com)) => (*com, t.orientation),
+            None => (p + r * self.params.payload.com, r),
+        };
+        let center_of_mass = self.plant.center_of_mass(&kinematics)?;
         let e = pose_error(&p, &r, &reference.position, &reference.orientation);
         let out = Outputs {
             tau: held.commanded,
@@ -413,6 +461,9 @@ impl Servicer {
             grasp_wrench,
             combined_momentum: h + target_momentum,
             impulse,
+            center_of_mass,
+            payload_position,
+            payload_orientation,
         };
         // NaN never leaves unnoticed: a finite state can still overflow an output (e.g. the
         // mount wrench of a forged, enormous velocity).

@@ -32,7 +32,7 @@ mod parameters;
 use crate::Error;
 use inputs::input_name;
 pub use inputs::{capture_input_table, input_table};
-use outputs::{CAPTURE_OUTPUTS, OUTPUTS};
+use outputs::{CAPTURE_OUTPUTS, OUTPUTS, REPLAY_OUTPUTS};
 use parameters::parameter_name;
 pub use parameters::{capture_parameter_table, parameter_table, torque_control_parameter_table};
 
@@ -62,6 +62,7 @@ fn variable(q: &dyn Quantity) -> Option<&'static str> {
         .or_else(|| q.downcast::<Input>().map(input_name))
         .or_else(|| output_name(OUTPUTS, q))
         .or_else(|| output_name(CAPTURE_OUTPUTS, q))
+        .or_else(|| output_name(REPLAY_OUTPUTS, q))
 }
 
 /// The message of `e` at the boundary, naming the variables.
@@ -124,6 +125,7 @@ fn table() -> VariableTable<ServicerFmu> {
             .describe("The target is fixed to the flange (after the step that took the grasp)"),
     );
     vars.extend(torque_control_parameter_table().into_iter().map(lift_parameter));
+    vars.extend(output_variables(REPLAY_OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
     let info = ModelInfo {
         name: ARM.model_name,
         description: ARM.description,
@@ -291,7 +293,10 @@ mod tests {
     /// Every quantity of the loop has a variable, and the errors a user can meet name it.
     #[test]
     fn errors_name_the_variables() {
-        assert_eq!(OUTPUTS.iter().chain(CAPTURE_OUTPUTS).map(|r| r.output).collect::<Vec<_>>(), Output::ALL);
+        assert_eq!(
+            OUTPUTS.iter().chain(CAPTURE_OUTPUTS).chain(REPLAY_OUTPUTS).map(|r| r.output).collect::<Vec<_>>(),
+            Output::ALL
+        );
         let quantities = Parameter::ALL
             .iter()
             .map(|p| p.to_static())

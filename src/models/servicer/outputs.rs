@@ -223,3 +223,29 @@ pub(super) const CAPTURE_OUTPUTS: &[OutputRow<Output>] = &[
         depends_on: &[],
     },
 ];
+
+/// What a replay draws (`docs/replay.md`), declared after every variable above (the torque
+/// controller's parameters included): the value references before them stay what they were.
+pub(super) const REPLAY_OUTPUTS: &[OutputRow<Output>] = &[
+    OutputRow {
+        output: Output::CenterOfMass,
+        name: "centerOfMass",
+        unit: &["m"],
+        description: "Centre of mass of the system (base, arm, and the target once grasped), inertial frame",
+        depends_on: &[],
+    },
+    OutputRow {
+        output: Output::PayloadPosition,
+        name: "payload.position",
+        unit: &["m"],
+        description: "Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs' pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)",
+        depends_on: &[TARGET_POSITION, TARGET_ORIENTATION],
+    },
+    OutputRow {
+        output: Output::PayloadOrientation,
+        name: "payload.orientation",
+        unit: &[],
+        description: "Attitude of the target's grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange's once grasped, before it as payload.position says",
+        depends_on: &[TARGET_ORIENTATION],
+    },
+];
