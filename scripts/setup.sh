@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the project needs on a fresh machine (idempotent; run as root or with sudo):
 #  - libclang-dev (bindgen of fmi-sys), valgrind (C ABI memcheck), a C compiler
+#  - chromium (Debian's): the replay's film strip and its browser tests drive it headless through
+#    Playwright (requirements.txt), which cannot download a browser of its own here
 #  - a Python venv in .venv with fmpy, pytest, numpy, matplotlib, dask, pyarrow from requirements.txt,
 #    and the Python package of python/ (modules ffs and ffs_campaign, command ffs-campaign)
 #  - the importers of the importer matrix: fmutool and ecospy (requirements-importers.txt, with
@@ -10,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
-for pkg in libclang-dev valgrind gcc python3-venv libtbb12; do
+for pkg in libclang-dev valgrind gcc python3-venv libtbb12 chromium; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need_apt+=("$pkg")
 done
 if [ ${#need_apt[@]} -gt 0 ]; then
@@ -19,12 +21,16 @@ if [ ${#need_apt[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need_apt[@]}" || {
     # python3-venv is not needed where the Python already ships venv (pyenv builds do)
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libclang-dev valgrind gcc libtbb12; }
+  # the browser alone (a name other distributions spell chromium-browser): without it a replay
+  # is written without its film strip, and the browser tests say why they skip
+  dpkg -s chromium >/dev/null 2>&1 || DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq chromium \
+    || echo "setup: chromium could not be installed: replays get no film strip, their browser tests skip" >&2
 fi
 
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
-if ! .venv/bin/python -c 'import fmpy, pytest, numpy, matplotlib, distributed, pyarrow' 2>/dev/null \
+if ! .venv/bin/python -c 'import fmpy, pytest, numpy, matplotlib, distributed, pyarrow, playwright' 2>/dev/null \
    || ! cat requirements.txt requirements-importers.txt | cmp -s - .venv/.requirements.installed; then
   .venv/bin/python -m pip install -q --upgrade pip
   .venv/bin/python -m pip install -q -r requirements.txt -r requirements-importers.txt

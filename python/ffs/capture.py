@@ -28,7 +28,7 @@ import time
 
 import numpy as np
 
-from . import libcosim, ssp
+from . import libcosim, replay, ssp
 from .fmus import REPO, names
 from .plotting import plt, save
 from .rotations import error_rotation, rotation_angle
@@ -58,10 +58,10 @@ def events(grasp_time):
     return [(grasp_time, "servicer", "grasp", True)]
 
 
-def run_fmpy(stop, step, grasp_time, overrides=None, fmu_dir=None, ssd=SSD):
+def run_fmpy(stop, step, grasp_time, overrides=None, fmu_dir=None, ssd=SSD, record=TRACE):
     system = ssp.System(ssd, fmu_dir)
     try:
-        return system.run(stop, step, TRACE, overrides=overrides, events=events(grasp_time))
+        return system.run(stop, step, record, overrides=overrides, events=events(grasp_time))
     finally:
         system.close()
 
@@ -282,6 +282,7 @@ def main(argv=None):
     ap.add_argument("--sweep", action="store_true", help="also the sweep over tumble rate and target inertia (Dask)")
     ap.add_argument("--scheduler", default=None, help="Dask scheduler address for the sweep (default: a LocalCluster)")
     ap.add_argument("--fmu-dir", default=None)
+    ap.add_argument("--no-strip", action="store_true", help="the replay page without its film strip (no Chromium run)")
     a = ap.parse_args(argv)
     out_dir = pathlib.Path(a.out)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -289,7 +290,10 @@ def main(argv=None):
     tumble_rate = ssp.read_ssd(SSD)[0]["target"][1]["tumble.rate"]
 
     t0 = time.perf_counter()
-    times, fm = run_fmpy(a.stop, a.step, a.grasp_time, fmu_dir=fmu_dir)
+    # the trace and, after its columns, what the replay draws
+    record = replay.system_record(TRACE, SSD, fmu_dir=fmu_dir)
+    times, traced = run_fmpy(a.stop, a.step, a.grasp_time, fmu_dir=fmu_dir, record=record)
+    fm = {c: traced[c][:, :len(TRACE[c])] for c in TRACE}
     t_fmpy = time.perf_counter() - t0
     s = summary(times, fm, a.grasp_time, tumble_rate)
     print("[capture]  fmpy master: " + ", ".join(f"{k} {v:.4g}" for k, v in s.items()) + f"  ({t_fmpy:.1f} s)", flush=True)
@@ -306,6 +310,10 @@ def main(argv=None):
         print(f"[capture]  {engine_line}", flush=True)
     plots(times, fm, a.grasp_time, out_dir, "fmpy master" + ("" if a.no_engine else "; libcosim identical"))
     write_csv(out_dir / "capture.csv", times, fm)
+    shown = replay.write_system(out_dir / "replay.html", SSD, times, traced, record, fmu_dir, strip=not a.no_strip,
+                                grasp_time=a.grasp_time,
+                                title=f"Capture: approach, grasp at {a.grasp_time:g} s, detumbling")
+    print(f"[capture]  {replay.describe(shown)}", flush=True)
     write_results(out_dir / "results.md", a, s, t_fmpy, engine_line, configuration(fmu_dir))
     if a.sweep:
         rows = sweep(a.stop, a.step, a.grasp_time, fmu_dir, a.scheduler)
