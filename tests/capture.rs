@@ -406,3 +406,56 @@ fn torque_saturation_clips_to_the_effort_limits() {
         }
     }
 }
+
+/// The replay's outputs (docs/replay.md). `centerOfMass`: without actuation it moves with the
+/// total momentum, P / m, by a path of its own (the spatial momentum of every body): fixed
+/// through the built-in manoeuvre while the base moves, and at P / m with the target after the
+/// grasp. `payload.*`: the target where the `target.*` inputs put it before the grasp, carried
+/// by the flange after it (the grasp frame is the flange frame).
+#[test]
+fn the_centre_of_mass_moves_with_the_momentum_and_the_target_with_the_flange() {
+    // The built-in manoeuvre from rest: zero momentum, the centre of mass stays.
+    let p = ServicerParameters::for_arm(&ARM);
+    let mut s = Servicer::new(Model::built_arm(), p).unwrap();
+    let o0 = outputs(&mut s);
+    let (mut drift, mut base) = (0.0f64, 0.0f64);
+    for _ in 0..3000 {
+        let o = s.advance_to_outputs(1e-3).unwrap();
+        drift = drift.max((o.center_of_mass - o0.center_of_mass).norm());
+        base = base.max((o.base_position - o0.base_position).norm());
+        let on_flange = o.ee_position + o.ee_orientation * p.payload.com;
+        assert!((o.payload_position - on_flange).norm() < 1e-15, "no target: it is on the flange");
+    }
+    println!("manoeuvre: the base moves {base:.2e} m, the centre of mass {drift:.1e} m");
+    assert!(base > 1e-3 && drift < 1e-12, "base {base:e} m, centre of mass {drift:e} m");
+
+    // A tumbling target at the flange, grasped: before, it is at its inputs' pose; after, on
+    // the flange, and the centre of mass (the target's included) moves at P / m.
+    let p = ServicerParameters { trajectory: TrajectoryMode::Inputs, ..ServicerParameters::for_arm(&ARM) };
+    let mut s = about_to_grasp(p, &TUMBLE);
+    let o = outputs(&mut s);
+    let t = s.inputs().target;
+    let r = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+        t.orientation[0],
+        t.orientation[1],
+        t.orientation[2],
+        t.orientation[3],
+    ));
+    let at_inputs = Vector3::from(t.position) + r * p.payload.com;
+    assert!((o.payload_position - at_inputs).norm() < 1e-15 && o.payload_orientation.angle_to(&r) < 1e-15);
+    s.inputs_mut().grasp = true;
+    let g = s.advance_to_outputs(1e-3).unwrap();
+    let mass = Model::built_arm().total_mass() + p.payload.mass;
+    let (mut worst, mut moved, mut carried) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 1..=1000 {
+        let o = s.advance_to_outputs(1e-3).unwrap();
+        let expected = g.center_of_mass + o.momentum_linear / mass * (k as f64 * 1e-3);
+        worst = worst.max((o.center_of_mass - expected).norm());
+        moved = moved.max((o.center_of_mass - g.center_of_mass).norm());
+        let on_flange = o.ee_position + o.ee_orientation * p.payload.com;
+        carried = carried.max((o.payload_position - on_flange).norm()).max(o.payload_orientation.angle_to(&o.ee_orientation));
+    }
+    println!("after the grasp: the centre of mass moves {moved:.2e} m in 1 s, at P / m to {worst:.1e} m");
+    assert!(moved > 1e-5 && worst < 1e-12, "moved {moved:e} m, off P / m by {worst:e} m");
+    assert!(carried < 1e-15, "the target is off the flange by {carried:e}");
+}

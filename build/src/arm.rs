@@ -518,7 +518,10 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
         chain.base.mass + chain.links.iter().map(|l| l.mass).sum::<f64>()
     )];
     report.extend(chain.warnings.iter().map(|w| format!("warning: {w}")));
-    report.push("mesh files the URDF references are not read: the dynamics need only <inertial> and joints".into());
+    // The meshes, for the replay only (the dynamics need only <inertial> and joints).
+    let meshes = crate::meshes::collect(&text, &request.urdf, &crate::meshes::ros_package_path())?;
+    crate::meshes::write(&meshes, dir)?;
+    report.extend(crate::meshes::report(&meshes));
     let efforts: Vec<String> =
         chain.joints.iter().map(|j| if j.effort > 0.0 { format!("{}", j.effort) } else { "-".into() }).collect();
     report.push(format!("<limit effort> per joint (reported, not enforced): [{}]", efforts.join(", ")));

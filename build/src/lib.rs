@@ -17,6 +17,7 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 pub mod arm;
 pub mod closed_loop;
 pub mod interface;
+pub mod meshes;
 pub mod posture;
 pub mod rules;
 

@@ -83,6 +83,20 @@ fn package_arm(out: &Path) -> Result<(), String> {
     let table = Path::new(&arm_file).with_file_name(arm::LOOP_TABLE);
     let bytes = read(&table)?;
     entries.push(fmu_build::Entry { path: format!("resources/{}", arm::LOOP_TABLE), bytes, executable: false });
+    // The meshes the outer run found and copied beside it, with their table (docs/replay.md).
+    let manifest = table.with_file_name(fmu_build::meshes::MANIFEST);
+    if manifest.is_file() {
+        let text = String::from_utf8(read(&manifest)?).map_err(|e| format!("{}: {e}", manifest.display()))?;
+        for packed in text.lines().filter(|l| !l.starts_with('#')).filter_map(|l| l.split_once('\t')).map(|(_, p)| p) {
+            let bytes = read(&manifest.parent().map(|d| d.join(packed)).unwrap_or_else(|| packed.into()))?;
+            entries.push(fmu_build::Entry { path: format!("resources/{packed}"), bytes, executable: false });
+        }
+        entries.push(fmu_build::Entry {
+            path: format!("resources/{}", fmu_build::meshes::MANIFEST),
+            bytes: text.into_bytes(),
+            executable: false,
+        });
+    }
     let bytes = zip_bytes(&entries)?;
     let path = out.join(format!("{name}.fmu"));
     write_atomically(&path, &bytes)?;

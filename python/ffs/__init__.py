@@ -10,6 +10,7 @@ the main job.
   ffs.paper      the paper's scenarios and the §4.3 stiffness sweep (examples/paper_scenarios.py)
   ffs.mission    TumblingTarget -> FreeFloatingServicer (examples/mission_cosim.py)
   ffs.facility   the ground-facility twin (examples/facility_cosim.py)
+  ffs.replay     the 3D replay of a run as one offline HTML page, and its film strip (docs/replay.md)
 
 The campaign runner is the sibling package `ffs_campaign` (command `ffs-campaign`).
 """

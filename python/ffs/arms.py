@@ -8,7 +8,8 @@ scaled to its reach through fmpy, and write plots and a results table.
 Names, sizes and defaults come from the FMU's modelDescription.xml (n joints: `tau[1..n]`, the
 arm's q0, gains and manoeuvre), so the same code runs every built arm. Writes DIR/errors.png
 (flange position and orientation error of every scenario), DIR/torques.png (the motor torques of
-the §5 configuration), DIR/base.png (its base reaction), DIR/results.csv and DIR/results.md.
+the §5 configuration), DIR/base.png (its base reaction), DIR/results.csv, DIR/results.md and the
+3D replay of the §5 configuration, DIR/replay.html (docs/replay.md).
 """
 
 from __future__ import annotations
@@ -22,11 +23,15 @@ import time
 import numpy as np
 from fmpy import read_model_description
 
+from . import replay
 from .cosim import Fmu
 from .fmus import REPO, columns, default_experiment, fmt, names, simulate, start_values
 from .paper.scenarios import SCENARIOS
 from .plotting import plot_base_motion, plt, save
 from .rotations import deg, quat_to_matrix, rotation_angle
+
+#: The scenario of the 3D replay (DIR/replay.html): the §5 configuration, JT on flexible joints.
+REPLAYED = "jt_flexible"
 
 
 def build(urdf: pathlib.Path, name: str, *extra: str) -> pathlib.Path:
@@ -84,7 +89,8 @@ def run(fmu_file: pathlib.Path, out: pathlib.Path) -> list[dict]:
             return True
 
         try:
-            r = simulate(fmu, sc["start"], outputs(n), stop_time=stop, output_interval=1e-3, step_finished=step_finished)
+            wanted = outputs(n) + ([x for x in replay.outputs(n) if x not in outputs(n)] if key == REPLAYED else [])
+            r = simulate(fmu, sc["start"], wanted, stop_time=stop, output_interval=1e-3, step_finished=step_finished)
             m = metrics(r, n, stop)
             results[key] = r
         except Exception as e:  # the FMU refused to go on: a diverged run, reported as such
@@ -102,6 +108,10 @@ def run(fmu_file: pathlib.Path, out: pathlib.Path) -> list[dict]:
     for ax in (a, b):
         ax.grid(alpha=0.3)
     save(fig, out / "errors.png", f"{md.modelName}: flange tracking, {n}-joint arm")
+    if REPLAYED in results:
+        info = replay.write(out / "replay.html", None, results[REPLAYED], fmu_file, parameters=SCENARIOS[REPLAYED]["start"],
+                            title=f"{md.modelName}: {SCENARIOS[REPLAYED]['title']}")
+        print(replay.describe(info), flush=True)
     if "jt_flexible" in results:
         r = results["jt_flexible"]
         fig, ax = plt().subplots(figsize=(7.5, 4))

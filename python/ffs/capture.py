@@ -14,7 +14,8 @@ momentum.
 It runs in the fmpy master of `ffs.cosim` and in libcosim (the same Jacobi scheme and time
 arithmetic: the two agree bit for bit), and writes DIR/rates.png (target angular rate and base
 attitude), DIR/wrench.png (grasp force and torque), DIR/torques.png (joint torques against the
-URDF's effort limits), DIR/wheels.png (wheel momentum), DIR/capture.csv and DIR/results.md.
+URDF's effort limits), DIR/wheels.png (wheel momentum), DIR/capture.csv, DIR/results.md and the 3D
+replay DIR/replay.html with its film strip DIR/replay_strip.png (docs/replay.md).
 --sweep adds a campaign over tumble rate and target inertia on Dask (a LocalCluster, or the
 scheduler at --scheduler): DIR/sweep.md and DIR/sweep.csv.
 """
@@ -282,7 +283,6 @@ def main(argv=None):
     ap.add_argument("--sweep", action="store_true", help="also the sweep over tumble rate and target inertia (Dask)")
     ap.add_argument("--scheduler", default=None, help="Dask scheduler address for the sweep (default: a LocalCluster)")
     ap.add_argument("--fmu-dir", default=None)
-    ap.add_argument("--no-strip", action="store_true", help="the replay page without its film strip (no Chromium run)")
     a = ap.parse_args(argv)
     out_dir = pathlib.Path(a.out)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -310,8 +310,7 @@ def main(argv=None):
         print(f"[capture]  {engine_line}", flush=True)
     plots(times, fm, a.grasp_time, out_dir, "fmpy master" + ("" if a.no_engine else "; libcosim identical"))
     write_csv(out_dir / "capture.csv", times, fm)
-    shown = replay.write_system(out_dir / "replay.html", SSD, times, traced, record, fmu_dir, strip=not a.no_strip,
-                                grasp_time=a.grasp_time,
+    shown = replay.write_system(out_dir / "replay.html", SSD, times, traced, record, fmu_dir, grasp_time=a.grasp_time,
                                 title=f"Capture: approach, grasp at {a.grasp_time:g} s, detumbling")
     print(f"[capture]  {replay.describe(shown)}", flush=True)
     write_results(out_dir / "results.md", a, s, t_fmpy, engine_line, configuration(fmu_dir))

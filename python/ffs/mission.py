@@ -23,7 +23,8 @@ amplifies that to ~1e-12 (measured 9e-13), still far below any physical scale of
 `fmu-build --urdf`): the target is placed for that arm's initial flange (`ssd_for`), the SSD
 copy written to DIR/mission.ssd.
 
-Writes DIR/approach.png (flange vs grasp point: position and orientation error), DIR/base.png
+Writes DIR/replay.html (the 3D replay, docs/replay.md), DIR/approach.png (flange vs grasp point:
+position and orientation error), DIR/base.png
 (base reaction), DIR/mission.csv and DIR/mission.md.
 """
 
@@ -36,7 +37,7 @@ import time
 
 import numpy as np
 
-from . import libcosim, ssp
+from . import libcosim, replay, ssp
 from .fmus import REPO, names
 from .plotting import plot_base_motion, plt, save
 from .rotations import error_rotation, euler321, rotation_angle
@@ -256,7 +257,10 @@ def main(argv=None):
         ssd, record = ssd_for(a.servicer, out_dir, fmu_dir, friction=not a.no_friction, stop=a.stop)
 
     t0 = time.perf_counter()
-    times, fm = run_fmpy(a.stop, a.step, fmu_dir, ssd, record)
+    # the trace and, after its columns, what the replay draws
+    traced_names = replay.system_record(record, ssd, fmu_dir=fmu_dir)
+    times, traced = run_fmpy(a.stop, a.step, fmu_dir, ssd, traced_names)
+    fm = {c: traced[c][:, :len(record[c])] for c in record}
     t_fmpy = time.perf_counter() - t0
     dp, ang, _ = approach(fm)
     bound = final_bound(fm, a.step)
@@ -288,5 +292,8 @@ def main(argv=None):
             print("[mission]  WARNING: the two masters disagree", flush=True)
     plots(times, fm, out_dir, "fmpy master" + ("" if a.no_engine else "; libcosim identical"))
     write_csv(out_dir / "mission.csv", times, fm, record)
+    shown = replay.write_system(out_dir / "replay.html", ssd, times, traced, traced_names, fmu_dir,
+                                title=f"Mission: TumblingTarget → {a.servicer}, approach of the grasp point")
+    print(f"[mission]  {replay.describe(shown)}", flush=True)
     write_md(out_dir / "mission.md", a, summary, t_fmpy, engine_line)
     return summary

@@ -1,7 +1,7 @@
 """The `ffs-campaign` command.
 
     ffs-campaign run CAMPAIGN.toml [--out DIR] [--scheduler ADDRESS] [--workers N] [--runs N]
-                                   [--fresh] [--no-plots] [--quiet] [--fmu-dir DIR]
+                                   [--fresh] [--no-plots] [--quiet] [--fmu-dir DIR] [--replay CASE]
     ffs-campaign check CAMPAIGN.toml [--runs N] [--show N] [--fmu-dir DIR]
 
 Exit status: 0 when every case finished (failed cases are results, not errors), 1 when the Dask
@@ -33,6 +33,9 @@ def _parser():
     r.add_argument("--no-plots", action="store_true", help="table and summary only")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.add_argument("--fmu-dir", help="folder of the packaged FMUs (default: target/fmu of the repository)")
+    r.add_argument("--replay", type=int, metavar="CASE",
+                   help="run case CASE again (its draw, from the seed), record its time series and write the 3D replay "
+                        "OUT/replay_caseCASE.html instead of running the campaign")
     c = sub.add_parser("check", help="validate a campaign file and list its first cases")
     c.add_argument("campaign")
     c.add_argument("--runs", type=int)
@@ -59,6 +62,18 @@ def main(argv=None) -> int:
         print("ffs-campaign: --workers is for the embedded LocalCluster; with --scheduler the cluster's workers are used", file=sys.stderr)
         return 2
     out = pathlib.Path(a.out) if a.out else pathlib.Path("out") / "campaigns" / campaign.name
+    if a.replay is not None:
+        from . import replay_case
+        from ffs.replay import describe
+
+        try:
+            info = replay_case.run(campaign, a.replay, out)
+        except CampaignError as e:
+            print(f"ffs-campaign: {e}", file=sys.stderr)
+            return 2
+        print(f"{campaign.name}: case {a.replay} ({', '.join(f'{k} = {v:.6g}' for k, v in info['metrics'].items())}); "
+              + describe(info), flush=True)
+        return 0
     try:
         o = engine.run(campaign, out, scheduler=a.scheduler, workers=a.workers, progress=not a.quiet, fresh=a.fresh, plots=not a.no_plots)
     except CampaignError as e:

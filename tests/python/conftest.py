@@ -22,6 +22,9 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target")) / "fmu"
 if not FMU_DIR.is_absolute():
     FMU_DIR = REPO / FMU_DIR
+# The main jobs that tests run write their replay pages without the film strip (a Chromium run
+# each); tests/python/test_replay.py draws one strip itself.
+os.environ.setdefault("FFS_REPLAY_STRIP", "0")
 
 
 @pytest.fixture(autouse=True)

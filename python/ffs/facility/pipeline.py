@@ -19,7 +19,8 @@ servicer baseMotion.*, at a 1 ms communication step. It runs
 
 Writes DIR/fig09_facility_reference.png, fig10_facility_error.png, fig11_facility_base.png (the
 paper's Figs. 9–11 for the twin), facility_agreement.png, coulomb_sweep.png, delay_sweep.png,
-results.md (included by the paper pipeline in the main results.md) and results.csv.
+results.md (included by the paper pipeline in the main results.md), results.csv and the 3D replay of
+the twin's run, replay.html (docs/replay.md).
 """
 
 from __future__ import annotations
@@ -30,12 +31,13 @@ import os
 import pathlib
 import time
 
+from .. import replay
 from ..fmus import columns
 from .figures import plot_agreement, plot_base, plot_coulomb, plot_delay, plot_error, plot_reference
 from .report import crossing, write_results
 from .twin import (
-    AGREE_TOL, COULOMB, COULOMB_QUICK, DELAYS, DELAYS_QUICK, PAPER, STEP, TRACKS_FRACTION, Masters, agreement, compare,
-    flange_metrics, init_worker, pack_ssp, run_fmpy, run_free_floating, run_libcosim, task, twin_metrics,
+    AGREE_TOL, COULOMB, COULOMB_QUICK, DELAYS, DELAYS_QUICK, PAPER, SSD, STEP, TRACE, TRACKS_FRACTION, Masters, agreement,
+    compare, flange_metrics, init_worker, pack_ssp, run_fmpy, run_free_floating, run_libcosim, task, twin_metrics,
 )
 
 
@@ -62,7 +64,10 @@ def main(argv=None):
         m = Masters(fmu_dir)
         try:
             t0 = time.perf_counter()
-            times, twin = run_fmpy(m)
+            # the trace and, after its columns, what the replay draws
+            record = replay.system_record(TRACE, SSD, fmu_dir=fmu_dir)
+            times, traced = run_fmpy(m, record=record)
+            twin = {c: traced[c][:, :len(TRACE[c])] for c in TRACE}
             t_fmpy = time.perf_counter() - t0
             ff = {8.0: run_free_floating(m, 8.0), 2.0: run_free_floating(m, 2.0)}
         finally:
@@ -126,6 +131,9 @@ def main(argv=None):
     for k, v in summary["coulomb_cross"].items():
         print(f"[facility] point 2: {k} reached at F_c ≈ {v:.2f} N·m" if v is not None else f"[facility] point 2: {k} not reached", flush=True)
 
+    shown = replay.write_system(out_dir / "replay.html", SSD, times, traced, record, fmu_dir,
+                                title="Facility twin: the arm on the emulating robot, base from BaseEmulator")
+    print(f"[facility] {replay.describe(shown)}", flush=True)
     plot_reference(times, twin, out_dir / "fig09_facility_reference.png")
     runs = [("no friction (ideal tracking, exact g)", (times, twin))]
     if ("coulomb", 0.5) in kept:

@@ -56,13 +56,13 @@ class Masters(ssp.System):
         self.servicer_alone = self.fmus["servicer"]
 
 
-def run_fmpy(m: Masters, overrides=None, stop=STOP, step=STEP):
+def run_fmpy(m: Masters, overrides=None, stop=STOP, step=STEP, record=TRACE):
     """The SSD's system with `overrides` {component: {parameter: value}} on top of its parameter
-    set, through the Jacobi master of ffs.cosim. Returns (times, {component: array of the TRACE
+    set, through the Jacobi master of ffs.cosim. Returns (times, {component: array of the `record`
     variables at every communication point}) or raises RuntimeError(time reached) when an FMU
     stops (a diverged run)."""
     try:
-        return m.run(stop, step, TRACE, overrides)
+        return m.run(stop, step, record, overrides)
     except CosimError as e:
         raise RuntimeError(f"{e.t_end:.3f} s") from e
 

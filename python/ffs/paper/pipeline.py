@@ -54,6 +54,8 @@ def run_sweep_and_scenarios(fmu, out, sweep_k, quick, interval, sweep_interval, 
         for f in as_completed(scen):
             res = f.result()
             results.append(res)
+            if res.get("replay"):
+                print(f"[scenario] {res['key']:<12} {res['replay']}", flush=True)
             if res["failed"]:
                 print(f"[scenario] {res['key']:<12} T={res['duration']:g} s  FAILED {res['failed']}", flush=True)
             else:

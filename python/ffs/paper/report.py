@@ -94,7 +94,24 @@ def write_results(out: pathlib.Path, results: list[dict], sweep_rows: list[dict]
         path = out / part / "results.md"
         if path.is_file():
             lines += [path.read_text()]
+    lines += replay_links(out)
     (out / "results.md").write_text("\n".join(lines))
+
+
+def replay_links(out: pathlib.Path) -> list[str]:
+    """The section that links the 3D replays the main job wrote under `out` (docs/replay.md)."""
+    pages = sorted(out.glob("replay*.html")) + sorted(out.glob("*/replay*.html")) + sorted(out.glob("campaigns/*/replay*.html"))
+    if not pages:
+        return []
+    lines = ["## 3D replays (one offline HTML page each, docs/replay.md)", "", "| run | page | size | film strip |",
+             "|---|---|---|---|"]
+    for page in pages:
+        rel = page.relative_to(out).as_posix()
+        strip = page.with_name(f"{page.stem}_strip.png")
+        shown = f"[{strip.name}]({strip.relative_to(out).as_posix()})" if strip.is_file() else "—"
+        lines.append(f"| {rel.rsplit('/', 1)[0] if '/' in rel else page.stem.removeprefix('replay_')} | [{rel}]({rel}) | "
+                     f"{page.stat().st_size / 1e6:.2f} MB | {shown} |")
+    return lines + [""]
 
 
 def differences(results: list[dict]) -> list[str]:

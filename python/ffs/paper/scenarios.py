@@ -8,6 +8,7 @@ import time
 
 import numpy as np
 
+from .. import replay
 from .. import rotations as rot
 from ..cosim import Fmu
 from ..fmus import columns, default_experiment, fmu_path, names, servicer_description, simulate, start_values
@@ -51,6 +52,8 @@ SCENARIOS = {
         paper=dict(pos=0.008, ang=0.8, pos_ss=0.004, ang_ss=0.4, note="Figs. 10–11, hardware (joint friction)"),
     ),
 }
+#: The scenarios whose run of the default manoeuvre gets a 3D replay (out/replay_KEY.html).
+REPLAYS = ("jt_rigid", "id_rigid")
 PAPER_SPEED_DURATION = 2.0  # s: the "paper-speed" variant (docs/model.md §4)
 DURATIONS = (_START["maneuver.duration"], PAPER_SPEED_DURATION)  # s: the default and the paper-speed variant
 
@@ -144,7 +147,9 @@ def scenario_task(key: str, duration: float, interval: float, out: str | None):
     t0 = time.perf_counter()
     sc = SCENARIOS[key]
     sv = dict(sc["start"], **{"maneuver.duration": duration})
-    r, reached, err = run(sv, interval=interval)
+    shown = out and key in REPLAYS and duration == DURATIONS[0]
+    outputs = OUTPUTS + tuple(n for n in replay.outputs(7) if n not in OUTPUTS) if shown else OUTPUTS
+    r, reached, err = run(sv, outputs=outputs, interval=interval)
     if r is None:
         return dict(key=key, duration=duration, failed=f"t = {reached:.3f} s: {err}", seconds=time.perf_counter() - t0)
     m = metrics(r, duration)
@@ -156,6 +161,10 @@ def scenario_task(key: str, duration: float, interval: float, out: str | None):
         plot_base(r, duration, sc, pathlib.Path(out) / f"{sc['figs'][1]}_{key}_base_{tag}.png")
         if key == "jt_rigid":
             plot_reference(r, duration, pathlib.Path(out) / f"fig02_reference_{tag}.png")
+        if shown:
+            info = replay.write(pathlib.Path(out) / f"replay_{key}.html", None, r, _fmu().fmu, parameters=sv,
+                                title=f"{sc['title']}, T = {duration:g} s")
+            m["replay"] = replay.describe(info)
     m.update(key=key, duration=duration, failed="", seconds=time.perf_counter() - t0)
     return m
 

@@ -17,11 +17,12 @@ momentum as arrows. Outputs are read by name, as `q[1]`… or as an FMI 3.0 arra
 computes the kinematics itself from the stored samples (base pose and q in float64): its flange
 is the FMU's to round-off. Runs longer than MAX_SAMPLES rows are decimated evenly, keeping the
 last sample and the two around the grasp. With headless Chromium (Debian's `chromium`), `write`
-also draws `replay_strip.png` beside the page: six frames across the run, by the page itself.
+also draws `replay_strip.png` beside `replay.html`: six frames across the run, by the page itself.
 """
 
 from __future__ import annotations
 
+import os
 import pathlib
 
 import numpy as np
@@ -99,7 +100,7 @@ def _start_values(fmu) -> dict:
     return start_values(read_model_description(str(fmu)))
 
 
-def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, strip=True, urdf=None,
+def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, strip=None, urdf=None,
           grasp_time=None, log=print) -> dict:
     """Writes the replay page of a run of the servicer FMU `fmu` to `path`; returns what it wrote
     (path, bytes, samples, rows, warnings, and the film strip's path or why there is none).
@@ -109,8 +110,9 @@ def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, st
     gave the servicer (its defaults otherwise: `trajectory`, `payload.*`); extra: other signals
     by name, e.g. AttitudeControl's `actuation.torque[1..3]` (base frame); urdf: the `urdf`
     parameter if the run set one; grasp_time: when the `grasp` input was set, for a run that did
-    not record `grasped` (a Boolean: ffs.cosim records Reals); strip: also draw `replay_strip.png` beside the page (needs
-    Chromium)."""
+    not record `grasped` (a Boolean: ffs.cosim records Reals); strip: also draw the film strip
+    `<page>_strip.png` beside the page (needs Chromium; default: unless FFS_REPLAY_STRIP=0, which
+    the tests set for the main jobs they run)."""
     path = pathlib.Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     sig = signals(outputs)
@@ -209,10 +211,12 @@ def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, st
     path.write_text(text)
     info = dict(path=path, bytes=len(text.encode()), samples=len(idx), rows=rows, warnings=robot.warnings,
                 grasp_time=None if grasp_row is None else float(t[grasp_row]), strip=None, strip_reason=None)
+    if strip is None:
+        strip = os.environ.get("FFS_REPLAY_STRIP", "1") != "0"
     if strip:
         from . import browser
 
-        png = path.with_name("replay_strip.png")
+        png = path.with_name(f"{path.stem}_strip.png")
         try:
             browser.film_strip(path, png)
             info["strip"] = png
@@ -222,7 +226,7 @@ def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, st
     return info
 
 
-# ----------------------------------------------------------------------------- SSP systems
+# ----------------------------------------------------------------------------- co-simulated systems
 
 
 def _reals(fmu) -> set:
@@ -232,47 +236,54 @@ def _reals(fmu) -> set:
     return {v.name for v in read_model_description(str(fmu)).modelVariables if v.type == "Real"}
 
 
-def _actuation_sources(ssd, servicer):
-    """{servicer input actuation.torque[i]: (component, output)} of the SSD's connections."""
-    from .. import ssp
-
-    _, conns = ssp.read_ssd(ssd)
-    return {dc: (a, ac) for a, ac, d, dc in conns if d == servicer and dc.startswith("actuation.torque[")}
+def actuation_sources(connections, servicer="servicer") -> dict:
+    """{servicer input actuation.torque[i]: (component, output)} of a system's connections
+    [(source, output, destination, input)]."""
+    return {dc: (a, ac) for a, ac, d, dc in connections if d == servicer and dc.startswith("actuation.torque[")}
 
 
-def system_record(record: dict, ssd, servicer="servicer", fmu_dir=None) -> dict:
-    """`record` ({component: [names]}) with what a replay of the SSD's system needs appended: the
-    servicer's Real outputs of `outputs` that its FMU has (the master records Reals: `grasped`
-    comes from `write`'s grasp_time), and the outputs wired to its `actuation.torque`. The names
-    already recorded keep their columns."""
-    from .. import ssp
-
-    comps, _ = ssp.read_ssd(ssd)
-    fmu = ssp.component_fmu(comps[servicer][0], fmu_dir)
+def record_for(record: dict, fmu, connections, servicer="servicer") -> dict:
+    """`record` ({component: [names]}) with what a replay of the system needs appended: the
+    servicer's Real outputs of `outputs` that its FMU (a path) has (the master records Reals:
+    `grasped` comes from `write`'s grasp_time), and the outputs wired to its `actuation.torque`.
+    The names already recorded keep their columns."""
     names = _reals(fmu)
     joints = sum(1 for n in names if n.startswith("q0["))
     out = {c: list(v) for c, v in record.items()}
     mine = out.setdefault(servicer, [])
     mine += [n for n in outputs(joints) if n in names and n not in mine]
-    for comp, name in _actuation_sources(ssd, servicer).values():
+    for comp, name in actuation_sources(connections, servicer).values():
         lst = out.setdefault(comp, [])
         if name not in lst:
             lst.append(name)
     return out
 
 
-def write_system(path, ssd, times, traces, record, fmu_dir=None, overrides=None, servicer="servicer", **kw) -> dict:
-    """`write` for a run of an SSD's system (ffs.ssp.System.run, ffs.cosim.simulate) recorded
-    with `system_record`: the servicer's FMU and parameters from the SSD (and `overrides`), the
-    base actuation torque from what is wired to it."""
-    from .. import ssp
-
-    comps, _ = ssp.read_ssd(ssd)
-    source, params = comps[servicer]
-    params = {**params, **(overrides or {}).get(servicer, {})}
+def write_traces(path, times, traces, record, fmu, connections=(), servicer="servicer", **kw) -> dict:
+    """`write` for a run of a system by ffs.cosim recorded with `record_for`: {component: (N,
+    len(record[component])) array}, the base actuation torque from what is wired to it."""
     extra = {}
-    for name, (comp, out) in _actuation_sources(ssd, servicer).items():
+    for name, (comp, out) in actuation_sources(connections, servicer).items():
         if comp in traces and out in record.get(comp, []):
             extra[name] = np.asarray(traces[comp])[:, record[comp].index(out)]
-    return write(path, times, trace_signals(record[servicer], traces[servicer]), ssp.component_fmu(source, fmu_dir),
-                 parameters=params, extra=extra, **kw)
+    return write(path, times, trace_signals(record[servicer], traces[servicer]), fmu, extra=extra, **kw)
+
+
+def system_record(record: dict, ssd, servicer="servicer", fmu_dir=None) -> dict:
+    """`record_for` an SSD's system (its servicer FMU and connections)."""
+    from .. import ssp
+
+    comps, conns = ssp.read_ssd(ssd)
+    return record_for(record, ssp.component_fmu(comps[servicer][0], fmu_dir), conns, servicer)
+
+
+def write_system(path, ssd, times, traces, record, fmu_dir=None, overrides=None, servicer="servicer", **kw) -> dict:
+    """`write_traces` for a run of an SSD's system (ffs.ssp.System.run) recorded with
+    `system_record`: the servicer's FMU and parameters from the SSD (and `overrides`)."""
+    from .. import ssp
+
+    comps, conns = ssp.read_ssd(ssd)
+    source, params = comps[servicer]
+    params = {**params, **(overrides or {}).get(servicer, {})}
+    return write_traces(path, times, traces, record, ssp.component_fmu(source, fmu_dir), conns, servicer,
+                        parameters=params, **kw)

@@ -157,6 +157,7 @@
     return obj;
   }
   let baseBox = null;
+  const drawn = {}; // shapes drawn, by kind (a capsule between joint origins is a "segment")
   const linkObjects = robot.links.map((l, i) => {
     const g = new THREE.Group();
     g.matrixAutoUpdate = false;
@@ -164,6 +165,7 @@
       const o = shapeObject(s, i);
       if (!o) continue;
       g.add(o);
+      drawn[s.kind] = (drawn[s.kind] || 0) + 1;
       if (s.role === "base") baseBox = o;
     }
     scene.add(g);
@@ -419,7 +421,7 @@
   }
 
   window.replay = {
-    meta: D.meta, times: T, samples: N, errors,
+    meta: D.meta, times: T, samples: N, errors, drawn,
     setTime, sampleAt, filmStrip,
     /** the flange's pose at sample k from the page's kinematics: p (m) and R (row-major) */
     fk: (k) => { const F = fk(k)[robot.flange]; return { p: F.p, R: F.R }; },
