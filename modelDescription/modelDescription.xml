@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FreeFloatingServicer"
-  guid="{10028b9a-a188-0d6f-4b65-f8079edbb799}"
+  guid="{67c0e48e-4ccc-39f6-2da2-52c69b8f034e}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"
@@ -1281,31 +1281,31 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 300 -->
-    <ScalarVariable name="payload.position[1]" valueReference="299" description="Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs&apos; pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="targetBody.position[1]" valueReference="299" description="Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs&apos; pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 301 -->
-    <ScalarVariable name="payload.position[2]" valueReference="300" description="Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs&apos; pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="targetBody.position[2]" valueReference="300" description="Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs&apos; pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 302 -->
-    <ScalarVariable name="payload.position[3]" valueReference="301" description="Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs&apos; pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="targetBody.position[3]" valueReference="301" description="Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs&apos; pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 303 -->
-    <ScalarVariable name="payload.orientation[1]" valueReference="302" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as payload.position says" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="targetBody.orientation[1]" valueReference="302" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as targetBody.position says" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 304 -->
-    <ScalarVariable name="payload.orientation[2]" valueReference="303" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as payload.position says" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="targetBody.orientation[2]" valueReference="303" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as targetBody.position says" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 305 -->
-    <ScalarVariable name="payload.orientation[3]" valueReference="304" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as payload.position says" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="targetBody.orientation[3]" valueReference="304" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as targetBody.position says" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 306 -->
-    <ScalarVariable name="payload.orientation[4]" valueReference="305" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as payload.position says" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="targetBody.orientation[4]" valueReference="305" description="Attitude of the target&apos;s grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange&apos;s once grasped, before it as targetBody.position says" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>

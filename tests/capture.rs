@@ -424,7 +424,7 @@ fn the_centre_of_mass_moves_with_the_momentum_and_the_target_with_the_flange() {
         drift = drift.max((o.center_of_mass - o0.center_of_mass).norm());
         base = base.max((o.base_position - o0.base_position).norm());
         let on_flange = o.ee_position + o.ee_orientation * p.payload.com;
-        assert!((o.payload_position - on_flange).norm() < 1e-15, "no target: it is on the flange");
+        assert!((o.target_body_position - on_flange).norm() < 1e-15, "no target: it is on the flange");
     }
     println!("manoeuvre: the base moves {base:.2e} m, the centre of mass {drift:.1e} m");
     assert!(base > 1e-3 && drift < 1e-12, "base {base:e} m, centre of mass {drift:e} m");
@@ -442,7 +442,7 @@ fn the_centre_of_mass_moves_with_the_momentum_and_the_target_with_the_flange() {
         t.orientation[3],
     ));
     let at_inputs = Vector3::from(t.position) + r * p.payload.com;
-    assert!((o.payload_position - at_inputs).norm() < 1e-15 && o.payload_orientation.angle_to(&r) < 1e-15);
+    assert!((o.target_body_position - at_inputs).norm() < 1e-15 && o.target_body_orientation.angle_to(&r) < 1e-15);
     s.inputs_mut().grasp = true;
     let g = s.advance_to_outputs(1e-3).unwrap();
     let mass = Model::built_arm().total_mass() + p.payload.mass;
@@ -453,7 +453,9 @@ fn the_centre_of_mass_moves_with_the_momentum_and_the_target_with_the_flange() {
         worst = worst.max((o.center_of_mass - expected).norm());
         moved = moved.max((o.center_of_mass - g.center_of_mass).norm());
         let on_flange = o.ee_position + o.ee_orientation * p.payload.com;
-        carried = carried.max((o.payload_position - on_flange).norm()).max(o.payload_orientation.angle_to(&o.ee_orientation));
+        carried = carried
+            .max((o.target_body_position - on_flange).norm())
+            .max(o.target_body_orientation.angle_to(&o.ee_orientation));
     }
     println!("after the grasp: the centre of mass moves {moved:.2e} m in 1 s, at P / m to {worst:.1e} m");
     assert!(moved > 1e-5 && worst < 1e-12, "moved {moved:e} m, off P / m by {worst:e} m");

@@ -59,7 +59,10 @@ pub fn references(text: &str) -> Result<Vec<String>, String> {
 fn search(reference: &str, urdf_dir: &Path, ros_package_path: &[PathBuf]) -> Result<(Vec<PathBuf>, String), String> {
     if let Some(rest) = reference.strip_prefix("package://") {
         let (name, rest) = rest.split_once('/').ok_or("package:// without a path in the package")?;
-        if name.is_empty() || name.starts_with('.') || !name.chars().all(|c| c.is_ascii_alphanumeric() || "._-".contains(c)) {
+        if name.is_empty()
+            || name.starts_with('.')
+            || !name.chars().all(|c| c.is_ascii_alphanumeric() || "._-".contains(c))
+        {
             return Err(format!("package name {name:?} is not a plain name"));
         }
         let mut roots = Vec::new();
@@ -134,7 +137,9 @@ pub fn collect(text: &str, urdf: &Path, ros_package_path: &[PathBuf]) -> Result<
     let mut total = 0u64;
     for reference in references(text)? {
         match resolve(&reference, &dir, ros_package_path) {
-            Ok(_) if out.found.len() >= MAX_MESHES => out.missing.push((reference, format!("more than {MAX_MESHES} meshes"))),
+            Ok(_) if out.found.len() >= MAX_MESHES => {
+                out.missing.push((reference, format!("more than {MAX_MESHES} meshes")))
+            }
             Ok((_, bytes)) if total + bytes > MAX_TOTAL_BYTES => {
                 out.missing.push((reference, format!("over {MAX_TOTAL_BYTES} bytes of meshes in all")))
             }
@@ -171,7 +176,8 @@ pub fn write(meshes: &Meshes, dir: &Path) -> Result<(), String> {
         return Ok(());
     }
     std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
-    let mut table = String::from("# the URDF's mesh reference, then the file packed under resources/ (docs/replay.md)\n");
+    let mut table =
+        String::from("# the URDF's mesh reference, then the file packed under resources/ (docs/replay.md)\n");
     for f in &meshes.found {
         if f.reference.contains(['\t', '\n']) {
             continue;
@@ -189,8 +195,13 @@ pub fn report(meshes: &Meshes) -> Vec<String> {
     let mut lines = Vec::new();
     if !meshes.found.is_empty() {
         let bytes: u64 = meshes.found.iter().map(|f| f.bytes).sum();
-        let list: Vec<String> = meshes.found.iter().map(|f| format!("{} ({})", f.reference, f.file.display())).collect();
-        lines.push(format!("meshes: {} packed into resources/meshes/ ({bytes} bytes): {}", meshes.found.len(), list.join(", ")));
+        let list: Vec<String> =
+            meshes.found.iter().map(|f| format!("{} ({})", f.reference, f.file.display())).collect();
+        lines.push(format!(
+            "meshes: {} packed into resources/meshes/ ({bytes} bytes): {}",
+            meshes.found.len(),
+            list.join(", ")
+        ));
     }
     if !meshes.missing.is_empty() {
         let list: Vec<String> = meshes.missing.iter().map(|(r, why)| format!("{r} ({why})")).collect();
@@ -208,10 +219,8 @@ mod tests {
     use super::*;
 
     fn urdf(meshes: &[&str]) -> String {
-        let visuals: String = meshes
-            .iter()
-            .map(|m| format!("<visual><geometry><mesh filename=\"{m}\"/></geometry></visual>"))
-            .collect();
+        let visuals: String =
+            meshes.iter().map(|m| format!("<visual><geometry><mesh filename=\"{m}\"/></geometry></visual>")).collect();
         format!("<robot name=\"r\"><link name=\"base\">{visuals}</link></robot>")
     }
 

@@ -19,9 +19,9 @@ def run(campaign, case: int, out: pathlib.Path) -> dict:
     """The page of case `case` (and its metrics from this run, beside the table's if there is
     one); returns `ffs.replay.write`'s description with `inputs` and `metrics` added."""
     if not 0 <= case < campaign.n_cases:
-        raise CampaignError(f"--replay {case}: the campaign has cases 0 to {campaign.n_cases - 1}")
+        raise CampaignError([f"--replay {case}: the campaign has cases 0 to {campaign.n_cases - 1}"])
     if SERVICER not in campaign.fmus:
-        raise CampaignError(f"--replay: the campaign has no instance '{SERVICER}' to draw")
+        raise CampaignError([f"--replay: the campaign has no instance {SERVICER!r} to draw"])
     spec = campaign.case_spec(case)
     servicer = campaign.fmus[SERVICER].path
     record = replay.record_for(spec["record"], servicer, spec["connections"])

@@ -63,8 +63,8 @@ pub struct Outputs {
     /// carried by the flange (the grasp frame is the flange frame); before, at the pose of the
     /// `target.*` inputs (`trajectory = 0`), or on the flange as a grasp now would put it (the
     /// built-in manoeuvre has no target).
-    pub payload_position: Vector3<f64>,
-    pub payload_orientation: UnitQuaternion<f64>,
+    pub target_body_position: Vector3<f64>,
+    pub target_body_orientation: UnitQuaternion<f64>,
 }
 
 /// The loop's output quantities, in the order the FMU declares them. Each is declared here once:
@@ -99,8 +99,8 @@ pub enum Output {
     ImpulseLinear,
     ImpulseAngular,
     CenterOfMass,
-    PayloadPosition,
-    PayloadOrientation,
+    TargetBodyPosition,
+    TargetBodyOrientation,
 }
 
 impl Output {
@@ -132,8 +132,8 @@ impl Output {
         Output::ImpulseLinear,
         Output::ImpulseAngular,
         Output::CenterOfMass,
-        Output::PayloadPosition,
-        Output::PayloadOrientation,
+        Output::TargetBodyPosition,
+        Output::TargetBodyOrientation,
     ];
 
     /// Number of elements (quaternions as w, x, y, z).
@@ -148,7 +148,7 @@ impl Output {
             Output::BaseOrientation
             | Output::FlangeOrientation
             | Output::ReferenceOrientation
-            | Output::PayloadOrientation => 4,
+            | Output::TargetBodyOrientation => 4,
             Output::SigmaMin => 1,
             Output::BasePosition
             | Output::BaseVelocity
@@ -168,7 +168,7 @@ impl Output {
             | Output::ImpulseLinear
             | Output::ImpulseAngular
             | Output::CenterOfMass
-            | Output::PayloadPosition => 3,
+            | Output::TargetBodyPosition => 3,
         }
     }
 }
@@ -204,8 +204,8 @@ impl crate::error::Quantity for Output {
             Output::ImpulseLinear => "the grasp impulse",
             Output::ImpulseAngular => "the grasp angular impulse",
             Output::CenterOfMass => "the system's centre of mass",
-            Output::PayloadPosition => "the target's centre of mass",
-            Output::PayloadOrientation => "the target's attitude",
+            Output::TargetBodyPosition => "the target's centre of mass",
+            Output::TargetBodyOrientation => "the target's attitude",
         }
     }
 
@@ -255,8 +255,8 @@ impl Outputs {
             Output::ImpulseLinear => self.impulse[i],
             Output::ImpulseAngular => self.impulse[3 + i],
             Output::CenterOfMass => self.center_of_mass[i],
-            Output::PayloadPosition => self.payload_position[i],
-            Output::PayloadOrientation => wxyz(&self.payload_orientation)[i],
+            Output::TargetBodyPosition => self.target_body_position[i],
+            Output::TargetBodyOrientation => wxyz(&self.target_body_orientation)[i],
         }
     }
 
@@ -295,8 +295,8 @@ impl Outputs {
             Output::ImpulseLinear => finite(&self.impulse.as_slice()[..3]),
             Output::ImpulseAngular => finite(&self.impulse.as_slice()[3..]),
             Output::CenterOfMass => finite(self.center_of_mass.as_slice()),
-            Output::PayloadPosition => finite(self.payload_position.as_slice()),
-            Output::PayloadOrientation => finite(&wxyz(&self.payload_orientation)),
+            Output::TargetBodyPosition => finite(self.target_body_position.as_slice()),
+            Output::TargetBodyOrientation => finite(&wxyz(&self.target_body_orientation)),
         }
     }
 
@@ -431,7 +431,7 @@ impl Servicer {
             Vector6::zeros()
         };
         let impulse = self.state.impulse;
-        let (payload_position, payload_orientation) = match &target {
+        let (target_body_position, target_body_orientation) = match &target {
             Some((t, _, com)) => (*com, t.orientation),
             None => (p + r * self.params.payload.com, r),
         };
@@ -462,8 +462,8 @@ impl Servicer {
             combined_momentum: h + target_momentum,
             impulse,
             center_of_mass,
-            payload_position,
-            payload_orientation,
+            target_body_position,
+            target_body_orientation,
         };
         // NaN never leaves unnoticed: a finite state can still overflow an output (e.g. the
         // mount wrench of a forged, enormous velocity).

@@ -148,7 +148,7 @@ def scenario_task(key: str, duration: float, interval: float, out: str | None):
     sc = SCENARIOS[key]
     sv = dict(sc["start"], **{"maneuver.duration": duration})
     shown = out and key in REPLAYS and duration == DURATIONS[0]
-    outputs = OUTPUTS + tuple(n for n in replay.outputs(7) if n not in OUTPUTS) if shown else OUTPUTS
+    outputs = OUTPUTS + [n for n in replay.outputs(7) if n not in OUTPUTS] if shown else OUTPUTS
     r, reached, err = run(sv, outputs=outputs, interval=interval)
     if r is None:
         return dict(key=key, duration=duration, failed=f"t = {reached:.3f} s: {err}", seconds=time.perf_counter() - t0)

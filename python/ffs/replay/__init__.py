@@ -11,7 +11,7 @@
 
 The page draws the servicer's base (its URDF geometry, else the equivalent box of its inertia),
 the arm's links (URDF primitives or meshes, else capsules between joint origins), the flange's
-axes and trail, the target (the equivalent box of payload.inertia at payload.position, with its
+axes and trail, the target (the equivalent box of payload.inertia at targetBody.position, with its
 grasp frame), the system's centre of mass, and the grasp force, base actuation torque and angular
 momentum as arrows. Outputs are read by name, as `q[1]`… or as an FMI 3.0 array `q`. The page
 computes the kinematics itself from the stored samples (base pose and q in float64): its flange
@@ -40,8 +40,8 @@ def outputs(joints: int) -> list[str]:
     """The servicer outputs a replay reads (the ones an FMU lacks are left out of the page)."""
     vec = lambda name, n: [f"{name}[{i}]" for i in range(1, n + 1)]  # noqa: E731
     return (vec("q", joints) + vec("base.position", 3) + vec("base.orientation", 4) + vec("ee.position", 3)
-            + vec("ee.orientation", 4) + vec("centerOfMass", 3) + vec("payload.position", 3)
-            + vec("payload.orientation", 4) + vec("error.position", 3) + vec("momentum.linear", 3)
+            + vec("ee.orientation", 4) + vec("centerOfMass", 3) + vec("targetBody.position", 3)
+            + vec("targetBody.orientation", 4) + vec("error.position", 3) + vec("momentum.linear", 3)
             + vec("momentum.angular", 3) + vec("combinedMomentum.linear", 3) + vec("combinedMomentum.angular", 3)
             + vec("graspWrench.force", 3) + ["grasped"])
 
@@ -129,8 +129,8 @@ def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, st
             raise ValueError(f"the run has no output {name} ({name}[1..{width}]): a replay needs it")
         channels[key] = ("f64", a)
     optional = {
-        "com": (sig, "centerOfMass", 3), "payload_p": (sig, "payload.position", 3),
-        "payload_q": (sig, "payload.orientation", 4), "err": (sig, "error.position", 3),
+        "com": (sig, "centerOfMass", 3), "target_p": (sig, "targetBody.position", 3),
+        "target_q": (sig, "targetBody.orientation", 4), "err": (sig, "error.position", 3),
         "grasp_force": (sig, "graspWrench.force", 3), "actuation": (extra, "actuation.torque", 3),
         "grasped": (sig, "grasped", 1),
     }
@@ -160,7 +160,7 @@ def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, st
 
     # the target: only where there is one (the target.* inputs or a grasp)
     target = None
-    if "payload_p" in channels and "payload_q" in channels and (
+    if "target_p" in channels and "target_q" in channels and (
             grasp_row is not None or int(params.get("trajectory", 1)) == 0):
         I = np.array([params[f"payload.inertia[{i}]"] for i in range(1, 7)], float)
         inertia = np.array([[I[0], I[3], I[4]], [I[3], I[1], I[5]], [I[4], I[5], I[2]]])
@@ -168,8 +168,8 @@ def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, st
         target = dict(size=edges, rpy=rpy_of(axes), com=[float(params[f"payload.com[{i}]"]) for i in (1, 2, 3)],
                       mass=float(params["payload.mass"]))
     else:
-        channels.pop("payload_p", None)
-        channels.pop("payload_q", None)
+        channels.pop("target_p", None)
+        channels.pop("target_q", None)
 
     # sizes: axes and arrows in proportion to the arm
     reach = sum(np.linalg.norm(j.xyz) for j in robot.joints)

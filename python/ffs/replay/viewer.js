@@ -211,7 +211,7 @@
     group.add(grasp);
     scene.add(group);
     target = group;
-    for (let k = 0; k < N; k++) bbox.expandByPoint(new THREE.Vector3(...row("payload_p", k)));
+    for (let k = 0; k < N; k++) bbox.expandByPoint(new THREE.Vector3(...row("target_p", k)));
   }
   // the system's centre of mass
   let com = null;
@@ -252,7 +252,7 @@
   const followHome = followPoint(0);
   function update0() {
     fk(0).forEach((P, i) => { setPose(linkObjects[i], P.R, P.p); });
-    if (target) setPose(target, quat(row("payload_q", 0)), row("payload_p", 0));
+    if (target) setPose(target, quat(row("target_q", 0)), row("target_p", 0));
     scene.updateMatrixWorld(true);
   }
   function placeCamera(k) {
@@ -279,7 +279,7 @@
     const F = poses[robot.flange];
     setPose(flangeAxes, F.R, F.p);
     trailGeo.setDrawRange(0, k + 1);
-    if (target) setPose(target, quat(row("payload_q", k)), row("payload_p", k));
+    if (target) setPose(target, quat(row("target_q", k)), row("target_p", k));
     if (com) com.position.set(...row("com", k));
     const Rb = quat(row("base_q", k));
     for (const a of vectors) {

@@ -235,17 +235,17 @@ pub(super) const REPLAY_OUTPUTS: &[OutputRow<Output>] = &[
         depends_on: &[],
     },
     OutputRow {
-        output: Output::PayloadPosition,
-        name: "payload.position",
+        output: Output::TargetBodyPosition,
+        name: "targetBody.position",
         unit: &["m"],
         description: "Centre of mass of the target, inertial frame: once grasped carried by the flange (the grasp frame is the flange frame); before, at the target.* inputs' pose (trajectory = 0), or on the flange where a grasp would put it (built-in manoeuvre: no target)",
         depends_on: &[TARGET_POSITION, TARGET_ORIENTATION],
     },
     OutputRow {
-        output: Output::PayloadOrientation,
-        name: "payload.orientation",
+        output: Output::TargetBodyOrientation,
+        name: "targetBody.orientation",
         unit: &[],
-        description: "Attitude of the target's grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange's once grasped, before it as payload.position says",
+        description: "Attitude of the target's grasp frame, quaternion (w, x, y, z), grasp frame to inertial: the flange's once grasped, before it as targetBody.position says",
         depends_on: &[TARGET_ORIENTATION],
     },
 ];
