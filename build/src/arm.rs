@@ -519,7 +519,10 @@ pub fn prepare(request: &Request, dir: &Path) -> Result<Prepared, String> {
     )];
     report.extend(chain.warnings.iter().map(|w| format!("warning: {w}")));
     // The meshes, for the replay only (the dynamics need only <inertial> and joints).
-    let meshes = crate::meshes::collect(&text, &request.urdf, &crate::meshes::ros_package_path())?;
+    let meshes = crate::meshes::collect(&text, &request.urdf, &crate::meshes::ros_package_path()).unwrap_or_else(|e| {
+        report.push(format!("warning: {e}: no mesh packed, the replay draws capsules"));
+        crate::meshes::Meshes::default()
+    });
     crate::meshes::write(&meshes, dir)?;
     report.extend(crate::meshes::report(&meshes));
     let efforts: Vec<String> =

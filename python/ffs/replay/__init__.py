@@ -183,7 +183,7 @@ def write(path, times, outputs, fmu, parameters=None, extra=None, title=None, st
             peak = float(np.nanmax(np.linalg.norm(channels[key][1][idx], axis=1)))
             if peak > 0:
                 gains[key] = 0.6 * scale / peak
-                legend.append(f"<span style=\"color:{colour}\">➜ {label}</span> (0.6 m = {peak:.3g} {unit})")
+                legend.append(f"<span style=\"color:{colour}\">➜ {label}</span> ({0.6 * scale:.2g} m = {peak:.3g} {unit})")
             else:
                 channels.pop(key)
     if "com" in channels:
