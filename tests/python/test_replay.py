@@ -312,3 +312,45 @@ def test_a_campaign_case_is_replayed_with_its_draw(tmp_path):
     assert info["path"].name == "replay_case2.html" and info["bytes"] > 0
     with pytest.raises(ffs_campaign.common.CampaignError, match="cases 0 to"):
         replay_case.run(camp, camp.n_cases, tmp_path)
+
+
+def test_outputs_are_read_as_fmi2_scalars_or_fmi3_arrays(tmp_path):
+    """`q[1]`… `q[7]` or one (N, 7) array `q` (FMI 3.0), and the same for every vector: the
+    same page."""
+    from ffs import replay
+    from ffs.fmus import simulate
+
+    fmu = FMU_DIR / "FreeFloatingServicer.fmu"
+    r = replay.signals(simulate(fmu, {}, replay.outputs(7), stop_time=1.0, output_interval=0.01))
+    arrays = {"time": r["time"], "grasped": r["grasped"]}
+    for name in {n.split("[")[0] for n in r if "[" in n}:
+        arrays[name] = replay.vector(r, name, sum(1 for n in r if n.startswith(name + "[")))
+    a = replay.write(tmp_path / "scalars.html", None, r, fmu, strip=False)
+    b = replay.write(tmp_path / "arrays.html", None, arrays, fmu, strip=False)
+    assert a["path"].read_text() == b["path"].read_text()
+
+
+def test_a_mesh_table_that_points_outside_resources_is_not_followed(tmp_path):
+    """resources/meshes.tsv naming `../modelDescription.xml` or an absolute path: not read, the
+    links drawn as capsules, one warning."""
+    import zipfile
+
+    from ffs.replay.robot import from_fmu
+
+    urdf = make_arms.mesh_arm(tmp_path)
+    fmu = make_arms.fmu_like_fmu_build(FMU_DIR / "FreeFloatingServicer.fmu", urdf, tmp_path / "M.fmu")
+    hostile = tmp_path / "Hostile.fmu"
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(hostile, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            if item.filename == "resources/meshes.tsv":
+                lines = data.decode().splitlines()
+                lines[1] = lines[1].split("\t")[0] + "\t../modelDescription.xml"
+                lines[2] = lines[2].split("\t")[0] + "\t/etc/passwd"
+                data = "\n".join(lines).encode()
+            dst.writestr(item, data)
+    said = []
+    robot = from_fmu(hostile, log=said.append)
+    assert len(said) == 1 and "base.stl (unreadable)" in said[0] and "link1.stl (unreadable)" in said[0], said
+    kinds = [s["kind"] for link in robot.links for s in link.shapes]
+    assert kinds.count("mesh") == 6 and "segment" in kinds and any(s.get("role") == "base" for l in robot.links for s in l.shapes)

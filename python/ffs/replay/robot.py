@@ -64,7 +64,6 @@ class Link:
     com: list = field(default_factory=lambda: [0.0, 0.0, 0.0])
     inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))  # about the COM, link axes
     shapes: list = field(default_factory=list)  # what to draw, in the link frame (dicts, see `_geometry`)
-    meshes: list = field(default_factory=list)  # (reference, origin, scale) of the mesh shapes still to read
 
 
 @dataclass
@@ -91,6 +90,7 @@ class Robot:
     chain: list  # names of the movable joints of q, in order
     flange: str
     base_com: list
+    root_members: list = field(default_factory=list)  # the links lumped into the base (itself first)
     warnings: list = field(default_factory=list)
 
     def page_data(self) -> dict:
@@ -246,7 +246,8 @@ def parse(text: str, end_effector: str | None = None) -> Robot:
         leaves = [m for m in members if m != link and not children.get(m)]
         flange = "flange" if "flange" in leaves else (leaves[0] if len(leaves) == 1 else link)
 
-    robot = Robot(root_el.get("name", ""), [links[n] for n in order], topo, root, chain, flange, [0.0, 0.0, 0.0])
+    robot = Robot(root_el.get("name", ""), [links[n] for n in order], topo, root, chain, flange, [0.0, 0.0, 0.0],
+                  root_members)
     # The base's centre of mass: the root link's and everything lumped into it, in its frame.
     poses = static_poses(robot)
     m_sum, c_sum = 0.0, np.zeros(3)
@@ -257,7 +258,6 @@ def parse(text: str, end_effector: str | None = None) -> Robot:
             m_sum += l.mass
             c_sum += l.mass * (R @ np.array(l.com) + p)
     robot.base_com = list(c_sum / m_sum) if m_sum > 0 else [0.0, 0.0, 0.0]
-    robot.root_members = root_members
     return robot
 
 
