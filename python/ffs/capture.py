@@ -14,7 +14,8 @@ momentum.
 It runs in the fmpy master of `ffs.cosim` and in libcosim (the same Jacobi scheme and time
 arithmetic: the two agree bit for bit), and writes DIR/rates.png (target angular rate and base
 attitude), DIR/wrench.png (grasp force and torque), DIR/torques.png (joint torques against the
-URDF's effort limits), DIR/wheels.png (wheel momentum), DIR/capture.csv and DIR/results.md.
+URDF's effort limits), DIR/wheels.png (wheel momentum), DIR/capture.csv, DIR/results.md and the 3D
+replay DIR/replay.html with its film strip DIR/replay_strip.png (docs/replay.md).
 --sweep adds a campaign over tumble rate and target inertia on Dask (a LocalCluster, or the
 scheduler at --scheduler): DIR/sweep.md and DIR/sweep.csv.
 """
@@ -28,7 +29,7 @@ import time
 
 import numpy as np
 
-from . import libcosim, ssp
+from . import libcosim, replay, ssp
 from .fmus import REPO, names
 from .plotting import plt, save
 from .rotations import error_rotation, rotation_angle
@@ -58,10 +59,10 @@ def events(grasp_time):
     return [(grasp_time, "servicer", "grasp", True)]
 
 
-def run_fmpy(stop, step, grasp_time, overrides=None, fmu_dir=None, ssd=SSD):
+def run_fmpy(stop, step, grasp_time, overrides=None, fmu_dir=None, ssd=SSD, record=TRACE):
     system = ssp.System(ssd, fmu_dir)
     try:
-        return system.run(stop, step, TRACE, overrides=overrides, events=events(grasp_time))
+        return system.run(stop, step, record, overrides=overrides, events=events(grasp_time))
     finally:
         system.close()
 
@@ -289,7 +290,10 @@ def main(argv=None):
     tumble_rate = ssp.read_ssd(SSD)[0]["target"][1]["tumble.rate"]
 
     t0 = time.perf_counter()
-    times, fm = run_fmpy(a.stop, a.step, a.grasp_time, fmu_dir=fmu_dir)
+    # the trace and, after its columns, what the replay draws
+    record = replay.system_record(TRACE, SSD, fmu_dir=fmu_dir)
+    times, traced = run_fmpy(a.stop, a.step, a.grasp_time, fmu_dir=fmu_dir, record=record)
+    fm = {c: traced[c][:, :len(TRACE[c])] for c in TRACE}
     t_fmpy = time.perf_counter() - t0
     s = summary(times, fm, a.grasp_time, tumble_rate)
     print("[capture]  fmpy master: " + ", ".join(f"{k} {v:.4g}" for k, v in s.items()) + f"  ({t_fmpy:.1f} s)", flush=True)
@@ -306,6 +310,9 @@ def main(argv=None):
         print(f"[capture]  {engine_line}", flush=True)
     plots(times, fm, a.grasp_time, out_dir, "fmpy master" + ("" if a.no_engine else "; libcosim identical"))
     write_csv(out_dir / "capture.csv", times, fm)
+    shown = replay.write_system(out_dir / "replay.html", SSD, times, traced, record, fmu_dir, grasp_time=a.grasp_time,
+                                title=f"Capture: approach, grasp at {a.grasp_time:g} s, detumbling")
+    print(f"[capture]  {replay.describe(shown)}", flush=True)
     write_results(out_dir / "results.md", a, s, t_fmpy, engine_line, configuration(fmu_dir))
     if a.sweep:
         rows = sweep(a.stop, a.step, a.grasp_time, fmu_dir, a.scheduler)
