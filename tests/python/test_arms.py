@@ -390,15 +390,18 @@ def test_the_linearized_check_agrees_with_a_small_step_response(arm_fmus):
 
 def test_a_deliberately_unstable_arm_is_refused_unless_allowed(tmp_path):
     """tests/arms/unstable_wrist.toml (the UR5 with a soft, barely damped wrist and twice the
-    paper's JT gains, torque controller off): the build refuses it naming the unstable loops,
-    writes no FMU, and builds it with --allow-unstable; its resources/closed_loop.md says
-    UNSTABLE."""
+    paper's JT gains, torque controller off): the build refuses it naming the unstable loops and
+    writes no FMU (the check runs before anything is compiled). With FFS_ARMS_LONG=1 it is also
+    built with --allow-unstable (a full build, about a minute), and its resources/closed_loop.md
+    says UNSTABLE."""
     toml = REPO / "tests" / "arms" / "unstable_wrist.toml"
     r = fmu_build("--urdf", ARMS / "ur5.urdf", "--name", "UnstableUr5", "--parameters", toml)
     assert r.returncode != 0
     last = r.stderr.strip().splitlines()[-1]
     assert "unstable" in last and "JT flexible" in last and "--allow-unstable" in last, last
     assert not (FMU_DIR / "UnstableUr5.fmu").exists()
+    if not LONG:
+        return
     fmu = build(ARMS / "ur5.urdf", "UnstableUr5", "--parameters", toml, "--allow-unstable")
     with zipfile.ZipFile(fmu) as z:
         table = z.read("resources/closed_loop.md").decode()
