@@ -10,9 +10,13 @@
 //! 3. `callback`: the importer's logger behind the safe `LogSink` trait (user text is always
 //!    passed as the argument of a `"%s"` format, never as the format).
 //!
-//! No global mutable state: everything lives in the instance the importer holds.
+//! 4. `unload`: the hook that frees what the library computed once per load
+//!    ([`crate::fmu::cache`]) when the library is unloaded.
+//!
+//! No other global state: everything else lives in the instance the importer holds.
 #![allow(unsafe_code)]
 
 mod callback;
 pub mod exports;
 mod guard;
+mod unload;

@@ -7,6 +7,7 @@
 //! Adding a model: implement [`FmuModel`] (its table via [`variables::Var`]) in a file of its
 //! own and add one [`registry::ModelEntry::of`] line to `crate::models::MODELS`.
 
+pub mod cache;
 pub mod instance;
 pub mod log;
 pub mod model;

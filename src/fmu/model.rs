@@ -97,8 +97,9 @@ pub struct RestoreContext<'a> {
 /// values do not hold (integrated states, held controller values, …).
 pub trait FmuModel: Sized + Send + 'static {
     /// The one table of variables: the only place the model declares its interface, with
-    /// start values computed by code where needed. Built at each instantiation and reset (and
-    /// by tools), so keep it cheap (milliseconds) and deterministic.
+    /// start values computed by code where needed. Built once per library load and shared by
+    /// every instance ([`super::registry::table_of`]), so it must be deterministic: the same
+    /// table whenever it is built.
     fn variables() -> VariableTable<Self>;
 
     /// Create the model. Values it sets are overwritten by the table's start values.

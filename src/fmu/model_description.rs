@@ -222,13 +222,20 @@ fn fmt_bound(v: &ScalarVariable, b: f64) -> String {
     }
 }
 
+/// Written in place (a list of strings per output made most of the document's cost).
 fn write_unknown(x: &mut String, v: &ScalarVariable, deps: &[usize]) {
-    let _ = write!(x, "      <Unknown index=\"{}\"", v.vr + 1);
-    let list: Vec<String> = deps.iter().map(|j| (j + 1).to_string()).collect();
-    let _ = write!(x, " dependencies=\"{}\"", list.join(" "));
+    let _ = write!(x, "      <Unknown index=\"{}\" dependencies=\"", v.vr + 1);
+    for (k, j) in deps.iter().enumerate() {
+        let sep = if k == 0 { "" } else { " " };
+        let _ = write!(x, "{sep}{}", j + 1);
+    }
+    x.push('"');
     if !deps.is_empty() {
-        let kinds = vec!["dependent"; deps.len()];
-        let _ = write!(x, " dependenciesKind=\"{}\"", kinds.join(" "));
+        x.push_str(" dependenciesKind=\"dependent");
+        for _ in 1..deps.len() {
+            x.push_str(" dependent");
+        }
+        x.push('"');
     }
     x.push_str("/>\n");
 }

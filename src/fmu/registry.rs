@@ -30,10 +30,10 @@ pub trait DynModel: Send {
     fn load_state(&mut self, input: &mut StateReader<'_>, ctx: &RestoreContext<'_>) -> Result<(), ModelError>;
 }
 
-/// A model with its table.
+/// A model with its table (shared by every instance of the library load).
 struct Bound<M> {
     model: M,
-    table: VariableTable<M>,
+    table: Arc<VariableTable<M>>,
 }
 
 impl<M: FmuModel> DynModel for Bound<M> {
@@ -49,8 +49,7 @@ impl<M: FmuModel> DynModel for Bound<M> {
         self.table.access.get(index)?.set(&mut self.model, element, value)
     }
     fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Box<dyn DynModel>, ModelError> {
-        let table = VariableTable { meta: Arc::clone(&self.table.meta), access: self.table.access.clone() };
-        Ok(Box::new(Bound { model: self.model.fresh(ctx)?, table }))
+        Ok(Box::new(Bound { model: self.model.fresh(ctx)?, table: Arc::clone(&self.table) }))
     }
     fn enter_initialization(&mut self, time: f64, log: &dyn ModelLog) -> Result<(), ModelError> {
         self.model.enter_initialization(time, log)
@@ -79,11 +78,11 @@ impl<M: FmuModel> DynModel for Bound<M> {
 pub struct ModelEntry {
     /// The model's name (`modelIdentifier`).
     pub name: &'static str,
-    /// Build the table and return its metadata (variables, modelDescription.xml, GUID).
+    /// The table's metadata (variables, modelDescription.xml, GUID), built once per library load.
     pub meta: fn() -> Arc<TableMeta>,
-    /// Builds the table and, unless `guid` is given and is not the table's GUID (then `Ok(None)`),
-    /// instantiates the model with it (`FmuModel::instantiate`), boxed: one table build serves
-    /// both the GUID check of `fmi2Instantiate` and the instance.
+    /// Unless `guid` is given and is not the table's GUID (then `Ok(None)`), instantiates the
+    /// model (`FmuModel::instantiate`) with its table, boxed. The table is built once per library
+    /// load ([`table_of`]), so the GUID check costs a string comparison.
     pub instantiate: fn(&InstantiateContext<'_>, Option<&str>) -> Result<Option<Box<dyn DynModel>>, ModelError>,
     /// Files of the repository's `resources/` folder to ship in the .fmu's `resources/`.
     pub resources: &'static [&'static str],
@@ -91,15 +90,22 @@ pub struct ModelEntry {
     pub model_description_path: &'static str,
 }
 
+/// The table of model `M` ([`FmuModel::variables`]), built on first use and kept in
+/// [`super::cache`] until the library is unloaded: its scalars, modelDescription.xml and GUID are
+/// facts of the build.
+pub fn table_of<M: FmuModel>() -> Arc<VariableTable<M>> {
+    super::cache::get_or_init("variable table", M::variables)
+}
+
 fn meta_of<M: FmuModel>() -> Arc<TableMeta> {
-    M::variables().meta
+    Arc::clone(&table_of::<M>().meta)
 }
 
 fn instantiate_boxed<M: FmuModel>(
     ctx: &InstantiateContext<'_>,
     guid: Option<&str>,
 ) -> Result<Option<Box<dyn DynModel>>, ModelError> {
-    let table = M::variables();
+    let table = table_of::<M>();
     if guid.is_some_and(|g| g != table.meta.guid) {
         return Ok(None);
     }

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use super::loop_model::{load_robot, restore_loop, LoopModel, DEFAULT_URDF};
+use super::loop_model::{builtin_arm, load_robot, restore_loop, LoopModel, DEFAULT_URDF};
 use super::names;
 use super::outputs::{output_name, output_variables, OutputRow};
 use crate::error::Quantity;
@@ -256,7 +256,7 @@ impl FmuModel for BaseEmulatorFmu {
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
         let params = EmulatorParameters::default();
         let q0: VectorJ = ServicerParameters::for_arm(&ARM).q0;
-        let builtin = Model::built_arm();
+        let builtin = builtin_arm();
         let emulator = BaseEmulator::new(builtin.clone(), params, q0).map_err(fail)?;
         let out = emulator.outputs();
         Ok(BaseEmulatorFmu {

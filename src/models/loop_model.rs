@@ -1,17 +1,23 @@
 //! What the models that build a loop from the servicer's URDF share (the servicer's closed loop,
-//! the base emulator): the robot model read from the `urdf` parameter ([`load_robot`], cached
-//! by path), and the restore of a loop that the FMI layer does not save ([`LoopModel`],
+//! the base emulator): the built-in arm ([`builtin_arm`], parsed once per library load), the
+//! robot model read from the `urdf` parameter ([`load_robot`], cached by path), and the restore of a loop that the FMI layer does not save ([`LoopModel`],
 //! [`restore_loop`]).
 
 use std::path::PathBuf;
 
-use crate::fmu::{ModelError, ModelLog, RestoreContext, StateReader};
+use crate::fmu::{cache, ModelError, ModelLog, RestoreContext, StateReader};
 use crate::robot::arm::ARM;
 use crate::robot::{JointKind, Model};
 use crate::Error;
 
 /// The default URDF's file name in `resources/`: the arm this build is for.
 pub const DEFAULT_URDF: &str = ARM.urdf_file;
+
+/// The built-in arm: the URDF packed into this build, parsed once per library load
+/// ([`crate::fmu::cache`], freed at unload) and copied into each instance.
+pub(crate) fn builtin_arm() -> Model {
+    Model::clone(&cache::get_or_init("built-in arm", Model::built_arm))
+}
 
 /// An error of the model as the importer sees it: its message.
 pub(crate) fn err(e: impl std::fmt::Display) -> ModelError {

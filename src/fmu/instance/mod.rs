@@ -93,7 +93,7 @@ impl Instance {
     }
 
     /// `fmi2Instantiate` of the model among `models` whose GUID is `guid` (the first of them
-    /// when `guid` is `None`); each candidate's table is built once.
+    /// when `guid` is `None`); each candidate's table is built once per library load.
     pub fn matching(
         models: &'static [ModelEntry],
         guid: Option<&str>,

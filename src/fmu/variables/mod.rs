@@ -9,8 +9,9 @@
 //! `fmi2Get*`/`fmi2Set*` through the same table, so the XML and the code cannot disagree.
 //!
 //! Start values may be computed by code when the table is built (for example from a URDF),
-//! because the table is built by a function, not typed into a file. Tables are built per
-//! instance (no statics: nothing is left behind when an importer unloads the library).
+//! because the table is built by a function, not typed into a file. Each model's table is built
+//! once per library load and shared by its instances (`super::cache`); the library's unload hook
+//! frees it, so nothing is left behind when an importer unloads the library.
 //!
 //! One job per file:
 //! - `types.rs`: the FMI 2.0 base types, causality, variability and `initial`, [`Value`], and

@@ -13,7 +13,7 @@
 
 use std::path::PathBuf;
 
-use super::loop_model::{load_robot, restore_loop, LoopModel, DEFAULT_URDF};
+use super::loop_model::{builtin_arm, load_robot, restore_loop, LoopModel, DEFAULT_URDF};
 use super::names;
 use super::outputs::{output_name, output_variables};
 use crate::error::Quantity;
@@ -218,7 +218,7 @@ impl FmuModel for ServicerFmu {
     }
 
     fn instantiate(ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {
-        Self::with_models(ctx, Model::built_arm(), None)
+        Self::with_models(ctx, builtin_arm(), None)
     }
 
     fn fresh(&self, ctx: &InstantiateContext<'_>) -> Result<Self, ModelError> {

@@ -1,0 +1,22 @@
+//! The library's unload hook: it empties [`crate::fmu::cache`] (the variable tables,
+//! modelDescription.xml documents and the parsed built-in URDF computed once per load), so that a
+//! master that loads and unloads the FMU repeatedly gets its memory back at each `dlclose`.
+//!
+//! ELF: a function in `.fini_array`, which the dynamic loader runs when the library is unmapped
+//! (and at process exit). Mach-O: `__mod_term_func`, likewise. Elsewhere (Windows) the cache
+//! stays until the process ends, as a static would.
+
+extern "C" fn unload() {
+    // Never unwind into the loader.
+    let _ = std::panic::catch_unwind(crate::fmu::cache::clear);
+}
+
+#[cfg(all(unix, not(target_vendor = "apple")))]
+#[used]
+#[link_section = ".fini_array"]
+static UNLOAD: extern "C" fn() = unload;
+
+#[cfg(target_vendor = "apple")]
+#[used]
+#[link_section = "__DATA,__mod_term_func,mod_term_funcs"]
+static UNLOAD: extern "C" fn() = unload;
