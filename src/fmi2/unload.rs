@@ -3,8 +3,10 @@
 //! master that loads and unloads the FMU repeatedly gets its memory back at each `dlclose`.
 //!
 //! ELF: a function in `.fini_array`, which the dynamic loader runs when the library is unmapped
-//! (and at process exit). Mach-O: `__mod_term_func`, likewise. Elsewhere (Windows) the cache
-//! stays until the process ends, as a static would.
+//! (and at process exit). Mach-O: `__mod_term_func`, likewise. Windows has no hook here (nothing
+//! runs at `FreeLibrary`): there the cache of a DLL that is unloaded stays allocated until the
+//! process ends (for the servicer its table, the 0.34 MB modelDescription.xml and the arm), and a
+//! DLL loaded again builds a new one.
 
 extern "C" fn unload() {
     // Never unwind into the loader.
