@@ -22,7 +22,7 @@ use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
-use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
+use free_floating_servicer::servicer::{ControllerKind, IntegratorChoice, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 /// A moving state of the default arm (the dynamics benches' state).
@@ -111,8 +111,16 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             black_box(s);
         })
     };
-    let period = |controller: ControllerKind, flexible: bool| -> Work {
-        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::for_arm(&ARM) };
+    // docs/model.md §3: with `integrator` and the error guard's tolerance (None: the default).
+    let period_with = |controller: ControllerKind, flexible: bool, integrator, tolerance: Option<f64>| -> Work {
+        let default = ServicerParameters::for_arm(&ARM);
+        let p = ServicerParameters {
+            controller,
+            flexible_joints: flexible,
+            integrator,
+            integration_tolerance: tolerance.unwrap_or(default.integration_tolerance),
+            ..default
+        };
         let mut s = Servicer::new(Model::built_arm(), p).unwrap();
         s.advance(1.0).unwrap();
         // External torques: a slow, small sinusoidal command (as `do_step_1ms_new_torque`), so
@@ -124,6 +132,9 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             }
             s.advance(1e-3).unwrap()
         })
+    };
+    let period = |controller: ControllerKind, flexible: bool| -> Work {
+        period_with(controller, flexible, IntegratorChoice::Automatic, None)
     };
     Some(match name {
         "forward_kinematics" => (
@@ -207,6 +218,18 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         "period_jt_flexible" => {
             ("1 ms control period, Jacobian transpose, flexible", period(ControllerKind::JacobianTranspose, true))
         }
+        "period_jt_flexible_exponential" => (
+            "1 ms control period, Jacobian transpose, flexible, RK4 with the exponential joint-mode term and the error guard",
+            period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::Rk4ExponentialModes, None),
+        ),
+        "period_jt_flexible_exponential_unguarded" => (
+            "1 ms control period, Jacobian transpose, flexible, RK4 with the exponential joint-mode term, no guard",
+            period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::Rk4ExponentialModes, Some(0.0)),
+        ),
+        "period_jt_rigid_guarded" => (
+            "1 ms control period, Jacobian transpose, rigid, RK4 with the error guard (integrator 5)",
+            period_with(ControllerKind::JacobianTranspose, false, IntegratorChoice::Rk4ExponentialModes, None),
+        ),
         "period_id_rigid" => {
             ("1 ms control period, inverse dynamics, rigid", period(ControllerKind::InverseDynamics, false))
         }
@@ -267,7 +290,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 25] = [
+const WORKLOADS: [&str; 28] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -287,6 +310,9 @@ const WORKLOADS: [&str; 25] = [
     "period_external_flexible",
     "period_jt_rigid",
     "period_jt_flexible",
+    "period_jt_flexible_exponential",
+    "period_jt_flexible_exponential_unguarded",
+    "period_jt_rigid_guarded",
     "period_id_rigid",
     "period_id_flexible",
     "outputs",

@@ -76,10 +76,16 @@ fn plant_steps_do_not_allocate_with_any_integrator() {
     let probe = std::hint::black_box(vec![0u8; 16]);
     assert_eq!(thread_allocations(), before + 1, "the counting allocator missed an allocation");
     drop(probe);
-    for integrator in [Integrator::Rk4, Integrator::Rk5, Integrator::Rk4FiveStage, Integrator::Rk4JointModes] {
+    // Integrator 5 with its error guard, holding a tolerance and cutting steps to substeps.
+    let guarded = [(Integrator::Rk4ExponentialModes, 1e-9), (Integrator::Rk4ExponentialModes, 1e-20)];
+    let unguarded =
+        [Integrator::Rk4, Integrator::Rk5, Integrator::Rk4FiveStage, Integrator::Rk4JointModes, Integrator::Rk4ExponentialModes]
+            .map(|i| (i, 0.0));
+    for (integrator, tolerance) in unguarded.into_iter().chain(guarded) {
         for flexible in [false, true] {
             let config = PlantConfig { flexible, ..ServicerParameters::for_arm(&ARM).plant_config() };
-            let mut plant = Plant::new(Model::built_arm(), config).unwrap().with_integrator(integrator);
+            let mut plant =
+                Plant::new(Model::built_arm(), config).unwrap().with_integrator(integrator).with_tolerance(tolerance);
             let q0 = VectorJ::from([0.0, 0.6, 0.0, -1.2, 0.0, 0.6, 0.0]);
             let mut s = PlantState::at_rest(Vector3::zeros(), UnitQuaternion::identity(), q0);
             let input = PlantInput { motor_torque: VectorJ::repeat(0.1), ..PlantInput::default() };
@@ -90,7 +96,7 @@ fn plant_steps_do_not_allocate_with_any_integrator() {
             }
             let n = thread_allocations() - before;
             assert!(s.q()[0].is_finite());
-            assert_eq!(n, 0, "{integrator:?}, flexible {flexible}: {n} heap allocations in 500 steps");
+            assert_eq!(n, 0, "{integrator:?} ({tolerance:e}), flexible {flexible}: {n} heap allocations in 500 steps");
         }
     }
 }

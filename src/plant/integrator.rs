@@ -1,8 +1,9 @@
-//! Time integration of the plant: explicit Runge–Kutta steps with their tableaux, and the
-//! joint-mode term of [`Integrator::Rk4JointModes`] (`docs/model.md` §3).
+//! Time integration of the plant: explicit Runge–Kutta steps with their tableaux, the
+//! joint-mode terms of [`Integrator::Rk4JointModes`] and [`Integrator::Rk4ExponentialModes`],
+//! and the latter's error guard (`docs/model.md` §3).
 
 use crate::error::{Error, Reason, Result};
-use crate::plant::spring_modes::SpringModes;
+use crate::plant::spring_modes::{Rows, SpringModes};
 use crate::plant::state::{NU, Q, THETA, THETA_DOT};
 use crate::plant::Setting;
 use crate::plant::{FactoredInertia, Plant, PlantInput, PlantState, StateVector, StepStart};
@@ -37,6 +38,52 @@ pub enum Integrator {
     /// the links' momentum is conserved as by RK4 (`docs/model.md` §3). With rigid joints there
     /// are no springs and it is RK4.
     Rk4JointModes,
+    /// Classical RK4 with the whole exponential of the joint springs' linear subsystem: the
+    /// forcing of [`Integrator::Rk4JointModes`] carried to every order
+    /// ([`SpringModes::exponential_forcing`]), so that on the joint modes the one-step map is
+    /// e^{hA}, exact and stable whatever ωh, and the step is set by the rigid-body motion alone
+    /// (1 ms on every test arm, where the joint-mode term needs the arm's mode bound). With
+    /// [`Plant::tolerance`] > 0 every step carries a local error estimate and is cut into up to
+    /// [`GUARD_PIECES`] substeps to hold it ([`StepReport`], `docs/model.md` §3, *The error
+    /// guard*). With rigid joints it is RK4 (with the guard).
+    Rk4ExponentialModes,
+}
+
+/// The most substeps the error guard cuts one step into (1, 2, 4, … up to this: at most
+/// 2·`GUARD_PIECES` − 1 guarded substeps of work per step).
+pub const GUARD_PIECES: u32 = 8;
+
+/// What a step of [`Plant::step_guarded`] reports: its local error estimate (the largest of its
+/// substeps', rad and rad/s on the joints' rows; NaN when the method has none), the substeps it
+/// took, and whether the estimate holds the tolerance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepReport {
+    pub estimate: f64,
+    pub pieces: u32,
+    pub held: bool,
+}
+
+impl StepReport {
+    /// A step without an error estimate.
+    const UNCHECKED: StepReport = StepReport { estimate: f64::NAN, pieces: 1, held: true };
+}
+
+/// Which motor forcing the RK4 stages get.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Forcing {
+    None,
+    /// The fifth-order term ([`Integrator::Rk4JointModes`]).
+    FifthOrder,
+    /// The whole exponential ([`Integrator::Rk4ExponentialModes`]).
+    Exponential,
+}
+
+/// What the error guard keeps of a step: the last stage's point and its derivative without the
+/// forcing, and the linear subsystem at the start (absent with rigid joints).
+struct LastStage {
+    point: StateVector,
+    derivative: StateVector,
+    modes: Option<(SpringModes, VectorJ)>,
 }
 
 impl Plant {
@@ -48,29 +95,36 @@ impl Plant {
     /// linear subsystem, so g₁ = 0, g₂ = 12 Q w₂/h³, g₃ = 6 Q w₁/h² − g₂ and
     /// g₄ = 6 (Q w₀ + P u₀)/h − 12 Q w₁/h². The first stage stays the derivative at the state (the
     /// one handed over as [`StepStart::derivative`], if any).
-    fn joint_mode_forcing(&self, modes: &SpringModes, k1: &StateVector, h: f64) -> [StageForcing; 4] {
+    /// With `exponential`, the forcing of the whole exponential
+    /// ([`SpringModes::exponential_forcing`]) the same way. Also returns the friction slope.
+    fn joint_mode_forcing(
+        &self,
+        modes: &SpringModes,
+        k1: &StateVector,
+        h: f64,
+        exponential: bool,
+    ) -> ([StageForcing; 4], VectorJ) {
         let part = |at: usize| -> VectorJ { crate::plant::state::rows::<NJ>(k1, at) };
         let theta_dot = part(THETA);
         // docs/model.md §7: the motors' friction slope at the start (exactly zero without friction).
         let slope = if self.friction_active { self.friction.slope(&theta_dot) } else { VectorJ::zeros() };
-        let f = modes.fifth_order_forcing(
-            &self.config.elasticity,
-            &slope,
-            h,
-            &part(Q),
-            &theta_dot,
-            &part(NU + 6),
-            &part(THETA_DOT),
-        );
+        let el = &self.config.elasticity;
+        let (q_dot, q_ddot, theta_ddot) = (part(Q), part(NU + 6), part(THETA_DOT));
+        let f = if exponential {
+            modes.exponential_forcing(el, &slope, h, &q_dot, &theta_dot, &q_ddot, &theta_ddot).0
+        } else {
+            modes.fifth_order_forcing(el, &slope, h, &q_dot, &theta_dot, &q_ddot, &theta_ddot)
+        };
         let [w0, w1, w2] = f.rate;
         let g2 = w2 * (12.0 / h.powi(3));
         let zero = VectorJ::zeros();
-        [
+        let stages = [
             StageForcing { rate: zero, acceleration: zero },
             StageForcing { rate: g2, acceleration: zero },
             StageForcing { rate: w1 * (6.0 / (h * h)) - g2, acceleration: zero },
             StageForcing { rate: w0 * (6.0 / h) - w1 * (12.0 / (h * h)), acceleration: f.acceleration * (6.0 / h) },
-        ]
+        ];
+        (stages, slope)
     }
 
     /// One classical Runge–Kutta step of size `h` with inputs held constant, whatever
@@ -78,7 +132,7 @@ impl Plant {
     /// `state`, [`Plant::derivative`]); the base quaternion is re-normalized at the end of the
     /// step. No heap allocation.
     pub fn step_rk4(&mut self, state: &mut PlantState, input: &PlantInput, h: f64) -> Result<()> {
-        self.step_explicit(state, input, h, &RK4, false, &StepStart::default())
+        self.step_explicit(state, input, h, &RK4, Forcing::None, &StepStart::default(), None)
     }
 
     /// One step of size `h` of the selected [`Integrator`], inputs held constant; the base
@@ -89,21 +143,120 @@ impl Plant {
 
     /// [`Plant::step`] with what the caller computed at `state` ([`StepStart`]).
     pub fn step_from(&mut self, state: &mut PlantState, input: &PlantInput, h: f64, start: &StepStart) -> Result<()> {
+        self.step_guarded(state, input, h, start).map(|_| ())
+    }
+
+    /// [`Plant::step_from`], with the error guard's report ([`StepReport::UNCHECKED`] unless the
+    /// method is [`Integrator::Rk4ExponentialModes`] with a positive [`Plant::tolerance`]).
+    pub fn step_guarded(
+        &mut self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        h: f64,
+        start: &StepStart,
+    ) -> Result<StepReport> {
+        let joint_modes = self.uses_spring_modes();
+        let unchecked = |r: Result<()>| r.map(|_| StepReport::UNCHECKED);
         match self.integrator {
-            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, false, start),
-            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, false, start),
-            Integrator::Rk4FiveStage => self.step_explicit(state, input, h, &RK4_FIVE_STAGE, false, start),
-            Integrator::Rk4JointModes if self.uses_spring_modes() => {
-                self.step_explicit(state, input, h, &RK4, true, start)
+            Integrator::Rk4 => unchecked(self.step_explicit(state, input, h, &RK4, Forcing::None, start, None)),
+            Integrator::Rk5 => unchecked(self.step_explicit(state, input, h, &BUTCHER_RK5, Forcing::None, start, None)),
+            Integrator::Rk4FiveStage => {
+                unchecked(self.step_explicit(state, input, h, &RK4_FIVE_STAGE, Forcing::None, start, None))
             }
-            Integrator::Rk4JointModes => self.step_explicit(state, input, h, &RK4, false, start),
+            Integrator::Rk4JointModes => {
+                let forcing = if joint_modes { Forcing::FifthOrder } else { Forcing::None };
+                unchecked(self.step_explicit(state, input, h, &RK4, forcing, start, None))
+            }
+            Integrator::Rk4ExponentialModes => {
+                let forcing = if joint_modes { Forcing::Exponential } else { Forcing::None };
+                if self.tolerance > 0.0 {
+                    self.step_with_guard(state, input, h, forcing, start)
+                } else {
+                    unchecked(self.step_explicit(state, input, h, &RK4, forcing, start, None))
+                }
+            }
         }
     }
 
+    /// The error guard (`docs/model.md` §3): the step as 1, 2, 4, … [`GUARD_PIECES`] equal
+    /// substeps, the first count whose every substep's estimate ([`Plant::guarded_substep`])
+    /// is within [`Plant::tolerance`]; at [`GUARD_PIECES`] the substeps are kept whatever their
+    /// estimates, and the report says the tolerance was not held. A try is abandoned at its
+    /// first substep over the tolerance.
+    fn step_with_guard(
+        &mut self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        h: f64,
+        forcing: Forcing,
+        start: &StepStart,
+    ) -> Result<StepReport> {
+        let tolerance = self.tolerance;
+        let mut pieces = 1;
+        loop {
+            let mut s = *state;
+            let mut worst = 0.0f64;
+            let last_try = pieces >= GUARD_PIECES;
+            let mut held = true;
+            for i in 0..pieces {
+                let from = if i == 0 { *start } else { StepStart::default() };
+                let estimate = self.guarded_substep(&mut s, input, h / f64::from(pieces), forcing, &from)?;
+                worst = worst.max(estimate);
+                // NaN (not finite rows) fails as well.
+                if !(worst <= tolerance) {
+                    held = false;
+                    if !last_try {
+                        break;
+                    }
+                }
+            }
+            if held || last_try {
+                *state = s;
+                return Ok(StepReport { estimate: worst, pieces, held });
+            }
+            pieces *= 2;
+        }
+    }
+
+    /// One RK4 step with `forcing` and its local error estimate: with k₅ the derivative at the
+    /// end (same input), the difference of RK4 and its embedded third-order solution
+    /// (b̂ = (1/6, 1/3, 1/3, 0, 1/6)) is (h/6)(k₄ − k₅); the estimate takes out of it what the
+    /// linear subsystem at the start gives, which the forcing integrates exactly:
+    /// e = (h/6)[(k₄ − g₄ − A x₄) − (k₅ − A x₅)] = (h/6)[N(x₄) − N(x₅)], N = f − A x the part
+    /// RK4 integrates (the rigid-body terms and the change of M over the step), its largest
+    /// element on the joints' rows (q, θ, q̇, θ̇). With rigid joints A = 0: RK4's own estimate.
+    fn guarded_substep(
+        &mut self,
+        state: &mut PlantState,
+        input: &PlantInput,
+        h: f64,
+        forcing: Forcing,
+        start: &StepStart,
+    ) -> Result<f64> {
+        let mut last = LastStage { point: StateVector::zeros(), derivative: StateVector::zeros(), modes: None };
+        self.step_explicit(state, input, h, &RK4, forcing, start, Some(&mut last))?;
+        let mut k5 = StateVector::zeros();
+        self.fill_kinematics(state);
+        self.evaluate(state, input, &mut k5).map_err(|e| diverged(e, h))?;
+        let joint_rows = |x: &StateVector| -> Rows {
+            let part = |at: usize| crate::plant::state::rows::<NJ>(x, at);
+            (part(Q), part(THETA), part(NU + 6), part(THETA_DOT))
+        };
+        let mut e = joint_rows(&(last.derivative - k5));
+        if let Some((modes, slope)) = &last.modes {
+            let a = modes.apply(&self.config.elasticity, slope, &joint_rows(&(last.point - state.0)));
+            e = (e.0 - a.0, e.1 - a.1, e.2 - a.2, e.3 - a.3);
+        }
+        let largest = e.0.amax().max(e.1.amax()).max(e.2.amax()).max(e.3.amax());
+        // NaN stays NaN (amax skips it): the rows are finite after a step that succeeded.
+        Ok(largest * h / 6.0)
+    }
+
     /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
-    /// with, if `joint_mode_forcing` (RK4 only: [`Integrator::Rk4JointModes`]), the joint-mode
-    /// forcing of its springs' linear subsystem from H factored at `state` (`start.factored`, or
-    /// factored here); the first stage is the plant's derivative at `state`
+    /// with, unless `forcing` is [`Forcing::None`] (RK4 only), the joint-mode forcing of its
+    /// springs' linear subsystem from H factored at `state` (`start.factored`, or factored here);
+    /// `last`, if given, receives the last stage for the error guard. The first stage is the
+    /// plant's derivative at `state`
     /// ([`Plant::derivative_from`]: from H factored there if [`Plant::starts_from_factor`],
     /// whatever `tableau` is, so that a derivative handed over is always that one). The base
     /// quaternion is re-normalized at the end of the step. No heap allocation.
@@ -113,9 +266,11 @@ impl Plant {
         input: &PlantInput,
         h: f64,
         tableau: &Tableau<S>,
-        joint_mode_forcing: bool,
+        forcing_kind: Forcing,
         start: &StepStart,
+        mut last: Option<&mut LastStage>,
     ) -> Result<()> {
+        let joint_mode_forcing = forcing_kind != Forcing::None;
         let x = state.0;
         let diverged = |e: Error| diverged(e, h);
         // The joint-mode term needs H factored at the start even when the first stage is handed
@@ -155,7 +310,12 @@ impl Plant {
                         Some(f) => f.spring_modes(),
                         None => return Err(diverged(not_factored())),
                     };
-                    forcing = Some(self.joint_mode_forcing(modes, &rest[0], h));
+                    let (stages, slope) =
+                        self.joint_mode_forcing(modes, &rest[0], h, forcing_kind == Forcing::Exponential);
+                    forcing = Some(stages);
+                    if let Some(last) = last.as_deref_mut() {
+                        last.modes = Some((*modes, slope));
+                    }
                 }
                 continue;
             }
@@ -168,6 +328,12 @@ impl Plant {
             let xi = PlantState(xi);
             self.fill_kinematics(&xi);
             self.evaluate(&xi, input, &mut rest[0]).map_err(diverged)?;
+            if i == S - 1 {
+                if let Some(last) = last.as_deref_mut() {
+                    last.point = xi.0;
+                    last.derivative = rest[0];
+                }
+            }
             if let Some(g) = &forcing {
                 let mut theta_rate = rest[0].fixed_rows_mut::<NJ>(THETA);
                 theta_rate += g[i].rate;

@@ -13,7 +13,7 @@ pub mod spring_modes;
 mod state;
 mod workspace;
 
-pub use integrator::Integrator;
+pub use integrator::{Integrator, StepReport, GUARD_PIECES};
 pub use reuse::{Derivative, FactoredInertia, FirstStage, Kinematics, StepStart};
 pub use settings::Setting;
 pub use state::{PlantState, StateVector, NX};
@@ -52,6 +52,8 @@ pub struct PlantSettings {
     pub friction: JointFriction,
     /// Free-floating or prescribed base (`docs/model.md` §8).
     pub base: BaseMode,
+    /// The error guard's tolerance ([`Plant::tolerance`]; 0: no guard).
+    pub tolerance: f64,
 }
 
 /// Inputs held constant over an integration step.
@@ -101,6 +103,8 @@ pub struct Plant {
     integrator: Integrator,
     /// How the first stage gets ν̇ (set with [`Plant::with_first_stage`]).
     first_stage: FirstStage,
+    /// The error guard's tolerance (set with [`Plant::with_tolerance`]).
+    tolerance: f64,
 }
 
 impl Plant {
@@ -120,6 +124,7 @@ impl Plant {
             base: BaseMode::FreeFloating,
             integrator: Integrator::Rk4,
             first_stage: FirstStage::Aba,
+            tolerance: 0.0,
         })
     }
 
@@ -129,7 +134,8 @@ impl Plant {
             .with_integrator(settings.integrator)
             .with_first_stage(settings.first_stage)
             .with_friction(settings.friction)?
-            .with_base(settings.base))
+            .with_base(settings.base)
+            .with_tolerance(settings.tolerance))
     }
 
     /// The same plant integrated by `integrator` in [`Plant::step`].
@@ -141,6 +147,19 @@ impl Plant {
     /// The method of [`Plant::step`].
     pub fn integrator(&self) -> Integrator {
         self.integrator
+    }
+
+    /// The same plant with the error guard's tolerance: with [`Integrator::Rk4ExponentialModes`]
+    /// every step holds its local error estimate within it by substeps, if it can
+    /// ([`Plant::step_guarded`]); 0 (or not a positive number) turns the guard off.
+    pub fn with_tolerance(mut self, tolerance: f64) -> Self {
+        self.tolerance = tolerance;
+        self
+    }
+
+    /// The error guard's tolerance (rad and rad/s on the joints' rows, per step).
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
     }
 
     /// The same plant with its first stage computed as `first_stage` says (the joint-mode term
@@ -202,10 +221,10 @@ impl Plant {
     }
 
     /// Whether [`Plant::step`] uses the joint springs' linear subsystem ([`Integrator::Rk4JointModes`]
-    /// with flexible joints), which needs H factored at the step's start; then the first stage
+    /// or [`Integrator::Rk4ExponentialModes`] with flexible joints), which needs H factored at the step's start; then the first stage
     /// starts from that factor too ([`Plant::starts_from_factor`]).
     pub fn uses_spring_modes(&self) -> bool {
-        self.config.flexible && self.integrator == Integrator::Rk4JointModes
+        self.config.flexible && matches!(self.integrator, Integrator::Rk4JointModes | Integrator::Rk4ExponentialModes)
     }
 
     /// Whether a free-floating factor handed over as [`StepStart::factored`] is used:

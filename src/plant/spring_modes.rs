@@ -34,7 +34,17 @@ impl crate::dynamics::JointInertiaSolve for SpringModes {
 }
 
 /// Rows (q, θ, q̇, θ̇) of a vector of the subsystem.
-type Rows = (VectorJ, VectorJ, VectorJ, VectorJ);
+pub type Rows = (VectorJ, VectorJ, VectorJ, VectorJ);
+
+/// The most terms of the series of [`SpringModes::exponential_forcing`] (each one solve): enough
+/// to sum it to round-off for ‖hA‖ up to ≈ 9 (a term is ‖hA‖ⁿ/n! of the first).
+pub const EXPONENTIAL_TERMS: usize = 40;
+
+/// τ_J of rows y = (q, θ, q̇, θ̇): K(θ − q) + D(θ̇ − q̇).
+#[inline]
+fn torque(elasticity: &JointElasticity, y: &Rows) -> VectorJ {
+    elasticity.stiffness.component_mul(&(y.1 - y.0)) + elasticity.damping.component_mul(&(y.3 - y.2))
+}
 
 /// A forcing of the motors that stands for the state increment Q w₀ + P u₀ + A Q w₁ + A² Q w₂,
 /// with Q w = (0, w, 0, 0) in the motor-angle rows and P u = (0, 0, 0, u) in the motor-rate rows
@@ -78,6 +88,73 @@ impl SpringModes {
         x
     }
 
+    /// A y: the subsystem's matrix applied to rows y = (q, θ, q̇, θ̇), one solve with the factor
+    /// of M.
+    #[inline]
+    pub fn apply(&self, elasticity: &JointElasticity, friction_slope: &VectorJ, y: &Rows) -> Rows {
+        let tau = torque(elasticity, y);
+        (y.2, y.3, self.solve(&tau), -(tau + friction_slope.component_mul(&y.3)).component_div(&elasticity.motor_inertia))
+    }
+
+    /// The whole remainder of the exponential beyond RK4's polynomial as a forcing of the motors:
+    /// T = (e^{hA} − Σ_{m≤4} (hA)^m/m!) A⁻¹ k₁ = Σ_{m≥5} (h^m/m!) A^{m−1} k₁, with which RK4's
+    /// one-step map on the subsystem is e^{hA} (`docs/model.md` §3, *The exponential joint-mode
+    /// term*). T = A² y with y = Σ_{j≥2} (h^{j+3}/(j+3)!) A^j k₁, and any A² y is the forcing
+    /// w₂ = K⁻¹ τ_J(y), w₁ = K⁻¹ (τ_J(Ay) + D c), c = B⁻¹ τ_J(y) + q̇(Ay), w₀ = −B⁻¹ F θ̇(y),
+    /// u₀ = −B⁻¹ F w₀ (the rows of [`Self::fifth_order_forcing`] with a₂ = y, a₃ = A y, s = 1).
+    /// The series is summed until a term falls below 2⁻⁵⁶ of the sum (positions and h × rates),
+    /// at most [`EXPONENTIAL_TERMS`] terms: one solve each. Returns the forcing and the number of
+    /// terms.
+    #[allow(clippy::too_many_arguments)]
+    pub fn exponential_forcing(
+        &self,
+        elasticity: &JointElasticity,
+        friction_slope: &VectorJ,
+        h: f64,
+        q_dot: &VectorJ,
+        theta_dot: &VectorJ,
+        q_ddot: &VectorJ,
+        theta_ddot: &VectorJ,
+    ) -> (MotorForcing, usize) {
+        let JointElasticity { stiffness: k, damping: d, motor_inertia: b } = elasticity;
+        let apply = |y: &Rows| self.apply(elasticity, friction_slope, y);
+        let scale = |y: &Rows, c: f64| (y.0 * c, y.1 * c, y.2 * c, y.3 * c);
+        let add = |x: &mut Rows, y: &Rows| {
+            x.0 += y.0;
+            x.1 += y.1;
+            x.2 += y.2;
+            x.3 += y.3;
+        };
+        // The size of a term: positions, and rates over one step.
+        let size = |y: &Rows| y.0.amax().max(y.1.amax()).max(h * y.2.amax()).max(h * y.3.amax());
+        let a1 = apply(&(*q_dot, *theta_dot, *q_ddot, *theta_ddot));
+        // t = (h^{j+3}/(j+3)!) A^j k₁ from j = 2.
+        let mut t = scale(&apply(&a1), h.powi(5) / 120.0);
+        let mut y = t;
+        let mut at = apply(&t);
+        let mut ay = at;
+        let mut terms = 1;
+        while terms < EXPONENTIAL_TERMS {
+            let next = scale(&at, h / (terms + 5) as f64);
+            if !(size(&next) > size(&y) * f64::EPSILON / 16.0) {
+                break;
+            }
+            t = next;
+            add(&mut y, &t);
+            at = apply(&t);
+            add(&mut ay, &at);
+            terms += 1;
+        }
+        let (dy, day) = (torque(elasticity, &y), torque(elasticity, &ay));
+        let c = dy.component_div(b) + ay.2;
+        let w0 = -friction_slope.component_mul(&y.3).component_div(b);
+        let forcing = MotorForcing {
+            rate: [w0, (day + d.component_mul(&c)).component_div(k), dy.component_div(k)],
+            acceleration: -friction_slope.component_mul(&w0).component_div(b),
+        };
+        (forcing, terms)
+    }
+
     /// The fifth-order term of one step of size h as a forcing of the motors.
     ///
     /// Write the subsystem as x' = A x on x = (q, θ, q̇, θ̇), and let aᵢ = Aⁱ k₁ with k₁ = x' the
@@ -104,11 +181,8 @@ impl SpringModes {
         theta_ddot: &VectorJ,
     ) -> MotorForcing {
         let JointElasticity { stiffness: k, damping: d, motor_inertia: b } = elasticity;
-        let torque = |y: &Rows| k.component_mul(&(y.1 - y.0)) + d.component_mul(&(y.3 - y.2));
-        let apply = |y: &Rows| -> Rows {
-            let tau = torque(y);
-            (y.2, y.3, self.solve(&tau), -(tau + friction_slope.component_mul(&y.3)).component_div(b))
-        };
+        let torque = |y: &Rows| torque(elasticity, y);
+        let apply = |y: &Rows| self.apply(elasticity, friction_slope, y);
         let a1 = apply(&(*q_dot, *theta_dot, *q_ddot, *theta_ddot));
         let a2 = apply(&a1);
         let a3 = apply(&a2);

@@ -109,6 +109,10 @@ pub struct Servicer {
     other_model: Model,
     /// Whether the plant carries the payload (follows `state.grasped`).
     plant_has_payload: bool,
+    /// Whether the error guard's warning was given for the current episode of steps that could
+    /// not hold the tolerance (cleared by the next step that holds it; derived data, like the
+    /// messages: not part of a saved state).
+    guard_warned: bool,
 }
 
 impl Servicer {
@@ -167,6 +171,7 @@ impl Servicer {
             messages,
             other_model,
             plant_has_payload: false,
+            guard_warned: false,
         })
     }
 
@@ -356,6 +361,22 @@ impl SampledSystem for Servicer {
             Some(start) if start.index == index => start.step_start(),
             _ => StepStart::default(),
         };
-        self.plant.step_from(&mut self.state.grid, &input, h, &start)
+        let report = self.plant.step_guarded(&mut self.state.grid, &input, h, &start)?;
+        if report.held {
+            self.guard_warned = false;
+        } else if !self.guard_warned {
+            // docs/model.md §3, *The error guard*: once per episode.
+            self.guard_warned = true;
+            let t = self.state.clock.grid_time();
+            self.messages.push(format!(
+                "integration error guard: the step from t = {t} s has a local error estimate of {:.2e} (rad, \
+                 rad/s) in {} substeps, above integrationTolerance = {:e}; the step was taken (bounded work \
+                 per call): shorten integrationStep for this motion, or raise the tolerance",
+                report.estimate,
+                report.pieces,
+                self.plant.tolerance(),
+            ));
+        }
+        Ok(())
     }
 }

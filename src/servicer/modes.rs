@@ -37,11 +37,14 @@ pub enum IntegratorChoice {
     /// 4: RK4 with the fifth-order term of the linearized joint modes (`docs/model.md` §3;
     /// automatic step 1 ms).
     Rk4JointModes = 4,
+    /// 5: RK4 with the whole exponential of the linearized joint modes and the error guard
+    /// (`docs/model.md` §3; automatic step 1 ms, whatever the joint modes).
+    Rk4ExponentialModes = 5,
 }
 
 crate::mode::mode_items!(ControllerKind { External => "externalTorques", JacobianTranspose => "jacobianTranspose", InverseDynamics => "inverseDynamics" });
 crate::mode::mode_items!(TrajectoryMode { Inputs => "inputs", BuiltIn => "builtIn" });
-crate::mode::mode_items!(IntegratorChoice { Automatic => "automatic", Rk4 => "rk4", Rk5 => "rk5", Rk4FiveStage => "rk4FiveStage", Rk4JointModes => "rk4JointModes" });
+crate::mode::mode_items!(IntegratorChoice { Automatic => "automatic", Rk4 => "rk4", Rk5 => "rk5", Rk4FiveStage => "rk4FiveStage", Rk4JointModes => "rk4JointModes", Rk4ExponentialModes => "rk4ExponentialModes" });
 
 #[cfg(test)]
 mod tests {

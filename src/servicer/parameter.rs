@@ -97,6 +97,8 @@ pub enum Parameter {
     TorqueControlInertia,
     /// The torque controller's injected joint damping D_θ per joint.
     TorqueControlDamping,
+    /// The error guard's tolerance (0 = no guard).
+    IntegrationTolerance,
 }
 
 /// What a parameter's values are: a real, an integer mode, or a flag.
@@ -165,7 +167,7 @@ enum Size {
 }
 
 impl Parameter {
-    pub const ALL: [Parameter; 38] = [
+    pub const ALL: [Parameter; 39] = [
         Parameter::Controller,
         Parameter::FlexibleJoints,
         Parameter::Trajectory,
@@ -204,6 +206,7 @@ impl Parameter {
         Parameter::TorqueControl,
         Parameter::TorqueControlInertia,
         Parameter::TorqueControlDamping,
+        Parameter::IntegrationTolerance,
     ];
 
     fn size(self) -> Size {
@@ -224,7 +227,8 @@ impl Parameter {
             | GravityCompensation
             | PayloadMass
             | TorqueSaturation
-            | TorqueControl => Size::Scalar,
+            | TorqueControl
+            | IntegrationTolerance => Size::Scalar,
             JointStiffness | JointDamping | MotorInertia | InitialJointAngles | FrictionCoulomb | FrictionViscous
             | InitialJointRates | TorqueControlInertia | TorqueControlDamping => Size::Joints,
             Gravity
@@ -288,7 +292,8 @@ impl Parameter {
             | GravityCompensation
             | InitialBaseOrientation
             | TorqueSaturation
-            | TorqueControl => Unit::None,
+            | TorqueControl
+            | IntegrationTolerance => Unit::None,
             ControlPeriod | IntegrationStep | ManeuverStart | ManeuverDuration => Unit::Si("s"),
             IdStiffness => Unit::Si("1/s2"),
             IdDamping => Unit::Si("1/s"),
@@ -317,7 +322,7 @@ impl Parameter {
             FlexibleJoints | TorqueSaturation | TorqueControl => Check::Flag,
             ControlPeriod => Check::Values(Domain::Positive),
             JtStiffness | JtDamping | IdStiffness | IdDamping | IdAccelerationWeight | NullSpaceDamping
-            | GravityCompensation => Check::Values(Domain::NonNegative),
+            | GravityCompensation | IntegrationTolerance => Check::Values(Domain::NonNegative),
             JointStiffness => Check::Values(ElasticityField::Stiffness.domain()),
             JointDamping => Check::Values(ElasticityField::Damping.domain()),
             MotorInertia => Check::Values(ElasticityField::MotorInertia.domain()),
@@ -441,11 +446,12 @@ impl Quantity for Parameter {
             TorqueControl => "joint torque control",
             TorqueControlInertia => ElasticityField::ShapedInertia.words(),
             TorqueControlDamping => ElasticityField::TorqueDamping.words(),
+            IntegrationTolerance => "integration tolerance",
         }
     }
 
     fn to_static(&self) -> &'static dyn Quantity {
-        static ALL: [Parameter; 38] = Parameter::ALL;
+        static ALL: [Parameter; 39] = Parameter::ALL;
         &ALL[*self as usize]
     }
 }

@@ -87,6 +87,10 @@ pub struct ServicerParameters {
     /// Integration step (s), a divisor of the control period; 0 = automatic
     /// ([`ServicerParameters::effective_integration_step`]).
     pub integration_step: f64,
+    /// The error guard's tolerance of [`IntegratorChoice::Rk4ExponentialModes`]: the local error
+    /// estimate of each integration step, rad and rad/s on the joints' rows (`docs/model.md`
+    /// §3, *The error guard*); 0 turns the guard off.
+    pub integration_tolerance: f64,
     pub maneuver: ManeuverParameters,
     /// Joint friction (`docs/model.md` §7); zero by default.
     pub friction: JointFriction,
@@ -125,6 +129,10 @@ pub const AUTO_STEP_RK4_FLEXIBLE: f64 = 5e-4;
 pub const FRICTION_STEP_FRACTION: f64 = 0.25;
 /// At most this many integration steps per control period (bounds the work of one period).
 pub const MAX_SUBSTEPS: u64 = 1000;
+/// The error guard's default tolerance (`docs/model.md` §3, *The error guard*): the largest
+/// estimate of the default 12 s runs and of the paper's scenarios with
+/// [`IntegratorChoice::Rk4ExponentialModes`] is far below it, so they take no extra substep.
+pub const DEFAULT_INTEGRATION_TOLERANCE: f64 = 1e-9;
 
 impl ServicerParameters {
     /// The paper's controller on `arm` with the arm's defaults (for the shipped arm the paper's
@@ -152,6 +160,7 @@ impl ServicerParameters {
             gravity: Vector3::zeros(),
             integrator: IntegratorChoice::Automatic,
             integration_step: 0.0,
+            integration_tolerance: DEFAULT_INTEGRATION_TOLERANCE,
             maneuver: ManeuverParameters {
                 start: arm.maneuver_start,
                 duration: arm.maneuver_duration,
@@ -211,6 +220,7 @@ impl ServicerParameters {
             IntegratorChoice::Rk5 => Integrator::Rk5,
             IntegratorChoice::Rk4FiveStage => Integrator::Rk4FiveStage,
             IntegratorChoice::Rk4JointModes => Integrator::Rk4JointModes,
+            IntegratorChoice::Rk4ExponentialModes => Integrator::Rk4ExponentialModes,
             // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else RK4 with
             // the joint-mode term at 1 ms (4 and the term), cheaper than the five-stage RK4 at
             // 1 ms (5), RK5 at 1 ms (6) or RK4 at 0.5 ms (8).
@@ -243,15 +253,22 @@ impl ServicerParameters {
         }
         let auto = match self.effective_integrator() {
             Integrator::Rk4 => self.rk4_step(),
-            Integrator::Rk5 | Integrator::Rk4FiveStage | Integrator::Rk4JointModes => AUTO_STEP,
+            Integrator::Rk5 | Integrator::Rk4FiveStage | Integrator::Rk4JointModes | Integrator::Rk4ExponentialModes => {
+                AUTO_STEP
+            }
         };
         // Never longer than the control period.
         let auto = auto.min(self.control_period);
         if !self.flexible_joints {
             return auto;
         }
-        // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm, passive.
-        let mut bound = if self.torque_controlled() { self.torque_control_step } else { self.joint_mode_step };
+        // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm, passive. The
+        // exponential joint-mode term integrates them exactly whatever their frequency.
+        let mut bound = match self.effective_integrator() {
+            Integrator::Rk4ExponentialModes => f64::INFINITY,
+            _ if self.torque_controlled() => self.torque_control_step,
+            _ => self.joint_mode_step,
+        };
         // docs/model.md §7: friction on the motors adds the rate constant (F_c/v_s + F_v)/B,
         // which the step resolves, as a divisor of the period. With rigid joints that rate
         // depends on the configuration's joint-space inertia: the loop warns instead.
@@ -309,7 +326,7 @@ impl ServicerParameters {
             ));
         }
         let initial = &self.initial;
-        let values: [(Parameter, &[f64]); 14] = [
+        let values: [(Parameter, &[f64]); 15] = [
             (P::ControlPeriod, core::slice::from_ref(&self.control_period)),
             (P::JtStiffness, self.jt.kp.as_slice()),
             (P::JtDamping, self.jt.kd.as_slice()),
@@ -318,6 +335,7 @@ impl ServicerParameters {
             (P::IdAccelerationWeight, self.id.m.as_slice()),
             (P::NullSpaceDamping, core::slice::from_ref(&self.null_space_damping)),
             (P::IntegrationStep, core::slice::from_ref(&self.integration_step)),
+            (P::IntegrationTolerance, core::slice::from_ref(&self.integration_tolerance)),
             (P::GravityCompensation, core::slice::from_ref(&self.gravity_compensation)),
             (P::InitialJointAngles, self.q0.as_slice()),
             (P::InitialBasePosition, initial.base_position.as_slice()),
@@ -361,7 +379,9 @@ impl ServicerParameters {
         Domain::Finite.check_each(P::Gravity, self.gravity.as_slice())?;
         self.elasticity.validate()?;
         self.torque_controller.validate()?;
-        if self.torque_controlled() && self.integrator == IntegratorChoice::Rk4JointModes {
+        if self.torque_controlled()
+            && matches!(self.integrator, IntegratorChoice::Rk4JointModes | IntegratorChoice::Rk4ExponentialModes)
+        {
             return Err(Error::invalid(
                 P::Integrator,
                 self.integrator as i32,
@@ -431,6 +451,7 @@ impl ServicerParameters {
             TorqueControlDamping => {
                 bits(a.torque_controller.damping.as_slice(), b.torque_controller.damping.as_slice())
             }
+            IntegrationTolerance => one(a.integration_tolerance, b.integration_tolerance),
         }
     }
 

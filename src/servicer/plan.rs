@@ -45,6 +45,7 @@ impl LoopPlan {
             first_stage,
             friction: params.friction,
             base: params.base,
+            tolerance: params.integration_tolerance,
         };
         let initial = params.initial;
         let base_orientation = unit_quaternion_from_wxyz(initial.base_orientation)?;

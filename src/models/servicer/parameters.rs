@@ -55,6 +55,7 @@ pub(crate) const fn parameter_name(p: Parameter) -> &'static str {
         P::TorqueControl => "jointTorqueControl",
         P::TorqueControlInertia => "torqueControl.motorInertia",
         P::TorqueControlDamping => "torqueControl.damping",
+        P::IntegrationTolerance => "integrationTolerance",
     }
 }
 
@@ -83,7 +84,8 @@ pub fn capture_parameter_table() -> Vec<Var<ServicerParameters>> {
     rows(&Parameter::ALL[FIRST_CAPTURE_PARAMETER as usize..FIRST_TORQUE_CONTROL_PARAMETER as usize])
 }
 
-/// The parameters of the joint torque controller (`docs/model.md` §3).
+/// The parameters of the joint torque controller (`docs/model.md` §3), and after them the
+/// error guard's tolerance (the last variable of the table, so that no value reference moves).
 pub fn torque_control_parameter_table() -> Vec<Var<ServicerParameters>> {
     rows(&Parameter::ALL[FIRST_TORQUE_CONTROL_PARAMETER as usize..])
 }
@@ -164,7 +166,7 @@ fn row(p: Parameter) -> Var<S> {
         P::Gravity => real(p, |m: &S, i| m.gravity[i], |m, i, v| m.gravity[i] = v).range(-100.0, 100.0)
             .describe("Uniform gravity in the inertial frame (0 in orbit)"),
         P::Integrator => mode(p, |m: &S| m.integrator, |m, k| m.integrator = k)
-            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes (docs/model.md section 3)"),
+            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes, 5 RK4 with their whole exponential and the error guard of integrationTolerance (docs/model.md section 3)"),
         P::IntegrationStep => real(p, |m: &S, _| m.integration_step, |m, _, v| m.integration_step = v).range(0.0, 1.0)
             .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints; shorter with friction on flexible joints: docs/model.md section 7)"),
         P::ManeuverStart => real(p, |m: &S, _| m.maneuver.start, |m, _, v| m.maneuver.start = v).range(0.0, 1e9)
@@ -209,6 +211,8 @@ fn row(p: Parameter) -> Var<S> {
             .describe("Shaped motor inertia B_theta of the joint torque controller: the torque feedback gain is motor.inertia / B_theta - 1"),
         P::TorqueControlDamping => real(p, |m: &S, i| m.torque_controller.damping[i], |m, i, v| m.torque_controller.damping[i] = v).range(0.0, 1e6)
             .describe("Joint damping D_theta that the joint torque controller injects on the motor, against the joint's relative rate"),
+        P::IntegrationTolerance => real(p, |m: &S, _| m.integration_tolerance, |m, _, v| m.integration_tolerance = v).range(0.0, 1.0)
+            .describe("Error guard of integrator 5: each integration step is cut into up to 8 substeps so that its local error estimate (rad and rad/s on the joints) stays within this; a warning is logged once per episode when 8 cannot hold it; 0 = no guard (docs/model.md section 3)"),
     }
 }
 
