@@ -3,7 +3,7 @@
 //! and the latter's error guard (`docs/model.md` §3).
 
 use crate::error::{Error, Reason, Result};
-use crate::plant::spring_modes::{Rows, SpringModes};
+use crate::plant::spring_modes::{Motors, Rows, SpringModes};
 use crate::plant::state::{NU, Q, THETA, THETA_DOT};
 use crate::plant::Setting;
 use crate::plant::{FactoredInertia, Plant, PlantInput, PlantState, StateVector, StepStart};
@@ -54,8 +54,9 @@ pub enum Integrator {
 pub const GUARD_PIECES: u32 = 8;
 
 /// What a step of [`Plant::step_guarded`] reports: its local error estimate (the largest of its
-/// substeps', rad and rad/s on the joints' rows; NaN when the method has none), the substeps it
-/// took, and whether the estimate holds the tolerance.
+/// substeps', rad and rad/s on the joints' rows; NaN when the method or the guard is off), the
+/// substeps it took, and whether they held: every substep's exponential series converged and,
+/// with the guard, its estimate is within the tolerance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepReport {
     pub estimate: f64,
@@ -83,7 +84,9 @@ enum Forcing {
 struct LastStage {
     point: StateVector,
     derivative: StateVector,
-    modes: Option<(SpringModes, VectorJ)>,
+    modes: Option<(SpringModes, Motors)>,
+    /// Whether the exponential series converged.
+    converged: bool,
 }
 
 impl Plant {
@@ -96,24 +99,27 @@ impl Plant {
     /// g₄ = 6 (Q w₀ + P u₀)/h − 12 Q w₁/h². The first stage stays the derivative at the state (the
     /// one handed over as [`StepStart::derivative`], if any).
     /// With `exponential`, the forcing of the whole exponential
-    /// ([`SpringModes::exponential_forcing`]) the same way. Also returns the friction slope.
+    /// ([`SpringModes::exponential_forcing`], with the torque controller's motors if it is on)
+    /// the same way. Also returns the motors' rows of the subsystem.
     fn joint_mode_forcing(
         &self,
         modes: &SpringModes,
         k1: &StateVector,
         h: f64,
         exponential: bool,
-    ) -> ([StageForcing; 4], VectorJ) {
+    ) -> ([StageForcing; 4], Motors, bool) {
         let part = |at: usize| -> VectorJ { crate::plant::state::rows::<NJ>(k1, at) };
         let theta_dot = part(THETA);
         // docs/model.md §7: the motors' friction slope at the start (exactly zero without friction).
         let slope = if self.friction_active { self.friction.slope(&theta_dot) } else { VectorJ::zeros() };
         let el = &self.config.elasticity;
         let (q_dot, q_ddot, theta_ddot) = (part(Q), part(NU + 6), part(THETA_DOT));
-        let f = if exponential {
-            modes.exponential_forcing(el, &slope, h, &q_dot, &theta_dot, &q_ddot, &theta_ddot).0
+        let motors = Motors::of(el, self.config.torque_control.as_ref(), &slope);
+        let (f, converged) = if exponential {
+            let (f, terms) = modes.exponential_forcing(el, &motors, h, &(q_dot, theta_dot, q_ddot, theta_ddot));
+            (f, terms < crate::plant::spring_modes::EXPONENTIAL_TERMS)
         } else {
-            modes.fifth_order_forcing(el, &slope, h, &q_dot, &theta_dot, &q_ddot, &theta_ddot)
+            (modes.fifth_order_forcing(el, &slope, h, &q_dot, &theta_dot, &q_ddot, &theta_ddot), true)
         };
         let [w0, w1, w2] = f.rate;
         let g2 = w2 * (12.0 / h.powi(3));
@@ -124,7 +130,7 @@ impl Plant {
             StageForcing { rate: w1 * (6.0 / (h * h)) - g2, acceleration: zero },
             StageForcing { rate: w0 * (6.0 / h) - w1 * (12.0 / (h * h)), acceleration: f.acceleration * (6.0 / h) },
         ];
-        (stages, slope)
+        (stages, motors, converged)
     }
 
     /// One classical Runge–Kutta step of size `h` with inputs held constant, whatever
@@ -146,8 +152,8 @@ impl Plant {
         self.step_guarded(state, input, h, start).map(|_| ())
     }
 
-    /// [`Plant::step_from`], with the error guard's report ([`StepReport::UNCHECKED`] unless the
-    /// method is [`Integrator::Rk4ExponentialModes`] with a positive [`Plant::tolerance`]).
+    /// [`Plant::step_from`], with the report of [`Integrator::Rk4ExponentialModes`]'s substeps
+    /// and error guard ([`StepReport::UNCHECKED`] for the other methods).
     pub fn step_guarded(
         &mut self,
         state: &mut PlantState,
@@ -167,43 +173,32 @@ impl Plant {
                 let forcing = if joint_modes { Forcing::FifthOrder } else { Forcing::None };
                 unchecked(self.step_explicit(state, input, h, &RK4, forcing, start, None))
             }
-            Integrator::Rk4ExponentialModes => {
-                let forcing = if joint_modes { Forcing::Exponential } else { Forcing::None };
-                if self.tolerance > 0.0 {
-                    self.step_with_guard(state, input, h, forcing, start)
-                } else {
-                    unchecked(self.step_explicit(state, input, h, &RK4, forcing, start, None))
-                }
-            }
+            Integrator::Rk4ExponentialModes => self.step_in_pieces(state, input, h, start),
         }
     }
 
-    /// The error guard (`docs/model.md` §3): the step as 1, 2, 4, … [`GUARD_PIECES`] equal
-    /// substeps, the first count whose every substep's estimate ([`Plant::guarded_substep`])
-    /// is within [`Plant::tolerance`]; at [`GUARD_PIECES`] the substeps are kept whatever their
-    /// estimates, and the report says the tolerance was not held. A try is abandoned at its
-    /// first substep over the tolerance.
-    fn step_with_guard(
-        &mut self,
-        state: &mut PlantState,
-        input: &PlantInput,
-        h: f64,
-        forcing: Forcing,
-        start: &StepStart,
-    ) -> Result<StepReport> {
+    /// [`Integrator::Rk4ExponentialModes`] (`docs/model.md` §3): the step as 1, 2, 4, …
+    /// [`GUARD_PIECES`] equal substeps, the first count whose every substep's exponential series
+    /// converged ([`SpringModes::exponential_forcing`]) and, with the error guard on
+    /// ([`Plant::tolerance`] > 0), whose every substep's estimate ([`Plant::exponential_substep`])
+    /// is within the tolerance. At [`GUARD_PIECES`] the substeps are kept whatever their
+    /// estimates, and the report says they did not hold. A try is abandoned at its first
+    /// substep that fails.
+    fn step_in_pieces(&mut self, state: &mut PlantState, input: &PlantInput, h: f64, start: &StepStart) -> Result<StepReport> {
         let tolerance = self.tolerance;
+        let guard = tolerance > 0.0;
         let mut pieces = 1;
         loop {
             let mut s = *state;
-            let mut worst = 0.0f64;
+            let mut worst = if guard { 0.0f64 } else { f64::NAN };
             let last_try = pieces >= GUARD_PIECES;
             let mut held = true;
             for i in 0..pieces {
                 let from = if i == 0 { *start } else { StepStart::default() };
-                let estimate = self.guarded_substep(&mut s, input, h / f64::from(pieces), forcing, &from)?;
+                let (estimate, converged) = self.exponential_substep(&mut s, input, h / f64::from(pieces), &from, guard)?;
                 worst = worst.max(estimate);
                 // NaN (not finite rows) fails as well.
-                if !(worst <= tolerance) {
+                if !converged || (guard && !(worst <= tolerance)) {
                     held = false;
                     if !last_try {
                         break;
@@ -218,23 +213,29 @@ impl Plant {
         }
     }
 
-    /// One RK4 step with `forcing` and its local error estimate: with k₅ the derivative at the
-    /// end (same input), the difference of RK4 and its embedded third-order solution
-    /// (b̂ = (1/6, 1/3, 1/3, 0, 1/6)) is (h/6)(k₄ − k₅); the estimate takes out of it what the
-    /// linear subsystem at the start gives, which the forcing integrates exactly:
-    /// e = (h/6)[(k₄ − g₄ − A x₄) − (k₅ − A x₅)] = (h/6)[N(x₄) − N(x₅)], N = f − A x the part
-    /// RK4 integrates (the rigid-body terms and the change of M over the step), its largest
+    /// One RK4 step with the exponential forcing (none with rigid joints); returns, if
+    /// `estimate`, its local error estimate (else NaN) and whether its series converged. With k₅
+    /// the derivative at the end (same input), the difference of RK4 and its embedded
+    /// third-order solution (b̂ = (1/6, 1/3, 1/3, 0, 1/6)) is (h/6)(k₄ − k₅); the estimate takes
+    /// out of it what the linear subsystem at the start gives, which the forcing integrates
+    /// exactly: e = (h/6)[(k₄ − g₄ − A x₄) − (k₅ − A x₅)] = (h/6)[N(x₄) − N(x₅)], N = f − A x the
+    /// part RK4 integrates (the rigid-body terms and the change of M over the step), its largest
     /// element on the joints' rows (q, θ, q̇, θ̇). With rigid joints A = 0: RK4's own estimate.
-    fn guarded_substep(
+    fn exponential_substep(
         &mut self,
         state: &mut PlantState,
         input: &PlantInput,
         h: f64,
-        forcing: Forcing,
         start: &StepStart,
-    ) -> Result<f64> {
-        let mut last = LastStage { point: StateVector::zeros(), derivative: StateVector::zeros(), modes: None };
+        estimate: bool,
+    ) -> Result<(f64, bool)> {
+        let forcing = if self.uses_spring_modes() { Forcing::Exponential } else { Forcing::None };
+        let mut last =
+            LastStage { point: StateVector::zeros(), derivative: StateVector::zeros(), modes: None, converged: true };
         self.step_explicit(state, input, h, &RK4, forcing, start, Some(&mut last))?;
+        if !estimate {
+            return Ok((f64::NAN, last.converged));
+        }
         let mut k5 = StateVector::zeros();
         self.fill_kinematics(state);
         self.evaluate(state, input, &mut k5).map_err(|e| diverged(e, h))?;
@@ -243,13 +244,12 @@ impl Plant {
             (part(Q), part(THETA), part(NU + 6), part(THETA_DOT))
         };
         let mut e = joint_rows(&(last.derivative - k5));
-        if let Some((modes, slope)) = &last.modes {
-            let a = modes.apply(&self.config.elasticity, slope, &joint_rows(&(last.point - state.0)));
+        if let Some((modes, motors)) = &last.modes {
+            let a = modes.apply_with(&self.config.elasticity, motors, &joint_rows(&(last.point - state.0)));
             e = (e.0 - a.0, e.1 - a.1, e.2 - a.2, e.3 - a.3);
         }
         let largest = e.0.amax().max(e.1.amax()).max(e.2.amax()).max(e.3.amax());
-        // NaN stays NaN (amax skips it): the rows are finite after a step that succeeded.
-        Ok(largest * h / 6.0)
+        Ok((largest * h / 6.0, last.converged))
     }
 
     /// One step of the explicit Runge–Kutta method `tableau` (size `h`, inputs held constant),
@@ -310,11 +310,12 @@ impl Plant {
                         Some(f) => f.spring_modes(),
                         None => return Err(diverged(not_factored())),
                     };
-                    let (stages, slope) =
+                    let (stages, motors, converged) =
                         self.joint_mode_forcing(modes, &rest[0], h, forcing_kind == Forcing::Exponential);
                     forcing = Some(stages);
                     if let Some(last) = last.as_deref_mut() {
-                        last.modes = Some((*modes, slope));
+                        last.modes = Some((*modes, motors));
+                        last.converged = converged;
                     }
                 }
                 continue;

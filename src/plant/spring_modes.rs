@@ -13,7 +13,7 @@
 
 use nalgebra::{Cholesky, Const};
 
-use crate::plant::flexible_joint::JointElasticity;
+use crate::plant::flexible_joint::{JointElasticity, TorqueControl};
 use crate::robot::{MatrixJ, VectorJ, NJ};
 
 /// The factored link inertia M = L Lᵀ that the joint springs drive.
@@ -36,9 +36,37 @@ impl crate::dynamics::JointInertiaSolve for SpringModes {
 /// Rows (q, θ, q̇, θ̇) of a vector of the subsystem.
 pub type Rows = (VectorJ, VectorJ, VectorJ, VectorJ);
 
+/// The motors' rows of the subsystem for [`SpringModes::exponential_forcing`]:
+/// B̃ θ̈ = −τ_J − D_θ(θ̇ − q̇) − F̃ θ̇. Passive joints: B̃ = B, D_θ = 0, F̃ = F; with the joint
+/// torque controller (`docs/model.md` §3) the shaped motor B̃ = B_θ, its damping D_θ, and the
+/// friction felt B_θ/B as strongly, F̃ = (B_θ/B) F.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motors {
+    pub inertia: VectorJ,
+    pub damping: VectorJ,
+    pub friction_slope: VectorJ,
+}
+
+impl Motors {
+    /// The motors of `elasticity`, with the torque controller `control` if any, and the
+    /// friction slope F at the step's start.
+    pub fn of(elasticity: &JointElasticity, control: Option<&TorqueControl>, friction_slope: &VectorJ) -> Self {
+        match control {
+            None => Motors { inertia: elasticity.motor_inertia, damping: VectorJ::zeros(), friction_slope: *friction_slope },
+            Some(tc) => Motors {
+                inertia: tc.shaped_inertia,
+                damping: tc.damping,
+                friction_slope: friction_slope.component_mul(&tc.shaped_inertia).component_div(&elasticity.motor_inertia),
+            },
+        }
+    }
+}
+
 /// The most terms of the series of [`SpringModes::exponential_forcing`] (each one solve): enough
-/// to sum it to round-off for ‖hA‖ up to ≈ 9 (a term is ‖hA‖ⁿ/n! of the first).
-pub const EXPONENTIAL_TERMS: usize = 40;
+/// to sum it to round-off for ‖hA‖ up to ≈ 5 (the j-th term is about ‖hA‖ʲ/(j+5)! × 120 of the
+/// first), where a decaying mode's terms cancel by no more than e⁵ ≈ 150. A step whose series has
+/// not converged by then is cut into substeps ([`crate::plant::Integrator::Rk4ExponentialModes`]).
+pub const EXPONENTIAL_TERMS: usize = 30;
 
 /// τ_J of rows y = (q, θ, q̇, θ̇): K(θ − q) + D(θ̇ − q̇).
 #[inline]
@@ -96,28 +124,34 @@ impl SpringModes {
         (y.2, y.3, self.solve(&tau), -(tau + friction_slope.component_mul(&y.3)).component_div(&elasticity.motor_inertia))
     }
 
+    /// A y with the motors' rows of `motors`: rows y = (q, θ, q̇, θ̇), one solve.
+    #[inline]
+    pub fn apply_with(&self, elasticity: &JointElasticity, motors: &Motors, y: &Rows) -> Rows {
+        let tau = torque(elasticity, y);
+        let sigma = tau + motors.damping.component_mul(&(y.3 - y.2)) + motors.friction_slope.component_mul(&y.3);
+        (y.2, y.3, self.solve(&tau), -sigma.component_div(&motors.inertia))
+    }
+
     /// The whole remainder of the exponential beyond RK4's polynomial as a forcing of the motors:
     /// T = (e^{hA} − Σ_{m≤4} (hA)^m/m!) A⁻¹ k₁ = Σ_{m≥5} (h^m/m!) A^{m−1} k₁, with which RK4's
     /// one-step map on the subsystem is e^{hA} (`docs/model.md` §3, *The exponential joint-mode
     /// term*). T = A² y with y = Σ_{j≥2} (h^{j+3}/(j+3)!) A^j k₁, and any A² y is the forcing
-    /// w₂ = K⁻¹ τ_J(y), w₁ = K⁻¹ (τ_J(Ay) + D c), c = B⁻¹ τ_J(y) + q̇(Ay), w₀ = −B⁻¹ F θ̇(y),
-    /// u₀ = −B⁻¹ F w₀ (the rows of [`Self::fifth_order_forcing`] with a₂ = y, a₃ = A y, s = 1).
+    /// w₂ = K⁻¹ τ_J(y), w₁ = K⁻¹ (τ_J(Ay) + D c), c = B̃⁻¹ τ_J(y) + q̇(Ay),
+    /// w₀ = −B̃⁻¹ (D_θ (θ̇ − q̇)(y) + F̃ θ̇(y)), u₀ = −B̃⁻¹ (D_θ + F̃) w₀, with the motors' rows of
+    /// `motors` (passive: the rows of [`Self::fifth_order_forcing`] with a₂ = y, a₃ = A y, s = 1).
     /// The series is summed until a term falls below 2⁻⁵⁶ of the sum (positions and h × rates),
     /// at most [`EXPONENTIAL_TERMS`] terms: one solve each. Returns the forcing and the number of
-    /// terms.
-    #[allow(clippy::too_many_arguments)]
+    /// terms, [`EXPONENTIAL_TERMS`] if the series had not converged (the step is too long for
+    /// the modes: the caller cuts it). `k1` is the derivative at the step's start on the rows (q, θ, q̇, θ̇): (q̇, θ̇, q̈, θ̈).
     pub fn exponential_forcing(
         &self,
         elasticity: &JointElasticity,
-        friction_slope: &VectorJ,
+        motors: &Motors,
         h: f64,
-        q_dot: &VectorJ,
-        theta_dot: &VectorJ,
-        q_ddot: &VectorJ,
-        theta_ddot: &VectorJ,
+        k1: &Rows,
     ) -> (MotorForcing, usize) {
-        let JointElasticity { stiffness: k, damping: d, motor_inertia: b } = elasticity;
-        let apply = |y: &Rows| self.apply(elasticity, friction_slope, y);
+        let (k, d, b) = (&elasticity.stiffness, &elasticity.damping, &motors.inertia);
+        let apply = |y: &Rows| self.apply_with(elasticity, motors, y);
         let scale = |y: &Rows, c: f64| (y.0 * c, y.1 * c, y.2 * c, y.3 * c);
         let add = |x: &mut Rows, y: &Rows| {
             x.0 += y.0;
@@ -127,7 +161,7 @@ impl SpringModes {
         };
         // The size of a term: positions, and rates over one step.
         let size = |y: &Rows| y.0.amax().max(y.1.amax()).max(h * y.2.amax()).max(h * y.3.amax());
-        let a1 = apply(&(*q_dot, *theta_dot, *q_ddot, *theta_ddot));
+        let a1 = apply(k1);
         // t = (h^{j+3}/(j+3)!) A^j k₁ from j = 2.
         let mut t = scale(&apply(&a1), h.powi(5) / 120.0);
         let mut y = t;
@@ -147,10 +181,11 @@ impl SpringModes {
         }
         let (dy, day) = (torque(elasticity, &y), torque(elasticity, &ay));
         let c = dy.component_div(b) + ay.2;
-        let w0 = -friction_slope.component_mul(&y.3).component_div(b);
+        let (d_theta, f) = (&motors.damping, &motors.friction_slope);
+        let w0 = -(d_theta.component_mul(&(y.3 - y.2)) + f.component_mul(&y.3)).component_div(b);
         let forcing = MotorForcing {
             rate: [w0, (day + d.component_mul(&c)).component_div(k), dy.component_div(k)],
-            acceleration: -friction_slope.component_mul(&w0).component_div(b),
+            acceleration: -(d_theta + f).component_mul(&w0).component_div(b),
         };
         (forcing, terms)
     }
@@ -202,6 +237,81 @@ impl SpringModes {
 mod tests {
     use super::*;
     use nalgebra::{DMatrix, DVector};
+
+    /// The exponential forcing reproduces Σ_{m≥5} (h^m/m!) A^{m−1} k₁ of the explicit 4n×4n
+    /// subsystem matrix, for a full SPD M, passive motors with a friction slope and the torque
+    /// controller's shaped motors, at steps where ‖hA‖ is small and where it is ≈ 3 (stiff).
+    #[test]
+    fn exponential_forcing_is_the_whole_remainder() {
+        let n = NJ;
+        let x = MatrixJ::from_fn(|i, j| ((i * 7 + j) as f64 * 0.37).sin());
+        let m = x * x.transpose() + MatrixJ::identity() * 0.5;
+        let el = JointElasticity {
+            stiffness: VectorJ::from_fn(|i, _| 1.0e4 + 2.0e3 * i as f64),
+            damping: VectorJ::from_fn(|i, _| 8.0 + 3.0 * i as f64),
+            motor_inertia: VectorJ::from_fn(|i, _| 0.1 + 0.02 * i as f64),
+        };
+        let modes = SpringModes::new(m.cholesky().unwrap());
+        let inverse = m.try_inverse().unwrap();
+        let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
+        let slope = VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0));
+        let shaped = TorqueControl {
+            shaped_inertia: el.motor_inertia * 0.3,
+            damping: VectorJ::from_fn(|i, _| 20.0 + i as f64),
+        };
+        for motors in [
+            Motors::of(&el, None, &VectorJ::zeros()),
+            Motors::of(&el, None, &slope),
+            Motors::of(&el, Some(&shaped), &slope),
+        ] {
+            let (k, d) = (diag(&el.stiffness), diag(&el.damping));
+            let (b, dt, f) = (diag(&motors.inertia.map(|v| 1.0 / v)), diag(&motors.damping), diag(&motors.friction_slope));
+            let mut a = DMatrix::<f64>::zeros(4 * n, 4 * n);
+            let mut put = |r: usize, c: usize, blk: &MatrixJ| a.view_mut((n * r, n * c), (n, n)).copy_from(blk);
+            put(0, 2, &MatrixJ::identity());
+            put(1, 3, &MatrixJ::identity());
+            put(2, 0, &(-inverse * k));
+            put(2, 1, &(inverse * k));
+            put(2, 2, &(-inverse * d));
+            put(2, 3, &(inverse * d));
+            put(3, 0, &(b * k));
+            put(3, 1, &(-b * k));
+            put(3, 2, &(b * (d + dt)));
+            put(3, 3, &(-b * (d + dt + f)));
+            let state = DVector::from_fn(4 * n, |i, _| 1e-3 * ((i as f64) * 1.3).cos());
+            let k1 = &a * &state;
+            let part = |v: &DVector<f64>, r: usize| VectorJ::from_fn(|i, _| v[n * r + i]);
+            // ‖hA‖ ≈ 0.5 and ≈ 2 (the largest rates: the friction slope over the motor inertia).
+            for h in [1e-3, 4e-3] {
+                // The series to far below round-off.
+                let mut expected = DVector::<f64>::zeros(4 * n);
+                let mut term = &k1 * h; // (h^m/m!) A^{m−1} k₁ at m = 1
+                for m in 2..=80 {
+                    term = &a * term * (h / m as f64);
+                    if m >= 5 {
+                        expected += &term;
+                    }
+                }
+                let rows = (part(&k1, 0), part(&k1, 1), part(&k1, 2), part(&k1, 3));
+                let (forcing, terms) = modes.exponential_forcing(&el, &motors, h, &rows);
+                let put_rows = |r: usize, w: &VectorJ| {
+                    DVector::from_fn(4 * n, |i, _| if (n * r..n * r + n).contains(&i) { w[i - n * r] } else { 0.0 })
+                };
+                let [w0, w1, w2] = forcing.rate;
+                let got =
+                    put_rows(1, &w0) + put_rows(3, &forcing.acceleration) + &a * put_rows(1, &w1) + &a * &a * put_rows(1, &w2);
+                let err = (&got - &expected).amax() / expected.amax();
+                // Round-off of sums over terms of both signs (measured below 1e-13).
+                assert!(err < 1e-11, "h = {h}, {motors:?}: relative difference {err:e} ({terms} terms)");
+                assert!(terms < EXPONENTIAL_TERMS, "h = {h}: {terms} terms");
+            }
+            // At ‖hA‖ ≈ 20 the series does not converge within the terms: said so.
+            let rows = (part(&k1, 0), part(&k1, 1), part(&k1, 2), part(&k1, 3));
+            if motors.friction_slope != VectorJ::zeros() {
+                assert_eq!(modes.exponential_forcing(&el, &motors, 4e-2, &rows).1, EXPONENTIAL_TERMS);
+            }
+        }
+    }
 
     /// The forcing reproduces (h⁵/120) A⁴ k₁ of the explicit 28×28 subsystem matrix to round-off,
     /// for a full SPD M and joint parameters that differ per joint, with damping and with and

@@ -368,14 +368,22 @@ impl SampledSystem for Servicer {
             // docs/model.md §3, *The error guard*: once per episode.
             self.guard_warned = true;
             let t = self.state.clock.grid_time();
-            self.messages.push(format!(
-                "integration error guard: the step from t = {t} s has a local error estimate of {:.2e} (rad, \
-                 rad/s) in {} substeps, above integrationTolerance = {:e}; the step was taken (bounded work \
-                 per call): shorten integrationStep for this motion, or raise the tolerance",
-                report.estimate,
-                report.pieces,
-                self.plant.tolerance(),
-            ));
+            let tolerance = self.plant.tolerance();
+            self.messages.push(if report.estimate > tolerance {
+                format!(
+                    "integration error guard: the step from t = {t} s has a local error estimate of {:.2e} (rad, \
+                     rad/s) in {} substeps, above integrationTolerance = {tolerance:e}; the step was taken (bounded \
+                     work per call): shorten integrationStep for this motion, or raise the tolerance",
+                    report.estimate, report.pieces,
+                )
+            } else {
+                format!(
+                    "integration error guard: the step from t = {t} s is too long for the joint modes' exponential \
+                     series even in {} substeps; the step was taken with the series truncated: shorten \
+                     integrationStep",
+                    report.pieces,
+                )
+            });
         }
         Ok(())
     }

@@ -379,15 +379,13 @@ impl ServicerParameters {
         Domain::Finite.check_each(P::Gravity, self.gravity.as_slice())?;
         self.elasticity.validate()?;
         self.torque_controller.validate()?;
-        if self.torque_controlled()
-            && matches!(self.integrator, IntegratorChoice::Rk4JointModes | IntegratorChoice::Rk4ExponentialModes)
-        {
+        if self.torque_controlled() && self.integrator == IntegratorChoice::Rk4JointModes {
             return Err(Error::invalid(
                 P::Integrator,
                 self.integrator as i32,
                 Reason::new("its joint-mode term is that of the passive joint; with ")
                     .mention(P::TorqueControl)
-                    .then(" use 0 (automatic), 1, 2 or 3"),
+                    .then(" use 0 (automatic), 1, 2, 3 or 5"),
             ));
         }
         self.maneuver.validate()?;
