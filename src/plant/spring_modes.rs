@@ -68,6 +68,13 @@ impl Motors {
 /// not converged by then is cut into substeps ([`crate::plant::Integrator::Rk4ExponentialModes`]).
 pub const EXPONENTIAL_TERMS: usize = 30;
 
+/// The series of [`SpringModes::exponential_forcing`] stops at a term below this fraction of the
+/// sum: the tail left out is about 1e-10 of the correction T, itself below 1 % of what the step
+/// adds while ‖hA‖ ≤ 1, so below 1e-12 of the step's increment — far below the method's error on
+/// the rigid-body part (at the shipped arm's fastest mode, ωh = 0.9, the series stops after
+/// about 10 terms; the fifth-order term of integrator 4 leaves out 7e-4 of the increment there).
+pub const EXPONENTIAL_CUTOFF: f64 = 1e-10;
+
 /// τ_J of rows y = (q, θ, q̇, θ̇): K(θ − q) + D(θ̇ − q̇).
 #[inline]
 fn torque(elasticity: &JointElasticity, y: &Rows) -> VectorJ {
@@ -139,8 +146,8 @@ impl SpringModes {
     /// w₂ = K⁻¹ τ_J(y), w₁ = K⁻¹ (τ_J(Ay) + D c), c = B̃⁻¹ τ_J(y) + q̇(Ay),
     /// w₀ = −B̃⁻¹ (D_θ (θ̇ − q̇)(y) + F̃ θ̇(y)), u₀ = −B̃⁻¹ (D_θ + F̃) w₀, with the motors' rows of
     /// `motors` (passive: the rows of [`Self::fifth_order_forcing`] with a₂ = y, a₃ = A y, s = 1).
-    /// The series is summed until a term falls below 2⁻⁵⁶ of the sum (positions and h × rates),
-    /// at most [`EXPONENTIAL_TERMS`] terms: one solve each. Returns the forcing and the number of
+    /// The series is summed until a term falls below [`EXPONENTIAL_CUTOFF`] of the sum (positions
+    /// and h × rates), at most [`EXPONENTIAL_TERMS`] terms: one solve each. Returns the forcing and the number of
     /// terms, [`EXPONENTIAL_TERMS`] if the series had not converged (the step is too long for
     /// the modes: the caller cuts it). `k1` is the derivative at the step's start on the rows (q, θ, q̇, θ̇): (q̇, θ̇, q̈, θ̈).
     pub fn exponential_forcing(
@@ -170,7 +177,7 @@ impl SpringModes {
         let mut terms = 1;
         while terms < EXPONENTIAL_TERMS {
             let next = scale(&at, h / (terms + 5) as f64);
-            if !(size(&next) > size(&y) * f64::EPSILON / 16.0) {
+            if !(size(&next) > size(&y) * EXPONENTIAL_CUTOFF) {
                 break;
             }
             t = next;
@@ -281,8 +288,9 @@ mod tests {
             let state = DVector::from_fn(4 * n, |i, _| 1e-3 * ((i as f64) * 1.3).cos());
             let k1 = &a * &state;
             let part = |v: &DVector<f64>, r: usize| VectorJ::from_fn(|i, _| v[n * r + i]);
-            // ‖hA‖ ≈ 0.5 and ≈ 2 (the largest rates: the friction slope over the motor inertia).
-            for h in [1e-3, 4e-3] {
+            // ‖hA‖ up to ≈ 1.6 and ≈ 3.2 (the largest rate: the friction slope over the motor
+            // inertia, 1.6e3 /s).
+            for h in [1e-3, 2e-3] {
                 // The series to far below round-off.
                 let mut expected = DVector::<f64>::zeros(4 * n);
                 let mut term = &k1 * h; // (h^m/m!) A^{m−1} k₁ at m = 1
@@ -300,9 +308,9 @@ mod tests {
                 let [w0, w1, w2] = forcing.rate;
                 let got =
                     put_rows(1, &w0) + put_rows(3, &forcing.acceleration) + &a * put_rows(1, &w1) + &a * &a * put_rows(1, &w2);
+                // The tail left out (the cut-off, 1e-10 of the sum) and round-off.
                 let err = (&got - &expected).amax() / expected.amax();
-                // Round-off of sums over terms of both signs (measured below 1e-13).
-                assert!(err < 1e-11, "h = {h}, {motors:?}: relative difference {err:e} ({terms} terms)");
+                assert!(err < 1e-9, "h = {h}, {motors:?}: relative difference {err:e} ({terms} terms)");
                 assert!(terms < EXPONENTIAL_TERMS, "h = {h}: {terms} terms");
             }
             // At ‖hA‖ ≈ 20 the series does not converge within the terms: said so.
