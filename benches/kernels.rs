@@ -27,8 +27,11 @@ use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 /// A moving state of the default arm (the dynamics benches' state).
 fn state() -> (Vector3<f64>, UnitQuaternion<f64>, VectorJ, VectorV) {
-    let q = VectorJ::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
-    let nu = VectorV::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
+    // The shipped arm's values, repeated for an arm of other size (`FFS_ARM`, benches/profile.sh).
+    const Q: [f64; 7] = [0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1];
+    const NU: [f64; 13] = [0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7];
+    let q = VectorJ::from_fn(|i, _| Q[i % 7]);
+    let nu = VectorV::from_fn(|i, _| if i < 6 { NU[i] } else { NU[6 + (i - 6) % 7] });
     (Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q, nu)
 }
 

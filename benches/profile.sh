@@ -9,8 +9,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "valgrind is needed (apt-get install valgrind)" >&2; exit 1; }
+# FFS_ARM=target/arms/NAME/arm.rs (an arm file of fmu-build --urdf): the kernels of that arm,
+# built in its own target folder (CARGO_TARGET_DIR, default target/arms/target).
+if [ -n "${FFS_ARM:-}" ]; then export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-target/arms/target}; fi
 cargo bench --bench kernels --no-run 2>/dev/null
-bin=$(ls -t target/release/deps/kernels-* | grep -v '\.d$' | head -1)
+bin=$(ls -t "${CARGO_TARGET_DIR:-target}"/release/deps/kernels-* | grep -v '\.d$' | head -1)
 all=(forward_kinematics forward_dynamics aba crba rnea jacobian reduced operational_space
      plant_step_flexible plant_1ms_rk4_2x plant_1ms_rk4_1x plant_1ms_rk5_1x plant_1ms_rk4_5stage_1x plant_1ms_rk4_joint_modes_1x
      period_external_rigid period_external_flexible period_jt_rigid period_jt_flexible

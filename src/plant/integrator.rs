@@ -41,11 +41,11 @@ pub enum Integrator {
     /// Classical RK4 with the whole exponential of the joint springs' linear subsystem: the
     /// forcing of [`Integrator::Rk4JointModes`] carried to every order
     /// ([`SpringModes::exponential_forcing`]), so that on the joint modes the one-step map is
-    /// e^{hA}, exact and stable whatever ωh, and the step is set by the rigid-body motion alone
-    /// (1 ms on every test arm, where the joint-mode term needs the arm's mode bound). With
-    /// [`Plant::tolerance`] > 0 every step carries a local error estimate and is cut into up to
-    /// [`GUARD_PIECES`] substeps to hold it ([`StepReport`], `docs/model.md` §3, *The error
-    /// guard*). With rigid joints it is RK4 (with the guard).
+    /// e^{hA}, exact (to the series' cut-off) and stable for every damped mode, and the modes'
+    /// accuracy no longer sets the step (1 ms). A step whose series does not converge (‖hA‖
+    /// above about 5) is cut into up to [`GUARD_PIECES`] substeps; with [`Plant::tolerance`] > 0
+    /// every step also carries a local error estimate and is cut to hold it ([`StepReport`],
+    /// `docs/model.md` §3, *The error guard*). With rigid joints it is RK4 (with the guard).
     Rk4ExponentialModes,
 }
 

@@ -38,7 +38,8 @@ pub enum IntegratorChoice {
     /// automatic step 1 ms).
     Rk4JointModes = 4,
     /// 5: RK4 with the whole exponential of the linearized joint modes and the error guard
-    /// (`docs/model.md` §3; automatic step 1 ms, whatever the joint modes).
+    /// (`docs/model.md` §3; automatic step 1 ms, cut into substeps where the series or the
+    /// guard needs them).
     Rk4ExponentialModes = 5,
 }
 
