@@ -245,12 +245,9 @@ mod tests {
     use super::*;
     use nalgebra::{DMatrix, DVector};
 
-    /// The exponential forcing reproduces Σ_{m≥5} (h^m/m!) A^{m−1} k₁ of the explicit 4n×4n
-    /// subsystem matrix, for a full SPD M, passive motors with a friction slope and the torque
-    /// controller's shaped motors, at steps where ‖hA‖ is small and where it is ≈ 3 (stiff).
-    #[test]
-    fn exponential_forcing_is_the_whole_remainder() {
-        let n = NJ;
+    /// Joints that differ per joint, with damping, on a full SPD M: their elasticity, M's
+    /// factor and M⁻¹.
+    fn subsystem() -> (JointElasticity, SpringModes, MatrixJ) {
         let x = MatrixJ::from_fn(|i, j| ((i * 7 + j) as f64 * 0.37).sin());
         let m = x * x.transpose() + MatrixJ::identity() * 0.5;
         let el = JointElasticity {
@@ -258,8 +255,17 @@ mod tests {
             damping: VectorJ::from_fn(|i, _| 8.0 + 3.0 * i as f64),
             motor_inertia: VectorJ::from_fn(|i, _| 0.1 + 0.02 * i as f64),
         };
-        let modes = SpringModes::new(m.cholesky().unwrap());
-        let inverse = m.try_inverse().unwrap();
+        (el, SpringModes::new(m.cholesky().unwrap()), m.try_inverse().unwrap())
+    }
+
+    /// The exponential forcing reproduces Σ_{m≥5} (h^m/m!) A^{m−1} k₁ of the explicit 4n×4n
+    /// subsystem matrix, for a full SPD M, passive motors with a friction slope and the torque
+    /// controller's shaped motors, at steps where ‖hA‖ is ≈ 1.6 and ≈ 3.2, and says when the
+    /// series does not converge (‖hA‖ ≈ 60).
+    #[test]
+    fn exponential_forcing_is_the_whole_remainder() {
+        let n = NJ;
+        let (el, modes, inverse) = subsystem();
         let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
         let slope = VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0));
         let shaped = TorqueControl {
@@ -326,15 +332,7 @@ mod tests {
     /// without a friction slope.
     #[test]
     fn forcing_is_the_fifth_order_term() {
-        let x = MatrixJ::from_fn(|i, j| ((i * 7 + j) as f64 * 0.37).sin());
-        let m = x * x.transpose() + MatrixJ::identity() * 0.5;
-        let el = JointElasticity {
-            stiffness: VectorJ::from_fn(|i, _| 1.0e4 + 2.0e3 * i as f64),
-            damping: VectorJ::from_fn(|i, _| 8.0 + 3.0 * i as f64),
-            motor_inertia: VectorJ::from_fn(|i, _| 0.1 + 0.02 * i as f64),
-        };
-        let modes = SpringModes::new(m.cholesky().unwrap());
-        let n = m.try_inverse().unwrap();
+        let (el, modes, n) = subsystem();
         let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
         let (k, d, b) = (diag(&el.stiffness), diag(&el.damping), diag(&el.motor_inertia.map(|v| 1.0 / v)));
         for slope in [VectorJ::zeros(), VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0))] {
