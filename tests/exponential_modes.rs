@@ -90,6 +90,8 @@ fn the_exponential_term_meets_the_gate() {
     }
     assert!(largest_difference(&exponential.q, &reference.q) < 1e-6);
     assert!(largest_difference(&exponential.tau_joint, &reference.tau_joint) < 1e-4 * scale);
+    // Above round-off: on the shipped arm both drifts (2.9e-14, 2.5e-14) are below the
+    // reference's own (4.9e-14).
     assert!(drift(&exponential) <= drift(&automatic).max(1e-12), "{:e}", drift(&exponential));
     assert!(exponential.messages.is_empty(), "{:?}", exponential.messages);
 }
