@@ -22,13 +22,16 @@ use free_floating_servicer::dynamics::rnea::nonlinear_effects;
 use free_floating_servicer::plant::{Integrator, Plant, PlantConfig, PlantInput, PlantState};
 use free_floating_servicer::robot::arm::ARM;
 use free_floating_servicer::robot::{Data, Model, VectorJ, VectorV};
-use free_floating_servicer::servicer::{ControllerKind, Servicer, ServicerParameters};
+use free_floating_servicer::servicer::{ControllerKind, IntegratorChoice, Servicer, ServicerParameters};
 use nalgebra::{UnitQuaternion, Vector3, Vector6};
 
 /// A moving state of the default arm (the dynamics benches' state).
 fn state() -> (Vector3<f64>, UnitQuaternion<f64>, VectorJ, VectorV) {
-    let q = VectorJ::from([0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1]);
-    let nu = VectorV::from_column_slice(&[0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7]);
+    // The shipped arm's values, repeated for an arm of other size (`FFS_ARM`, benches/profile.sh).
+    const Q: [f64; 7] = [0.1, 0.6, -0.2, -1.2, 0.3, 0.6, -0.1];
+    const NU: [f64; 13] = [0.02, -0.01, 0.015, 0.05, -0.03, 0.04, 1.0, -0.8, 1.2, 0.9, -1.1, 1.0, -0.7];
+    let q = VectorJ::from_fn(|i, _| Q[i % 7]);
+    let nu = VectorV::from_fn(|i, _| if i < 6 { NU[i] } else { NU[6 + (i - 6) % 7] });
     (Vector3::new(0.1, -0.2, 0.3), UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3), q, nu)
 }
 
@@ -111,8 +114,16 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             black_box(s);
         })
     };
-    let period = |controller: ControllerKind, flexible: bool| -> Work {
-        let p = ServicerParameters { controller, flexible_joints: flexible, ..ServicerParameters::for_arm(&ARM) };
+    // docs/model.md §3: with `integrator` and the error guard's tolerance (None: the default).
+    let period_with = |controller: ControllerKind, flexible: bool, integrator, tolerance: Option<f64>| -> Work {
+        let default = ServicerParameters::for_arm(&ARM);
+        let p = ServicerParameters {
+            controller,
+            flexible_joints: flexible,
+            integrator,
+            integration_tolerance: tolerance.unwrap_or(default.integration_tolerance),
+            ..default
+        };
         let mut s = Servicer::new(Model::built_arm(), p).unwrap();
         s.advance(1.0).unwrap();
         // External torques: a slow, small sinusoidal command (as `do_step_1ms_new_torque`), so
@@ -124,6 +135,9 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             }
             s.advance(1e-3).unwrap()
         })
+    };
+    let period = |controller: ControllerKind, flexible: bool| -> Work {
+        period_with(controller, flexible, IntegratorChoice::Automatic, None)
     };
     Some(match name {
         "forward_kinematics" => (
@@ -207,6 +221,18 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
         "period_jt_flexible" => {
             ("1 ms control period, Jacobian transpose, flexible", period(ControllerKind::JacobianTranspose, true))
         }
+        "period_jt_flexible_exponential" => (
+            "1 ms control period, Jacobian transpose, flexible, RK4 with the exponential joint-mode term and the error guard",
+            period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::Rk4ExponentialModes, None),
+        ),
+        "period_jt_flexible_exponential_unguarded" => (
+            "1 ms control period, Jacobian transpose, flexible, RK4 with the exponential joint-mode term, no guard",
+            period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::Rk4ExponentialModes, Some(0.0)),
+        ),
+        "period_jt_rigid_guarded" => (
+            "1 ms control period, Jacobian transpose, rigid, RK4 with the error guard (integrator 5)",
+            period_with(ControllerKind::JacobianTranspose, false, IntegratorChoice::Rk4ExponentialModes, None),
+        ),
         "period_id_rigid" => {
             ("1 ms control period, inverse dynamics, rigid", period(ControllerKind::InverseDynamics, false))
         }
@@ -267,7 +293,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 25] = [
+const WORKLOADS: [&str; 28] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -287,6 +313,9 @@ const WORKLOADS: [&str; 25] = [
     "period_external_flexible",
     "period_jt_rigid",
     "period_jt_flexible",
+    "period_jt_flexible_exponential",
+    "period_jt_flexible_exponential_unguarded",
+    "period_jt_rigid_guarded",
     "period_id_rigid",
     "period_id_flexible",
     "outputs",

@@ -34,7 +34,7 @@ use inputs::input_name;
 pub use inputs::{capture_input_table, input_table};
 use outputs::{CAPTURE_OUTPUTS, OUTPUTS, REPLAY_OUTPUTS};
 use parameters::parameter_name;
-pub use parameters::{capture_parameter_table, parameter_table, torque_control_parameter_table};
+pub use parameters::{capture_parameter_table, guard_parameter_table, parameter_table, torque_control_parameter_table};
 
 /// The FMU model: parameters as the importer set them, and the closed loop (with its inputs).
 pub struct ServicerFmu {
@@ -126,6 +126,7 @@ fn table() -> VariableTable<ServicerFmu> {
     );
     vars.extend(torque_control_parameter_table().into_iter().map(lift_parameter));
     vars.extend(output_variables(REPLAY_OUTPUTS, |m: &M, output, i| m.out.get(output, i)));
+    vars.extend(guard_parameter_table().into_iter().map(lift_parameter));
     let info = ModelInfo {
         name: ARM.model_name,
         description: ARM.description,
