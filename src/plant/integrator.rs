@@ -147,9 +147,23 @@ impl Plant {
         self.step_from(state, input, h, &StepStart::default())
     }
 
-    /// [`Plant::step`] with what the caller computed at `state` ([`StepStart`]).
+    /// [`Plant::step`] with what the caller computed at `state` ([`StepStart`]). The other
+    /// methods than [`Integrator::Rk4ExponentialModes`] are called directly: no report is made
+    /// on their path.
     pub fn step_from(&mut self, state: &mut PlantState, input: &PlantInput, h: f64, start: &StepStart) -> Result<()> {
-        self.step_guarded(state, input, h, start).map(|_| ())
+        let joint_modes = self.uses_spring_modes();
+        match self.integrator {
+            Integrator::Rk4 => self.step_explicit(state, input, h, &RK4, Forcing::None, start, None),
+            Integrator::Rk5 => self.step_explicit(state, input, h, &BUTCHER_RK5, Forcing::None, start, None),
+            Integrator::Rk4FiveStage => {
+                self.step_explicit(state, input, h, &RK4_FIVE_STAGE, Forcing::None, start, None)
+            }
+            Integrator::Rk4JointModes => {
+                let forcing = if joint_modes { Forcing::FifthOrder } else { Forcing::None };
+                self.step_explicit(state, input, h, &RK4, forcing, start, None)
+            }
+            Integrator::Rk4ExponentialModes => self.step_in_pieces(state, input, h, start).map(|_| ()),
+        }
     }
 
     /// [`Plant::step_from`], with the report of [`Integrator::Rk4ExponentialModes`]'s substeps
@@ -161,19 +175,9 @@ impl Plant {
         h: f64,
         start: &StepStart,
     ) -> Result<StepReport> {
-        let joint_modes = self.uses_spring_modes();
-        let unchecked = |r: Result<()>| r.map(|_| StepReport::UNCHECKED);
         match self.integrator {
-            Integrator::Rk4 => unchecked(self.step_explicit(state, input, h, &RK4, Forcing::None, start, None)),
-            Integrator::Rk5 => unchecked(self.step_explicit(state, input, h, &BUTCHER_RK5, Forcing::None, start, None)),
-            Integrator::Rk4FiveStage => {
-                unchecked(self.step_explicit(state, input, h, &RK4_FIVE_STAGE, Forcing::None, start, None))
-            }
-            Integrator::Rk4JointModes => {
-                let forcing = if joint_modes { Forcing::FifthOrder } else { Forcing::None };
-                unchecked(self.step_explicit(state, input, h, &RK4, forcing, start, None))
-            }
             Integrator::Rk4ExponentialModes => self.step_in_pieces(state, input, h, start),
+            _ => self.step_from(state, input, h, start).map(|()| StepReport::UNCHECKED),
         }
     }
 

@@ -53,7 +53,7 @@ pub use parameters::{
 use crate::control::trajectory::ReferenceTrajectory;
 use crate::dynamics::motion::Motion;
 use crate::error::{Error, Reason, Result};
-use crate::plant::{BaseMode, FirstStage, Plant, PlantState, StepStart};
+use crate::plant::{BaseMode, FirstStage, Integrator, Plant, PlantState, StepStart};
 use crate::robot::{Model, VectorJ, VectorV, NJ};
 pub use crate::sampling::MAX_STEPS_PER_CALL;
 use crate::sampling::{self, Clock, SampledSystem};
@@ -358,6 +358,10 @@ impl SampledSystem for Servicer {
             Some(start) if start.index == index => start.step_start(),
             _ => StepStart::default(),
         };
+        // Only integrator 5 reports on its substeps and guard: the others step directly.
+        if self.plant.integrator() != Integrator::Rk4ExponentialModes {
+            return self.plant.step_from(&mut self.state.grid, &input, h, &start);
+        }
         let report = self.plant.step_guarded(&mut self.state.grid, &input, h, &start)?;
         if report.held {
             self.guard_warned = false;
