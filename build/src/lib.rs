@@ -22,6 +22,29 @@ pub mod posture;
 pub mod rules;
 pub mod values;
 
+/// Runs `program args` under valgrind memcheck (full leak check, a definite leak an error) and
+/// returns its standard output; an error with valgrind's report if it found an error or a
+/// definite leak (the C ABI and unload tests).
+pub fn memcheck(program: &Path, args: &[String]) -> Result<String, String> {
+    let run = Command::new("valgrind")
+        .args([
+            "--tool=memcheck",
+            "--leak-check=full",
+            "--errors-for-leak-kinds=definite",
+            "--error-exitcode=1",
+            "--quiet",
+        ])
+        .arg(program)
+        .args(args)
+        .output()
+        .map_err(|e| format!("valgrind could not run (scripts/setup.sh installs it): {e}"))?;
+    let report = String::from_utf8_lossy(&run.stderr);
+    if !run.status.success() || report.contains("definitely lost") {
+        return Err(format!("valgrind reported errors or definite leaks:\n{report}"));
+    }
+    Ok(String::from_utf8_lossy(&run.stdout).into_owned())
+}
+
 /// The repository: the folder above this crate's `build/`.
 pub fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("build/ has a parent").to_path_buf()

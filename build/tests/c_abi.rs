@@ -131,22 +131,7 @@ fn c_program_with_official_headers_runs_clean_under_valgrind() {
     );
     print!("{stdout}");
 
-    let vg = Command::new("valgrind")
-        .args([
-            "--tool=memcheck",
-            "--leak-check=full",
-            "--errors-for-leak-kinds=definite",
-            "--error-exitcode=1",
-            "--quiet",
-        ])
-        .arg(&exe)
-        .args(&args)
-        .output()
-        .expect("valgrind is installed (scripts/setup.sh)");
-    let err = String::from_utf8_lossy(&vg.stderr);
-    assert!(vg.status.success(), "valgrind reported errors or definite leaks:\n{err}");
-    assert!(!err.contains("definitely lost"), "{err}");
-    let vg_out = String::from_utf8_lossy(&vg.stdout);
+    let vg_out = fmu_build::memcheck(&exe, &args).unwrap_or_else(|e| panic!("{e}"));
     assert!(vg_out.contains(", 0 failed") && vg_out.contains("lifecycle loops on 2 models"), "{vg_out}");
     println!("under valgrind memcheck: {}", vg_out.trim().replace('\n', "; "));
     let _ = std::fs::remove_dir_all(&work);

@@ -70,23 +70,9 @@ fn dlopen_instantiate_free_dlclose_cycles_leave_nothing_behind() {
         "the resident set grew by {growth} kB from cycle 10 to {CYCLES} (at most {MAX_GROWTH_KB}): the library leaves memory behind at unload"
     );
 
-    let vg = Command::new("valgrind")
-        .args([
-            "--tool=memcheck",
-            "--leak-check=full",
-            "--errors-for-leak-kinds=definite",
-            "--error-exitcode=1",
-            "--quiet",
-        ])
-        .arg(&exe)
-        .arg(&lib)
-        .arg(VALGRIND_CYCLES.to_string())
-        .args(&models)
-        .output()
-        .expect("valgrind is installed (scripts/setup.sh)");
-    let err = String::from_utf8_lossy(&vg.stderr);
-    assert!(vg.status.success(), "valgrind reported errors or definite leaks:\n{err}");
-    assert!(!err.contains("definitely lost"), "{err}");
+    let args: Vec<String> =
+        [lib.display().to_string(), VALGRIND_CYCLES.to_string()].into_iter().chain(models.iter().cloned()).collect();
+    fmu_build::memcheck(&exe, &args).unwrap_or_else(|e| panic!("{e}"));
     println!("under valgrind memcheck, {VALGRIND_CYCLES} cycles: no error, no definite leak");
     let _ = std::fs::remove_dir_all(&work);
 }
