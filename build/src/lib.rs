@@ -22,6 +22,23 @@ pub mod posture;
 pub mod rules;
 pub mod values;
 
+/// The release shared library of the crate, built now (a no-op when it is fresh): its path.
+pub fn release_library() -> Result<PathBuf, String> {
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--lib", "-p", "free-floating-servicer"])
+        .current_dir(repo())
+        .status()
+        .map_err(|e| format!("run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build --release --lib failed: {status}"));
+    }
+    let lib = target_dir().join("release/libfree_floating_servicer.so");
+    if !lib.is_file() {
+        return Err(format!("{}: not built", lib.display()));
+    }
+    Ok(lib)
+}
+
 /// Runs `program args` under valgrind memcheck (full leak check, a definite leak an error) and
 /// returns its standard output; an error with valgrind's report if it found an error or a
 /// definite leak (the C ABI and unload tests).

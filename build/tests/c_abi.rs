@@ -11,18 +11,12 @@ use std::io::Read;
 use std::path::Path;
 use std::process::Command;
 
-use fmu_build::{c_header, repo, stage, target_dir, zip_bytes};
+use fmu_build::{c_header, repo, stage, zip_bytes};
 use free_floating_servicer::models::MODELS;
 
 /// The release cdylib, built now (a no-op when it is fresh).
 fn shared_library() -> Vec<u8> {
-    let status = Command::new(env!("CARGO"))
-        .args(["build", "--release", "--lib", "-p", "free-floating-servicer"])
-        .current_dir(repo())
-        .status()
-        .expect("run cargo");
-    assert!(status.success(), "cargo build --release --lib failed: {status}");
-    let p = target_dir().join("release/libfree_floating_servicer.so");
+    let p = fmu_build::release_library().unwrap_or_else(|e| panic!("{e}"));
     std::fs::read(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 

@@ -9,7 +9,7 @@
 
 use std::process::Command;
 
-use fmu_build::{repo, target_dir};
+use fmu_build::repo;
 use free_floating_servicer::models::MODELS;
 
 const CYCLES: u32 = 1000;
@@ -19,14 +19,7 @@ const MAX_GROWTH_KB: i64 = 200;
 
 #[test]
 fn dlopen_instantiate_free_dlclose_cycles_leave_nothing_behind() {
-    let status = Command::new(env!("CARGO"))
-        .args(["build", "--release", "--lib", "-p", "free-floating-servicer"])
-        .current_dir(repo())
-        .status()
-        .expect("run cargo");
-    assert!(status.success(), "cargo build --release --lib failed: {status}");
-    let lib = target_dir().join("release/libfree_floating_servicer.so");
-    assert!(lib.is_file(), "{}", lib.display());
+    let lib = fmu_build::release_library().unwrap_or_else(|e| panic!("{e}"));
 
     let work = std::env::temp_dir().join(format!("ffs-unload-cycles-{}", std::process::id()));
     std::fs::create_dir_all(&work).unwrap();
