@@ -3,7 +3,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cargo test --workspace --release
+# The ci profile is the release profile without fat LTO (Cargo.toml): the same code, a fraction
+# of the link time of some thirty test binaries. The FMUs are built with --release.
+cargo test --workspace --profile ci
 if compgen -G "tests/python/test_*.py" >/dev/null; then
   cargo run --release -p fmu-build
   .venv/bin/python -m pytest -q -rs tests/python  # -rs: every skipped test says why

@@ -104,19 +104,25 @@ fn package_arm(out: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// `cargo build --release --lib` of the library; its bytes.
+/// `cargo build --release --lib` of the library; its bytes. `FFS_ARM_PROFILE` names another cargo
+/// profile for an arm's library: the tests build theirs with `ci`, the release profile without
+/// fat LTO (Cargo.toml), which computes the same bits in a fraction of the build time.
 fn build_library() -> Result<Vec<u8>, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    eprintln!("fmu-build: cargo build --release --lib -p free-floating-servicer");
+    let profile = std::env::var("FFS_ARM_PROFILE").unwrap_or_else(|_| "release".into());
+    if profile.is_empty() || !profile.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
+        return Err(format!("FFS_ARM_PROFILE={profile:?} is not a cargo profile name"));
+    }
+    eprintln!("fmu-build: cargo build --profile {profile} --lib -p free-floating-servicer");
     let status = Command::new(&cargo)
-        .args(["build", "--release", "--lib", "-p", "free-floating-servicer"])
+        .args(["build", "--profile", &profile, "--lib", "-p", "free-floating-servicer"])
         .current_dir(repo())
         .status()
         .map_err(|e| format!("running {cargo}: {e}"))?;
     if !status.success() {
         return Err(format!("cargo build of the shared library failed: {status}"));
     }
-    read(&target_dir().join("release").join("libfree_floating_servicer.so"))
+    read(&target_dir().join(&profile).join("libfree_floating_servicer.so"))
 }
 
 fn run() -> Result<(), String> {

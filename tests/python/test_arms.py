@@ -17,15 +17,19 @@ from conftest import FMU_DIR, REPO
 
 ARMS = REPO / "tests" / "reference" / "arms"
 REFERENCE = json.loads((ARMS / "closed_loop.json").read_text())["arms"]
-# FFS_ARMS_LONG=1 adds the UR10 and the 9-joint chain (two more builds) to the loop and mission
-# runs, and the xArm7's runs with its URDF friction (minutes each): README, "Slow checks".
+# FFS_ARMS_LONG=1 adds the Panda, the iiwa, the UR10 and the 9-joint chain (four more builds) to
+# every per-arm test, and the runs with the URDFs' friction (minutes each): README, "Slow checks".
 LONG = os.environ.get("FFS_ARMS_LONG") == "1"
+# The arms every per-arm test runs on.
+TEST_ARMS = ["ur5", "xarm7", "rail_ur5", "chain12"] + (["panda", "iiwa", "ur10", "chain9"] if LONG else [])
 
 
 def fmu_build(*args):
+    # The arms' libraries with the ci profile: the release profile's code without its fat LTO
+    # (Cargo.toml), a third of the build time; the shipped FMUs the tests load are release builds.
     return subprocess.run(
         ["cargo", "run", "--quiet", "--release", "-p", "fmu-build", "--", *map(str, args)],
-        cwd=REPO, capture_output=True, text=True, timeout=1800,
+        cwd=REPO, capture_output=True, text=True, timeout=1800, env={**os.environ, "FFS_ARM_PROFILE": "ci"},
     )
 
 
@@ -38,13 +42,16 @@ def build(urdf, name, *extra):
 @pytest.fixture(scope="module")
 def arm_fmus():
     """The FMUs of the reference arms (the first build compiles the dependencies for the arms'
-    target folder, minutes; each later one about 15 s)."""
+    target folder, minutes; each later one one to three). The default run builds one arm of each
+    kind: six revolute joints (UR5), seven (xArm7), a prismatic joint (the UR5 on a rail) and
+    twelve (the test chain); FFS_ARMS_LONG=1 adds the Panda, the iiwa, the UR10 and the 9-joint
+    chain."""
     built = {"ur5": build(ARMS / "ur5.urdf", "Ur5Servicer", "--parameters", REPO / "tests" / "arms" / "ur5.toml")}
-    for name, model in (("xarm7", "Xarm7Servicer"), ("panda", "PandaServicer"), ("rail_ur5", "RailUr5Servicer"),
-                        ("iiwa", "IiwaServicer")):
+    for name, model in (("xarm7", "Xarm7Servicer"), ("rail_ur5", "RailUr5Servicer")):
         built[name] = build(ARMS / f"{name}.urdf", model)
     if LONG:
-        built["ur10"] = build(ARMS / "ur10.urdf", "Ur10Servicer")
+        for name, model in (("panda", "PandaServicer"), ("iiwa", "IiwaServicer"), ("ur10", "Ur10Servicer")):
+            built[name] = build(ARMS / f"{name}.urdf", model)
         built["chain9"] = build(REPO / "tests" / "arms" / "chain9.urdf", "Chain9Servicer")
     built["chain12"] = build(REPO / "tests" / "arms" / "chain12.urdf", "Chain12Servicer")
     return built
@@ -85,7 +92,7 @@ def test_a_prismatic_joint_has_lengths_and_forces_for_units(arm_fmus):
     assert {"m", "N", "N/m", "N.s/m", "kg"} <= declared
 
 
-@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5", "iiwa"])
+@pytest.mark.parametrize("arm", [a for a in TEST_ARMS if a in REFERENCE])
 def test_held_torques_match_pinocchio(arm_fmus, arm):
     """External torques held on flexible joints, classical RK4 at 1 ms for 2 s: the joint angles
     against Pinocchio's aba in the same integration (generate_closed_loop_references.py). Both
@@ -113,7 +120,7 @@ def test_held_torques_match_pinocchio(arm_fmus, arm):
 
 
 @pytest.mark.parametrize("controller", [1, 2])
-@pytest.mark.parametrize("arm", ["ur5", "xarm7", "panda", "rail_ur5", "iiwa", "chain12"])
+@pytest.mark.parametrize("arm", TEST_ARMS)
 def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, arm, controller):
     """Each arm with the rule's defaults (q0, joint parameters, JT gains, the automatic step's
     bound; the UR5's q0 from its TOML) tracks the default manoeuvre scaled to its reach, and the
@@ -142,9 +149,11 @@ def test_cartesian_laws_track_the_scaled_manoeuvre(arm_fmus, arm, controller):
     assert np.min(r["singularity.sigmaMin"]) > 0.05
 
 
+@pytest.mark.skipif(not LONG, reason="a build for a new arm size (minutes): FFS_ARMS_LONG=1")
 def test_an_arm_of_fewer_than_six_joints_runs_external_torques_only(tmp_path):
     """The chain to the UR5's wrist_2_link has 5 joints (--end-effector): the Cartesian laws are
-    refused at initialization, naming why; external torques run."""
+    refused at initialization, naming why; external torques run. A size of its own is a build
+    of the whole crate for it, so the default run leaves it to FFS_ARMS_LONG=1."""
     fmu = build(ARMS / "ur5.urdf", "Ur5FiveJoints", "--end-effector", "wrist_2_link")
     md = read_model_description(str(fmu))
     names = {v.name for v in md.modelVariables}
@@ -281,7 +290,6 @@ def test_the_mission_runs_with_a_built_servicer(arm_fmus, tmp_path):
     assert "Ur5Servicer" in (tmp_path / "mission.md").read_text()
 
 
-TEST_ARMS = ["ur5", "xarm7", "panda", "iiwa", "rail_ur5", "chain12"] + (["ur10", "chain9"] if LONG else [])
 SERVICERS = {"ur5": "Ur5Servicer", "ur10": "Ur10Servicer", "xarm7": "Xarm7Servicer", "panda": "PandaServicer",
              "iiwa": "IiwaServicer", "rail_ur5": "RailUr5Servicer", "chain9": "Chain9Servicer",
              "chain12": "Chain12Servicer"}
@@ -308,7 +316,8 @@ def test_every_loop_of_every_arm_settles_with_its_defaults(arm_fmus, arm):
         assert m["at_30_deg"] < m["at_15_deg"] or m["at_30_deg"] < ROUND_OFF_DEG, (label, m)
 
 
-@pytest.mark.parametrize("arm", ["panda"] + (["xarm7"] if LONG else []))
+@pytest.mark.skipif(not LONG, reason="the URDF friction runs (Panda, xArm7) need FFS_ARMS_LONG=1")
+@pytest.mark.parametrize("arm", ["panda", "xarm7"])
 @pytest.mark.parametrize("label, controller", [("JT flexible", 1), ("ID flexible", 2)])
 def test_with_the_urdfs_friction_the_loops_stay_bounded(arm_fmus, arm, label, controller):
     """The URDF's <dynamics> friction on (the Panda's viscous 0.003 N.m.s/rad; the xArm7's 1 N.m
