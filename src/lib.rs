@@ -23,6 +23,7 @@ pub mod dynamics;
 pub mod error;
 pub mod facility;
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu;
 pub mod mode;
 pub mod models;

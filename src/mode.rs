@@ -58,6 +58,13 @@ pub fn max_value<M: Mode>() -> i32 {
     M::ALL.iter().map(|m| m.value()).max().unwrap_or(0)
 }
 
+/// The name of the mode's type (`ControllerKind`): the `<EnumerationType>` an FMI 3.0
+/// description declares for it.
+pub fn type_name<M: Mode>() -> &'static str {
+    let full = std::any::type_name::<M>();
+    full.rsplit("::").next().unwrap_or(full)
+}
+
 /// The items of `M` in words, as an error lists them: "0 (inputs) or 1 (builtIn)".
 pub fn choices<M: Mode>() -> String {
     let items: Vec<String> = M::ALL.iter().map(|m| format!("{} ({})", m.value(), m.name())).collect();

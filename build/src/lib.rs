@@ -1,7 +1,9 @@
-//! Packaging of the FMUs: one `.fmu` (a zip) per model of `free_floating_servicer::models::MODELS`,
-//! all holding the same shared library under `binaries/linux64/<modelIdentifier>.so`, and with
-//! `--platforms` the win64 DLL and the linux-aarch64 library beside it ([`Platform`],
-//! docs/platforms.md).
+//! Packaging of the FMUs: one `.fmu` (a zip) per model of `free_floating_servicer::models::MODELS`
+//! and FMI version, all holding the same shared library (it exports the fmi2* and the fmi3*
+//! functions): the FMI 2.0 FMU under `binaries/linux64/<modelIdentifier>.so`, the FMI 3.0 one
+//! (`target/fmu/fmi3/`) under `binaries/x86_64-linux/`, and with `--platforms` the win64 DLL and
+//! the linux-aarch64 library beside it ([`Platform`], docs/platforms.md, docs/interface.md
+//! "FMI 3.0").
 //!
 //! Reproducible: entries sorted by name, a fixed timestamp (1980-01-01 00:00), fixed
 //! permissions and compression level, no extra fields. The same inputs give the same bytes.
@@ -10,6 +12,7 @@ use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use free_floating_servicer::fmu::variables::FmiVersion;
 use free_floating_servicer::fmu::ModelEntry;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
@@ -123,6 +126,23 @@ impl Platform {
         }
     }
 
+    /// The folder under `binaries/` of an FMI 3.0 FMU: the platform tuples of FMI 3.0 §2.5.1.1.
+    pub fn folder3(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-linux",
+            Platform::Win64 => "x86_64-windows",
+            Platform::LinuxAarch64 => "aarch64-linux",
+        }
+    }
+
+    /// The folder of `version`.
+    pub fn folder_of(self, version: FmiVersion) -> &'static str {
+        match version {
+            FmiVersion::Fmi2 => self.folder(),
+            FmiVersion::Fmi3 => self.folder3(),
+        }
+    }
+
     /// The file name ending of the shared library.
     pub fn extension(self) -> &'static str {
         match self {
@@ -154,7 +174,12 @@ impl Platform {
 
     /// `binaries/<folder>/<modelIdentifier>.<ext>`
     pub fn binary_path(self, model_identifier: &str) -> String {
-        format!("binaries/{}/{model_identifier}.{}", self.folder(), self.extension())
+        self.binary_path_of(FmiVersion::Fmi2, model_identifier)
+    }
+
+    /// `binaries/<folder of version>/<modelIdentifier>.<ext>`
+    pub fn binary_path_of(self, version: FmiVersion, model_identifier: &str) -> String {
+        format!("binaries/{}/{model_identifier}.{}", self.folder_of(version), self.extension())
     }
 }
 
@@ -268,11 +293,31 @@ pub fn stage(model: &ModelEntry, repo: &Path, shared_library: &[u8]) -> Result<V
 
 /// As [`stage`], with one binary per platform.
 pub fn stage_platforms(model: &ModelEntry, repo: &Path, binaries: &[(Platform, &[u8])]) -> Result<Vec<Entry>, String> {
+    stage_version(model, repo, FmiVersion::Fmi2, binaries)
+}
+
+/// The modelDescription.xml of `model` for `version` (generated from its table), and where its
+/// checked-in copy lives.
+pub fn model_description_of(model: &ModelEntry, version: FmiVersion) -> (String, String) {
+    match version {
+        FmiVersion::Fmi2 => ((model.meta)().model_description.clone(), model.model_description_path.to_string()),
+        FmiVersion::Fmi3 => ((model.fmi3)().model_description.clone(), model.fmi3_model_description_path()),
+    }
+}
+
+/// As [`stage_platforms`], for the FMU of FMI `version`.
+pub fn stage_version(
+    model: &ModelEntry,
+    repo: &Path,
+    version: FmiVersion,
+    binaries: &[(Platform, &[u8])],
+) -> Result<Vec<Entry>, String> {
     let meta = (model.meta)();
     let id = meta.info.name;
-    let md_path = repo.join(model.model_description_path);
+    let (generated, path) = model_description_of(model, version);
+    let md_path = repo.join(path);
     let md = std::fs::read_to_string(&md_path).map_err(|e| format!("{}: {e}", md_path.display()))?;
-    if md != meta.model_description {
+    if md != generated {
         return Err(format!(
             "{} differs from what the variable table of {id} generates; run `cargo run --release -p fmu-build -- --regenerate`",
             md_path.display()
@@ -280,7 +325,7 @@ pub fn stage_platforms(model: &ModelEntry, repo: &Path, binaries: &[(Platform, &
     }
     let mut entries = vec![Entry { path: "modelDescription.xml".into(), bytes: md.into_bytes(), executable: false }];
     for (platform, bytes) in binaries {
-        entries.push(Entry { path: platform.binary_path(id), bytes: bytes.to_vec(), executable: true });
+        entries.push(Entry { path: platform.binary_path_of(version, id), bytes: bytes.to_vec(), executable: true });
     }
     for r in model.resources {
         let p = repo.join("resources").join(r);
@@ -294,15 +339,21 @@ pub fn stage_platforms(model: &ModelEntry, repo: &Path, binaries: &[(Platform, &
 /// the modelDescription.xml its table generates (there is no checked-in copy), the binaries,
 /// and the URDF the library embeds, under the name the `urdf` parameter starts with.
 pub fn stage_arm(model: &ModelEntry, binaries: &[(Platform, &[u8])]) -> Vec<Entry> {
+    stage_arm_version(model, FmiVersion::Fmi2, binaries)
+}
+
+/// As [`stage_arm`], for the FMU of FMI `version`.
+pub fn stage_arm_version(model: &ModelEntry, version: FmiVersion, binaries: &[(Platform, &[u8])]) -> Vec<Entry> {
     let meta = (model.meta)();
     let arm = &free_floating_servicer::robot::arm::ARM;
-    let mut entries = vec![Entry {
-        path: "modelDescription.xml".into(),
-        bytes: meta.model_description.clone().into_bytes(),
-        executable: false,
-    }];
+    let (md, _) = model_description_of(model, version);
+    let mut entries = vec![Entry { path: "modelDescription.xml".into(), bytes: md.into_bytes(), executable: false }];
     for (platform, bytes) in binaries {
-        entries.push(Entry { path: platform.binary_path(meta.info.name), bytes: bytes.to_vec(), executable: true });
+        entries.push(Entry {
+            path: platform.binary_path_of(version, meta.info.name),
+            bytes: bytes.to_vec(),
+            executable: true,
+        });
     }
     entries.push(Entry {
         path: format!("resources/{}", arm.urdf_file),
@@ -474,6 +525,32 @@ mod tests {
         assert_eq!(entries[0], one[0]);
         for p in Platform::ALL {
             assert!(entries.iter().any(|e| e.path == p.binary_path(m.name()) && e.executable), "{p:?}");
+        }
+    }
+
+    #[test]
+    fn fmi3_fmus_carry_their_own_description_and_folders() {
+        let repo = &repo();
+        for m in free_floating_servicer::models::MODELS {
+            let bins: Vec<(Platform, &[u8])> = Platform::ALL.iter().map(|&p| (p, &b"bin"[..])).collect();
+            let e3 = stage_version(m, repo, FmiVersion::Fmi3, &bins).unwrap();
+            let e2 = stage_version(m, repo, FmiVersion::Fmi2, &bins).unwrap();
+            let md3 = String::from_utf8(e3[0].bytes.clone()).unwrap();
+            assert!(md3.contains("fmiVersion=\"3.0\"") && md3.contains("instantiationToken="), "{}", m.name());
+            assert_ne!(e3[0], e2[0]);
+            let paths: Vec<&str> = e3.iter().filter(|e| e.executable).map(|e| e.path.as_str()).collect();
+            let id = m.name();
+            assert_eq!(
+                paths,
+                [
+                    format!("binaries/x86_64-linux/{id}.so"),
+                    format!("binaries/x86_64-windows/{id}.dll"),
+                    format!("binaries/aarch64-linux/{id}.so")
+                ]
+            );
+            // the same resources in both
+            let res = |e: &[Entry]| e.iter().filter(|e| e.path.starts_with("resources/")).cloned().collect::<Vec<_>>();
+            assert_eq!(res(&e3), res(&e2));
         }
     }
 

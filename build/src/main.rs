@@ -6,9 +6,10 @@
 //!
 //! Builds the release shared library (`cargo build --release --lib` of the root package) and
 //! writes, for every model of `free_floating_servicer::models::MODELS`,
-//! `target/fmu/<modelIdentifier>.fmu`, plus `target/fmu/include/fmi2_exports.h` (cbindgen).
-//! `--regenerate` first rewrites the checked-in modelDescription.xml files and
-//! `docs/interface.md` from the tables.
+//! `target/fmu/<modelIdentifier>.fmu` (FMI 2.0) and `target/fmu/fmi3/<modelIdentifier>.fmu`
+//! (FMI 3.0, the same library), plus `target/fmu/include/fmi2_exports.h` (cbindgen).
+//! `--regenerate` first rewrites the checked-in modelDescription.xml files of both versions
+//! (`modelDescription/`, `modelDescription/fmi3/`) and `docs/interface.md` from the tables.
 //! `--platforms` (default `linux64`) adds the cross-built binaries: it runs
 //! `scripts/setup-platforms.sh` (Debian packages), then Debian's cargo/rustc-web for each foreign
 //! target into `target/cross/` (docs/platforms.md).
@@ -17,9 +18,10 @@ use std::path::Path;
 use std::process::Command;
 
 use fmu_build::{
-    arm, c_header, cross_build, interface, parse_platforms, repo, stage_arm, stage_platforms, target_dir,
-    write_atomically, zip_bytes, CrossArtifact, Platform,
+    arm, c_header, cross_build, interface, model_description_of, parse_platforms, repo, stage_arm_version,
+    stage_version, target_dir, write_atomically, zip_bytes, CrossArtifact, Platform,
 };
+use free_floating_servicer::fmu::variables::FmiVersion;
 use free_floating_servicer::models::MODELS;
 use free_floating_servicer::robot::arm::ARM;
 
@@ -77,31 +79,43 @@ fn package_arm(out: &Path) -> Result<(), String> {
     Servicer::new(Model::built_arm(), ServicerParameters::for_arm(&ARM))
         .map_err(|e| format!("the arm's default parameters do not make a loop: {e}; no FMU written"))?;
     let so = build_library()?;
-    let mut entries = stage_arm(model, &[(Platform::Linux64, so.as_slice())]);
+    let mut extra = Vec::new();
     // The closed-loop table the outer run wrote beside the arm file.
     let arm_file = std::env::var_os("FFS_ARM").ok_or("FFS_ARM is not set: --package-arm is the inner run of --urdf")?;
     let table = Path::new(&arm_file).with_file_name(arm::LOOP_TABLE);
     let bytes = read(&table)?;
-    entries.push(fmu_build::Entry { path: format!("resources/{}", arm::LOOP_TABLE), bytes, executable: false });
+    extra.push(fmu_build::Entry { path: format!("resources/{}", arm::LOOP_TABLE), bytes, executable: false });
     // The meshes the outer run found and copied beside it, with their table (docs/replay.md).
     let manifest = table.with_file_name(fmu_build::meshes::MANIFEST);
     if manifest.is_file() {
         let text = String::from_utf8(read(&manifest)?).map_err(|e| format!("{}: {e}", manifest.display()))?;
         for packed in text.lines().filter(|l| !l.starts_with('#')).filter_map(|l| l.split_once('\t')).map(|(_, p)| p) {
             let bytes = read(&manifest.parent().map(|d| d.join(packed)).unwrap_or_else(|| packed.into()))?;
-            entries.push(fmu_build::Entry { path: format!("resources/{packed}"), bytes, executable: false });
+            extra.push(fmu_build::Entry { path: format!("resources/{packed}"), bytes, executable: false });
         }
-        entries.push(fmu_build::Entry {
+        extra.push(fmu_build::Entry {
             path: format!("resources/{}", fmu_build::meshes::MANIFEST),
             bytes: text.into_bytes(),
             executable: false,
         });
     }
-    let bytes = zip_bytes(&entries)?;
-    let path = out.join(format!("{name}.fmu"));
-    write_atomically(&path, &bytes)?;
-    eprintln!("fmu-build: wrote {} ({} bytes)", path.display(), bytes.len());
+    for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+        let mut entries = stage_arm_version(model, version, &[(Platform::Linux64, so.as_slice())]);
+        entries.extend(extra.iter().cloned());
+        let bytes = zip_bytes(&entries)?;
+        let path = fmu_dir(out, version).join(format!("{name}.fmu"));
+        write_atomically(&path, &bytes)?;
+        eprintln!("fmu-build: wrote {} ({} bytes)", path.display(), bytes.len());
+    }
     Ok(())
+}
+
+/// Where the FMUs of `version` go: `out/` (FMI 2.0, as always) or `out/fmi3/`.
+fn fmu_dir(out: &Path, version: FmiVersion) -> std::path::PathBuf {
+    match version {
+        FmiVersion::Fmi2 => out.to_path_buf(),
+        FmiVersion::Fmi3 => out.join("fmi3"),
+    }
 }
 
 /// `cargo build --release --lib` of the library; its bytes.
@@ -149,9 +163,12 @@ fn run() -> Result<(), String> {
     }
     if regenerate {
         for m in MODELS {
-            let p = repo.join(m.model_description_path);
-            write_atomically(&p, (m.meta)().model_description.as_bytes())?;
-            eprintln!("fmu-build: wrote {}", p.display());
+            for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+                let (md, path) = model_description_of(m, version);
+                let p = repo.join(path);
+                write_atomically(&p, md.as_bytes())?;
+                eprintln!("fmu-build: wrote {}", p.display());
+            }
         }
         let p = repo.join(interface::INTERFACE_DOC);
         write_atomically(&p, interface::markdown(MODELS).as_bytes())?;
@@ -180,12 +197,14 @@ fn run() -> Result<(), String> {
 
     let out = target.join("fmu");
     let refs: Vec<(Platform, &[u8])> = binaries.iter().map(|(p, b)| (*p, b.as_slice())).collect();
-    for m in MODELS {
-        let entries = stage_platforms(m, &repo, &refs)?;
-        let bytes = zip_bytes(&entries)?;
-        let path = out.join(format!("{}.fmu", m.name()));
-        write_atomically(&path, &bytes)?;
-        eprintln!("fmu-build: wrote {} ({} bytes)", path.display(), bytes.len());
+    for version in [FmiVersion::Fmi2, FmiVersion::Fmi3] {
+        for m in MODELS {
+            let entries = stage_version(m, &repo, version, &refs)?;
+            let bytes = zip_bytes(&entries)?;
+            let path = fmu_dir(&out, version).join(format!("{}.fmu", m.name()));
+            write_atomically(&path, &bytes)?;
+            eprintln!("fmu-build: wrote {} ({} bytes)", path.display(), bytes.len());
+        }
     }
     let header = out.join("include").join("fmi2_exports.h");
     write_atomically(&header, c_header(&repo)?.as_bytes())?;

@@ -33,7 +33,7 @@ pub(crate) fn to_cstring(s: &str) -> CString {
     CString::new(s.replace('\0', "\\0")).unwrap_or_default()
 }
 
-fn category_cstr(c: LogCategory) -> &'static std::ffi::CStr {
+pub(crate) fn category_cstr(c: LogCategory) -> &'static std::ffi::CStr {
     match c {
         LogCategory::Events => c"logEvents",
         LogCategory::Warnings => c"logWarnings",

@@ -1,6 +1,10 @@
 //! The one wrapper between the C ABI and the safe [`Instance`]: panics are caught, pointers
 //! are checked before they become slices or references, and the `Result` becomes an
 //! `fmi2Status` here and nowhere else.
+//!
+//! The FMI 3.0 ABI (`crate::fmi3`) reuses the version-independent helpers of this file
+//! ([`Component`], [`run_on`], [`slice`], [`slice_mut`], [`c_str`], [`non_null`]): FMI 3.0's
+//! statuses have FMI 2.0's values, and its instance is the same [`Instance`].
 
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -16,16 +20,45 @@ use crate::models::MODELS;
 
 const MAGIC: u64 = 0x4646_5346_4d55_3249; // "FFSFMU2I"
 
-/// What `fmi2Component` points at.
+/// What `fmi2Component` (and `fmi3Instance`) points at.
 pub(crate) struct Component {
     magic: u64,
-    instance: Instance,
+    pub(crate) instance: Instance,
     /// Strings returned by the last `fmi2GetString` (valid until the next call, as FMI says).
-    strings: Vec<CString>,
-    string_values: Vec<String>,
+    pub(crate) strings: Vec<CString>,
+    pub(crate) string_values: Vec<String>,
 }
 
-fn status(r: &FmiResult) -> fmi2Status {
+impl Component {
+    /// A component of `instance` marked with `magic` (each ABI its own), boxed for the importer.
+    pub(crate) fn boxed(magic: u64, instance: Instance) -> *mut std::ffi::c_void {
+        Box::into_raw(Box::new(Component { magic, instance, strings: Vec::new(), string_values: Vec::new() })) as _
+    }
+}
+
+impl Component {
+    /// Keeps C copies of `values` until the next call and points `out` at them (a getter of
+    /// strings: the importer's pointers stay valid until the next call, as FMI says).
+    pub(crate) fn hand_out_strings(&mut self, values: &[String], out: &mut [*const c_char]) {
+        self.strings = values.iter().map(|s| to_cstring(s)).collect();
+        for (o, s) in out.iter_mut().zip(&self.strings) {
+            *o = s.as_ptr();
+        }
+    }
+}
+
+// FMI 3.0's statuses are FMI 2.0's, value for value: one mapping serves both ABIs.
+const _: () = {
+    use fmi_sys::fmi3 as s3;
+    assert!(sys::fmi2Status_fmi2OK == s3::fmi3Status_fmi3OK);
+    assert!(sys::fmi2Status_fmi2Warning == s3::fmi3Status_fmi3Warning);
+    assert!(sys::fmi2Status_fmi2Discard == s3::fmi3Status_fmi3Discard);
+    assert!(sys::fmi2Status_fmi2Error == s3::fmi3Status_fmi3Error);
+    assert!(sys::fmi2Status_fmi2Fatal == s3::fmi3Status_fmi3Fatal);
+};
+
+/// The status of a result (FMI 2.0 and FMI 3.0 alike).
+pub(crate) fn status(r: &FmiResult) -> fmi2Status {
     match r {
         Ok(()) => sys::fmi2Status_fmi2OK,
         Err(ModelError::Discard(_)) => sys::fmi2Status_fmi2Discard,
@@ -49,13 +82,26 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
 /// # Safety
 /// `c` is NULL or a pointer returned by `fmi2Instantiate` and not yet freed.
 unsafe fn run(c: fmi2Component, function: &str, f: impl FnOnce(&mut Component) -> FmiResult) -> fmi2Status {
+    unsafe { run_on(c, MAGIC, function, f) }
+}
+
+/// [`run`] for the components marked `magic` (the ABI of FMI 2.0 or FMI 3.0).
+///
+/// # Safety
+/// `c` is NULL or a pointer returned by that ABI's instantiate and not yet freed.
+pub(crate) unsafe fn run_on(
+    c: *mut std::ffi::c_void,
+    magic: u64,
+    function: &str,
+    f: impl FnOnce(&mut Component) -> FmiResult,
+) -> fmi2Status {
     if c.is_null() {
         return sys::fmi2Status_fmi2Error;
     }
     // SAFETY: per the contract above, `c` points at a live Component owned by the importer,
     // which calls one function of one instance at a time.
     let comp = unsafe { &mut *(c as *mut Component) };
-    if comp.magic != MAGIC {
+    if comp.magic != magic {
         return sys::fmi2Status_fmi2Error;
     }
     match catch_unwind(AssertUnwindSafe(|| f(&mut *comp))) {
@@ -76,7 +122,13 @@ unsafe fn run(c: fmi2Component, function: &str, f: impl FnOnce(&mut Component) -
 ///
 /// # Safety
 /// If non-NULL, `p` points at `n` valid elements that live for `'a` and are not mutated.
-unsafe fn slice<'a, T>(inst: &mut Instance, function: &str, p: *const T, n: usize, what: &str) -> FmiResult<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(
+    inst: &mut Instance,
+    function: &str,
+    p: *const T,
+    n: usize,
+    what: &str,
+) -> FmiResult<&'a [T]> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -96,7 +148,7 @@ unsafe fn slice<'a, T>(inst: &mut Instance, function: &str, p: *const T, n: usiz
 ///
 /// # Safety
 /// If non-NULL, `p` points at `n` writable elements exclusively ours for `'a`.
-unsafe fn slice_mut<'a, T>(
+pub(crate) unsafe fn slice_mut<'a, T>(
     inst: &mut Instance,
     function: &str,
     p: *mut T,
@@ -122,7 +174,7 @@ unsafe fn slice_mut<'a, T>(
 ///
 /// # Safety
 /// `p` is NULL or a valid NUL-terminated string living for `'a`.
-unsafe fn c_str<'a>(p: *const c_char) -> Result<&'a str, &'static str> {
+pub(crate) unsafe fn c_str<'a>(p: *const c_char) -> Result<&'a str, &'static str> {
     if p.is_null() {
         return Err("NULL");
     }
@@ -131,7 +183,7 @@ unsafe fn c_str<'a>(p: *const c_char) -> Result<&'a str, &'static str> {
 }
 
 /// Check an out-pointer, logging an error if it is NULL.
-fn non_null<T>(inst: &mut Instance, function: &str, p: *mut T, what: &str) -> FmiResult {
+pub(crate) fn non_null<T>(inst: &mut Instance, function: &str, p: *mut T, what: &str) -> FmiResult {
     if p.is_null() {
         return Err(inst.fail(function, ModelError::Error(format!("{what} is NULL"))));
     }
@@ -203,11 +255,7 @@ pub(crate) unsafe fn instantiate(
         };
         let sink = Box::new(CallbackSink::new(callbacks.as_ref().expect("checked"), name));
         match Instance::matching(MODELS, Some(guid), name, location, sink, logging_on != 0) {
-            Ok(instance) => {
-                let comp =
-                    Box::new(Component { magic: MAGIC, instance, strings: Vec::new(), string_values: Vec::new() });
-                Box::into_raw(comp) as fmi2Component
-            }
+            Ok(instance) => Component::boxed(MAGIC, instance) as fmi2Component,
             Err(msg) => fail(msg),
         }
     }));
@@ -217,23 +265,29 @@ pub(crate) unsafe fn instantiate(
 /// # Safety
 /// `c` is NULL or a live component; it is invalid afterwards.
 pub(crate) unsafe fn free_instance(c: fmi2Component) {
+    unsafe { free_on(c, MAGIC, "fmi2FreeInstance") }
+}
+
+/// [`free_instance`] for the components marked `magic`.
+///
+/// # Safety
+/// `c` is NULL or a live component of that ABI; it is invalid afterwards.
+pub(crate) unsafe fn free_on(c: *mut std::ffi::c_void, magic: u64, function: &str) {
     if c.is_null() {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: a live component per the contract.
         let comp = unsafe { &mut *(c as *mut Component) };
-        if comp.magic != MAGIC {
+        if comp.magic != magic {
             return;
         }
         comp.magic = 0;
         let live = comp.instance.live_states();
         if live > 0 {
-            comp.instance
-                .log()
-                .event(&format!("fmi2FreeInstance: freeing {live} FMU state(s) not freed by the importer"));
+            comp.instance.log().event(&format!("{function}: freeing {live} FMU state(s) not freed by the importer"));
         }
-        // SAFETY: created by Box::into_raw in `instantiate`, freed once (magic cleared above).
+        // SAFETY: created by Box::into_raw in `Component::boxed`, freed once (magic cleared above).
         drop(unsafe { Box::from_raw(c as *mut Component) });
     }));
 }
@@ -374,10 +428,7 @@ pub(crate) unsafe fn get_string(c: fmi2Component, vr: *const u32, n: usize, valu
             let mut values = std::mem::take(&mut comp.string_values);
             let r = comp.instance.get_string(vrs, &mut values);
             if r.is_ok() {
-                comp.strings = values.iter().map(|s| to_cstring(s)).collect();
-                for (o, s) in out.iter_mut().zip(&comp.strings) {
-                    *o = s.as_ptr();
-                }
+                comp.hand_out_strings(&values, out);
             }
             comp.string_values = values;
             r

@@ -13,10 +13,12 @@
 //! 4. `unload`: the hook that frees what the library computed once per load
 //!    ([`crate::fmu::cache`]) when the library is unloaded.
 //!
+//! The FMI 3.0 ABI (`crate::fmi3`) reuses `guard`'s pointer helpers and `callback`'s C strings.
+//!
 //! No other global state: everything else lives in the instance the importer holds.
 #![allow(unsafe_code)]
 
-mod callback;
+pub(crate) mod callback;
 pub mod exports;
-mod guard;
+pub(crate) mod guard;
 mod unload;

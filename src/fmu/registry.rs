@@ -1,12 +1,15 @@
 //! Type erasure of [`FmuModel`]s, so that one shared library serves several models, chosen at
-//! `fmi2Instantiate` by the GUID of their modelDescription.xml.
+//! `fmi2Instantiate` by the GUID of their modelDescription.xml, or at `fmi3InstantiateCoSimulation`
+//! by the instantiation token of their FMI 3.0 one.
 
+use std::marker::PhantomData;
 use std::sync::Arc;
 
+use super::fmi3_layout::Fmi3Description;
 use super::log::ModelLog;
 use super::model::{FmuModel, InstantiateContext, ModelError, RestoreContext};
 use super::state::{StateReader, StateWriter};
-use super::variables::{TableMeta, Value, VariableTable};
+use super::variables::{FmiVersion, TableMeta, Value, VariableTable};
 
 /// A model behind a pointer: table-driven accessors by scalar index plus the model's calls.
 /// `get` and `set` return `None` when there is no scalar at `index` or it has no setter (the
@@ -80,10 +83,14 @@ pub struct ModelEntry {
     pub name: &'static str,
     /// The table's metadata (variables, modelDescription.xml, GUID), built once per library load.
     pub meta: fn() -> Arc<TableMeta>,
-    /// Unless `guid` is given and is not the table's GUID (then `Ok(None)`), instantiates the
-    /// model (`FmuModel::instantiate`) with its table, boxed. The table is built once per library
-    /// load ([`table_of`]), so the GUID check costs a string comparison.
-    pub instantiate: fn(&InstantiateContext<'_>, Option<&str>) -> Result<Option<Box<dyn DynModel>>, ModelError>,
+    /// The FMI 3.0 description of the same table, built once per library load ([`fmi3_of`]).
+    pub fmi3: fn() -> Arc<Fmi3Description>,
+    /// Unless `token` is given and is not the table's GUID (FMI 2.0) or FMI 3.0 instantiation
+    /// token (then `Ok(None)`), instantiates the model (`FmuModel::instantiate`) with its table,
+    /// boxed. The table and descriptions are built once per library load ([`table_of`],
+    /// [`fmi3_of`]), so the check costs a string comparison.
+    pub instantiate:
+        fn(&InstantiateContext<'_>, FmiVersion, Option<&str>) -> Result<Option<Box<dyn DynModel>>, ModelError>,
     /// Files of the repository's `resources/` folder to ship in the .fmu's `resources/`.
     pub resources: &'static [&'static str],
     /// Where the checked-in, generated modelDescription.xml lives, relative to the repository.
@@ -101,12 +108,31 @@ fn meta_of<M: FmuModel>() -> Arc<TableMeta> {
     Arc::clone(&table_of::<M>().meta)
 }
 
+/// The cache key of model `M`'s FMI 3.0 description (the cache is keyed by type and name).
+struct Fmi3Of<M>(Arc<Fmi3Description>, PhantomData<fn() -> M>);
+
+/// The FMI 3.0 description of model `M` ([`Fmi3Description`]), computed from its table on first
+/// use and kept in [`super::cache`] beside it, so that `fmi3InstantiateCoSimulation` costs what
+/// `fmi2Instantiate` does.
+pub fn fmi3_of<M: FmuModel>() -> Arc<Fmi3Description> {
+    let of = super::cache::get_or_init("fmi3 description", || {
+        Fmi3Of::<M>(Arc::new(Fmi3Description::new(&table_of::<M>().meta)), PhantomData)
+    });
+    Arc::clone(&of.0)
+}
+
 fn instantiate_boxed<M: FmuModel>(
     ctx: &InstantiateContext<'_>,
-    guid: Option<&str>,
+    version: FmiVersion,
+    token: Option<&str>,
 ) -> Result<Option<Box<dyn DynModel>>, ModelError> {
     let table = table_of::<M>();
-    if guid.is_some_and(|g| g != table.meta.guid) {
+    let matches = match (version, token) {
+        (_, None) => true,
+        (FmiVersion::Fmi2, Some(g)) => g == table.meta.guid,
+        (FmiVersion::Fmi3, Some(t)) => t == fmi3_of::<M>().token,
+    };
+    if !matches {
         return Ok(None);
     }
     Ok(Some(Box::new(Bound { model: M::instantiate(ctx)?, table })))
@@ -120,11 +146,27 @@ impl ModelEntry {
         resources: &'static [&'static str],
         model_description_path: &'static str,
     ) -> Self {
-        ModelEntry { name, meta: meta_of::<M>, instantiate: instantiate_boxed::<M>, resources, model_description_path }
+        ModelEntry {
+            name,
+            meta: meta_of::<M>,
+            fmi3: fmi3_of::<M>,
+            instantiate: instantiate_boxed::<M>,
+            resources,
+            model_description_path,
+        }
     }
 
     pub fn name(&self) -> &'static str {
         self.name
+    }
+
+    /// Where the checked-in, generated FMI 3.0 modelDescription.xml lives: the FMI 2.0 path with
+    /// `fmi3/` after its first folder (`modelDescription/fmi3/TumblingTarget/modelDescription.xml`).
+    pub fn fmi3_model_description_path(&self) -> String {
+        match self.model_description_path.split_once('/') {
+            Some((dir, rest)) => format!("{dir}/fmi3/{rest}"),
+            None => format!("fmi3/{}", self.model_description_path),
+        }
     }
 }
 
@@ -135,9 +177,20 @@ pub fn find_by_guid<'a>(models: &'a [ModelEntry], guid: &str) -> Result<&'a Mode
 
 /// The message for a GUID that none of `models` has, listing the known models and GUIDs.
 pub fn unknown_guid(models: &[ModelEntry], guid: &str) -> String {
-    let known: Vec<String> = models.iter().map(|m| format!("{} {}", m.name, (m.meta)().guid)).collect();
+    unknown_token(models, FmiVersion::Fmi2, guid)
+}
+
+/// The message for a GUID (FMI 2.0) or instantiation token (FMI 3.0) that none of `models` has,
+/// listing the known models and their tokens of that version.
+pub fn unknown_token(models: &[ModelEntry], version: FmiVersion, token: &str) -> String {
+    let (what, known): (&str, Vec<String>) = match version {
+        FmiVersion::Fmi2 => ("fmuGUID", models.iter().map(|m| format!("{} {}", m.name, (m.meta)().guid)).collect()),
+        FmiVersion::Fmi3 => {
+            ("instantiationToken", models.iter().map(|m| format!("{} {}", m.name, (m.fmi3)().token)).collect())
+        }
+    };
     format!(
-        "unknown fmuGUID \"{guid}\": this binary serves {}; the modelDescription.xml does not belong to this binary",
+        "unknown {what} \"{token}\": this binary serves {}; the modelDescription.xml does not belong to this binary",
         known.join(", ")
     )
 }

@@ -11,6 +11,12 @@
 //! that has no path on that platform (a UNC host on Linux, a Windows path without drive or
 //! server) is an error naming the URI; so is anything that is not a `file:` URI or not absolute.
 //! The caller logs the error as a warning and goes on without a resources folder.
+//!
+//! FMI 3.0 passes `resourcePath` as a native path instead (§2.3.1: "the absolute file path, with
+//! a trailing file separator, of the resources folder"), not a URI: [`resource_path_from_native`]
+//! checks it with the same care (absolute in the platform's style, no `file:` URI by mistake,
+//! no empty components at the start of a UNC path, bounded length) and normalizes the trailing
+//! separators away, so that both versions hand the model the same folder.
 
 use std::path::PathBuf;
 
@@ -141,6 +147,70 @@ fn windows_path(host: Option<&str>, decoded: &str, uri: &str) -> Result<String, 
     }
 }
 
+/// The longest `resourcePath` accepted (Windows' extended path limit; nothing longer is a folder
+/// an importer unpacked).
+const MAX_PATH_LEN: usize = 32_767;
+
+/// The local folder of an FMI 3.0 `resourcePath` on this platform, or an error saying what was
+/// received.
+pub fn resource_dir_from_path(path: &str) -> Result<PathBuf, String> {
+    resource_path_from_native(path, PathStyle::NATIVE).map(PathBuf::from)
+}
+
+/// An FMI 3.0 `resourcePath` (a native absolute path with a trailing separator) checked and
+/// spelled without its trailing separators, in `style` (pure: tested for every style).
+pub fn resource_path_from_native(path: &str, style: PathStyle) -> Result<String, String> {
+    if path.len() > MAX_PATH_LEN {
+        return Err(format!("resourcePath of {} bytes is longer than any folder ({MAX_PATH_LEN})", path.len()));
+    }
+    if strip_scheme(path).is_some() || path.starts_with("file:") {
+        return Err(format!(
+            "FMI 3.0 passes resourcePath as a native path, received the URI \"{path}\" (an FMI 2.0 \
+             fmuResourceLocation)"
+        ));
+    }
+    if path.chars().any(|c| (c as u32) < 0x20) {
+        return Err(format!("resourcePath contains a control character: {path:?}"));
+    }
+    match style {
+        PathStyle::Posix => {
+            if !path.starts_with('/') {
+                return Err(format!("expected an absolute path for resourcePath, received \"{path}\""));
+            }
+            let mut s = path.to_string();
+            while s.len() > 1 && s.ends_with('/') {
+                s.pop();
+            }
+            Ok(s)
+        }
+        PathStyle::Windows => {
+            fn components(s: &str) -> Vec<&str> {
+                s.split(['/', '\\']).filter(|c| !c.is_empty()).collect()
+            }
+            if let Some((drive, rest)) = drive_prefix(path) {
+                if path.as_bytes().get(1) == Some(&b'|') {
+                    return Err(format!("expected a drive letter with a colon (C:\\…), received \"{path}\""));
+                }
+                if rest.is_empty() {
+                    return Err(format!("expected an absolute path (C:\\…) for resourcePath, received \"{path}\""));
+                }
+                return Ok(format!("{drive}:\\{}", components(rest).join("\\")));
+            }
+            if let Some(unc) = path.strip_prefix("\\\\").or_else(|| path.strip_prefix("//")) {
+                let parts = components(unc);
+                if parts.len() < 2 || unc.starts_with(['/', '\\']) {
+                    return Err(format!("a UNC resourcePath needs a server and a share, received \"{path}\""));
+                }
+                return Ok(format!("\\\\{}", parts.join("\\")));
+            }
+            Err(format!(
+                "expected an absolute path with a drive letter (C:\\…) or a server (\\\\server\\share\\…) for \
+                 resourcePath, received \"{path}\""
+            ))
+        }
+    }
+}
+
 fn strip_scheme(uri: &str) -> Option<&str> {
     let (scheme, rest) = uri.split_once(':')?;
     scheme.eq_ignore_ascii_case("file").then_some(rest)
@@ -265,6 +335,52 @@ mod tests {
         ] {
             let e = resource_path_from_uri(uri, PathStyle::Windows).unwrap_err();
             assert!(e.contains(needle), "{uri}: {e}");
+        }
+    }
+
+    /// FMI 3.0 `resourcePath`: native paths with a trailing separator, and what is refused.
+    #[test]
+    fn native_paths_of_fmi3() {
+        for (path, want) in [
+            ("/tmp/fmu/resources/", "/tmp/fmu/resources"),
+            ("/a b/résumé//", "/a b/résumé"),
+            ("/", "/"),
+            ("/a/%20/b/", "/a/%20/b"),
+        ] {
+            assert_eq!(resource_path_from_native(path, PathStyle::Posix).as_deref(), Ok(want), "{path}");
+        }
+        for (path, needle) in [
+            ("file:///tmp/fmu/resources/", "native path, received the URI"),
+            ("FILE:/x", "native path"),
+            ("relative/resources/", "absolute path"),
+            ("", "absolute path"),
+            ("/a\nb/", "control character"),
+            ("C:\\Users\\x\\", "absolute path"),
+        ] {
+            let e = resource_path_from_native(path, PathStyle::Posix).unwrap_err();
+            assert!(e.contains(needle), "{path:?}: {e}");
+        }
+        let long = format!("/{}", "a".repeat(MAX_PATH_LEN));
+        assert!(resource_path_from_native(&long, PathStyle::Posix).unwrap_err().contains("longer than any folder"));
+        for (path, want) in [
+            ("C:\\Users\\x\\fmu\\resources\\", r"C:\Users\x\fmu\resources"),
+            ("c:/a/b/", r"C:\a\b"),
+            ("\\\\server\\share\\fmu\\resources\\", r"\\server\share\fmu\resources"),
+            ("C:\\", r"C:\"),
+        ] {
+            assert_eq!(resource_path_from_native(path, PathStyle::Windows).as_deref(), Ok(want), "{path}");
+        }
+        for (path, needle) in [
+            ("\\Users\\x\\", "drive letter"),
+            ("/tmp/x/", "drive letter"),
+            ("C:", "absolute path"),
+            ("C|\\a", "drive letter"),
+            ("\\\\server", "server and a share"),
+            ("\\\\\\server\\share", "server and a share"),
+            ("file:///C:/a/", "native path"),
+        ] {
+            let e = resource_path_from_native(path, PathStyle::Windows).unwrap_err();
+            assert!(e.contains(needle), "{path:?}: {e}");
         }
     }
 

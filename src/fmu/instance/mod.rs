@@ -1,6 +1,9 @@
 //! One FMU instance: the FMI 2.0 Co-Simulation call-sequence state machine, value-reference,
 //! type, causality/variability, range and finiteness checks, time bookkeeping and FMU states,
-//! all in safe Rust. The C layer (`crate::fmi2`) only turns pointers into slices and statuses.
+//! all in safe Rust. The C layers (`crate::fmi2`, `crate::fmi3`) only turn pointers into slices
+//! and statuses. An FMI 3.0 instance is the same instance with its version set
+//! ([`Instance::matching_version`]): the same checks, states and stepping; what FMI 3.0 adds is in
+//! `fmi3.rs` (array value references, the independent variable, fmi3DoStep's answers).
 //!
 //! The allowed calls per state follow the state table of the FMI 2.0.4 standard for
 //! Co-Simulation (§4.2.4, as the Modelica Reference-FMUs encode it). A function returning
@@ -17,9 +20,12 @@
 //!   variability, range and finiteness checks;
 //! - `step.rs`: time bookkeeping and stepping (`fmi2DoStep`, the status functions, the
 //!   unsupported capabilities);
-//! - `fmu_state.rs`: FMU states (get, set, free, serialize, deserialize), [`Snapshot`].
+//! - `fmu_state.rs`: FMU states (get, set, free, serialize, deserialize), [`Snapshot`];
+//! - `fmi3.rs`: the FMI 3.0 getters and setters by array value reference, and the version's
+//!   names in messages.
 
 mod common;
+mod fmi3;
 mod fmu_state;
 mod states;
 mod step;
@@ -33,11 +39,12 @@ use std::fmt;
 use std::path::PathBuf;
 use std::sync::Arc;
 
+use super::fmi3_layout::Fmi3Description;
 use super::log::{LogCategory, LogLevel, LogSink, Logger, ModelLog};
 use super::model::{InstantiateContext, ModelError};
-use super::registry::{unknown_guid, DynModel, ModelEntry};
-use super::resource::resource_dir_from_uri;
-use super::variables::TableMeta;
+use super::registry::{unknown_token, DynModel, ModelEntry};
+use super::resource::{resource_dir_from_path, resource_dir_from_uri};
+use super::variables::{FmiVersion, TableMeta};
 
 use FmiState as S;
 
@@ -51,7 +58,10 @@ fn err<T>(message: String) -> FmiResult<T> {
 /// One instance of one model.
 pub struct Instance {
     entry: &'static ModelEntry,
+    version: FmiVersion,
     meta: Arc<TableMeta>,
+    /// The FMI 3.0 layout (array value references) of an FMI 3.0 instance.
+    fmi3: Option<Arc<Fmi3Description>>,
     name: String,
     resource_dir: Option<PathBuf>,
     logger: Logger,
@@ -102,35 +112,57 @@ impl Instance {
         sink: Box<dyn LogSink>,
         logging_on: bool,
     ) -> Result<Self, String> {
+        Self::matching_version(FmiVersion::Fmi2, models, guid, name, resource_location, sink, logging_on)
+    }
+
+    /// [`Instance::matching`] for FMI `version`: `token` is the GUID (FMI 2.0) or the
+    /// instantiation token (FMI 3.0), `resource_location` the `fmuResourceLocation` URI (FMI 2.0)
+    /// or the native `resourcePath` (FMI 3.0).
+    pub fn matching_version(
+        version: FmiVersion,
+        models: &'static [ModelEntry],
+        token: Option<&str>,
+        name: &str,
+        resource_location: Option<&str>,
+        sink: Box<dyn LogSink>,
+        logging_on: bool,
+    ) -> Result<Self, String> {
         let logger = Logger::new(sink, logging_on);
         let log: &dyn ModelLog = &logger;
+        let (argument, parse): (&str, fn(&str) -> Result<PathBuf, String>) = match version {
+            FmiVersion::Fmi2 => ("fmuResourceLocation", resource_dir_from_uri),
+            FmiVersion::Fmi3 => ("resourcePath", resource_dir_from_path),
+        };
         let resource_dir = match resource_location {
             None | Some("") => None,
-            Some(uri) => match resource_dir_from_uri(uri) {
+            Some(location) => match parse(location) {
                 Ok(p) => Some(p),
                 Err(e) => {
-                    log.warning(&format!("fmuResourceLocation ignored: {e}"));
+                    log.warning(&format!("{argument} ignored: {e}"));
                     None
                 }
             },
         };
         let mut found = None;
         for entry in models {
-            let created = Self::create_model(entry, None, guid, name, resource_dir.as_deref(), log)
+            let created = Self::create_model(entry, None, version, token, name, resource_dir.as_deref(), log)
                 .map_err(|e| format!("{} could not be instantiated: {}", entry.name, e.message()))?;
             if let Some(model) = created {
                 found = Some((entry, model));
                 break;
             }
         }
-        let (entry, model) = found.ok_or_else(|| unknown_guid(models, guid.unwrap_or("")))?;
+        let (entry, model) = found.ok_or_else(|| unknown_token(models, version, token.unwrap_or("")))?;
         let meta = Arc::clone(model.meta());
         if meta.info.name != entry.name {
             return Err(format!("model entry {} has a table named {}", entry.name, meta.info.name));
         }
+        let fmi3 = (version == FmiVersion::Fmi3).then(|| (entry.fmi3)());
         let inst = Instance {
             entry,
+            version,
             meta,
+            fmi3,
             name: name.to_string(),
             resource_dir,
             logger,
@@ -146,12 +178,17 @@ impl Instance {
         };
         let resources = match &inst.resource_dir {
             Some(dir) => format!("resources in {}", dir.display()),
-            None => "no resources folder (fmuResourceLocation not given or not a local file: URI)".to_string(),
+            None => match version {
+                FmiVersion::Fmi2 => "no resources folder (fmuResourceLocation not given or not a local file: URI)",
+                FmiVersion::Fmi3 => "no resources folder (resourcePath not given or not an absolute path)",
+            }
+            .to_string(),
         };
-        inst.event(&format!(
-            "instantiated {} \"{}\" (GUID {}), {resources}",
-            inst.meta.info.name, inst.name, inst.meta.guid
-        ));
+        let token = match &inst.fmi3 {
+            Some(d) => format!("FMI 3.0, instantiation token {}", d.token),
+            None => format!("GUID {}", inst.meta.guid),
+        };
+        inst.event(&format!("instantiated {} \"{}\" ({token}), {resources}", inst.meta.info.name, inst.name));
         Ok(inst)
     }
 
@@ -160,6 +197,7 @@ impl Instance {
     fn create_model(
         entry: &'static ModelEntry,
         template: Option<&dyn DynModel>,
+        version: FmiVersion,
         guid: Option<&str>,
         name: &str,
         resource_dir: Option<&std::path::Path>,
@@ -168,7 +206,7 @@ impl Instance {
         let ctx = InstantiateContext { instance_name: name, resource_dir, log };
         let mut model = match template {
             Some(t) => t.fresh(&ctx)?,
-            None => match (entry.instantiate)(&ctx, guid)? {
+            None => match (entry.instantiate)(&ctx, version, guid)? {
                 Some(m) => m,
                 None => return Ok(None),
             },
@@ -192,10 +230,14 @@ impl Instance {
 
     /// [`Instance::create_model`] of this instance's own model, anew or from its template.
     fn recreate(&self, template: Option<&dyn DynModel>, log: &dyn ModelLog) -> FmiResult<Box<dyn DynModel>> {
-        Self::create_model(self.entry, template, None, &self.name, self.resource_dir.as_deref(), log)?
+        Self::create_model(self.entry, template, self.version, None, &self.name, self.resource_dir.as_deref(), log)?
             .ok_or_else(|| ModelError::Fatal("the model entry gave no model (registry bug)".into()))
     }
 
+    /// The FMI version this instance serves.
+    pub fn version(&self) -> FmiVersion {
+        self.version
+    }
     pub fn state(&self) -> FmiState {
         self.state
     }

@@ -89,6 +89,7 @@ impl Instance {
     /// after it. Every error path goes here; the returned error carries the logged text.
     pub fn fail(&mut self, function: &str, e: ModelError) -> ModelError {
         let text = format!("{function}: {}", e.message());
+        let text = self.spell(&text).into_owned();
         let (level, next, e) = match e {
             ModelError::Discard(_) => (LogLevel::Discard, None, ModelError::Discard(text)),
             ModelError::Error(_) => (LogLevel::Error, Some(S::Error), ModelError::Error(text)),

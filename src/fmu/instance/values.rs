@@ -18,7 +18,7 @@ fn article(word: &str) -> &'static str {
 
 impl Instance {
     /// The scalar behind `vr`, checked against the expected type.
-    fn scalar(&self, vr: u32, ty: VarType) -> FmiResult<(usize, &ScalarVariable)> {
+    pub(super) fn scalar(&self, vr: u32, ty: VarType) -> FmiResult<(usize, &ScalarVariable)> {
         let meta = &*self.meta;
         match meta.by_vr(vr) {
             None => err(format!(
@@ -38,7 +38,7 @@ impl Instance {
         }
     }
 
-    fn ensure_outputs(&mut self) -> FmiResult {
+    pub(super) fn ensure_outputs(&mut self) -> FmiResult {
         if self.dirty && self.state != S::Error {
             let t = self.time;
             self.model.update_outputs(t, &self.logger)?;
@@ -94,7 +94,7 @@ impl Instance {
     }
 
     /// May `v` be set in the current state? (FMI 2.0 §4.2.4, fmi2SetXXX rows.)
-    fn check_settable(&self, v: &ScalarVariable) -> FmiResult {
+    pub(super) fn check_settable(&self, v: &ScalarVariable) -> FmiResult {
         let kind = match v.causality {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
@@ -132,18 +132,24 @@ impl Instance {
     /// value gets every value of the call written before it back, so a rejected call changes
     /// nothing.
     fn set_values(&mut self, function: &str, ty: VarType, vrs: &[u32], values: Vec<Value>) -> FmiResult {
-        self.call(function, SET, |s| {
+        self.call(function, SET, |s| s.set_checked(ty, vrs, &values))
+    }
+
+    /// The body of [`Instance::set_values`] (state already checked), for FMI 3.0's setters too.
+    pub(super) fn set_checked(&mut self, ty: VarType, vrs: &[u32], values: &[Value]) -> FmiResult {
+        {
+            let s = self;
             for vr in vrs {
                 let (_, v) = s.scalar(*vr, ty)?;
                 s.check_settable(v)?;
             }
-            for (vr, x) in vrs.iter().zip(&values) {
+            for (vr, x) in vrs.iter().zip(values) {
                 let v = &s.meta.variables[*vr as usize];
                 v.check(x).map_err(|e| ModelError::Error(format!("{e} (value reference {vr})")))?;
             }
             let meta = Arc::clone(&s.meta);
             let mut written: Vec<(usize, Value)> = Vec::with_capacity(vrs.len());
-            for (vr, x) in vrs.iter().zip(&values) {
+            for (vr, x) in vrs.iter().zip(values) {
                 let i = *vr as usize;
                 let old = s.model.get(i);
                 match s.model.set(i, x) {
@@ -161,7 +167,7 @@ impl Instance {
             }
             s.dirty = true;
             Ok(())
-        })
+        }
     }
 
     fn set_typed<T: VarValue + Clone>(&mut self, function: &str, vrs: &[u32], values: &[T]) -> FmiResult {

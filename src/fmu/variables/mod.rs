@@ -29,8 +29,8 @@ mod types;
 mod var;
 
 pub use rules::check_value;
-pub use table::{ScalarVariable, TableError, TableMeta, VariableTable};
-pub use types::{Causality, Initial, Value, VarType, VarValue, Variability};
+pub use table::{Group, ScalarVariable, TableError, TableMeta, VariableTable};
+pub use types::{Causality, Enumeration, EnumerationRef, FmiVersion, Initial, Value, VarType, VarValue, Variability};
 pub use var::{Access, Var};
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ use std::fmt;
 use std::sync::Arc;
 
 use super::rules::{article, check_declaration, check_names, check_value};
-use super::types::{Causality, Initial, Value, VarType, Variability};
+use super::types::{Causality, EnumerationRef, Initial, Value, VarType, Variability};
 use super::var::{Access, Var};
 use crate::fmu::model::ModelInfo;
 use crate::fmu::model_description;
@@ -34,6 +34,29 @@ pub struct ScalarVariable {
     pub depends_on: Option<Vec<usize>>,
     /// Whether a setter exists.
     pub settable: bool,
+    /// The item names of an Integer that names a mode (FMI 3.0 `<EnumerationType>`).
+    pub enumeration: Option<EnumerationRef>,
+}
+
+/// One declared variable (a [`Var`]) as its scalars: the unit FMI 3.0 publishes as one variable
+/// (an array with a `<Dimension>` when it is an array of one unit).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Group {
+    /// The declared name (without `[i]`).
+    pub name: &'static str,
+    /// Index of its first scalar in [`TableMeta::variables`] (= its FMI 2.0 value reference).
+    pub first: usize,
+    /// Number of scalars.
+    pub len: usize,
+    /// Declared with [`Var::array`] (even of length 1).
+    pub array: bool,
+}
+
+impl Group {
+    /// The scalar indices of the group.
+    pub fn scalars(&self) -> std::ops::Range<usize> {
+        self.first..self.first + self.len
+    }
 }
 
 impl ScalarVariable {
@@ -49,6 +72,8 @@ impl ScalarVariable {
 pub struct TableMeta {
     pub info: ModelInfo,
     pub variables: Vec<ScalarVariable>,
+    /// The declared variables, in table order, as ranges of `variables`.
+    pub groups: Vec<Group>,
     pub guid: String,
     pub model_description: String,
 }
@@ -127,6 +152,7 @@ impl<M: 'static> VariableTable<M> {
                     max: var.max,
                     depends_on: None,
                     settable: var.access.settable(),
+                    enumeration: var.enumeration.clone(),
                 });
                 access.push(var.access.clone());
             }
@@ -182,7 +208,12 @@ impl<M: 'static> VariableTable<M> {
                 }
             }
         }
+        let groups = vars
+            .iter()
+            .zip(&groups)
+            .map(|(var, (name, first, len))| Group { name, first: *first, len: *len, array: var.len.is_some() })
+            .collect();
         let (model_description, guid) = model_description::generate(&info, &variables);
-        Ok(VariableTable { meta: Arc::new(TableMeta { info, variables, guid, model_description }), access })
+        Ok(VariableTable { meta: Arc::new(TableMeta { info, variables, groups, guid, model_description }), access })
     }
 }

@@ -1,7 +1,41 @@
-//! The FMI 2.0 base types, causality, variability and `initial` attribute, the [`Value`] of any
-//! base type, and the Rust types that are base types ([`VarValue`]).
+//! The base types, causality, variability and `initial` attribute, the [`Value`] of any base
+//! type, the Rust types that are base types ([`VarValue`]), and the FMI version a text is
+//! written for ([`FmiVersion`]).
 
-/// FMI 2.0 base types.
+use std::sync::Arc;
+
+/// The FMI version an instance serves or a document is written for. The table, its checks and
+/// the instance are the same for both; what differs is spelled here (type names, function
+/// names) and in the writers (`crate::fmu::model_description`, docs/interface.md "FMI 3.0").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FmiVersion {
+    Fmi2,
+    Fmi3,
+}
+
+impl FmiVersion {
+    /// The prefix of the C functions: `fmi2` or `fmi3`.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "fmi2",
+            FmiVersion::Fmi3 => "fmi3",
+        }
+    }
+}
+
+/// The item names of an Integer variable that names a mode: an `<EnumerationType>` of FMI 3.0
+/// (FMI 2.0 writes the variable as a plain Integer with its range). Items are `(name, value)`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Enumeration {
+    /// The type name written to `<TypeDefinitions>` (`declaredType` of the variable).
+    pub name: &'static str,
+    pub items: Vec<(&'static str, i32)>,
+}
+
+/// Shared by every scalar of the variable (cheap to clone).
+pub type EnumerationRef = Arc<Enumeration>;
+
+/// The base types (FMI 2.0 names; [`VarType::name_in`] gives the FMI 3.0 ones).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
     Real,
@@ -18,6 +52,17 @@ impl VarType {
             VarType::Integer => "Integer",
             VarType::Boolean => "Boolean",
             VarType::String => "String",
+        }
+    }
+
+    /// The element name in the modelDescription.xml of `version`: FMI 3.0 names the width of
+    /// Real (`Float64`) and Integer (`Int64`, the type of `fmi3GetInt64`, which this FMU uses for
+    /// its 32-bit integers so that FMI 3.0 and FMI 2.0 importers read the same values).
+    pub fn name_in(self, version: FmiVersion) -> &'static str {
+        match (version, self) {
+            (FmiVersion::Fmi3, VarType::Real) => "Float64",
+            (FmiVersion::Fmi3, VarType::Integer) => "Int64",
+            _ => self.as_str(),
         }
     }
 }

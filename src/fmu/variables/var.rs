@@ -4,7 +4,7 @@
 use std::sync::Arc;
 
 use super::rules::check_value;
-use super::types::{Causality, Initial, Value, VarType, VarValue, Variability};
+use super::types::{Causality, Enumeration, EnumerationRef, Initial, Value, VarType, VarValue, Variability};
 
 /// Getter of one variable: `(model, 0-based element) → value` (always of the variable's type).
 type Getter<M> = Arc<dyn Fn(&M, usize) -> Value + Send + Sync>;
@@ -70,6 +70,8 @@ pub struct Var<M> {
     pub(super) min: Option<f64>,
     pub(super) max: Option<f64>,
     pub(super) depends_on: Option<Vec<&'static str>>,
+    /// The item names of an Integer that names a mode (an FMI 3.0 `<EnumerationType>`).
+    pub(super) enumeration: Option<EnumerationRef>,
     pub(super) access: Access<M>,
     /// A setter of another type than the getter was given (reported by `VariableTable::new`).
     pub(super) setter_mismatch: bool,
@@ -93,6 +95,7 @@ impl<M: 'static> Var<M> {
             min: None,
             max: None,
             depends_on: None,
+            enumeration: None,
             access: Access { ty: T::TYPE, get: Arc::new(move |m: &M, i| get(m, i).into_value()), set: None },
             setter_mismatch: false,
         }
@@ -180,6 +183,7 @@ impl<M: 'static> Var<M> {
             min: self.min,
             max: self.max,
             depends_on: self.depends_on,
+            enumeration: self.enumeration,
             access: self.access.lift(outer, outer_mut),
             setter_mismatch: self.setter_mismatch,
         }
@@ -274,6 +278,14 @@ impl<M: 'static> Var<M> {
     /// on every parameter (written into `<InitialUnknowns>` by the generator).
     pub fn depends_on(mut self, inputs: &[&'static str]) -> Self {
         self.depends_on = Some(inputs.to_vec());
+        self
+    }
+
+    /// An Integer that names the items of a mode: FMI 3.0 writes it as an `<Enumeration>` of the
+    /// type `type_name` with these `(name, value)` items, set and read through fmi3SetInt64 /
+    /// fmi3GetInt64 with the same values as FMI 2.0's Integer (`crate::mode`).
+    pub fn enumeration(mut self, type_name: &'static str, items: &[(&'static str, i32)]) -> Self {
+        self.enumeration = Some(Arc::new(Enumeration { name: type_name, items: items.to_vec() }));
         self
     }
 

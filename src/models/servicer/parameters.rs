@@ -126,7 +126,8 @@ fn mode<K: Mode + Send + Sync>(p: Parameter, get: fn(&S) -> K, set: fn(&mut S, K
         set(m, item);
         Ok(())
     });
-    declared(p, var).range(0.0, f64::from(mode::max_value::<K>()))
+    let items: Vec<(&'static str, i32)> = K::ALL.iter().map(|k| (k.name(), k.value())).collect();
+    declared(p, var).range(0.0, f64::from(mode::max_value::<K>())).enumeration(mode::type_name::<K>(), &items)
 }
 
 /// The message refusing `v`, which names no item of the mode `K`, for parameter `p`.
