@@ -4,7 +4,7 @@
 //! arm file written by `fmu-build --urdf`; without it, `src/robot/shipped_arm.rs`. It is copied
 //! to `$OUT_DIR/arm.rs`, which `src/robot/arm.rs` includes.
 //!
-//! **The exports**: only the FMI 2.0 functions, see `exports.map`.
+//! **The exports**: only the FMI 2.0 and FMI 3.0 functions, see `exports.map`.
 //!
 //! On Linux (linux64 and linux-aarch64) the map is a second version script beside the one that
 //! rustc writes. Both are anonymous version nodes, which GNU ld and gold refuse ("anonymous

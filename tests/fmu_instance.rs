@@ -75,6 +75,22 @@ fn checked_in_model_descriptions_match_the_tables() {
             m.name()
         );
         assert!(generated.contains(&format!("guid=\"{}\"", (m.meta)().guid)));
+        // The FMI 3.0 description of the same table, checked in under modelDescription/fmi3/.
+        let fmi3 = (m.fmi3)();
+        let path = root.join(m.fmi3_model_description_path());
+        if update {
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(&path, &fmi3.model_description).unwrap();
+        }
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            on_disk == fmi3.model_description,
+            "{} differs from what the table of {} generates; regenerate with cargo run -p fmu-build -- --regenerate",
+            path.display(),
+            m.name()
+        );
+        assert!(fmi3.model_description.contains(&format!("instantiationToken=\"{}\"", fmi3.token)));
+        assert_ne!(fmi3.token, (m.meta)().guid, "two documents, two tokens");
     }
 }
 

@@ -403,7 +403,7 @@ fn abi_check_passes_under_wine_and_qemu() {
     }
 }
 
-/// Only the 34 fmi2* functions are exported from each binary, and the binaries need nothing that
+/// Only the 34 fmi2* and 75 fmi3* functions are exported from each binary, and the binaries need nothing that
 /// the platform does not have: on Windows only system DLLs (no libgcc, libwinpthread, libstdc++).
 fn exports_and_imports_per_platform() {
     for p in Platform::ALL {
@@ -433,9 +433,10 @@ fn exports_and_imports_per_platform() {
             }
         };
         println!("{}: {} exports {:?}; needs {:?}", p.cli_name(), exports.len(), exports, needed);
-        let foreign: Vec<&String> = exports.iter().filter(|s| !s.starts_with("fmi2")).collect();
-        assert!(foreign.is_empty(), "{}: exports other than fmi2*: {foreign:?}", p.cli_name());
-        assert_eq!(exports.len(), 34, "{}: {exports:?}", p.cli_name());
+        let foreign: Vec<&String> =
+            exports.iter().filter(|s| !s.starts_with("fmi2") && !s.starts_with("fmi3")).collect();
+        assert!(foreign.is_empty(), "{}: exports other than fmi2*, fmi3*: {foreign:?}", p.cli_name());
+        assert_eq!(exports.len(), 34 + 75, "{}: {exports:?}", p.cli_name());
         match p {
             Platform::Win64 => {
                 let system = [
