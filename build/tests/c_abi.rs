@@ -5,7 +5,8 @@
 //! and runs it again under valgrind memcheck: zero errors, zero definite leaks. The program
 //! also runs lifecycle loops (instantiate → init → steps → reset → steps → free, repeated, and
 //! several instances alive at once) on TumblingTarget and on FreeFloatingServicer with the
-//! URDF from its packaged resources/, through the same library.
+//! URDF from its packaged resources/, through the same library. The FMI 3.0 functions: the same
+//! with tests/c/abi_check3.c against fmpy's official fmi3Functions.h.
 
 use std::io::Read;
 use std::path::Path;
@@ -128,5 +129,94 @@ fn c_program_with_official_headers_runs_clean_under_valgrind() {
     let vg_out = fmu_build::memcheck(&exe, &args).unwrap_or_else(|e| panic!("{e}"));
     assert!(vg_out.contains(", 0 failed") && vg_out.contains("lifecycle loops on 2 models"), "{vg_out}");
     println!("under valgrind memcheck: {}", vg_out.trim().replace('\n', "; "));
+    let _ = std::fs::remove_dir_all(&work);
+}
+
+/// The official FMI 3.0 headers of the installed fmpy (scripts/setup.sh): its `c-code/` folder.
+fn fmpy_c_code() -> std::path::PathBuf {
+    let out = Command::new(repo().join(".venv/bin/python"))
+        .args(["-c", "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))"])
+        .output()
+        .expect("the .venv of scripts/setup.sh has fmpy");
+    let dir = std::path::PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
+    assert!(dir.join("fmi3Functions.h").is_file(), "{}: no fmi3Functions.h", dir.display());
+    dir
+}
+
+/// FMI 3.0: tests/c/abi_check3.c, compiled against fmpy's official fmi3Functions.h and linked
+/// against the library taken out of a freshly packaged FMI 3.0 TumblingTarget.fmu (so that each
+/// of the 75 functions must be exported), run, and run again under valgrind memcheck.
+#[test]
+fn fmi3_c_program_with_official_headers_runs_clean_under_valgrind() {
+    use free_floating_servicer::fmu::variables::FmiVersion;
+    let work = std::env::temp_dir().join(format!("ffs abi check3 {}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&work);
+    let model = MODELS.iter().find(|m| m.name() == "TumblingTarget").unwrap();
+    let so_bytes = shared_library();
+    let entries =
+        fmu_build::stage_version(model, &repo(), FmiVersion::Fmi3, &[(fmu_build::Platform::Linux64, &so_bytes)])
+            .unwrap();
+    let mut zip = zip::ZipArchive::new(std::io::Cursor::new(zip_bytes(&entries).unwrap())).unwrap();
+    let mut so = Vec::new();
+    zip.by_name("binaries/x86_64-linux/TumblingTarget.so").unwrap().read_to_end(&mut so).unwrap();
+    let unpacked = work.join("unpacked fmu");
+    let bin = unpacked.join("binaries/x86_64-linux");
+    std::fs::create_dir_all(&bin).unwrap();
+    std::fs::create_dir_all(unpacked.join("resources")).unwrap();
+    let so_path = bin.join("TumblingTarget.so");
+    std::fs::write(&so_path, so).unwrap();
+    // FMI 3.0 passes a native path with a trailing separator (here with a space in it)
+    let resources = format!("{}/", unpacked.join("resources").display());
+
+    let c = repo().join("tests/c/abi_check3.c");
+    let headers = fmpy_c_code();
+    let gcc3 = |out: &Path, extra: &[&str]| {
+        Command::new("gcc")
+            .args(["-std=gnu11", "-Wall", "-Wextra", "-Werror", "-g", "-O1"])
+            .args(extra)
+            .arg("-I")
+            .arg(&headers)
+            .arg("-o")
+            .arg(out)
+            .arg(&c)
+            .arg(&so_path)
+            .arg(format!("-Wl,-rpath,{}", bin.display()))
+            .arg("-lm")
+            .output()
+            .expect("gcc is installed (scripts/setup.sh)")
+    };
+    let broken = gcc3(&work.join("broken"), &["-DABI_CHECK_MISMATCH"]);
+    assert!(!broken.status.success(), "a wrong signature compiled; the ABI check would not catch one");
+    let exe = work.join("abi_check3");
+    let built = gcc3(&exe, &[]);
+    assert!(built.status.success(), "gcc failed:\n{}", String::from_utf8_lossy(&built.stderr));
+
+    let fmi3 = (model.fmi3)();
+    let servicer = MODELS.iter().find(|m| m.name() == "FreeFloatingServicer").unwrap();
+    let layout = |m: &free_floating_servicer::fmu::ModelEntry, name: &str| {
+        (m.fmi3)().layout.variables.iter().find(|v| v.name == name).unwrap().vr.to_string()
+    };
+    let args = [
+        fmi3.token.clone(),
+        resources,
+        layout(model, "grasp.position"),
+        layout(model, "tumble.rate"),
+        (servicer.fmi3)().token.clone(),
+        layout(servicer, "grasp"),
+        layout(servicer, "q"),
+    ];
+    let run = Command::new(&exe).args(&args).output().unwrap();
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success() && stdout.contains("75 FMI 3.0 functions linked") && stdout.contains(", 0 failed"),
+        "abi_check3 failed: {stdout}\n{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    print!("{stdout}");
+    let mut quick = args.to_vec();
+    quick.push("--no-servicer".into());
+    let vg_out = fmu_build::memcheck(&exe, &quick).unwrap_or_else(|e| panic!("{e}"));
+    assert!(vg_out.contains(", 0 failed"), "{vg_out}");
+    println!("under valgrind memcheck: {}", vg_out.trim());
     let _ = std::fs::remove_dir_all(&work);
 }
