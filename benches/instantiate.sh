@@ -2,7 +2,11 @@
 # The time of fmi2Instantiate and fmi2Reset from C (benches/compare/instantiate.c): the median
 # of N instances of one model of one loaded library, and callgrind's instructions per call.
 #
-#   benches/instantiate.sh [--model NAME] [--n N] [--base OTHER.so] [--callgrind]
+#   benches/instantiate.sh [--model NAME] [--n N] [--base OTHER.so] [--callgrind] [--fmi3]
+#
+# --fmi3 times fmi3InstantiateCoSimulation and fmi3Reset of the same library instead
+# (benches/compare/instantiate3.c, fmpy's official fmi3 headers; the token from
+# modelDescription/fmi3/).
 #
 # NAME is a model of modelDescription/ (default FreeFloatingServicer, the top-level one);
 # N defaults to 200. With --base, OTHER.so (e.g. the release library of another tree) is timed in
@@ -12,13 +16,14 @@
 # 11 instances.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-model=FreeFloatingServicer n=200 base="" callgrind=0
+model=FreeFloatingServicer n=200 base="" callgrind=0 fmi3=0
 while [ $# -gt 0 ]; do
   case $1 in
     --model) model=$2; shift 2 ;;
     --n) n=$2; shift 2 ;;
     --base) base=$2; shift 2 ;;
     --callgrind) callgrind=1; shift ;;
+    --fmi3) fmi3=1; shift ;;
     *) echo "unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -31,6 +36,16 @@ lib=$target/release/libfree_floating_servicer.so
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp "$lib" "$work/this.so"   # a copy: another tree's library may have the same file name
+if [ $fmi3 = 1 ]; then
+  md3=modelDescription/fmi3/$model/modelDescription.xml
+  [ "$model" = FreeFloatingServicer ] && md3=modelDescription/fmi3/modelDescription.xml
+  token=$(grep -o 'instantiationToken="[^"]*"' "$md3" | head -1 | cut -d'"' -f2)
+  headers=$(.venv/bin/python -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')
+  gcc -O2 -g -I "$headers" -o "$work/instantiate3" benches/compare/instantiate3.c -ldl
+  echo "$model ($token), FMI 3.0, $n instances"
+  "$work/instantiate3" "$work/this.so" "$token" "$PWD/resources/" "$n"
+  exit 0
+fi
 gcc -O2 -g -o "$work/instantiate" benches/compare/instantiate.c -ldl
 uri="file://$PWD/resources"
 libs=("$work/this.so")

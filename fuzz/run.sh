@@ -3,7 +3,7 @@
 #
 #   bash fuzz/run.sh [TARGET|all] [RUNS] [-- extra libFuzzer options]
 #
-# TARGET: call_sequence, urdf_text, state_bytes, or all (default: all, one after the other).
+# TARGET: call_sequence, call_sequence3, urdf_text, state_bytes, or all (default: all, one after the other).
 # RUNS:   executions per target (default 1000000). Each input may run at most 10 s (-timeout).
 # Prints libFuzzer's final statistics per target (executions, edges covered "cov", features "ft",
 # corpus size) and a summary line. New inputs go to fuzz/corpus/TARGET (seeds: fuzz/seeds/TARGET);
@@ -25,7 +25,7 @@ fi
 export PATH="$PWD/.tools/cargo-fuzz/bin:$PATH"
 export RUSTC_BOOTSTRAP=1
 
-TARGETS=(call_sequence urdf_text state_bytes)
+TARGETS=(call_sequence call_sequence3 urdf_text state_bytes)
 
 if [ "${1:-}" = cmin ]; then
   t="${2:?usage: bash fuzz/run.sh cmin TARGET}"

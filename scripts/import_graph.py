@@ -5,8 +5,8 @@
 
 A layer is a top-level module of src/ (a folder or a single file). Every `crate::X` path in a
 layer's files (in `use` items, paths and doc links alike) is an edge to layer X. The rules:
-  1. the physics never names the FMI layer: outside `fmu`, `fmi2` and `models`, no file names
-     `crate::fmu`, `crate::fmi2` or `crate::models`;
+  1. the physics never names the FMI layer: outside `fmu`, `fmi2`, `fmi3` and `models`, no file names
+     `crate::fmu`, `crate::fmi2`, `crate::fmi3` or `crate::models`;
   2. the layer graph has no cycle, of any length;
   3. the module (file) graph has no cycle, of any length: no two modules name each other, nor
      three or more in a ring.
@@ -22,7 +22,7 @@ from collections import deque
 SRC = pathlib.Path(__file__).resolve().parent.parent / "src"
 if "--src" in sys.argv:
     SRC = pathlib.Path(sys.argv[sys.argv.index("--src") + 1]).resolve()
-FMI_SIDE = {"fmu", "fmi2", "models"}
+FMI_SIDE = {"fmu", "fmi2", "fmi3", "models"}
 PATH = re.compile(r"\bcrate::([a-z_0-9]+)(?:::([a-z_0-9]+))?(?:::([a-z_0-9]+))?")
 
 

@@ -45,8 +45,9 @@ pub fn markdown(models: &[ModelEntry]) -> String {
     );
     for m in models {
         let meta = (m.meta)();
-        let _ = writeln!(s, "- [{0}](#{1}) (`{0}.fmu`)", meta.info.name, anchor(meta.info.name));
+        let _ = writeln!(s, "- [{0}](#{1}) (`{0}.fmu`, `fmi3/{0}.fmu`)", meta.info.name, anchor(meta.info.name));
     }
+    s.push_str(FMI3_RULES);
     for m in models {
         let meta = (m.meta)();
         let info = &meta.info;
@@ -66,6 +67,15 @@ pub fn markdown(models: &[ModelEntry]) -> String {
             meta.variables.len(),
             m.model_description_path,
             m.model_description_path
+        );
+        let fmi3 = (m.fmi3)();
+        let _ = writeln!(
+            s,
+            "- FMI 3.0: instantiation token `{}`, {} variables; [`{}`](../{})",
+            fmi3.token,
+            fmi3.layout.variables.len() + 1,
+            m.fmi3_model_description_path(),
+            m.fmi3_model_description_path()
         );
         let vars = &meta.variables;
         let mut keys: Vec<(Causality, Variability, String)> =
@@ -119,9 +129,77 @@ pub fn markdown(models: &[ModelEntry]) -> String {
                 s.push('\n');
             }
         }
+        let _ = write!(s, "\n### FMI 3.0 value references\n\n");
+        s.push_str("| FMI 3.0 name | FMI 3.0 value reference | type | dimension | FMI 2.0 value references |\n");
+        s.push_str("|---|---|---|---|---|\n");
+        let _ = writeln!(
+            s,
+            "| `time` | {} | Float64 | | (none: independent) |",
+            free_floating_servicer::fmu::fmi3_layout::TIME_VR
+        );
+        for f in &fmi3.layout.variables {
+            let first = &vars[f.scalars.start];
+            let ty = match (&first.enumeration, first.var_type) {
+                (Some(e), _) => format!("Enumeration ({})", e.name),
+                (None, t) => t.name_in(free_floating_servicer::fmu::variables::FmiVersion::Fmi3).to_string(),
+            };
+            let dim = f.dimension.map_or(String::new(), |n| n.to_string());
+            let scalars = if f.scalars.len() > 1 {
+                format!("{}–{}", f.scalars.start, f.scalars.end - 1)
+            } else {
+                f.scalars.start.to_string()
+            };
+            let _ = writeln!(s, "| `{}` | {} | {ty} | {dim} | {scalars} |", f.name, f.vr);
+        }
     }
     s
 }
+
+/// The FMI 3.0 part of the document that is the same for every model (docs/interface.md).
+const FMI3_RULES: &str = "
+## FMI 3.0
+
+The same models ship as FMI 3.0 Co-Simulation FMUs (issue 32), from the same variable tables:
+
+- **Packaging.** One shared library exports both APIs (the `fmi2*` and `fmi3*` names do not
+  clash), packed twice by `fmu-build`: `target/fmu/<Model>.fmu` (FMI 2.0, unchanged, binaries in
+  `linux64/`) and `target/fmu/fmi3/<Model>.fmu` (FMI 3.0, binaries in `x86_64-linux/`, with
+  `--platforms` also `x86_64-windows/` and `aarch64-linux/`), also for `--urdf` arms. One binary
+  means one build, one set of tests of the physics and one cache; each zip carries only its own
+  modelDescription.xml, so an importer sees one version. The checked-in FMI 3.0 descriptions are
+  under `modelDescription/fmi3/`.
+- **Value references.** A scalar keeps its FMI 2.0 value reference; an array has the FMI 2.0
+  value reference of its first element (its other elements have none in FMI 3.0); `time`, the
+  independent variable FMI 3.0 requires, has 2147483647. So a value reference never names two
+  different variables across the versions, and adding a variable moves the same ones in both.
+- **Arrays.** Every declared array whose elements share one unit is one FMI 3.0 variable with
+  `<Dimension start=\"n\"/>`, set and read whole (`nValues` must be the sum of the sizes of the
+  arrays named, else fmi3Error). An array with mixed units (q, qd, tau, motor.inertia… of an arm
+  with a prismatic joint, whose elements are m or rad) stays scalars named as in FMI 2.0
+  (`q[1]`), since an FMI 3.0 array has one unit.
+- **Types.** Real is `Float64`, Boolean `Boolean` (C `bool`, read as bytes: any non-zero byte is
+  true), String `String`; the Integer modes (`controller`, `trajectory`, `integrator`,
+  `baseMode`) are `<Enumeration>`s of `<EnumerationType>`s named after their Rust enums, with the
+  item names of `mode_items!` (src/mode.rs), set and read through fmi3SetInt64/fmi3GetInt64 with
+  the FMI 2.0 values. A value FMI 2.0 refuses, FMI 3.0 refuses with the same message (docs/model.md
+  section 6); an Int64 outside 32 bits is refused too.
+- **Calls.** fmi3EnterInitializationMode carries fmi2SetupExperiment's arguments. fmi3DoStep
+  reports eventHandlingNeeded = false, earlyReturn = false, terminateSimulation as FMI 2.0's
+  fmi2Terminated status (true after a step it had to discard) and lastSuccessfulTime (the time the
+  instance stands at); noSetFMUStatePriorToCurrentPoint frees nothing (the FMU keeps no history:
+  every state is self-contained). Instantiation with eventModeUsed = true is refused (no event
+  mode); earlyReturnAllowed and requiredIntermediateVariables are accepted and unused (no early
+  return, no intermediate update). All 75 functions of fmi3Functions.h are exported (importers
+  bind them all at load); those of Model Exchange, Scheduled Execution, clocks, event and
+  configuration mode, derivatives, variable dependencies and of types without variables answer
+  fmi3Error and log why. resourcePath is a native path, checked like the FMI 2.0 URI (a URI is
+  refused with a warning).
+- **FMU states.** One state format: a state serialized by the FMI 2.0 FMU restores in the FMI 3.0
+  one and back (it names the variable table, which both share), bit for bit.
+- **Clocks.** Basic Co-Simulation needs none: the controller's sampling is internal. A Scheduled
+  Execution version would declare the control period as a periodic input clock with a model
+  partition (the controller) activated by fmi3ActivateModelPartition, and the plant as another.
+";
 
 /// A GitHub heading anchor of a one-word heading.
 fn anchor(heading: &str) -> String {

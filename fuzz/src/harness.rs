@@ -1,4 +1,4 @@
-//! The fuzz harness of the exported FMI 2.0 C functions: what each target does with its bytes
+//! The fuzz harness of the exported FMI 2.0 (and, `call_sequence3`, FMI 3.0) C functions: what each target does with its bytes
 //! and the invariants it checks. Shared by the libFuzzer targets (`fuzz/fuzz_targets/`) and by
 //! the corpus replay that `cargo test` runs (`tests/fuzz_replay.rs` of the main crate), so the
 //! committed corpus is checked on every test run with exactly the fuzzer's code.
@@ -915,8 +915,316 @@ pub fn replay_files(target: &str, files: &[PathBuf]) -> usize {
 pub fn run(target: &str, data: &[u8]) {
     match target {
         "call_sequence" => call_sequence(data),
+        "call_sequence3" => call_sequence3(data),
         "urdf_text" => urdf_text(data),
         "state_bytes" => state_bytes(data),
         other => panic!("no fuzz target {other}"),
+    }
+}
+
+// ----- target (d): FMI 3.0 call sequences --------------------------------------------------------
+
+use fmi_sys::fmi3 as s3;
+use free_floating_servicer::fmi3::exports as x3;
+
+/// The FMI 3.0 logger: the same log as FMI 2.0's (statuses have the same values).
+unsafe extern "C" fn logger3(
+    _env: s3::fmi3InstanceEnvironment,
+    status: s3::fmi3Status,
+    _c: s3::fmi3String,
+    _m: s3::fmi3String,
+) {
+    LOG.with(|l| l.borrow_mut().push(status));
+}
+
+/// One FMI 3.0 variable of a model: value reference, size, type, settable (not a period).
+struct Var3 {
+    vr: u32,
+    len: usize,
+    ty: VarType,
+    settable: bool,
+}
+
+struct Model3 {
+    token: CString,
+    vars: Vec<Var3>,
+}
+
+impl Model3 {
+    fn of(name: &str) -> Model3 {
+        let entry = MODELS.iter().find(|m| m.name == name).expect("model");
+        let meta = (entry.meta)();
+        let d = (entry.fmi3)();
+        let vars = d
+            .layout
+            .variables
+            .iter()
+            .map(|f| {
+                let v = &meta.variables[f.scalars.start];
+                Var3 {
+                    vr: f.vr,
+                    len: f.scalars.len(),
+                    ty: v.var_type,
+                    settable: matches!(v.causality, Causality::Parameter | Causality::Input)
+                        && v.name != "controlPeriod"
+                        && v.name != "integrationStep",
+                }
+            })
+            .collect();
+        Model3 { token: CString::new(d.token.clone()).expect("token"), vars }
+    }
+}
+
+fn models3() -> &'static [Model3; 2] {
+    static M: OnceLock<[Model3; 2]> = OnceLock::new();
+    M.get_or_init(|| [Model3::of("FreeFloatingServicer"), Model3::of("TumblingTarget")])
+}
+
+/// An FMI 3.0 instance of model `m` (or NULL, checked to have logged an error).
+unsafe fn instantiate3(env: &Env, m: usize, event_mode: bool, path: &CString) -> s3::fmi3Instance {
+    let before = log_len();
+    let c = unsafe {
+        x3::fmi3InstantiateCoSimulation(
+            c"fuzz3".as_ptr(),
+            models3()[m].token.as_ptr(),
+            path.as_ptr(),
+            false,
+            false,
+            event_mode,
+            true,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            Some(logger3),
+            None,
+        )
+    };
+    let _ = env;
+    if c.is_null() {
+        let worst = LOG.with(|l| l.borrow()[before..].iter().copied().max());
+        assert!(
+            worst.is_some_and(|w| w >= ERROR),
+            "fmi3InstantiateCoSimulation returned NULL without an error message"
+        );
+    }
+    LOG.with(|l| l.borrow_mut().clear());
+    c
+}
+
+/// fmi3GetFloat64 of every Float64 variable, arrays whole; if OK, all finite.
+unsafe fn get_all_float64(m: &Model3, c: s3::fmi3Instance) {
+    let vrs: Vec<u32> = m.vars.iter().filter(|v| v.ty == VarType::Real).map(|v| v.vr).collect();
+    let n: usize = m.vars.iter().filter(|v| v.ty == VarType::Real).map(|v| v.len).sum();
+    let mut out = vec![0.0; n];
+    if checked("fmi3GetFloat64", || unsafe { x3::fmi3GetFloat64(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n) })
+        == OK
+    {
+        assert!(out.iter().all(|v| v.is_finite()), "fmi3GetFloat64 returned fmi3OK with a non-finite value");
+    }
+}
+
+/// Random FMI 3.0 call sequences on either model: arrays with right and wrong nValues, hostile
+/// Boolean bytes, Int64 beyond 32 bits, steps and their out-arguments, states (FMI 2.0 ones too),
+/// the functions that do not apply. The invariants of the FMI 2.0 target hold, and after fmi3OK
+/// from fmi3DoStep eventHandlingNeeded and earlyReturn are false and lastSuccessfulTime = t + h.
+pub fn call_sequence3(data: &[u8]) {
+    let env = env();
+    let bounded = bounded();
+    let mut r = Bytes::new(data);
+    let mut m = (r.u8() % 2) as usize;
+    let path = CString::new(format!("{}/", env.resources.display())).expect("path");
+    let mut c = unsafe { instantiate3(env, m, r.u8() % 8 == 0, &path) };
+    let mut t = 0.0f64;
+    let mut states: Vec<s3::fmi3FMUState> = Vec::new();
+    let mut ops = 0;
+    while !r.done() && ops < MAX_OPS {
+        ops += 1;
+        let op = r.u8() % 16;
+        if c.is_null() && op != 13 {
+            continue;
+        }
+        let model = &models3()[m];
+        unsafe {
+            match op {
+                0 => {
+                    let (tol_on, tol, start, stop_on, stop) = (r.bool(), r.f64(), r.f64(), r.bool(), r.f64());
+                    let start = if bounded && !(start.abs() <= 1e3) { 0.0 } else { start };
+                    if checked("fmi3EnterInitializationMode", || {
+                        x3::fmi3EnterInitializationMode(c, tol_on, tol, start, stop_on, stop)
+                    }) == OK
+                    {
+                        t = start;
+                    }
+                }
+                1 => {
+                    checked("fmi3ExitInitializationMode", || x3::fmi3ExitInitializationMode(c));
+                }
+                2 | 3 => {
+                    let mut h = if op == 2 { 1e-3 * f64::from(1 + r.u8() % 20) } else { r.f64() };
+                    if bounded && h > MAX_STEP {
+                        h = MAX_STEP;
+                    }
+                    let at = if op == 3 && r.bool() { r.f64() } else { t };
+                    let (mut ehn, mut term, mut early, mut last) = (true, true, true, f64::NAN);
+                    let st = checked("fmi3DoStep", || {
+                        x3::fmi3DoStep(c, at, h, r.bool(), &mut ehn, &mut term, &mut early, &mut last)
+                    });
+                    if st == OK {
+                        assert!(!ehn && !early && !term, "fmi3DoStep OK with events, early return or termination");
+                        assert_eq!(last.to_bits(), (at + h).to_bits(), "lastSuccessfulTime after fmi3OK");
+                        t = at + h;
+                        get_all_float64(model, c);
+                    }
+                }
+                4 | 5 => {
+                    let reals: Vec<&Var3> = model.vars.iter().filter(|v| v.ty == VarType::Real && v.settable).collect();
+                    let Some(i) = r.index(reals.len()) else { continue };
+                    let v = reals[i];
+                    // nValues right, or off by one now and then (op 5)
+                    let n = if op == 5 { (v.len + r.u8() as usize % 3).saturating_sub(1) } else { v.len };
+                    let vals: Vec<f64> = (0..n).map(|_| r.f64()).collect();
+                    let vr = if op == 5 && r.u8() % 4 == 0 { v.vr + 1 } else { v.vr };
+                    checked("fmi3SetFloat64", || x3::fmi3SetFloat64(c, &vr, 1, vals.as_ptr(), n));
+                }
+                6 => {
+                    let ints: Vec<&Var3> = model.vars.iter().filter(|v| v.ty == VarType::Integer).collect();
+                    let vr = r.index(ints.len()).map_or(u32::MAX, |i| ints[i].vr);
+                    let v = [0, 1, 2, 5, -1, 99, i64::from(i32::MAX) + 1, i64::MIN][r.u8() as usize % 8];
+                    checked("fmi3SetInt64", || x3::fmi3SetInt64(c, &vr, 1, &v, 1));
+                    let mut back = 0i64;
+                    checked("fmi3GetInt64", || x3::fmi3GetInt64(c, &vr, 1, &mut back, 1));
+                }
+                7 => {
+                    let bools: Vec<&Var3> = model.vars.iter().filter(|v| v.ty == VarType::Boolean).collect();
+                    let vr = r.index(bools.len()).map_or(u32::MAX, |i| bools[i].vr);
+                    // any byte, as a C caller may pass it in a bool
+                    let byte: u8 = r.u8();
+                    checked("fmi3SetBoolean", || x3::fmi3SetBoolean(c, &vr, 1, (&byte as *const u8).cast(), 1));
+                    let mut out: u8 = 0xAA;
+                    if checked("fmi3GetBoolean", || x3::fmi3GetBoolean(c, &vr, 1, (&mut out as *mut u8).cast(), 1))
+                        == OK
+                    {
+                        assert!(out <= 1, "fmi3GetBoolean wrote the byte {out}");
+                    }
+                }
+                8 => {
+                    // any value references, any nValues (bounded)
+                    let vrs: Vec<u32> =
+                        (0..1 + r.u8() % 4).map(|_| if r.bool() { u32::from(r.u16()) } else { 0x7fff_ffff }).collect();
+                    let n = r.u8() as usize % 64;
+                    let mut out = vec![0.0; n];
+                    let st = checked("fmi3GetFloat64", || {
+                        x3::fmi3GetFloat64(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n)
+                    });
+                    if st == OK {
+                        assert!(out.iter().all(|v| v.is_finite()), "fmi3GetFloat64 OK with a non-finite value");
+                    }
+                }
+                9 => {
+                    if states.len() < 4 {
+                        let mut s: s3::fmi3FMUState = std::ptr::null_mut();
+                        if checked("fmi3GetFMUState", || x3::fmi3GetFMUState(c, &mut s)) == OK {
+                            assert!(!s.is_null(), "fmi3GetFMUState OK with NULL");
+                            states.push(s);
+                        }
+                    } else if let Some(s) = r.pick(&states) {
+                        if checked("fmi3SetFMUState", || x3::fmi3SetFMUState(c, s)) == OK {
+                            // the restored time, through the independent variable
+                            let mut now = [0.0];
+                            let time = 0x7fff_ffff_u32;
+                            if x3::fmi3GetFloat64(c, &time, 1, now.as_mut_ptr(), 1) == OK {
+                                t = now[0];
+                            }
+                            LOG.with(|l| l.borrow_mut().clear());
+                        }
+                    }
+                }
+                10 => {
+                    if let Some(s) = r.pick(&states) {
+                        let mut n = 0usize;
+                        if checked("fmi3SerializedFMUStateSize", || x3::fmi3SerializedFMUStateSize(c, s, &mut n)) == OK
+                        {
+                            let mut b = vec![0u8; n];
+                            if checked("fmi3SerializeFMUState", || x3::fmi3SerializeFMUState(c, s, b.as_mut_ptr(), n))
+                                == OK
+                            {
+                                if r.bool() {
+                                    let i = r.index(b.len()).unwrap_or(0);
+                                    if let Some(x) = b.get_mut(i) {
+                                        *x ^= r.u8() | 1;
+                                    }
+                                }
+                                let mut d: s3::fmi3FMUState = std::ptr::null_mut();
+                                if checked("fmi3DeserializeFMUState", || {
+                                    x3::fmi3DeserializeFMUState(c, b.as_ptr(), n, &mut d)
+                                }) == OK
+                                {
+                                    states.push(d);
+                                }
+                            }
+                        }
+                    }
+                }
+                11 => {
+                    if checked("fmi3Reset", || x3::fmi3Reset(c)) == OK {
+                        t = 0.0;
+                    }
+                }
+                12 => {
+                    checked("fmi3Terminate", || x3::fmi3Terminate(c));
+                }
+                13 => {
+                    if !c.is_null() {
+                        for mut s in states.drain(..) {
+                            checked("fmi3FreeFMUState", || x3::fmi3FreeFMUState(c, &mut s));
+                        }
+                        x3::fmi3FreeInstance(c);
+                    }
+                    states.clear();
+                    m = (r.u8() % 2) as usize;
+                    c = instantiate3(env, m, r.u8() % 8 == 0, &path);
+                    t = 0.0;
+                }
+                14 => {
+                    let vr = r.u16() as u32;
+                    let st = match r.u8() % 5 {
+                        0 => checked("fmi3EnterEventMode", || x3::fmi3EnterEventMode(c)),
+                        1 => {
+                            let mut k = false;
+                            checked("fmi3GetClock", || x3::fmi3GetClock(c, &vr, 1, &mut k))
+                        }
+                        2 => checked("fmi3SetTime", || x3::fmi3SetTime(c, r.f64())),
+                        3 => {
+                            let v = 0.0f32;
+                            checked("fmi3SetFloat32", || x3::fmi3SetFloat32(c, &vr, 1, &v, 1))
+                        }
+                        _ => checked("fmi3EnterStepMode", || x3::fmi3EnterStepMode(c)),
+                    };
+                    assert_eq!(st, ERROR, "a function that does not apply answered {st}");
+                }
+                _ => {
+                    // a state of the FMI 2.0 FMU (or a damaged one) into the FMI 3.0 instance
+                    let mut b = env.base_states[m].clone();
+                    if r.bool() {
+                        b.truncate(r.index(b.len()).unwrap_or(0));
+                    }
+                    let mut d: s3::fmi3FMUState = std::ptr::null_mut();
+                    if checked("fmi3DeserializeFMUState", || {
+                        x3::fmi3DeserializeFMUState(c, b.as_ptr(), b.len(), &mut d)
+                    }) == OK
+                    {
+                        states.push(d);
+                    }
+                }
+            }
+        }
+    }
+    unsafe {
+        if !c.is_null() {
+            for mut s in states.drain(..) {
+                checked("fmi3FreeFMUState", || x3::fmi3FreeFMUState(c, &mut s));
+            }
+            x3::fmi3FreeInstance(c);
+        }
     }
 }

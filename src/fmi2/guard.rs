@@ -507,20 +507,54 @@ pub(crate) unsafe fn set_string(c: fmi2Component, vr: *const u32, n: usize, valu
 }
 
 // ----- FMU state ------------------------------------------------------------------------------
+//
+// The `*_on` functions serve both ABIs (`fmi2FMUstate` and `fmi3FMUState` are both `void *`):
+// `magic` names the ABI, `f` the function for the messages.
 
-fn handle(state: fmi2FMUstate) -> Option<usize> {
+/// The ABI of a component: its magic and whether it is FMI 3.0 (for the functions' names).
+#[derive(Clone, Copy)]
+pub(crate) struct Abi {
+    pub(crate) magic: u64,
+    /// `fmi2GetFMUstate`, `fmi2SetFMUstate`, `fmi2FreeFMUstate`, `fmi2SerializedFMUstateSize`,
+    /// `fmi2SerializeFMUstate`, `fmi2DeSerializeFMUstate` or the FMI 3.0 names.
+    pub(crate) names: [&'static str; 6],
+}
+
+const ABI2: Abi = Abi {
+    magic: MAGIC,
+    names: [
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+    ],
+};
+
+type State = *mut std::ffi::c_void;
+
+fn handle(state: State) -> Option<usize> {
     (!state.is_null()).then_some(state as usize)
 }
 
 /// # Safety
 /// FMI 2.0 `fmi2GetFMUstate` arguments.
 pub(crate) unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
+    unsafe { get_fmu_state_on(ABI2, c, state) }
+}
+
+/// [`get_fmu_state`] of the ABI `abi`.
+///
+/// # Safety
+/// `c` is NULL or a live component of `abi`; `state` is NULL or writable.
+pub(crate) unsafe fn get_fmu_state_on(abi: Abi, c: State, state: *mut State) -> fmi2Status {
+    let f = abi.names[0];
     unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, state, "FMUstate")?;
+        run_on(c, abi.magic, f, |comp| {
+            non_null(&mut comp.instance, f, state, "FMUstate")?;
             let h = comp.instance.get_fmu_state(handle(*state))?;
-            *state = h as fmi2FMUstate;
+            *state = h as State;
             Ok(())
         })
     }
@@ -529,10 +563,18 @@ pub(crate) unsafe fn get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -
 /// # Safety
 /// `c` is NULL or a live component; `state` is opaque (never dereferenced).
 pub(crate) unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
+    unsafe { set_fmu_state_on(ABI2, c, state) }
+}
+
+/// [`set_fmu_state`] of the ABI `abi`.
+///
+/// # Safety
+/// `c` is NULL or a live component of `abi`; `state` is opaque (never dereferenced).
+pub(crate) unsafe fn set_fmu_state_on(abi: Abi, c: State, state: State) -> fmi2Status {
+    let f = abi.names[1];
     unsafe {
-        run(c, F, |comp| match handle(state) {
-            None => Err(comp.instance.fail(F, ModelError::Error("FMUstate is NULL".into()))),
+        run_on(c, abi.magic, f, |comp| match handle(state) {
+            None => Err(comp.instance.fail(f, ModelError::Error("FMUstate is NULL".into()))),
             Some(h) => comp.instance.set_fmu_state(h),
         })
     }
@@ -541,11 +583,19 @@ pub(crate) unsafe fn set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi
 /// # Safety
 /// FMI 2.0 `fmi2FreeFMUstate` arguments.
 pub(crate) unsafe fn free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
+    unsafe { free_fmu_state_on(ABI2, c, state) }
+}
+
+/// [`free_fmu_state`] of the ABI `abi`.
+///
+/// # Safety
+/// `c` is NULL or a live component of `abi`; `state` is NULL or writable.
+pub(crate) unsafe fn free_fmu_state_on(abi: Abi, c: State, state: *mut State) -> fmi2Status {
+    let f = abi.names[2];
     unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, state, "FMUstate")?;
-            // FMI 2.0: a NULL *FMUstate is ignored.
+        run_on(c, abi.magic, f, |comp| {
+            non_null(&mut comp.instance, f, state, "FMUstate")?;
+            // FMI 2.0 and 3.0: a NULL *FMUstate is ignored.
             if let Some(h) = handle(*state) {
                 comp.instance.free_fmu_state(h)?;
                 *state = std::ptr::null_mut();
@@ -558,11 +608,19 @@ pub(crate) unsafe fn free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) 
 /// # Safety
 /// FMI 2.0 `fmi2SerializedFMUstateSize` arguments.
 pub(crate) unsafe fn serialized_size(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
+    unsafe { serialized_size_on(ABI2, c, state, size) }
+}
+
+/// [`serialized_size`] of the ABI `abi`.
+///
+/// # Safety
+/// `c` is NULL or a live component of `abi`; `size` is NULL or writable.
+pub(crate) unsafe fn serialized_size_on(abi: Abi, c: State, state: State, size: *mut usize) -> fmi2Status {
+    let f = abi.names[3];
     unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, size, "size")?;
-            let h = handle(state).ok_or_else(|| comp.instance.fail(F, ModelError::Error("FMUstate is NULL".into())))?;
+        run_on(c, abi.magic, f, |comp| {
+            non_null(&mut comp.instance, f, size, "size")?;
+            let h = handle(state).ok_or_else(|| comp.instance.fail(f, ModelError::Error("FMUstate is NULL".into())))?;
             *size = comp.instance.serialized_size(h)?;
             Ok(())
         })
@@ -577,11 +635,19 @@ pub(crate) unsafe fn serialize_fmu_state(
     out: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
+    unsafe { serialize_fmu_state_on(ABI2, c, state, out as *mut u8, size) }
+}
+
+/// [`serialize_fmu_state`] of the ABI `abi`.
+///
+/// # Safety
+/// `c` is NULL or a live component of `abi`; `out` is NULL or `size` writable bytes.
+pub(crate) unsafe fn serialize_fmu_state_on(abi: Abi, c: State, state: State, out: *mut u8, size: usize) -> fmi2Status {
+    let f = abi.names[4];
     unsafe {
-        run(c, F, |comp| {
-            let h = handle(state).ok_or_else(|| comp.instance.fail(F, ModelError::Error("FMUstate is NULL".into())))?;
-            let buf = slice_mut(&mut comp.instance, F, out as *mut u8, size, "serializedState")?;
+        run_on(c, abi.magic, f, |comp| {
+            let h = handle(state).ok_or_else(|| comp.instance.fail(f, ModelError::Error("FMUstate is NULL".into())))?;
+            let buf = slice_mut(&mut comp.instance, f, out, size, "serializedState")?;
             comp.instance.serialize_fmu_state(h, buf)
         })
     }
@@ -595,13 +661,28 @@ pub(crate) unsafe fn deserialize_fmu_state(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
+    unsafe { deserialize_fmu_state_on(ABI2, c, bytes as *const u8, size, state) }
+}
+
+/// [`deserialize_fmu_state`] of the ABI `abi`.
+///
+/// # Safety
+/// `c` is NULL or a live component of `abi`; `bytes` is NULL or `size` readable bytes; `state`
+/// is NULL or writable.
+pub(crate) unsafe fn deserialize_fmu_state_on(
+    abi: Abi,
+    c: State,
+    bytes: *const u8,
+    size: usize,
+    state: *mut State,
+) -> fmi2Status {
+    let f = abi.names[5];
     unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, state, "FMUstate")?;
-            let b = slice(&mut comp.instance, F, bytes as *const u8, size, "serializedState")?;
+        run_on(c, abi.magic, f, |comp| {
+            non_null(&mut comp.instance, f, state, "FMUstate")?;
+            let b = slice(&mut comp.instance, f, bytes, size, "serializedState")?;
             let h = comp.instance.deserialize_fmu_state(b, handle(*state))?;
-            *state = h as fmi2FMUstate;
+            *state = h as State;
             Ok(())
         })
     }

@@ -10,7 +10,7 @@ use fmi_sys::fmi3 as sys;
 use sys::{fmi3Boolean, fmi3Byte, fmi3FMUState, fmi3Float64, fmi3Instance, fmi3Status, fmi3String};
 
 use super::callback::MessageSink;
-use crate::fmi2::guard::{c_str, free_on, non_null, run_on, slice, slice_mut, Component};
+use crate::fmi2::guard::{self as state_fns, c_str, free_on, non_null, run_on, slice, slice_mut, Abi, Component};
 use crate::fmu::instance::{FmiResult, Instance};
 use crate::fmu::log::{LogCategory, LogLevel, LogSink, NullSink};
 use crate::fmu::variables::FmiVersion;
@@ -342,67 +342,42 @@ pub(crate) unsafe fn absent_type(
     }
 }
 
-// ----- FMU state ------------------------------------------------------------------------------
+// ----- FMU state: the shared functions of crate::fmi2::guard ------------------------------------
 
-fn handle(state: fmi3FMUState) -> Option<usize> {
-    (!state.is_null()).then_some(state as usize)
-}
+const ABI3: Abi = Abi {
+    magic: MAGIC,
+    names: [
+        "fmi3GetFMUState",
+        "fmi3SetFMUState",
+        "fmi3FreeFMUState",
+        "fmi3SerializedFMUStateSize",
+        "fmi3SerializeFMUState",
+        "fmi3DeserializeFMUState",
+    ],
+};
 
 /// # Safety
 /// FMI 3.0 `fmi3GetFMUState` arguments.
 pub(crate) unsafe fn get_fmu_state(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    const F: &str = "fmi3GetFMUState";
-    unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, state, "FMUState")?;
-            let h = comp.instance.get_fmu_state(handle(*state))?;
-            *state = h as fmi3FMUState;
-            Ok(())
-        })
-    }
+    unsafe { state_fns::get_fmu_state_on(ABI3, c, state) }
 }
 
 /// # Safety
 /// `c` is NULL or a live component; `state` is opaque (never dereferenced).
 pub(crate) unsafe fn set_fmu_state(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    const F: &str = "fmi3SetFMUState";
-    unsafe {
-        run(c, F, |comp| match handle(state) {
-            None => Err(comp.instance.fail(F, ModelError::Error("FMUState is NULL".into()))),
-            Some(h) => comp.instance.set_fmu_state(h),
-        })
-    }
+    unsafe { state_fns::set_fmu_state_on(ABI3, c, state) }
 }
 
 /// # Safety
 /// FMI 3.0 `fmi3FreeFMUState` arguments.
 pub(crate) unsafe fn free_fmu_state(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    const F: &str = "fmi3FreeFMUState";
-    unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, state, "FMUState")?;
-            // FMI 3.0: a NULL *FMUState is ignored.
-            if let Some(h) = handle(*state) {
-                comp.instance.free_fmu_state(h)?;
-                *state = std::ptr::null_mut();
-            }
-            Ok(())
-        })
-    }
+    unsafe { state_fns::free_fmu_state_on(ABI3, c, state) }
 }
 
 /// # Safety
 /// FMI 3.0 `fmi3SerializedFMUStateSize` arguments.
 pub(crate) unsafe fn serialized_size(c: fmi3Instance, state: fmi3FMUState, size: *mut usize) -> fmi3Status {
-    const F: &str = "fmi3SerializedFMUStateSize";
-    unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, size, "size")?;
-            let h = handle(state).ok_or_else(|| comp.instance.fail(F, ModelError::Error("FMUState is NULL".into())))?;
-            *size = comp.instance.serialized_size(h)?;
-            Ok(())
-        })
-    }
+    unsafe { state_fns::serialized_size_on(ABI3, c, state, size) }
 }
 
 /// # Safety
@@ -413,14 +388,7 @@ pub(crate) unsafe fn serialize_fmu_state(
     out: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    const F: &str = "fmi3SerializeFMUState";
-    unsafe {
-        run(c, F, |comp| {
-            let h = handle(state).ok_or_else(|| comp.instance.fail(F, ModelError::Error("FMUState is NULL".into())))?;
-            let buf = slice_mut(&mut comp.instance, F, out, size, "serializedState")?;
-            comp.instance.serialize_fmu_state(h, buf)
-        })
-    }
+    unsafe { state_fns::serialize_fmu_state_on(ABI3, c, state, out, size) }
 }
 
 /// # Safety
@@ -431,16 +399,7 @@ pub(crate) unsafe fn deserialize_fmu_state(
     size: usize,
     state: *mut fmi3FMUState,
 ) -> fmi3Status {
-    const F: &str = "fmi3DeserializeFMUState";
-    unsafe {
-        run(c, F, |comp| {
-            non_null(&mut comp.instance, F, state, "FMUState")?;
-            let b = slice(&mut comp.instance, F, bytes, size, "serializedState")?;
-            let h = comp.instance.deserialize_fmu_state(b, handle(*state))?;
-            *state = h as fmi3FMUState;
-            Ok(())
-        })
-    }
+    unsafe { state_fns::deserialize_fmu_state_on(ABI3, c, bytes, size, state) }
 }
 
 // ----- Co-Simulation --------------------------------------------------------------------------

@@ -109,31 +109,9 @@ fn write(info: &ModelInfo, vars: &[ScalarVariable], guid: &str) -> String {
             escape(&v.name),
             v.vr
         );
-        if !v.description.is_empty() {
-            let _ = write!(x, " description=\"{}\"", escape(v.description));
-        }
-        let _ = write!(x, " causality=\"{}\" variability=\"{}\"", v.causality.as_str(), v.variability.as_str());
-        // `initial` is written where it is not the default of the causality/variability pair.
-        if let Some(init) = v.initial {
-            if v.causality != Causality::Parameter {
-                let _ = write!(x, " initial=\"{}\"", init.as_str());
-            }
-        }
+        write_kind(&mut x, v);
         let _ = write!(x, ">\n      <{}", v.var_type.as_str());
-        if let Some(u) = v.unit {
-            let _ = write!(x, " unit=\"{}\"", escape(u));
-        }
-        match v.var_type {
-            VarType::Real | VarType::Integer => {
-                if let Some(m) = v.min {
-                    let _ = write!(x, " min=\"{}\"", fmt_bound(v, m));
-                }
-                if let Some(m) = v.max {
-                    let _ = write!(x, " max=\"{}\"", fmt_bound(v, m));
-                }
-            }
-            _ => {}
-        }
+        write_unit_and_range(&mut x, v);
         if let Some(s) = &v.start {
             let text = match s {
                 Value::Real(r) => fmt_real(*r),
@@ -244,6 +222,35 @@ fn write_default_experiment(x: &mut String, info: &ModelInfo) {
         fmt_real(d.stop_time),
         fmt_real(d.step_size)
     );
+}
+
+/// `description`, `causality`, `variability` and `initial` (where it is not the default of the
+/// causality/variability pair): the same attributes in both versions.
+fn write_kind(x: &mut String, v: &ScalarVariable) {
+    if !v.description.is_empty() {
+        let _ = write!(x, " description=\"{}\"", escape(v.description));
+    }
+    let _ = write!(x, " causality=\"{}\" variability=\"{}\"", v.causality.as_str(), v.variability.as_str());
+    if let Some(init) = v.initial {
+        if v.causality != Causality::Parameter {
+            let _ = write!(x, " initial=\"{}\"", init.as_str());
+        }
+    }
+}
+
+/// `unit`, `min` and `max` of the type element (Real/Float64 and Integer/Int64/Enumeration).
+fn write_unit_and_range(x: &mut String, v: &ScalarVariable) {
+    if let Some(u) = v.unit {
+        let _ = write!(x, " unit=\"{}\"", escape(u));
+    }
+    if matches!(v.var_type, VarType::Real | VarType::Integer) {
+        if let Some(m) = v.min {
+            let _ = write!(x, " min=\"{}\"", fmt_bound(v, m));
+        }
+        if let Some(m) = v.max {
+            let _ = write!(x, " max=\"{}\"", fmt_bound(v, m));
+        }
+    }
 }
 
 fn fmt_bound(v: &ScalarVariable, b: f64) -> String {
@@ -382,29 +389,11 @@ fn write_variable3(x: &mut String, vars: &[ScalarVariable], f: &Fmi3Variable) {
         (_, ty) => ty.name_in(FmiVersion::Fmi3),
     };
     let _ = write!(x, "    <{element} name=\"{}\" valueReference=\"{}\"", escape(&f.name), f.vr);
-    if !v.description.is_empty() {
-        let _ = write!(x, " description=\"{}\"", escape(v.description));
-    }
-    let _ = write!(x, " causality=\"{}\" variability=\"{}\"", v.causality.as_str(), v.variability.as_str());
-    if let Some(init) = v.initial {
-        if v.causality != Causality::Parameter {
-            let _ = write!(x, " initial=\"{}\"", init.as_str());
-        }
-    }
+    write_kind(x, v);
     if let Some(e) = &v.enumeration {
         let _ = write!(x, " declaredType=\"{}\"", escape(e.name));
     }
-    if let Some(u) = v.unit {
-        let _ = write!(x, " unit=\"{}\"", escape(u));
-    }
-    if matches!(v.var_type, VarType::Real | VarType::Integer) {
-        if let Some(m) = v.min {
-            let _ = write!(x, " min=\"{}\"", fmt_bound(v, m));
-        }
-        if let Some(m) = v.max {
-            let _ = write!(x, " max=\"{}\"", fmt_bound(v, m));
-        }
-    }
+    write_unit_and_range(x, v);
     let starts: Vec<&Value> = scalars.iter().filter_map(|s| s.start.as_ref()).collect();
     let has_start = !starts.is_empty() && starts.len() == scalars.len();
     if has_start && v.var_type != VarType::String {

@@ -23,6 +23,13 @@ fn call_sequence_corpus() {
     assert!(replay("call_sequence") >= 10, "the corpus is committed");
 }
 
+/// The FMI 3.0 call sequences: hand-made seeds only (fuzz/seeds/call_sequence3/), until the
+/// fuzzer has grown a corpus of them (fuzz/README.md).
+#[test]
+fn call_sequence3_seeds() {
+    assert!(replay("call_sequence3") >= 10, "the seeds are committed");
+}
+
 #[test]
 fn urdf_text_corpus() {
     assert!(replay("urdf_text") >= 10, "the corpus is committed");
@@ -38,6 +45,9 @@ fn state_bytes_corpus() {
 /// like set values: the regression tests of those findings (fuzz/README.md).
 #[test]
 fn known_findings_replay_clean() {
-    let n: usize = ["call_sequence", "urdf_text", "state_bytes"].iter().map(|t| replay_sets(t, &["fuzz/known"])).sum();
+    let n: usize = ["call_sequence", "call_sequence3", "urdf_text", "state_bytes"]
+        .iter()
+        .map(|t| replay_sets(t, &["fuzz/known"]))
+        .sum();
     assert!(n > 0);
 }

@@ -25,7 +25,7 @@ fn main() {
     }
     let sets: Vec<&str> = sets.iter().map(String::as_str).collect();
     let mut total = 0;
-    for target in ["call_sequence", "urdf_text", "state_bytes"] {
+    for target in ["call_sequence", "call_sequence3", "urdf_text", "state_bytes"] {
         total += harness::replay_files(target, &harness::corpus_files(std::path::Path::new(&root), target, &sets));
     }
     println!("fuzz_replay: {total} inputs replayed, every invariant held");
