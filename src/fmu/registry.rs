@@ -77,6 +77,10 @@ impl<M: FmuModel> DynModel for Bound<M> {
     }
 }
 
+/// [`ModelEntry::instantiate`]: the model of a matching GUID or token, `Ok(None)` for another one.
+pub type InstantiateFn =
+    fn(&InstantiateContext<'_>, FmiVersion, Option<&str>) -> Result<Option<Box<dyn DynModel>>, ModelError>;
+
 /// One exported model: how to describe it, create it, and package it.
 pub struct ModelEntry {
     /// The model's name (`modelIdentifier`).
@@ -89,8 +93,7 @@ pub struct ModelEntry {
     /// token (then `Ok(None)`), instantiates the model (`FmuModel::instantiate`) with its table,
     /// boxed. The table and descriptions are built once per library load ([`table_of`],
     /// [`fmi3_of`]), so the check costs a string comparison.
-    pub instantiate:
-        fn(&InstantiateContext<'_>, FmiVersion, Option<&str>) -> Result<Option<Box<dyn DynModel>>, ModelError>,
+    pub instantiate: InstantiateFn,
     /// Files of the repository's `resources/` folder to ship in the .fmu's `resources/`.
     pub resources: &'static [&'static str],
     /// Where the checked-in, generated modelDescription.xml lives, relative to the repository.

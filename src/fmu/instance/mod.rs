@@ -129,7 +129,8 @@ impl Instance {
     ) -> Result<Self, String> {
         let logger = Logger::new(sink, logging_on);
         let log: &dyn ModelLog = &logger;
-        let (argument, parse): (&str, fn(&str) -> Result<PathBuf, String>) = match version {
+        type Parse = fn(&str) -> Result<PathBuf, String>;
+        let (argument, parse): (&str, Parse) = match version {
             FmiVersion::Fmi2 => ("fmuResourceLocation", resource_dir_from_uri),
             FmiVersion::Fmi3 => ("resourcePath", resource_dir_from_path),
         };
