@@ -300,22 +300,50 @@ pub(crate) unsafe fn set_debug_logging(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
+    unsafe { set_debug_logging_on(c, MAGIC, "fmi2SetDebugLogging", on != 0, n, categories) }
+}
+
+/// [`set_debug_logging`] for the components marked `magic`.
+///
+/// # Safety
+/// `c` is NULL or a live component of that ABI; `categories` is NULL or `n` C strings.
+pub(crate) unsafe fn set_debug_logging_on(
+    c: *mut std::ffi::c_void,
+    magic: u64,
+    f: &str,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> fmi2Status {
     unsafe {
-        run(c, F, |comp| {
-            let cats = slice(&mut comp.instance, F, categories, n, "categories")?;
-            let mut names = Vec::with_capacity(n);
-            for (i, p) in cats.iter().enumerate() {
-                match c_str(*p) {
-                    Ok(s) => names.push(s),
-                    Err(why) => {
-                        return Err(comp.instance.fail(F, ModelError::Error(format!("categories[{i}] is {why}"))));
-                    }
-                }
-            }
-            comp.instance.set_debug_logging(on != 0, &names)
+        run_on(c, magic, f, |comp| {
+            let cats = slice(&mut comp.instance, f, categories, n, "categories")?;
+            let names = c_strings(&mut comp.instance, f, cats, "categories")?;
+            comp.instance.set_debug_logging(on, &names)
         })
     }
+}
+
+/// The `&str`s of an array of C strings, or an error (logged) naming the first that is NULL or
+/// not UTF-8.
+///
+/// # Safety
+/// Each pointer is NULL or a valid NUL-terminated string living for `'a`.
+pub(crate) unsafe fn c_strings<'a>(
+    inst: &mut Instance,
+    function: &str,
+    ptrs: &[*const c_char],
+    what: &str,
+) -> FmiResult<Vec<&'a str>> {
+    let mut out = Vec::with_capacity(ptrs.len());
+    for (i, p) in ptrs.iter().enumerate() {
+        // SAFETY: per the contract above.
+        match unsafe { c_str(*p) } {
+            Ok(s) => out.push(s),
+            Err(why) => return Err(inst.fail(function, ModelError::Error(format!("{what}[{i}] is {why}")))),
+        }
+    }
+    Ok(out)
 }
 
 /// # Safety
@@ -494,13 +522,7 @@ pub(crate) unsafe fn set_string(c: fmi2Component, vr: *const u32, n: usize, valu
         run(c, F, |comp| {
             let vrs = slice(&mut comp.instance, F, vr, n, "vr")?;
             let vals = slice(&mut comp.instance, F, value, n, "value")?;
-            let mut strs = Vec::with_capacity(n);
-            for (i, p) in vals.iter().enumerate() {
-                match c_str(*p) {
-                    Ok(s) => strs.push(s),
-                    Err(why) => return Err(comp.instance.fail(F, ModelError::Error(format!("value[{i}] is {why}")))),
-                }
-            }
+            let strs = c_strings(&mut comp.instance, F, vals, "value")?;
             comp.instance.set_string(vrs, &strs)
         })
     }

@@ -10,11 +10,13 @@ use fmi_sys::fmi3 as sys;
 use sys::{fmi3Boolean, fmi3Byte, fmi3FMUState, fmi3Float64, fmi3Instance, fmi3Status, fmi3String};
 
 use super::callback::MessageSink;
-use crate::fmi2::guard::{self as state_fns, c_str, free_on, non_null, run_on, slice, slice_mut, Abi, Component};
+use crate::fmi2::guard::{
+    self as state_fns, c_str, c_strings, free_on, non_null, run_on, set_debug_logging_on, slice, slice_mut, Abi,
+    Component,
+};
 use crate::fmu::instance::{FmiResult, Instance};
 use crate::fmu::log::{LogCategory, LogLevel, LogSink, NullSink};
 use crate::fmu::variables::FmiVersion;
-use crate::fmu::ModelError;
 use crate::models::MODELS;
 
 const MAGIC: u64 = 0x4646_5346_4d55_3349; // "FFSFMU3I"
@@ -154,22 +156,7 @@ pub(crate) unsafe fn set_debug_logging(
     n: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    const F: &str = "fmi3SetDebugLogging";
-    unsafe {
-        run(c, F, |comp| {
-            let cats = slice(&mut comp.instance, F, categories, n, "categories")?;
-            let mut names = Vec::with_capacity(n);
-            for (i, p) in cats.iter().enumerate() {
-                match c_str(*p) {
-                    Ok(s) => names.push(s),
-                    Err(why) => {
-                        return Err(comp.instance.fail(F, ModelError::Error(format!("categories[{i}] is {why}"))));
-                    }
-                }
-            }
-            comp.instance.set_debug_logging(on, &names)
-        })
-    }
+    unsafe { set_debug_logging_on(c, MAGIC, "fmi3SetDebugLogging", on, n, categories) }
 }
 
 /// # Safety
@@ -311,13 +298,7 @@ pub(crate) unsafe fn set_string(
         run(c, F, |comp| {
             let vrs = slice(&mut comp.instance, F, vr, nvr, "valueReferences")?;
             let vals = slice(&mut comp.instance, F, value, n_values, "values")?;
-            let mut strs = Vec::with_capacity(n_values);
-            for (i, p) in vals.iter().enumerate() {
-                match c_str(*p) {
-                    Ok(s) => strs.push(s),
-                    Err(why) => return Err(comp.instance.fail(F, ModelError::Error(format!("values[{i}] is {why}")))),
-                }
-            }
+            let strs = c_strings(&mut comp.instance, F, vals, "values")?;
             comp.instance.set_string3(vrs, &strs)
         })
     }
