@@ -117,11 +117,15 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
     // docs/model.md §3: with `integrator` and the error guard's tolerance (None: the default).
     let period_with = |controller: ControllerKind, flexible: bool, integrator, tolerance: Option<f64>| -> Work {
         let default = ServicerParameters::for_arm(&ARM);
+        // FFS_BENCH_STEP (s): an integration step instead of the automatic one, for the
+        // error–cost curve of docs/model.md §3 (scripts/integrator_cost.sh).
+        let step = std::env::var("FFS_BENCH_STEP").ok().and_then(|v| v.parse().ok());
         let p = ServicerParameters {
             controller,
             flexible_joints: flexible,
             integrator,
             integration_tolerance: tolerance.unwrap_or(default.integration_tolerance),
+            integration_step: step.unwrap_or(default.integration_step),
             ..default
         };
         let mut s = Servicer::new(Model::built_arm(), p).unwrap();
@@ -229,6 +233,18 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
             "1 ms control period, Jacobian transpose, flexible, RK4 with the exponential joint-mode term, no guard",
             period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::Rk4ExponentialModes, Some(0.0)),
         ),
+        "period_jt_flexible_rk4" => (
+            "1 ms control period, Jacobian transpose, flexible, RK4 (integrator 1)",
+            period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::Rk4, None),
+        ),
+        "period_jt_flexible_joint_modes" => (
+            "1 ms control period, Jacobian transpose, flexible, RK4 with the joint-mode term (integrator 4)",
+            period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::Rk4JointModes, None),
+        ),
+        "period_jt_flexible_rosenbrock_w" => (
+            "1 ms control period, Jacobian transpose, flexible, the linearly implicit method (integrator 6, ROS34PW2 on the joint modes)",
+            period_with(ControllerKind::JacobianTranspose, true, IntegratorChoice::RosenbrockW, None),
+        ),
         "period_jt_rigid_guarded" => (
             "1 ms control period, Jacobian transpose, rigid, RK4 with the error guard (integrator 5)",
             period_with(ControllerKind::JacobianTranspose, false, IntegratorChoice::Rk4ExponentialModes, None),
@@ -293,7 +309,7 @@ fn workload(name: &str) -> Option<(&'static str, Work)> {
 }
 
 /// Every workload, in the order of the table.
-const WORKLOADS: [&str; 28] = [
+const WORKLOADS: [&str; 31] = [
     "forward_kinematics",
     "forward_dynamics",
     "aba",
@@ -315,6 +331,9 @@ const WORKLOADS: [&str; 28] = [
     "period_jt_flexible",
     "period_jt_flexible_exponential",
     "period_jt_flexible_exponential_unguarded",
+    "period_jt_flexible_rk4",
+    "period_jt_flexible_joint_modes",
+    "period_jt_flexible_rosenbrock_w",
     "period_jt_rigid_guarded",
     "period_id_rigid",
     "period_id_flexible",

@@ -17,7 +17,8 @@ bin=$(ls -t "${CARGO_TARGET_DIR:-target}"/release/deps/kernels-* | grep -v '\.d$
 all=(forward_kinematics forward_dynamics aba crba rnea jacobian reduced operational_space
      plant_step_flexible plant_1ms_rk4_2x plant_1ms_rk4_1x plant_1ms_rk5_1x plant_1ms_rk4_5stage_1x plant_1ms_rk4_joint_modes_1x
      period_external_rigid period_external_flexible period_jt_rigid period_jt_flexible
-     period_jt_flexible_exponential period_jt_flexible_exponential_unguarded period_jt_rigid_guarded
+     period_jt_flexible_exponential period_jt_flexible_exponential_unguarded period_jt_flexible_rk4 period_jt_flexible_joint_modes
+     period_jt_flexible_rosenbrock_w period_jt_rigid_guarded
      period_id_rigid period_id_flexible outputs do_step_1ms do_step_1ms_new_torque)
 [ $# -gt 0 ] && all=("$@")
 tmp=$(mktemp -d)

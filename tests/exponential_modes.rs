@@ -1,6 +1,7 @@
-//! RK4 with the exponential joint-mode term (`integrator = 5`, `docs/model.md` §3): the accuracy
-//! gate of the default 12 s run against RK4 at 1/20 of the automatic step, the error guard's
-//! margin on the default runs, and the guard on the violent transient of issue 34.
+//! RK4 with the exponential joint-mode term (`integrator = 5`, `docs/model.md` §3) and the
+//! linearly implicit method (`integrator = 6`): the accuracy gate of the default 12 s run against
+//! RK4 at 1/20 of the automatic step, the error guard's margin on the default runs, and the
+//! guard on the violent transient of issue 34.
 //!
 //! `cargo test --release --test exponential_modes -- --nocapture` prints the figures.
 
@@ -67,6 +68,22 @@ fn drift_per_sample(run: &Run) -> f64 {
     run.momentum.windows(2).flat_map(|w| (0..6).map(move |i| (w[1][i] - w[0][i]).abs())).fold(0.0, f64::max)
 }
 
+/// RK4 at 1/20 of the automatic integrator's step over the default run: the reference of the
+/// gates, computed once for the tests of this file that compare with it.
+fn reference() -> &'static Run {
+    static REFERENCE: std::sync::OnceLock<Run> = std::sync::OnceLock::new();
+    REFERENCE.get_or_init(|| {
+        let today = parameters(IntegratorChoice::Automatic, 0.0).effective_integration_step();
+        default_run(parameters(IntegratorChoice::Rk4, today / 20.0))
+    })
+}
+
+/// The automatic integrator's default run, for the gates' momentum bound.
+fn automatic() -> &'static Run {
+    static AUTOMATIC: std::sync::OnceLock<Run> = std::sync::OnceLock::new();
+    AUTOMATIC.get_or_init(|| default_run(parameters(IntegratorChoice::Automatic, 0.0)))
+}
+
 /// Issue 34's gate on the arm of the build (the shipped arm in `cargo test`; the test arms with
 /// `scripts/integrator_gate.sh`): over the default 12 s run, integrator 5 at its automatic step
 /// (1 ms) against RK4 at 1/20 of the automatic integrator's step (the shipped arm: 50 µs): q
@@ -76,12 +93,11 @@ fn drift_per_sample(run: &Run) -> f64 {
 fn the_exponential_term_meets_the_gate() {
     let today = parameters(IntegratorChoice::Automatic, 0.0).effective_integration_step();
     assert_eq!(parameters(IntegratorChoice::Rk4ExponentialModes, 0.0).effective_integration_step(), 1e-3);
-    let reference = default_run(parameters(IntegratorChoice::Rk4, today / 20.0));
-    let automatic = default_run(parameters(IntegratorChoice::Automatic, 0.0));
+    let (reference, automatic) = (reference(), automatic());
     let exponential = default_run(parameters(IntegratorChoice::Rk4ExponentialModes, 0.0));
     let scale = largest(&reference.tau_joint);
     eprintln!("{NJ} joints: the automatic step {today:e} s, the reference RK4 at {:e} s", today / 20.0);
-    for (name, run) in [("automatic", &automatic), ("exponential", &exponential)] {
+    for (name, run) in [("automatic", automatic), ("exponential", &exponential)] {
         eprintln!(
             "{name}: q {:.2e} rad, tau_J {:.2e} of its largest ({scale:.1} N.m), momentum drift {:.2e} (reference {:.2e})",
             largest_difference(&run.q, &reference.q),
@@ -94,8 +110,84 @@ fn the_exponential_term_meets_the_gate() {
     assert!(largest_difference(&exponential.tau_joint, &reference.tau_joint) < 1e-4 * scale);
     // Above round-off: on the shipped arm both drifts (2.9e-14, 2.5e-14) are below the
     // reference's own (4.9e-14).
-    assert!(drift(&exponential) <= drift(&automatic).max(1e-12), "{:e}", drift(&exponential));
+    assert!(drift(&exponential) <= drift(automatic).max(1e-12), "{:e}", drift(&exponential));
     assert!(exponential.messages.is_empty(), "{:?}", exponential.messages);
+}
+
+/// The gate for the linearly implicit method (`integrator = 6`, ROS34PW2 on the joint modes,
+/// `docs/model.md` §3) at its automatic step, 1 ms on every arm: q within 1e-6 rad and τ_J
+/// within 1e-4 of its largest magnitude (measured: 2.5e-10 rad and 2.0e-6 on the shipped arm,
+/// 4.9e-10 rad and 3.0e-6 on the 12-joint chain). The gate's third bound, a momentum drift no
+/// larger than the automatic integrator's, is *not* met: the linear solve corrects the link
+/// rates, which keeps the momentum to the method's error, not to round-off (3.2e-10 on the
+/// shipped arm and 8.0e-10 on the 12-joint chain, against 2.5e-14 and 4.5e-14; printed). The
+/// test holds it to 3e-9, a regression bound about 4× above the largest measured, and the
+/// method is not an automatic choice.
+#[test]
+fn the_linearly_implicit_method_meets_the_gate() {
+    let p = parameters(IntegratorChoice::RosenbrockW, 0.0);
+    assert_eq!(p.effective_integration_step(), 1e-3);
+    let (reference, automatic) = (reference(), automatic());
+    let implicit = default_run(p);
+    let scale = largest(&reference.tau_joint);
+    let (q, tau) =
+        (largest_difference(&implicit.q, &reference.q), largest_difference(&implicit.tau_joint, &reference.tau_joint));
+    eprintln!(
+        "{NJ} joints, linearly implicit at 1 ms: q {q:.2e} rad, tau_J {:.2e} of its largest ({scale:.1} N.m), \
+         momentum drift {:.2e} (automatic {:.2e}, reference {:.2e})",
+        tau / scale,
+        drift(&implicit),
+        drift(automatic),
+        drift(reference),
+    );
+    assert!(q < 1e-6, "q {q:e}");
+    assert!(tau < 1e-4 * scale, "tau_J {:e}", tau / scale);
+    assert!(drift(&implicit) <= 3e-9, "momentum drift {:e}", drift(&implicit));
+    assert!(implicit.messages.is_empty(), "{:?}", implicit.messages);
+}
+
+/// The error side of the error–cost curve of `docs/model.md` §3 (*The linearly implicit
+/// method*; the cost side is `scripts/integrator_cost.sh`): over the default run, q, τ_J / its
+/// largest and the momentum drift against the reference, for the integrators 0, 1, 4, 5 and 6 at
+/// the curve's steps (0: the automatic step). Prints "refused" for a method the arm's parameters
+/// refuse and "diverged" for a run that does not finish. Ignored: it runs eleven default runs
+/// (`cargo test --release --test exponential_modes error_cost_curve -- --ignored --nocapture`).
+#[test]
+#[ignore]
+fn error_cost_curve() {
+    use IntegratorChoice::*;
+    let reference = reference();
+    let scale = largest(&reference.tau_joint);
+    let rows = [
+        (Automatic, 0.0),
+        (Rk4, 1e-4),
+        (Rk4, 2.5e-4),
+        (Rk4, 5e-4),
+        (Rk4, 1e-3),
+        (Rk4JointModes, 1e-3),
+        (Rk4ExponentialModes, 1e-3),
+        (RosenbrockW, 2.5e-4),
+        (RosenbrockW, 5e-4),
+        (RosenbrockW, 1e-3),
+    ];
+    for (integrator, h) in rows {
+        let p = ServicerParameters { integration_tolerance: 0.0, ..parameters(integrator, h) };
+        let name = format!("{} {h:e}", free_floating_servicer::mode::Mode::value(integrator));
+        let Ok(mut s) = Servicer::new(Model::built_arm(), p) else {
+            eprintln!("{name}: refused");
+            continue;
+        };
+        let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| record(&mut s, 1200, 1e-2, |_, _| {})));
+        match run {
+            Ok(run) => eprintln!(
+                "{name}: q {:.2e} rad, tau_J {:.2e}, momentum drift {:.2e}",
+                largest_difference(&run.q, &reference.q),
+                largest_difference(&run.tau_joint, &reference.tau_joint) / scale,
+                drift(&run)
+            ),
+            Err(_) => eprintln!("{name}: diverged"),
+        }
+    }
 }
 
 /// The default tolerance takes no extra substep in the default runs (JT and ID): the outputs

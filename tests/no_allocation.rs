@@ -84,6 +84,7 @@ fn plant_steps_do_not_allocate_with_any_integrator() {
         Integrator::Rk4FiveStage,
         Integrator::Rk4JointModes,
         Integrator::Rk4ExponentialModes,
+        Integrator::RosenbrockW,
     ]
     .map(|i| (i, 0.0));
     for (integrator, tolerance) in unguarded.into_iter().chain(guarded) {

@@ -96,6 +96,13 @@ impl BaseElimination {
         nu_dot.fixed_rows_mut::<NJ>(6).copy_from(&q_ddot);
         nu_dot
     }
+
+    /// The base's acceleration −X q̈ = −H_b⁻¹ H_bm q̈ that meets the joint acceleration `q_ddot`
+    /// at fixed momentum (eq. 1's first row with no base wrench).
+    #[inline]
+    pub fn reaction(&self, q_ddot: &VectorJ) -> Vector6<f64> {
+        -(self.coupling * q_ddot)
+    }
 }
 
 impl ReducedDynamics {

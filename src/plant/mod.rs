@@ -220,11 +220,14 @@ impl Plant {
         }
     }
 
-    /// Whether [`Plant::step`] uses the joint springs' linear subsystem ([`Integrator::Rk4JointModes`]
-    /// or [`Integrator::Rk4ExponentialModes`] with flexible joints), which needs H factored at the step's start; then the first stage
+    /// Whether [`Plant::step`] uses the joint springs' linear subsystem ([`Integrator::Rk4JointModes`],
+    /// [`Integrator::Rk4ExponentialModes`] or [`Integrator::RosenbrockW`] with flexible joints), which needs H factored at the step's start; then the first stage
     /// starts from that factor too ([`Plant::starts_from_factor`]).
     pub fn uses_spring_modes(&self) -> bool {
-        self.config.flexible && matches!(self.integrator, Integrator::Rk4JointModes | Integrator::Rk4ExponentialModes)
+        self.config.flexible && matches!(
+                self.integrator,
+                Integrator::Rk4JointModes | Integrator::Rk4ExponentialModes | Integrator::RosenbrockW
+            )
     }
 
     /// Whether a free-floating factor handed over as [`StepStart::factored`] is used:

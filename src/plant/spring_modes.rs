@@ -249,6 +249,90 @@ impl SpringModes {
     }
 }
 
+/// The linear solve of a linearly implicit (Rosenbrock-W) step on the subsystem:
+/// y = (I − a A)⁻¹ r on rows (q, θ, q̇, θ̇), a = γh, with the motors' rows of [`Motors`]
+/// (`docs/model.md` §3, *The linearly implicit method*). With G = aK + D, E = G + D_θ and the
+/// motors' diagonal Λ = B̃ + a(E + F̃), block elimination leaves one SPD solve with
+///
+/// ```text
+/// S = M + diag(a G (B̃ + a F̃) / Λ)
+/// ```
+///
+/// for the link-rate rows: with τ₀ = K(r_θ − r_q) and p = B̃ r_θ̇ − a τ₀,
+/// δ = S⁻¹ a [τ₀ + G Λ⁻¹ (p − (B̃ + a F̃) r_q̇)], y_q̇ = r_q̇ + δ, y_θ̇ = Λ⁻¹(p + a E y_q̇),
+/// y_q = r_q + a y_q̇, y_θ = r_θ + a y_θ̇. δ = a M⁻¹ τ_J(y) is the link-acceleration part of
+/// a A y, which a free-floating base meets with the reaction −H_b⁻¹ H_bm δ (the plant adds it).
+/// S is factored once per step (n × n, on the stack); each solve is two substitutions.
+#[derive(Clone, Copy, Debug)]
+pub struct LinearlyImplicit {
+    /// S = M + diag(a G (B̃ + a F̃) / Λ), factored.
+    s: SpringModes,
+    a: f64,
+    stiffness: VectorJ,
+    /// G = aK + D.
+    g: VectorJ,
+    /// E = G + D_θ.
+    e: VectorJ,
+    /// B̃.
+    inertia: VectorJ,
+    /// B̃ + a F̃.
+    motor_diagonal: VectorJ,
+    /// 1 / Λ.
+    inverse_lambda: VectorJ,
+}
+
+impl LinearlyImplicit {
+    /// The solve for a = `a` (γh) of the subsystem with link inertia `modes` (M = L Lᵀ) and the
+    /// motors' rows `motors`; `None` if S is not positive definite (not reached for M SPD, a ≥ 0
+    /// and nonnegative K, D, D_θ, F̃).
+    pub fn new(modes: &SpringModes, elasticity: &JointElasticity, motors: &Motors, a: f64) -> Option<Self> {
+        let (k, d) = (&elasticity.stiffness, &elasticity.damping);
+        let g = k * a + d;
+        let e = g + motors.damping;
+        let motor_diagonal = motors.inertia + motors.friction_slope * a;
+        let inverse_lambda = (motor_diagonal + e * a).map(|v| 1.0 / v);
+        let added = g.component_mul(&motor_diagonal).component_mul(&inverse_lambda) * a;
+        // S = L Lᵀ + diag(added), symmetric.
+        let l = &modes.factor;
+        let mut s = MatrixJ::zeros();
+        for i in 0..NJ {
+            for j in 0..=i {
+                let mut sum = 0.0;
+                for m in 0..=j {
+                    sum += l[(i, m)] * l[(j, m)];
+                }
+                s[(i, j)] = sum;
+                s[(j, i)] = sum;
+            }
+            s[(i, i)] += added[i];
+        }
+        Some(LinearlyImplicit {
+            s: SpringModes::new(s.cholesky()?),
+            a,
+            stiffness: *k,
+            g,
+            e,
+            inertia: motors.inertia,
+            motor_diagonal,
+            inverse_lambda,
+        })
+    }
+
+    /// y = (I − a A)⁻¹ r on rows (q, θ, q̇, θ̇), and δ = y_q̇ − r_q̇ (= a M⁻¹ τ_J(y)): one solve
+    /// with the factor of S.
+    #[inline]
+    pub fn solve(&self, r: &Rows) -> (Rows, VectorJ) {
+        let a = self.a;
+        let tau0 = self.stiffness.component_mul(&(r.1 - r.0));
+        let p = self.inertia.component_mul(&r.3) - tau0 * a;
+        let inner = p - self.motor_diagonal.component_mul(&r.2);
+        let delta = self.s.solve(&((tau0 + self.g.component_mul(&inner).component_mul(&self.inverse_lambda)) * a));
+        let v = r.2 + delta;
+        let w = (p + self.e.component_mul(&v) * a).component_mul(&self.inverse_lambda);
+        ((r.0 + v * a, r.1 + w * a, v, w), delta)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -333,6 +417,55 @@ mod tests {
             let rows = (part(&k1, 0), part(&k1, 1), part(&k1, 2), part(&k1, 3));
             if motors.friction_slope != VectorJ::zeros() {
                 assert_eq!(modes.exponential_forcing(&el, &motors, 4e-2, &rows).1, EXPONENTIAL_TERMS);
+            }
+        }
+    }
+
+    /// The linearly implicit solve is (I − aA)⁻¹ of the explicit 4n × 4n subsystem matrix,
+    /// passive with and without a friction slope and with the shaped motors, from a = 1e-5
+    /// (‖aA‖ ≈ 0.02) to a = 1 (‖aA‖ ≈ 1e3, far beyond what an explicit method could take), and
+    /// δ is the link-rate part of y − r.
+    #[test]
+    fn linearly_implicit_solve_inverts_i_minus_a_a() {
+        let n = NJ;
+        let (el, modes, inverse) = subsystem();
+        let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
+        let slope = VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0));
+        let shaped =
+            TorqueControl { shaped_inertia: el.motor_inertia * 0.3, damping: VectorJ::from_fn(|i, _| 20.0 + i as f64) };
+        for motors in [
+            Motors::of(&el, None, &VectorJ::zeros()),
+            Motors::of(&el, None, &slope),
+            Motors::of(&el, Some(&shaped), &slope),
+        ] {
+            let (k, d) = (diag(&el.stiffness), diag(&el.damping));
+            let (b, dt, f) =
+                (diag(&motors.inertia.map(|v| 1.0 / v)), diag(&motors.damping), diag(&motors.friction_slope));
+            let mut a = DMatrix::<f64>::zeros(4 * n, 4 * n);
+            let mut put = |r: usize, c: usize, blk: &MatrixJ| a.view_mut((n * r, n * c), (n, n)).copy_from(blk);
+            put(0, 2, &MatrixJ::identity());
+            put(1, 3, &MatrixJ::identity());
+            put(2, 0, &(-inverse * k));
+            put(2, 1, &(inverse * k));
+            put(2, 2, &(-inverse * d));
+            put(2, 3, &(inverse * d));
+            put(3, 0, &(b * k));
+            put(3, 1, &(-b * k));
+            put(3, 2, &(b * (d + dt)));
+            put(3, 3, &(-b * (d + dt + f)));
+            let part = |v: &DVector<f64>, r: usize| VectorJ::from_fn(|i, _| v[n * r + i]);
+            let r = DVector::from_fn(4 * n, |i, _| ((i as f64) * 0.9).sin() * 10f64.powi((i / n) as i32));
+            for step in [1e-5, 1e-3, 1.0] {
+                let w = DMatrix::<f64>::identity(4 * n, 4 * n) - &a * step;
+                let solve = LinearlyImplicit::new(&modes, &el, &motors, step).unwrap();
+                let (y, delta) = solve.solve(&(part(&r, 0), part(&r, 1), part(&r, 2), part(&r, 3)));
+                let got = DVector::from_fn(4 * n, |i, _| [y.0, y.1, y.2, y.3][i / n][i % n]);
+                // The residual of the explicit system, relative to its terms: round-off of the
+                // elimination, a few ulp times the condition of S (≤ 1e3 here).
+                let residual = (&w * &got - &r).amax() / (w.abs() * got.abs()).amax();
+                assert!(residual < 1e-13, "a = {step}, {motors:?}: residual {residual:e}");
+                // δ is y_q̇ − r_q̇ up to the rounding of that sum.
+                assert!((delta - (y.2 - part(&r, 2))).amax() <= 1e-15 * y.2.amax().max(part(&r, 2).amax()));
             }
         }
     }

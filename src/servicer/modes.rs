@@ -41,11 +41,14 @@ pub enum IntegratorChoice {
     /// (`docs/model.md` §3; automatic step 1 ms, cut into substeps where the series or the
     /// guard needs them).
     Rk4ExponentialModes = 5,
+    /// 6: the linearly implicit Rosenbrock-W method ROS34PW2 on the joint modes (`docs/model.md`
+    /// §3; automatic step 1 ms, whatever the modes).
+    RosenbrockW = 6,
 }
 
 crate::mode::mode_items!(ControllerKind { External => "externalTorques", JacobianTranspose => "jacobianTranspose", InverseDynamics => "inverseDynamics" });
 crate::mode::mode_items!(TrajectoryMode { Inputs => "inputs", BuiltIn => "builtIn" });
-crate::mode::mode_items!(IntegratorChoice { Automatic => "automatic", Rk4 => "rk4", Rk5 => "rk5", Rk4FiveStage => "rk4FiveStage", Rk4JointModes => "rk4JointModes", Rk4ExponentialModes => "rk4ExponentialModes" });
+crate::mode::mode_items!(IntegratorChoice { Automatic => "automatic", Rk4 => "rk4", Rk5 => "rk5", Rk4FiveStage => "rk4FiveStage", Rk4JointModes => "rk4JointModes", Rk4ExponentialModes => "rk4ExponentialModes", RosenbrockW => "rosenbrockW" });
 
 #[cfg(test)]
 mod tests {

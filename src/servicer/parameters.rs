@@ -221,6 +221,7 @@ impl ServicerParameters {
             IntegratorChoice::Rk4FiveStage => Integrator::Rk4FiveStage,
             IntegratorChoice::Rk4JointModes => Integrator::Rk4JointModes,
             IntegratorChoice::Rk4ExponentialModes => Integrator::Rk4ExponentialModes,
+            IntegratorChoice::RosenbrockW => Integrator::RosenbrockW,
             // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else RK4 with
             // the joint-mode term at 1 ms (4 and the term), cheaper than the five-stage RK4 at
             // 1 ms (5), RK5 at 1 ms (6) or RK4 at 0.5 ms (8).
@@ -256,7 +257,8 @@ impl ServicerParameters {
             Integrator::Rk5
             | Integrator::Rk4FiveStage
             | Integrator::Rk4JointModes
-            | Integrator::Rk4ExponentialModes => AUTO_STEP,
+            | Integrator::Rk4ExponentialModes
+            | Integrator::RosenbrockW => AUTO_STEP,
         };
         // Never longer than the control period.
         let auto = auto.min(self.control_period);
@@ -266,7 +268,8 @@ impl ServicerParameters {
         // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm, passive. The
         // exponential joint-mode term integrates them exactly whatever their frequency.
         let mut bound = match self.effective_integrator() {
-            Integrator::Rk4ExponentialModes => f64::INFINITY,
+            // The linearly implicit method damps every decaying mode whatever its rate.
+            Integrator::Rk4ExponentialModes | Integrator::RosenbrockW => f64::INFINITY,
             _ if self.torque_controlled() => self.torque_control_step,
             _ => self.joint_mode_step,
         };
