@@ -250,15 +250,7 @@ impl Plant {
             let (done, rest) = k.split_at_mut(i);
             let r = &mut rest[0];
             if i > 0 {
-                let mut xi = x;
-                for (kj, &a) in done.iter().zip(&method.alpha[i]) {
-                    if a != 0.0 {
-                        xi.axpy(a * h, kj, 1.0);
-                    }
-                }
-                let xi = PlantState(xi);
-                self.fill_kinematics(&xi);
-                self.evaluate(&xi, input, r).map_err(diverged)?;
+                self.evaluate_stage(&x, done, &method.alpha[i], h, input, r).map_err(diverged)?;
                 // r += h A Σⱼ γᵢⱼ κⱼ.
                 let mut c = StateVector::zeros();
                 for (kj, &g) in done.iter().zip(&method.gamma_off[i]) {
@@ -445,18 +437,10 @@ impl Plant {
                 }
                 continue;
             }
-            let mut xi = x;
-            for (kj, &a) in done.iter().zip(&tableau.a[i]) {
-                if a != 0.0 {
-                    xi.axpy(a * h, kj, 1.0);
-                }
-            }
-            let xi = PlantState(xi);
-            self.fill_kinematics(&xi);
-            self.evaluate(&xi, input, &mut rest[0]).map_err(diverged)?;
+            let xi = self.evaluate_stage(&x, done, &tableau.a[i], h, input, &mut rest[0]).map_err(diverged)?;
             if i == S - 1 {
                 if let Some(last) = last.as_deref_mut() {
-                    last.point = xi.0;
+                    last.point = xi;
                     last.derivative = rest[0];
                 }
             }
@@ -474,6 +458,30 @@ impl Plant {
             }
         }
         self.finish_step(state, next, h)
+    }
+
+    /// The derivative at the stage point x + h Σⱼ aⱼ kⱼ (the stages `done` so far, weights `a`)
+    /// written into `out`, on the forward kinematics of that point; returns the point.
+    #[inline(always)]
+    fn evaluate_stage(
+        &mut self,
+        x: &StateVector,
+        done: &[StateVector],
+        a: &[f64],
+        h: f64,
+        input: &PlantInput,
+        out: &mut StateVector,
+    ) -> Result<StateVector> {
+        let mut xi = *x;
+        for (kj, &a) in done.iter().zip(a) {
+            if a != 0.0 {
+                xi.axpy(a * h, kj, 1.0);
+            }
+        }
+        let xi = PlantState(xi);
+        self.fill_kinematics(&xi);
+        self.evaluate(&xi, input, out)?;
+        Ok(xi.0)
     }
 
     /// Re-normalizes the base quaternion of `next` and commits it, unless it is not finite.

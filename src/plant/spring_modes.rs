@@ -351,6 +351,37 @@ mod tests {
         (el, SpringModes::new(m.cholesky().unwrap()), m.try_inverse().unwrap())
     }
 
+    /// Passive motors without and with a friction slope, and the torque controller's shaped
+    /// motors with it.
+    fn test_motors(el: &JointElasticity) -> [Motors; 3] {
+        let slope = VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0));
+        let shaped =
+            TorqueControl { shaped_inertia: el.motor_inertia * 0.3, damping: VectorJ::from_fn(|i, _| 20.0 + i as f64) };
+        [Motors::of(el, None, &VectorJ::zeros()), Motors::of(el, None, &slope), Motors::of(el, Some(&shaped), &slope)]
+    }
+
+    /// The subsystem's explicit 4n × 4n matrix on rows and columns (q, θ, q̇, θ̇), with the
+    /// motors' rows of `motors` and M⁻¹ = `inverse`.
+    fn explicit_matrix(el: &JointElasticity, motors: &Motors, inverse: &MatrixJ) -> DMatrix<f64> {
+        let n = NJ;
+        let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
+        let (k, d) = (diag(&el.stiffness), diag(&el.damping));
+        let (b, dt, f) = (diag(&motors.inertia.map(|v| 1.0 / v)), diag(&motors.damping), diag(&motors.friction_slope));
+        let mut a = DMatrix::<f64>::zeros(4 * n, 4 * n);
+        let mut put = |r: usize, c: usize, blk: &MatrixJ| a.view_mut((n * r, n * c), (n, n)).copy_from(blk);
+        put(0, 2, &MatrixJ::identity());
+        put(1, 3, &MatrixJ::identity());
+        put(2, 0, &(-inverse * k));
+        put(2, 1, &(inverse * k));
+        put(2, 2, &(-inverse * d));
+        put(2, 3, &(inverse * d));
+        put(3, 0, &(b * k));
+        put(3, 1, &(-b * k));
+        put(3, 2, &(b * (d + dt)));
+        put(3, 3, &(-b * (d + dt + f)));
+        a
+    }
+
     /// The exponential forcing reproduces Σ_{m≥5} (h^m/m!) A^{m−1} k₁ of the explicit 4n×4n
     /// subsystem matrix, for a full SPD M, passive motors with a friction slope and the torque
     /// controller's shaped motors, at steps where ‖hA‖ is ≈ 1.6 and ≈ 3.2, and says when the
@@ -359,30 +390,8 @@ mod tests {
     fn exponential_forcing_is_the_whole_remainder() {
         let n = NJ;
         let (el, modes, inverse) = subsystem();
-        let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
-        let slope = VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0));
-        let shaped =
-            TorqueControl { shaped_inertia: el.motor_inertia * 0.3, damping: VectorJ::from_fn(|i, _| 20.0 + i as f64) };
-        for motors in [
-            Motors::of(&el, None, &VectorJ::zeros()),
-            Motors::of(&el, None, &slope),
-            Motors::of(&el, Some(&shaped), &slope),
-        ] {
-            let (k, d) = (diag(&el.stiffness), diag(&el.damping));
-            let (b, dt, f) =
-                (diag(&motors.inertia.map(|v| 1.0 / v)), diag(&motors.damping), diag(&motors.friction_slope));
-            let mut a = DMatrix::<f64>::zeros(4 * n, 4 * n);
-            let mut put = |r: usize, c: usize, blk: &MatrixJ| a.view_mut((n * r, n * c), (n, n)).copy_from(blk);
-            put(0, 2, &MatrixJ::identity());
-            put(1, 3, &MatrixJ::identity());
-            put(2, 0, &(-inverse * k));
-            put(2, 1, &(inverse * k));
-            put(2, 2, &(-inverse * d));
-            put(2, 3, &(inverse * d));
-            put(3, 0, &(b * k));
-            put(3, 1, &(-b * k));
-            put(3, 2, &(b * (d + dt)));
-            put(3, 3, &(-b * (d + dt + f)));
+        for motors in test_motors(&el) {
+            let a = explicit_matrix(&el, &motors, &inverse);
             let state = DVector::from_fn(4 * n, |i, _| 1e-3 * ((i as f64) * 1.3).cos());
             let k1 = &a * &state;
             let part = |v: &DVector<f64>, r: usize| VectorJ::from_fn(|i, _| v[n * r + i]);
@@ -429,30 +438,8 @@ mod tests {
     fn linearly_implicit_solve_inverts_i_minus_a_a() {
         let n = NJ;
         let (el, modes, inverse) = subsystem();
-        let diag = |v: &VectorJ| MatrixJ::from_diagonal(v);
-        let slope = VectorJ::from_fn(|i, _| 50.0 * (i as f64 + 1.0));
-        let shaped =
-            TorqueControl { shaped_inertia: el.motor_inertia * 0.3, damping: VectorJ::from_fn(|i, _| 20.0 + i as f64) };
-        for motors in [
-            Motors::of(&el, None, &VectorJ::zeros()),
-            Motors::of(&el, None, &slope),
-            Motors::of(&el, Some(&shaped), &slope),
-        ] {
-            let (k, d) = (diag(&el.stiffness), diag(&el.damping));
-            let (b, dt, f) =
-                (diag(&motors.inertia.map(|v| 1.0 / v)), diag(&motors.damping), diag(&motors.friction_slope));
-            let mut a = DMatrix::<f64>::zeros(4 * n, 4 * n);
-            let mut put = |r: usize, c: usize, blk: &MatrixJ| a.view_mut((n * r, n * c), (n, n)).copy_from(blk);
-            put(0, 2, &MatrixJ::identity());
-            put(1, 3, &MatrixJ::identity());
-            put(2, 0, &(-inverse * k));
-            put(2, 1, &(inverse * k));
-            put(2, 2, &(-inverse * d));
-            put(2, 3, &(inverse * d));
-            put(3, 0, &(b * k));
-            put(3, 1, &(-b * k));
-            put(3, 2, &(b * (d + dt)));
-            put(3, 3, &(-b * (d + dt + f)));
+        for motors in test_motors(&el) {
+            let a = explicit_matrix(&el, &motors, &inverse);
             let part = |v: &DVector<f64>, r: usize| VectorJ::from_fn(|i, _| v[n * r + i]);
             let r = DVector::from_fn(4 * n, |i, _| ((i as f64) * 0.9).sin() * 10f64.powi((i / n) as i32));
             for step in [1e-5, 1e-3, 1.0] {
