@@ -116,13 +116,13 @@ fn the_exponential_term_meets_the_gate() {
 
 /// The gate for the linearly implicit method (`integrator = 6`, ROS34PW2 on the joint modes,
 /// `docs/model.md` §3) at its automatic step, 1 ms on every arm: q within 1e-6 rad and τ_J
-/// within 1e-4 of its largest magnitude (measured: 2.5e-10 rad and 2.0e-6 on the shipped arm,
-/// 4.9e-10 rad and 3.0e-6 on the 12-joint chain). The gate's third bound, a momentum drift no
-/// larger than the automatic integrator's, is *not* met: the linear solve corrects the link
-/// rates, which keeps the momentum to the method's error, not to round-off (3.2e-10 on the
-/// shipped arm and 8.0e-10 on the 12-joint chain, against 2.5e-14 and 4.5e-14; printed). The
-/// test holds it to 3e-9, a regression bound about 4× above the largest measured, and the
-/// method is not an automatic choice.
+/// within 1e-4 of its largest magnitude (measured: 1.1e-9 rad at most and 2.0–3.2e-6 on the
+/// four test arms). The gate's third bound, a momentum drift no larger than the automatic
+/// integrator's, is *not* met: the linear solve corrects the link rates, which keeps the
+/// momentum to the method's error, not to round-off (1.7e-10 on the UR5, 3.2e-10 on the shipped
+/// arm, 1.05e-9 and 8.0e-10 on the 9- and 12-joint chains, against 2–5e-14; printed). The test
+/// holds it to 3e-9, a regression bound about 3× above the largest measured, and the method is
+/// not an automatic choice.
 #[test]
 fn the_linearly_implicit_method_meets_the_gate() {
     let p = parameters(IntegratorChoice::RosenbrockW, 0.0);
