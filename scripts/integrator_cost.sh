@@ -11,7 +11,8 @@
 #     cargo test --release --test exponential_modes error_cost_curve -- --ignored --nocapture
 #
 # Prints "integrator step instructions-per-period" (step 0: the method's automatic step; a
-# method the arm refuses, integrator 4 with the joint torque controller, prints "refused").
+# method the arm refuses, integrator 4 with the joint torque controller, or a step at which the
+# loop diverges, prints "refused or diverged").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rows=(
@@ -27,12 +28,18 @@ rows=(
   "6 5e-4 period_jt_flexible_rosenbrock_w"
   "6 1e-3 period_jt_flexible_rosenbrock_w"
 )
+# The kernels binary of benches/profile.sh, built once here.
+if [ -n "${FFS_ARM:-}" ]; then export CARGO_TARGET_DIR=${CARGO_TARGET_DIR:-target/arms/target}; fi
+cargo bench --bench kernels --no-run 2>/dev/null
+bin=$(ls -t "${CARGO_TARGET_DIR:-target}"/release/deps/kernels-* | grep -v '\.d$' | head -1)
 for row in "${rows[@]}"; do
   read -r integrator step workload <<<"$row"
   if [ "$step" = 0 ]; then unset FFS_BENCH_STEP; else export FFS_BENCH_STEP=$step; fi
-  if out=$(bash benches/profile.sh "$workload" 2>/dev/null); then
-    echo "$integrator $step ${out##* }"
+  # A method the arm refuses, or a step at which the loop diverges, fails its first periods.
+  if ! "$bin" --run "$workload" 300 >/dev/null 2>&1; then
+    echo "$integrator $step refused or diverged"
   else
-    echo "$integrator $step refused"
+    out=$(bash benches/profile.sh "$workload" 2>/dev/null)
+    echo "$integrator $step ${out##* }"
   fi
 done

@@ -103,7 +103,7 @@ fn the_exponential_term_meets_the_gate() {
             largest_difference(&run.q, &reference.q),
             largest_difference(&run.tau_joint, &reference.tau_joint) / scale,
             drift(run),
-            drift(&reference),
+            drift(reference),
         );
     }
     assert!(largest_difference(&exponential.q, &reference.q) < 1e-6);

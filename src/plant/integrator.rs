@@ -609,6 +609,7 @@ pub(crate) struct RosenbrockTableau {
 /// (for any A, so that the joint-mode subsystem stands in for the Jacobian), L-stable
 /// (R(∞) = 0), γ the L-stable root of the order-3 condition; `tests::ros34pw2_is_a_w_method_of_order_3`
 /// checks the W-method order conditions.
+#[allow(clippy::excessive_precision)] // the published digits
 pub(crate) const ROS34PW2: RosenbrockTableau = RosenbrockTableau {
     gamma: 4.3586652150845900e-1,
     alpha: [
