@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FreeFloatingServicer"
-  guid="{7d8f42ef-dcac-91dc-1367-45cc3b69a1e6}"
+  guid="{93d7b575-6a21-b115-bf99-95859415cf47}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"
