@@ -29,6 +29,7 @@ from .fmus import REPO, columns, default_experiment, fmt, names, simulate, start
 from .paper.scenarios import SCENARIOS
 from .plotting import plot_base_motion, plt, save
 from .rotations import deg, quat_to_matrix, rotation_angle
+from .variables import scalars
 
 #: The scenario of the 3D replay (DIR/replay.html): the §5 configuration, JT on flexible joints.
 REPLAYED = "jt_flexible"
@@ -43,7 +44,7 @@ def build(urdf: pathlib.Path, name: str, *extra: str) -> pathlib.Path:
 
 def joints(md) -> int:
     """The arm's number of joints, from its modelDescription (the elements of q0)."""
-    return sum(1 for v in md.modelVariables if v.name.startswith("q0["))
+    return sum(1 for n in scalars(md) if n.startswith("q0["))
 
 
 def outputs(n: int) -> list[str]:

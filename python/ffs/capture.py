@@ -33,6 +33,7 @@ from . import libcosim, replay, ssp
 from .fmus import REPO, names
 from .plotting import plt, save
 from .rotations import error_rotation, rotation_angle
+from .variables import start_values
 
 SSD = REPO / "examples" / "capture.ssd"
 GRASP_TIME = 3.0
@@ -190,7 +191,7 @@ def configuration(fmu_dir=None, ssd=SSD) -> dict:
 
     comps, _ = ssp.read_ssd(ssd)
     md = read_model_description(str(fmu_path("FreeFloatingServicer", fmu_dir)))
-    start = {v.name: v.start for v in md.modelVariables}
+    start = start_values(md)
     servicer, attitude = comps["servicer"][1], comps["attitude"][1]
     return dict(
         rate_deg=float(np.degrees(comps["target"][1]["tumble.rate"])),
@@ -240,7 +241,7 @@ def sweep_case(args):
     from .fmus import fmu_path
 
     md = read_model_description(str(fmu_path("FreeFloatingServicer", fmu_dir)))
-    start = {v.name: float(v.start) for v in md.modelVariables if v.name.startswith("payload.")}
+    start = {n: float(v) for n, v in start_values(md).items() if n.startswith("payload.")}
     payload = {n: v * scale for n, v in start.items() if n == "payload.mass" or n.startswith("payload.inertia")}
     overrides = {"target": {"tumble.rate": np.radians(rate_deg)}, "servicer": payload}
     times, out = run_fmpy(stop, step, grasp_time, overrides, fmu_dir)

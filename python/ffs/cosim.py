@@ -30,9 +30,11 @@ import pathlib
 import shutil
 import tempfile
 import threading
-from ctypes import byref, c_double, c_int, c_size_t, c_uint, c_void_p
+from ctypes import byref, c_bool, c_double, c_int, c_size_t, c_uint, c_void_p
 
 import numpy as np
+
+from .variables import Layout, Writer, fmi_major, scalars
 
 _TLS = threading.local()
 _KEEP_ALIVE = []  # ctypes callbacks handed to FMUs must outlive every instance
@@ -55,8 +57,10 @@ class Fmu:
 
         self.dir = str(directory)
         self.md = md or read_model_description(self.dir)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.types = {v.name: v.type for v in self.md.modelVariables}
+        self.major = fmi_major(self.md)  # 2 or 3, from the modelDescription's fmiVersion
+        self.elements = scalars(self.md)  # FMI 2.0 names, for both versions (ffs.variables)
+        self.vr = {n: e.vr for n, e in self.elements.items()}
+        self.types = {n: e.type for n, e in self.elements.items()}
         self._cleanup = cleanup
         self._slaves = threading.local()
 
@@ -73,15 +77,18 @@ class Fmu:
         return ex
 
     def slave(self):
-        """This thread's FMU2Slave of the FMU (library loaded and functions looked up once)."""
+        """This thread's FMU2Slave / FMU3Slave of the FMU (library loaded and functions looked up once)."""
         s = getattr(self._slaves, "slave", None)
         if s is None:
-            from fmpy.fmi2 import FMU2Slave
+            if self.major >= 3:
+                from fmpy.fmi3 import FMU3Slave as Slave
+            else:
+                from fmpy.fmi2 import FMU2Slave as Slave
 
-            s = self._slaves.slave = FMU2Slave(
+            s = self._slaves.slave = Slave(
                 guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName="ffs",
             )
-            s.raw = _raw_functions(s.dll)
+            s.raw = _raw_functions(s.dll, self.major)
         return s
 
     def close(self):
@@ -94,18 +101,63 @@ class Fmu:
             shutil.rmtree(self.dir, ignore_errors=True)
 
 
-def _raw_functions(dll):
-    """The FMI functions of the loop, with pointer arguments taken as plain addresses."""
+def _raw_functions(dll, major: int = 2):
+    """The FMI functions of the loop, with pointer arguments taken as plain addresses, under
+    version-neutral keys: DoStep, Get and Set (of Real / Float64 values). FMI 3.0's get and set
+    take nValues after the values, its DoStep four pointers to its out-arguments."""
+    if major >= 3:
+        table = (("DoStep", "fmi3DoStep", [c_void_p, c_double, c_double, c_bool] + [c_void_p] * 4),
+                 ("Get", "fmi3GetFloat64", [c_void_p, c_void_p, c_size_t, c_void_p, c_size_t]),
+                 ("Set", "fmi3SetFloat64", [c_void_p, c_void_p, c_size_t, c_void_p, c_size_t]))
+    else:
+        table = (("DoStep", "fmi2DoStep", [c_void_p, c_double, c_double, c_int]),
+                 ("Get", "fmi2GetReal", [c_void_p, c_void_p, c_size_t, c_void_p]),
+                 ("Set", "fmi2SetReal", [c_void_p, c_void_p, c_size_t, c_void_p]))
     out = {}
-    for name, args in (
-        ("fmi2DoStep", [c_void_p, c_double, c_double, c_int]),
-        ("fmi2GetReal", [c_void_p, c_void_p, c_size_t, c_void_p]),
-        ("fmi2SetReal", [c_void_p, c_void_p, c_size_t, c_void_p]),
-    ):
+    for key, name, args in table:
         f = dll[name]  # a new function object: fmpy's own (typed) one is left as it is
         f.argtypes, f.restype = args, c_int
+        out[key] = f
         out[name] = f
     return out
+
+
+class _Api:
+    """What differs between the versions in the master: function names (in messages), the
+    instantiation, initialization, the step call and freeing. Everything else is shared."""
+
+    def __init__(self, major: int):
+        self.major = major
+        p = f"fmi{major}"
+        self.get, self.set, self.step = (f"{p}GetFloat64", f"{p}SetFloat64", f"{p}DoStep") if major >= 3 else (
+            f"{p}GetReal", f"{p}SetReal", f"{p}DoStep")
+        self.instantiate = f"{p}InstantiateCoSimulation" if major >= 3 else f"{p}Instantiate"
+        self.prefix = p
+        if major >= 3:  # out-arguments of fmi3DoStep, read by no one (the status says it all)
+            self._out = (ctypes.c_bool(), ctypes.c_bool(), ctypes.c_bool(), c_double())
+            self.step_tail = (True,) + tuple(ctypes.addressof(x) for x in self._out)
+        else:
+            self.step_tail = (1,)  # noSetFMUStatePriorToCurrentCommunicationPoint
+
+    def values_tail(self, n_values: int) -> tuple:
+        return (n_values,) if self.major >= 3 else ()
+
+    def start(self, call, inst, s, cb):
+        """Instantiate (the FMU's messages to this module's logger) and, for FMI 2.0, set up the experiment."""
+        if self.major >= 3:
+            name = s.instanceName.encode()
+            call(f"{inst}: {self.instantiate}", s.instantiate, loggingOn=False,
+                 logMessage=lambda env, status, category, message: _logger(env, name, status, category, message))
+        else:
+            call(f"{inst}: {self.instantiate}", s.instantiate, callbacks=cb, loggingOn=False)
+            call(f"{inst}: fmi2SetupExperiment", s.setupExperiment, startTime=0.0)
+
+    def enter_initialization(self, call, inst, s):
+        kw = {"startTime": 0.0} if self.major >= 3 else {}
+        call(f"{inst}: {self.prefix}EnterInitializationMode", s.enterInitializationMode, **kw)
+
+    def free(self, s):
+        getattr(s, f"{self.prefix}FreeInstance")(s.component)  # the library stays loaded for the next run
 
 
 # ----------------------------------------------------------------------------- FMU messages
@@ -163,9 +215,14 @@ def _reason(exc: Exception) -> str:
 def _failure(what: str, exc: Exception, t: float) -> CosimError:
     reason = _reason(exc)
     func = what.rsplit(": ", 1)[-1]
-    if func.startswith("fmi2") and reason.startswith(func + ":"):
+    if func.startswith(("fmi2", "fmi3")) and reason.startswith(func + ":"):
         what = what.rsplit(": ", 1)[0]  # the FMU's message names the function already
     return CosimError(f"{what}: {reason}", t)
+
+
+def _check(status: int, function: str):
+    if status > 1:
+        raise _status(function, status)
 
 
 def _status(function: str, status: int) -> Exception:
@@ -185,13 +242,19 @@ def time_points(stop: float, step: float) -> np.ndarray:
 
 
 class _Block:
-    """A set of Real variables of one instance, read or written with one FMI call."""
+    """Real elements of one instance (FMI 2.0 names), read or written with one FMI call: the
+    value references and value count of their `Layout` (an FMI 3.0 array whole), and `gather`,
+    where each element is in the call's values (None: the call's values are the elements)."""
 
-    def __init__(self, vrs, buf=None):
-        self.n = len(vrs)
-        self.vrs = (c_uint * max(1, self.n))(*vrs)
+    def __init__(self, fmu, names, api, buf=None):
+        lay = Layout.of([fmu.elements[n] for n in names])
+        self.n = len(names)
+        self.nvr, self.n_values = len(lay.vrs), lay.n_values
+        self.vrs = (c_uint * max(1, self.nvr))(*lay.vrs)
         self.vr_addr = ctypes.addressof(self.vrs)
-        self.buf = np.empty(self.n) if buf is None else buf
+        self.gather = None if lay.gather is None else np.array(lay.gather, dtype=np.intp)
+        self.tail = api.values_tail(self.n_values)
+        self.buf = buf if buf is not None and self.gather is None else np.empty(self.n_values)
 
 
 def event_steps(events, times) -> dict:
@@ -224,8 +287,9 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
     nsteps = len(tl) - 1
     _TLS.messages = msgs = []
     _TLS.echo = echo
-    cb = callbacks()
-    slaves = {}
+    cb = callbacks() if any(f.major < 3 for f in fmus.values()) else None
+    apis = {inst: _Api(f.major) for inst, f in fmus.items()}
+    slaves, writers = {}, {}
     t_now = 0.0
 
     def call(what, fn, *args, **kw):
@@ -239,31 +303,30 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
         for inst, f in fmus.items():
             s = f.slave()
             s.instanceName = names.get(inst, inst)
-            call(f"{inst}: fmi2Instantiate", s.instantiate, callbacks=cb, loggingOn=False)
+            apis[inst].start(call, inst, s, cb)
             slaves[inst] = s
-            call(f"{inst}: fmi2SetupExperiment", s.setupExperiment, startTime=0.0)
+            w = writers[inst] = Writer(s, f.md)
             sv = start.get(inst, {})
             for name, value in (sv.items() if isinstance(sv, dict) else sv):
-                typ = f.types[name]
-                setter = {"Real": s.setReal, "Integer": s.setInteger, "Enumeration": s.setInteger, "Boolean": s.setBoolean, "String": s.setString}[typ]
-                call(f"{inst}: setting {name} = {value!r}", setter, [f.vr[name]], [value])
+                call(f"{inst}: setting {name} = {value!r}", w.set, name, value)
 
         # connections: one value buffer, grouped by destination (in the order of first appearance)
         dst_order = list(dict.fromkeys(b for _, _, b, _ in connections))
         links = sorted(connections, key=lambda c: dst_order.index(c[2]))  # stable: link order kept per destination
         values = np.empty(len(links))
-        sets, pos = [], 0
+        sets, pos = [], 0  # (function, component, block, slice of `values` to scatter or None, instance)
         for b in dst_order:
             mine = [c for c in links if c[2] == b]
-            blk = _Block([fmus[b].vr[c[3]] for c in mine], values[pos:pos + len(mine)])
-            sets.append((slaves[b].raw["fmi2SetReal"], slaves[b].component, blk, b))
+            blk = _Block(fmus[b], [c[3] for c in mine], apis[b], values[pos:pos + len(mine)])
+            sets.append((slaves[b].raw["Set"], slaves[b].component, blk, None if blk.gather is None else slice(pos, pos + len(mine)), b))
             pos += len(mine)
-        gets = []  # (function, component, block, positions in `values` or None when read in place)
+        gets = []  # (function, component, block, positions in `values` or None when read in place, instance)
         for a in dict.fromkeys(c[0] for c in connections):
             idx = [j for j, c in enumerate(links) if c[0] == a]
             contiguous = idx == list(range(idx[0], idx[0] + len(idx)))
-            blk = _Block([fmus[a].vr[links[j][1]] for j in idx], values[idx[0]:idx[0] + len(idx)] if contiguous else None)
-            gets.append((slaves[a].raw["fmi2GetReal"], slaves[a].component, blk, None if contiguous else np.array(idx), a))
+            blk = _Block(fmus[a], [links[j][1] for j in idx], apis[a], values[idx[0]:idx[0] + len(idx)] if contiguous else None)
+            in_place = contiguous and blk.gather is None
+            gets.append((slaves[a].raw["Get"], slaves[a].component, blk, None if in_place else np.array(idx), a))
         for _, _, blk, *_ in gets + sets:
             blk.addr = blk.buf.ctypes.data
 
@@ -271,39 +334,47 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
             for get, comp, blk, idx, a in gets:
                 if msgs:
                     msgs.clear()
-                st = get(comp, blk.vr_addr, blk.n, blk.addr)
+                st = get(comp, blk.vr_addr, blk.nvr, blk.addr, *blk.tail)
                 if st > 1:
-                    raise _failure(f"{a}: fmi2GetReal", _status("fmi2GetReal", st), t_now)
+                    raise _failure(f"{a}: {apis[a].get}", _status(apis[a].get, st), t_now)
                 if idx is not None:
-                    values[idx] = blk.buf
-            for set_, comp, blk, b in sets:
+                    values[idx] = blk.buf if blk.gather is None else blk.buf[blk.gather]
+            for set_, comp, blk, part, b in sets:
                 if msgs:
                     msgs.clear()
-                st = set_(comp, blk.vr_addr, blk.n, blk.addr)
+                if part is not None:
+                    blk.buf[blk.gather] = values[part]
+                st = set_(comp, blk.vr_addr, blk.nvr, blk.addr, *blk.tail)
                 if st > 1:
-                    raise _failure(f"{b}: fmi2SetReal (connected inputs)", _status("fmi2SetReal", st), t_now)
+                    raise _failure(f"{b}: {apis[b].set} (connected inputs)", _status(apis[b].set, st), t_now)
 
         for inst, s in slaves.items():
-            call(f"{inst}: fmi2EnterInitializationMode", s.enterInitializationMode)
+            apis[inst].enter_initialization(call, inst, s)
+            writers[inst].live = True
+        for _, comp, blk, part, b in sets:  # an FMI 3.0 array partly connected: the rest as it stands
+            if part is not None:
+                call(f"{b}: {apis[b].get} (connected inputs)", lambda: _check(
+                    slaves[b].raw["Get"](comp, blk.vr_addr, blk.nvr, blk.addr, *blk.tail), apis[b].get))
         transfer()
         for inst, s in slaves.items():
-            call(f"{inst}: fmi2ExitInitializationMode", s.exitInitializationMode)
+            call(f"{inst}: {apis[inst].prefix}ExitInitializationMode", s.exitInitializationMode)
 
-        traces = {inst: np.empty((nsteps + 1, len(vs))) for inst, vs in record.items()}
-        reads = []  # (function, component, address of the vrs, n, address of row 0, row stride, instance, block)
+        traces, reads = {}, []  # reads: (function, component, address of the vrs, nvr, tail, address of row 0, row stride, instance)
         for inst, vs in record.items():
-            blk = _Block([fmus[inst].vr[v] for v in vs])
-            arr = traces[inst]
-            reads.append((slaves[inst].raw["fmi2GetReal"], slaves[inst].component, blk.vr_addr, blk.n, arr.ctypes.data, arr.strides[0], inst, blk))
-        steps = [(s.raw["fmi2DoStep"], s.component, inst) for inst, s in slaves.items()]
+            blk = _Block(fmus[inst], vs, apis[inst])
+            arr = np.empty((nsteps + 1, blk.n_values))  # the whole FMI 3.0 arrays, the elements taken at the end
+            traces[inst] = (arr, blk)
+            reads.append((slaves[inst].raw["Get"], slaves[inst].component, blk.vr_addr, blk.nvr, blk.tail, arr.ctypes.data,
+                          arr.strides[0], inst))
+        steps = [(s.raw["DoStep"], s.component, apis[inst].step_tail, inst) for inst, s in slaves.items()]
 
         def sample(k):
-            for get, comp, vrs, n, base, stride, inst, _ in reads:
+            for get, comp, vrs, n, tail, base, stride, inst in reads:
                 if msgs:
                     msgs.clear()
-                st = get(comp, vrs, n, base + k * stride)
+                st = get(comp, vrs, n, base + k * stride, *tail)
                 if st > 1:
-                    raise _failure(f"{inst}: fmi2GetReal", _status("fmi2GetReal", st), t_now)
+                    raise _failure(f"{inst}: {apis[inst].get}", _status(apis[inst].get, st), t_now)
 
         at = event_steps(events, times)
         sample(0)
@@ -311,27 +382,24 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
             if gets:
                 transfer()
             for inst, name, value in at.get(k, ()):
-                typ = fmus[inst].types[name]
-                setter = {"Real": slaves[inst].setReal, "Integer": slaves[inst].setInteger,
-                          "Boolean": slaves[inst].setBoolean}[typ]
-                call(f"{inst}: setting {name} = {value!r} at t = {tl[k]:g} s", setter, [fmus[inst].vr[name]], [value])
+                call(f"{inst}: setting {name} = {value!r} at t = {tl[k]:g} s", writers[inst].set, name, value)
             t, h = tl[k], tl[k + 1] - tl[k]
             t_now = t
-            for do, comp, inst in steps:
+            for do, comp, tail, inst in steps:
                 if msgs:
                     msgs.clear()
-                st = do(comp, t, h, 1)
+                st = do(comp, t, h, *tail)
                 if st > 1:
-                    raise _failure(f"t = {t:.6g} s, {inst}", _status("fmi2DoStep", st), t)
+                    raise _failure(f"t = {t:.6g} s, {inst}", _status(apis[inst].step, st), t)
             t_now = tl[k + 1]
             sample(k + 1)
         for inst, s in slaves.items():
-            call(f"{inst}: fmi2Terminate", s.terminate)
-        return times, traces
+            call(f"{inst}: {apis[inst].prefix}Terminate", s.terminate)
+        return times, {inst: arr if blk.gather is None else arr[:, blk.gather] for inst, (arr, blk) in traces.items()}
     finally:
-        for s in slaves.values():
+        for inst, s in slaves.items():
             try:
-                s.fmi2FreeInstance(s.component)  # the library stays loaded for the next run
+                apis[inst].free(s)
             except Exception:
                 pass
         _TLS.messages = None

@@ -27,20 +27,11 @@ def fmu_path(name: str, directory: pathlib.Path | None = None) -> pathlib.Path:
 
 def start_values(md) -> dict:
     """Start value of every variable that has one, from the FMU's modelDescription.xml (nothing
-    here copies a default by hand), as Python numbers / bools / strings."""
-    out = {}
-    for v in md.modelVariables:
-        if v.start is None:
-            continue
-        if v.type == "Real":
-            out[v.name] = float(v.start)
-        elif v.type == "Integer":
-            out[v.name] = int(v.start)
-        elif v.type == "Boolean":
-            out[v.name] = v.start in (True, "true", "1", 1)
-        else:
-            out[v.name] = v.start
-    return out
+    here copies a default by hand), as Python numbers / bools / strings, by FMI 2.0 names for
+    both versions (`q0[2]` of the FMI 3.0 array `q0`: ffs.variables)."""
+    from .variables import start_values as of
+
+    return of(md)
 
 
 def servicer_description():

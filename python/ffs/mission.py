@@ -41,6 +41,7 @@ from . import libcosim, replay, ssp
 from .fmus import REPO, names
 from .plotting import plot_base_motion, plt, save
 from .rotations import error_rotation, euler321, rotation_angle
+from .variables import start_values
 
 SSD = REPO / "examples" / "mission.ssd"
 SHIPPED = "FreeFloatingServicer"
@@ -81,13 +82,13 @@ def ssd_for(servicer: str, out_dir, fmu_dir=None, ssd=SSD, friction=True, stop=1
 
     path = fmu_path(servicer, fmu_dir)
     md = read_model_description(str(path))
-    joints = sum(1 for v in md.modelVariables if v.name.startswith("q0["))
+    joints = sum(1 for n in scalars(md) if n.startswith("q0["))
     comps, _ = ssp.read_ssd(ssd)
     pose = names("ee.position", 3) + names("ee.orientation", 4)
     r = simulate_fmu(str(path), stop_time=1e-3, output_interval=1e-3, start_values=comps["servicer"][1], output=pose)
     flange = np.array([r[v][0] for v in pose[:3]])
     attitude = [float(r[v][0]) for v in pose[3:]]
-    start = {v.name: v.start for v in md.modelVariables}
+    start = start_values(md)
     extent = np.linalg.norm([float(start[f"maneuver.displacement[{i}]"]) for i in (1, 2, 3)])
     offset = np.array([comps["target"][1][f"graspOffset[{i}]"] for i in (1, 2, 3)])
     sweep = float(comps["target"][1]["tumble.rate"]) * stop * np.linalg.norm(offset)

@@ -88,9 +88,12 @@ class _Checker:
                 self.err(_key(key, k) if key else k, "unknown key" + (f" (did you mean {hint[0]!r}?)" if hint else f"; known keys: {', '.join(sorted(allowed))}"))
 
 
-def _resolve_fmu(ch: _Checker, key: str, value, base_dir: pathlib.Path, default_name: str, fmu_dir) -> FmuInfo | None:
+def _resolve_fmu(ch: _Checker, key: str, value, base_dir: pathlib.Path, default_name: str, fmu_dir, fmi=None) -> FmuInfo | None:
+    """The FMU `value` names, else the packaged one (FMI 2.0, or target/fmu/fmi3/ with `fmi = 3`);
+    its FMI version is that of its modelDescription.xml, and must be `fmi` when that is given."""
     if value is None:
-        p = (pathlib.Path(fmu_dir) if fmu_dir else packaged_fmu_dir(base_dir)) / f"{default_name}.fmu"
+        d = pathlib.Path(fmu_dir) if fmu_dir else packaged_fmu_dir(base_dir)
+        p = (d / "fmi3" if fmi == 3 else d) / f"{default_name}.fmu"
         if not p.is_file():
             ch.err(key, f"the packaged {default_name}.fmu is not at {p}: run `cargo run --release -p fmu-build` first, or give `{key}`")
             return None
@@ -104,10 +107,14 @@ def _resolve_fmu(ch: _Checker, key: str, value, base_dir: pathlib.Path, default_
             ch.err(key, f"no FMU at {p}")
             return None
     try:
-        return read_fmu_info(p)
+        info = read_fmu_info(p)
     except Exception as e:  # not a zip, no modelDescription.xml, ...
         ch.err(key, f"cannot read {p} as an FMU: {e}")
         return None
+    if fmi is not None and info.fmi != fmi:
+        ch.err(key, f"{p} is an FMI {info.fmi}.0 FMU, but the campaign says fmi = {fmi}")
+        return None
+    return info
 
 
 def _qualify(name: str, fmus: dict) -> tuple[str, str]:
@@ -146,7 +153,7 @@ def _check_variable(ch: _Checker, key: str, name: str, fmus: dict, settable=True
     if not settable:
         bad = [n for n in names if f.variables[n].type != "Real"]
         if bad:
-            ch.err(key, f"{bad[0]} is {f.variables[bad[0]].type}: signals and connections are read with fmi2GetReal, use Real variables")
+            ch.err(key, f"{bad[0]} is {f.variables[bad[0]].type}: signals and connections are read with fmi2GetReal / fmi3GetFloat64, use Real variables")
             return []
     if settable:
         bad = [n for n in names if not f.settable(n)]

@@ -11,7 +11,7 @@ DISTRIBUTIONS = ("grid", "uniform", "normal", "log-uniform")
 REDUCTIONS = ("max", "min", "max-abs", "final", "mean", "rms", "crossing")
 WINDOW_EPS = 1e-9  # s: communication points within 1 ns of a window end are inside (k·h rounds)
 TOP_KEYS = {
-    "name", "description", "fmu", "stop_time", "step", "seed", "runs", "start", "parameters", "cases",
+    "name", "description", "fmu", "fmi", "stop_time", "step", "seed", "runs", "start", "parameters", "cases",
     "metrics", "target",
 }
 

@@ -10,6 +10,8 @@ import pathlib
 import re
 from typing import Any
 
+from ffs.variables import fmi_major, scalars
+
 @dataclasses.dataclass(frozen=True)
 class Variable:
     name: str
@@ -32,6 +34,7 @@ class FmuInfo:
     variables: dict[str, Variable]
     stop_time: float | None
     step_size: float | None
+    fmi: int = 2  # the FMI major version of its modelDescription.xml
 
     def settable(self, name: str) -> bool:
         v = self.variables[name]
@@ -76,22 +79,6 @@ def fold_names(names: list[str]) -> list[str]:
     return out
 
 
-def _parse_start(v) -> Any:
-    s = v.start
-    if s is None:
-        return None
-    try:
-        if v.type == "Real":
-            return float(s)
-        if v.type in ("Integer", "Enumeration"):
-            return int(s)
-        if v.type == "Boolean":
-            return s in ("true", "1", True)
-        return str(s)
-    except (TypeError, ValueError):
-        return None
-
-
 def _opt_float(x):
     try:
         return None if x is None else float(x)
@@ -118,14 +105,16 @@ def read_fmu_info(path: pathlib.Path) -> FmuInfo:
     key = (str(path), sha)
     if key not in _INFO_CACHE:
         md = read_model_description(str(path))
+        # FMI 2.0 names for both versions: element 2 of the FMI 3.0 array `q` is `q[2]` (ffs.variables)
         variables = {
-            v.name: Variable(v.name, v.type, v.causality, v.variability, _parse_start(v), _opt_float(v.min), _opt_float(v.max), v.unit)
-            for v in md.modelVariables
+            n: Variable(n, e.type, e.causality, e.variability, e.start, _opt_float(e.variable.min), _opt_float(e.variable.max),
+                        e.variable.unit)
+            for n, e in scalars(md).items()
         }
         de = md.defaultExperiment
         _INFO_CACHE[key] = FmuInfo(
             path, sha, md.modelName, variables,
-            _opt_float(de.stopTime) if de else None, _opt_float(de.stepSize) if de else None,
+            _opt_float(de.stopTime) if de else None, _opt_float(de.stepSize) if de else None, fmi_major(md),
         )
     return _INFO_CACHE[key]
 

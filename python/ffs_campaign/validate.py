@@ -93,7 +93,11 @@ def from_dict(
 def _fmus(ch: _Checker, data: dict, base_dir, fmu_dir, source) -> tuple[dict[str, FmuInfo], dict | None]:
     """The servicer FMU and, with a [target] table, the target's; a missing FMU ends the check."""
     fmus: dict[str, FmuInfo] = {}
-    srv = _resolve_fmu(ch, "fmu", data.get("fmu"), base_dir, SERVICER_NAME, fmu_dir)
+    fmi = data.get("fmi")
+    if fmi is not None and (isinstance(fmi, bool) or fmi not in (2, 3)):
+        ch.err("fmi", f"expected 2 or 3 (the FMI version of the packaged FMUs), got {_fmt(fmi)}")
+        raise CampaignError(ch.errors, source)
+    srv = _resolve_fmu(ch, "fmu", data.get("fmu"), base_dir, SERVICER_NAME, fmu_dir, fmi)
     if srv is None:
         raise CampaignError(ch.errors, source)
     fmus[SERVICER] = srv
@@ -101,7 +105,7 @@ def _fmus(ch: _Checker, data: dict, base_dir, fmu_dir, source) -> tuple[dict[str
     if "target" in data:
         target_tab = ch.table("target", data["target"])
         ch.unknown_keys("target", target_tab, {"fmu", "start", "connections"})
-        tgt = _resolve_fmu(ch, "target.fmu", target_tab.get("fmu"), base_dir, TARGET_NAME, fmu_dir)
+        tgt = _resolve_fmu(ch, "target.fmu", target_tab.get("fmu"), base_dir, TARGET_NAME, fmu_dir, fmi)
         if tgt is None:
             raise CampaignError(ch.errors, source)
         fmus[TARGET] = tgt

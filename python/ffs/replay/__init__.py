@@ -233,7 +233,9 @@ def _reals(fmu) -> set:
     """The names of the FMU's Real variables (what ffs.cosim records)."""
     from fmpy import read_model_description
 
-    return {v.name for v in read_model_description(str(fmu)).modelVariables if v.type == "Real"}
+    from ..variables import scalars
+
+    return {n for n, e in scalars(read_model_description(str(fmu))).items() if e.type == "Real"}
 
 
 def actuation_sources(connections, servicer="servicer") -> dict:

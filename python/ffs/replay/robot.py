@@ -381,8 +381,10 @@ def from_fmu(fmu, urdf: str | None = None, log=print) -> Robot:
     `urdf` is the `urdf` parameter's value (default: its start value, or arm.json's)."""
     from fmpy import read_model_description
 
+    from ..variables import start_values
+
     md = read_model_description(str(fmu))
-    start = {v.name: v.start for v in md.modelVariables}
+    start = start_values(md)
     with zipfile.ZipFile(fmu) as z:
         arm = {}
         if "resources/arm.json" in z.namelist():
