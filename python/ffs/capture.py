@@ -2,6 +2,7 @@
 
     python examples/capture_cosim.py --out DIR [--grasp-time 3] [--stop 40] [--step 0.01]
                                      [--no-engine] [--sweep] [--scheduler ADDRESS]
+                                     [--fmu-dir DIR] [--fmi3]
 
 The system is `examples/capture.ssd` (SSP 1.0): TumblingTarget.fmu drives the servicer's target
 inputs, AttitudeControl.fmu holds the base attitude through the servicer's `actuation.torque`.
@@ -18,6 +19,11 @@ URDF's effort limits), DIR/wheels.png (wheel momentum), DIR/capture.csv, DIR/res
 replay DIR/replay.html with its film strip DIR/replay_strip.png (docs/replay.md).
 --sweep adds a campaign over tumble rate and target inertia on Dask (a LocalCluster, or the
 scheduler at --scheduler): DIR/sweep.md and DIR/sweep.csv.
+
+FMI 3.0: `--fmu-dir target/fmu/fmi3` runs the whole pipeline on the FMI 3.0 FMUs (libcosim
+refuses them: its line in results.md says so); `--fmi3` adds, beside the FMI 2.0 run, the same
+capture on FMU-DIR/fmi3 through the fmpy master and a results.md line saying whether every
+traced output is bit-identical (scripts/run.sh does).
 """
 
 from __future__ import annotations
@@ -201,6 +207,26 @@ def configuration(fmu_dir=None, ssd=SSD) -> dict:
     )
 
 
+def fmi3_line(a, fm, times, fmu_dir=None) -> str:
+    """The same capture on the FMI 3.0 FMUs (FMU-DIR/fmi3, the same shared library) through the
+    fmpy master: how far its traced outputs are from the FMI 2.0 run's (0: bit for bit)."""
+    from .fmus import fmu_dir as default_dir
+
+    d3 = pathlib.Path(fmu_dir or default_dir()) / "fmi3"
+    t0 = time.perf_counter()
+    times3, out3 = run_fmpy(a.stop, a.step, a.grasp_time, fmu_dir=d3)
+    dt = time.perf_counter() - t0
+    same = np.array_equal(times, times3) and all(
+        np.array_equal(np.ascontiguousarray(fm[c]).view(np.uint64), np.ascontiguousarray(out3[c]).view(np.uint64)) for c in TRACE)
+    diff = max(float(np.max(np.abs(fm[c] - out3[c]))) for c in TRACE)
+    n = sum(len(v) for v in TRACE.values())
+    line = (f"FMI 3.0 FMUs ({d3.relative_to(REPO) if d3.is_relative_to(REPO) else d3}), fmpy master: max |FMI 3.0 − FMI 2.0| "
+            f"over the {n} traced outputs × {len(times)} points = {diff:.1e}, "
+            f"{'bit-identical' if same else 'NOT bit-identical'}  ({dt:.1f} s)")
+    print(f"[capture]  {line}", flush=True)
+    return line
+
+
 def write_results(path, a, s, t_fmpy, engine_line, c):
     lines = [
         "## Capture: approach → grasp → detumble (`out/capture/`)",
@@ -283,7 +309,9 @@ def main(argv=None):
     ap.add_argument("--no-engine", action="store_true", help="fmpy master only")
     ap.add_argument("--sweep", action="store_true", help="also the sweep over tumble rate and target inertia (Dask)")
     ap.add_argument("--scheduler", default=None, help="Dask scheduler address for the sweep (default: a LocalCluster)")
-    ap.add_argument("--fmu-dir", default=None)
+    ap.add_argument("--fmu-dir", default=None, help="the FMUs' folder (default target/fmu; target/fmu/fmi3 for FMI 3.0)")
+    ap.add_argument("--fmi3", action="store_true",
+                    help="also run the FMI 3.0 FMUs (FMU-DIR/fmi3) through the fmpy master and compare them bit for bit")
     a = ap.parse_args(argv)
     out_dir = pathlib.Path(a.out)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -302,13 +330,19 @@ def main(argv=None):
     if not a.no_engine:
         ssp_file = ssp.pack(SSD, out_dir, fmu_dir)
         t1 = time.perf_counter()
-        times2, lc, _ = libcosim.run(ssp_file, TRACE, a.stop, a.step, events=events(a.grasp_time))
-        t_lc = time.perf_counter() - t1
-        diff = libcosim.max_difference(fm, lc)
-        s.update(max_diff=diff, libcosim_seconds=t_lc)
-        engine_line = (f"libcosim (from {ssp_file.name}): max |fmpy − libcosim| over all traced outputs = {diff:.1e} "
-                       f"(tolerance {AGREE_TOL:g})  ({t_lc:.1f} s)")
+        try:
+            times2, lc, _ = libcosim.run(ssp_file, TRACE, a.stop, a.step, events=events(a.grasp_time))
+        except RuntimeError as e:  # FMI 3.0 FMUs: libcosim refuses them (docs/verification.md)
+            engine_line = f"libcosim: not run ({e})"
+        else:
+            t_lc = time.perf_counter() - t1
+            diff = libcosim.max_difference(fm, lc)
+            s.update(max_diff=diff, libcosim_seconds=t_lc)
+            engine_line = (f"libcosim (from {ssp_file.name}): max |fmpy − libcosim| over all traced outputs = {diff:.1e} "
+                           f"(tolerance {AGREE_TOL:g})  ({t_lc:.1f} s)")
         print(f"[capture]  {engine_line}", flush=True)
+    if a.fmi3:
+        engine_line += "\n- " + fmi3_line(a, fm, times, fmu_dir)
     plots(times, fm, a.grasp_time, out_dir, "fmpy master" + ("" if a.no_engine else "; libcosim identical"))
     write_csv(out_dir / "capture.csv", times, fm)
     shown = replay.write_system(out_dir / "replay.html", SSD, times, traced, record, fmu_dir, grasp_time=a.grasp_time,

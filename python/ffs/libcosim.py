@@ -18,7 +18,13 @@ def run(ssp, trace: dict, stop: float, step: float, events=()):
 
     log_output_level(CosimLogLevel.WARNING)
     # libcosim unpacks the archive itself
-    execution = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * 1e9)))
+    try:
+        execution = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * 1e9)))
+    except AssertionError:  # libcosimpy asserts on a null execution; libcosim says why
+        from libcosimpy.CosimExecution import get_last_error_message
+
+        # libcosimpy 0.0.6's libcosim refuses FMI 3.0 FMUs: "Unsupported FMI version for FMU ..."
+        raise RuntimeError(f"libcosim cannot run {ssp}: {get_last_error_message()}") from None
     idx = {n: execution.slave_index_from_instance_name(n) for n in trace}
     vrs = {}
     for n, i in idx.items():

@@ -206,3 +206,16 @@ def test_the_capture_on_fmi3_equals_the_capture_on_fmi2():
     for c in capture.TRACE:
         assert same_bits(r2[1][c], r3[1][c]), c
     assert np.abs(capture.col(r3[1], "servicer", "graspWrench.force", 3)[-1]).max() > 0
+
+
+def test_libcosim_refuses_the_fmi3_fmus_and_says_why(tmp_path):
+    """libcosimpy 0.0.6's libcosim has no FMI 3.0 (docs/verification.md, importer matrix): the
+    capture's .ssp of FMI 3.0 FMUs is refused with libcosim's own reason, which ffs.libcosim
+    passes on (the capture pipeline writes it into its results.md). Should a later libcosim
+    run it, this fails and the matrix is to be updated."""
+    pytest.importorskip("libcosimpy")
+    from ffs import capture, libcosim, ssp
+
+    p = ssp.pack(capture.SSD, tmp_path, FMU3_DIR)
+    with pytest.raises(RuntimeError, match="Unsupported FMI version for FMU"):
+        libcosim.run(p, {"servicer": ["q[1]"]}, 0.02, 0.01)
