@@ -69,6 +69,19 @@ def bare_loop(s, ld, spec, signals):
     return rows
 
 
+def alternate(runs: dict, repeat: int):
+    """Each of `runs` (name -> callable) once per round, `repeat` rounds: their wall and CPU times."""
+    wall = {k: [] for k in runs}
+    cpu = {k: [] for k in runs}
+    for _ in range(repeat):
+        for k, f in runs.items():
+            t, c = time.perf_counter(), time.process_time()
+            f()
+            wall[k].append(time.perf_counter() - t)
+            cpu[k].append(time.process_time() - c)
+    return wall, cpu
+
+
 def bare_loop3(s, ld, spec, signals):
     """The same loop on fmpy's FMU3Slave: the arrays holding the signals read whole each step."""
     from ffs.variables import Layout, Writer
@@ -126,15 +139,8 @@ def fmi3_beside_fmi2(a, camp, spec):
         "case2": lambda: simulate.run_case(spec, data), "case3": lambda: simulate.run_case(spec3, data3),
         "bare2": lambda: bare_loop(s2, ld2, spec, signals), "bare3": lambda: bare_loop3(s3, ld3, spec, signals),
     }
-    wall = {k: [] for k in runs}
-    cpu = {k: [] for k in runs}
     load0 = os.getloadavg()
-    for _ in range(a.repeat):
-        for k, f in runs.items():
-            t, c = time.perf_counter(), time.process_time()
-            f()
-            wall[k].append(time.perf_counter() - t)
-            cpu[k].append(time.process_time() - c)
+    wall, cpu = alternate(runs, a.repeat)
     load1 = os.getloadavg()
     med = {k: (statistics.median(wall[k]), statistics.median(cpu[k]), min(wall[k])) for k in runs}
     nsteps = int(round(spec["stop_time"] / spec["step"]))
@@ -195,15 +201,8 @@ def main(argv=None):
     s = bare_slave(ld)
     bare_loop(s, ld, spec, signals)
 
-    wall = {k: [] for k in ("case", "bare", "one")}
-    cpu = {k: [] for k in wall}
     runs = dict(case=lambda: simulate.run_case(spec, data), bare=lambda: bare_loop(s, ld, spec, signals), one=lambda: bare_loop(s, ld, spec, one))
-    for _ in range(a.repeat):
-        for k, f in runs.items():
-            t, c = time.perf_counter(), time.process_time()
-            f()
-            wall[k].append(time.perf_counter() - t)
-            cpu[k].append(time.process_time() - c)
+    wall, cpu = alternate(runs, a.repeat)
     print(f"{camp.name} case {a.case}: {spec['stop_time']:g} s at a {spec['step']:g} s step ({nsteps} steps), "
           f"{len(signals)} recorded signals, {len(camp.metrics)} metrics; medians of {a.repeat} alternating repeats")
     print(f"  {'':32}{'wall':>10}{'CPU':>10}{'case / bare (wall, CPU)':>28}")

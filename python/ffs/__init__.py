@@ -1,7 +1,8 @@
 """Python side of FreeFloatingServicer: co-simulation of the packaged FMUs and the pipelines of
 the main job.
 
-  ffs.cosim      fixed-step (Jacobi) master over fmpy FMU2Slave instances: Fmu, simulate, CosimError
+  ffs.cosim      fixed-step (Jacobi) master over fmpy FMU2Slave / FMU3Slave instances: Fmu, simulate, CosimError
+  ffs.variables  FMI 2.0 names -> (value reference, index, type) for FMI 2.0 and 3.0 FMUs alike
   ffs.ssp        SSP systems: read_ssd, pack (.ssd + FMUs -> .ssp), System (an SSD run by ffs.cosim)
   ffs.libcosim   the same .ssp run by libcosim (libcosimpy)
   ffs.fmus       the packaged FMUs: paths, defaults from modelDescription.xml, fmpy.simulate_fmu runs

@@ -1,4 +1,4 @@
-"""A fixed-step co-simulation master over fmpy FMU2Slave instances.
+"""A fixed-step co-simulation master over fmpy FMU2Slave and FMU3Slave instances.
 
     from ffs.cosim import Fmu, simulate
     fmus = {"target": Fmu.extract("target/fmu/TumblingTarget.fmu"),
@@ -21,6 +21,14 @@ value-reference and value arrays): one fmi2DoStep per FMU and step, one fmi2GetR
 for the connections and one per recorded FMU, written straight into the rows of the result arrays,
 one fmi2SetReal per destination. Instantiation and start values go through fmpy's FMU2Slave. Every
 FMI status above fmi2Warning raises `CosimError` with the FMU's own messages and the time reached.
+
+FMI 3.0 FMUs (fmiVersion 3.0 in their modelDescription.xml) run in the same loop, mixed with FMI
+2.0 ones if need be, under the same FMI 2.0 names: `q[2]` is element 2 of the FMI 3.0 array `q`
+(`ffs.variables` resolves every name to (value reference, index, type) for both versions). Their
+calls are fmi3DoStep, fmi3GetFloat64 and fmi3SetFloat64 of whole arrays, each array once per call
+(read in place when the names cover whole arrays in order; a record's columns are taken once at
+the end, a connection's values gathered per step), enumerations set with setInt64; an input
+array only partly connected keeps its other elements as they stand after initialization.
 """
 
 from __future__ import annotations
@@ -272,9 +280,9 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
              events=()):
     """Run the system once. Returns (times, {instance: array (N + 1, len(record[instance]))}).
 
-    fmus: {instance: Fmu}, stepped in this order; start: {instance: {name: value} or [(name,
-    value)]}, set one by one in that order after fmi2SetupExperiment (types from the model
-    description); connections: [(source instance, output, destination instance, input)], Real;
+    fmus: {instance: Fmu} (FMI 2.0 or 3.0), stepped in this order; start: {instance: {name: value}
+    or [(name, value)]}, set one by one in that order after fmi2SetupExperiment / fmi3Instantiate
+    (types from the model description; an element of an FMI 3.0 array sets the array whole); connections: [(source instance, output, destination instance, input)], Real;
     record: {instance: [Real variable names]}; names: {instance: FMI instance name} (default:
     the instance's key); echo: print the FMUs' warnings and errors; events: [(time, instance,
     input, value)] set at the first communication point t_k >= time, after the connections and

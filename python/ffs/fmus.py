@@ -84,23 +84,29 @@ def restore_fmpy_logger():
 
 
 def simulate(fmu, start_values: dict, outputs: list[str], stop_time=12.0, output_interval=1e-3, **kw):
-    """fmpy.simulate_fmu with the quiet logger; `fmu` is a path or an unzipped `ffs.cosim.Fmu`."""
-    from fmpy import simulate_fmu
+    """fmpy.simulate_fmu with the quiet logger; `fmu` is a path or an unzipped `ffs.cosim.Fmu`.
+    Start values and outputs have the FMI 2.0 names for both versions: on an FMI 3.0 FMU they are
+    passed as its arrays and the result's columns are the FMI 2.0 names again (ffs.variables)."""
+    from fmpy import read_model_description, simulate_fmu
+
+    from .variables import by_fmi2_names, native_outputs, native_start
 
     unzipped = hasattr(fmu, "md")
+    md = fmu.md if unzipped else read_model_description(str(fmu))
     try:
-        return simulate_fmu(
+        r = simulate_fmu(
             fmu.dir if unzipped else str(fmu),
-            model_description=fmu.md if unzipped else None,
+            model_description=md,
             stop_time=stop_time,
             output_interval=output_interval,
-            start_values=start_values,
-            output=list(outputs),
+            start_values=native_start(md, start_values),
+            output=native_outputs(md, outputs),
             logger=quiet_logger,
             **kw,
         )
     finally:
         restore_fmpy_logger()
+    return by_fmi2_names(md, r, outputs)
 
 
 def names(prefix: str, n: int) -> list[str]:

@@ -280,14 +280,18 @@ def main(argv=None):
     if not a.no_engine:
         ssp_file = pack_ssp(out_dir, fmu_dir, ssd)
         t1 = time.perf_counter()
-        times2, lc, _ = run_libcosim(ssp_file, a.stop, a.step, record)
-        t_lc = time.perf_counter() - t1
-        diff = compare(fm, lc)
-        summary.update(libcosim_seconds=t_lc, max_diff=diff, libcosim_final_pos=float(np.linalg.norm(approach(lc)[0][-1])))
-        engine_line = (
-            f"libcosim (libcosimpy, from {ssp_file.name}): {len(times2) - 1} steps, max |fmpy − libcosim| over all traced "
-            f"outputs = {diff:.1e} (tolerance {AGREE_TOL:g})  ({t_lc:.1f} s)"
-        )
+        try:
+            times2, lc, _ = run_libcosim(ssp_file, a.stop, a.step, record)
+        except RuntimeError as e:  # FMI 3.0 FMUs: libcosim refuses them (docs/verification.md)
+            engine_line, diff = f"libcosim: not run ({e})", 0.0
+        else:
+            t_lc = time.perf_counter() - t1
+            diff = compare(fm, lc)
+            summary.update(libcosim_seconds=t_lc, max_diff=diff, libcosim_final_pos=float(np.linalg.norm(approach(lc)[0][-1])))
+            engine_line = (
+                f"libcosim (libcosimpy, from {ssp_file.name}): {len(times2) - 1} steps, max |fmpy − libcosim| over all traced "
+                f"outputs = {diff:.1e} (tolerance {AGREE_TOL:g})  ({t_lc:.1f} s)"
+            )
         print(f"[mission]  {engine_line}", flush=True)
         if diff > AGREE_TOL:
             print("[mission]  WARNING: the two masters disagree", flush=True)

@@ -179,3 +179,47 @@ class Writer:
         cur[e.index] = value
         setter(self.slave, self.major, e)([e.vr], cur)
         self._shadow[e.vr] = cur
+
+
+def native_start(md, values: dict) -> dict:
+    """{FMI 2.0 name: value} as the version's own names: for FMI 3.0 an element sets its array,
+    whose other elements keep their start values (fmpy's `simulate_fmu` takes whole arrays)."""
+    el = scalars(md)
+    if fmi_major(md) < 3:
+        return dict(values)
+    out: dict = {}
+    for name, value in values.items():
+        e = el[name]
+        if e.index is None:
+            out[e.variable.name] = value
+        else:
+            arr = out.get(e.variable.name)
+            if arr is None:
+                arr = out[e.variable.name] = [x.start for x in el.values() if x.vr == e.vr]
+            arr[e.index] = value
+    return out
+
+
+def native_outputs(md, names) -> list[str]:
+    """The version's own names holding `names` (an FMI 3.0 array once)."""
+    el = scalars(md)
+    return list(dict.fromkeys(el[n].variable.name for n in names))
+
+
+def by_fmi2_names(md, result, names):
+    """fmpy's structured result of an FMI 3.0 run (an array one column of shape (n,)) as one of
+    `time` and the FMI 2.0 `names`; an FMI 2.0 result as it is."""
+    import numpy as np
+
+    if fmi_major(md) < 3:
+        return result
+    el = scalars(md)
+    cols = {"time": np.asarray(result["time"])}
+    for n in names:
+        e = el[n]
+        v = np.asarray(result[e.variable.name])
+        cols[n] = v if e.index is None else v.reshape(len(result), -1)[:, e.index]
+    out = np.empty(len(result), dtype=[(k, np.asarray(c).dtype) for k, c in cols.items()])
+    for k, c in cols.items():
+        out[k] = c
+    return out

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from conftest import FMU_DIR
+from test_campaign import SHORT
 
 FMU3_DIR = FMU_DIR / "fmi3"
 
@@ -105,52 +106,8 @@ def test_fmi3_failures_name_the_fmi3_call_and_keep_the_fmus_message(unzipped):
         simulate(f, 0.1, 0.01, start={"servicer": {"controller": 7}})
 
 
-SMALL = """
-name = "small"
-seed = 5
-runs = 2
-stop_time = 0.6
-step = 0.01
-{fmi}
-
-[start]
-"maneuver.start" = 0.05
-"maneuver.duration" = 0.5
-
-[parameters.controller]
-distribution = "grid"
-values = [1, 2]
-
-[parameters.stiffness]
-distribution = "log-uniform"
-low = 0.5
-high = 2.0
-relative = true
-variables = ["joint.stiffness[*]"]
-
-[parameters.kp]
-distribution = "normal"
-mean = 1000.0
-std = 100.0
-variables = ["jt.Kp[1]", "jt.Kp[3]"]
-
-[metrics.pos_max]
-signal = "|error.position|"
-reduce = "max"
-window = ["maneuver.start", "maneuver.start + maneuver.duration"]
-
-[metrics.ang_max]
-signal = "angle(ee.orientation, reference.orientation)"
-reduce = "max"
-
-[metrics.q2_final]
-signal = "q[2]"
-reduce = "final"
-
-[metrics.tau5_rms]
-signal = "tau[5]"
-reduce = "rms"
-"""
+# test_campaign.py's short campaign (6 cases, 1.5 s), with a line for the FMI version
+SMALL = SHORT.replace("step = 0.01\n", "step = 0.01\n{fmi}\n", 1)
 
 
 def test_the_same_campaign_on_fmi2_and_fmi3_gives_the_same_table(tmp_path):
@@ -162,13 +119,13 @@ def test_the_same_campaign_on_fmi2_and_fmi3_gives_the_same_table(tmp_path):
     tables = {}
     for label, fmi in (("2", ""), ("3", "fmi = 3"), ("3-path", f'fmu = "{FMU3_DIR / "FreeFloatingServicer.fmu"}"')):
         p = tmp_path / f"c{label}.toml"
-        p.write_text(SMALL.format(fmi=fmi))
+        p.write_text(SMALL.replace("{fmi}", fmi))
         camp = ffs_campaign.load(p, fmu_dir=FMU_DIR)
         assert camp.fmus["servicer"].fmi == (2 if label == "2" else 3)
         data = {k: f.path.read_bytes() for k, f in camp.fmus.items()}
         rows = [simulate.run_case(camp.case_spec(i), data) for i in range(camp.n_cases)]
         tables[label] = [{k: v for k, v in r.items() if k not in ("wall_time_s", "worker")} for r in rows]
-    assert len(tables["2"]) == 4 and all(r["status"] == "ok" for r in tables["2"]), tables["2"]
+    assert len(tables["2"]) == 6 and all(r["status"] == "ok" for r in tables["2"]), tables["2"]
     a = json.dumps(tables["2"])
     assert json.dumps(tables["3"]) == a and json.dumps(tables["3-path"]) == a  # repr of floats: exact
     # the campaign's own engine (table files) agrees too: a one-worker run of the FMI 3.0 campaign
@@ -178,7 +135,7 @@ def test_the_same_campaign_on_fmi2_and_fmi3_gives_the_same_table(tmp_path):
                              plots=False)
     import pyarrow.parquet as pq
 
-    assert (o.ok, o.failed) == (4, 0)
+    assert (o.ok, o.failed) == (6, 0)
     rows = [{k: v for k, v in r.items() if k not in ("wall_time_s", "worker")} for r in pq.read_table(out / "results.parquet").to_pylist()]
     assert json.dumps(rows) == a
 
@@ -187,10 +144,10 @@ def test_a_wrong_fmi_key_is_a_clear_error(tmp_path):
     import ffs_campaign
 
     p = tmp_path / "c.toml"
-    p.write_text(SMALL.format(fmi=f'fmi = 3\nfmu = "{FMU_DIR / "FreeFloatingServicer.fmu"}"'))
+    p.write_text(SMALL.replace("{fmi}", f'fmi = 3\nfmu = "{FMU_DIR / "FreeFloatingServicer.fmu"}"'))
     with pytest.raises(ffs_campaign.CampaignError, match="is an FMI 2.0 FMU, but the campaign says fmi = 3"):
         ffs_campaign.load(p, fmu_dir=FMU_DIR)
-    p.write_text(SMALL.format(fmi="fmi = 4"))
+    p.write_text(SMALL.replace("{fmi}", "fmi = 4"))
     with pytest.raises(ffs_campaign.CampaignError, match="fmi: expected 2 or 3"):
         ffs_campaign.load(p, fmu_dir=FMU_DIR)
 
@@ -219,3 +176,18 @@ def test_libcosim_refuses_the_fmi3_fmus_and_says_why(tmp_path):
     p = ssp.pack(capture.SSD, tmp_path, FMU3_DIR)
     with pytest.raises(RuntimeError, match="Unsupported FMI version for FMU"):
         libcosim.run(p, {"servicer": ["q[1]"]}, 0.02, 0.01)
+
+
+def test_fmus_simulate_takes_fmi2_names_on_fmi3(unzipped):
+    """ffs.fmus.simulate (fmpy's simulate_fmu, the facility's free-floating reference) with FMI
+    2.0 names on the FMI 3.0 FMU: the same columns, bit for bit."""
+    from ffs.fmus import simulate
+
+    sv = {"controller": 2, "q0[2]": 0.5, "joint.stiffness[4]": 9000.0, "flexibleJoints": False}
+    outs = ["tau[4]", "q[2]", "error.position[1]", "singularity.sigmaMin"]
+    r2 = simulate(unzipped[(2, "FreeFloatingServicer")], sv, outs, stop_time=0.2, output_interval=0.01)
+    r3 = simulate(unzipped[(3, "FreeFloatingServicer")], sv, outs, stop_time=0.2, output_interval=0.01)
+    assert list(r3.dtype.names) == ["time"] + outs and len(r3) == len(r2) == 21
+    for n in ["time"] + outs:
+        assert same_bits(r2[n], r3[n]), n
+    assert r3["q[2]"][0] == 0.5

@@ -77,12 +77,17 @@ def main(argv=None):
         if not a.no_engine:
             ssp = pack_ssp(out_dir, fmu_dir)
             t1 = time.perf_counter()
-            _, lc, _ = run_libcosim(ssp)
-            diff = compare(twin, lc)
-            engine_diff = f"{diff:.1e}"
-            print(f"[facility] libcosim ({ssp.name}): max |fmpy − libcosim| = {diff:.1e} ({time.perf_counter() - t1:.1f} s)", flush=True)
-            if diff > AGREE_TOL:
-                print("[facility] WARNING: the two masters disagree", flush=True)
+            try:
+                _, lc, _ = run_libcosim(ssp)
+            except RuntimeError as e:  # FMI 3.0 FMUs: libcosim refuses them (docs/verification.md)
+                engine_diff = f"not run ({e})"
+                print(f"[facility] libcosim: {engine_diff}", flush=True)
+            else:
+                diff = compare(twin, lc)
+                engine_diff = f"{diff:.1e}"
+                print(f"[facility] libcosim ({ssp.name}): max |fmpy − libcosim| = {diff:.1e} ({time.perf_counter() - t1:.1f} s)", flush=True)
+                if diff > AGREE_TOL:
+                    print("[facility] WARNING: the two masters disagree", flush=True)
         for f in cf.as_completed(futs):
             row, trace = f.result()
             rows.append(row)
