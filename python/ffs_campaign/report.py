@@ -116,7 +116,7 @@ def write_summary(campaign, outcome, path, plots=True):
     lines = [f"# Campaign `{campaign.name}`", ""]
     if campaign.description:
         lines += [campaign.description.strip(), ""]
-    fmus = ", ".join(f"`{f.path.name}` ({f.model_name}, sha256 {f.sha256[:12]}…)" for f in campaign.fmus.values())
+    fmus = ", ".join(f"`{f.path.name}` ({f.model_name}, FMI {f.fmi}.0, sha256 {f.sha256[:12]}…)" for f in campaign.fmus.values())
     shape = [f"{campaign.runs} run(s)"]
     if campaign.grid:
         shape.append(f"{len(campaign.grid_points)} grid point(s)")

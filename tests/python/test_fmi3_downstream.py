@@ -136,6 +136,7 @@ def test_the_same_campaign_on_fmi2_and_fmi3_gives_the_same_table(tmp_path):
     import pyarrow.parquet as pq
 
     assert (o.ok, o.failed) == (6, 0)
+    assert "(FreeFloatingServicer, FMI 3.0, sha256" in (out / "summary.md").read_text()
     rows = [{k: v for k, v in r.items() if k not in ("wall_time_s", "worker")} for r in pq.read_table(out / "results.parquet").to_pylist()]
     assert json.dumps(rows) == a
 
