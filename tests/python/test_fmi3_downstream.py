@@ -192,3 +192,24 @@ def test_fmus_simulate_takes_fmi2_names_on_fmi3(unzipped):
     for n in ["time"] + outs:
         assert same_bits(r2[n], r3[n]), n
     assert r3["q[2]"][0] == 0.5
+
+
+def test_a_two_fmu_campaign_case_is_the_same_on_fmi3():
+    """examples/mission.ssd's system as a campaign case ([target], its connections made from the
+    FMI 2.0 names grasp.X -> target.X): the same row with fmi = 3 as with the FMI 2.0 FMUs."""
+    import ffs_campaign
+    from ffs import mission
+    from ffs_campaign import simulate
+
+    comps, _ = mission.read_ssd()
+    rows = []
+    for fmi in (2, 3):
+        camp = ffs_campaign.from_dict(dict(
+            fmi=fmi, stop_time=1.0, step=0.01, start=comps["servicer"][1], target=dict(start=comps["target"][1]),
+            metrics=dict(gap=dict(signal="|ee.position - target:grasp.position|", reduce="final"),
+                         angle=dict(signal="angle(ee.orientation, target:grasp.orientation)", reduce="max"))), fmu_dir=FMU_DIR)
+        assert {f.fmi for f in camp.fmus.values()} == {fmi} and len(camp.connections) >= 12
+        row = simulate.run_case(camp.case_spec(0), {k: f.path.read_bytes() for k, f in camp.fmus.items()})
+        assert row["status"] == "ok", row["error"]
+        rows.append(json.dumps({k: v for k, v in row.items() if k not in ("wall_time_s", "worker")}))
+    assert rows[0] == rows[1]
