@@ -153,24 +153,35 @@ def test_ecospy_reproduces_fmpy(servicer_fmu, outputs, fmpy_run, tmp_path):
 
 # ----- fmi-sim ---------------------------------------------------------------------------------------
 
-def test_fmi_sim_reproduces_fmpy(servicer_fmu, outputs, fmpy_run, tmp_path):
+def need_fmi_sim():
     if not FMI_SIM.is_file():
         if os.environ.get("FFS_FMI_SIM") == "1":
             pytest.fail(f"FFS_FMI_SIM=1 but {FMI_SIM} is missing: run FFS_FMI_SIM=1 bash scripts/setup.sh")
         pytest.skip("fmi-sim is not installed: it takes a long cargo install; run with FFS_FMI_SIM=1 "
                     "(FFS_FMI_SIM=1 bash scripts/test.sh installs and tests it; README, Importer matrix)")
-    csv_path = tmp_path / "fmi-sim.csv"
-    t0 = time.perf_counter()
+
+
+def fmi_sim(fmu, csv_path, stop):
+    """fmi-sim's co-simulation of `fmu` to `stop`: (completed process, header, data or None)."""
     # fmi-sim ignores --step in co-simulation: --output-interval is its communication step.
-    p = subprocess.run([str(FMI_SIM), "--model", str(servicer_fmu), "--output-file", str(csv_path),
-                        "co-simulation", "--output-interval", repr(STEP), "-f", repr(STOP)],
+    p = subprocess.run([str(FMI_SIM), "--model", str(fmu), "--output-file", str(csv_path),
+                        "co-simulation", "--output-interval", repr(STEP), "-f", repr(stop)],
                        capture_output=True, text=True, timeout=900)
-    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
-    print(f"fmi-sim 0.7.0: default run in {time.perf_counter() - t0:.1f} s")
+    if p.returncode != 0 or not csv_path.is_file():
+        return p, [], None
     with open(csv_path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
         data = np.array([[float(x) for x in row] for row in reader])
+    return p, header, data
+
+
+def test_fmi_sim_reproduces_fmpy(servicer_fmu, outputs, fmpy_run, tmp_path):
+    need_fmi_sim()
+    t0 = time.perf_counter()
+    p, header, data = fmi_sim(servicer_fmu, tmp_path / "fmi-sim.csv", STOP)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
+    print(f"fmi-sim 0.7.0: default run in {time.perf_counter() - t0:.1f} s")
     col = {name: i for i, name in enumerate(header)}
     missing = [o for o in outputs if o not in col]
     assert not missing, f"fmi-sim did not record {missing[:5]} (header {header[:5]}...)"
