@@ -15,6 +15,9 @@ fmi-sim both 3.2e-14 from fmpy (error.orientation[2] at t = 6.763 s); 1e-12 leav
 and still catches any real difference (another step, input or start value changes outputs by
 far more than 1e-9).
 
+With FFS_FMI_SIM=1 fmi-sim also meets the FMI 3.0 FMUs (target/fmu/fmi3/): 0.7.0 runs none of
+them, for the two reasons test_fmi_sim_on_the_fmi3_fmus pins as xfail (docs/verification.md).
+
 fmi-sim is compiled by `cargo install` (554 s of CPU time; 28 min wall measured on a loaded
 2-core machine), so it is installed and
 tested only with FFS_FMI_SIM=1 (README, "Importer matrix"); without it its test is skipped and
@@ -186,3 +189,58 @@ def test_fmi_sim_reproduces_fmpy(servicer_fmu, outputs, fmpy_run, tmp_path):
     missing = [o for o in outputs if o not in col]
     assert not missing, f"fmi-sim did not record {missing[:5]} (header {header[:5]}...)"
     compare("fmi-sim 0.7.0", fmpy_run, outputs, data[:, col["time"]], {o: data[:, col[o]] for o in outputs})
+
+
+FMI3_DIR = REPO / "target" / "fmu" / "fmi3"
+FMI3_MODELS = ("FreeFloatingServicer", "TumblingTarget", "BaseEmulator", "AttitudeControl")
+
+
+def without_units(fmu, out):
+    """A copy of `fmu` whose modelDescription.xml has no unit or displayUnit attributes."""
+    import re
+
+    with zipfile.ZipFile(fmu) as src, zipfile.ZipFile(out, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item.filename)
+            if item.filename == "modelDescription.xml":
+                data = re.sub(rb' (unit|displayUnit)="[^"]*"', b"", data)
+            dst.writestr(item, data)
+    return out
+
+
+@pytest.mark.parametrize("model", FMI3_MODELS)
+def test_fmi_sim_on_the_fmi3_fmus(model, tmp_path):
+    """fmi-sim 0.7.0 on the FMI 3.0 FMUs (1 s). Should it run one, every column it records must
+    equal fmpy's run of the FMI 2.0 FMU (an array's elements by their FMI 2.0 names) to 1e-12;
+    0.7.0 runs none, for two reasons this test pins (docs/verification.md, importer matrix): its
+    modelDescription reader rejects the `unit` attribute of <Float64> (valid FMI 3.0), and, on a
+    copy without units, it reads an array output with nValues = 1, which the FMU refuses (nValues
+    must count the array's elements). Those are reported as xfail; anything else fails."""
+    need_fmi_sim()
+    fmu3 = FMI3_DIR / f"{model}.fmu"
+    if not fmu3.is_file():
+        pytest.fail(f"{fmu3} missing: cargo run --release -p fmu-build")
+    stop = 1.0
+    p, header, data = fmi_sim(fmu3, tmp_path / "fmi3.csv", stop)
+    if p.returncode == 0:
+        md2 = read_model_description(str(REPO / "target" / "fmu" / f"{model}.fmu"))
+        names2 = {v.name for v in md2.modelVariables}
+        ref = simulate_fmu(str(REPO / "target" / "fmu" / f"{model}.fmu"), stop_time=stop, output_interval=STEP,
+                           output=[h for h in header if h in names2])
+        recorded = [h for h in header if h in names2]
+        assert recorded, f"fmi-sim recorded none of the FMI 2.0 names: {header[:8]}"
+        col = {n: i for i, n in enumerate(header)}
+        compare(f"fmi-sim 0.7.0 ({model}, FMI 3.0)", ref, recorded, data[:, col["time"]], {o: data[:, col[o]] for o in recorded})
+        return
+    out = p.stdout + p.stderr
+    assert 'unknown field "unit" in element "FmiFloat64"' in out, out[-3000:]
+    env = dict(os.environ, RUST_LOG="info")
+    q = subprocess.run([str(FMI_SIM), "--model", str(without_units(fmu3, tmp_path / f"{model}-nounits.fmu")),
+                        "--output-file", str(tmp_path / "nounits.csv"), "co-simulation", "--output-interval", repr(STEP),
+                        "-f", repr(stop)], capture_output=True, text=True, timeout=900, env=env)
+    log = q.stdout + q.stderr
+    if q.returncode == 0:
+        pytest.xfail(f"fmi-sim 0.7.0 rejects the `unit` attribute of <Float64>; without units it runs {model}")
+    assert "but nValues = 1" in log and "exited initialization mode" in log, log[-3000:]
+    pytest.xfail(f"fmi-sim 0.7.0 runs no FMI 3.0 FMU: it rejects <Float64 unit=...>, and without units it reads "
+                 f"arrays with nValues = 1 ({model})")
