@@ -175,7 +175,9 @@ def fmi_sim(fmu, csv_path, stop):
     with open(csv_path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
-        data = np.array([[float(x) for x in row] for row in reader])
+        # Boolean outputs are written true / false
+        data = np.array([[{"true": 1.0, "false": 0.0}.get(x) if x in ("true", "false") else float(x) for x in row]
+                         for row in reader])
     return p, header, data
 
 
