@@ -41,6 +41,7 @@ from . import libcosim, replay, ssp
 from .fmus import REPO, names
 from .plotting import plot_base_motion, plt, save
 from .rotations import error_rotation, euler321, rotation_angle
+from .variables import start_values
 
 SSD = REPO / "examples" / "mission.ssd"
 SHIPPED = "FreeFloatingServicer"
@@ -81,13 +82,13 @@ def ssd_for(servicer: str, out_dir, fmu_dir=None, ssd=SSD, friction=True, stop=1
 
     path = fmu_path(servicer, fmu_dir)
     md = read_model_description(str(path))
-    joints = sum(1 for v in md.modelVariables if v.name.startswith("q0["))
+    joints = sum(1 for n in scalars(md) if n.startswith("q0["))
     comps, _ = ssp.read_ssd(ssd)
     pose = names("ee.position", 3) + names("ee.orientation", 4)
     r = simulate_fmu(str(path), stop_time=1e-3, output_interval=1e-3, start_values=comps["servicer"][1], output=pose)
     flange = np.array([r[v][0] for v in pose[:3]])
     attitude = [float(r[v][0]) for v in pose[3:]]
-    start = {v.name: v.start for v in md.modelVariables}
+    start = start_values(md)
     extent = np.linalg.norm([float(start[f"maneuver.displacement[{i}]"]) for i in (1, 2, 3)])
     offset = np.array([comps["target"][1][f"graspOffset[{i}]"] for i in (1, 2, 3)])
     sweep = float(comps["target"][1]["tumble.rate"]) * stop * np.linalg.norm(offset)
@@ -279,14 +280,18 @@ def main(argv=None):
     if not a.no_engine:
         ssp_file = pack_ssp(out_dir, fmu_dir, ssd)
         t1 = time.perf_counter()
-        times2, lc, _ = run_libcosim(ssp_file, a.stop, a.step, record)
-        t_lc = time.perf_counter() - t1
-        diff = compare(fm, lc)
-        summary.update(libcosim_seconds=t_lc, max_diff=diff, libcosim_final_pos=float(np.linalg.norm(approach(lc)[0][-1])))
-        engine_line = (
-            f"libcosim (libcosimpy, from {ssp_file.name}): {len(times2) - 1} steps, max |fmpy − libcosim| over all traced "
-            f"outputs = {diff:.1e} (tolerance {AGREE_TOL:g})  ({t_lc:.1f} s)"
-        )
+        try:
+            times2, lc, _ = run_libcosim(ssp_file, a.stop, a.step, record)
+        except RuntimeError as e:  # FMI 3.0 FMUs: libcosim refuses them (docs/verification.md)
+            engine_line, diff = f"libcosim: not run ({e})", 0.0
+        else:
+            t_lc = time.perf_counter() - t1
+            diff = compare(fm, lc)
+            summary.update(libcosim_seconds=t_lc, max_diff=diff, libcosim_final_pos=float(np.linalg.norm(approach(lc)[0][-1])))
+            engine_line = (
+                f"libcosim (libcosimpy, from {ssp_file.name}): {len(times2) - 1} steps, max |fmpy − libcosim| over all traced "
+                f"outputs = {diff:.1e} (tolerance {AGREE_TOL:g})  ({t_lc:.1f} s)"
+            )
         print(f"[mission]  {engine_line}", flush=True)
         if diff > AGREE_TOL:
             print("[mission]  WARNING: the two masters disagree", flush=True)
