@@ -160,17 +160,28 @@ int main(int argc, char **argv) {
 
     long long *ns = wall ? malloc(sizeof(long long) * (size_t)steps) : NULL;
     if (wall && !ns) return 1;
+    /* Touch every page of the timing array now: its first writes in the loop would otherwise be
+     * page faults of this program, counted against the steps. Not with zeros: the compiler turns
+     * malloc + memset(0) into calloc, which leaves fresh pages untouched. */
+    if (wall) memset(ns, 0xff, sizeof(long long) * (size_t)steps);
     if (rt) realtime();
     const double h = 1e-3;
     long k_run = 0; /* steps since the last restart */
     int grasped = 0;
+    long restore_faults = 0; /* minor page faults inside the restores after the warm-up */
     struct rusage r0, r1;
     if (sys) fprintf(stderr, "deadline: steps begin\n");
     for (long k = 0; k < steps; k++) {
         if (!grasped && k_run == RESTART) {
+            struct rusage a, b;
+            if (wall) getrusage(RUSAGE_SELF, &a);
             if (sys) fprintf(stderr, "deadline: restore begin\n");
             if (SetFMUstate(c, start) != fmi2OK) return 1;
             if (sys) fprintf(stderr, "deadline: restore end\n");
+            if (wall && k > WARMUP) {
+                getrusage(RUSAGE_SELF, &b);
+                restore_faults += b.ru_minflt - a.ru_minflt;
+            }
             k_run = 0;
         }
         if (grasp_step > 0 && k == grasp_step) {
@@ -210,8 +221,8 @@ int main(int argc, char **argv) {
         printf("wall us: median %.2f p99 %.2f p99.9 %.2f p99.99 %.2f max %.2f\n", AT(0.5), AT(0.99), AT(0.999),
                AT(0.9999), t[n - 1] / 1e3);
         if (grasp_ns >= 0) printf("grasp step wall us: %.2f\n", grasp_ns / 1e3);
-        printf("page faults after warm-up: minor %ld major %ld\n", r1.ru_minflt - r0.ru_minflt,
-               r1.ru_majflt - r0.ru_majflt);
+        printf("page faults after warm-up: minor %ld (%ld of them in the restores) major %ld\n",
+               r1.ru_minflt - r0.ru_minflt, restore_faults, r1.ru_majflt - r0.ru_majflt);
     }
     if (!cg) {
         printf("heap calls: in fmi2Instantiate %ld (the counter's check), in %ld fmi2DoStep %ld\n",
