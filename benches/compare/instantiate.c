@@ -16,21 +16,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "../../tests/c/fmi2/fmi2Functions.h"
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...) {
-    (void)env;
-    (void)name;
-    (void)category;
-    if (status >= fmi2Discard) fprintf(stderr, "%s\n", message);
-}
-
-static double now(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
+#include "driver.h"
 
 struct api {
     fmi2InstantiateTYPE *Instantiate;

@@ -37,7 +37,7 @@
 #include <unistd.h>
 #include <valgrind/callgrind.h>
 
-#include "../../tests/c/fmi2/fmi2Functions.h"
+#include "../compare/driver.h"
 
 enum { RESTART = 8000, WARMUP = 10000 };
 static const fmi2ValueReference GRASP_VR = 254; /* `grasp`, docs/interface.md */
@@ -76,14 +76,6 @@ int posix_memalign(void **p, size_t a, size_t n) {
 void *aligned_alloc(size_t a, size_t n) {
     if (counting) heap_calls++;
     return __libc_memalign(a, n);
-}
-
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...) {
-    (void)env;
-    (void)name;
-    (void)category;
-    if (status >= fmi2Discard) fprintf(stderr, "%s\n", message);
 }
 
 static long long now_ns(void) {
