@@ -370,20 +370,164 @@ pub unsafe extern "C" fn fmi3GetBinary(
     unsafe { g::absent_type(instance, "fmi3GetBinary", "Binary", valueReferences, nValueReferences) }
 }
 
-/// Not provided: answers fmi3Error (the FMU has no clocks (basic Co-Simulation)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetClock(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3Clock,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values);
-    unsafe { g::not_applicable(instance, "fmi3GetClock", "the FMU has no clocks (basic Co-Simulation)") }
+/// The functions of FMI 3.0 that this Co-Simulation FMU does not provide (Model Exchange,
+/// Scheduled Execution, clocks, event mode, derivatives): each answers fmi3Error and logs why,
+/// through the instance's own checks (a NULL or foreign instance is refused first).
+macro_rules! not_provided {
+    ($($name:ident($($arg:ident: $ty:ty),* $(,)?) => $why:literal;)*) => {$(
+        #[doc = concat!("Not provided: answers fmi3Error (", $why, ").")]
+        ///
+        /// # Safety
+        /// FMI 3.0 contract.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
+            let _ = ($($arg,)*);
+            unsafe { g::not_applicable(instance, stringify!($name), $why) }
+        }
+    )*};
 }
+
+not_provided! {
+    fmi3GetClock(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        values: *mut fmi3Clock,
+    ) => "the FMU has no clocks (basic Co-Simulation)";
+    fmi3SetClock(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        values: *const fmi3Clock,
+    ) => "the FMU has no clocks (basic Co-Simulation)";
+    fmi3GetNumberOfVariableDependencies(
+        valueReference: fmi3ValueReference,
+        nDependencies: *mut usize,
+    ) => "variable dependencies are given in modelDescription.xml only";
+    fmi3GetVariableDependencies(
+        dependent: fmi3ValueReference,
+        elementIndicesOfDependent: *mut usize,
+        independents: *mut fmi3ValueReference,
+        elementIndicesOfIndependents: *mut usize,
+        dependencyKinds: *mut fmi3DependencyKind,
+        nDependencies: usize,
+    ) => "variable dependencies are given in modelDescription.xml only";
+    fmi3GetDirectionalDerivative(
+        unknowns: *const fmi3ValueReference,
+        nUnknowns: usize,
+        knowns: *const fmi3ValueReference,
+        nKnowns: usize,
+        seed: *const fmi3Float64,
+        nSeed: usize,
+        sensitivity: *mut fmi3Float64,
+        nSensitivity: usize,
+    ) => "providesDirectionalDerivatives=\"false\"";
+    fmi3GetAdjointDerivative(
+        unknowns: *const fmi3ValueReference,
+        nUnknowns: usize,
+        knowns: *const fmi3ValueReference,
+        nKnowns: usize,
+        seed: *const fmi3Float64,
+        nSeed: usize,
+        sensitivity: *mut fmi3Float64,
+        nSensitivity: usize,
+    ) => "providesAdjointDerivatives=\"false\"";
+    fmi3GetIntervalDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        intervals: *mut fmi3Float64,
+        qualifiers: *mut fmi3IntervalQualifier,
+    ) => "the FMU has no clocks";
+    fmi3GetIntervalFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *mut fmi3UInt64,
+        resolutions: *mut fmi3UInt64,
+        qualifiers: *mut fmi3IntervalQualifier,
+    ) => "the FMU has no clocks";
+    fmi3GetShiftDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        shifts: *mut fmi3Float64,
+    ) => "the FMU has no clocks";
+    fmi3GetShiftFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *mut fmi3UInt64,
+        resolutions: *mut fmi3UInt64,
+    ) => "the FMU has no clocks";
+    fmi3SetIntervalDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        intervals: *const fmi3Float64,
+    ) => "the FMU has no clocks";
+    fmi3SetIntervalFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *const fmi3UInt64,
+        resolutions: *const fmi3UInt64,
+    ) => "the FMU has no clocks";
+    fmi3SetShiftDecimal(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        shifts: *const fmi3Float64,
+    ) => "the FMU has no clocks";
+    fmi3SetShiftFraction(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        counters: *const fmi3UInt64,
+        resolutions: *const fmi3UInt64,
+    ) => "the FMU has no clocks";
+    fmi3UpdateDiscreteStates(
+        discreteStatesNeedUpdate: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean,
+        nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+        valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+        nextEventTimeDefined: *mut fmi3Boolean,
+        nextEventTime: *mut fmi3Float64,
+    ) => "the FMU has no event mode (hasEventMode=\"false\")";
+    fmi3CompletedIntegratorStep(
+        noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+        enterEventMode: *mut fmi3Boolean,
+        terminateSimulation: *mut fmi3Boolean,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3SetContinuousStates(
+        continuousStates: *const fmi3Float64,
+        nContinuousStates: usize,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3GetContinuousStateDerivatives(
+        derivatives: *mut fmi3Float64,
+        nContinuousStates: usize,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3GetEventIndicators(
+        eventIndicators: *mut fmi3Float64,
+        nEventIndicators: usize,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3GetContinuousStates(
+        continuousStates: *mut fmi3Float64,
+        nContinuousStates: usize,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3GetNominalsOfContinuousStates(
+        nominals: *mut fmi3Float64,
+        nContinuousStates: usize,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3GetNumberOfEventIndicators(
+        nEventIndicators: *mut usize,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3GetNumberOfContinuousStates(
+        nContinuousStates: *mut usize,
+    ) => "Model Exchange is not implemented (no <ModelExchange>)";
+    fmi3GetOutputDerivatives(
+        valueReferences: *const fmi3ValueReference,
+        nValueReferences: usize,
+        orders: *const fmi3Int32,
+        values: *mut fmi3Float64,
+        nValues: usize,
+    ) => "maxOutputDerivativeOrder=\"0\"";
+    fmi3ActivateModelPartition(
+        clockReference: fmi3ValueReference,
+        activationTime: fmi3Float64,
+    ) => "Scheduled Execution is not implemented (no <ScheduledExecution>)";
+}
+
 
 /// No Float32 variable: fmi3OK for no value reference, fmi3Error otherwise.
 ///
@@ -584,71 +728,8 @@ pub unsafe extern "C" fn fmi3SetBinary(
     unsafe { g::absent_type(instance, "fmi3SetBinary", "Binary", valueReferences, nValueReferences) }
 }
 
-/// Not provided: answers fmi3Error (the FMU has no clocks (basic Co-Simulation)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetClock(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3Clock,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, values);
-    unsafe { g::not_applicable(instance, "fmi3SetClock", "the FMU has no clocks (basic Co-Simulation)") }
-}
 
-/// Not provided: answers fmi3Error (variable dependencies are given in modelDescription.xml only).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-    instance: fmi3Instance,
-    valueReference: fmi3ValueReference,
-    nDependencies: *mut usize,
-) -> fmi3Status {
-    let _ = (valueReference, nDependencies);
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3GetNumberOfVariableDependencies",
-            "variable dependencies are given in modelDescription.xml only",
-        )
-    }
-}
 
-/// Not provided: answers fmi3Error (variable dependencies are given in modelDescription.xml only).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetVariableDependencies(
-    instance: fmi3Instance,
-    dependent: fmi3ValueReference,
-    elementIndicesOfDependent: *mut usize,
-    independents: *mut fmi3ValueReference,
-    elementIndicesOfIndependents: *mut usize,
-    dependencyKinds: *mut fmi3DependencyKind,
-    nDependencies: usize,
-) -> fmi3Status {
-    let _ = (
-        dependent,
-        elementIndicesOfDependent,
-        independents,
-        elementIndicesOfIndependents,
-        dependencyKinds,
-        nDependencies,
-    );
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3GetVariableDependencies",
-            "variable dependencies are given in modelDescription.xml only",
-        )
-    }
-}
 
 /// # Safety
 /// FMI 3.0 contract.
@@ -706,45 +787,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     unsafe { g::deserialize_fmu_state(instance, serializedState, size, FMUState) }
 }
 
-/// Not provided: answers fmi3Error (providesDirectionalDerivatives="false").
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    let _ = (unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity);
-    unsafe { g::not_applicable(instance, "fmi3GetDirectionalDerivative", "providesDirectionalDerivatives=\"false\"") }
-}
 
-/// Not provided: answers fmi3Error (providesAdjointDerivatives="false").
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-    instance: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    nUnknowns: usize,
-    knowns: *const fmi3ValueReference,
-    nKnowns: usize,
-    seed: *const fmi3Float64,
-    nSeed: usize,
-    sensitivity: *mut fmi3Float64,
-    nSensitivity: usize,
-) -> fmi3Status {
-    let _ = (unknowns, nUnknowns, knowns, nKnowns, seed, nSeed, sensitivity, nSensitivity);
-    unsafe { g::not_applicable(instance, "fmi3GetAdjointDerivative", "providesAdjointDerivatives=\"false\"") }
-}
 
 /// Not provided: answers fmi3Error (the FMU has no structural parameters (no configuration mode)).
 ///
@@ -776,131 +819,13 @@ pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fm
     }
 }
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    intervals: *mut fmi3Float64,
-    qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, intervals, qualifiers);
-    unsafe { g::not_applicable(instance, "fmi3GetIntervalDecimal", "the FMU has no clocks") }
-}
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetIntervalFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *mut fmi3UInt64,
-    resolutions: *mut fmi3UInt64,
-    qualifiers: *mut fmi3IntervalQualifier,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions, qualifiers);
-    unsafe { g::not_applicable(instance, "fmi3GetIntervalFraction", "the FMU has no clocks") }
-}
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetShiftDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    shifts: *mut fmi3Float64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, shifts);
-    unsafe { g::not_applicable(instance, "fmi3GetShiftDecimal", "the FMU has no clocks") }
-}
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetShiftFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *mut fmi3UInt64,
-    resolutions: *mut fmi3UInt64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    unsafe { g::not_applicable(instance, "fmi3GetShiftFraction", "the FMU has no clocks") }
-}
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    intervals: *const fmi3Float64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, intervals);
-    unsafe { g::not_applicable(instance, "fmi3SetIntervalDecimal", "the FMU has no clocks") }
-}
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetIntervalFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *const fmi3UInt64,
-    resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    unsafe { g::not_applicable(instance, "fmi3SetIntervalFraction", "the FMU has no clocks") }
-}
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetShiftDecimal(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    shifts: *const fmi3Float64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, shifts);
-    unsafe { g::not_applicable(instance, "fmi3SetShiftDecimal", "the FMU has no clocks") }
-}
 
-/// Not provided: answers fmi3Error (the FMU has no clocks).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetShiftFraction(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    counters: *const fmi3UInt64,
-    resolutions: *const fmi3UInt64,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, counters, resolutions);
-    unsafe { g::not_applicable(instance, "fmi3SetShiftFraction", "the FMU has no clocks") }
-}
 
 /// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
 ///
@@ -917,32 +842,6 @@ pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> f
     }
 }
 
-/// Not provided: answers fmi3Error (the FMU has no event mode (hasEventMode="false")).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-    instance: fmi3Instance,
-    discreteStatesNeedUpdate: *mut fmi3Boolean,
-    terminateSimulation: *mut fmi3Boolean,
-    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-    nextEventTimeDefined: *mut fmi3Boolean,
-    nextEventTime: *mut fmi3Float64,
-) -> fmi3Status {
-    let _ = (
-        discreteStatesNeedUpdate,
-        terminateSimulation,
-        nominalsOfContinuousStatesChanged,
-        valuesOfContinuousStatesChanged,
-        nextEventTimeDefined,
-        nextEventTime,
-    );
-    unsafe {
-        g::not_applicable(instance, "fmi3UpdateDiscreteStates", "the FMU has no event mode (hasEventMode=\"false\")")
-    }
-}
 
 /// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
 ///
@@ -959,26 +858,6 @@ pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> 
     }
 }
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-    instance: fmi3Instance,
-    noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-    enterEventMode: *mut fmi3Boolean,
-    terminateSimulation: *mut fmi3Boolean,
-) -> fmi3Status {
-    let _ = (noSetFMUStatePriorToCurrentPoint, enterEventMode, terminateSimulation);
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3CompletedIntegratorStep",
-            "Model Exchange is not implemented (no <ModelExchange>)",
-        )
-    }
-}
 
 /// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
 ///
@@ -990,131 +869,12 @@ pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) 
     unsafe { g::not_applicable(instance, "fmi3SetTime", "Model Exchange is not implemented (no <ModelExchange>)") }
 }
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3SetContinuousStates(
-    instance: fmi3Instance,
-    continuousStates: *const fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    let _ = (continuousStates, nContinuousStates);
-    unsafe {
-        g::not_applicable(instance, "fmi3SetContinuousStates", "Model Exchange is not implemented (no <ModelExchange>)")
-    }
-}
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-    instance: fmi3Instance,
-    derivatives: *mut fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    let _ = (derivatives, nContinuousStates);
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3GetContinuousStateDerivatives",
-            "Model Exchange is not implemented (no <ModelExchange>)",
-        )
-    }
-}
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetEventIndicators(
-    instance: fmi3Instance,
-    eventIndicators: *mut fmi3Float64,
-    nEventIndicators: usize,
-) -> fmi3Status {
-    let _ = (eventIndicators, nEventIndicators);
-    unsafe {
-        g::not_applicable(instance, "fmi3GetEventIndicators", "Model Exchange is not implemented (no <ModelExchange>)")
-    }
-}
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetContinuousStates(
-    instance: fmi3Instance,
-    continuousStates: *mut fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    let _ = (continuousStates, nContinuousStates);
-    unsafe {
-        g::not_applicable(instance, "fmi3GetContinuousStates", "Model Exchange is not implemented (no <ModelExchange>)")
-    }
-}
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-    instance: fmi3Instance,
-    nominals: *mut fmi3Float64,
-    nContinuousStates: usize,
-) -> fmi3Status {
-    let _ = (nominals, nContinuousStates);
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3GetNominalsOfContinuousStates",
-            "Model Exchange is not implemented (no <ModelExchange>)",
-        )
-    }
-}
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-    instance: fmi3Instance,
-    nEventIndicators: *mut usize,
-) -> fmi3Status {
-    let _ = (nEventIndicators,);
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3GetNumberOfEventIndicators",
-            "Model Exchange is not implemented (no <ModelExchange>)",
-        )
-    }
-}
 
-/// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-    instance: fmi3Instance,
-    nContinuousStates: *mut usize,
-) -> fmi3Status {
-    let _ = (nContinuousStates,);
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3GetNumberOfContinuousStates",
-            "Model Exchange is not implemented (no <ModelExchange>)",
-        )
-    }
-}
 
 /// Not provided: answers fmi3Error (the FMU has no event mode: it is in Step Mode after fmi3ExitInitializationMode (hasEventMode="false")).
 ///
@@ -1131,22 +891,6 @@ pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status
     }
 }
 
-/// Not provided: answers fmi3Error (maxOutputDerivativeOrder="0").
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    orders: *const fmi3Int32,
-    values: *mut fmi3Float64,
-    nValues: usize,
-) -> fmi3Status {
-    let _ = (valueReferences, nValueReferences, orders, values, nValues);
-    unsafe { g::not_applicable(instance, "fmi3GetOutputDerivatives", "maxOutputDerivativeOrder=\"0\"") }
-}
 
 /// # Safety
 /// FMI 3.0 contract.
@@ -1177,25 +921,6 @@ pub unsafe extern "C" fn fmi3DoStep(
     }
 }
 
-/// Not provided: answers fmi3Error (Scheduled Execution is not implemented (no <ScheduledExecution>)).
-///
-/// # Safety
-/// FMI 3.0 contract.
-#[no_mangle]
-pub unsafe extern "C" fn fmi3ActivateModelPartition(
-    instance: fmi3Instance,
-    clockReference: fmi3ValueReference,
-    activationTime: fmi3Float64,
-) -> fmi3Status {
-    let _ = (clockReference, activationTime);
-    unsafe {
-        g::not_applicable(
-            instance,
-            "fmi3ActivateModelPartition",
-            "Scheduled Execution is not implemented (no <ScheduledExecution>)",
-        )
-    }
-}
 
 // Every export has exactly the type of the official header's fmi3XxxTYPE.
 const _: () = {
