@@ -8,7 +8,7 @@ bash scripts/setup.sh
 cargo test --workspace --profile ci
 if compgen -G "tests/python/test_*.py" >/dev/null; then
   cargo run --release -p fmu-build
-  .venv/bin/python -m pytest -q -rs tests/python  # -rs: every skipped test says why
+  .venv/bin/python -m pytest -q -rs --durations=15 tests/python  # -rs: every skipped test says why
 fi
 # Integrator 5's accuracy gate and error guard on the other test arms (n = 6, 9, 12; one build
 # each, minutes): with the slow arm checks.

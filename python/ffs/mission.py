@@ -41,7 +41,7 @@ from . import libcosim, replay, ssp
 from .fmus import REPO, names
 from .plotting import plot_base_motion, plt, save
 from .rotations import error_rotation, euler321, rotation_angle
-from .variables import start_values
+from .variables import scalars, start_values
 
 SSD = REPO / "examples" / "mission.ssd"
 SHIPPED = "FreeFloatingServicer"
