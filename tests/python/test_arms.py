@@ -437,3 +437,24 @@ def test_a_built_fmu_carries_its_closed_loop_table(arm_fmus):
     jt = lambda d: next(r for r in d["rows"] if r["loop"] == "JT flexible")
     least = lambda row: min(m["damping_ratio"] for m in row["modes"])
     assert least(jt(passive)) < least(jt(default))
+
+
+@pytest.mark.parametrize("arm", TEST_ARMS)
+def test_the_fmi3_fmu_of_each_arm_is_the_fmi2_one_bit_for_bit(arm_fmus, arm):
+    """fmu-build --urdf packs the arm's library twice (docs/interface.md, FMI 3.0): the FMI 3.0
+    FMU validates, and over 0.5 s of the default run every output of it, arrays taken element by
+    element (the rail UR5's mixed-unit joint variables stay scalars), has the FMI 2.0 FMU's bits."""
+    from fmpy.validation import validate_fmu
+
+    fmu2 = arm_fmus[arm]
+    fmu3 = fmu2.parent / "fmi3" / fmu2.name
+    assert validate_fmu(str(fmu3)) == []
+    a = simulate_fmu(str(fmu2), stop_time=0.5, output_interval=1e-3)
+    b = simulate_fmu(str(fmu3), stop_time=0.5, output_interval=1e-3)
+    compared = 0
+    for name in a.dtype.names[1:]:
+        base, _, index = name.partition("[")
+        column = b[name] if name in b.dtype.names else b[base][:, int(index[:-1]) - 1]
+        assert a[name].tobytes() == np.ascontiguousarray(column).tobytes(), name
+        compared += 1
+    assert compared == len(a.dtype.names) - 1 and compared > 100
