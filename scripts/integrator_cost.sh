@@ -3,12 +3,12 @@
 # callgrind instructions per 1 ms control period of the default JT loop, flexible joints, for
 # the integrators 0 (automatic), 1 (RK4), 4 (RK4 with the joint-mode term), 5 (the exponential
 # term, no guard) and 6 (the linearly implicit method) at the steps of the curve, and rigid
-# joints for the ratio. The error side is the ignored test `error_cost_curve` of
+# joints for the ratio. The error side is the test `error_cost_curve` of
 # tests/exponential_modes.rs (same integrators and steps):
 #
 #     bash scripts/integrator_cost.sh                 # the arm of the build (the shipped arm)
 #     FFS_ARM=target/arms/Chain12Servicer/arm.rs bash scripts/integrator_cost.sh
-#     cargo test --release --test exponential_modes error_cost_curve -- --ignored --nocapture
+#     cargo test --release --test exponential_modes error_cost_curve -- --nocapture
 #
 # Prints "integrator step instructions-per-period" (step 0: the method's automatic step; a
 # method the arm refuses, integrator 4 with the joint torque controller, or a step at which the

@@ -150,10 +150,12 @@ fn the_linearly_implicit_method_meets_the_gate() {
 /// method*; the cost side is `scripts/integrator_cost.sh`): over the default run, q, τ_J / its
 /// largest and the momentum drift against the reference, for the integrators 0, 1, 4, 5 and 6 at
 /// the curve's steps (0: the automatic step). Prints "refused" for a method the arm's parameters
-/// refuse and "diverged" for a run that does not finish. Ignored: it runs eleven default runs
-/// (`cargo test --release --test exponential_modes error_cost_curve -- --ignored --nocapture`).
+/// refuse and "diverged" for a run that does not finish (`cargo test --release --test
+/// exponential_modes error_cost_curve -- --nocapture`; a few seconds). On the shipped arm every
+/// point runs and is within the gate, and integrator 6's q error and momentum drift fall at least
+/// 4× per halved step: its order is 3 (a ratio of 8), and 4 leaves room for the round-off floor
+/// that its 0.25 ms point approaches (measured 7.0 and 7.7 for q, 11 and 10 for the drift).
 #[test]
-#[ignore]
 fn error_cost_curve() {
     use IntegratorChoice::*;
     let reference = reference();
@@ -170,6 +172,7 @@ fn error_cost_curve() {
         (RosenbrockW, 5e-4),
         (RosenbrockW, 1e-3),
     ];
+    let mut points = Vec::new();
     for (integrator, h) in rows {
         let p = ServicerParameters { integration_tolerance: 0.0, ..parameters(integrator, h) };
         let name = format!("{} {h:e}", free_floating_servicer::mode::Mode::value(integrator));
@@ -179,14 +182,38 @@ fn error_cost_curve() {
         };
         let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| record(&mut s, 1200, 1e-2, |_, _| {})));
         match run {
-            Ok(run) => eprintln!(
-                "{name}: q {:.2e} rad, tau_J {:.2e}, momentum drift {:.2e}",
-                largest_difference(&run.q, &reference.q),
-                largest_difference(&run.tau_joint, &reference.tau_joint) / scale,
-                drift(&run)
-            ),
+            Ok(run) => {
+                let q = largest_difference(&run.q, &reference.q);
+                let tau = largest_difference(&run.tau_joint, &reference.tau_joint) / scale;
+                eprintln!("{name}: q {q:.2e} rad, tau_J {tau:.2e}, momentum drift {:.2e}", drift(&run));
+                points.push((integrator, h, q, tau, drift(&run)));
+            }
             Err(_) => eprintln!("{name}: diverged"),
         }
+    }
+    assert_eq!(points.len(), rows.len(), "every point of the curve runs on the shipped arm");
+    for &(integrator, h, q, tau, _) in &points {
+        assert!(q <= 1e-6 && tau <= 1e-4, "{integrator:?} at {h:e}: q {q:e}, tau_J {tau:e}");
+    }
+    let implicit: Vec<_> = points.iter().filter(|p| p.0 == RosenbrockW).collect();
+    for pair in implicit.windows(2) {
+        let (fine, coarse) = (pair[0], pair[1]);
+        assert!(
+            coarse.2 >= 4.0 * fine.2,
+            "q error {:e} at {:e} against {:e} at {:e}",
+            coarse.2,
+            coarse.1,
+            fine.2,
+            fine.1
+        );
+        assert!(
+            coarse.4 >= 4.0 * fine.4,
+            "drift {:e} at {:e} against {:e} at {:e}",
+            coarse.4,
+            coarse.1,
+            fine.4,
+            fine.1
+        );
     }
 }
 
