@@ -13,14 +13,15 @@ use std::ffi::c_char;
 
 use fmi_sys::fmi3 as sys;
 use fmi_sys::fmi3::{
-    fmi3Binary, fmi3Boolean, fmi3Byte, fmi3Clock, fmi3ClockUpdateCallback, fmi3DependencyKind, fmi3FMUState,
-    fmi3Float32, fmi3Float64, fmi3Instance, fmi3InstanceEnvironment, fmi3Int16, fmi3Int32, fmi3Int64, fmi3Int8,
-    fmi3IntermediateUpdateCallback, fmi3IntervalQualifier, fmi3LockPreemptionCallback, fmi3LogMessageCallback,
-    fmi3Status, fmi3String, fmi3UInt16, fmi3UInt32, fmi3UInt64, fmi3UInt8, fmi3UnlockPreemptionCallback,
-    fmi3ValueReference,
+    fmi3Binary, fmi3Boolean, fmi3Byte, fmi3ClockUpdateCallback, fmi3FMUState, fmi3Float32, fmi3Float64, fmi3Instance,
+    fmi3InstanceEnvironment, fmi3Int16, fmi3Int32, fmi3Int64, fmi3Int8, fmi3IntermediateUpdateCallback,
+    fmi3LockPreemptionCallback, fmi3LogMessageCallback, fmi3Status, fmi3String, fmi3UInt16, fmi3UInt32, fmi3UInt64,
+    fmi3UInt8, fmi3UnlockPreemptionCallback, fmi3ValueReference,
 };
 
 use super::guard as g;
+#[allow(clippy::wildcard_imports)]
+pub use super::not_provided::*;
 use crate::fmu::instance::Instance;
 
 /// Returns "3.0".
@@ -370,165 +371,6 @@ pub unsafe extern "C" fn fmi3GetBinary(
     unsafe { g::absent_type(instance, "fmi3GetBinary", "Binary", valueReferences, nValueReferences) }
 }
 
-/// The functions of FMI 3.0 that this Co-Simulation FMU does not provide (Model Exchange,
-/// Scheduled Execution, clocks, event mode, derivatives): each answers fmi3Error and logs why,
-/// through the instance's own checks (a NULL or foreign instance is refused first).
-macro_rules! not_provided {
-    ($($name:ident($($arg:ident: $ty:ty),* $(,)?) => $why:literal;)*) => {$(
-        #[doc = concat!("Not provided: answers fmi3Error (", $why, ").")]
-        ///
-        /// # Safety
-        /// FMI 3.0 contract.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(instance: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
-            let _ = ($($arg,)*);
-            unsafe { g::not_applicable(instance, stringify!($name), $why) }
-        }
-    )*};
-}
-
-not_provided! {
-    fmi3GetClock(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        values: *mut fmi3Clock,
-    ) => "the FMU has no clocks (basic Co-Simulation)";
-    fmi3SetClock(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        values: *const fmi3Clock,
-    ) => "the FMU has no clocks (basic Co-Simulation)";
-    fmi3GetNumberOfVariableDependencies(
-        valueReference: fmi3ValueReference,
-        nDependencies: *mut usize,
-    ) => "variable dependencies are given in modelDescription.xml only";
-    fmi3GetVariableDependencies(
-        dependent: fmi3ValueReference,
-        elementIndicesOfDependent: *mut usize,
-        independents: *mut fmi3ValueReference,
-        elementIndicesOfIndependents: *mut usize,
-        dependencyKinds: *mut fmi3DependencyKind,
-        nDependencies: usize,
-    ) => "variable dependencies are given in modelDescription.xml only";
-    fmi3GetDirectionalDerivative(
-        unknowns: *const fmi3ValueReference,
-        nUnknowns: usize,
-        knowns: *const fmi3ValueReference,
-        nKnowns: usize,
-        seed: *const fmi3Float64,
-        nSeed: usize,
-        sensitivity: *mut fmi3Float64,
-        nSensitivity: usize,
-    ) => "providesDirectionalDerivatives=\"false\"";
-    fmi3GetAdjointDerivative(
-        unknowns: *const fmi3ValueReference,
-        nUnknowns: usize,
-        knowns: *const fmi3ValueReference,
-        nKnowns: usize,
-        seed: *const fmi3Float64,
-        nSeed: usize,
-        sensitivity: *mut fmi3Float64,
-        nSensitivity: usize,
-    ) => "providesAdjointDerivatives=\"false\"";
-    fmi3GetIntervalDecimal(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        intervals: *mut fmi3Float64,
-        qualifiers: *mut fmi3IntervalQualifier,
-    ) => "the FMU has no clocks";
-    fmi3GetIntervalFraction(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *mut fmi3UInt64,
-        resolutions: *mut fmi3UInt64,
-        qualifiers: *mut fmi3IntervalQualifier,
-    ) => "the FMU has no clocks";
-    fmi3GetShiftDecimal(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        shifts: *mut fmi3Float64,
-    ) => "the FMU has no clocks";
-    fmi3GetShiftFraction(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *mut fmi3UInt64,
-        resolutions: *mut fmi3UInt64,
-    ) => "the FMU has no clocks";
-    fmi3SetIntervalDecimal(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        intervals: *const fmi3Float64,
-    ) => "the FMU has no clocks";
-    fmi3SetIntervalFraction(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *const fmi3UInt64,
-        resolutions: *const fmi3UInt64,
-    ) => "the FMU has no clocks";
-    fmi3SetShiftDecimal(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        shifts: *const fmi3Float64,
-    ) => "the FMU has no clocks";
-    fmi3SetShiftFraction(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        counters: *const fmi3UInt64,
-        resolutions: *const fmi3UInt64,
-    ) => "the FMU has no clocks";
-    fmi3UpdateDiscreteStates(
-        discreteStatesNeedUpdate: *mut fmi3Boolean,
-        terminateSimulation: *mut fmi3Boolean,
-        nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
-        valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-        nextEventTimeDefined: *mut fmi3Boolean,
-        nextEventTime: *mut fmi3Float64,
-    ) => "the FMU has no event mode (hasEventMode=\"false\")";
-    fmi3CompletedIntegratorStep(
-        noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
-        enterEventMode: *mut fmi3Boolean,
-        terminateSimulation: *mut fmi3Boolean,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3SetContinuousStates(
-        continuousStates: *const fmi3Float64,
-        nContinuousStates: usize,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3GetContinuousStateDerivatives(
-        derivatives: *mut fmi3Float64,
-        nContinuousStates: usize,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3GetEventIndicators(
-        eventIndicators: *mut fmi3Float64,
-        nEventIndicators: usize,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3GetContinuousStates(
-        continuousStates: *mut fmi3Float64,
-        nContinuousStates: usize,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3GetNominalsOfContinuousStates(
-        nominals: *mut fmi3Float64,
-        nContinuousStates: usize,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3GetNumberOfEventIndicators(
-        nEventIndicators: *mut usize,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3GetNumberOfContinuousStates(
-        nContinuousStates: *mut usize,
-    ) => "Model Exchange is not implemented (no <ModelExchange>)";
-    fmi3GetOutputDerivatives(
-        valueReferences: *const fmi3ValueReference,
-        nValueReferences: usize,
-        orders: *const fmi3Int32,
-        values: *mut fmi3Float64,
-        nValues: usize,
-    ) => "maxOutputDerivativeOrder=\"0\"";
-    fmi3ActivateModelPartition(
-        clockReference: fmi3ValueReference,
-        activationTime: fmi3Float64,
-    ) => "Scheduled Execution is not implemented (no <ScheduledExecution>)";
-}
-
-
 /// No Float32 variable: fmi3OK for no value reference, fmi3Error otherwise.
 ///
 /// # Safety
@@ -728,9 +570,6 @@ pub unsafe extern "C" fn fmi3SetBinary(
     unsafe { g::absent_type(instance, "fmi3SetBinary", "Binary", valueReferences, nValueReferences) }
 }
 
-
-
-
 /// # Safety
 /// FMI 3.0 contract.
 #[no_mangle]
@@ -787,8 +626,6 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     unsafe { g::deserialize_fmu_state(instance, serializedState, size, FMUState) }
 }
 
-
-
 /// Not provided: answers fmi3Error (the FMU has no structural parameters (no configuration mode)).
 ///
 /// # Safety
@@ -819,14 +656,6 @@ pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fm
     }
 }
 
-
-
-
-
-
-
-
-
 /// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
 ///
 /// # Safety
@@ -841,7 +670,6 @@ pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: fmi3Instance) -> f
         )
     }
 }
-
 
 /// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
 ///
@@ -858,7 +686,6 @@ pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> 
     }
 }
 
-
 /// Not provided: answers fmi3Error (Model Exchange is not implemented (no <ModelExchange>)).
 ///
 /// # Safety
@@ -868,13 +695,6 @@ pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) 
     let _ = (time,);
     unsafe { g::not_applicable(instance, "fmi3SetTime", "Model Exchange is not implemented (no <ModelExchange>)") }
 }
-
-
-
-
-
-
-
 
 /// Not provided: answers fmi3Error (the FMU has no event mode: it is in Step Mode after fmi3ExitInitializationMode (hasEventMode="false")).
 ///
@@ -890,7 +710,6 @@ pub unsafe extern "C" fn fmi3EnterStepMode(instance: fmi3Instance) -> fmi3Status
         )
     }
 }
-
 
 /// # Safety
 /// FMI 3.0 contract.
@@ -920,7 +739,6 @@ pub unsafe extern "C" fn fmi3DoStep(
         )
     }
 }
-
 
 // Every export has exactly the type of the official header's fmi3XxxTYPE.
 const _: () = {

@@ -14,3 +14,4 @@
 mod callback;
 pub mod exports;
 mod guard;
+pub mod not_provided;
