@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The accuracy gate and the error guard of integrator 5 (RK4 with the exponential joint-mode
-# term, docs/model.md §3), and the gate of integrator 6 (the linearly implicit method: q and
-# tau_J, and its momentum drift against a regression bound, since it does not keep the
-# momentum to round-off) on the test arms: tests/exponential_modes.rs compiled for each arm.
+# term, docs/model.md §3), and the gate of integrator 6 (the linearly implicit method with the
+# momentum projection, the automatic choice on these arms) on the test arms:
+# tests/exponential_modes.rs compiled for each arm.
 # `cargo test` runs it on the shipped 7-joint arm; this runs it on the UR5 (6 joints, with
 # tests/arms/ur5.toml) and the chains of 9 and 12 joints of tests/arms/. Each arm needs its own
 # build (fmu-build --urdf writes its arm file; then the test is built in target/arms/target,

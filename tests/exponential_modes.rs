@@ -68,20 +68,35 @@ fn drift_per_sample(run: &Run) -> f64 {
     run.momentum.windows(2).flat_map(|w| (0..6).map(move |i| (w[1][i] - w[0][i]).abs())).fold(0.0, f64::max)
 }
 
-/// RK4 at 1/20 of the automatic integrator's step over the default run: the reference of the
-/// gates, computed once for the tests of this file that compare with it.
+/// The explicit automatic choice (`ServicerParameters::explicit_automatic`: the automatic
+/// integrator before the linearly implicit method became its choice where the explicit one needs
+/// a step below 1 ms) at its step: what issue 34's gate calls "today's automatic integrator".
+fn explicit_automatic() -> ServicerParameters {
+    use free_floating_servicer::plant::Integrator;
+    let p = parameters(IntegratorChoice::Automatic, 0.0);
+    let method = p.explicit_automatic();
+    let choice = match method {
+        Integrator::Rk4 => IntegratorChoice::Rk4,
+        Integrator::Rk4JointModes => IntegratorChoice::Rk4JointModes,
+        other => panic!("{other:?} is not an explicit automatic choice"),
+    };
+    parameters(choice, p.step_of(method))
+}
+
+/// RK4 at 1/20 of the explicit automatic integrator's step over the default run: the reference
+/// of the gates, computed once for the tests of this file that compare with it.
 fn reference() -> &'static Run {
     static REFERENCE: std::sync::OnceLock<Run> = std::sync::OnceLock::new();
     REFERENCE.get_or_init(|| {
-        let today = parameters(IntegratorChoice::Automatic, 0.0).effective_integration_step();
+        let today = explicit_automatic().effective_integration_step();
         default_run(parameters(IntegratorChoice::Rk4, today / 20.0))
     })
 }
 
-/// The automatic integrator's default run, for the gates' momentum bound.
+/// The explicit automatic integrator's default run, for the gates' momentum bound.
 fn automatic() -> &'static Run {
     static AUTOMATIC: std::sync::OnceLock<Run> = std::sync::OnceLock::new();
-    AUTOMATIC.get_or_init(|| default_run(parameters(IntegratorChoice::Automatic, 0.0)))
+    AUTOMATIC.get_or_init(|| default_run(explicit_automatic()))
 }
 
 /// Issue 34's gate on the arm of the build (the shipped arm in `cargo test`; the test arms with
@@ -91,7 +106,7 @@ fn automatic() -> &'static Run {
 /// automatic integrator's (on the shipped arm RK4 with the fifth-order joint-mode term at 1 ms).
 #[test]
 fn the_exponential_term_meets_the_gate() {
-    let today = parameters(IntegratorChoice::Automatic, 0.0).effective_integration_step();
+    let today = explicit_automatic().effective_integration_step();
     assert_eq!(parameters(IntegratorChoice::Rk4ExponentialModes, 0.0).effective_integration_step(), 1e-3);
     let (reference, automatic) = (reference(), automatic());
     let exponential = default_run(parameters(IntegratorChoice::Rk4ExponentialModes, 0.0));
@@ -115,14 +130,11 @@ fn the_exponential_term_meets_the_gate() {
 }
 
 /// The gate for the linearly implicit method (`integrator = 6`, ROS34PW2 on the joint modes,
-/// `docs/model.md` §3) at its automatic step, 1 ms on every arm: q within 1e-6 rad and τ_J
-/// within 1e-4 of its largest magnitude (measured: 1.1e-9 rad at most and 2.0–3.2e-6 on the
-/// four test arms). The gate's third bound, a momentum drift no larger than the automatic
-/// integrator's, is *not* met: the linear solve corrects the link rates, which keeps the
-/// momentum to the method's error, not to round-off (1.7e-10 on the UR5, 3.2e-10 on the shipped
-/// arm, 1.05e-9 and 8.0e-10 on the 9- and 12-joint chains, against 2–5e-14; printed). The test
-/// holds it to 3e-9, a regression bound about 3× above the largest measured, and the method is
-/// not an automatic choice.
+/// `docs/model.md` §3) at its automatic step, 1 ms on every arm: q within 1e-6 rad, τ_J within
+/// 1e-4 of its largest magnitude and the momentum drift no larger than the explicit automatic
+/// integrator's, above the floor of 1e-12 (both are round-off, below the RK4 reference's own:
+/// printed). The momentum is kept by its projection (`docs/model.md` §3, *The momentum
+/// projection*); without it the drift was 1.7e-10 to 1.05e-9 on the four test arms.
 #[test]
 fn the_linearly_implicit_method_meets_the_gate() {
     let p = parameters(IntegratorChoice::RosenbrockW, 0.0);
@@ -142,7 +154,7 @@ fn the_linearly_implicit_method_meets_the_gate() {
     );
     assert!(q < 1e-6, "q {q:e}");
     assert!(tau < 1e-4 * scale, "tau_J {:e}", tau / scale);
-    assert!(drift(&implicit) <= 3e-9, "momentum drift {:e}", drift(&implicit));
+    assert!(drift(&implicit) <= drift(automatic).max(1e-12), "momentum drift {:e}", drift(&implicit));
     assert!(implicit.messages.is_empty(), "{:?}", implicit.messages);
 }
 
@@ -152,9 +164,9 @@ fn the_linearly_implicit_method_meets_the_gate() {
 /// the curve's steps (0: the automatic step). Prints "refused" for a method the arm's parameters
 /// refuse and "diverged" for a run that does not finish (`cargo test --release --test
 /// exponential_modes error_cost_curve -- --nocapture`; a few seconds). On the shipped arm every
-/// point runs and is within the gate, and integrator 6's q error and momentum drift fall at least
-/// 4× per halved step: its order is 3 (a ratio of 8), and 4 leaves room for the round-off floor
-/// that its 0.25 ms point approaches (measured 7.0 and 7.7 for q, 11 and 10 for the drift).
+/// point runs and is within the gate, integrator 6's q error falls at least 4× per halved step
+/// (its order is 3, a ratio of 8, and 4 leaves room for the round-off floor that its 0.25 ms
+/// point approaches: measured 7.0 and 7.7), and its momentum drift is round-off at every step.
 #[test]
 fn error_cost_curve() {
     use IntegratorChoice::*;
@@ -191,6 +203,11 @@ fn error_cost_curve() {
             Err(_) => eprintln!("{name}: diverged"),
         }
     }
+    // On the test arms (`scripts/integrator_gate.sh`) the curve is printed: some of its points
+    // are refused (integrator 4 with the torque controller) or diverge (RK4 at 1 ms).
+    if ARM.model_name != "FreeFloatingServicer" {
+        return;
+    }
     assert_eq!(points.len(), rows.len(), "every point of the curve runs on the shipped arm");
     for &(integrator, h, q, tau, _) in &points {
         assert!(q <= 1e-6 && tau <= 1e-4, "{integrator:?} at {h:e}: q {q:e}, tau_J {tau:e}");
@@ -206,14 +223,11 @@ fn error_cost_curve() {
             fine.2,
             fine.1
         );
-        assert!(
-            coarse.4 >= 4.0 * fine.4,
-            "drift {:e} at {:e} against {:e} at {:e}",
-            coarse.4,
-            coarse.1,
-            fine.4,
-            fine.1
-        );
+    }
+    // The momentum projection keeps integrator 6's momentum to round-off at every step (the
+    // gate's floor; without it the drift fell 11× per halving from 3.2e-10 at 1 ms).
+    for p in &implicit {
+        assert!(p.4 <= 1e-12, "drift {:e} at {:e}", p.4, p.1);
     }
 }
 

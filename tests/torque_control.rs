@@ -143,12 +143,15 @@ fn on_rigid_joints_or_off_nothing_changes() {
 }
 
 /// The joint-mode term of integrator 4 models the passive joint: with the controller it is
-/// refused naming both, and the automatic choice is RK4.
+/// refused naming both, and the automatic choice is the linearly implicit method at 1 ms, where
+/// RK4 would need the controller's step bound (0.5 ms on the shipped arm).
 #[test]
 fn the_passive_joint_mode_term_is_refused_with_the_controller() {
     let mut p = parameters();
     p.torque_control = true;
-    assert_eq!(p.effective_integrator(), Integrator::Rk4);
+    assert_eq!((p.effective_integrator(), p.effective_integration_step()), (Integrator::RosenbrockW, 1e-3));
+    p.integrator = free_floating_servicer::servicer::IntegratorChoice::Rk4;
+    assert_eq!(p.effective_integration_step(), 5e-4);
     p.integrator = free_floating_servicer::servicer::IntegratorChoice::Rk4JointModes;
     let e = p.validate().unwrap_err().to_string();
     assert!(e.contains("integrator") && e.contains("joint torque control"), "{e}");

@@ -8,6 +8,7 @@ pub mod friction;
 mod integrator;
 pub mod prescribed_base;
 mod reuse;
+mod rosenbrock;
 mod settings;
 pub mod spring_modes;
 mod state;
@@ -224,7 +225,8 @@ impl Plant {
     /// [`Integrator::Rk4ExponentialModes`] or [`Integrator::RosenbrockW`] with flexible joints), which needs H factored at the step's start; then the first stage
     /// starts from that factor too ([`Plant::starts_from_factor`]).
     pub fn uses_spring_modes(&self) -> bool {
-        self.config.flexible && matches!(
+        self.config.flexible
+            && matches!(
                 self.integrator,
                 Integrator::Rk4JointModes | Integrator::Rk4ExponentialModes | Integrator::RosenbrockW
             )

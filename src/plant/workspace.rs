@@ -7,7 +7,7 @@
 
 use nalgebra::{Cholesky, Const, Isometry3, Vector3, Vector6};
 
-use crate::dynamics::centroidal::{center_of_mass, momentum};
+use crate::dynamics::centroidal::{base_rates_to_momentum, center_of_mass, momentum};
 use crate::dynamics::crba::crba;
 use crate::dynamics::impact::{grasp_impact, held_payload_wrench, GraspImpact};
 use crate::dynamics::jacobian::flange_jacobian;
@@ -33,6 +33,12 @@ impl Velocities<'_> {
     #[inline(always)]
     pub fn momentum(&self) -> Vector6<f64> {
         momentum(self.data)
+    }
+    /// The change of the base's rates [v_com; ω_b] that brings the momentum to `target`
+    /// ([`base_rates_to_momentum`]).
+    #[inline(always)]
+    pub fn base_rates_to_momentum(&self, target: &Vector6<f64>) -> Option<Vector6<f64>> {
+        base_rates_to_momentum(self.data, target)
     }
     /// The system's centre of mass (m, inertial).
     #[inline(always)]

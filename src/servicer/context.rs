@@ -35,10 +35,12 @@ impl Servicer {
             BaseMode::FreeFloating => self.params.gravity,
             BaseMode::Prescribed => Vector3::zeros(),
         };
-        let kinematics = self.plant.forward_kinematics(s);
+        // The kinematics the step to this grid point left, if they are of `s` and still held.
+        let index = self.state.clock.grid_index();
+        let known = self.start.as_ref().filter(|start| start.index == index).and_then(|start| start.kinematics);
+        let kinematics = self.plant.kinematics_of(s, known.as_ref());
         // The step from this grid point may start from these kinematics (the plant checks that
         // they are of its state), and so may the outputs' derivative here.
-        let index = self.state.clock.grid_index();
         GridStart::at(&mut self.start, index).kinematics = Some(kinematics);
         let (flange_twist, target) = {
             let velocities = self.plant.velocities(&kinematics, &nu)?;

@@ -360,7 +360,12 @@ impl SampledSystem for Servicer {
         };
         // Only integrator 5 reports on its substeps and guard: the others step directly.
         if self.plant.integrator() != Integrator::Rk4ExponentialModes {
-            return self.plant.step_from(&mut self.state.grid, &input, h, &start);
+            let end = self.plant.step_and_kinematics(&mut self.state.grid, &input, h, &start)?;
+            // The next grid point's sample may start from the end state's kinematics.
+            if end.is_some() {
+                GridStart::at(&mut self.start, index + 1).kinematics = end;
+            }
+            return Ok(());
         }
         let report = self.plant.step_guarded(&mut self.state.grid, &input, h, &start)?;
         if report.held {

@@ -222,15 +222,33 @@ impl ServicerParameters {
             IntegratorChoice::Rk4JointModes => Integrator::Rk4JointModes,
             IntegratorChoice::Rk4ExponentialModes => Integrator::Rk4ExponentialModes,
             IntegratorChoice::RosenbrockW => Integrator::RosenbrockW,
-            // RK4 at 1 ms (4 evaluations) where it meets the accuracy criterion; else RK4 with
-            // the joint-mode term at 1 ms (4 and the term), cheaper than the five-stage RK4 at
-            // 1 ms (5), RK5 at 1 ms (6) or RK4 at 0.5 ms (8).
-            // The joint-mode term models the passive joint: with the torque controller, RK4.
-            IntegratorChoice::Automatic if self.torque_controlled() => Integrator::Rk4,
-            IntegratorChoice::Automatic => match self.rk4_step() {
-                AUTO_STEP => Integrator::Rk4,
-                _ => Integrator::Rk4JointModes,
-            },
+            IntegratorChoice::Automatic => {
+                // docs/model.md §3, *The automatic choice*: the linearly implicit method where
+                // the explicit choice's step is shorter than its own (the arm's joint modes or
+                // its torque controller bound that step; 1.10–1.22× the rigid period against
+                // 1.9–8.8× on the test arms), the explicit choice elsewhere.
+                let explicit = self.explicit_automatic();
+                if self.flexible_joints && self.step_of(Integrator::RosenbrockW) > self.step_of(explicit) {
+                    Integrator::RosenbrockW
+                } else {
+                    explicit
+                }
+            }
+        }
+    }
+
+    /// The explicit automatic choice: RK4 at 1 ms (4 evaluations) where it meets the accuracy
+    /// criterion; else RK4 with the joint-mode term at 1 ms (4 and the term), cheaper than the
+    /// five-stage RK4 at 1 ms (5), RK5 at 1 ms (6) or RK4 at 0.5 ms (8). The joint-mode term
+    /// models the passive joint: with the torque controller, RK4. (The automatic choice before
+    /// the linearly implicit method: the accuracy gate's reference is RK4 at 1/20 of its step.)
+    pub fn explicit_automatic(&self) -> Integrator {
+        if self.torque_controlled() {
+            return Integrator::Rk4;
+        }
+        match self.rk4_step() {
+            AUTO_STEP => Integrator::Rk4,
+            _ => Integrator::Rk4JointModes,
         }
     }
 
@@ -252,7 +270,14 @@ impl ServicerParameters {
         if self.integration_step > 0.0 {
             return self.integration_step;
         }
-        let auto = match self.effective_integrator() {
+        self.step_of(self.effective_integrator())
+    }
+
+    /// The automatic step of `integrator`: its own (RK4: `Self::rk4_step`, the others 1 ms),
+    /// never longer than the control period, and with flexible joints within the bounds of the
+    /// arm's joint modes and of friction that the method must resolve.
+    pub fn step_of(&self, integrator: Integrator) -> f64 {
+        let auto = match integrator {
             Integrator::Rk4 => self.rk4_step(),
             Integrator::Rk5
             | Integrator::Rk4FiveStage
@@ -267,7 +292,7 @@ impl ServicerParameters {
         }
         // The arm's default joint modes (docs/arms.md): 1 ms for the shipped arm, passive. The
         // exponential joint-mode term integrates them exactly whatever their frequency.
-        let mut bound = match self.effective_integrator() {
+        let mut bound = match integrator {
             // The linearly implicit method damps every decaying mode whatever its rate.
             Integrator::Rk4ExponentialModes | Integrator::RosenbrockW => f64::INFINITY,
             _ if self.torque_controlled() => self.torque_control_step,
