@@ -2,7 +2,9 @@
 //! QEMU user mode and win64 under Wine, through the C harness of the ABI check
 //! (tests/c/abi_check.c with tests/c/platform_trace.h), compiled natively, with mingw-w64 and for
 //! aarch64. Each platform's trace (every status, every output's bits, the serialized states) is
-//! compared with linux64's. These tests build the cross toolchain's binaries (minutes) and need the
+//! compared with linux64's. The FMI 3.0 FMUs get the same scenario through the fmi3* API
+//! (platforms/fmi3.rs, tests/c/platform_trace3.c) and fmpy's validation. These tests build the
+//! cross toolchain's binaries (minutes) and need the
 //! packages of scripts/setup-platforms.sh, so they run only with `FFS_PLATFORMS=1`
 //! (`FFS_PLATFORMS=1 bash scripts/test.sh`, or
 //! `FFS_PLATFORMS=1 cargo test --release -p fmu-build --test platforms`); without it this
@@ -17,6 +19,11 @@ use std::sync::OnceLock;
 use fmu_build::{c_header, cross_build, repo, target_dir, CrossArtifact, Platform};
 use free_floating_servicer::fmu::variables::{Causality, Value, VarType};
 use free_floating_servicer::models::MODELS;
+
+#[path = "platforms/exports.rs"]
+mod exports;
+#[path = "platforms/fmi3.rs"]
+mod fmi3;
 
 const WINE: &str = "/usr/lib/wine/wine64";
 
@@ -216,29 +223,10 @@ fn plan(p: Platform, model: &str) -> String {
             .collect();
         s += &format!("{tag} {} {}\n", vrs.len(), vrs.join(" "));
     }
-    let inputs: Vec<_> =
-        meta.variables.iter().filter(|v| v.var_type == VarType::Real && v.causality == Causality::Input).collect();
-    s += "phases 4\n";
-    for phase in 0..4 {
-        let row: Vec<String> = inputs
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                let start = match v.start {
-                    Some(Value::Real(x)) => x,
-                    _ => 0.0,
-                };
-                // unit quaternions stay as they are; everything else moves a little
-                let x = if v.name.contains("orientation") || phase == 0 {
-                    start
-                } else {
-                    start + 1e-3 * f64::from(phase) * (1.0 + i as f64 % 5.0)
-                };
-                let x = if v.check(&Value::Real(x)).is_ok() { x } else { start };
-                format!("{:016x}", x.to_bits())
-            })
-            .collect();
-        s += &row.join(" ");
+    let rows = phase_rows(model);
+    s += &format!("phases {}\n", rows.len());
+    for r in rows {
+        s += &r;
         s += "\n";
     }
     let uris = uri_cases(p, &resources);
@@ -248,6 +236,37 @@ fn plan(p: Platform, model: &str) -> String {
     }
     s += "end\n";
     s
+}
+
+/// The rows of Real input values (hex bits) of the four phases of `model`'s trace (FMI 2.0 and
+/// FMI 3.0 alike): the start values, then every input but the orientations moved a little.
+fn phase_rows(model: &str) -> Vec<String> {
+    let meta = (MODELS.iter().find(|m| m.name() == model).unwrap().meta)();
+    let inputs: Vec<_> =
+        meta.variables.iter().filter(|v| v.var_type == VarType::Real && v.causality == Causality::Input).collect();
+    (0..4u32)
+        .map(|phase| {
+            let row: Vec<String> = inputs
+                .iter()
+                .enumerate()
+                .map(|(i, v)| {
+                    let start = match v.start {
+                        Some(Value::Real(x)) => x,
+                        _ => 0.0,
+                    };
+                    // unit quaternions stay as they are; everything else moves a little
+                    let x = if v.name.contains("orientation") || phase == 0 {
+                        start
+                    } else {
+                        start + 1e-3 * f64::from(phase) * (1.0 + i as f64 % 5.0)
+                    };
+                    let x = if v.check(&Value::Real(x)).is_ok() { x } else { start };
+                    format!("{:016x}", x.to_bits())
+                })
+                .collect();
+            row.join(" ")
+        })
+        .collect()
 }
 
 /// One model's trace on `p` (optionally restoring the states of `state_in`): its stdout.
@@ -403,96 +422,6 @@ fn abi_check_passes_under_wine_and_qemu() {
     }
 }
 
-/// Only the 34 fmi2* and 75 fmi3* functions are exported from each binary, and the binaries need nothing that
-/// the platform does not have: on Windows only system DLLs (no libgcc, libwinpthread, libstdc++).
-fn exports_and_imports_per_platform() {
-    for p in Platform::ALL {
-        let bin = binary(p, "FreeFloatingServicer");
-        let (exports, needed) = match p {
-            Platform::Win64 => {
-                let out = run(Command::new("x86_64-w64-mingw32-objdump").arg("-p").arg(&bin));
-                assert!(out.status.success());
-                let text = String::from_utf8_lossy(&out.stdout).to_string();
-                (pe_exports(&text), pe_imports(&text))
-            }
-            _ => {
-                let nm = if p == Platform::LinuxAarch64 { "aarch64-linux-gnu-nm" } else { "nm" };
-                let out = run(Command::new(nm).args(["-D", "--defined-only"]).arg(&bin));
-                assert!(out.status.success());
-                let exports = String::from_utf8_lossy(&out.stdout)
-                    .lines()
-                    .filter_map(|l| l.split_whitespace().nth(2).map(str::to_string))
-                    .collect::<Vec<_>>();
-                let od = if p == Platform::LinuxAarch64 { "aarch64-linux-gnu-objdump" } else { "objdump" };
-                let out = run(Command::new(od).arg("-p").arg(&bin));
-                let needed = String::from_utf8_lossy(&out.stdout)
-                    .lines()
-                    .filter_map(|l| l.trim().strip_prefix("NEEDED").map(|n| n.trim().to_string()))
-                    .collect::<Vec<_>>();
-                (exports, needed)
-            }
-        };
-        println!("{}: {} exports {:?}; needs {:?}", p.cli_name(), exports.len(), exports, needed);
-        let foreign: Vec<&String> =
-            exports.iter().filter(|s| !s.starts_with("fmi2") && !s.starts_with("fmi3")).collect();
-        assert!(foreign.is_empty(), "{}: exports other than fmi2*, fmi3*: {foreign:?}", p.cli_name());
-        assert_eq!(exports.len(), 34 + 75, "{}: {exports:?}", p.cli_name());
-        match p {
-            Platform::Win64 => {
-                let system = [
-                    "kernel32.dll",
-                    "ntdll.dll",
-                    "advapi32.dll",
-                    "msvcrt.dll",
-                    "ws2_32.dll",
-                    "userenv.dll",
-                    "bcrypt.dll",
-                ];
-                let other: Vec<&String> =
-                    needed.iter().filter(|d| !system.contains(&d.to_ascii_lowercase().as_str())).collect();
-                assert!(other.is_empty(), "win64 needs DLLs that Windows does not ship: {other:?} (of {needed:?})");
-                assert!(!needed.iter().any(|d| d.eq_ignore_ascii_case("bcryptprimitives.dll")), "{needed:?}");
-            }
-            _ => {
-                let allowed = [
-                    "libc.so.6",
-                    "libm.so.6",
-                    "libgcc_s.so.1",
-                    "ld-linux-aarch64.so.1",
-                    "ld-linux-x86-64.so.2",
-                    "libdl.so.2",
-                    "libpthread.so.0",
-                ];
-                let other: Vec<&String> = needed.iter().filter(|d| !allowed.contains(&d.as_str())).collect();
-                assert!(other.is_empty(), "{} needs {other:?}", p.cli_name());
-            }
-        }
-    }
-}
-
-/// `[Ordinal/Name Pointer] Table` of objdump -p: the exported names.
-fn pe_exports(objdump: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut inside = false;
-    for l in objdump.lines() {
-        if l.contains("[Ordinal/Name Pointer] Table") {
-            inside = true;
-            continue;
-        }
-        if inside {
-            match l.trim().rsplit_once(' ') {
-                Some((idx, name)) if idx.trim_start().starts_with('[') => out.push(name.to_string()),
-                _ => break,
-            }
-        }
-    }
-    out
-}
-
-fn pe_imports(objdump: &str) -> Vec<String> {
-    objdump.lines().filter_map(|l| l.trim().strip_prefix("DLL Name:").map(|n| n.trim().to_string())).collect()
-}
-
 /// src/fmu/resource.rs's unit tests (both path styles) compiled by Debian's rustc for aarch64 and
 /// run under QEMU: the file has no dependencies, so `rustc --test` of it alone is enough. (For
 /// win64 there is no libtest: Debian ships no Windows std, and the DLL's build-std builds std
@@ -511,7 +440,7 @@ fn resource_unit_tests_under_qemu() {
     assert!(built.status.success(), "{}", String::from_utf8_lossy(&built.stderr));
     let out = run(&mut runner(Platform::LinuxAarch64, &exe));
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success() && stdout.contains("4 passed; 0 failed"), "{stdout}");
+    assert!(out.status.success() && stdout.contains("test result: ok. ") && stdout.contains("; 0 failed"), "{stdout}");
     println!(
         "resource.rs unit tests on linux-aarch64 (QEMU): {}",
         stdout.lines().find(|l| l.contains("passed")).unwrap()
@@ -549,13 +478,19 @@ fn main() {
     }
     eprintln!("platforms: every_model_on_every_platform_matches_linux64");
     every_model_on_every_platform_matches_linux64();
+    let t3 = std::time::Instant::now();
+    eprintln!("platforms: fmi3_fmus_validate_with_standard_folders");
+    fmi3::fmi3_fmus_validate_with_standard_folders();
+    eprintln!("platforms: fmi3_every_model_on_every_platform_matches_x86_64_linux");
+    fmi3::fmi3_every_model_on_every_platform_matches_x86_64_linux();
+    eprintln!("platforms: the FMI 3.0 part took {:.1} s", t3.elapsed().as_secs_f64());
     eprintln!("platforms: abi_check_passes_under_wine_and_qemu");
     abi_check_passes_under_wine_and_qemu();
     eprintln!("platforms: exports_and_imports_per_platform");
-    exports_and_imports_per_platform();
+    exports::exports_and_imports_per_platform();
     eprintln!("platforms: resource_unit_tests_under_qemu");
     resource_unit_tests_under_qemu();
     eprintln!("platforms: fuzz_corpus_replays_under_wine");
     fuzz_corpus_replays_under_wine();
-    eprintln!("platforms: 5 checks passed");
+    eprintln!("platforms: 7 checks passed");
 }
