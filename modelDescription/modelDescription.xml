@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="FreeFloatingServicer"
-  guid="{93d7b575-6a21-b115-bf99-95859415cf47}"
+  guid="{371c037b-0b35-0403-3bd9-54331968cfa0}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured"
@@ -349,7 +349,7 @@
       <Real unit="m/s2" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes, 5 RK4 with their whole exponential and the error guard of integrationTolerance, 6 the linearly implicit Rosenbrock-W method ROS34PW2 on them (docs/model.md section 3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints; with flexible joints RK4 with the joint-mode term at 1 ms, or 6 at 1 ms where that needs a shorter step), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes, 5 RK4 with their whole exponential and the error guard of integrationTolerance, 6 the linearly implicit Rosenbrock-W method ROS34PW2 on them (docs/model.md section 3)" causality="parameter" variability="fixed">
       <Integer min="0" max="6" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->

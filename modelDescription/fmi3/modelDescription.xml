@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="FreeFloatingServicer"
-  instantiationToken="{28909cbf-8729-5c45-020a-6493a1e1b0f5}"
+  instantiationToken="{7ddbc2af-61c2-f32b-483d-a728b69131da}"
   description="Free-floating servicer satellite with a 7-dof torque-controlled arm (flexible joints) and a Cartesian impedance controller, after De Stefano et al. (DLR)"
   generationTool="free-floating-servicer 0.1.0"
   variableNamingConvention="structured">
@@ -146,7 +146,7 @@
     <Float64 name="gravity" valueReference="63" description="Uniform gravity in the inertial frame (0 in orbit)" causality="parameter" variability="fixed" unit="m/s2" min="-100" max="100" start="0 0 0">
       <Dimension start="3"/>
     </Float64>
-    <Enumeration name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes, 5 RK4 with their whole exponential and the error guard of integrationTolerance, 6 the linearly implicit Rosenbrock-W method ROS34PW2 on them (docs/model.md section 3)" causality="parameter" variability="fixed" declaredType="IntegratorChoice" min="0" max="6" start="0"/>
+    <Enumeration name="integrator" valueReference="66" description="Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints; with flexible joints RK4 with the joint-mode term at 1 ms, or 6 at 1 ms where that needs a shorter step), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes, 5 RK4 with their whole exponential and the error guard of integrationTolerance, 6 the linearly implicit Rosenbrock-W method ROS34PW2 on them (docs/model.md section 3)" causality="parameter" variability="fixed" declaredType="IntegratorChoice" min="0" max="6" start="0"/>
     <Float64 name="integrationStep" valueReference="67" description="Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints; shorter with friction on flexible joints: docs/model.md section 7)" causality="parameter" variability="fixed" unit="s" min="0" max="1" start="0"/>
     <Float64 name="maneuver.start" valueReference="68" description="Start time of the built-in manoeuvre" causality="parameter" variability="fixed" unit="s" min="0" max="1000000000" start="1"/>
     <Float64 name="maneuver.duration" valueReference="69" description="Duration of the built-in rest-to-rest quintic manoeuvre" causality="parameter" variability="fixed" unit="s" min="0.001" max="1000000000" start="8"/>

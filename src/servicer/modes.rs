@@ -26,7 +26,8 @@ pub enum TrajectoryMode {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IntegratorChoice {
     /// 0: the cheapest method that meets the accuracy criterion at its automatic step: RK4 at
-    /// 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints.
+    /// 1 ms with rigid joints; with flexible joints RK4 with the joint-mode term at 1 ms, or the
+    /// linearly implicit method at 1 ms where that would need a shorter step.
     Automatic = 0,
     /// 1: classical RK4, the reference.
     Rk4 = 1,

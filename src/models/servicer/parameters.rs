@@ -175,7 +175,7 @@ fn row(p: Parameter) -> Var<S> {
         P::Gravity => real(p, |m: &S, i| m.gravity[i], |m, i, v| m.gravity[i] = v).range(-100.0, 100.0)
             .describe("Uniform gravity in the inertial frame (0 in orbit)"),
         P::Integrator => mode(p, |m: &S| m.integrator, |m, k| m.integrator = k)
-            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints, RK4 with the joint-mode term at 1 ms with flexible joints), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes, 5 RK4 with their whole exponential and the error guard of integrationTolerance, 6 the linearly implicit Rosenbrock-W method ROS34PW2 on them (docs/model.md section 3)"),
+            .describe("Plant integration method: 0 automatic (RK4 at 1 ms with rigid joints; with flexible joints RK4 with the joint-mode term at 1 ms, or 6 at 1 ms where that needs a shorter step), 1 RK4 (the reference), 2 RK5, 3 five-stage RK4, 4 RK4 with the fifth-order term of the linearized joint modes, 5 RK4 with their whole exponential and the error guard of integrationTolerance, 6 the linearly implicit Rosenbrock-W method ROS34PW2 on them (docs/model.md section 3)"),
         P::IntegrationStep => real(p, |m: &S, _| m.integration_step, |m, _, v| m.integration_step = v).range(0.0, 1.0)
             .describe("Integration step, a divisor of controlPeriod into at most 1000 steps; 0 = automatic (1 ms; 0.5 ms for RK4 with flexible joints; shorter with friction on flexible joints: docs/model.md section 7)"),
         P::ManeuverStart => real(p, |m: &S, _| m.maneuver.start, |m, _, v| m.maneuver.start = v).range(0.0, 1e9)
