@@ -5,19 +5,22 @@ against MuJoCo's RK4 on the same model, in one run.
     bash benches/sizes.sh              (sets up .venv-bench, builds the FMUs, runs this)
     .venv-bench/bin/python benches/sizes.py [--out out/bench-sizes] [--repeat 3]
 
-The arms: the shipped 7-joint arm, the UR5 and UR10 (6), xArm7, Panda, iiwa and the UR5 on a rail
-(7, one prismatic) of tests/reference/arms/, and the synthetic chains of 9 and 12 revolute joints of
-tests/arms/ (written by tests/arms/chain.py). Each is built into an FMU with the defaults rule
-of docs/arms.md. For each arm, in the same run:
+The arms (issue 34): the shipped 7-joint arm, the UR5 (6) and xArm7 (7) of tests/reference/arms/,
+and the synthetic chains of 9 and 12 revolute joints of tests/arms/ (written by
+tests/arms/chain.py); with --all also the UR10 (6), Panda, iiwa and the UR5 on a rail (7, one
+prismatic). Each is built into an FMU with the defaults rule of docs/arms.md, the integrator
+left automatic (0). For each arm, in the same run:
   - the control period: one 1 ms fmi2DoStep (controller + plant), called from C on the unzipped
     shared library (benches/compare/period.c, the fastest block of 1000 steps of the default
-    12 s run), for external torques on rigid joints (the plant alone: what MuJoCo computes)
-    and for the default Jacobian transpose law on flexible joints;
+    12 s run), for the default Jacobian transpose law (JT) and for external torques (the plant
+    alone: what MuJoCo computes), each on rigid and on flexible joints;
   - the fmpy loop: simulated s per wall s of that loop at 1 ms and 10 ms communication steps;
   - MuJoCo mj_step with RK4 at 1 ms (mujoco.rollout, fastest 1 s chunk) on an MJCF generated
     from the same URDF (benches/compare.py's converter).
+Each period is also given as k × MuJoCo = MuJoCo's step / our period (bigger is faster), against
+the goals of issue 34: rigid ≥ 3 × at n = 7 and ≥ 2 × at every n, flexible ≥ 1.5 × at every n.
 Friction is set to zero (MuJoCo's model has none). Times are the best of --repeat; read the
-ratios, which are of the same run. Writes results.md and raw.json into --out and the table to
+ratios, which are of the same run. Writes results.md and raw.json into --out and the tables to
 benches/results/DATE-sizes-REV.md.
 """
 
@@ -37,6 +40,18 @@ from compare import HERE, REPO, Slave, best_of, urdf_to_mjcf
 ARMS = REPO / "tests" / "reference" / "arms"
 FMU_DIR = REPO / "target" / "fmu"
 STOP = 12.0
+# The configurations timed: the law (controller 1 = Jacobian transpose, 0 = external torques)
+# on rigid and on flexible joints.
+CONFIGS = {"JT, rigid": {"controller": 1, "flexibleJoints": False},
+           "JT, flexible": {"controller": 1, "flexibleJoints": True},
+           "external, rigid": {"controller": 0, "flexibleJoints": False},
+           "external, flexible": {"controller": 0, "flexibleJoints": True}}
+ISSUE_ARMS = ("shipped arm", "UR5", "xArm7", "chain 9", "chain 12")  # issue 34's sizes
+
+
+def goal(n, flexible):
+    """Issue 34's goal in k × MuJoCo: rigid ≥ 3 at n = 7 and ≥ 2 at every n; flexible ≥ 1.5."""
+    return 1.5 if flexible else (3.0 if n == 7 else 2.0)
 
 
 def build(urdf, name, *extra):
@@ -69,10 +84,8 @@ def ours(fmu, n, repeat, harness, work):
     unzipped = pathlib.Path(extract(str(fmu), unzipdir=str(work / fmu.stem)))
     lib = unzipped / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so"
     no_friction = {f"friction.{k}[{i}]": 0.0 for k in ("coulomb", "viscous") for i in range(1, n + 1)}
-    configs = {"external, rigid": {"controller": 0, "flexibleJoints": False},
-               "JT, flexible": {"controller": 1, "flexibleJoints": True}}
     res = {}
-    for label, start in configs.items():
+    for label, start in CONFIGS.items():
         start = {**start, **no_friction}
         sets = [f"{vr[k].valueReference}:{vr[k].type[0].lower()}:{float(v)}" for k, v in start.items()]
         run = subprocess.run([str(harness), str(lib), md.guid, (unzipped / "resources").as_uri(), str(int(STOP * 1e3)),
@@ -111,6 +124,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(REPO / "out" / "bench-sizes"))
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--all", action="store_true", help="every test arm, not only issue 34's five")
     a = ap.parse_args()
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -134,7 +148,7 @@ def main():
     subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build"], cwd=REPO, check=True,
                    stdout=subprocess.DEVNULL)
     built = []
-    for label, urdf, fmu in arms:
+    for label, urdf, fmu in (x for x in arms if a.all or x[0] in ISSUE_ARMS):
         if isinstance(fmu, tuple):
             fmu = build(urdf, fmu[0], *fmu[1:])
         built.append((label, urdf, fmu))
@@ -153,21 +167,41 @@ def main():
     load = os.getloadavg()
     lines = [f"`{' '.join(['.venv-bench/bin/python', 'benches/sizes.py'] + sys.argv[1:])}` on {rev}, "
              f"{os.cpu_count()} cores, load {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}, MuJoCo {mj_version}. "
-             f"Periods in µs per simulated ms (one 1 ms fmi2DoStep called from C); loops in "
-             f"simulated s per wall s (fmpy FMU2Slave, one output read per step, default 12 s run, friction off).",
+             f"Periods in µs per simulated ms (one 1 ms fmi2DoStep called from C, integrator automatic); "
+             f"k × MuJoCo = MuJoCo's RK4 1 ms step / our period (bigger is faster); loops in simulated s "
+             f"per wall s (fmpy FMU2Slave, one output read per step, default 12 s run, friction off).",
              "",
-             "| arm | n | MuJoCo RK4 1 ms step | ours: period, external torques, rigid | × MuJoCo | ours: period, JT, "
-             "flexible | × MuJoCo | fmpy loop 1 ms (JT, flexible) | fmpy loop 10 ms |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| arm | n | MuJoCo RK4 1 ms step | " + " | ".join(f"{k}: period | × MuJoCo" for k in CONFIGS)
+             + " | goal rigid | goal flexible |",
+             "|---|---|---|" + "---|---|" * len(CONFIGS) + "---|---|"]
+    met = []
+    for label, n, mj_us, r in rows:
+        cells, miss = [], {False: [], True: []}
+        for key, start in CONFIGS.items():
+            c, flex = r[key], start["flexibleJoints"]
+            if "failed" in c:
+                cells += ["failed", ""]
+                miss[flex].append(key.split(",")[0])
+                continue
+            k = mj_us / c["period_us"]
+            cells += [f"{c['period_us']:.2f}", f"{k:.2f}"]
+            if k < goal(n, flex):
+                miss[flex].append(key.split(",")[0])
+        for flex in (False, True):
+            met.append(not miss[flex])
+            cells.append(f"≥ {goal(n, flex):g} ×: " + ("met" if not miss[flex] else f"**not met** ({', '.join(miss[flex])})"))
+        lines.append(f"| {label} | {n} | {mj_us:.2f} | " + " | ".join(cells) + " |")
+    lines += ["", f"Goals met: {sum(met)} of {len(met)} (per row, rigid and flexible; a goal is met when both laws meet it).",
+              "", "fmpy loop, simulated s per wall s:", "",
+              "| arm | n | " + " | ".join(f"{k}: 1 ms | 10 ms" for k in CONFIGS) + " |",
+              "|---|---|" + "---|---|" * len(CONFIGS)]
     for label, n, mj_us, r in rows:
         cells = []
-        for key in ("external, rigid", "JT, flexible"):
+        for key in CONFIGS:
             c = r[key]
-            cells += (["failed", ""] if "failed" in c else [f"{c['period_us']:.2f}", f"{c['period_us'] / mj_us:.2f}"])
-        jt = r["JT, flexible"]
-        loops = ["", ""] if "failed" in jt else [f"{jt['loop_1ms_sim_s_per_wall_s']:.0f}",
-                                                 f"{jt['loop_10ms_sim_s_per_wall_s']:.0f}"]
-        lines.append(f"| {label} | {n} | {mj_us:.2f} | " + " | ".join(cells + loops) + " |")
+            cells += ["", ""] if "failed" in c else [f"{c['loop_1ms_sim_s_per_wall_s']:.0f}",
+                                                     f"{c['loop_10ms_sim_s_per_wall_s']:.0f}"]
+        lines.append(f"| {label} | {n} | " + " | ".join(cells) + " |")
     md = "\n".join(lines) + "\n"
     (out / "results.md").write_text(md)
     (out / "raw.json").write_text(json.dumps(raw, indent=1))
@@ -177,7 +211,7 @@ def main():
     while kept.exists():
         kept = kept.with_name(f"{day}-sizes-{rev}-{k}.md")
         k += 1
-    kept.write_text(f"# Speed by arm size ({day})\n\n" + md)
+    kept.write_text(f"# Speed by arm size against MuJoCo, issue 34 ({day})\n\n" + md)
     print()
     print(md)
     print(f"written: {out / 'results.md'}, {out / 'raw.json'}, {kept.relative_to(REPO)}")
