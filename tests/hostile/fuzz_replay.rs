@@ -23,11 +23,11 @@ fn call_sequence_corpus() {
     assert!(replay("call_sequence") >= 10, "the corpus is committed");
 }
 
-/// The FMI 3.0 call sequences: hand-made seeds only (fuzz/seeds/call_sequence3/), until the
-/// fuzzer has grown a corpus of them (fuzz/README.md).
+/// The FMI 3.0 call sequences: the hand-made seeds (fuzz/seeds/call_sequence3/) and the corpus
+/// the fuzzer grew from them (fuzz/README.md).
 #[test]
-fn call_sequence3_seeds() {
-    assert!(replay("call_sequence3") >= 10, "the seeds are committed");
+fn call_sequence3_corpus() {
+    assert!(replay("call_sequence3") >= 1000, "the corpus is committed");
 }
 
 #[test]
