@@ -225,7 +225,7 @@ impl ServicerParameters {
             IntegratorChoice::Automatic => {
                 // docs/model.md §3, *The automatic choice*: the linearly implicit method where
                 // the explicit choice's step is shorter than its own (the arm's joint modes or
-                // its torque controller bound that step; 1.10–1.22× the rigid period against
+                // its torque controller bound that step; 1.16–1.26× the rigid period against
                 // 1.9–8.8× on the test arms), the explicit choice elsewhere.
                 let explicit = self.explicit_automatic();
                 if self.flexible_joints && self.step_of(Integrator::RosenbrockW) > self.step_of(explicit) {
