@@ -114,11 +114,11 @@ def _raw_functions(dll, major: int = 2):
     version-neutral keys: DoStep, Get and Set (of Real / Float64 values). FMI 3.0's get and set
     take nValues after the values, its DoStep four pointers to its out-arguments."""
     if major >= 3:
-        table = (("DoStep", "fmi3DoStep", [c_void_p, c_double, c_double, c_bool] + [c_void_p] * 4),
+        table = (("DoStep", "fmi3DoStep", None),
                  ("Get", "fmi3GetFloat64", [c_void_p, c_void_p, c_size_t, c_void_p, c_size_t]),
                  ("Set", "fmi3SetFloat64", [c_void_p, c_void_p, c_size_t, c_void_p, c_size_t]))
     else:
-        table = (("DoStep", "fmi2DoStep", [c_void_p, c_double, c_double, c_int]),
+        table = (("DoStep", "fmi2DoStep", None),
                  ("Get", "fmi2GetReal", [c_void_p, c_void_p, c_size_t, c_void_p]),
                  ("Set", "fmi2SetReal", [c_void_p, c_void_p, c_size_t, c_void_p]))
     out = {}
@@ -141,11 +141,13 @@ class _Api:
             f"{p}GetReal", f"{p}SetReal", f"{p}DoStep")
         self.instantiate = f"{p}InstantiateCoSimulation" if major >= 3 else f"{p}Instantiate"
         self.prefix = p
+        # DoStep is called without argtypes, with its arguments as ctypes objects made once (the
+        # times as c_double): no per-call conversion, whose cost grows with FMI 3.0's arity.
         if major >= 3:  # out-arguments of fmi3DoStep, read by no one (the status says it all)
             self._out = (ctypes.c_bool(), ctypes.c_bool(), ctypes.c_bool(), c_double())
-            self.step_tail = (True,) + tuple(ctypes.addressof(x) for x in self._out)
+            self.step_tail = (ctypes.c_bool(True),) + tuple(c_void_p(ctypes.addressof(x)) for x in self._out)
         else:
-            self.step_tail = (1,)  # noSetFMUStatePriorToCurrentCommunicationPoint
+            self.step_tail = (c_int(1),)  # noSetFMUStatePriorToCurrentCommunicationPoint
 
     def values_tail(self, n_values: int) -> tuple:
         return (n_values,) if self.major >= 3 else ()
@@ -374,7 +376,7 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
             traces[inst] = (arr, blk)
             reads.append((slaves[inst].raw["Get"], slaves[inst].component, blk.vr_addr, blk.nvr, blk.tail, arr.ctypes.data,
                           arr.strides[0], inst))
-        steps = [(s.raw["DoStep"], s.component, apis[inst].step_tail, inst) for inst, s in slaves.items()]
+        steps = [(s.raw["DoStep"], c_void_p(s.component), apis[inst].step_tail, inst) for inst, s in slaves.items()]
 
         def sample(k):
             for get, comp, vrs, n, tail, base, stride, inst in reads:
@@ -396,7 +398,7 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
             for do, comp, tail, inst in steps:
                 if msgs:
                     msgs.clear()
-                st = do(comp, t, h, *tail)
+                st = do(comp, c_double(t), c_double(h), *tail)
                 if st > 1:
                     raise _failure(f"t = {t:.6g} s, {inst}", _status(apis[inst].step, st), t)
             t_now = tl[k + 1]
