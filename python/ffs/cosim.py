@@ -127,6 +127,9 @@ def _raw_functions(dll, major: int = 2):
         f.argtypes, f.restype = args, c_int
         out[key] = f
         out[name] = f
+    # The loop's read, called like DoStep with ctypes objects (no per-call conversion).
+    out["GetEach"] = dll[table[1][1]]
+    out["GetEach"].argtypes, out["GetEach"].restype = None, c_int
     return out
 
 
@@ -374,15 +377,15 @@ def simulate(fmus: dict, stop: float, step: float, start=None, connections=(), r
             blk = _Block(fmus[inst], vs, apis[inst])
             arr = np.empty((nsteps + 1, blk.n_values))  # the whole FMI 3.0 arrays, the elements taken at the end
             traces[inst] = (arr, blk)
-            reads.append((slaves[inst].raw["Get"], slaves[inst].component, blk.vr_addr, blk.nvr, blk.tail, arr.ctypes.data,
-                          arr.strides[0], inst))
+            reads.append((slaves[inst].raw["GetEach"], c_void_p(slaves[inst].component), c_void_p(blk.vr_addr),
+                          c_size_t(blk.nvr), tuple(c_size_t(n) for n in blk.tail), arr.ctypes.data, arr.strides[0], inst))
         steps = [(s.raw["DoStep"], c_void_p(s.component), apis[inst].step_tail, inst) for inst, s in slaves.items()]
 
         def sample(k):
             for get, comp, vrs, n, tail, base, stride, inst in reads:
                 if msgs:
                     msgs.clear()
-                st = get(comp, vrs, n, base + k * stride, *tail)
+                st = get(comp, vrs, n, c_void_p(base + k * stride), *tail)
                 if st > 1:
                     raise _failure(f"{inst}: {apis[inst].get}", _status(apis[inst].get, st), t_now)
 
